@@ -11,3 +11,45 @@ pub const WATER_DENSITY: f64 = 1000.0;
 pub mod modal;
 pub mod quasi_static;
 pub mod tank;
+pub mod integrate;
+pub mod maneuver;
+pub mod params;
+pub mod pendulum;
+pub mod vehicle;
+
+pub use params::{LiquidModel, Mode, ModelConfig, ParamError, PendulumSource, SolverSettings, TruckParams};
+pub use pendulum::PendulumParams;
+pub use tank::{CentroidMethod, TankPreset, TankSection};
+pub use vehicle::{Inputs, Model, ModelState, Outputs};
+
+/// Any error of the model core.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Error {
+    /// A parameter or input outside its limits.
+    Param(ParamError),
+    /// The integrator could not advance.
+    Integration(integrate::IntegrationError),
+}
+
+impl std::fmt::Display for Error {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Error::Param(e) => e.fmt(f),
+            Error::Integration(e) => e.fmt(f),
+        }
+    }
+}
+
+impl std::error::Error for Error {}
+
+impl From<ParamError> for Error {
+    fn from(e: ParamError) -> Self {
+        Error::Param(e)
+    }
+}
+
+impl From<integrate::IntegrationError> for Error {
+    fn from(e: integrate::IntegrationError) -> Self {
+        Error::Integration(e)
+    }
+}

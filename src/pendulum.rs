@@ -1,0 +1,168 @@
+//! Trammel pendulum equivalent of the sloshing liquid (MODEL.md section 4; paper eqs 23-39).
+//!
+//! A ball of mass m_p runs on an elliptic path with semi-axes a_p (horizontal) and b_p (vertical),
+//! a_p / b_p = a / b (eq 23), centred on the tank centre: the ball sits at
+//! (a_p sin theta, -b_p cos theta) from the centre. The rest of the liquid, m_f = m - m_p, is fixed at
+//! h_f above the tank bottom (eq 36). Linear frequency omega^2 = g b_p / a_p^2 (eq 30), so
+//! b_p = g / (omega^2 z^2), a_p = z b_p (eq 37).
+//!
+//! Free motion (eq 24) with base lateral acceleration y0'' (eq 25):
+//! (a_p^2 cos^2 th + b_p^2 sin^2 th) th'' + 1/2 (b_p^2 - a_p^2) sin(2 th) th'^2 + g b_p sin th
+//! + a_p y0'' cos th = 0.
+
+use crate::params::{LiquidModel, ParamError, PendulumSource};
+use crate::tank::{Level, TankSection};
+use crate::G;
+
+/// The box in which the paper's eq (39) was fitted: height fill D in [0.4, 0.9], a/b in [1, 2].
+pub const FIT_FILL_RANGE: (f64, f64) = (0.4, 0.9);
+/// See [`FIT_FILL_RANGE`].
+pub const FIT_ASPECT_RANGE: (f64, f64) = (1.0, 2.0);
+
+/// The paper's eq (39) with the repaired digits: (b_p / b, m_p / m) as polynomials in the fill-height
+/// fraction `d` and the aspect ratio `z` = a/b. Evaluated as it stands (no clamping here).
+pub fn paper_fit(d: f64, z: f64) -> (f64, f64) {
+    let bp_b = 1.07 + 0.6999 * d - 0.1407 * z - 0.9291 * d * d - 1.17 * z * d + 0.05495 * z * z
+        - 0.03353 * d.powi(3)
+        + 0.5404 * z * d * d
+        + 0.151 * z * z * d;
+    let mp_m = 0.7844 - 1.729 * d + 0.3351 * z + 1.156 * d * d + 0.7256 * z * d - 0.1254 * z * z
+        - 0.3219 * d.powi(3)
+        - 0.9152 * z * d * d
+        + 0.08043 * z * z * d;
+    (bp_b, mp_m)
+}
+
+/// Whether (`d`, `z`) lies inside the fitted box of eq (39).
+pub fn inside_fit_box(d: f64, z: f64) -> bool {
+    let eps = 1e-12;
+    d >= FIT_FILL_RANGE.0 - eps
+        && d <= FIT_FILL_RANGE.1 + eps
+        && z >= FIT_ASPECT_RANGE.0 - eps
+        && z <= FIT_ASPECT_RANGE.1 + eps
+}
+
+/// Equivalent mechanical model of the liquid at one fill.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PendulumParams {
+    /// The tank section it was computed for.
+    pub section: TankSection,
+    /// The level liquid (fills and static centroid).
+    pub level: Level,
+    /// Liquid mass m [kg].
+    pub mass: f64,
+    /// Pendulum (ball) mass m_p [kg]; 0 when there is no slosh degree of freedom.
+    pub pendulum_mass: f64,
+    /// Fixed mass m_f = m - m_p [kg].
+    pub fixed_mass: f64,
+    /// Horizontal semi-axis of the ball's path a_p [m].
+    pub a_p: f64,
+    /// Vertical semi-axis of the ball's path b_p [m].
+    pub b_p: f64,
+    /// Height of the fixed mass above the tank bottom h_f [m] (eq 36).
+    pub h_f: f64,
+    /// Linear natural frequency omega [rad/s] (eq 30); 0 without a slosh DOF.
+    pub omega: f64,
+    /// True when the parameters came from outside the source's valid range (eq 39 extrapolated).
+    pub extrapolated: bool,
+}
+
+impl PendulumParams {
+    /// Parameters for a tank of `length` [m] with liquid of `density` [kg/m^3] at a volume fraction.
+    ///
+    /// An empty (fill 0) or full (fill 1) tank, or `LiquidModel::Rigid`, has m_p = 0: all liquid is the
+    /// fixed mass at the static centroid and there is no theta DOF.
+    pub fn new(
+        section: TankSection,
+        length: f64,
+        density: f64,
+        volume_fraction: f64,
+        source: PendulumSource,
+        liquid: LiquidModel,
+    ) -> Result<Self, ParamError> {
+        let level = section.level(volume_fraction)?;
+        let mass = section.liquid_mass(length, density, volume_fraction);
+        let z = section.aspect_ratio();
+        let d = level.height_fraction;
+        let rigid = Self {
+            section,
+            level,
+            mass,
+            pendulum_mass: 0.0,
+            fixed_mass: mass,
+            a_p: 0.0,
+            b_p: 0.0,
+            h_f: level.h_cg0,
+            omega: 0.0,
+            extrapolated: false,
+        };
+        if liquid == LiquidModel::Rigid || volume_fraction <= 0.0 || volume_fraction >= 1.0 {
+            return Ok(rigid);
+        }
+        let (bp_b, mp_m) = match source {
+            PendulumSource::Paper => paper_fit(d, z),
+        };
+        let extrapolated = !inside_fit_box(d, z);
+        let mp_m = mp_m.clamp(0.0, 1.0);
+        let b_p = bp_b * section.b;
+        if !(b_p > 0.0) || mp_m == 0.0 {
+            return Ok(Self { extrapolated, ..rigid });
+        }
+        let a_p = z * b_p;
+        let m_p = mp_m * mass;
+        let m_f = mass - m_p;
+        // Moment balance (eq 36): m h_cg0 = m_p (b - b_p) + m_f h_f (heights above the tank bottom).
+        let h_f = if m_f > 0.0 {
+            (mass * level.h_cg0 - m_p * (section.b - b_p)) / m_f
+        } else {
+            level.h_cg0
+        };
+        Ok(Self {
+            section,
+            level,
+            mass,
+            pendulum_mass: m_p,
+            fixed_mass: m_f,
+            a_p,
+            b_p,
+            h_f,
+            omega: (G * b_p).sqrt() / a_p,
+            extrapolated,
+        })
+    }
+
+    /// Whether the liquid has a slosh degree of freedom.
+    pub fn has_slosh(&self) -> bool {
+        self.pendulum_mass > 0.0
+    }
+
+    /// Linear natural frequency [Hz]; 0 without a slosh DOF.
+    pub fn frequency_hz(&self) -> f64 {
+        self.omega / (2.0 * std::f64::consts::PI)
+    }
+
+    /// Angular acceleration theta'' of the free trammel pendulum under base lateral acceleration
+    /// `y0dd` [m/s^2] (eqs 24-25), with linear damping `c` [N m s/rad] on theta'.
+    pub fn free_acceleration(&self, theta: f64, theta_dot: f64, y0dd: f64, c: f64) -> f64 {
+        let (s, co) = theta.sin_cos();
+        let (a, b, m) = (self.a_p, self.b_p, self.pendulum_mass);
+        let inertia = a * a * co * co + b * b * s * s;
+        -(0.5 * (b * b - a * a) * (2.0 * theta).sin() * theta_dot * theta_dot
+            + G * b * s
+            + a * y0dd * co
+            + c * theta_dot / m)
+            / inertia
+    }
+
+    /// Mechanical energy of the free pendulum [J]: kinetic plus potential, zero at rest.
+    pub fn energy(&self, theta: f64, theta_dot: f64) -> f64 {
+        let (s, co) = theta.sin_cos();
+        let (a, b, m) = (self.a_p, self.b_p, self.pendulum_mass);
+        0.5 * m * (a * a * co * co + b * b * s * s) * theta_dot * theta_dot + m * G * b * (1.0 - co)
+    }
+
+    /// Slosh damping coefficient c_theta = 2 zeta omega m_p a_p^2 [N m s/rad] for damping ratio zeta.
+    pub fn damping_coefficient(&self, zeta: f64) -> f64 {
+        2.0 * zeta * self.omega * self.pendulum_mass * self.a_p * self.a_p
+    }
+}

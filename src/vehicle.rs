@@ -1,0 +1,585 @@
+//! Yaw-roll-slosh model of the single-unit tank truck (MODEL.md section 5; paper eqs 41-47, with the
+//! errata of MODEL.md section 6 applied) and its two reduced modes `roll_plane` and `tank`.
+//!
+//! State x = [beta, r, phi, phi', theta, theta'] (sideslip, yaw rate, roll, roll rate, pendulum angle
+//! and rate). The equations of motion are written M(q) [beta', r', phi'', theta'']^T = f(x, delta, V)
+//! and solved with a 4x4 LU each evaluation. Rolling bodies: sprung mass m_s at (0, h_s), fixed liquid
+//! m_f at (0, h_s + h_f) and the ball m_p at (a_p sin theta, h_s + b - b_p cos theta) in the rolling
+//! tank frame measured from the roll axis; the unsprung mass only translates.
+
+use nalgebra::{Matrix4, SVector, Vector4};
+
+use crate::integrate::{Dopri5, StepStats};
+use crate::params::{check_finite, check_fraction, check_positive, LiquidModel, Mode, ModelConfig, ParamError};
+use crate::pendulum::PendulumParams;
+use crate::{Error, G};
+
+/// State vector [beta, r, phi, phi', theta, theta'] in rad and rad/s.
+pub type State = SVector<f64, 6>;
+
+/// Indices into [`State`].
+pub mod idx {
+    pub const BETA: usize = 0;
+    pub const R: usize = 1;
+    pub const PHI: usize = 2;
+    pub const PHI_DOT: usize = 3;
+    pub const THETA: usize = 4;
+    pub const THETA_DOT: usize = 5;
+}
+
+/// Inputs held constant over a step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Inputs {
+    /// Steer input [rad]; road-wheel angle = steer / steering_ratio (vehicle mode).
+    pub steer: f64,
+    /// Prescribed lateral acceleration of the tank [m/s^2] (roll_plane and tank modes).
+    pub a_y: f64,
+    /// Liquid volume fraction [-], 0..1.
+    pub fill: f64,
+}
+
+impl Default for Inputs {
+    fn default() -> Self {
+        Self { steer: 0.0, a_y: 0.0, fill: 0.6 }
+    }
+}
+
+impl Inputs {
+    /// Validates the inputs (finite; fill in [0, 1]).
+    pub fn validate(&self) -> Result<(), ParamError> {
+        check_finite("steer", self.steer)?;
+        check_finite("a_y", self.a_y)?;
+        check_fraction("fill", self.fill)?;
+        Ok(())
+    }
+}
+
+/// Model outputs at the current time (the FMU's output variables).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Outputs {
+    /// Sprung-mass roll phi [rad].
+    pub roll_angle: f64,
+    /// Pendulum angle theta [rad], 0 at rest.
+    pub pendulum_angle: f64,
+    /// Lateral force of the liquid on the tank F_Y [N] (yaw frame).
+    pub slosh_force: f64,
+    /// Vertical force of the liquid on the tank F_Z [N] (includes its weight).
+    pub slosh_force_vertical: f64,
+    /// Roll moment of the liquid about the tank's lowest point [N m], positive as phi.
+    pub slosh_moment: f64,
+    /// Lateral acceleration [m/s^2]: V (beta' + r) in vehicle mode, else the input.
+    pub lateral_acceleration: f64,
+    /// Yaw rate r [rad/s].
+    pub yaw_rate: f64,
+    /// Sideslip beta [rad].
+    pub sideslip: f64,
+    /// Roll rate phi' [rad/s].
+    pub roll_rate: f64,
+    /// Pendulum rate theta' [rad/s].
+    pub pendulum_rate: f64,
+    /// Load-transfer ratio (F_zR - F_zL) / sum F_z [-].
+    pub load_transfer_ratio: f64,
+    /// abs(LTR) >= 1.
+    pub wheel_lift: bool,
+    /// Linear slosh natural frequency at the current fill [Hz]; 0 without a slosh DOF.
+    pub slosh_frequency: f64,
+}
+
+impl Outputs {
+    /// Output names in the order of [`Outputs::values`] (the FMU's output variables).
+    pub const NAMES: [&'static str; 13] = [
+        "roll_angle",
+        "pendulum_angle",
+        "slosh_force",
+        "slosh_force_vertical",
+        "slosh_moment",
+        "lateral_acceleration",
+        "yaw_rate",
+        "sideslip",
+        "roll_rate",
+        "pendulum_rate",
+        "load_transfer_ratio",
+        "wheel_lift",
+        "slosh_frequency",
+    ];
+
+    /// Output values in the order of [`Outputs::NAMES`] (`wheel_lift` as 0 or 1).
+    pub fn values(&self) -> [f64; 13] {
+        [
+            self.roll_angle,
+            self.pendulum_angle,
+            self.slosh_force,
+            self.slosh_force_vertical,
+            self.slosh_moment,
+            self.lateral_acceleration,
+            self.yaw_rate,
+            self.sideslip,
+            self.roll_rate,
+            self.pendulum_rate,
+            self.load_transfer_ratio,
+            if self.wheel_lift { 1.0 } else { 0.0 },
+            self.slosh_frequency,
+        ]
+    }
+}
+
+/// Mass and geometry data of the bodies at one fill (derived, never stored in a snapshot).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Bodies {
+    m_s: f64,
+    h_s: f64,
+    m_f: f64,
+    h1: f64,
+    m_p: f64,
+    a_p: f64,
+    b_p: f64,
+    /// Tank centre above the roll axis B = h_s + b.
+    bc: f64,
+    m_total: f64,
+    iz: f64,
+    c_th: f64,
+}
+
+/// Positions, velocities and accelerations of one rolling body in the yaw frame.
+#[derive(Debug, Clone, Copy, Default)]
+struct BodyKin {
+    y: f64,
+    z: f64,
+    /// dY/dtheta, dZ/dtheta.
+    yt: f64,
+    zt: f64,
+    /// dY/dt.
+    yd: f64,
+    /// Known parts of the accelerations (everything but the unknown second derivatives).
+    ay0: f64,
+    az0: f64,
+}
+
+/// Everything one evaluation yields: the state derivative and what the outputs need.
+#[derive(Debug, Clone, Copy)]
+pub struct Evaluation {
+    /// dx/dt.
+    pub xdot: State,
+    /// [beta', r', phi'', theta''].
+    pub acc: Vector4<f64>,
+    /// Lateral and vertical accelerations (a_Y, a_Z) of the bodies s, f, p [m/s^2].
+    pub body_acc: [(f64, f64); 3],
+    /// Positions (Y, Z) of the bodies s, f, p in the yaw frame from the roll axis [m].
+    pub body_pos: [(f64, f64); 3],
+    /// Lateral acceleration of the reference point [m/s^2].
+    pub a_y: f64,
+}
+
+/// The dynamic tank-vehicle model: configuration, current inputs, time and state.
+#[derive(Debug, Clone)]
+pub struct Model {
+    config: ModelConfig,
+    pendulum: PendulumParams,
+    bodies: Bodies,
+    inputs: Inputs,
+    time: f64,
+    x: State,
+    solver: Dopri5,
+}
+
+/// The part of a model that changes during a simulation: enough to continue bit-for-bit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ModelState {
+    pub time: f64,
+    pub x: [f64; 6],
+    pub h_next: f64,
+    pub inputs: Inputs,
+}
+
+impl Model {
+    /// A model at time 0, at rest, with default inputs (fill 0.6).
+    pub fn new(config: ModelConfig) -> Result<Self, Error> {
+        Self::with_inputs(config, Inputs::default())
+    }
+
+    /// A model at time 0, at rest, with the given inputs.
+    pub fn with_inputs(config: ModelConfig, inputs: Inputs) -> Result<Self, Error> {
+        config.validate()?;
+        inputs.validate()?;
+        let pendulum = pendulum_for(&config, inputs.fill)?;
+        let bodies = Bodies::new(&config, &pendulum);
+        let solver = Dopri5::new(config.solver.tolerance, config.solver.tolerance * 1e-2, config.solver.max_step);
+        Ok(Self { config, pendulum, bodies, inputs, time: 0.0, x: State::zeros(), solver })
+    }
+
+    pub fn config(&self) -> &ModelConfig {
+        &self.config
+    }
+    pub fn pendulum(&self) -> &PendulumParams {
+        &self.pendulum
+    }
+    pub fn inputs(&self) -> Inputs {
+        self.inputs
+    }
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+    pub fn state(&self) -> &State {
+        &self.x
+    }
+
+    /// Back to time 0, at rest; keeps configuration and inputs.
+    pub fn reset(&mut self) {
+        self.time = 0.0;
+        self.x = State::zeros();
+        self.solver.restart();
+    }
+
+    /// Replaces the configuration (tunable parameters); the state is kept. On error nothing changes.
+    pub fn set_config(&mut self, config: ModelConfig) -> Result<(), Error> {
+        config.validate()?;
+        let pendulum = pendulum_for(&config, self.inputs.fill)?;
+        self.bodies = Bodies::new(&config, &pendulum);
+        self.pendulum = pendulum;
+        self.solver.rtol = config.solver.tolerance;
+        self.solver.atol = config.solver.tolerance * 1e-2;
+        self.solver.max_step = config.solver.max_step;
+        self.config = config;
+        self.enforce_mode();
+        Ok(())
+    }
+
+    /// Sets the inputs; recomputes the fill-dependent parameters only when the fill changed.
+    /// On error nothing changes.
+    pub fn set_inputs(&mut self, inputs: Inputs) -> Result<(), Error> {
+        inputs.validate()?;
+        if inputs.fill != self.inputs.fill {
+            let pendulum = pendulum_for(&self.config, inputs.fill)?;
+            self.bodies = Bodies::new(&self.config, &pendulum);
+            self.pendulum = pendulum;
+        }
+        self.inputs = inputs;
+        self.enforce_mode();
+        Ok(())
+    }
+
+    /// Sets the time and state directly (initial conditions, restoring). Validated: finite values.
+    pub fn set_state(&mut self, s: &ModelState) -> Result<(), Error> {
+        check_finite("time", s.time)?;
+        for (i, v) in s.x.iter().enumerate() {
+            check_finite(STATE_NAMES[i], *v)?;
+        }
+        if !(s.h_next.is_finite() && s.h_next >= 0.0) {
+            return Err(ParamError::new("solver.h_next", s.h_next, "must be finite and >= 0").into());
+        }
+        self.set_inputs(s.inputs)?;
+        self.time = s.time;
+        self.x = State::from_column_slice(&s.x);
+        self.solver.h_next = s.h_next;
+        self.enforce_mode();
+        Ok(())
+    }
+
+    /// The current time, state and inputs.
+    pub fn snapshot(&self) -> ModelState {
+        let mut x = [0.0; 6];
+        x.copy_from_slice(self.x.as_slice());
+        ModelState { time: self.time, x, h_next: self.solver.h_next, inputs: self.inputs }
+    }
+
+    /// Zeroes the states a mode or a missing slosh DOF does not have.
+    fn enforce_mode(&mut self) {
+        if self.config.mode != Mode::Vehicle {
+            self.x[idx::BETA] = 0.0;
+            self.x[idx::R] = 0.0;
+        }
+        if self.config.mode == Mode::Tank {
+            self.x[idx::PHI] = 0.0;
+            self.x[idx::PHI_DOT] = 0.0;
+        }
+        if !self.pendulum.has_slosh() {
+            self.x[idx::THETA] = 0.0;
+            self.x[idx::THETA_DOT] = 0.0;
+        }
+    }
+
+    /// Advances the model by `dt` [s] with inputs held constant. On error the state is unchanged.
+    pub fn step(&mut self, dt: f64) -> Result<StepStats, Error> {
+        check_positive("step size", dt)?;
+        let mut t = self.time;
+        let mut x = self.x;
+        let t_end = self.time + dt;
+        if t_end <= self.time {
+            return Err(ParamError::new("step size", dt, "too small to advance the time").into());
+        }
+        let mut solver = self.solver;
+        let stats = solver.advance(|_, x| self.evaluate(x).xdot, &mut t, &mut x, t_end)?;
+        self.solver = solver;
+        self.time = t;
+        self.x = x;
+        Ok(stats)
+    }
+
+    /// Road-wheel angle delta [rad] for the current steer input.
+    pub fn road_wheel_angle(&self) -> f64 {
+        self.inputs.steer / self.config.steering_ratio
+    }
+
+    /// Evaluates the equations of motion at state `x` with the current inputs.
+    pub fn evaluate(&self, x: &State) -> Evaluation {
+        let bd = &self.bodies;
+        let cfg = &self.config;
+        let tr = &cfg.truck;
+        let mode = cfg.mode;
+        let slosh = self.pendulum.has_slosh();
+        let v = if mode == Mode::Vehicle { cfg.speed } else { 0.0 };
+        let (beta, r) = (x[idx::BETA], x[idx::R]);
+        let (phi, phid) = (x[idx::PHI], x[idx::PHI_DOT]);
+        let (th, thd) = (x[idx::THETA], x[idx::THETA_DOT]);
+        let (s, c) = phi.sin_cos();
+        // Lateral acceleration of the roll axis without the unknown V beta' part.
+        let base = if mode == Mode::Vehicle { v * r } else { self.inputs.a_y };
+
+        let kin = |y: f64, z: f64, yth: f64, zth: f64, ytt: f64, ztt: f64| -> BodyKin {
+            let yy = y * c - z * s;
+            let zz = y * s + z * c;
+            let yt = yth * c - zth * s;
+            let zt = yth * s + zth * c;
+            let yttr = ytt * c - ztt * s;
+            let zttr = ytt * s + ztt * c;
+            BodyKin {
+                y: yy,
+                z: zz,
+                yt,
+                zt,
+                yd: yt * thd - zz * phid,
+                ay0: base + yttr * thd * thd - 2.0 * zt * thd * phid - yy * phid * phid - r * r * yy,
+                az0: zttr * thd * thd + 2.0 * yt * thd * phid - zz * phid * phid,
+            }
+        };
+        let (sth, cth) = th.sin_cos();
+        let bodies = [
+            (bd.m_s, kin(0.0, bd.h_s, 0.0, 0.0, 0.0, 0.0)),
+            (bd.m_f, kin(0.0, bd.h1, 0.0, 0.0, 0.0, 0.0)),
+            (
+                bd.m_p,
+                kin(
+                    bd.a_p * sth,
+                    bd.bc - bd.b_p * cth,
+                    bd.a_p * cth,
+                    bd.b_p * sth,
+                    -bd.a_p * sth,
+                    bd.b_p * cth,
+                ),
+            ),
+        ];
+        let p = bodies[2].1;
+
+        let mut m = Matrix4::<f64>::zeros();
+        let mut f = Vector4::<f64>::zeros();
+        let mut sum_mz = 0.0;
+        let mut sum_my2 = 0.0;
+        let mut sum_mr2 = 0.0;
+        let mut sum_may0 = 0.0;
+        let mut yaw_extra = 0.0;
+        let mut roll_f = 0.0;
+        for (mi, k) in bodies.iter() {
+            sum_mz += mi * k.z;
+            sum_my2 += mi * k.y * k.y;
+            sum_mr2 += mi * (k.y * k.y + k.z * k.z);
+            sum_may0 += mi * k.ay0;
+            yaw_extra += mi * k.y * (2.0 * r * k.yd + r * v * beta);
+            roll_f += mi * (k.z * k.ay0 - k.y * (k.az0 + G));
+        }
+        let delta = self.road_wheel_angle();
+        let (ff, fr) = if mode == Mode::Vehicle {
+            (
+                tr.front_cornering_stiffness * (delta - beta - tr.front_axle_distance * r / v),
+                tr.rear_cornering_stiffness * (-beta + tr.rear_axle_distance * r / v),
+            )
+        } else {
+            (0.0, 0.0)
+        };
+        // Lateral.
+        m[(0, 0)] = bd.m_total * v;
+        m[(0, 2)] = -sum_mz;
+        m[(0, 3)] = bd.m_p * p.yt;
+        f[0] = ff + fr - tr.unsprung_mass * base - sum_may0;
+        // Yaw.
+        m[(1, 1)] = bd.iz + sum_my2;
+        m[(1, 2)] = -tr.roll_yaw_inertia;
+        f[1] = tr.front_axle_distance * ff - tr.rear_axle_distance * fr - yaw_extra;
+        // Roll.
+        m[(2, 0)] = -v * sum_mz;
+        m[(2, 1)] = -tr.roll_yaw_inertia;
+        m[(2, 2)] = tr.roll_inertia + sum_mr2;
+        m[(2, 3)] = bd.m_p * (-p.z * p.yt + p.y * p.zt);
+        f[2] = -tr.roll_stiffness * phi - tr.roll_damping * phid + roll_f;
+        // Slosh.
+        m[(3, 0)] = bd.m_p * v * p.yt;
+        m[(3, 2)] = bd.m_p * (-p.z * p.yt + p.y * p.zt);
+        m[(3, 3)] = bd.m_p * (p.yt * p.yt + p.zt * p.zt);
+        f[3] = -bd.c_th * thd - bd.m_p * (p.yt * p.ay0 + p.zt * (p.az0 + G));
+
+        let active = [mode == Mode::Vehicle, mode == Mode::Vehicle, mode != Mode::Tank, slosh];
+        for i in 0..4 {
+            if !active[i] {
+                for j in 0..4 {
+                    m[(i, j)] = 0.0;
+                    m[(j, i)] = 0.0;
+                }
+                m[(i, i)] = 1.0;
+                f[i] = 0.0;
+            }
+        }
+        let acc = m.lu().solve(&f).unwrap_or_else(|| Vector4::repeat(f64::NAN));
+        let (betad, rd, phidd, thdd) = (acc[0], acc[1], acc[2], acc[3]);
+        let mut body_acc = [(0.0, 0.0); 3];
+        let mut body_pos = [(0.0, 0.0); 3];
+        for (i, (_, k)) in bodies.iter().enumerate() {
+            body_acc[i] = (v * betad + k.yt * thdd - k.z * phidd + k.ay0, k.zt * thdd + k.y * phidd + k.az0);
+            body_pos[i] = (k.y, k.z);
+        }
+        let xdot = State::from([betad, rd, phid, phidd, thd, thdd]);
+        let a_y = if mode == Mode::Vehicle { v * (betad + r) } else { self.inputs.a_y };
+        Evaluation { xdot, acc, body_acc, body_pos, a_y }
+    }
+
+    /// The outputs at the current time and state.
+    pub fn outputs(&self) -> Outputs {
+        let ev = self.evaluate(&self.x);
+        let bd = &self.bodies;
+        let tr = &self.config.truck;
+        let x = &self.x;
+        let masses = [bd.m_s, bd.m_f, bd.m_p];
+        let (s, c) = x[idx::PHI].sin_cos();
+        let (y_bot, z_bot) = (-bd.h_s * s, bd.h_s * c);
+        let (mut fy, mut fz, mut mom) = (0.0, 0.0, 0.0);
+        for i in 1..3 {
+            let fyi = -masses[i] * ev.body_acc[i].0;
+            let fzi = -masses[i] * (ev.body_acc[i].1 + G);
+            fy += fyi;
+            fz += fzi;
+            mom += (ev.body_pos[i].0 - y_bot) * fzi - (ev.body_pos[i].1 - z_bot) * fyi;
+        }
+        let mut dfz = tr.unsprung_mass * tr.unsprung_cg_height * ev.a_y
+            - (tr.roll_inertia * ev.acc[2] - tr.roll_yaw_inertia * ev.acc[1]);
+        let mut sum_fz = tr.unsprung_mass * G;
+        for i in 0..3 {
+            let (ay, az) = ev.body_acc[i];
+            let (yy, zz) = ev.body_pos[i];
+            dfz += masses[i] * ((tr.roll_axis_height + zz) * ay - yy * (G + az));
+            sum_fz += masses[i] * (G + az);
+        }
+        let ltr = 2.0 / tr.track_width * dfz / sum_fz;
+        Outputs {
+            roll_angle: x[idx::PHI],
+            pendulum_angle: x[idx::THETA],
+            slosh_force: fy,
+            slosh_force_vertical: fz,
+            slosh_moment: mom,
+            lateral_acceleration: ev.a_y,
+            yaw_rate: x[idx::R],
+            sideslip: x[idx::BETA],
+            roll_rate: x[idx::PHI_DOT],
+            pendulum_rate: x[idx::THETA_DOT],
+            load_transfer_ratio: ltr,
+            wheel_lift: ltr.abs() >= 1.0,
+            slosh_frequency: self.pendulum.frequency_hz(),
+        }
+    }
+
+    /// Linearised mass matrix and right-hand side of MODEL.md section 5 ("Check") at x_i = 0, for
+    /// state `x` and the current inputs: M [beta', r', phi'', theta''] = f.
+    pub fn linearised(&self, x: &State) -> (Matrix4<f64>, Vector4<f64>) {
+        let bd = &self.bodies;
+        let tr = &self.config.truck;
+        let v = self.config.speed;
+        let sm = bd.m_s * bd.h_s + bd.m_f * bd.h1 + bd.m_p * (bd.bc - bd.b_p);
+        let j = tr.roll_inertia
+            + bd.m_s * bd.h_s * bd.h_s
+            + bd.m_f * bd.h1 * bd.h1
+            + bd.m_p * (bd.bc - bd.b_p).powi(2);
+        let (mp, ap, bp) = (bd.m_p, bd.a_p, bd.b_p);
+        let lever = bd.bc - bd.b_p;
+        let m = Matrix4::new(
+            bd.m_total * v, 0.0, -sm, mp * ap,
+            0.0, bd.iz, -tr.roll_yaw_inertia, 0.0,
+            -sm * v, -tr.roll_yaw_inertia, j, -mp * ap * lever,
+            mp * ap * v, 0.0, -mp * ap * lever, mp * ap * ap,
+        );
+        let (beta, r, phi, phid, th, thd) = (x[0], x[1], x[2], x[3], x[4], x[5]);
+        let delta = self.road_wheel_angle();
+        let ff = tr.front_cornering_stiffness * (delta - beta - tr.front_axle_distance * r / v);
+        let fr = tr.rear_cornering_stiffness * (-beta + tr.rear_axle_distance * r / v);
+        let f = Vector4::new(
+            ff + fr - bd.m_total * v * r,
+            tr.front_axle_distance * ff - tr.rear_axle_distance * fr,
+            sm * v * r - tr.roll_damping * phid - (tr.roll_stiffness - G * sm) * phi - mp * G * ap * th,
+            -mp * ap * (v * r + G * phi) - mp * G * bp * th - bd.c_th * thd,
+        );
+        (m, f)
+    }
+
+    /// Closed-form steady state of the linearised vehicle equations at the current steer:
+    /// (beta, r, phi, theta).
+    pub fn linear_steady_state(&self) -> [f64; 4] {
+        let bd = &self.bodies;
+        let tr = &self.config.truck;
+        let v = self.config.speed;
+        let (lf, lr) = (tr.front_axle_distance, tr.rear_axle_distance);
+        let (cf, cr) = (tr.front_cornering_stiffness, tr.rear_cornering_stiffness);
+        let delta = self.road_wheel_angle();
+        // Lateral and yaw balance: F_f + F_r = m V r, l_f F_f = l_r F_r.
+        let l = lf + lr;
+        let k_us = bd.m_total / l * (lr / cf - lf / cr);
+        let r = v * delta / (l + k_us * v * v);
+        let f_f = bd.m_total * v * r * lr / l;
+        let beta = delta - lf * r / v - f_f / cf;
+        let sm = bd.m_s * bd.h_s + bd.m_f * bd.h1 + bd.m_p * (bd.bc - bd.b_p);
+        let ay = v * r;
+        let (mp, ap, bp) = (bd.m_p, bd.a_p, bd.b_p);
+        let (phi, theta) = if mp > 0.0 {
+            let phi = (sm * ay + mp * ap * ap * ay / bp) / (tr.roll_stiffness - G * sm - mp * G * ap * ap / bp);
+            (phi, -ap * (ay + G * phi) / (G * bp))
+        } else {
+            (sm * ay / (tr.roll_stiffness - G * sm), 0.0)
+        };
+        [beta, r, phi, theta]
+    }
+}
+
+/// Names of the state components, as the interfaces spell them.
+pub const STATE_NAMES: [&str; 6] = ["sideslip", "yaw_rate", "roll_angle", "roll_rate", "pendulum_angle", "pendulum_rate"];
+
+fn pendulum_for(config: &ModelConfig, fill: f64) -> Result<PendulumParams, ParamError> {
+    PendulumParams::new(
+        config.tank,
+        config.tank_length,
+        config.liquid_density,
+        fill,
+        config.pendulum_source,
+        config.liquid,
+    )
+}
+
+impl Bodies {
+    fn new(config: &ModelConfig, p: &PendulumParams) -> Self {
+        let tr = &config.truck;
+        let h_s = tr.sprung_cg_height;
+        let (m_p, a_p, b_p) = if config.liquid == LiquidModel::Rigid {
+            (0.0, 0.0, 0.0)
+        } else {
+            (p.pendulum_mass, p.a_p, p.b_p)
+        };
+        let liquid = p.fixed_mass + m_p;
+        Self {
+            m_s: tr.sprung_mass,
+            h_s,
+            m_f: p.fixed_mass,
+            h1: h_s + p.h_f,
+            m_p,
+            a_p,
+            b_p,
+            bc: h_s + p.section.b,
+            m_total: tr.sprung_mass + tr.unsprung_mass + liquid,
+            iz: tr.yaw_inertia + liquid * config.tank_length * config.tank_length / 12.0,
+            c_th: p.damping_coefficient(config.slosh_damping_ratio),
+        }
+    }
+}

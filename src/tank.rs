@@ -246,8 +246,12 @@ mod tests {
             assert_relative_eq!(t.section().area(), 2.4, max_relative = 1e-12);
             assert_relative_eq!(t.section().aspect_ratio(), t.aspect_ratio(), max_relative = 1e-12);
         }
-        let t3 = TankPreset::T3.section();
-        assert!((t3.a - 1.0705).abs() < 5e-5 && (t3.b - 0.7137).abs() < 5e-5);
+        // MODEL.md's table, given to 4 decimals (some rounded, some truncated).
+        let table = [(0.8740, 0.8740), (0.9772, 0.7817), (1.0705, 0.7137), (1.1562, 0.6607), (1.2361, 0.6180)];
+        for (t, (a, b)) in TankPreset::ALL.into_iter().zip(table) {
+            let s = t.section();
+            assert!((s.a - a).abs() < 1e-4 && (s.b - b).abs() < 1e-4, "{t:?}: {s:?}");
+        }
     }
 
     #[test]

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Runs every test the project has: Rust (unit, integration, CLI), Python (fmpy) and C hosts.
+# Installs what the tests need (a Python venv with fmpy, a C compiler, valgrind) when missing.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+echo "== Rust tests"
+cargo test --release --all-targets
+
+if ls tests/python/test_*.py >/dev/null 2>&1; then
+  echo "== FMU build"
+  bash scripts/build_fmu.sh
+  echo "== Python tests (fmpy)"
+  bash scripts/setup_venv.sh
+  .venv/bin/python -m pytest -q tests/python
+fi
+
+if [ -f scripts/test_c.sh ]; then
+  echo "== C hosts"
+  bash scripts/test_c.sh
+fi
+echo "== all tests passed"

@@ -110,6 +110,8 @@ pub enum PendulumSource {
 }
 
 impl PendulumSource {
+    /// Every source, in the order of the FMU's enumeration items.
+    pub const ALL: [PendulumSource; 1] = [PendulumSource::Paper];
     pub fn name(self) -> &'static str {
         match self {
             PendulumSource::Paper => "paper",

@@ -129,9 +129,9 @@ impl Dopri5 {
         let mut last_rejected = false;
         loop {
             let remaining = t_end - tc;
-            // Finish exactly at t_end: stretch a step that would leave a sliver.
-            let hs = if h >= remaining * (1.0 - 1e-12) { remaining } else { h.min(remaining) };
-            if hs <= 1e-14 * tc.abs().max(1.0) {
+            // Finish exactly at t_end: stretch a step by up to 1% rather than leave a sliver.
+            let hs = if h * 1.01 >= remaining { remaining } else { h };
+            if hs < remaining && hs <= 1e-14 * tc.abs().max(1.0) {
                 return Err(IntegrationError::StepTooSmall { t: tc, h: hs });
             }
             let k2 = f(tc + C2 * hs, &(xc + k1 * (hs * A21)));

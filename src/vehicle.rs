@@ -155,6 +155,14 @@ struct BodyKin {
     az0: f64,
 }
 
+/// The assembled equations and the body kinematics they came from.
+struct Built {
+    m: Matrix4<f64>,
+    f: Vector4<f64>,
+    kin: [BodyKin; 3],
+    v: f64,
+}
+
 /// Everything one evaluation yields: the state derivative and what the outputs need.
 #[derive(Debug, Clone, Copy)]
 pub struct Evaluation {
@@ -320,8 +328,15 @@ impl Model {
         self.inputs.steer / self.config.steering_ratio
     }
 
-    /// Evaluates the equations of motion at state `x` with the current inputs.
-    pub fn evaluate(&self, x: &State) -> Evaluation {
+    /// The nonlinear equations of motion M(q) [beta', r', phi'', theta'']^T = f(x, delta, V) at state
+    /// `x` with the current inputs. Rows and columns of the accelerations a mode (or a missing slosh
+    /// DOF) does not have are replaced by identity rows with zero right-hand side.
+    pub fn equations(&self, x: &State) -> (Matrix4<f64>, Vector4<f64>) {
+        let e = self.build(x);
+        (e.m, e.f)
+    }
+
+    fn build(&self, x: &State) -> Built {
         let bd = &self.bodies;
         let cfg = &self.config;
         let tr = &cfg.truck;
@@ -427,16 +442,23 @@ impl Model {
                 f[i] = 0.0;
             }
         }
+        Built { m, f, kin: [bodies[0].1, bodies[1].1, bodies[2].1], v }
+    }
+
+    /// Evaluates the equations of motion at state `x` with the current inputs.
+    pub fn evaluate(&self, x: &State) -> Evaluation {
+        let Built { m, f, kin, v } = self.build(x);
+        let r = x[idx::R];
         let acc = m.lu().solve(&f).unwrap_or_else(|| Vector4::repeat(f64::NAN));
         let (betad, rd, phidd, thdd) = (acc[0], acc[1], acc[2], acc[3]);
         let mut body_acc = [(0.0, 0.0); 3];
         let mut body_pos = [(0.0, 0.0); 3];
-        for (i, (_, k)) in bodies.iter().enumerate() {
+        for (i, k) in kin.iter().enumerate() {
             body_acc[i] = (v * betad + k.yt * thdd - k.z * phidd + k.ay0, k.zt * thdd + k.y * phidd + k.az0);
             body_pos[i] = (k.y, k.z);
         }
-        let xdot = State::from([betad, rd, phid, phidd, thd, thdd]);
-        let a_y = if mode == Mode::Vehicle { v * (betad + r) } else { self.inputs.a_y };
+        let xdot = State::from([betad, rd, x[idx::PHI_DOT], phidd, x[idx::THETA_DOT], thdd]);
+        let a_y = if self.config.mode == Mode::Vehicle { v * (betad + r) } else { self.inputs.a_y };
         Evaluation { xdot, acc, body_acc, body_pos, a_y }
     }
 

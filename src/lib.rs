@@ -11,6 +11,7 @@ pub const WATER_DENSITY: f64 = 1000.0;
 pub mod modal;
 pub mod quasi_static;
 pub mod tank;
+pub mod capi;
 pub mod integrate;
 pub mod maneuver;
 pub mod params;
@@ -21,6 +22,11 @@ pub use params::{LiquidModel, Mode, ModelConfig, ParamError, PendulumSource, Sol
 pub use pendulum::PendulumParams;
 pub use tank::{CentroidMethod, TankPreset, TankSection};
 pub use vehicle::{Inputs, Model, ModelState, Outputs};
+
+/// The C header as cbindgen generates it from `src/capi.rs` now (compared with the checked-in
+/// `include/tanker_slosh.h` by a test).
+#[doc(hidden)]
+pub const GENERATED_C_HEADER: &str = include_str!(concat!(env!("OUT_DIR"), "/tanker_slosh.h"));
 
 /// Any error of the model core.
 #[derive(Debug, Clone, PartialEq)]

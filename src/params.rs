@@ -107,14 +107,22 @@ pub enum PendulumSource {
     /// The paper's eq (39) fit with the repaired digits.
     #[default]
     Paper,
+    /// First antisymmetric mode of 2-D linear potential sloshing, solved by finite elements.
+    Modal,
 }
 
 impl PendulumSource {
+    /// Parses `paper` or `modal`.
+    pub fn parse(s: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|p| p.name() == s)
+    }
+
     /// Every source, in the order of the FMU's enumeration items.
-    pub const ALL: [PendulumSource; 1] = [PendulumSource::Paper];
+    pub const ALL: [PendulumSource; 2] = [PendulumSource::Paper, PendulumSource::Modal];
     pub fn name(self) -> &'static str {
         match self {
             PendulumSource::Paper => "paper",
+            PendulumSource::Modal => "modal",
         }
     }
 }

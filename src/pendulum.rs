@@ -10,8 +10,9 @@
 //! (a_p^2 cos^2 th + b_p^2 sin^2 th) th'' + 1/2 (b_p^2 - a_p^2) sin(2 th) th'^2 + g b_p sin th
 //! + a_p y0'' cos th = 0.
 
+use crate::modal::{ellipse_modes, ModalOptions};
 use crate::params::{LiquidModel, ParamError, PendulumSource};
-use crate::tank::{Level, TankSection};
+use crate::tank::{alpha_from_height_fraction, Level, TankSection};
 use crate::G;
 
 /// The box in which the paper's eq (39) was fitted: height fill D in [0.4, 0.9], a/b in [1, 2].
@@ -40,6 +41,75 @@ pub fn inside_fit_box(d: f64, z: f64) -> bool {
         && d <= FIT_FILL_RANGE.1 + eps
         && z >= FIT_ASPECT_RANGE.0 - eps
         && z <= FIT_ASPECT_RANGE.1 + eps
+}
+
+/// (b_p / b, m_p / m) from the first antisymmetric slosh mode at fill height `d` (default mesh):
+/// b_p = g / (omega_1^2 z^2) (eq 37), m_p = m_1. `None` where the segment is too thin to mesh
+/// (fill within about 1e-9 of empty or full), where the liquid is treated as rigid.
+pub fn modal_ratios(section: &TankSection, d: f64) -> Option<(f64, f64)> {
+    let modes = ellipse_modes(section.a, section.b, d, &ModalOptions::default()).ok()?;
+    let (omega, frac) = (*modes.omega.first()?, *modes.mass_fraction.first()?);
+    let z = section.aspect_ratio();
+    Some((G / (omega * omega * z * z) / section.b, frac))
+}
+
+/// b_p/b and m_p/m of the `modal` source tabulated over the fill for one tank section, so a
+/// simulation whose fill varies does not solve an eigenproblem per step. The grid is uniform in the
+/// segment half-angle alpha = acos(1 - 2 D_h) (b_p varies like the free-surface width a sin(alpha),
+/// which has a square-root singularity in D_h near full), [`ModalTable::POINTS`] points for D_h in
+/// [0.01, 0.99], with cubic (4-point Lagrange) interpolation; outside that range the modal problem is
+/// solved directly. Measured interpolation error: below 1e-6 (see `tests/modal_source.rs`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModalTable {
+    pub section: TankSection,
+    values: Vec<(f64, f64)>,
+}
+
+impl ModalTable {
+    /// Number of grid points.
+    pub const POINTS: usize = 99;
+    const D_LO: f64 = 0.01;
+    const D_HI: f64 = 0.99;
+
+    fn alpha_range() -> (f64, f64) {
+        (alpha_from_height_fraction(Self::D_LO), alpha_from_height_fraction(Self::D_HI))
+    }
+
+    /// Solves the modal problem at every grid point (99 default-mesh solves, about 0.2 s).
+    pub fn new(section: TankSection) -> Self {
+        let (lo, hi) = Self::alpha_range();
+        let values = (0..Self::POINTS)
+            .map(|i| {
+                let al = lo + (hi - lo) * i as f64 / (Self::POINTS - 1) as f64;
+                let d = (1.0 - al.cos()) / 2.0;
+                modal_ratios(&section, d).unwrap_or((f64::NAN, f64::NAN))
+            })
+            .collect();
+        Self { section, values }
+    }
+
+    /// (b_p / b, m_p / m) at fill height `d`; `None` where the liquid is too thin to mesh.
+    pub fn ratios(&self, d: f64) -> Option<(f64, f64)> {
+        if !(Self::D_LO..=Self::D_HI).contains(&d) {
+            return modal_ratios(&self.section, d);
+        }
+        let (lo, hi) = Self::alpha_range();
+        let n = Self::POINTS;
+        let u = (alpha_from_height_fraction(d) - lo) / (hi - lo) * (n - 1) as f64;
+        let i0 = (u.floor().max(0.0) as usize).saturating_sub(1).min(n - 4);
+        let (mut bp, mut mp) = (0.0, 0.0);
+        for j in 0..4 {
+            let mut w = 1.0;
+            for k in 0..4 {
+                if k != j {
+                    w *= (u - (i0 + k) as f64) / (j as f64 - k as f64);
+                }
+            }
+            bp += w * self.values[i0 + j].0;
+            mp += w * self.values[i0 + j].1;
+        }
+        Some((bp, mp))
+    }
 }
 
 /// Equivalent mechanical model of the liquid at one fill.
@@ -99,10 +169,43 @@ impl PendulumParams {
         if liquid == LiquidModel::Rigid || volume_fraction <= 0.0 || volume_fraction >= 1.0 {
             return Ok(rigid);
         }
-        let (bp_b, mp_m) = match source {
-            PendulumSource::Paper => paper_fit(d, z),
+        let (bp_b, mp_m, extrapolated) = match source {
+            PendulumSource::Paper => {
+                let (bp_b, mp_m) = paper_fit(d, z);
+                (bp_b, mp_m, !inside_fit_box(d, z))
+            }
+            PendulumSource::Modal => match modal_ratios(&section, d) {
+                Some((bp_b, mp_m)) => (bp_b, mp_m, false),
+                None => return Ok(rigid),
+            },
         };
-        let extrapolated = !inside_fit_box(d, z);
+        Self::from_ratios(rigid, bp_b, mp_m, extrapolated)
+    }
+
+    /// Parameters like [`PendulumParams::new`] with the `modal` source, with b_p/b and m_p/m
+    /// interpolated from a precomputed table (what the dynamic model uses when the fill varies).
+    pub fn from_table(
+        table: &ModalTable,
+        length: f64,
+        density: f64,
+        volume_fraction: f64,
+        liquid: LiquidModel,
+    ) -> Result<Self, ParamError> {
+        let rigid =
+            Self::new(table.section, length, density, volume_fraction, PendulumSource::Paper, LiquidModel::Rigid)?;
+        if liquid == LiquidModel::Rigid || volume_fraction <= 0.0 || volume_fraction >= 1.0 {
+            return Ok(rigid);
+        }
+        match table.ratios(rigid.level.height_fraction) {
+            Some((bp_b, mp_m)) => Self::from_ratios(rigid, bp_b, mp_m, false),
+            None => Ok(rigid),
+        }
+    }
+
+    /// Completes the parameters from b_p/b and m_p/m (eqs 23, 30, 36, 37).
+    fn from_ratios(rigid: Self, bp_b: f64, mp_m: f64, extrapolated: bool) -> Result<Self, ParamError> {
+        let Self { section, level, mass, .. } = rigid;
+        let z = section.aspect_ratio();
         let mp_m = mp_m.clamp(0.0, 1.0);
         let b_p = bp_b * section.b;
         if !(b_p > 0.0) || mp_m == 0.0 {

@@ -11,7 +11,9 @@ use nalgebra::{Matrix4, SVector, Vector4};
 
 use crate::integrate::{Dopri5, StepStats};
 use crate::params::{check_finite, check_fraction, check_positive, LiquidModel, Mode, ModelConfig, ParamError};
-use crate::pendulum::PendulumParams;
+use crate::params::PendulumSource;
+use crate::pendulum::{ModalTable, PendulumParams};
+use std::sync::Arc;
 use crate::{Error, G};
 
 /// State vector [beta, r, phi, phi', theta, theta'] in rad and rad/s.
@@ -182,6 +184,8 @@ pub struct Evaluation {
 #[derive(Debug, Clone)]
 pub struct Model {
     config: ModelConfig,
+    /// Modal pendulum parameters over fill (only with `PendulumSource::Modal`), built once.
+    modal: Option<Arc<ModalTable>>,
     pendulum: PendulumParams,
     bodies: Bodies,
     inputs: Inputs,
@@ -209,10 +213,11 @@ impl Model {
     pub fn with_inputs(config: ModelConfig, inputs: Inputs) -> Result<Self, Error> {
         config.validate()?;
         inputs.validate()?;
-        let pendulum = pendulum_for(&config, inputs.fill)?;
+        let modal = modal_table_for(&config, None);
+        let pendulum = pendulum_for(&config, modal.as_deref(), inputs.fill)?;
         let bodies = Bodies::new(&config, &pendulum);
         let solver = Dopri5::new(config.solver.tolerance, config.solver.tolerance * 1e-2, config.solver.max_step);
-        Ok(Self { config, pendulum, bodies, inputs, time: 0.0, x: State::zeros(), solver })
+        Ok(Self { config, modal, pendulum, bodies, inputs, time: 0.0, x: State::zeros(), solver })
     }
 
     pub fn config(&self) -> &ModelConfig {
@@ -241,7 +246,9 @@ impl Model {
     /// Replaces the configuration (tunable parameters); the state is kept. On error nothing changes.
     pub fn set_config(&mut self, config: ModelConfig) -> Result<(), Error> {
         config.validate()?;
-        let pendulum = pendulum_for(&config, self.inputs.fill)?;
+        let modal = modal_table_for(&config, self.modal.as_ref());
+        let pendulum = pendulum_for(&config, modal.as_deref(), self.inputs.fill)?;
+        self.modal = modal;
         self.bodies = Bodies::new(&config, &pendulum);
         self.pendulum = pendulum;
         self.solver.rtol = config.solver.tolerance;
@@ -257,7 +264,7 @@ impl Model {
     pub fn set_inputs(&mut self, inputs: Inputs) -> Result<(), Error> {
         inputs.validate()?;
         if inputs.fill != self.inputs.fill {
-            let pendulum = pendulum_for(&self.config, inputs.fill)?;
+            let pendulum = pendulum_for(&self.config, self.modal.as_deref(), inputs.fill)?;
             self.bodies = Bodies::new(&self.config, &pendulum);
             self.pendulum = pendulum;
         }
@@ -569,7 +576,21 @@ impl Model {
 /// Names of the state components, as the interfaces spell them.
 pub const STATE_NAMES: [&str; 6] = ["sideslip", "yaw_rate", "roll_angle", "roll_rate", "pendulum_angle", "pendulum_rate"];
 
-fn pendulum_for(config: &ModelConfig, fill: f64) -> Result<PendulumParams, ParamError> {
+/// The modal table for `config` (None for the paper source); reuses `old` for the same tank section.
+fn modal_table_for(config: &ModelConfig, old: Option<&Arc<ModalTable>>) -> Option<Arc<ModalTable>> {
+    if config.pendulum_source != PendulumSource::Modal || config.liquid == LiquidModel::Rigid {
+        return None;
+    }
+    match old {
+        Some(t) if t.section == config.tank => Some(t.clone()),
+        _ => Some(Arc::new(ModalTable::new(config.tank))),
+    }
+}
+
+fn pendulum_for(config: &ModelConfig, modal: Option<&ModalTable>, fill: f64) -> Result<PendulumParams, ParamError> {
+    if let Some(table) = modal {
+        return PendulumParams::from_table(table, config.tank_length, config.liquid_density, fill, config.liquid);
+    }
     PendulumParams::new(
         config.tank,
         config.tank_length,

@@ -2,6 +2,7 @@
 
 use clap::{Parser, Subcommand};
 
+mod pendulum;
 mod simulate;
 mod threshold;
 
@@ -16,6 +17,8 @@ struct Cli {
 enum Command {
     /// Simulate a maneuver and write the FMU outputs as CSV.
     Simulate(simulate::SimulateArgs),
+    /// Trammel-pendulum parameters of a tank at one fill (paper eq 39 or modal FE).
+    Pendulum(pendulum::PendulumArgs),
     /// Quasi-static rollover thresholds of the tractor tank-semitrailer [g].
     Threshold(threshold::ThresholdArgs),
 }
@@ -25,6 +28,7 @@ fn main() {
     let result = match &cli.command {
         Command::Simulate(a) => simulate::run(a),
         Command::Threshold(a) => threshold::run(a),
+        Command::Pendulum(a) => pendulum::run(a),
     };
     if let Err(msg) = result {
         eprintln!("tanker: {msg}");

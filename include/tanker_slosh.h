@@ -52,6 +52,20 @@ typedef enum TankerMode {
 } TankerMode;
 
 /**
+ * Source of the trammel-pendulum parameters.
+ */
+typedef enum TankerPendulumSource {
+  /**
+   * The paper's eq (39) fit (valid for height fill 0.4-0.9, a/b 1-2).
+   */
+  TANKER_SOURCE_PAPER = 1,
+  /**
+   * First antisymmetric mode of linear potential sloshing (finite elements), any fill and a/b.
+   */
+  TANKER_SOURCE_MODAL = 2,
+} TankerPendulumSource;
+
+/**
  * The paper's tanks (Table 1): equal area 2.4 m^2, a/b = 1, 1.25, 1.5, 1.75, 2.
  */
 typedef enum TankerTank {
@@ -161,6 +175,10 @@ typedef struct TankerParams {
    * Nonzero: the liquid is rigid at its static centroid (the "ordinary truck"); no slosh DOF.
    */
   int32_t rigid_liquid;
+  /**
+   * Source of the pendulum parameters.
+   */
+  enum TankerPendulumSource pendulum_source;
   /**
    * Slosh damping ratio zeta [-].
    */
@@ -374,14 +392,15 @@ const char *tanker_model_last_error(const struct TankerModel *model);
 const char *tanker_last_error(void);
 
 /**
- * Trammel-pendulum parameters (paper eq 39 source) for a tank of semi-axes `a`, `b` [m], `length`
- * [m], liquid `density` [kg/m^3] at volume fraction `fill`.
+ * Trammel-pendulum parameters for a tank of semi-axes `a`, `b` [m], `length` [m], liquid `density`
+ * [kg/m^3] at volume fraction `fill`, from `source` (a TankerPendulumSource value).
  */
 enum TankerStatus tanker_pendulum(double a,
                                   double b,
                                   double length,
                                   double density,
                                   double fill,
+                                  int32_t source,
                                   struct TankerPendulum *out);
 
 #ifdef __cplusplus

@@ -44,6 +44,24 @@ pub enum TankerMode {
     TankerModeTank = 3,
 }
 
+/// Source of the trammel-pendulum parameters.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TankerPendulumSource {
+    /// The paper's eq (39) fit (valid for height fill 0.4-0.9, a/b 1-2).
+    TankerSourcePaper = 1,
+    /// First antisymmetric mode of linear potential sloshing (finite elements), any fill and a/b.
+    TankerSourceModal = 2,
+}
+
+fn source_of(raw: i32) -> Result<PendulumSource, String> {
+    match raw {
+        1 => Ok(PendulumSource::Paper),
+        2 => Ok(PendulumSource::Modal),
+        s => Err(format!("pendulum_source = {s} is invalid: must be 1 (paper) or 2 (modal)")),
+    }
+}
+
 /// The paper's tanks (Table 1): equal area 2.4 m^2, a/b = 1, 1.25, 1.5, 1.75, 2.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -107,6 +125,8 @@ pub struct TankerParams {
     pub liquid_density: f64,
     /// Nonzero: the liquid is rigid at its static centroid (the "ordinary truck"); no slosh DOF.
     pub rigid_liquid: i32,
+    /// Source of the pendulum parameters.
+    pub pendulum_source: TankerPendulumSource,
     /// Slosh damping ratio zeta [-].
     pub slosh_damping_ratio: f64,
     /// Forward speed V [m/s] (vehicle mode).
@@ -243,6 +263,10 @@ impl TankerParams {
             tank_length: c.tank_length,
             liquid_density: c.liquid_density,
             rigid_liquid: (c.liquid == LiquidModel::Rigid) as i32,
+            pendulum_source: match c.pendulum_source {
+                PendulumSource::Paper => TankerPendulumSource::TankerSourcePaper,
+                PendulumSource::Modal => TankerPendulumSource::TankerSourceModal,
+            },
             slosh_damping_ratio: c.slosh_damping_ratio,
             speed: c.speed,
             steering_ratio: c.steering_ratio,
@@ -279,6 +303,9 @@ impl TankerParams {
             3 => Mode::Tank,
             m => return Err(format!("mode = {m} is invalid: must be 1 (vehicle), 2 (roll_plane) or 3 (tank)")),
         };
+        // SAFETY: as above.
+        let raw_source = unsafe { std::ptr::addr_of!((*p).pendulum_source).cast::<i32>().read_unaligned() };
+        let pendulum_source = source_of(raw_source)?;
         // SAFETY: non-NULL, and every other field is plain data valid for any bit pattern.
         let p = unsafe { &*p };
         let t = &p.truck;
@@ -288,7 +315,7 @@ impl TankerParams {
             tank_length: p.tank_length,
             liquid_density: p.liquid_density,
             liquid: if p.rigid_liquid != 0 { LiquidModel::Rigid } else { LiquidModel::Sloshing },
-            pendulum_source: PendulumSource::Paper,
+            pendulum_source,
             slosh_damping_ratio: p.slosh_damping_ratio,
             speed: p.speed,
             steering_ratio: p.steering_ratio,
@@ -538,8 +565,8 @@ pub extern "C" fn tanker_last_error() -> *const c_char {
     LAST_ERROR.with(|e| e.borrow().as_ptr())
 }
 
-/// Trammel-pendulum parameters (paper eq 39 source) for a tank of semi-axes `a`, `b` [m], `length`
-/// [m], liquid `density` [kg/m^3] at volume fraction `fill`.
+/// Trammel-pendulum parameters for a tank of semi-axes `a`, `b` [m], `length` [m], liquid `density`
+/// [kg/m^3] at volume fraction `fill`, from `source` (a TankerPendulumSource value).
 #[no_mangle]
 pub extern "C" fn tanker_pendulum(
     a: f64,
@@ -547,17 +574,19 @@ pub extern "C" fn tanker_pendulum(
     length: f64,
     density: f64,
     fill: f64,
+    source: i32,
     out: *mut TankerPendulum,
 ) -> TankerStatus {
     guard(|| {
         if out.is_null() {
             return null("out");
         }
-        let r = (|| -> Result<PendulumParams, crate::ParamError> {
-            let sec = TankSection::new(a, b)?;
-            crate::params::check_positive("tank_length", length)?;
-            crate::params::check_positive("liquid_density", density)?;
-            PendulumParams::new(sec, length, density, fill, PendulumSource::Paper, LiquidModel::Sloshing)
+        let r = (|| -> Result<PendulumParams, String> {
+            let source = source_of(source)?;
+            let sec = TankSection::new(a, b).map_err(|e| e.to_string())?;
+            crate::params::check_positive("tank_length", length).map_err(|e| e.to_string())?;
+            crate::params::check_positive("liquid_density", density).map_err(|e| e.to_string())?;
+            PendulumParams::new(sec, length, density, fill, source, LiquidModel::Sloshing).map_err(|e| e.to_string())
         })();
         match r {
             Ok(p) => {
@@ -578,7 +607,7 @@ pub extern "C" fn tanker_pendulum(
                 TankerStatus::TankerOk
             }
             Err(e) => {
-                set_thread_error(&e.to_string());
+                set_thread_error(&e);
                 TankerStatus::TankerInvalidArgument
             }
         }

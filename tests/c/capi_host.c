@@ -101,7 +101,7 @@ static void nulls_and_bad_values(void) {
     CHECK(tanker_model_step(NULL, 0.01, &u, &o) == TANKER_NULL_POINTER, "step(NULL model)");
     CHECK(tanker_model_outputs(NULL, &o) == TANKER_NULL_POINTER, "outputs(NULL)");
     CHECK(tanker_model_reset(NULL) == TANKER_NULL_POINTER, "reset(NULL)");
-    CHECK(tanker_pendulum(1.0, 0.7, 5.3, 1000.0, 0.5, NULL) == TANKER_NULL_POINTER, "pendulum(NULL)");
+    CHECK(tanker_pendulum(1.0, 0.7, 5.3, 1000.0, 0.5, TANKER_SOURCE_PAPER, NULL) == TANKER_NULL_POINTER, "pendulum(NULL)");
     tanker_model_free(NULL);
     CHECK(tanker_model_last_error(NULL) != NULL, "last_error(NULL)");
 
@@ -122,10 +122,17 @@ static void nulls_and_bad_values(void) {
     u.fill = 1.5;
     tanker_params_default(&p);
     CHECK(tanker_model_new(&p, &u, &m) == TANKER_INVALID_ARGUMENT, "fill 1.5 at creation");
-    CHECK(tanker_pendulum(1.0, 0.7, 5.3, 1000.0, -0.1, &pd) == TANKER_INVALID_ARGUMENT, "pendulum fill");
-    CHECK(tanker_pendulum(-1.0, 0.7, 5.3, 1000.0, 0.5, &pd) == TANKER_INVALID_ARGUMENT, "pendulum a");
-    CHECK(tanker_pendulum(1.0705, 0.7137, 5.3, 1000.0, 0.6, &pd) == TANKER_OK, "pendulum ok");
+    CHECK(tanker_pendulum(1.0, 0.7, 5.3, 1000.0, -0.1, TANKER_SOURCE_PAPER, &pd) == TANKER_INVALID_ARGUMENT, "pendulum fill");
+    CHECK(tanker_pendulum(-1.0, 0.7, 5.3, 1000.0, 0.5, TANKER_SOURCE_MODAL, &pd) == TANKER_INVALID_ARGUMENT, "pendulum a");
+    CHECK(tanker_pendulum(1.0, 0.7, 5.3, 1000.0, 0.5, 3, &pd) == TANKER_INVALID_ARGUMENT, "source 3");
+    CHECK(strstr(tanker_last_error(), "pendulum_source = 3") != NULL, "message: %s", tanker_last_error());
+    CHECK(tanker_pendulum(1.0705, 0.7137, 5.3, 1000.0, 0.6, TANKER_SOURCE_PAPER, &pd) == TANKER_OK, "pendulum ok");
     CHECK(pd.pendulum_mass > 0.0 && pd.fixed_mass > 0.0 && pd.frequency_hz > 0.0, "pendulum values");
+    {
+        TankerPendulum pm;
+        CHECK(tanker_pendulum(1.0705, 0.7137, 5.3, 1000.0, 0.6, TANKER_SOURCE_MODAL, &pm) == TANKER_OK, "modal");
+        CHECK(fabs(pm.b_p - pd.b_p) < 0.03 * 0.7137, "modal b_p %g vs paper %g", pm.b_p, pd.b_p);
+    }
 
     /* Bad inputs on a live model: error status, message, state kept. */
     tanker_inputs_default(&u);

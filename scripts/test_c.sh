@@ -20,6 +20,10 @@ VG=(valgrind --quiet --error-exitcode=1 --leak-check=full --errors-for-leak-kind
   --steering-ratio 20 --duration 20 --dt 0.01 --out "$out/serpentine.csv"
 cc "${CFLAGS[@]}" -Iinclude tests/c/capi_host.c -Ltarget/release -ltanker_slosh -lm -o "$out/capi_host"
 LD_LIBRARY_PATH=target/release "${VG[@]}" "$out/capi_host" "$out/serpentine.csv"
+# The README's C example compiles and runs.
+awk '/^```c$/{f=1;next} /^```$/{f=0} f' README.md > "$out/readme_example.c"
+cc "${CFLAGS[@]}" -Iinclude "$out/readme_example.c" -Ltarget/release -ltanker_slosh -lm -o "$out/readme_example"
+LD_LIBRARY_PATH=target/release "${VG[@]}" "$out/readme_example"
 # The header is valid C++ too.
 if command -v c++ >/dev/null 2>&1; then
   printf '#include "tanker_slosh.h"\nint main() { TankerParams p; return tanker_params_default(&p) == TANKER_OK ? 0 : 1; }\n' > "$out/cpp_check.cpp"

@@ -336,7 +336,7 @@ impl TankerParams {
                 front_cornering_stiffness: t.front_cornering_stiffness,
                 rear_cornering_stiffness: t.rear_cornering_stiffness,
             },
-            solver: SolverSettings { tolerance: p.solver_tolerance, max_step: p.solver_max_step },
+            solver: SolverSettings { tolerance: p.solver_tolerance, max_step: p.solver_max_step, ..SolverSettings::default() },
         };
         config.validate().map_err(|e| e.to_string())?;
         Ok(config)

@@ -1,10 +1,13 @@
-//! Embedded Runge-Kutta integrator with error control: Dormand-Prince 5(4) (no paper equation; it
-//! integrates the equations of motion of MODEL.md sections 4 and 5).
+//! Embedded Runge-Kutta integrators with error control: Dormand-Prince 5(4) and Bogacki-Shampine
+//! 3(2), both first-same-as-last (no paper equation; they integrate the equations of motion of
+//! MODEL.md sections 4 and 5).
 //!
 //! Fixed-size state vectors (`SVector<f64, N>`): no heap allocation per step. The next step-size
 //! proposal is part of the integrator's state so that a saved and restored model continues
-//! bit-for-bit. Inputs are held constant over one [`Dopri5::advance`] call (as an FMU does over a
-//! communication step), so the first-same-as-last stage is reused only inside one call.
+//! bit-for-bit. Inputs are held constant over one [`Integrator::advance`] call (as an FMU does over
+//! a communication step). The last stage of a call, f(t_end, x_end), is offered back to the next
+//! call as its first stage: the caller decides whether it is still valid (same inputs), and since
+//! it is exactly what the next call would compute, reusing it changes no result, only the work.
 
 use nalgebra::SVector;
 
@@ -30,7 +33,7 @@ impl std::fmt::Display for IntegrationError {
 
 impl std::error::Error for IntegrationError {}
 
-/// Work done by one [`Dopri5::advance`] call.
+/// Work done by one [`Integrator::advance`] call.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct StepStats {
     pub accepted: u32,
@@ -38,42 +41,81 @@ pub struct StepStats {
     pub evaluations: u32,
 }
 
-// Dormand-Prince 5(4) coefficients.
-const C2: f64 = 1.0 / 5.0;
-const C3: f64 = 3.0 / 10.0;
-const C4: f64 = 4.0 / 5.0;
-const C5: f64 = 8.0 / 9.0;
-const A21: f64 = 1.0 / 5.0;
-const A31: f64 = 3.0 / 40.0;
-const A32: f64 = 9.0 / 40.0;
-const A41: f64 = 44.0 / 45.0;
-const A42: f64 = -56.0 / 15.0;
-const A43: f64 = 32.0 / 9.0;
-const A51: f64 = 19372.0 / 6561.0;
-const A52: f64 = -25360.0 / 2187.0;
-const A53: f64 = 64448.0 / 6561.0;
-const A54: f64 = -212.0 / 729.0;
-const A61: f64 = 9017.0 / 3168.0;
-const A62: f64 = -355.0 / 33.0;
-const A63: f64 = 46732.0 / 5247.0;
-const A64: f64 = 49.0 / 176.0;
-const A65: f64 = -5103.0 / 18656.0;
-const B1: f64 = 35.0 / 384.0;
-const B3: f64 = 500.0 / 1113.0;
-const B4: f64 = 125.0 / 192.0;
-const B5: f64 = -2187.0 / 6784.0;
-const B6: f64 = 11.0 / 84.0;
-// Error coefficients: b - b_hat.
-const E1: f64 = 71.0 / 57600.0;
-const E3: f64 = -71.0 / 16695.0;
-const E4: f64 = 71.0 / 1920.0;
-const E5: f64 = -17253.0 / 339200.0;
-const E6: f64 = 22.0 / 525.0;
-const E7: f64 = -1.0 / 40.0;
+/// The embedded pair used by an [`Integrator`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Method {
+    /// Dormand-Prince 5(4): 6 new evaluations a step.
+    #[default]
+    Dopri5,
+    /// Bogacki-Shampine 3(2): 3 new evaluations a step.
+    Bs3,
+}
 
-/// Dormand-Prince 5(4) with a relative tolerance, an absolute floor and a maximum step.
+impl Method {
+    pub const ALL: [Method; 2] = [Method::Dopri5, Method::Bs3];
+    /// Interface name: `dopri5`, `bs3`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Dopri5 => "dopri5",
+            Method::Bs3 => "bs3",
+        }
+    }
+}
+
+/// A first-same-as-last Butcher tableau with S stages (the last stage is f at the new point).
+struct Tableau<const S: usize> {
+    c: [f64; S],
+    a: [[f64; S]; S],
+    /// Weights of the propagated solution (equal to the last row of `a`; checked by a test).
+    #[cfg_attr(not(test), allow(dead_code))]
+    b: [f64; S],
+    /// Error weights b - b_hat.
+    e: [f64; S],
+    /// Order of the error estimate plus one, for the step-size exponent.
+    q: f64,
+}
+
+const DOPRI5: Tableau<7> = Tableau {
+    c: [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0],
+    a: [
+        [0.0; 7],
+        [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0, 0.0],
+        [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0, 0.0, 0.0, 0.0],
+        [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0, 0.0, 0.0],
+        [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0, 0.0],
+    ],
+    b: [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0, 0.0],
+    e: [
+        71.0 / 57600.0,
+        0.0,
+        -71.0 / 16695.0,
+        71.0 / 1920.0,
+        -17253.0 / 339200.0,
+        22.0 / 525.0,
+        -1.0 / 40.0,
+    ],
+    q: 5.0,
+};
+
+const BS3: Tableau<4> = Tableau {
+    c: [0.0, 1.0 / 2.0, 3.0 / 4.0, 1.0],
+    a: [
+        [0.0; 4],
+        [1.0 / 2.0, 0.0, 0.0, 0.0],
+        [0.0, 3.0 / 4.0, 0.0, 0.0],
+        [2.0 / 9.0, 1.0 / 3.0, 4.0 / 9.0, 0.0],
+    ],
+    b: [2.0 / 9.0, 1.0 / 3.0, 4.0 / 9.0, 0.0],
+    e: [2.0 / 9.0 - 7.0 / 24.0, 1.0 / 3.0 - 1.0 / 4.0, 4.0 / 9.0 - 1.0 / 3.0, -1.0 / 8.0],
+    q: 3.0,
+};
+
+/// An embedded Runge-Kutta integrator with a relative tolerance, an absolute floor and a maximum step.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Dopri5 {
+pub struct Integrator {
+    pub method: Method,
     /// Relative tolerance.
     pub rtol: f64,
     /// Absolute tolerance.
@@ -84,15 +126,35 @@ pub struct Dopri5 {
     pub h_next: f64,
 }
 
-impl Dopri5 {
-    /// A fresh integrator; the absolute tolerance is `rtol * atol_scale`.
-    pub fn new(rtol: f64, atol: f64, max_step: f64) -> Self {
-        Self { rtol, atol, max_step, h_next: 0.0 }
+impl Integrator {
+    /// A fresh integrator.
+    pub fn new(method: Method, rtol: f64, atol: f64, max_step: f64) -> Self {
+        Self { method, rtol, atol, max_step, h_next: 0.0 }
     }
 
     /// Forgets the step-size history (as after a reset).
     pub fn restart(&mut self) {
         self.h_next = 0.0;
+    }
+
+    /// Integrates x' = f(t, x) from `*t` to `t_end` (> `*t`), updating `t` and `x` only on success.
+    /// `k_first`, when given, must be f(*t, x) (the previous call's last stage); on success it holds
+    /// f(t_end, x_end) for the next call.
+    pub fn advance<const N: usize, F>(
+        &mut self,
+        f: F,
+        t: &mut f64,
+        x: &mut SVector<f64, N>,
+        t_end: f64,
+        k_first: &mut Option<SVector<f64, N>>,
+    ) -> Result<StepStats, IntegrationError>
+    where
+        F: FnMut(f64, &SVector<f64, N>) -> SVector<f64, N>,
+    {
+        match self.method {
+            Method::Dopri5 => self.run(&DOPRI5, f, t, x, t_end, k_first),
+            Method::Bs3 => self.run(&BS3, f, t, x, t_end, k_first),
+        }
     }
 
     fn error_norm<const N: usize>(&self, x0: &SVector<f64, N>, x1: &SVector<f64, N>, e: &SVector<f64, N>) -> f64 {
@@ -105,13 +167,15 @@ impl Dopri5 {
         (s / N as f64).sqrt()
     }
 
-    /// Integrates x' = f(t, x) from `*t` to `t_end` (> `*t`), updating `t` and `x` only on success.
-    pub fn advance<const N: usize, F>(
+    #[inline(always)]
+    fn run<const S: usize, const N: usize, F>(
         &mut self,
+        tab: &Tableau<S>,
         mut f: F,
         t: &mut f64,
         x: &mut SVector<f64, N>,
         t_end: f64,
+        k_first: &mut Option<SVector<f64, N>>,
     ) -> Result<StepStats, IntegrationError>
     where
         F: FnMut(f64, &SVector<f64, N>) -> SVector<f64, N>,
@@ -119,14 +183,21 @@ impl Dopri5 {
         let mut stats = StepStats::default();
         let mut tc = *t;
         let mut xc = *x;
-        let mut k1 = f(tc, &xc);
-        stats.evaluations += 1;
-        if !k1.iter().all(|v| v.is_finite()) {
+        let mut k = [SVector::<f64, N>::zeros(); S];
+        k[0] = match k_first.take() {
+            Some(k1) => k1,
+            None => {
+                stats.evaluations += 1;
+                f(tc, &xc)
+            }
+        };
+        if !k[0].iter().all(|v| v.is_finite()) {
             return Err(IntegrationError::NonFinite { t: tc });
         }
-        let mut h = if self.h_next > 0.0 { self.h_next } else { self.initial_step(&xc, &k1) };
+        let mut h = if self.h_next > 0.0 { self.h_next } else { self.initial_step(&xc, &k[0], tab.q) };
         h = h.min(self.max_step);
         let mut last_rejected = false;
+        let exponent = -1.0 / tab.q;
         loop {
             let remaining = t_end - tc;
             // Finish exactly at t_end: stretch a step by up to 1% rather than leave a sliver.
@@ -134,18 +205,29 @@ impl Dopri5 {
             if hs < remaining && hs <= 1e-14 * tc.abs().max(1.0) {
                 return Err(IntegrationError::StepTooSmall { t: tc, h: hs });
             }
-            let k2 = f(tc + C2 * hs, &(xc + k1 * (hs * A21)));
-            let k3 = f(tc + C3 * hs, &(xc + (k1 * A31 + k2 * A32) * hs));
-            let k4 = f(tc + C4 * hs, &(xc + (k1 * A41 + k2 * A42 + k3 * A43) * hs));
-            let k5 = f(tc + C5 * hs, &(xc + (k1 * A51 + k2 * A52 + k3 * A53 + k4 * A54) * hs));
-            let k6 = f(tc + hs, &(xc + (k1 * A61 + k2 * A62 + k3 * A63 + k4 * A64 + k5 * A65) * hs));
-            let xn = xc + (k1 * B1 + k3 * B3 + k4 * B4 + k5 * B5 + k6 * B6) * hs;
-            let k7 = f(tc + hs, &xn);
-            stats.evaluations += 6;
-            let e = (k1 * E1 + k3 * E3 + k4 * E4 + k5 * E5 + k6 * E6 + k7 * E7) * hs;
+            let mut xn = xc;
+            for i in 1..S {
+                let mut xi = xc;
+                for j in 0..i {
+                    if tab.a[i][j] != 0.0 {
+                        xi += k[j] * (hs * tab.a[i][j]);
+                    }
+                }
+                k[i] = f(tc + tab.c[i] * hs, &xi);
+                if i == S - 1 {
+                    xn = xi;
+                }
+            }
+            stats.evaluations += (S - 1) as u32;
+            let mut e = SVector::<f64, N>::zeros();
+            for j in 0..S {
+                if tab.e[j] != 0.0 {
+                    e += k[j] * (hs * tab.e[j]);
+                }
+            }
             let err = self.error_norm(&xc, &xn, &e);
             if !err.is_finite() || !xn.iter().all(|v| v.is_finite()) {
-                // Treat as a rejected step with a strong cut; give up if it cannot recover.
+                // A rejected step with a strong cut; give up if it cannot recover.
                 stats.rejected += 1;
                 h = hs * 0.1;
                 last_rejected = true;
@@ -155,17 +237,17 @@ impl Dopri5 {
                 continue;
             }
             // Step-size proposal (standard controller, safety 0.9, factor bounds [0.2, 5]).
-            let fac = if err == 0.0 { 5.0 } else { (0.9 * err.powf(-0.2)).clamp(0.2, 5.0) };
+            let fac = if err == 0.0 { 5.0 } else { (0.9 * err.powf(exponent)).clamp(0.2, 5.0) };
             if err <= 1.0 {
                 stats.accepted += 1;
                 tc = if hs == remaining { t_end } else { tc + hs };
                 xc = xn;
-                k1 = k7;
+                k[0] = k[S - 1];
                 let fac = if last_rejected { fac.min(1.0) } else { fac };
                 last_rejected = false;
-                // Keep the proposal of the last full step (not the shortened final one).
                 let proposal = (hs * fac).min(self.max_step);
                 if hs == remaining {
+                    // Keep the proposal of a full step, not of a final step shortened to fit.
                     self.h_next = if hs < h { h } else { proposal };
                     break;
                 }
@@ -178,11 +260,12 @@ impl Dopri5 {
         }
         *t = tc;
         *x = xc;
+        *k_first = Some(k[0]);
         Ok(stats)
     }
 
-    fn initial_step<const N: usize>(&self, x: &SVector<f64, N>, k1: &SVector<f64, N>) -> f64 {
-        // Hairer-Norsett-Wanner style estimate, order 5.
+    fn initial_step<const N: usize>(&self, x: &SVector<f64, N>, k1: &SVector<f64, N>, q: f64) -> f64 {
+        // Hairer-Norsett-Wanner style estimate.
         let mut d0 = 0.0;
         let mut d1 = 0.0;
         for i in 0..N {
@@ -192,7 +275,31 @@ impl Dopri5 {
         }
         let (d0, d1) = ((d0 / N as f64).sqrt(), (d1 / N as f64).sqrt());
         let h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-4 } else { 0.01 * d0 / d1 };
-        let h1 = if d1 <= 1e-15 { 1e-3 } else { (0.01 / d1).powf(0.2) };
+        let h1 = if d1 <= 1e-15 { 1e-3 } else { (0.01 / d1).powf(1.0 / q) };
         h0.max(1e-6).min(h1.max(1e-6)).min(self.max_step)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Vector2;
+
+    /// Both pairs integrate the harmonic oscillator to their tolerance, and the propagated
+    /// solution weights equal the last stage row (first-same-as-last).
+    #[test]
+    fn harmonic_oscillator() {
+        assert_eq!(DOPRI5.b, DOPRI5.a[6]);
+        assert_eq!(BS3.b, BS3.a[3]);
+        for method in Method::ALL {
+            let mut integ = Integrator::new(method, 1e-10, 1e-12, 0.1);
+            let (mut t, mut x) = (0.0, Vector2::new(1.0, 0.0));
+            let mut k = None;
+            for _ in 0..100 {
+                let t_end = t + 0.1;
+                integ.advance(|_, x| Vector2::new(x[1], -x[0]), &mut t, &mut x, t_end, &mut k).unwrap();
+            }
+            assert!((x[0] - 10f64.cos()).abs() < 1e-7 && (x[1] + 10f64.sin()).abs() < 1e-7, "{method:?}: {x}");
+        }
     }
 }

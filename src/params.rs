@@ -206,9 +206,11 @@ impl TruckParams {
     }
 }
 
-/// Settings of the internal integrator (Dormand-Prince 5(4) with error control).
+/// Settings of the internal integrator (an embedded Runge-Kutta pair with error control).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SolverSettings {
+    /// The embedded pair.
+    pub method: crate::integrate::Method,
     /// Relative tolerance per step [-].
     pub tolerance: f64,
     /// Largest internal step [s].
@@ -217,7 +219,7 @@ pub struct SolverSettings {
 
 impl Default for SolverSettings {
     fn default() -> Self {
-        Self { tolerance: 1e-8, max_step: 0.05 }
+        Self { method: crate::integrate::Method::Dopri5, tolerance: 1e-8, max_step: 0.05 }
     }
 }
 

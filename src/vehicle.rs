@@ -9,7 +9,7 @@
 
 use nalgebra::{Matrix4, SVector, Vector4};
 
-use crate::integrate::{Dopri5, StepStats};
+use crate::integrate::{Integrator, StepStats};
 use crate::params::{check_finite, check_fraction, check_positive, LiquidModel, Mode, ModelConfig, ParamError};
 use crate::params::PendulumSource;
 use crate::pendulum::{ModalTable, PendulumParams};
@@ -191,7 +191,9 @@ pub struct Model {
     inputs: Inputs,
     time: f64,
     x: State,
-    solver: Dopri5,
+    solver: Integrator,
+    /// f(time, x) with the current inputs, when known (the integrator's first stage).
+    k_first: Option<State>,
 }
 
 /// The part of a model that changes during a simulation: enough to continue bit-for-bit.
@@ -216,8 +218,9 @@ impl Model {
         let modal = modal_table_for(&config, None);
         let pendulum = pendulum_for(&config, modal.as_deref(), inputs.fill)?;
         let bodies = Bodies::new(&config, &pendulum);
-        let solver = Dopri5::new(config.solver.tolerance, config.solver.tolerance * 1e-2, config.solver.max_step);
-        Ok(Self { config, modal, pendulum, bodies, inputs, time: 0.0, x: State::zeros(), solver })
+        let s = &config.solver;
+        let solver = Integrator::new(s.method, s.tolerance, s.tolerance * 1e-2, s.max_step);
+        Ok(Self { config, modal, pendulum, bodies, inputs, time: 0.0, x: State::zeros(), solver, k_first: None })
     }
 
     pub fn config(&self) -> &ModelConfig {
@@ -241,6 +244,7 @@ impl Model {
         self.time = 0.0;
         self.x = State::zeros();
         self.solver.restart();
+        self.k_first = None;
     }
 
     /// Replaces the configuration (tunable parameters); the state is kept. On error nothing changes.
@@ -251,10 +255,12 @@ impl Model {
         self.modal = modal;
         self.bodies = Bodies::new(&config, &pendulum);
         self.pendulum = pendulum;
+        self.solver.method = config.solver.method;
         self.solver.rtol = config.solver.tolerance;
         self.solver.atol = config.solver.tolerance * 1e-2;
         self.solver.max_step = config.solver.max_step;
         self.config = config;
+        self.k_first = None;
         self.enforce_mode();
         Ok(())
     }
@@ -267,6 +273,9 @@ impl Model {
             let pendulum = pendulum_for(&self.config, self.modal.as_deref(), inputs.fill)?;
             self.bodies = Bodies::new(&self.config, &pendulum);
             self.pendulum = pendulum;
+        }
+        if inputs != self.inputs {
+            self.k_first = None;
         }
         self.inputs = inputs;
         self.enforce_mode();
@@ -286,6 +295,7 @@ impl Model {
         self.time = s.time;
         self.x = State::from_column_slice(&s.x);
         self.solver.h_next = s.h_next;
+        self.k_first = None;
         self.enforce_mode();
         Ok(())
     }
@@ -323,10 +333,12 @@ impl Model {
             return Err(ParamError::new("step size", dt, "too small to advance the time").into());
         }
         let mut solver = self.solver;
-        let stats = solver.advance(|_, x| self.evaluate(x).xdot, &mut t, &mut x, t_end)?;
+        let mut k = self.k_first;
+        let stats = solver.advance(|_, x| self.evaluate(x).xdot, &mut t, &mut x, t_end, &mut k)?;
         self.solver = solver;
         self.time = t;
         self.x = x;
+        self.k_first = k;
         Ok(stats)
     }
 

@@ -7,7 +7,7 @@
 //! m_f at (0, h_s + h_f) and the ball m_p at (a_p sin theta, h_s + b - b_p cos theta) in the rolling
 //! tank frame measured from the roll axis; the unsprung mass only translates.
 
-use nalgebra::{Matrix4, SVector, Vector4};
+use nalgebra::{Matrix3, Matrix4, SVector, Vector3, Vector4};
 
 use crate::integrate::{Integrator, StepStats};
 use crate::params::{check_finite, check_fraction, check_positive, LiquidModel, Mode, ModelConfig, ParamError};
@@ -468,7 +468,7 @@ impl Model {
     pub fn evaluate(&self, x: &State) -> Evaluation {
         let Built { m, f, kin, v } = self.build(x);
         let r = x[idx::R];
-        let acc = m.lu().solve(&f).unwrap_or_else(|| Vector4::repeat(f64::NAN));
+        let acc = solve_structured(&m, &f);
         let (betad, rd, phidd, thdd) = (acc[0], acc[1], acc[2], acc[3]);
         let mut body_acc = [(0.0, 0.0); 3];
         let mut body_pos = [(0.0, 0.0); 3];
@@ -582,6 +582,28 @@ impl Model {
             (sm * ay / (tr.roll_stiffness - G * sm), 0.0)
         };
         [beta, r, phi, theta]
+    }
+}
+
+/// Solves M a = f using the known zeros of M (no r' in the lateral and slosh rows, only r' and
+/// phi'' in the yaw row): r' is eliminated through the yaw row, then a 3x3 system in
+/// (beta', phi'', theta'') is solved in closed form. NaN when M is singular.
+#[inline]
+pub fn solve_structured(m: &Matrix4<f64>, f: &Vector4<f64>) -> Vector4<f64> {
+    let inv11 = 1.0 / m[(1, 1)];
+    let c = m[(2, 1)] * inv11;
+    let a = Matrix3::new(
+        m[(0, 0)], m[(0, 2)], m[(0, 3)],
+        m[(2, 0)], m[(2, 2)] - c * m[(1, 2)], m[(2, 3)],
+        m[(3, 0)], m[(3, 2)], m[(3, 3)],
+    );
+    let g = Vector3::new(f[0], f[2] - c * f[1], f[3]);
+    match a.try_inverse() {
+        Some(inv) => {
+            let y = inv * g;
+            Vector4::new(y[0], (f[1] - m[(1, 2)] * y[1]) * inv11, y[1], y[2])
+        }
+        None => Vector4::repeat(f64::NAN),
     }
 }
 

@@ -400,3 +400,29 @@ fn bad_inputs_keep_the_last_good_state() {
     assert!(e.to_string().contains("vehicle.sprung_mass = -5"), "{e}");
     assert_eq!(m.snapshot(), before);
 }
+
+#[test]
+fn structured_solve_equals_general_lu() {
+    use tanker_slosh::vehicle::solve_structured;
+    let mut seed = 12345u64;
+    let mut rnd = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed % 2_000_001) as f64 / 1_000_000.0 - 1.0
+    };
+    for mode in Mode::ALL {
+        for liquid in [LiquidModel::Sloshing, LiquidModel::Rigid] {
+            let cfg = ModelConfig { mode, liquid, slosh_damping_ratio: 0.1, ..ModelConfig::default() };
+            let m = Model::with_inputs(cfg, Inputs { steer: 0.05, a_y: 2.0, fill: 0.7 }).unwrap();
+            for _ in 0..200 {
+                let x = State::from_fn(|i, _| rnd() * if i == 4 { 3.0 } else { 0.5 });
+                let (mm, f) = m.equations(&x);
+                let general = mm.lu().solve(&f).unwrap();
+                let fast = solve_structured(&mm, &f);
+                let scale = general.abs().max().max(1e-300);
+                assert!((general - fast).abs().max() <= 1e-12 * scale, "{mode:?} {liquid:?}: {general} vs {fast}");
+            }
+        }
+    }
+}

@@ -18,7 +18,12 @@ pub enum IntegrationError {
     NonFinite { t: f64 },
     /// The step size fell below the smallest representable progress at time `t`.
     StepTooSmall { t: f64, h: f64 },
+    /// Reaching the end of the interval would take more than [`MAX_STEPS`] internal steps.
+    TooManySteps { t: f64, t_end: f64 },
 }
+
+/// Most internal steps one [`Integrator::advance`] call may take (bounds the work of a huge interval).
+pub const MAX_STEPS: u32 = 1_000_000;
 
 impl std::fmt::Display for IntegrationError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -27,6 +32,10 @@ impl std::fmt::Display for IntegrationError {
             Self::StepTooSmall { t, h } => {
                 write!(f, "the integrator step fell to h = {h:e} s at t = {t} s (stiff or singular)")
             }
+            Self::TooManySteps { t, t_end } => write!(
+                f,
+                "reaching t = {t_end} s from t = {t} s needs more than {MAX_STEPS} internal steps: use a shorter step"
+            ),
         }
     }
 }
@@ -199,6 +208,9 @@ impl Integrator {
         let mut last_rejected = false;
         let exponent = -1.0 / tab.q;
         loop {
+            if stats.accepted + stats.rejected >= MAX_STEPS {
+                return Err(IntegrationError::TooManySteps { t: *t, t_end });
+            }
             let remaining = t_end - tc;
             // Finish exactly at t_end: stretch a step by up to 1% rather than leave a sliver.
             let hs = if h * 1.01 >= remaining { remaining } else { h };

@@ -328,6 +328,15 @@ impl Model {
         check_positive("step size", dt)?;
         let mut t = self.time;
         let mut x = self.x;
+        let longest = crate::integrate::MAX_STEPS as f64 * self.config.solver.max_step;
+        if dt > longest {
+            return Err(ParamError::new(
+                "step size",
+                dt,
+                format!("must be <= {longest} s ({} internal steps of solver.max_step)", crate::integrate::MAX_STEPS),
+            )
+            .into());
+        }
         let t_end = self.time + dt;
         if t_end <= self.time {
             return Err(ParamError::new("step size", dt, "too small to advance the time").into());

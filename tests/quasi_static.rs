@@ -473,3 +473,30 @@ fn cli_vehicle_file() {
         assert_eq!(String::from_utf8(out.stderr).unwrap().trim_end().lines().count(), 1);
     }
 }
+
+#[test]
+fn smooth_peak_between_lift_offs_is_located() {
+    // A soft fifth wheel: with the trailer axle lifted, a_y of the quasi-static T1 at fill 0.3 peaks
+    // smoothly (not at a lift-off) before the tractor drive axle lifts.
+    let v = SemitrailerParams { k_c: 200e3, ..SemitrailerParams::default() };
+    let s = sc(v, TankPreset::T1, 0.3, Method::QuasiStatic);
+    let t = s.threshold().unwrap();
+    assert_eq!(t.end, PathEnd::BothLifted);
+    assert!(t.peaked);
+    let seq: Vec<usize> = t.lift_sequence.iter().map(|e| e.axle).collect();
+    assert_eq!(seq, vec![3, 2]);
+    let p = t.at.roll[2];
+    assert!(p > t.lift_sequence[0].th_s3 + 1e-3 && p < t.lift_sequence[1].th_s3 - 1e-3);
+    assert!(t.a_y > t.lift_sequence[1].a_y);
+    // A maximum: both neighbours lower, and a fine scan of the path never exceeds it.
+    for dp in [-1e-4, 1e-4] {
+        assert!(s.equilibrium_at(p + dp).unwrap().unwrap().a_y < t.a_y);
+    }
+    let end = t.lift_sequence[1].th_s3;
+    let mut best: f64 = 0.0;
+    for k in 1..=1000 {
+        best = best.max(s.equilibrium_at(end * k as f64 / 1000.0).unwrap().unwrap().a_y);
+    }
+    assert!(best <= t.a_y + 1e-13 && best > t.a_y - 1e-4, "{best} vs {}", t.a_y);
+    assert!(s.residual(&t.at).unwrap().relative() < 1e-9);
+}

@@ -428,6 +428,8 @@ pub enum PathEnd {
     RollLimit,
     /// a_y fell back to zero (the vehicle tips without lateral acceleration).
     AccelerationVanished,
+    /// The path folded back (see [`Threshold::trailer_roll_reversals`]) and returned to zero trailer roll.
+    RollReturned,
     /// The equilibrium solve failed (or lift-offs chattered) at the last point.
     SolveFailed,
 }
@@ -483,6 +485,11 @@ pub struct Threshold {
     pub peaked: bool,
     /// How the path ended.
     pub end: PathEnd,
+    /// How often the trailer roll reversed its direction along the path. It does so at a fold: when
+    /// the state past a lift-off (or landing) exists only at smaller th_s3 (seen with, e.g., a very
+    /// soft tractor frame and trailer tyres); the path is then followed with th_s3 decreasing.
+    /// 0 for the default vehicle.
+    pub trailer_roll_reversals: usize,
     /// Warnings at the threshold point.
     pub warnings: Warnings,
 }
@@ -1029,49 +1036,54 @@ impl Model {
         }
     }
 
-    /// Root of g_i on branch `br` between `lo` (not crossed) and `hi` (crossed).
-    fn locate_event(&self, br: &Branch, i: usize, mut lo: Pt, mut hi: Pt) -> Pt {
-        let (mut glo, _) = self.g(br, i, &lo);
-        let (mut ghi, _) = self.g(br, i, &hi);
-        let mut best = hi;
+    /// Root of g_i on branch `br` between `ok` (state unchanged) and `bad` (state changed); the two
+    /// may lie in either order of p.
+    fn locate_event(&self, br: &Branch, i: usize, mut ok: Pt, mut bad: Pt) -> Pt {
+        let crossed = |g: f64| if br.set[i] { g < 0.0 } else { g > 0.0 };
+        let (mut g_ok, _) = self.g(br, i, &ok);
+        let (mut g_bad, _) = self.g(br, i, &bad);
+        let mut best = bad;
         for _ in 0..80 {
-            // Newton from the bracket end nearer the root, safeguarded by secant / bisection.
-            let mut p = lo.p - glo * (hi.p - lo.p) / (ghi - glo);
-            if !(p > lo.p && p < hi.p) {
-                p = 0.5 * (lo.p + hi.p);
+            let (lo, hi) = (ok.p.min(bad.p), ok.p.max(bad.p));
+            // Secant on the bracket, then one Newton step on g (quadratic for smooth g).
+            let mut p = ok.p - g_ok * (bad.p - ok.p) / (g_bad - g_ok);
+            if !(p > lo && p < hi) {
+                p = 0.5 * (lo + hi);
             }
-            let a0 = lo.a + (hi.a - lo.a) * (p - lo.p) / (hi.p - lo.p);
-            let Some(mut pt) = self.solve(br, p, a0) else { break };
-            let (mut gv, mut dg) = self.g(br, i, &pt);
-            // One Newton refinement on g (quadratic convergence for smooth g).
+            let a0 = ok.a + (bad.a - ok.a) * (p - ok.p) / (bad.p - ok.p);
+            // Stay on this stretch of the branch (not another root of the same th_s3).
+            let span = (ok.a - bad.a).abs() + 1e-9 * ok.a.abs();
+            let inside = |q: &Pt| q.a >= ok.a.min(bad.a) - span && q.a <= ok.a.max(bad.a) + span;
+            let Some(mut pt) = self.solve(br, p, a0).filter(inside) else { break };
+            let (mut gv, dg) = self.g(br, i, &pt);
             if dg != 0.0 {
                 let pn = pt.p - gv / dg;
-                if pn > lo.p && pn < hi.p {
-                    if let Some(pn_pt) = self.solve(br, pn, pt.a + pt.da * (pn - pt.p)) {
-                        pt = pn_pt;
-                        (gv, dg) = self.g(br, i, &pt);
-                        let _ = dg;
+                if pn > lo && pn < hi {
+                    if let Some(q) = self.solve(br, pn, pt.a + pt.da * (pn - pt.p)).filter(inside) {
+                        pt = q;
+                        gv = self.g(br, i, &pt).0;
                     }
                 }
             }
             best = pt;
-            if gv.abs() <= 1e-13 * self.lim[i] || (hi.p - lo.p) <= 1e-15 * hi.p {
+            if gv.abs() <= 1e-13 * self.lim[i] || (hi - lo) <= 1e-15 * hi {
                 break;
             }
-            let crossed = if br.set[i] { gv < 0.0 } else { gv > 0.0 };
-            if crossed {
-                hi = pt;
-                ghi = gv;
+            if crossed(gv) {
+                bad = pt;
+                g_bad = gv;
             } else {
-                lo = pt;
-                glo = gv;
+                ok = pt;
+                g_ok = gv;
             }
         }
         best
     }
 
-    /// Zero of da/dp on branch `br` between `lo` (da > 0) and `hi` (da < 0) (Illinois).
-    fn locate_peak(&self, br: &Branch, mut lo: Pt, mut hi: Pt) -> Pt {
+    /// Zero of da/dp on branch `br` between two points where it has opposite signs (Illinois); returns
+    /// the point of largest a_y met.
+    fn locate_peak(&self, br: &Branch, x: Pt, y: Pt) -> Pt {
+        let (mut lo, mut hi) = if x.p < y.p { (x, y) } else { (y, x) };
         let mut best = if lo.a >= hi.a { lo } else { hi };
         let (mut flo, mut fhi) = (lo.da, hi.da);
         let mut side = 0;
@@ -1088,7 +1100,7 @@ impl Model {
             if (hi.p - lo.p) <= 1e-13 * hi.p || pt.da == 0.0 {
                 break;
             }
-            if pt.da > 0.0 {
+            if (pt.da > 0.0) == (flo > 0.0) {
                 lo = pt;
                 flo = pt.da;
                 if side == -1 {
@@ -1129,6 +1141,7 @@ impl Model {
             a_y_both_lifted: if both { Some(tr.last.a) } else { None },
             peaked: tr.best.a > tr.last.a + 1e-12 * tr.best.a.abs(),
             end: tr.end,
+            trailer_roll_reversals: tr.reversals,
             warnings,
         }
     }
@@ -1150,6 +1163,7 @@ impl Model {
         let mut pt = Pt { p: 0.0, a: 0.0, da: -e0.fp / e0.fa };
         let mut tr = Trace {
             events: Vec::new(),
+            reversals: 0,
             best: pt,
             best_set: br.set,
             last: pt,
@@ -1180,24 +1194,31 @@ impl Model {
         let h_max = if ordinary { f64::INFINITY } else { 0.5 * p_scale };
         let h_min = 1e-6 * p_scale;
         let mut h_fail = f64::INFINITY;
+        // Direction of travel in th_s3: +1, or -1 after a fold at a lift-off or landing.
+        let mut dir = 1.0_f64;
         loop {
             // Predicted distance to the next lift-off or landing along the tangent.
             let mut d = f64::INFINITY;
             for i in 0..3 {
                 let (g, dg) = self.g(&br, i, &pt);
-                if !br.set[i] && dg > 0.0 {
-                    d = d.min((-g).max(0.0) / dg);
-                } else if br.set[i] && dg < 0.0 {
-                    d = d.min(g.max(0.0) / -dg);
+                let rate = dir * dg;
+                if !br.set[i] && rate > 0.0 {
+                    d = d.min((-g).max(0.0) / rate);
+                } else if br.set[i] && rate < 0.0 {
+                    d = d.min(g.max(0.0) / -rate);
                 }
             }
             let mut h = (1.05 * d).max(h_min).min(h_max).min(h_fail);
             if !h.is_finite() {
                 h = p_scale;
             }
-            let p1 = (pt.p + h).min(p_end);
-            let Some(next) = self.solve(&br, p1, pt.a + pt.da * (p1 - pt.p)) else {
-                h_fail = 0.5 * (p1 - pt.p);
+            let p1 = if dir > 0.0 { (pt.p + h).min(p_end) } else { (pt.p - h).max(0.0) };
+            let a_pred = pt.a + pt.da * (p1 - pt.p);
+            // A converged a_y far from the tangent prediction is another root (near a fold): refuse it
+            // and shorten the step.
+            let near = |q: &Pt| (q.a - a_pred).abs() <= 0.05 * pt.a.abs().max(0.01) + 0.5 * (a_pred - pt.a).abs();
+            let Some(next) = self.solve(&br, p1, a_pred).filter(near) else {
+                h_fail = 0.5 * (p1 - pt.p).abs();
                 if h_fail < 1e-12 * p_scale {
                     tr.end = PathEnd::SolveFailed;
                     return tr;
@@ -1205,19 +1226,19 @@ impl Model {
                 continue;
             };
             h_fail = f64::INFINITY;
-            // Earliest lift-off / landing in (pt, next].
+            // Earliest lift-off / landing between pt and next.
             let mut event: Option<(usize, Pt)> = None;
             for i in 0..3 {
                 if self.crossed(&br, i, &next) {
                     let e = self.locate_event(&br, i, pt, next);
-                    if event.map_or(true, |(_, best)| e.p < best.p) {
+                    if event.map_or(true, |(_, best)| dir * e.p < dir * best.p) {
                         event = Some((i, e));
                     }
                 }
             }
             let end_pt = event.map_or(next, |(_, e)| e);
-            // An interior maximum of a_y on this branch.
-            if pt.da > 0.0 && end_pt.da < 0.0 {
+            // An interior maximum of a_y on this branch (a_y rising, then falling along the path).
+            if dir * pt.da > 0.0 && dir * end_pt.da < 0.0 {
                 let pk = self.locate_peak(&br, pt, end_pt);
                 if pk.a > tr.best.a {
                     tr.best = pk;
@@ -1239,6 +1260,14 @@ impl Model {
                 let (sp, cp) = pt.p.sin_cos();
                 let e = self.eval(&br, pt.a, pt.p, sp, cp);
                 pt.da = -e.fp / e.fa;
+                // The new branch is valid on one side of the event only: a lifted axle needs
+                // g_i >= 0, a landed one g_i <= 0. If that side lies behind, th_s3 folds back.
+                let (_, dg) = self.g(&br, i, &pt);
+                let new_dir = if set[i] { dg.signum() } else { -dg.signum() };
+                if dg != 0.0 && new_dir != dir {
+                    dir = new_dir;
+                    tr.reversals += 1;
+                }
             }
             if pt.a > tr.best.a {
                 tr.best = pt;
@@ -1254,9 +1283,13 @@ impl Model {
                 tr.end = PathEnd::SolveFailed;
                 return tr;
             }
-            if pt.p >= p_end {
+            if dir > 0.0 && pt.p >= p_end {
                 tr.reached = stop_at.is_some();
                 tr.end = PathEnd::RollLimit;
+                return tr;
+            }
+            if dir < 0.0 && pt.p <= 0.0 {
+                tr.end = PathEnd::RollReturned;
                 return tr;
             }
         }
@@ -1265,6 +1298,7 @@ impl Model {
 
 struct Trace {
     events: Vec<LiftEvent>,
+    reversals: usize,
     best: Pt,
     best_set: [bool; 3],
     last: Pt,

@@ -500,3 +500,25 @@ fn smooth_peak_between_lift_offs_is_located() {
     assert!(best <= t.a_y + 1e-13 && best > t.a_y - 1e-4, "{best} vs {}", t.a_y);
     assert!(s.residual(&t.at).unwrap().relative() < 1e-9);
 }
+
+#[test]
+fn fold_in_trailer_roll_and_landing() {
+    // A very soft tractor frame and trailer tyres: past the lift-off of axle 1 the equilibrium exists
+    // only at smaller trailer roll (a fold in th_s3). The path turns back, a_y falls and axle 2 lands
+    // again; the threshold is the peak at the fold. No chattering between the two branches.
+    let v = SemitrailerParams { k_t3: 300e3, k_tr: 20e3, k_t1: 800e3, k_f1: 100e3, ..SemitrailerParams::default() };
+    let s = sc(v, TankPreset::T3, 0.2, Method::Ordinary);
+    let t = s.threshold().unwrap();
+    assert_eq!(t.trailer_roll_reversals, 1);
+    let kinds: Vec<(usize, bool)> = t.lift_sequence.iter().map(|e| (e.axle, e.lift)).collect();
+    assert_eq!(kinds, vec![(2, true), (1, true), (2, false)]);
+    assert!(t.peaked && t.a_y_both_lifted.is_none());
+    assert_eq!(t.a_y, t.lift_sequence[1].a_y);
+    assert!(t.lift_sequence[2].th_s3 < t.lift_sequence[1].th_s3);
+    assert!(t.lift_sequence[2].a_y < t.a_y);
+    assert!(s.residual(&t.at).unwrap().relative() < 1e-9);
+    // Up to the fold the path is an ordinary function of th_s3; beyond it there is no equilibrium.
+    let fold = t.lift_sequence[1].th_s3;
+    let eq = s.equilibrium_at(0.999 * fold).unwrap().unwrap();
+    assert!(s.residual(&eq).unwrap().relative() < 1e-9 && eq.a_y < t.a_y);
+}

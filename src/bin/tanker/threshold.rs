@@ -80,6 +80,7 @@ fn end_name(e: PathEnd) -> &'static str {
         PathEnd::BothLifted => "both_lifted",
         PathEnd::RollLimit => "roll_limit",
         PathEnd::AccelerationVanished => "acceleration_vanished",
+        PathEnd::RollReturned => "roll_returned",
         PathEnd::SolveFailed => "solve_failed",
     }
 }
@@ -164,6 +165,7 @@ fn print_json(table: &ThresholdTable, tanks: &[TankPreset], methods: &[Method], 
                                 "peaked": r.peaked,
                                 "end": end_name(r.end),
                                 "a_y_both_lifted": r.a_y_both_lifted,
+                                "trailer_roll_reversals": r.trailer_roll_reversals,
                                 "roll": r.at.roll,
                                 "warnings": r.warnings.messages(),
                             })

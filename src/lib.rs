@@ -16,6 +16,7 @@ pub mod integrate;
 pub mod maneuver;
 pub mod params;
 pub mod pendulum;
+pub mod studies;
 pub mod vehicle;
 
 pub use params::{LiquidModel, Mode, ModelConfig, ParamError, PendulumSource, SolverSettings, TruckParams};

@@ -3,6 +3,7 @@
 use clap::{Parser, Subcommand};
 
 mod pendulum;
+mod report;
 mod simulate;
 mod threshold;
 
@@ -21,6 +22,8 @@ enum Command {
     Pendulum(pendulum::PendulumArgs),
     /// Quasi-static rollover thresholds of the tractor tank-semitrailer [g].
     Threshold(threshold::ThresholdArgs),
+    /// The paper's studies as SVG plots and one HTML page comparing them with the paper's claims.
+    Report(report::ReportArgs),
 }
 
 fn main() {
@@ -29,6 +32,7 @@ fn main() {
         Command::Simulate(a) => simulate::run(a),
         Command::Threshold(a) => threshold::run(a),
         Command::Pendulum(a) => pendulum::run(a),
+        Command::Report(a) => report::run(a),
     };
     if let Err(msg) = result {
         eprintln!("tanker: {msg}");

@@ -1,0 +1,436 @@
+//! The report page (`index.html`): every plot with a short text, the tables behind them, the
+//! "paper says / we get" table of MODEL.md section 7 and the errata of section 6. The page is
+//! well-formed XML (XHTML syntax), so tests can parse it. Every number comes from the [`Report`].
+
+use std::fmt::Write;
+
+use tanker_slosh::quasi_static::Method;
+use tanker_slosh::studies::{Report, FIGURE_TANKS, SETTLE_BAND, STEADY_WINDOW};
+use tanker_slosh::{PendulumSource, TankPreset};
+
+use super::figures::FILES;
+
+/// MODEL.md section 6 ("Errata: where this reading departs from the printed paper"), verbatim, so
+/// the page stands alone.
+pub const ERRATA: [&str; 8] = [
+    "(44) D2 has a sign error; D1..D5 are the derivatives of the ball's lateral position (section 5 form).",
+    "(26), (44) use the pivot distance b; in the vehicle the ball's path centre is h_s + b above the roll axis.",
+    "(45) \"m_p g a_pend cos theta\" is dimensionally wrong; the gravity term follows from the section 5 form.",
+    "(45) omits m_s h_s^2 and m_f H1^2 unless I_x is about the roll axis; here I_x is about the sprung CG.",
+    "(37) last line is the height above the bottom, not b_f. (32) lost a sign and a square.",
+    "(8) is exact only for circles (section 2).",
+    "The paper's dynamic roll angles (0.05 ordinary, 0.25 / 0.10 / 0.15 rad for T1 / T3 / T5 at 80% fill) are not \
+     reproducible from its own equations with any consistent parameter set; the physically consistent model gives \
+     tank/rigid roll ratios of about 1.1-2.6 with the free-surface effect growing with a/b. Reproduce the paper's \
+     procedures, report our numbers, and state the difference.",
+    "(10) as printed multiplies W_si z_ri by (a_y + th_ui) and uses W_s3 z_r3 with W_s3 already holding W_L - W_5 \
+     (double counting the liquid and the kingpin load); section 3 writes the consistent form. Table 2's fifth-wheel \
+     distances disagree with each other; one height h_5 replaces them.",
+];
+
+/// Escapes text for HTML/XML.
+pub fn esc(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+/// Number formats used on the page (the tests format the CLI's JSON the same way).
+pub fn f3(v: f64) -> String {
+    format!("{v:.3}")
+}
+pub fn f4(v: f64) -> String {
+    format!("{v:.4}")
+}
+
+const STYLE: &str = "body{font-family:sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;line-height:1.45;color:#222}\
+table{border-collapse:collapse;margin:0.8em 0;font-size:0.9em}td,th{border:1px solid #bbb;padding:3px 7px;text-align:right;vertical-align:top}\
+th{background:#f0f0f0}td.t{text-align:left}img{max-width:100%;border:1px solid #ddd;margin:0.5em 0}\
+.reproduced{background:#e3f4e3}.partly{background:#fff4d6}.not_reproduced{background:#fbe3e3}code{background:#f4f4f4}";
+
+/// Renders the page.
+pub fn render(r: &Report, elapsed_s: f64) -> String {
+    let mut h = String::new();
+    let w = &mut h;
+    let _ = writeln!(w, "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>");
+    let _ = writeln!(w, "<title>tanker-slosh report: the paper's studies</title>\n<style>{STYLE}</style>\n</head>\n<body>");
+    let _ = writeln!(
+        w,
+        "<h1>tanker-slosh: the studies of Zheng et al. (2017), reproduced</h1>\n<p>Written by <code>tanker report</code> \
+         (tanker-slosh {}) in {:.1} s. Every number on this page and in every plot was computed in that run from the \
+         model core; the same numbers are in <a href=\"report.json\">report.json</a>. The model is MODEL.md's reading of \
+         the paper, which departs from the printed paper where that is inconsistent: see the <a href=\"#errata\">errata</a> \
+         below. Fills: the paper's fill percentage is the fill-<em>height</em> fraction D; the rollover table (study 1) \
+         uses <em>volume</em> fractions like <code>tanker threshold</code>, with the height fraction in brackets where \
+         it matters.</p>",
+        env!("CARGO_PKG_VERSION"),
+        elapsed_s
+    );
+    let _ = writeln!(w, "<p>Contents: <a href=\"#claims\">paper says / we get</a>");
+    for (i, f) in FILES.iter().enumerate() {
+        let _ = write!(w, " &#183; <a href=\"#{}\">{}</a>", anchor(f), esc(f));
+        let _ = i;
+    }
+    let _ = writeln!(w, " &#183; <a href=\"#errata\">errata</a></p>");
+
+    claims(w, r);
+    study1(w, r);
+    study2(w, r);
+    study3(w, r);
+    study4(w, r);
+    study5(w, r);
+    study6(w, r);
+    study7(w, r);
+    study8(w, r);
+    errata(w);
+    let _ = writeln!(w, "</body>\n</html>");
+    h
+}
+
+fn anchor(file: &str) -> String {
+    format!("fig-{}", file.trim_end_matches(".svg"))
+}
+
+fn img(w: &mut String, file: &str, alt: &str) {
+    let _ = writeln!(
+        w,
+        "<p id=\"{}\"><a href=\"{file}\"><img src=\"{file}\" alt=\"{}\"/></a></p>",
+        anchor(file),
+        esc(alt)
+    );
+}
+
+fn claims(w: &mut String, r: &Report) {
+    let _ = writeln!(
+        w,
+        "<h2 id=\"claims\">Paper says / we get</h2>\n<p>The paper's qualitative claims (MODEL.md section 7), checked \
+         against this run. A verdict is computed from the numbers in the row; \"partly\" means some of the statement \
+         holds in our consistent model and some does not.</p>\n<table id=\"claims-table\">\n<tr><th>claim</th><th>figures</th>\
+         <th>paper says</th><th>we get</th><th>verdict</th></tr>"
+    );
+    for c in &r.claims {
+        let v = serde_json::to_value(c.verdict).ok().and_then(|v| v.as_str().map(String::from)).unwrap_or_default();
+        let _ = writeln!(
+            w,
+            "<tr id=\"claim-{id}\" class=\"{v}\"><td class=\"t\">({id})</td><td class=\"t\">{}</td><td class=\"t\">{}</td>\
+             <td class=\"t\">{}</td><td class=\"t\">{}</td></tr>",
+            esc(c.figures),
+            esc(c.paper),
+            esc(&c.we_get),
+            c.verdict.text(),
+            id = c.id
+        );
+    }
+    let _ = writeln!(w, "</table>");
+}
+
+fn study1(w: &mut String, r: &Report) {
+    let th = &r.thresholds;
+    let _ = writeln!(w, "<h2>1. Rollover threshold vs fill (Figs 6 and 9)</h2>");
+    img(w, FILES[0], "rollover threshold vs fill for T1-T5, three methods");
+    let _ = writeln!(
+        w,
+        "<p>Quasi-static roll-plane model of the tractor tank-semitrailer (MODEL.md section 3, Newton solve traced with \
+         the trailer roll as path parameter): threshold = largest a_y up to the point where axles 2 and 3 have both \
+         lifted. <em>ordinary</em>: the same liquid mass rigid at its static centroid; <em>quasi-static</em>: centroid of \
+         the tilted free surface; <em>improved</em>: amplified by C_H, C_V, F_H, F_V (eqs 16-22). Same numbers as \
+         <code>tanker threshold --json</code>. With the paper's soft trailer stiffnesses the trailer rolls a lot at the \
+         threshold: {} of {} table entries have a roll angle above 0.2 rad there (small-angle terms no longer hold); \
+         the improved method's lateral-shift cap (a/b) b_cg is active in {} entries.</p>",
+        th.large_roll_entries, th.entries, th.capped_entries
+    );
+    let _ = write!(w, "<table id=\"thresholds\">\n<tr><th>method</th><th>tank</th>");
+    for (k, f) in th.fills.iter().enumerate() {
+        let _ = write!(w, "<th>{f:.1} ({:.2})</th>", th.height_fills[k]);
+    }
+    let _ = writeln!(w, "</tr>");
+    for m in Method::ALL {
+        for t in TankPreset::ALL {
+            let _ = write!(w, "<tr><td class=\"t\">{}</td><td class=\"t\">{}</td>", m.name(), t.name());
+            for (k, v) in th.get(m, t).iter().enumerate() {
+                let _ = write!(w, "<td id=\"thr-{}-{}-{k}\">{}</td>", m.name(), t.name(), f3(*v));
+            }
+            let _ = writeln!(w, "</tr>");
+        }
+    }
+    let _ = writeln!(w, "</table>\n<p>Columns: volume fill (height fill); thresholds in g.</p>");
+}
+
+fn study2(w: &mut String, r: &Report) {
+    let a = &r.amplification;
+    let _ = writeln!(w, "<h2>2. Amplification coefficients (Fig 8)</h2>");
+    img(w, FILES[1], "amplification coefficients vs fill for T1 and T5");
+    let below: Vec<String> = a
+        .minima
+        .iter()
+        .filter(|m| m.2 < 1.0)
+        .map(|(t, c, v, d, ay)| format!("{t} {c} {v:.3} (D {d:.2}, a_y {ay:.2} g)"))
+        .collect();
+    let _ = writeln!(
+        w,
+        "<p>The poly22 fits of MODEL.md section 3 (reconstructed digits), evaluated with fill and a_y clamped to the \
+         fitted box D 0.4-0.8, a_y 0.1-0.4 g, and tapered linearly to 1 from D 0.8 to 1 (a full tank cannot slosh); the \
+         grey line is 1. <strong>Note:</strong> several C_V and F_V values come out below 1 as printed, which a \
+         max/estimate ratio should not; we keep them as printed. Smallest value inside the fitted box, where below 1: \
+         {}.</p>",
+        esc(&below.join("; "))
+    );
+    let _ = writeln!(w, "<table id=\"amplification-minima\">\n<tr><th>tank</th><th>coefficient</th><th>min in box</th><th>at D</th><th>at a_y [g]</th></tr>");
+    for (t, c, v, d, ay) in &a.minima {
+        let _ = writeln!(
+            w,
+            "<tr><td class=\"t\">{t}</td><td class=\"t\">{c}</td><td id=\"amp-min-{t}-{c}\">{}</td><td>{d:.2}</td><td>{ay:.2}</td></tr>",
+            f3(*v)
+        );
+    }
+    let _ = writeln!(w, "</table>");
+}
+
+/// Index of the pendulum-sweep point at height fill 0.6 (the table's fill).
+fn table_point(r: &Report) -> usize {
+    let pts = &r.pendulum.curve(TankPreset::T1, PendulumSource::Paper).points;
+    (0..pts.len()).min_by(|&i, &j| (pts[i].height_fill - 0.6).abs().total_cmp(&(pts[j].height_fill - 0.6).abs())).unwrap_or(0)
+}
+
+fn study3(w: &mut String, r: &Report) {
+    let _ = writeln!(w, "<h2>3. Trammel-pendulum parameters (Figs 23-24)</h2>");
+    img(w, FILES[2], "b_p/b and m_p/m vs fill for T1-T5, paper and modal");
+    let k = table_point(r);
+    let d = r.pendulum.curve(TankPreset::T1, PendulumSource::Paper).points[k].height_fill;
+    let _ = writeln!(
+        w,
+        "<p>b_p/b and m_p/m of the equivalent trammel pendulum: <em>paper</em> = eq (39) with the repaired digits \
+         (fitted on D 0.4-0.9, a/b 1-2; extrapolated outside), <em>modal</em> = first antisymmetric mode of 2-D linear \
+         potential sloshing (finite elements), m_p = its participating mass. Tank length 5.3 m, water. The table gives \
+         the values at fill height {d:.2}; <code>tanker pendulum --tank T --fill V --source S --json</code> with the \
+         volume fill V of the row prints the same numbers.</p>"
+    );
+    let _ = writeln!(
+        w,
+        "<table id=\"pendulum\">\n<tr><th>tank</th><th>source</th><th>volume fill</th><th>b_p/b</th><th>m_p/m</th>\
+         <th>b_p [m]</th><th>a_p [m]</th><th>m_p [kg]</th><th>h_f [m]</th><th>f [Hz]</th></tr>"
+    );
+    for t in TankPreset::ALL {
+        for s in PendulumSource::ALL {
+            let p = &r.pendulum.curve(t, s).points[k];
+            let id = format!("pend-{}-{}", s.name(), t.name());
+            let _ = writeln!(
+                w,
+                "<tr id=\"{id}\" data-volume-fill=\"{}\"><td class=\"t\">{}</td><td class=\"t\">{}</td><td>{}</td>\
+                 <td id=\"{id}-bp_b\">{}</td><td id=\"{id}-mp_m\">{}</td><td id=\"{id}-b_p\">{}</td><td id=\"{id}-a_p\">{}</td>\
+                 <td id=\"{id}-m_p\">{:.1}</td><td id=\"{id}-h_f\">{}</td><td id=\"{id}-f\">{}</td></tr>",
+                p.volume_fill,
+                t.name(),
+                s.name(),
+                f4(p.volume_fill),
+                f4(p.bp_b),
+                f4(p.mp_m),
+                f4(p.b_p),
+                f4(p.a_p),
+                p.pendulum_mass,
+                f4(p.h_f),
+                f4(p.frequency_hz)
+            );
+        }
+    }
+    let _ = writeln!(w, "</table>");
+    let dev = |f: fn(&tanker_slosh::studies::PendulumPoint) -> f64| {
+        let mut m = 0.0f64;
+        for t in TankPreset::ALL {
+            let (a, b) = (&r.pendulum.curve(t, PendulumSource::Paper).points, &r.pendulum.curve(t, PendulumSource::Modal).points);
+            for (x, y) in a.iter().zip(b) {
+                if (0.4..=0.9 + 1e-9).contains(&x.height_fill) {
+                    m = m.max((f(x) - f(y)).abs());
+                }
+            }
+        }
+        m
+    };
+    let _ = writeln!(
+        w,
+        "<p>Inside the fitted box (D 0.4-0.9) the paper's fit and the FE modes differ by at most {:.3} in b_p/b and \
+         {:.3} in m_p/m.</p>",
+        dev(|p| p.bp_b),
+        dev(|p| p.mp_m)
+    );
+}
+
+fn study4(w: &mut String, r: &Report) {
+    let _ = writeln!(w, "<h2>4. Slosh natural frequency (Fig 21)</h2>");
+    img(w, FILES[3], "slosh natural frequency vs fill for T1-T5");
+    let mut parts = Vec::new();
+    for t in TankPreset::ALL {
+        let pts = &r.pendulum.curve(t, PendulumSource::Modal).points;
+        let (lo, hi) = (pts.first().map(|p| p.frequency_hz).unwrap_or(f64::NAN), pts.last().map(|p| p.frequency_hz).unwrap_or(f64::NAN));
+        parts.push(format!("{} {lo:.3}-{hi:.3} Hz", t.name()));
+    }
+    let _ = writeln!(
+        w,
+        "<p>Linear natural frequency omega / 2 pi with omega^2 = g b_p / a_p^2 (eq 30). It rises with fill and falls \
+         with a/b (the wider free surface). Modal, fill height {:.2} to {:.2}: {}.</p>",
+        r.pendulum.curve(TankPreset::T1, PendulumSource::Modal).points.first().map(|p| p.height_fill).unwrap_or(f64::NAN),
+        r.pendulum.curve(TankPreset::T1, PendulumSource::Modal).points.last().map(|p| p.height_fill).unwrap_or(f64::NAN),
+        esc(&parts.join(", "))
+    );
+}
+
+fn study5(w: &mut String, r: &Report) {
+    let f = &r.free_pendulum;
+    let _ = writeln!(w, "<h2>5. Free trammel pendulum (Figs 18-20)</h2>");
+    img(w, FILES[4], "free pendulum angle vs time for three release angles");
+    let _ = writeln!(
+        w,
+        "<p>Tank mode, {} at fill height {:.1}, a_y = 0, no damping, released from rest (eq 24). Period / linear \
+         period: {} (it {} with the release angle on this elliptic path, a_p / b_p = a / b). The \
+         energy of eq (24) is conserved to the integrator tolerance (table).</p>",
+        f.tank,
+        f.height_fill,
+        f.runs.iter().map(|r| format!("{:.3} at {:.0} deg", r.period / r.linear_period, r.release_deg)).collect::<Vec<_>>().join(", "),
+        f.runs
+            .windows(2)
+            .map(|p| if p[1].period > p[0].period { "grows" } else { "falls" })
+            .collect::<Vec<_>>()
+            .join(", then ")
+    );
+    let _ = writeln!(w, "<table id=\"free-pendulum\">\n<tr><th>release [deg]</th><th>period [s]</th><th>linear period [s]</th><th>ratio</th><th>max energy error</th></tr>");
+    for run in &f.runs {
+        let _ = writeln!(
+            w,
+            "<tr><td>{:.0}</td><td id=\"free-{:.0}-period\">{}</td><td>{}</td><td>{}</td><td>{:.1e}</td></tr>",
+            run.release_deg,
+            run.release_deg,
+            f4(run.period),
+            f4(run.linear_period),
+            f3(run.period / run.linear_period),
+            run.energy_drift
+        );
+    }
+    let _ = writeln!(w, "</table>");
+}
+
+fn study6(w: &mut String, r: &Report) {
+    let f = &r.forced_slosh;
+    let _ = writeln!(w, "<h2>6. Forced slosh (Figs 25-27, eq 40)</h2>");
+    img(w, FILES[5], "lateral and vertical slosh force and torque vs time");
+    let _ = writeln!(
+        w,
+        "<p>{} at fill height {:.1}, tank not rolling, a_y = 0.2 g sin(0.4 t), {:.0} s from rest. The forcing (0.064 \
+         Hz) is far below the slosh frequency ({:.3} Hz), so the liquid follows quasi-statically with the free \
+         oscillation started at t = 0 superposed (no damping). F_Z is shown as F_Z + m g (m g = {:.0} N). Peaks:</p>",
+        f.tank,
+        f.height_fill,
+        f.sloshing.duration,
+        f.slosh_frequency_hz,
+        f.weight
+    );
+    let _ = writeln!(
+        w,
+        "<table id=\"forced\">\n<tr><th></th><th>sloshing</th><th>rigid liquid</th><th>ratio</th></tr>\n\
+         <tr><td class=\"t\">peak |F_Y| [N]</td><td>{:.0}</td><td>{:.0}</td><td>{:.3}</td></tr>\n\
+         <tr><td class=\"t\">peak |F_Z + m g| [N]</td><td>{:.0}</td><td>{:.0}</td><td></td></tr>\n\
+         <tr><td class=\"t\">peak |M| about the lowest point [N m]</td><td>{:.0}</td><td>{:.0}</td><td>{:.3}</td></tr>\n</table>",
+        f.peak_lateral[0],
+        f.peak_lateral[1],
+        f.peak_lateral[0] / f.peak_lateral[1],
+        f.peak_vertical[0],
+        f.peak_vertical[1],
+        f.peak_moment[0],
+        f.peak_moment[1],
+        f.peak_moment[0] / f.peak_moment[1]
+    );
+}
+
+fn study7(w: &mut String, r: &Report) {
+    let v = &r.vehicle;
+    let _ = writeln!(w, "<h2>7. Circular test and serpentine (Figs 31-32)</h2>");
+    img(w, FILES[6], "circular test: slip angle, yaw rate, roll rate, roll angle, pendulum angle and rate");
+    img(w, FILES[7], "serpentine: slip angle, yaw rate, roll rate, roll angle, pendulum angle and rate");
+    let _ = writeln!(
+        w,
+        "<p>Single-unit tank truck (Table 3), {:.0} m/s, steer input {} rad with steering ratio {:.0} (road-wheel angle \
+         {:.4} rad), fill height {:.1}, water, no slosh damping, paper pendulum source. The ordinary truck carries the \
+         same liquid rigidly at its static centroid in the T3 tank. Steady values are means over the last {:.0} s; \
+         settling = last time |phi - phi_ss| exceeds {:.0}% of phi_ss. Our roll angles are several times smaller than \
+         the paper's (errata 7).</p>",
+        v.speed,
+        v.steer,
+        v.steering_ratio,
+        v.steer / v.steering_ratio,
+        v.height_fill,
+        STEADY_WINDOW,
+        100.0 * SETTLE_BAND
+    );
+    let _ = writeln!(
+        w,
+        "<table id=\"vehicle\">\n<tr><th>vehicle</th><th>steady roll [rad]</th><th>circle max roll [rad]</th><th>overshoot</th>\
+         <th>settling [s]</th><th>steady yaw rate [rad/s]</th><th>steady slip [rad]</th><th>circle peak |LTR|</th>\
+         <th>serpentine peak roll [rad]</th><th>serpentine peak |LTR|</th></tr>"
+    );
+    let mut labels = vec!["ordinary"];
+    labels.extend(FIGURE_TANKS.iter().map(|t| t.name()));
+    for l in labels {
+        let run = v.run(l);
+        let (c, s) = (&run.circle, &run.serpentine);
+        let _ = writeln!(
+            w,
+            "<tr><td class=\"t\">{l}</td><td id=\"veh-{l}-steady\">{}</td><td>{}</td><td>{:.0}%</td><td>{:.1}</td><td>{:.5}</td>\
+             <td>{:.5}</td><td>{}</td><td id=\"veh-{l}-serp\">{}</td><td>{}</td></tr>",
+            f4(c.steady_roll),
+            f4(c.max_roll),
+            100.0 * (c.max_roll - c.steady_roll) / c.steady_roll,
+            c.settling_time,
+            c.steady_yaw_rate,
+            c.steady_sideslip,
+            f3(c.peak_ltr),
+            f4(s.peak_roll),
+            f3(s.peak_ltr)
+        );
+    }
+    let _ = writeln!(w, "</table>");
+}
+
+fn study8(w: &mut String, r: &Report) {
+    let d = &r.decline;
+    let _ = writeln!(w, "<h2>8. Rate of decline (Fig 33, eq 47)</h2>");
+    img(w, FILES[8], "rate of decline vs fill for T1-T5");
+    let _ = writeln!(
+        w,
+        "<p>(phi_o - phi_t) / phi_o with phi_o the roll of the ordinary truck (same tank, liquid rigid) and phi_t that \
+         of the tank truck, same maneuvers as study 7 at every fill height 0.2-0.9. <strong>Sign:</strong> negative \
+         means the tank truck rolls more than the ordinary one. The closed-form linear steady state agrees with the \
+         simulated steady circle to {:.1e} in the rate.</p>",
+        d.tanks
+            .iter()
+            .flat_map(|(_, p)| p.iter())
+            .map(|p| ((p.linear_ordinary - p.linear_tank) / p.linear_ordinary - p.circle_rate).abs())
+            .fold(0.0f64, f64::max)
+    );
+    let fills: Vec<f64> = d.points(TankPreset::T1).iter().map(|p| p.height_fill).collect();
+    let _ = write!(w, "<table id=\"decline\">\n<tr><th>tank</th><th>from</th>");
+    for f in &fills {
+        let _ = write!(w, "<th>{f:.1}</th>");
+    }
+    let _ = writeln!(w, "</tr>");
+    for t in TankPreset::ALL {
+        for (name, circle) in [("circle", true), ("serpentine", false)] {
+            let _ = write!(w, "<tr><td class=\"t\">{}</td><td class=\"t\">{name}</td>", t.name());
+            for (k, p) in d.points(t).iter().enumerate() {
+                let v = if circle { p.circle_rate } else { p.serpentine_rate };
+                let _ = write!(w, "<td id=\"dec-{name}-{}-{k}\">{}</td>", t.name(), f3(v));
+            }
+            let _ = writeln!(w, "</tr>");
+        }
+    }
+    let _ = writeln!(w, "</table>");
+}
+
+fn errata(w: &mut String) {
+    let _ = writeln!(
+        w,
+        "<h2 id=\"errata\">Errata: where the model departs from the printed paper</h2>\n<p>From MODEL.md section 6 (the \
+         paper's text copy also lost every digit 8, most minus signs and several table cells; MODEL.md is the \
+         authoritative reading). Equation numbers are the paper's.</p>\n<ol>"
+    );
+    for e in ERRATA {
+        let _ = writeln!(w, "<li>{}</li>", esc(e));
+    }
+    let _ = writeln!(w, "</ol>");
+}

@@ -1,0 +1,253 @@
+//! `tanker report` (issue 7): every file is written, the page links every plot, the SVGs are XML with
+//! data paths, and the numbers on the page equal what the other CLI commands print for the same
+//! study.
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::OnceLock;
+
+use serde_json::Value;
+
+const FIGURES: [&str; 9] = [
+    "1_thresholds.svg",
+    "2_amplification.svg",
+    "3_pendulum_parameters.svg",
+    "4_slosh_frequency.svg",
+    "5_free_pendulum.svg",
+    "6_forced_slosh.svg",
+    "7_circle.svg",
+    "7_serpentine.svg",
+    "8_rate_of_decline.svg",
+];
+
+struct Run {
+    dir: PathBuf,
+    stdout_json: Value,
+    seconds: f64,
+}
+
+fn tanker(args: &[&str]) -> String {
+    let out = Command::new(env!("CARGO_BIN_EXE_tanker")).args(args).output().expect("run tanker");
+    assert!(out.status.success(), "tanker {args:?} failed: {}", String::from_utf8_lossy(&out.stderr));
+    String::from_utf8(out.stdout).expect("utf-8")
+}
+
+/// One report run shared by every test of this file.
+fn run() -> &'static Run {
+    static RUN: OnceLock<Run> = OnceLock::new();
+    RUN.get_or_init(|| {
+        let dir = std::env::temp_dir().join(format!("tanker-report-test-{}-{}", std::process::id(), nanos()));
+        let t = std::time::Instant::now();
+        let out = Command::new(env!("CARGO_BIN_EXE_tanker"))
+            .args(["report", "--json", "--out"])
+            .arg(&dir)
+            .output()
+            .expect("run tanker report");
+        let seconds = t.elapsed().as_secs_f64();
+        assert!(out.status.success(), "tanker report failed: {}", String::from_utf8_lossy(&out.stderr));
+        // stderr is not a terminal here: no progress bar output.
+        assert!(out.stderr.is_empty(), "unexpected stderr: {}", String::from_utf8_lossy(&out.stderr));
+        let stdout_json = serde_json::from_slice(&out.stdout).expect("--json prints JSON");
+        Run { dir, stdout_json, seconds }
+    })
+}
+
+fn nanos() -> u128 {
+    std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map(|d| d.as_nanos()).unwrap_or(0)
+}
+
+fn read(p: &Path) -> String {
+    std::fs::read_to_string(p).unwrap_or_else(|e| panic!("cannot read {}: {e}", p.display()))
+}
+
+/// Text of every element with an id on the page.
+fn page_ids() -> &'static HashMap<String, String> {
+    static IDS: OnceLock<HashMap<String, String>> = OnceLock::new();
+    IDS.get_or_init(|| {
+        let html = read(&run().dir.join("index.html"));
+        let doc = roxmltree::Document::parse_with_options(
+            &html,
+            roxmltree::ParsingOptions { allow_dtd: true, ..Default::default() },
+        )
+        .expect("index.html is well-formed XHTML");
+        let mut ids = HashMap::new();
+        for n in doc.descendants().filter(|n| n.is_element()) {
+            if let Some(id) = n.attribute("id") {
+                let text: String = n.descendants().filter(|d| d.is_text()).filter_map(|d| d.text()).collect();
+                assert!(ids.insert(id.to_string(), text).is_none(), "duplicate id {id}");
+            }
+        }
+        ids
+    })
+}
+
+fn page(id: &str) -> &'static str {
+    page_ids().get(id).unwrap_or_else(|| panic!("no element #{id} on the page"))
+}
+
+fn report_json() -> Value {
+    serde_json::from_str(&read(&run().dir.join("report.json"))).expect("report.json is JSON")
+}
+
+#[test]
+fn writes_every_file_and_runs_fast() {
+    let r = run();
+    for f in FIGURES.iter().chain(&["index.html", "report.json"]) {
+        let p = r.dir.join(f);
+        assert!(p.is_file() && std::fs::metadata(&p).unwrap().len() > 1000, "{f} missing or empty");
+    }
+    // The issue's budget is 60 s on 2 cores in release; a debug test build is slower, so only
+    // guard against a gross regression here (the release timing is measured by scripts/run.sh).
+    assert!(r.seconds < 600.0, "report took {} s", r.seconds);
+}
+
+#[test]
+fn stdout_json_is_report_json() {
+    let a = report_json();
+    let b = &run().stdout_json;
+    assert_eq!(&a, b);
+    for key in ["thresholds", "amplification", "pendulum", "free_pendulum", "forced_slosh", "vehicle", "decline", "claims", "meta"] {
+        assert!(a.get(key).is_some(), "report.json lacks {key}");
+    }
+}
+
+#[test]
+fn page_links_every_plot_and_the_errata() {
+    let html = read(&run().dir.join("index.html"));
+    for f in FIGURES {
+        assert!(html.contains(&format!("<img src=\"{f}\"")), "page does not embed {f}");
+    }
+    assert!(html.contains("href=\"#errata\""));
+    assert!(page("errata").contains("Errata"));
+    // The errata list (8 items of MODEL.md section 6) is on the page itself.
+    assert_eq!(html.matches("<li>").count(), 8);
+    assert!(html.contains("below 1 as printed"));
+}
+
+#[test]
+fn every_svg_is_xml_with_data_paths() {
+    for f in FIGURES {
+        let text = read(&run().dir.join(f));
+        let doc = roxmltree::Document::parse(&text).unwrap_or_else(|e| panic!("{f} is not XML: {e}"));
+        assert_eq!(doc.root_element().tag_name().name(), "svg", "{f}");
+        let long_lines = doc
+            .descendants()
+            .filter(|n| n.tag_name().name() == "polyline")
+            .filter(|n| n.attribute("points").map(|p| p.split_whitespace().count()).unwrap_or(0) >= 8)
+            .count();
+        assert!(long_lines >= 2, "{f}: only {long_lines} data polylines with >= 8 points");
+        let texts = doc.descendants().filter(|n| n.tag_name().name() == "text").count();
+        assert!(texts >= 10, "{f}: {texts} text elements (axis labels missing?)");
+    }
+}
+
+#[test]
+fn threshold_table_equals_tanker_threshold_json() {
+    let cli: Value = serde_json::from_str(&tanker(&["threshold", "--json"])).unwrap();
+    let fills = cli["fills"].as_array().unwrap();
+    assert_eq!(fills.len(), 11);
+    let mut checked = 0;
+    for method in ["ordinary", "quasi-static", "improved"] {
+        for tank in ["T1", "T2", "T3", "T4", "T5"] {
+            let vals = cli["methods"][method][tank].as_array().unwrap();
+            for (k, v) in vals.iter().enumerate() {
+                let v = v.as_f64().unwrap();
+                assert_eq!(page(&format!("thr-{method}-{tank}-{k}")), format!("{v:.3}"), "{method} {tank} fill {k}");
+                checked += 1;
+            }
+        }
+    }
+    assert_eq!(checked, 165);
+    // And report.json holds the CLI's numbers exactly.
+    let rep = report_json();
+    let m = rep["thresholds"]["methods"].as_array().unwrap();
+    for entry in m {
+        let name = entry[0].as_str().unwrap();
+        for t in entry[1].as_array().unwrap() {
+            assert_eq!(&t[1], &cli["methods"][name][t[0].as_str().unwrap()], "{name}");
+        }
+    }
+}
+
+#[test]
+fn pendulum_table_equals_tanker_pendulum_json() {
+    let html = read(&run().dir.join("index.html"));
+    for tank in ["T1", "T2", "T3", "T4", "T5"] {
+        for source in ["paper", "modal"] {
+            let id = format!("pend-{source}-{tank}");
+            // The row carries the exact volume fill it was computed at.
+            let key = format!("<tr id=\"{id}\" data-volume-fill=\"");
+            let start = html.find(&key).unwrap_or_else(|| panic!("no row {id}")) + key.len();
+            let fill = &html[start..start + html[start..].find('"').unwrap()];
+            let cli: Value =
+                serde_json::from_str(&tanker(&["pendulum", "--tank", tank, "--fill", fill, "--source", source, "--json"]))
+                    .unwrap();
+            let f = |k: &str| cli[k].as_f64().unwrap();
+            assert_eq!(page(&format!("{id}-bp_b")), format!("{:.4}", f("b_p") / f("b")), "{id} b_p/b");
+            assert_eq!(page(&format!("{id}-mp_m")), format!("{:.4}", f("pendulum_mass") / f("mass")), "{id} m_p/m");
+            assert_eq!(page(&format!("{id}-b_p")), format!("{:.4}", f("b_p")), "{id} b_p");
+            assert_eq!(page(&format!("{id}-a_p")), format!("{:.4}", f("a_p")), "{id} a_p");
+            assert_eq!(page(&format!("{id}-m_p")), format!("{:.1}", f("pendulum_mass")), "{id} m_p");
+            assert_eq!(page(&format!("{id}-h_f")), format!("{:.4}", f("h_f")), "{id} h_f");
+            assert_eq!(page(&format!("{id}-f")), format!("{:.4}", f("frequency_hz")), "{id} frequency");
+        }
+    }
+}
+
+#[test]
+fn serpentine_peak_roll_equals_tanker_simulate() {
+    let fill = tanker_slosh::tank::volume_fraction(0.8).to_string();
+    for (label, tank, liquid) in [("T3", "T3", "sloshing"), ("T5", "T5", "sloshing"), ("ordinary", "T3", "rigid")] {
+        let csv = tanker(&[
+            "simulate", "--tank", tank, "--fill", &fill, "--liquid", liquid, "--maneuver", "serpentine", "--steer",
+            "0.1", "--steering-ratio", "20", "--speed", "20", "--duration", "60", "--dt", "0.01",
+        ]);
+        let mut lines = csv.lines();
+        let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let col = header.iter().position(|h| *h == "roll_angle").unwrap();
+        let peak = lines.map(|l| l.split(',').nth(col).unwrap().parse::<f64>().unwrap().abs()).fold(0.0, f64::max);
+        assert_eq!(page(&format!("veh-{label}-serp")), format!("{peak:.4}"), "{label}");
+    }
+}
+
+#[test]
+fn claims_table_has_a_to_j_as_in_report_json() {
+    let rep = report_json();
+    let claims = rep["claims"].as_array().unwrap();
+    let ids: Vec<&str> = claims.iter().map(|c| c["id"].as_str().unwrap()).collect();
+    assert_eq!(ids, ["a", "b", "c", "d", "e", "f", "g", "h", "i", "j"]);
+    for c in claims {
+        let row = page(&format!("claim-{}", c["id"].as_str().unwrap()));
+        assert!(row.contains(c["paper"].as_str().unwrap()), "{row}");
+        assert!(row.contains(c["we_get"].as_str().unwrap()), "{row}");
+        let verdict = match c["verdict"].as_str().unwrap() {
+            "reproduced" => "reproduced",
+            "partly" => "partly",
+            "not_reproduced" => "not reproduced",
+            v => panic!("verdict {v}"),
+        };
+        assert!(row.ends_with(verdict), "{row}");
+    }
+}
+
+#[test]
+fn decline_table_equals_report_json() {
+    let rep = report_json();
+    for t in rep["decline"]["tanks"].as_array().unwrap() {
+        let tank = t[0].as_str().unwrap();
+        for (k, p) in t[1].as_array().unwrap().iter().enumerate() {
+            for (name, key) in [("circle", "circle_rate"), ("serpentine", "serpentine_rate")] {
+                let v = p[key].as_f64().unwrap();
+                assert_eq!(page(&format!("dec-{name}-{tank}-{k}")), format!("{v:.3}"), "{tank} {name} {k}");
+                // (phi_o - phi_t) / phi_o recomputed from the printed roll angles.
+                let (o, tk) = if name == "circle" {
+                    (p["circle_ordinary"].as_f64().unwrap(), p["circle_tank"].as_f64().unwrap())
+                } else {
+                    (p["serpentine_ordinary"].as_f64().unwrap(), p["serpentine_tank"].as_f64().unwrap())
+                };
+                assert!(((o - tk) / o - v).abs() < 1e-12);
+            }
+        }
+    }
+}

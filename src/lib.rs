@@ -16,6 +16,7 @@ pub mod maneuver;
 pub mod params;
 pub mod pendulum;
 pub mod vehicle;
+pub mod fmi2;
 
 pub use params::{LiquidModel, Mode, ModelConfig, ParamError, PendulumSource, SolverSettings, TruckParams};
 pub use pendulum::PendulumParams;

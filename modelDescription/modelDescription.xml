@@ -1,0 +1,521 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="TankerSlosh"
+  guid="{b53709fb-1043-f9db-2b3b-bacde79b9470}"
+  description="Rollover physics of a partially filled tank truck: yaw-roll-slosh vehicle with a trammel-pendulum liquid"
+  generationTool="tanker-slosh 0.1.0"
+  variableNamingConvention="structured"
+  numberOfEventIndicators="0">
+  <CoSimulation
+    modelIdentifier="TankerSlosh"
+    needsExecutionTool="false"
+    canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="false"
+    maxOutputDerivativeOrder="0"
+    canRunAsynchronuously="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1"><BaseUnit/></Unit>
+    <Unit name="Hz"><BaseUnit s="-1"/></Unit>
+    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
+    <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
+    <Unit name="N.m.s/rad"><BaseUnit kg="1" m="2" s="-1" rad="-1"/></Unit>
+    <Unit name="N.m/rad"><BaseUnit kg="1" m="2" s="-2" rad="-1"/></Unit>
+    <Unit name="N/rad"><BaseUnit kg="1" m="1" s="-2" rad="-1"/></Unit>
+    <Unit name="kg"><BaseUnit kg="1"/></Unit>
+    <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
+    <Unit name="kg/m3"><BaseUnit kg="1" m="-3"/></Unit>
+    <Unit name="m"><BaseUnit m="1"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
+    <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
+    <Unit name="rad"><BaseUnit rad="1"/></Unit>
+    <Unit name="rad/s"><BaseUnit s="-1" rad="1"/></Unit>
+    <Unit name="s"><BaseUnit s="1"/></Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Mode">
+      <Enumeration>
+        <Item name="vehicle" value="1" description="yaw-roll-slosh truck driven by steer (road-wheel angle = steer / steering_ratio)"/>
+        <Item name="roll_plane" value="2" description="roll and slosh of the sprung body driven by the input a_y; no yaw or sideslip"/>
+        <Item name="tank" value="3" description="slosh in a tank that does not roll, driven by the input a_y"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="PendulumSource">
+      <Enumeration>
+        <Item name="paper" value="1"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Errors: rejected calls and values, integration failures"/>
+    <Category name="logStatusWarning" description="Warnings: extrapolated pendulum fit, wheel lift"/>
+    <Category name="logEvents" description="Events: wheel lift, ignored experiment settings"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="60" stepSize="0.01"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable
+      name="a_y"
+      valueReference="0"
+      description="Lateral acceleration of the tank (modes roll_plane and tank; ignored in mode vehicle)"
+      causality="input"
+      variability="continuous">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable
+      name="steer"
+      valueReference="1"
+      description="Steer input; road-wheel angle = steer / steering_ratio (mode vehicle; ignored otherwise)"
+      causality="input"
+      variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable
+      name="fill"
+      valueReference="2"
+      description="Liquid volume fraction of the tank, 0..1"
+      causality="input"
+      variability="continuous">
+      <Real unit="1" min="0.0" max="1.0" start="0.6"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable
+      name="roll_angle"
+      valueReference="3"
+      description="Sprung-mass roll angle phi"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable
+      name="pendulum_angle"
+      valueReference="4"
+      description="Trammel pendulum angle theta, 0 at rest"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable
+      name="slosh_force"
+      valueReference="5"
+      description="Lateral slosh force of the liquid on the tank F_Y"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable
+      name="slosh_force_vertical"
+      valueReference="6"
+      description="Vertical force of the liquid on the tank F_Z (includes its weight)"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable
+      name="slosh_moment"
+      valueReference="7"
+      description="Liquid roll moment about the tank&apos;s lowest point"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable
+      name="lateral_acceleration"
+      valueReference="8"
+      description="Lateral acceleration: vehicle a_y in mode vehicle, else the input a_y"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable
+      name="yaw_rate"
+      valueReference="9"
+      description="Yaw rate r"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable
+      name="sideslip"
+      valueReference="10"
+      description="Sideslip angle beta"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable
+      name="roll_rate"
+      valueReference="11"
+      description="Roll rate phi&apos;"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable
+      name="pendulum_rate"
+      valueReference="12"
+      description="Pendulum rate theta&apos;"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable
+      name="load_transfer_ratio"
+      valueReference="13"
+      description="Load-transfer ratio LTR"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable
+      name="wheel_lift"
+      valueReference="14"
+      description="Wheel lift: abs(load_transfer_ratio) &gt;= 1"
+      causality="output"
+      variability="discrete"
+      initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable
+      name="slosh_frequency"
+      valueReference="15"
+      description="Linear slosh natural frequency at the current fill (0 without a slosh degree of freedom)"
+      causality="output"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable
+      name="mode"
+      valueReference="16"
+      description="Operating mode: vehicle, roll_plane or tank"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Enumeration declaredType="Mode" start="1"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable
+      name="tank_half_width"
+      valueReference="17"
+      description="Tank horizontal semi-axis a (&gt; 0; default tank T3)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real unit="m" min="0.0" start="1.0704744696916626"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable
+      name="tank_half_height"
+      valueReference="18"
+      description="Tank vertical semi-axis b (&gt; 0; default tank T3)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real unit="m" min="0.0" start="0.7136496464611084"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable
+      name="tank_length"
+      valueReference="19"
+      description="Tank length L (&gt; 0)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real unit="m" min="0.0" start="5.3"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable
+      name="liquid_density"
+      valueReference="20"
+      description="Liquid density rho (&gt; 0)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real unit="kg/m3" min="0.0" start="1000.0"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable
+      name="pendulum_source"
+      valueReference="21"
+      description="Source of the trammel-pendulum parameters"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Enumeration declaredType="PendulumSource" start="1"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable
+      name="slosh_damping_ratio"
+      valueReference="22"
+      description="Slosh damping ratio zeta (&gt;= 0): c_theta = 2 zeta omega m_p a_p^2"
+      causality="parameter"
+      variability="tunable"
+      initial="exact">
+      <Real unit="1" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable
+      name="speed"
+      valueReference="23"
+      description="Forward speed V (&gt; 0 in mode vehicle, &gt;= 0 otherwise)"
+      causality="parameter"
+      variability="tunable"
+      initial="exact">
+      <Real unit="m/s" min="0.0" start="20.0"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable
+      name="steering_ratio"
+      valueReference="24"
+      description="Steering ratio: road-wheel angle = steer / steering_ratio (&gt; 0)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real unit="1" min="0.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable
+      name="stop_on_wheel_lift"
+      valueReference="25"
+      description="When true, a step that reaches abs(load_transfer_ratio) &gt;= 1 returns fmi2Discard and the FMU asks to terminate"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable
+      name="vehicle.sprung_mass"
+      valueReference="26"
+      description="Sprung mass m_s (&gt; 0); its CG is at the tank bottom"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real unit="kg" min="0.0" start="5240.0"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable
+      name="vehicle.unsprung_mass"
+      valueReference="27"
+      description="Unsprung mass m_u (&gt;= 0); it does not roll"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real unit="kg" min="0.0" start="1565.0"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable
+      name="vehicle.front_axle_distance"
+      valueReference="28"
+      description="Distance from the CG to the front axle l_f (&gt; 0)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real unit="m" min="0.0" start="3.0"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable
+      name="vehicle.rear_axle_distance"
+      valueReference="29"
+      description="Distance from the CG to the rear axle l_r (&gt; 0)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real unit="m" min="0.0" start="2.0"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable
+      name="vehicle.roll_inertia"
+      valueReference="30"
+      description="Roll inertia of the sprung mass about its CG I_x (&gt; 0)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real unit="kg.m2" min="0.0" start="2251.0"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable
+      name="vehicle.roll_yaw_inertia"
+      valueReference="31"
+      description="Roll-yaw product of inertia I_xz (finite)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real unit="kg.m2" start="1919.0"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable
+      name="vehicle.yaw_inertia"
+      valueReference="32"
+      description="Yaw inertia I_z without the liquid (&gt; 0)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real unit="kg.m2" min="0.0" start="41823.0"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable
+      name="vehicle.roll_stiffness"
+      valueReference="33"
+      description="Total suspension roll stiffness k_phi (&gt; 0)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real unit="N.m/rad" min="0.0" start="342000.0"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable
+      name="vehicle.roll_damping"
+      valueReference="34"
+      description="Total suspension roll damping c_phi (&gt;= 0)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real unit="N.m.s/rad" min="0.0" start="6950.0"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable
+      name="vehicle.sprung_cg_height"
+      valueReference="35"
+      description="Height of the sprung CG (tank bottom) above the roll axis h_s (&gt;= 0)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real unit="m" min="0.0" start="0.45"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable
+      name="vehicle.roll_axis_height"
+      valueReference="36"
+      description="Height of the roll axis above ground h_R (&gt;= 0)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real unit="m" min="0.0" start="0.7"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable
+      name="vehicle.unsprung_cg_height"
+      valueReference="37"
+      description="Height of the unsprung CG above ground h_u (&gt;= 0)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real unit="m" min="0.0" start="0.5"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable
+      name="vehicle.track_width"
+      valueReference="38"
+      description="Track width T (&gt; 0)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real unit="m" min="0.0" start="1.86"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable
+      name="vehicle.front_cornering_stiffness"
+      valueReference="39"
+      description="Front axle cornering stiffness C_f (&gt; 0)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real unit="N/rad" min="0.0" start="300000.0"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable
+      name="vehicle.rear_cornering_stiffness"
+      valueReference="40"
+      description="Rear axle cornering stiffness C_r (&gt; 0)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real unit="N/rad" min="0.0" start="600000.0"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable
+      name="solver.tolerance"
+      valueReference="41"
+      description="Relative tolerance of the internal Dormand-Prince 5(4) solver, in [1e-14, 1e-2]"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real unit="1" min="1e-14" max="0.01" start="1e-8"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable
+      name="solver.max_step"
+      valueReference="42"
+      description="Largest internal solver step (&gt; 0)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Real unit="s" min="0.0" start="0.05"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="4"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="4"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,606 @@
+//! Every FMI 2.0 function, exported `#[no_mangle] extern "C"`. Each body runs inside `catch_unwind`
+//! (a panic becomes fmi2Fatal) and, for instance functions, through [`call`]: NULL check, the state
+//! table, then the one escalation rule (fmi2Error puts the instance into the error state, fmi2Fatal
+//! into the fatal state).
+
+#![allow(non_snake_case)]
+#![allow(clippy::missing_safety_doc)]
+
+use std::ffi::{c_char, c_int, CStr, CString};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::ptr;
+
+use super::instance::{emit, Instance, CAT_ERROR, INSTANCE_TAG};
+use super::serialize::{BoxedState, LEN, STATE_TAG};
+use super::states::{allowed, rule, Call, State};
+use super::types::*;
+
+/// A slice from a C array; `None` when `n > 0` and the pointer is NULL.
+unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+    if n == 0 {
+        Some(&[])
+    } else if p.is_null() {
+        None
+    } else {
+        Some(std::slice::from_raw_parts(p, n))
+    }
+}
+
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+    if n == 0 {
+        Some(&mut [])
+    } else if p.is_null() {
+        None
+    } else {
+        Some(std::slice::from_raw_parts_mut(p, n))
+    }
+}
+
+fn panic_text(p: &(dyn std::any::Any + Send)) -> &str {
+    if let Some(s) = p.downcast_ref::<&str>() {
+        s
+    } else if let Some(s) = p.downcast_ref::<String>() {
+        s
+    } else {
+        "unknown panic"
+    }
+}
+
+/// Runs an instance function: NULL and tag check, state table, body in `catch_unwind`, then the
+/// one rule: the worst status decides the state (Error -> error state, Fatal -> fatal state).
+unsafe fn call(c: Fmi2Component, which: Call, body: impl FnOnce(&mut Instance) -> Fmi2Status) -> Fmi2Status {
+    if c.is_null() {
+        return Fmi2Status::Error;
+    }
+    let inst = c as *mut Instance;
+    if (*inst).tag != INSTANCE_TAG {
+        return Fmi2Status::Error;
+    }
+    let r = catch_unwind(AssertUnwindSafe(|| {
+        let inst = &mut *inst;
+        let rule = rule(which);
+        if rule.model_exchange_only {
+            return inst.error(format_args!(
+                "{}: not supported: this FMU implements Co-Simulation only (no ModelExchange element)",
+                rule.name
+            ));
+        }
+        if !allowed(which, inst.state) {
+            return inst.error(format_args!("{}: illegal call sequence (state {})", rule.name, inst.state.name()));
+        }
+        body(inst)
+    }));
+    let inst = &mut *inst;
+    let status = match r {
+        Ok(s) => s,
+        Err(p) => {
+            inst.log(
+                Fmi2Status::Fatal,
+                &[CAT_ERROR],
+                format_args!("{}: internal error: {}", rule(which).name, panic_text(&*p)),
+            );
+            Fmi2Status::Fatal
+        }
+    };
+    match status {
+        Fmi2Status::Fatal => inst.state = State::Fatal,
+        Fmi2Status::Error if inst.state != State::Fatal => inst.state = State::Error,
+        _ => {}
+    }
+    status
+}
+
+fn null_arg(inst: &Instance, fname: &str, arg: &str) -> Fmi2Status {
+    inst.error(format_args!("{fname}: {arg} = NULL is invalid: must point to the values"))
+}
+
+// ---- without an instance ------------------------------------------------------------------------
+
+#[no_mangle]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    TYPES_PLATFORM.as_ptr() as *const c_char
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetVersion() -> *const c_char {
+    VERSION.as_ptr() as *const c_char
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instance_name: Fmi2String,
+    fmu_type: c_int,
+    fmu_guid: Fmi2String,
+    _fmu_resource_location: Fmi2String,
+    functions: *const Fmi2CallbackFunctions,
+    _visible: Fmi2Boolean,
+    logging_on: Fmi2Boolean,
+) -> Fmi2Component {
+    if functions.is_null() {
+        return ptr::null_mut();
+    }
+    let r = catch_unwind(AssertUnwindSafe(|| {
+        let cb = *functions;
+        const F: &str = "fmi2Instantiate";
+        let anon = c"?";
+        if instance_name.is_null() || *instance_name == 0 {
+            emit(&cb, anon.as_ptr(), Fmi2Status::Error, CAT_ERROR, format_args!(
+                "{F}: instanceName = NULL or empty is invalid: must be a non-empty string"
+            ));
+            return ptr::null_mut();
+        }
+        let name = CStr::from_ptr(instance_name);
+        if fmu_type != FMI2_CO_SIMULATION {
+            emit(&cb, instance_name, Fmi2Status::Error, CAT_ERROR, format_args!(
+                "{F}: fmuType = {fmu_type} is invalid: must be fmi2CoSimulation ({FMI2_CO_SIMULATION}); this FMU implements Co-Simulation only"
+            ));
+            return ptr::null_mut();
+        }
+        let guid = super::xml::guid();
+        let given = if fmu_guid.is_null() { None } else { Some(CStr::from_ptr(fmu_guid)) };
+        if given.map(|g| g.to_bytes()) != Some(guid.as_bytes()) {
+            let shown = given.map_or("NULL".into(), |g| g.to_string_lossy());
+            emit(&cb, instance_name, Fmi2Status::Error, CAT_ERROR, format_args!(
+                "{F}: fmuGUID = {shown} is invalid: must be {guid} (the GUID of this FMU's modelDescription.xml)"
+            ));
+            return ptr::null_mut();
+        }
+        let inst = Instance::new(CString::from(name), cb, logging_on != FMI2_FALSE, &guid);
+        Box::into_raw(Box::new(inst)) as Fmi2Component
+    }));
+    r.unwrap_or(ptr::null_mut())
+}
+
+/// Safe with NULL and after errors; frees the instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
+    if c.is_null() {
+        return;
+    }
+    let inst = c as *mut Instance;
+    if (*inst).tag != INSTANCE_TAG {
+        return;
+    }
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        (*inst).tag = 0;
+        drop(Box::from_raw(inst));
+    }));
+}
+
+// ---- logging, life cycle ------------------------------------------------------------------------
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: Fmi2Component,
+    logging_on: Fmi2Boolean,
+    n_categories: usize,
+    categories: *const Fmi2String,
+) -> Fmi2Status {
+    call(c, Call::SetDebugLogging, |inst| {
+        const F: &str = "fmi2SetDebugLogging";
+        let Some(cats) = slice(categories, n_categories) else { return null_arg(inst, F, "categories") };
+        let mut wanted = [false; 3];
+        for p in cats {
+            if p.is_null() {
+                return null_arg(inst, F, "categories[i]");
+            }
+            match inst.category_index(CStr::from_ptr(*p).to_bytes()) {
+                Ok(i) => wanted[i] = true,
+                Err(s) => return s,
+            }
+        }
+        inst.set_debug_logging(logging_on != FMI2_FALSE, (!cats.is_empty()).then_some(wanted))
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: Fmi2Component,
+    tolerance_defined: Fmi2Boolean,
+    tolerance: Fmi2Real,
+    start_time: Fmi2Real,
+    stop_time_defined: Fmi2Boolean,
+    stop_time: Fmi2Real,
+) -> Fmi2Status {
+    call(c, Call::SetupExperiment, |inst| {
+        inst.setup_experiment(
+            (tolerance_defined != FMI2_FALSE).then_some(tolerance),
+            start_time,
+            (stop_time_defined != FMI2_FALSE).then_some(stop_time),
+        )
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2Status {
+    call(c, Call::EnterInitializationMode, |inst| inst.enter_initialization_mode())
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Status {
+    call(c, Call::ExitInitializationMode, |inst| inst.exit_initialization_mode())
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Terminate(c: Fmi2Component) -> Fmi2Status {
+    call(c, Call::Terminate, |inst| inst.terminate())
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
+    call(c, Call::Reset, |inst| inst.reset())
+}
+
+// ---- values -------------------------------------------------------------------------------------
+
+macro_rules! getter {
+    ($fn:ident, $call:ident, $t:ty, $method:ident) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $fn(
+            c: Fmi2Component,
+            vr: *const Fmi2ValueReference,
+            nvr: usize,
+            value: *mut $t,
+        ) -> Fmi2Status {
+            call(c, Call::$call, |inst| {
+                let Some(vr) = slice(vr, nvr) else { return null_arg(inst, stringify!($fn), "vr[]") };
+                let Some(value) = slice_mut(value, nvr) else { return null_arg(inst, stringify!($fn), "value[]") };
+                inst.$method(vr, value)
+            })
+        }
+    };
+}
+
+macro_rules! setter {
+    ($fn:ident, $call:ident, $t:ty, $method:ident) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $fn(
+            c: Fmi2Component,
+            vr: *const Fmi2ValueReference,
+            nvr: usize,
+            value: *const $t,
+        ) -> Fmi2Status {
+            call(c, Call::$call, |inst| {
+                let Some(vr) = slice(vr, nvr) else { return null_arg(inst, stringify!($fn), "vr[]") };
+                let Some(value) = slice(value, nvr) else { return null_arg(inst, stringify!($fn), "value[]") };
+                inst.$method(vr, value)
+            })
+        }
+    };
+}
+
+getter!(fmi2GetReal, GetReal, Fmi2Real, get_real);
+getter!(fmi2GetInteger, GetInteger, Fmi2Integer, get_integer);
+getter!(fmi2GetBoolean, GetBoolean, Fmi2Boolean, get_boolean);
+setter!(fmi2SetReal, SetReal, Fmi2Real, set_real);
+setter!(fmi2SetInteger, SetInteger, Fmi2Integer, set_integer);
+setter!(fmi2SetBoolean, SetBoolean, Fmi2Boolean, set_boolean);
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetString(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut Fmi2String,
+) -> Fmi2Status {
+    call(c, Call::GetString, |inst| {
+        let Some(vr) = slice(vr, nvr) else { return null_arg(inst, "fmi2GetString", "vr[]") };
+        if slice_mut(value, nvr).is_none() {
+            return null_arg(inst, "fmi2GetString", "value[]");
+        }
+        inst.get_or_set_string("fmi2GetString", vr)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetString(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const Fmi2String,
+) -> Fmi2Status {
+    call(c, Call::SetString, |inst| {
+        let Some(vr) = slice(vr, nvr) else { return null_arg(inst, "fmi2SetString", "vr[]") };
+        if slice(value, nvr).is_none() {
+            return null_arg(inst, "fmi2SetString", "value[]");
+        }
+        inst.get_or_set_string("fmi2SetString", vr)
+    })
+}
+
+// ---- FMU states ---------------------------------------------------------------------------------
+
+/// The state behind an `fmi2FMUstate`, if it is one of ours.
+unsafe fn boxed<'a>(p: Fmi2FmuState) -> Option<&'a mut BoxedState> {
+    if p.is_null() {
+        return None;
+    }
+    let b = &mut *(p as *mut BoxedState);
+    (b.tag == STATE_TAG).then_some(b)
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
+    call(c, Call::GetFmuState, |inst| {
+        const F: &str = "fmi2GetFMUstate";
+        if state.is_null() {
+            return null_arg(inst, F, "FMUstate");
+        }
+        let saved = inst.save();
+        if (*state).is_null() {
+            *state = Box::into_raw(Box::new(BoxedState { tag: STATE_TAG, saved })) as Fmi2FmuState;
+            return Fmi2Status::Ok;
+        }
+        match boxed(*state) {
+            Some(b) => {
+                b.saved = saved;
+                Fmi2Status::Ok
+            }
+            None => inst.error(format_args!(
+                "{F}: *FMUstate = {:p} is invalid: must be NULL or a state made by this FMU",
+                *state
+            )),
+        }
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) -> Fmi2Status {
+    call(c, Call::SetFmuState, |inst| {
+        const F: &str = "fmi2SetFMUstate";
+        match boxed(state) {
+            Some(b) => {
+                let saved = b.saved;
+                inst.restore(F, &saved)
+            }
+            None => inst.error(format_args!(
+                "{F}: FMUstate = {state:p} is invalid: must be a state made by fmi2GetFMUstate or fmi2DeSerializeFMUstate"
+            )),
+        }
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
+    call(c, Call::FreeFmuState, |inst| {
+        const F: &str = "fmi2FreeFMUstate";
+        if state.is_null() || (*state).is_null() {
+            return Fmi2Status::Ok;
+        }
+        match boxed(*state) {
+            Some(b) => {
+                b.tag = 0;
+                drop(Box::from_raw(b as *mut BoxedState));
+                *state = ptr::null_mut();
+                Fmi2Status::Ok
+            }
+            None => inst.error(format_args!("{F}: *FMUstate = {:p} is invalid: must be a state made by this FMU", *state)),
+        }
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: Fmi2Component, state: Fmi2FmuState, size: *mut usize) -> Fmi2Status {
+    call(c, Call::SerializedFmuStateSize, |inst| {
+        const F: &str = "fmi2SerializedFMUstateSize";
+        if size.is_null() {
+            return null_arg(inst, F, "size");
+        }
+        if boxed(state).is_none() {
+            return inst.error(format_args!("{F}: FMUstate = {state:p} is invalid: must be a state made by this FMU"));
+        }
+        *size = LEN;
+        Fmi2Status::Ok
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    bytes: *mut Fmi2Byte,
+    size: usize,
+) -> Fmi2Status {
+    call(c, Call::SerializeFmuState, |inst| {
+        const F: &str = "fmi2SerializeFMUstate";
+        let Some(b) = boxed(state) else {
+            return inst.error(format_args!("{F}: FMUstate = {state:p} is invalid: must be a state made by this FMU"));
+        };
+        if size < LEN {
+            return inst.error(format_args!("{F}: size = {size} is invalid: must be >= {LEN} (fmi2SerializedFMUstateSize)"));
+        }
+        if bytes.is_null() {
+            return null_arg(inst, F, "serializedState");
+        }
+        let mut buf = [0u8; LEN];
+        inst.serialize(&b.saved, &mut buf);
+        ptr::copy_nonoverlapping(buf.as_ptr(), bytes as *mut u8, LEN);
+        Fmi2Status::Ok
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: Fmi2Component,
+    bytes: *const Fmi2Byte,
+    size: usize,
+    state: *mut Fmi2FmuState,
+) -> Fmi2Status {
+    call(c, Call::DeSerializeFmuState, |inst| {
+        const F: &str = "fmi2DeSerializeFMUstate";
+        if state.is_null() {
+            return null_arg(inst, F, "FMUstate");
+        }
+        let Some(data) = slice(bytes as *const u8, size) else { return null_arg(inst, F, "serializedState") };
+        let saved = match inst.deserialize(data) {
+            Ok(s) => s,
+            Err(s) => return s,
+        };
+        if (*state).is_null() {
+            *state = Box::into_raw(Box::new(BoxedState { tag: STATE_TAG, saved })) as Fmi2FmuState;
+            return Fmi2Status::Ok;
+        }
+        match boxed(*state) {
+            Some(b) => {
+                b.saved = saved;
+                Fmi2Status::Ok
+            }
+            None => inst.error(format_args!("{F}: *FMUstate = {:p} is invalid: must be NULL or a state made by this FMU", *state)),
+        }
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: Fmi2Component,
+    _v_unknown_ref: *const Fmi2ValueReference,
+    _n_unknown: usize,
+    _v_known_ref: *const Fmi2ValueReference,
+    _n_known: usize,
+    _dv_known: *const Fmi2Real,
+    _dv_unknown: *mut Fmi2Real,
+) -> Fmi2Status {
+    call(c, Call::GetDirectionalDerivative, |inst| {
+        inst.error(format_args!(
+            "fmi2GetDirectionalDerivative: not supported: providesDirectionalDerivative = false"
+        ))
+    })
+}
+
+// ---- Co-Simulation ------------------------------------------------------------------------------
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: Fmi2Component,
+    _vr: *const Fmi2ValueReference,
+    _nvr: usize,
+    _order: *const Fmi2Integer,
+    _value: *const Fmi2Real,
+) -> Fmi2Status {
+    call(c, Call::SetRealInputDerivatives, |inst| {
+        inst.error(format_args!(
+            "fmi2SetRealInputDerivatives: not supported: canInterpolateInputs = false (inputs are held constant over a step)"
+        ))
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: Fmi2Component,
+    _vr: *const Fmi2ValueReference,
+    _nvr: usize,
+    _order: *const Fmi2Integer,
+    _value: *mut Fmi2Real,
+) -> Fmi2Status {
+    call(c, Call::GetRealOutputDerivatives, |inst| {
+        inst.error(format_args!("fmi2GetRealOutputDerivatives: not supported: maxOutputDerivativeOrder = 0"))
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DoStep(
+    c: Fmi2Component,
+    current_communication_point: Fmi2Real,
+    communication_step_size: Fmi2Real,
+    _no_set_fmu_state_prior_to_current_point: Fmi2Boolean,
+) -> Fmi2Status {
+    call(c, Call::DoStep, |inst| inst.do_step(current_communication_point, communication_step_size))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
+    // The state table allows it in no state (fmi2DoStep never returns fmi2Pending).
+    call(c, Call::CancelStep, |_| Fmi2Status::Error)
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2Status) -> Fmi2Status {
+    call(c, Call::GetStatus, |inst| {
+        if value.is_null() {
+            return null_arg(inst, "fmi2GetStatus", "value");
+        }
+        inst.status_unavailable("fmi2GetStatus", kind)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2Real) -> Fmi2Status {
+    call(c, Call::GetRealStatus, |inst| {
+        if value.is_null() {
+            return null_arg(inst, "fmi2GetRealStatus", "value");
+        }
+        if kind == FMI2_LAST_SUCCESSFUL_TIME {
+            *value = inst.last_successful_time();
+            return Fmi2Status::Ok;
+        }
+        inst.status_unavailable("fmi2GetRealStatus", kind)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2Integer) -> Fmi2Status {
+    call(c, Call::GetIntegerStatus, |inst| {
+        if value.is_null() {
+            return null_arg(inst, "fmi2GetIntegerStatus", "value");
+        }
+        inst.status_unavailable("fmi2GetIntegerStatus", kind)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2Boolean) -> Fmi2Status {
+    call(c, Call::GetBooleanStatus, |inst| {
+        if value.is_null() {
+            return null_arg(inst, "fmi2GetBooleanStatus", "value");
+        }
+        if kind == FMI2_TERMINATED {
+            *value = inst.terminate_requested() as Fmi2Boolean;
+            return Fmi2Status::Ok;
+        }
+        inst.status_unavailable("fmi2GetBooleanStatus", kind)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStringStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2String) -> Fmi2Status {
+    call(c, Call::GetStringStatus, |inst| {
+        if value.is_null() {
+            return null_arg(inst, "fmi2GetStringStatus", "value");
+        }
+        inst.status_unavailable("fmi2GetStringStatus", kind)
+    })
+}
+
+// ---- Model Exchange only: refused (the state table marks them) ----------------------------------
+
+macro_rules! model_exchange_only {
+    ($fn:ident, $call:ident $(, $arg:ident : $t:ty)*) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $fn(c: Fmi2Component $(, $arg: $t)*) -> Fmi2Status {
+            $(let _ = $arg;)*
+            call(c, Call::$call, |_| Fmi2Status::Error)
+        }
+    };
+}
+
+model_exchange_only!(fmi2EnterEventMode, EnterEventMode);
+model_exchange_only!(fmi2NewDiscreteStates, NewDiscreteStates, event_info: *mut Fmi2EventInfo);
+model_exchange_only!(fmi2EnterContinuousTimeMode, EnterContinuousTimeMode);
+model_exchange_only!(
+    fmi2CompletedIntegratorStep,
+    CompletedIntegratorStep,
+    no_set_fmu_state_prior_to_current_point: Fmi2Boolean,
+    enter_event_mode: *mut Fmi2Boolean,
+    terminate_simulation: *mut Fmi2Boolean
+);
+model_exchange_only!(fmi2SetTime, SetTime, time: Fmi2Real);
+model_exchange_only!(fmi2SetContinuousStates, SetContinuousStates, x: *const Fmi2Real, nx: usize);
+model_exchange_only!(fmi2GetDerivatives, GetDerivatives, derivatives: *mut Fmi2Real, nx: usize);
+model_exchange_only!(fmi2GetEventIndicators, GetEventIndicators, event_indicators: *mut Fmi2Real, ni: usize);
+model_exchange_only!(fmi2GetContinuousStates, GetContinuousStates, x: *mut Fmi2Real, nx: usize);
+model_exchange_only!(
+    fmi2GetNominalsOfContinuousStates,
+    GetNominalsOfContinuousStates,
+    x_nominal: *mut Fmi2Real,
+    nx: usize
+);

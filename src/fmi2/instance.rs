@@ -1,0 +1,596 @@
+//! One FMU instance: the model core plus the FMI bookkeeping (state, logging, flags). Every method
+//! returns the status of the call; the exported functions in `api` wrap them (state table, one
+//! escalation rule, `catch_unwind`). Nothing here allocates on the success path of `do_step`.
+
+use std::ffi::{c_char, CString};
+use std::fmt::{self, Write};
+
+use super::serialize::{self, Saved};
+use super::states::State;
+use super::types::{worst, Fmi2CallbackFunctions, Fmi2Status};
+use super::variables::{
+    mode_from_value, source_from_value, variable, Causality, EnumType, Slot, Variability, Variable, VARIABLES,
+};
+use crate::params::{ModelConfig, ParamError};
+use crate::pendulum::{FIT_ASPECT_RANGE, FIT_FILL_RANGE};
+use crate::vehicle::{Inputs, Model, Outputs};
+
+/// Index of a log category in `variables::LOG_CATEGORIES`.
+pub const CAT_ERROR: usize = 0;
+pub const CAT_WARNING: usize = 1;
+pub const CAT_EVENTS: usize = 2;
+const CATEGORY_CSTR: [&[u8]; 3] = [b"logStatusError\0", b"logStatusWarning\0", b"logEvents\0"];
+
+/// Tag of a live instance (guards against foreign or freed component pointers, best effort).
+pub const INSTANCE_TAG: u64 = 0x544b_534c_494e_5354;
+
+/// Relative tolerance of the check currentCommunicationPoint == time.
+pub const TIME_TOLERANCE: f64 = 1e-9;
+
+/// A message formatted on the stack (truncated at 1023 bytes), so that logging never allocates.
+pub struct MsgBuf {
+    buf: [u8; 1024],
+    len: usize,
+}
+
+impl MsgBuf {
+    pub fn new() -> Self {
+        Self { buf: [0; 1024], len: 0 }
+    }
+    /// The text as a NUL-terminated C string.
+    pub fn as_ptr(&mut self) -> *const c_char {
+        let n = self.len.min(self.buf.len() - 1);
+        self.buf[n] = 0;
+        self.buf.as_ptr() as *const c_char
+    }
+    pub fn as_str(&self) -> &str {
+        std::str::from_utf8(&self.buf[..self.len]).unwrap_or("")
+    }
+}
+
+impl Default for MsgBuf {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Write for MsgBuf {
+    fn write_str(&mut self, s: &str) -> fmt::Result {
+        for &b in s.as_bytes() {
+            if self.len >= self.buf.len() - 1 {
+                break;
+            }
+            // An interior NUL would cut the C string short.
+            self.buf[self.len] = if b == 0 { b'?' } else { b };
+            self.len += 1;
+        }
+        Ok(())
+    }
+}
+
+/// Calls the host's logger with format "%s" and the text as the variadic argument.
+pub fn emit(cb: &Fmi2CallbackFunctions, name: *const c_char, status: Fmi2Status, cat: usize, args: fmt::Arguments) {
+    let Some(logger) = cb.logger else { return };
+    let mut m = MsgBuf::new();
+    let _ = m.write_fmt(args);
+    let cat = CATEGORY_CSTR[cat].as_ptr() as *const c_char;
+    // SAFETY: the host gave this logger in fmi2Instantiate; all strings are NUL-terminated and live
+    // for the call; the format "%s" consumes exactly the one variadic char* argument.
+    unsafe { logger(cb.component_environment, name, status, cat, c"%s".as_ptr(), m.as_ptr()) }
+}
+
+/// An instance of the FMU.
+pub struct Instance {
+    pub tag: u64,
+    name: CString,
+    callbacks: Fmi2CallbackFunctions,
+    logging_on: bool,
+    categories: [bool; 3],
+    pub state: State,
+    model: Model,
+    outputs: Outputs,
+    stop_on_wheel_lift: bool,
+    lifted: bool,
+    warned_extrapolated: bool,
+    terminate_requested: bool,
+    /// FNV-1a 128 of the GUID: stamps serialized states.
+    fingerprint: u128,
+}
+
+fn default_model() -> Model {
+    Model::with_inputs(ModelConfig::default(), Inputs::default()).expect("the core's defaults are valid")
+}
+
+impl Instance {
+    pub fn new(name: CString, callbacks: Fmi2CallbackFunctions, logging_on: bool, guid: &str) -> Self {
+        let model = default_model();
+        let outputs = model.outputs();
+        let mut inst = Self {
+            tag: INSTANCE_TAG,
+            name,
+            callbacks,
+            logging_on,
+            categories: [true; 3],
+            state: State::Instantiated,
+            model,
+            outputs,
+            stop_on_wheel_lift: false,
+            lifted: false,
+            warned_extrapolated: false,
+            terminate_requested: false,
+            fingerprint: super::xml::fnv1a_128(guid.as_bytes()),
+        };
+        inst.lifted = inst.outputs.wheel_lift;
+        inst
+    }
+
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    fn enabled(&self, cat: usize) -> bool {
+        self.logging_on && self.categories[cat]
+    }
+
+    /// Logs through the host. Errors and fatal errors always; other messages when debug logging is
+    /// on for one of `cats`.
+    pub fn log(&self, status: Fmi2Status, cats: &[usize], args: fmt::Arguments) {
+        let always = status.severity() >= Fmi2Status::Error.severity();
+        if let Some(&first) = cats.first() {
+            if always || cats.iter().any(|c| self.enabled(*c)) {
+                emit(&self.callbacks, self.name.as_ptr(), status, first, args);
+            }
+        }
+    }
+
+    /// Logs an error and returns fmi2Error.
+    pub fn error(&self, args: fmt::Arguments) -> Fmi2Status {
+        self.log(Fmi2Status::Error, &[CAT_ERROR], args);
+        Fmi2Status::Error
+    }
+
+    // ---- logging control ------------------------------------------------------------------------
+
+    /// The index of a log category name, or fmi2Error naming it.
+    pub fn category_index(&self, name: &[u8]) -> Result<usize, Fmi2Status> {
+        match super::variables::LOG_CATEGORIES.iter().position(|(n, _)| n.as_bytes() == name) {
+            Some(i) => Ok(i),
+            None => Err(self.error(format_args!(
+                "fmi2SetDebugLogging: category = \"{}\" is invalid: must be one of logStatusError, logStatusWarning, logEvents",
+                String::from_utf8_lossy(name)
+            ))),
+        }
+    }
+
+    /// Switches debug logging; `categories` None means all of them.
+    pub fn set_debug_logging(&mut self, on: bool, categories: Option<[bool; 3]>) -> Fmi2Status {
+        self.logging_on = on;
+        match categories {
+            None => self.categories = [on; 3],
+            Some(w) => {
+                for (c, w) in self.categories.iter_mut().zip(w) {
+                    if w {
+                        *c = on;
+                    }
+                }
+            }
+        }
+        Fmi2Status::Ok
+    }
+
+    // ---- life cycle -----------------------------------------------------------------------------
+
+    pub fn setup_experiment(&mut self, tol: Option<f64>, start: f64, stop: Option<f64>) -> Fmi2Status {
+        if !start.is_finite() {
+            return self.error(format_args!("fmi2SetupExperiment: startTime = {start} is invalid: must be finite"));
+        }
+        if let Some(stop) = stop {
+            if !(stop.is_finite() && stop >= start) {
+                return self.error(format_args!(
+                    "fmi2SetupExperiment: stopTime = {stop} is invalid: must be finite and >= startTime = {start}"
+                ));
+            }
+        }
+        let mut s = self.model.snapshot();
+        s.time = start;
+        let mut m = self.model.clone();
+        if let Err(e) = m.set_state(&s) {
+            return self.error(format_args!("fmi2SetupExperiment: {e}"));
+        }
+        self.model = m;
+        if let Some(t) = tol {
+            self.log(
+                Fmi2Status::Ok,
+                &[CAT_EVENTS],
+                format_args!(
+                    "fmi2SetupExperiment: tolerance = {t} ignored: the internal solver uses solver.tolerance = {}",
+                    self.model.config().solver.tolerance
+                ),
+            );
+        }
+        Fmi2Status::Ok
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Fmi2Status {
+        self.state = State::InitializationMode;
+        Fmi2Status::Ok
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Fmi2Status {
+        self.state = State::StepComplete;
+        Fmi2Status::Ok
+    }
+
+    pub fn terminate(&mut self) -> Fmi2Status {
+        self.state = State::Terminated;
+        Fmi2Status::Ok
+    }
+
+    /// Back to the just-instantiated state: time 0, start values. Logging settings are kept.
+    pub fn reset(&mut self) -> Fmi2Status {
+        self.model = default_model();
+        self.outputs = self.model.outputs();
+        self.stop_on_wheel_lift = false;
+        self.lifted = self.outputs.wheel_lift;
+        self.warned_extrapolated = false;
+        self.terminate_requested = false;
+        self.state = State::Instantiated;
+        Fmi2Status::Ok
+    }
+
+    // ---- values ---------------------------------------------------------------------------------
+
+    /// The row of `vr` if it exists and is served by `family` ("Real", "Integer", "Boolean", "String").
+    fn row(&self, fname: &str, family: &str, vr: u32) -> Result<&'static Variable, Fmi2Status> {
+        let Some(v) = variable(vr) else {
+            return Err(self.error(format_args!(
+                "{fname}: value reference = {vr} is invalid: must be < {} (unknown variable)",
+                VARIABLES.len()
+            )));
+        };
+        if v.ty.family() != family {
+            return Err(self.error(format_args!(
+                "{fname}: value reference = {vr} ({}) is invalid: the variable is a {}, use fmi2Get/Set{}",
+                v.name,
+                v.ty.element(),
+                v.ty.family()
+            )));
+        }
+        Ok(v)
+    }
+
+    /// Whether `v` may be set now (FMI 2.0 section 4.2.4: inputs always; parameters before the end of
+    /// initialization; tunable parameters also in step mode; outputs never).
+    fn settable(&self, fname: &str, v: &Variable) -> Result<(), Fmi2Status> {
+        match (v.causality, v.variability) {
+            (Causality::Output, _) => {
+                Err(self.error(format_args!("{fname}: {} is invalid to set: it is an output", v.name)))
+            }
+            (Causality::Parameter, Variability::Fixed)
+                if !matches!(self.state, State::Instantiated | State::InitializationMode) =>
+            {
+                Err(self.error(format_args!(
+                    "{fname}: {} is invalid to set in state {}: it is a fixed parameter, settable only before fmi2ExitInitializationMode",
+                    v.name,
+                    self.state.name()
+                )))
+            }
+            _ => Ok(()),
+        }
+    }
+
+    fn real_value(&self, v: &Variable) -> f64 {
+        match v.slot {
+            Slot::Param(get, _) => get(self.model.config()),
+            Slot::Input(get, _) => get(&self.model.inputs()),
+            Slot::Output(i) => self.outputs.values()[i],
+            _ => f64::NAN,
+        }
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Fmi2Status {
+        for (r, o) in vrs.iter().zip(out.iter_mut()) {
+            match self.row("fmi2GetReal", "Real", *r) {
+                Ok(v) => *o = self.real_value(v),
+                Err(s) => return s,
+            }
+        }
+        Fmi2Status::Ok
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Fmi2Status {
+        for (r, o) in vrs.iter().zip(out.iter_mut()) {
+            let v = match self.row("fmi2GetInteger", "Integer", *r) {
+                Ok(v) => v,
+                Err(s) => return s,
+            };
+            *o = match v.slot {
+                Slot::Mode => super::variables::mode_value(self.model.config().mode),
+                Slot::PendulumSource => super::variables::source_value(self.model.config().pendulum_source),
+                _ => 0,
+            };
+        }
+        Fmi2Status::Ok
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> Fmi2Status {
+        for (r, o) in vrs.iter().zip(out.iter_mut()) {
+            let v = match self.row("fmi2GetBoolean", "Boolean", *r) {
+                Ok(v) => v,
+                Err(s) => return s,
+            };
+            *o = match v.slot {
+                Slot::WheelLift => self.outputs.wheel_lift as i32,
+                Slot::StopOnWheelLift => self.stop_on_wheel_lift as i32,
+                _ => 0,
+            };
+        }
+        Fmi2Status::Ok
+    }
+
+    /// There are no String variables: any value reference is refused.
+    pub fn get_or_set_string(&mut self, fname: &str, vrs: &[u32]) -> Fmi2Status {
+        match vrs.first() {
+            None => Fmi2Status::Ok,
+            Some(r) => match self.row(fname, "String", *r) {
+                Ok(_) => Fmi2Status::Ok,
+                Err(s) => s,
+            },
+        }
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> Fmi2Status {
+        const F: &str = "fmi2SetReal";
+        let mut cfg = *self.model.config();
+        let mut inp = self.model.inputs();
+        let mut cfg_changed = false;
+        for (r, x) in vrs.iter().zip(vals.iter()) {
+            let v = match self.row(F, "Real", *r) {
+                Ok(v) => v,
+                Err(s) => return s,
+            };
+            if let Err(s) = self.settable(F, v) {
+                return s;
+            }
+            if !x.is_finite() {
+                return self.error(format_args!("{F}: {}", ParamError::new(v.name, *x, "must be finite")));
+            }
+            match v.slot {
+                Slot::Param(_, set) => {
+                    set(&mut cfg, *x);
+                    cfg_changed = true;
+                }
+                Slot::Input(_, set) => set(&mut inp, *x),
+                _ => {}
+            }
+        }
+        self.commit(F, cfg_changed.then_some(cfg), inp)
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], vals: &[i32]) -> Fmi2Status {
+        const F: &str = "fmi2SetInteger";
+        let mut cfg = *self.model.config();
+        for (r, x) in vrs.iter().zip(vals.iter()) {
+            let v = match self.row(F, "Integer", *r) {
+                Ok(v) => v,
+                Err(s) => return s,
+            };
+            if let Err(s) = self.settable(F, v) {
+                return s;
+            }
+            let bad = |t: EnumType, this: &Self| {
+                let mut allowed = MsgBuf::new();
+                for (i, it) in t.items().enumerate() {
+                    let _ = write!(allowed, "{}{} ({})", if i > 0 { ", " } else { "" }, it.value, it.name);
+                }
+                this.error(format_args!("{F}: {} = {x} is invalid: must be one of {}", v.name, allowed.as_str()))
+            };
+            match v.slot {
+                Slot::Mode => match mode_from_value(*x) {
+                    Some(m) => cfg.mode = m,
+                    None => return bad(EnumType::Mode, self),
+                },
+                Slot::PendulumSource => match source_from_value(*x) {
+                    Some(s) => cfg.pendulum_source = s,
+                    None => return bad(EnumType::PendulumSource, self),
+                },
+                _ => {}
+            }
+        }
+        let inp = self.model.inputs();
+        self.commit(F, Some(cfg), inp)
+    }
+
+    /// fmi2Boolean values: 0 is false, anything else true.
+    pub fn set_boolean(&mut self, vrs: &[u32], vals: &[i32]) -> Fmi2Status {
+        const F: &str = "fmi2SetBoolean";
+        let mut stop = self.stop_on_wheel_lift;
+        for (r, x) in vrs.iter().zip(vals.iter()) {
+            let v = match self.row(F, "Boolean", *r) {
+                Ok(v) => v,
+                Err(s) => return s,
+            };
+            if let Err(s) = self.settable(F, v) {
+                return s;
+            }
+            if let Slot::StopOnWheelLift = v.slot {
+                stop = *x != 0;
+            }
+        }
+        self.stop_on_wheel_lift = stop;
+        Fmi2Status::Ok
+    }
+
+    /// Validates and applies a new configuration and inputs at once; nothing changes on error.
+    fn commit(&mut self, fname: &str, cfg: Option<ModelConfig>, inp: Inputs) -> Fmi2Status {
+        if let Some(cfg) = &cfg {
+            if let Err(e) = cfg.validate() {
+                return self.error(format_args!("{fname}: {e}"));
+            }
+        }
+        if let Err(e) = inp.validate() {
+            return self.error(format_args!("{fname}: {e}"));
+        }
+        let mut m = self.model.clone();
+        if let Some(cfg) = cfg {
+            if let Err(e) = m.set_config(cfg) {
+                return self.error(format_args!("{fname}: {e}"));
+            }
+        }
+        if let Err(e) = m.set_inputs(inp) {
+            return self.error(format_args!("{fname}: {e}"));
+        }
+        self.model = m;
+        self.after_change(fname)
+    }
+
+    /// Recomputes the outputs and warns once when the pendulum fit is extrapolated.
+    fn after_change(&mut self, fname: &str) -> Fmi2Status {
+        self.outputs = self.model.outputs();
+        let p = self.model.pendulum();
+        if p.extrapolated && !self.warned_extrapolated {
+            self.warned_extrapolated = true;
+            self.log(
+                Fmi2Status::Warning,
+                &[CAT_WARNING],
+                format_args!(
+                    "{fname}: fill = {} (fill height {:.3}) with a/b = {:.3} lies outside the fitted box of eq (39) \
+                     (fill height {}-{}, a/b {}-{}): the pendulum parameters are extrapolated",
+                    self.model.inputs().fill,
+                    p.level.height_fraction,
+                    p.section.aspect_ratio(),
+                    FIT_FILL_RANGE.0,
+                    FIT_FILL_RANGE.1,
+                    FIT_ASPECT_RANGE.0,
+                    FIT_ASPECT_RANGE.1
+                ),
+            );
+            return Fmi2Status::Warning;
+        }
+        Fmi2Status::Ok
+    }
+
+    // ---- stepping -------------------------------------------------------------------------------
+
+    pub fn do_step(&mut self, t: f64, h: f64) -> Fmi2Status {
+        const F: &str = "fmi2DoStep";
+        let now = self.model.time();
+        if !(h.is_finite() && h > 0.0) {
+            return self.error(format_args!("{F}: communicationStepSize = {h} is invalid: must be finite and > 0"));
+        }
+        if !(t.is_finite() && (t - now).abs() <= TIME_TOLERANCE * now.abs().max(1.0)) {
+            return self.error(format_args!(
+                "{F}: currentCommunicationPoint = {t} is invalid: must equal the current time {now} s (within {TIME_TOLERANCE} relative)"
+            ));
+        }
+        if let Err(e) = self.model.step(h) {
+            return self.error(format_args!("{F}: step from t = {now} s with h = {h} s failed: {e}"));
+        }
+        self.outputs = self.model.outputs();
+        let mut status = Fmi2Status::Ok;
+        let lift = self.outputs.wheel_lift;
+        if lift && !self.lifted {
+            self.log(
+                Fmi2Status::Warning,
+                &[CAT_EVENTS, CAT_WARNING],
+                format_args!(
+                    "{F}: wheel lift at t = {} s: load_transfer_ratio = {} (abs >= 1)",
+                    self.model.time(),
+                    self.outputs.load_transfer_ratio
+                ),
+            );
+            status = worst(status, Fmi2Status::Warning);
+        }
+        self.lifted = lift;
+        if lift && self.stop_on_wheel_lift {
+            self.terminate_requested = true;
+            self.state = State::StepFailed;
+            self.log(
+                Fmi2Status::Discard,
+                &[CAT_EVENTS, CAT_WARNING],
+                format_args!(
+                    "{F}: stop_on_wheel_lift: stopping at t = {} s (fmi2Terminated is true)",
+                    self.model.time()
+                ),
+            );
+            status = worst(status, Fmi2Status::Discard);
+        }
+        status
+    }
+
+    /// fmi2GetRealStatus etc. for a kind this FMU does not provide.
+    pub fn status_unavailable(&self, fname: &str, kind: i32) -> Fmi2Status {
+        self.log(
+            Fmi2Status::Discard,
+            &[CAT_WARNING],
+            format_args!(
+                "{fname}: status kind = {kind} is not available: fmi2DoStep never returns fmi2Pending \
+                 (fmi2LastSuccessfulTime is a Real, fmi2Terminated a Boolean status)"
+            ),
+        );
+        Fmi2Status::Discard
+    }
+
+    pub fn last_successful_time(&self) -> f64 {
+        self.model.time()
+    }
+
+    pub fn terminate_requested(&self) -> bool {
+        self.terminate_requested
+    }
+
+    // ---- FMU states -----------------------------------------------------------------------------
+
+    pub fn save(&self) -> Saved {
+        Saved {
+            state: self.state,
+            config: *self.model.config(),
+            model: self.model.snapshot(),
+            stop_on_wheel_lift: self.stop_on_wheel_lift,
+            lifted: self.lifted,
+            warned_extrapolated: self.warned_extrapolated,
+            terminate_requested: self.terminate_requested,
+        }
+    }
+
+    /// The model a saved state describes, built from scratch (so that restoring does not depend on
+    /// what the instance did before).
+    fn model_of(s: &Saved) -> Result<Model, crate::Error> {
+        let mut m = Model::with_inputs(s.config, s.model.inputs)?;
+        m.set_state(&s.model)?;
+        Ok(m)
+    }
+
+    /// Restores a saved state exactly; nothing changes on error.
+    pub fn restore(&mut self, fname: &str, s: &Saved) -> Fmi2Status {
+        let m = match Self::model_of(s) {
+            Ok(m) => m,
+            Err(e) => return self.error(format_args!("{fname}: {e}")),
+        };
+        self.model = m;
+        self.outputs = self.model.outputs();
+        self.stop_on_wheel_lift = s.stop_on_wheel_lift;
+        self.lifted = s.lifted;
+        self.warned_extrapolated = s.warned_extrapolated;
+        self.terminate_requested = s.terminate_requested;
+        self.state = s.state;
+        Fmi2Status::Ok
+    }
+
+    pub fn serialize(&self, s: &Saved, out: &mut [u8; serialize::LEN]) {
+        serialize::encode(s, self.fingerprint, out)
+    }
+
+    pub fn deserialize(&self, bytes: &[u8]) -> Result<Saved, Fmi2Status> {
+        const F: &str = "fmi2DeSerializeFMUstate";
+        let s = serialize::decode(bytes, self.fingerprint).map_err(|e| self.error(format_args!("{F}: {e}")))?;
+        match Self::model_of(&s) {
+            Ok(_) => Ok(s),
+            Err(e) => Err(self.error(format_args!("{F}: serialized state holds an invalid value: {e}"))),
+        }
+    }
+
+    pub fn outputs(&self) -> &Outputs {
+        &self.outputs
+    }
+}

@@ -1,0 +1,281 @@
+//! FMU states: the in-memory copy behind `fmi2FMUstate` and its serialized form.
+//!
+//! Layout of the serialized form (little endian, no pointers, [`LEN`] bytes):
+//!
+//! | offset | size | content |
+//! |---|---|---|
+//! | 0 | 8 | magic `TKSLFMU2` |
+//! | 8 | 4 | format version ([`VERSION`]) |
+//! | 12 | 4 | total length in bytes ([`LEN`]) |
+//! | 16 | 16 | fingerprint of the FMU (FNV-1a 128 of its GUID): blobs of other FMUs are refused |
+//! | 32 | 1 | FMI state (bit of `states::State`) |
+//! | 33 | 1 | flags: 1 stop_on_wheel_lift, 2 wheel lifted, 4 extrapolation warned, 8 terminate requested |
+//! | 34 | 1 | mode (FMI enumeration value) |
+//! | 35 | 1 | pendulum_source (FMI enumeration value) |
+//! | 36 | 1 | liquid model (0 sloshing, 1 rigid) |
+//! | 37 | 3 | zero |
+//! | 40 | 8 x 35 | the configuration's reals, then time, x[0..6], h_next, steer, a_y, fill (IEEE bits) |
+//! | 320 | 4 | CRC-32 (IEEE) of bytes 0..320 |
+
+use super::states::State;
+use super::variables::{mode_from_value, mode_value, source_from_value, source_value};
+use crate::params::{LiquidModel, ModelConfig};
+use crate::vehicle::{Inputs, ModelState};
+
+pub const MAGIC: [u8; 8] = *b"TKSLFMU2";
+pub const VERSION: u32 = 1;
+const N_REALS: usize = 35;
+const REALS_AT: usize = 40;
+const CRC_AT: usize = REALS_AT + 8 * N_REALS;
+/// Length of a serialized FMU state.
+pub const LEN: usize = CRC_AT + 4;
+
+const FLAG_STOP: u8 = 1;
+const FLAG_LIFTED: u8 = 2;
+const FLAG_WARNED: u8 = 4;
+const FLAG_TERMINATE: u8 = 8;
+
+/// Everything an instance needs to continue exactly: FMI state, configuration, model state, flags.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Saved {
+    pub state: State,
+    pub config: ModelConfig,
+    pub model: ModelState,
+    pub stop_on_wheel_lift: bool,
+    pub lifted: bool,
+    pub warned_extrapolated: bool,
+    pub terminate_requested: bool,
+}
+
+/// Tag of a live in-memory FMU state (guards fmi2SetFMUstate/fmi2FreeFMUstate against foreign pointers).
+pub const STATE_TAG: u64 = 0x544b_534c_5354_4154;
+
+/// What an `fmi2FMUstate` points to.
+#[repr(C)]
+pub struct BoxedState {
+    pub tag: u64,
+    pub saved: Saved,
+}
+
+/// CRC-32 (IEEE 802.3, reflected, as zlib's `crc32`).
+pub fn crc32(bytes: &[u8]) -> u32 {
+    let mut c = 0xFFFF_FFFFu32;
+    for b in bytes {
+        c ^= *b as u32;
+        for _ in 0..8 {
+            c = if c & 1 != 0 { (c >> 1) ^ 0xEDB8_8320 } else { c >> 1 };
+        }
+    }
+    !c
+}
+
+fn reals(s: &Saved) -> [f64; N_REALS] {
+    let c = &s.config;
+    let t = &c.truck;
+    let m = &s.model;
+    [
+        c.tank.a,
+        c.tank.b,
+        c.tank_length,
+        c.liquid_density,
+        c.slosh_damping_ratio,
+        c.speed,
+        c.steering_ratio,
+        t.sprung_mass,
+        t.unsprung_mass,
+        t.front_axle_distance,
+        t.rear_axle_distance,
+        t.roll_inertia,
+        t.roll_yaw_inertia,
+        t.yaw_inertia,
+        t.roll_stiffness,
+        t.roll_damping,
+        t.sprung_cg_height,
+        t.roll_axis_height,
+        t.unsprung_cg_height,
+        t.track_width,
+        t.front_cornering_stiffness,
+        t.rear_cornering_stiffness,
+        c.solver.tolerance,
+        c.solver.max_step,
+        m.time,
+        m.x[0],
+        m.x[1],
+        m.x[2],
+        m.x[3],
+        m.x[4],
+        m.x[5],
+        m.h_next,
+        m.inputs.steer,
+        m.inputs.a_y,
+        m.inputs.fill,
+    ]
+}
+
+fn set_reals(r: &[f64; N_REALS], c: &mut ModelConfig, m: &mut ModelState) {
+    let t = &mut c.truck;
+    let [x0, x1, x2, x3, x4, x5] = &mut m.x;
+    let fields: [&mut f64; N_REALS] = [
+        &mut c.tank.a,
+        &mut c.tank.b,
+        &mut c.tank_length,
+        &mut c.liquid_density,
+        &mut c.slosh_damping_ratio,
+        &mut c.speed,
+        &mut c.steering_ratio,
+        &mut t.sprung_mass,
+        &mut t.unsprung_mass,
+        &mut t.front_axle_distance,
+        &mut t.rear_axle_distance,
+        &mut t.roll_inertia,
+        &mut t.roll_yaw_inertia,
+        &mut t.yaw_inertia,
+        &mut t.roll_stiffness,
+        &mut t.roll_damping,
+        &mut t.sprung_cg_height,
+        &mut t.roll_axis_height,
+        &mut t.unsprung_cg_height,
+        &mut t.track_width,
+        &mut t.front_cornering_stiffness,
+        &mut t.rear_cornering_stiffness,
+        &mut c.solver.tolerance,
+        &mut c.solver.max_step,
+        &mut m.time,
+        x0,
+        x1,
+        x2,
+        x3,
+        x4,
+        x5,
+        &mut m.h_next,
+        &mut m.inputs.steer,
+        &mut m.inputs.a_y,
+        &mut m.inputs.fill,
+    ];
+    for (f, v) in fields.into_iter().zip(r.iter()) {
+        *f = *v;
+    }
+}
+
+const fn liquid_code(l: LiquidModel) -> u8 {
+    match l {
+        LiquidModel::Sloshing => 0,
+        LiquidModel::Rigid => 1,
+    }
+}
+
+/// Writes `s` into `out[..LEN]`.
+pub fn encode(s: &Saved, fingerprint: u128, out: &mut [u8; LEN]) {
+    out.fill(0);
+    out[0..8].copy_from_slice(&MAGIC);
+    out[8..12].copy_from_slice(&VERSION.to_le_bytes());
+    out[12..16].copy_from_slice(&(LEN as u32).to_le_bytes());
+    out[16..32].copy_from_slice(&fingerprint.to_le_bytes());
+    out[32] = s.state.bit();
+    out[33] = (s.stop_on_wheel_lift as u8 * FLAG_STOP)
+        | (s.lifted as u8 * FLAG_LIFTED)
+        | (s.warned_extrapolated as u8 * FLAG_WARNED)
+        | (s.terminate_requested as u8 * FLAG_TERMINATE);
+    out[34] = mode_value(s.config.mode) as u8;
+    out[35] = source_value(s.config.pendulum_source) as u8;
+    out[36] = liquid_code(s.config.liquid);
+    for (i, v) in reals(s).iter().enumerate() {
+        let at = REALS_AT + 8 * i;
+        out[at..at + 8].copy_from_slice(&v.to_bits().to_le_bytes());
+    }
+    let crc = crc32(&out[..CRC_AT]);
+    out[CRC_AT..LEN].copy_from_slice(&crc.to_le_bytes());
+}
+
+/// Why a byte vector was refused; `Display` names the field, the value and the limit.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DecodeError {
+    pub field: &'static str,
+    pub value: String,
+    pub limit: String,
+}
+
+impl std::fmt::Display for DecodeError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "serialized state {} = {} is invalid: {}", self.field, self.value, self.limit)
+    }
+}
+
+fn refuse(field: &'static str, value: impl ToString, limit: impl Into<String>) -> DecodeError {
+    DecodeError { field, value: value.to_string(), limit: limit.into() }
+}
+
+fn u32_at(b: &[u8], at: usize) -> u32 {
+    u32::from_le_bytes([b[at], b[at + 1], b[at + 2], b[at + 3]])
+}
+
+/// Reads a serialized state made by this FMU (same fingerprint). Structural checks only; the values
+/// are validated again by the core when they are applied.
+pub fn decode(b: &[u8], fingerprint: u128) -> Result<Saved, DecodeError> {
+    if b.len() < 16 {
+        return Err(refuse("size", b.len(), format!("must be {LEN} bytes")));
+    }
+    if b[0..8] != MAGIC {
+        return Err(refuse("magic", format!("{:02x?}", &b[0..8]), "must be \"TKSLFMU2\" (not a TankerSlosh FMU state)"));
+    }
+    let version = u32_at(b, 8);
+    if version != VERSION {
+        return Err(refuse("version", version, format!("must be {VERSION}")));
+    }
+    let len = u32_at(b, 12) as usize;
+    if len != LEN || b.len() != LEN {
+        return Err(refuse("length", format!("{len} (buffer {} bytes)", b.len()), format!("must be {LEN}")));
+    }
+    let crc = u32_at(b, CRC_AT);
+    let want = crc32(&b[..CRC_AT]);
+    if crc != want {
+        return Err(refuse("checksum", format!("{crc:#010x}"), format!("must be {want:#010x} (corrupt data)")));
+    }
+    let fp = u128::from_le_bytes(b[16..32].try_into().expect("16 bytes"));
+    if fp != fingerprint {
+        return Err(refuse("fingerprint", format!("{fp:032x}"), "must match this FMU's GUID (state of another FMU)"));
+    }
+    let state = State::from_bit(b[32]).ok_or_else(|| refuse("FMI state", b[32], "must be one of 1, 2, 4, 8, 16"))?;
+    let flags = b[33];
+    if flags & !(FLAG_STOP | FLAG_LIFTED | FLAG_WARNED | FLAG_TERMINATE) != 0 {
+        return Err(refuse("flags", flags, "must use bits 1, 2, 4, 8 only"));
+    }
+    let mode = mode_from_value(b[34] as i32).ok_or_else(|| refuse("mode", b[34], "must be a Mode value"))?;
+    let source = source_from_value(b[35] as i32)
+        .ok_or_else(|| refuse("pendulum_source", b[35], "must be a PendulumSource value"))?;
+    let liquid = match b[36] {
+        0 => LiquidModel::Sloshing,
+        1 => LiquidModel::Rigid,
+        v => return Err(refuse("liquid", v, "must be 0 or 1")),
+    };
+    if b[37..40] != [0, 0, 0] {
+        return Err(refuse("padding", format!("{:02x?}", &b[37..40]), "must be zero"));
+    }
+    let mut r = [0.0; N_REALS];
+    for (i, v) in r.iter_mut().enumerate() {
+        let at = REALS_AT + 8 * i;
+        *v = f64::from_bits(u64::from_le_bytes(b[at..at + 8].try_into().expect("8 bytes")));
+    }
+    let mut config = ModelConfig { mode, pendulum_source: source, liquid, ..ModelConfig::default() };
+    let mut model = ModelState { time: 0.0, x: [0.0; 6], h_next: 0.0, inputs: Inputs::default() };
+    set_reals(&r, &mut config, &mut model);
+    Ok(Saved {
+        state,
+        config,
+        model,
+        stop_on_wheel_lift: flags & FLAG_STOP != 0,
+        lifted: flags & FLAG_LIFTED != 0,
+        warned_extrapolated: flags & FLAG_WARNED != 0,
+        terminate_requested: flags & FLAG_TERMINATE != 0,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn crc32_check_value() {
+        assert_eq!(crc32(b"123456789"), 0xCBF4_3926);
+    }
+}

@@ -1,0 +1,441 @@
+//! THE variable table: the single source of value references, names, types, units, causality,
+//! variability, initial, start, min/max and descriptions of the FMU. `modelDescription.xml`,
+//! `documentation/index.html` and every get/set of the FMI functions are driven by it.
+//!
+//! Start values are not copied here: they are read through each row's accessor from the core's
+//! defaults (`ModelConfig::default()`, `Inputs::default()`), so the FMU cannot disagree with the core.
+
+use crate::params::{Mode, ModelConfig, PendulumSource};
+use crate::vehicle::{Inputs, Outputs};
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    Input,
+    Output,
+}
+
+impl Causality {
+    pub const fn name(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+impl Variability {
+    pub const fn name(self) -> &'static str {
+        match self {
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Calculated,
+}
+
+impl Initial {
+    pub const fn name(self) -> &'static str {
+        match self {
+            Initial::Exact => "exact",
+            Initial::Calculated => "calculated",
+        }
+    }
+}
+
+/// The Enumeration types of the FMU (`TypeDefinitions`). Items come from the core's `ALL` lists.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EnumType {
+    Mode,
+    PendulumSource,
+}
+
+/// One enumeration item: FMI value (1-based position in the core's `ALL`), name and description.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Item {
+    pub value: i32,
+    pub name: &'static str,
+    pub description: Option<&'static str>,
+}
+
+impl EnumType {
+    pub const ALL: [EnumType; 2] = [EnumType::Mode, EnumType::PendulumSource];
+
+    pub const fn name(self) -> &'static str {
+        match self {
+            EnumType::Mode => "Mode",
+            EnumType::PendulumSource => "PendulumSource",
+        }
+    }
+
+    pub fn len(self) -> usize {
+        match self {
+            EnumType::Mode => Mode::ALL.len(),
+            EnumType::PendulumSource => PendulumSource::ALL.len(),
+        }
+    }
+
+    /// The item with 0-based index `i`.
+    pub fn item(self, i: usize) -> Item {
+        match self {
+            EnumType::Mode => {
+                let m = Mode::ALL[i];
+                Item { value: i as i32 + 1, name: m.name(), description: Some(mode_description(m)) }
+            }
+            EnumType::PendulumSource => {
+                Item { value: i as i32 + 1, name: PendulumSource::ALL[i].name(), description: None }
+            }
+        }
+    }
+
+    pub fn items(self) -> impl Iterator<Item = Item> {
+        (0..self.len()).map(move |i| self.item(i))
+    }
+}
+
+/// What each mode drives, for the enumeration items and the documentation.
+pub fn mode_description(mode: Mode) -> &'static str {
+    match mode {
+        Mode::Vehicle => "yaw-roll-slosh truck driven by steer (road-wheel angle = steer / steering_ratio)",
+        Mode::RollPlane => "roll and slosh of the sprung body driven by the input a_y; no yaw or sideslip",
+        Mode::Tank => "slosh in a tank that does not roll, driven by the input a_y",
+    }
+}
+
+/// The inputs a mode ignores.
+pub fn mode_ignores(mode: Mode) -> &'static [&'static str] {
+    match mode {
+        Mode::Vehicle => &["a_y"],
+        Mode::RollPlane | Mode::Tank => &["steer"],
+    }
+}
+
+/// Which value of the instance a row reads and writes.
+#[derive(Clone, Copy)]
+pub enum Slot {
+    /// A Real parameter in the model configuration.
+    Param(fn(&ModelConfig) -> f64, fn(&mut ModelConfig, f64)),
+    /// A Real input.
+    Input(fn(&Inputs) -> f64, fn(&mut Inputs, f64)),
+    /// A Real output: index into `Outputs::values()`.
+    Output(usize),
+    /// The Boolean output `wheel_lift`.
+    WheelLift,
+    /// The Enumeration parameter `mode`.
+    Mode,
+    /// The Enumeration parameter `pendulum_source`.
+    PendulumSource,
+    /// The Boolean parameter `stop_on_wheel_lift` (held by the FMU glue, not the core).
+    StopOnWheelLift,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Type {
+    Real,
+    Integer,
+    Boolean,
+    Enumeration(EnumType),
+}
+
+impl Type {
+    /// The FMI element name of the type.
+    pub const fn element(self) -> &'static str {
+        match self {
+            Type::Real => "Real",
+            Type::Integer => "Integer",
+            Type::Boolean => "Boolean",
+            Type::Enumeration(_) => "Enumeration",
+        }
+    }
+    /// The fmi2Get/Set function family that serves the type.
+    pub const fn family(self) -> &'static str {
+        match self {
+            Type::Real => "Real",
+            Type::Integer | Type::Enumeration(_) => "Integer",
+            Type::Boolean => "Boolean",
+        }
+    }
+}
+
+/// A value of one variable.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+}
+
+/// One row of the table.
+#[derive(Clone, Copy)]
+pub struct Variable {
+    pub vr: u32,
+    pub name: &'static str,
+    pub ty: Type,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Option<Initial>,
+    pub unit: Option<&'static str>,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub description: &'static str,
+    pub slot: Slot,
+}
+
+impl Variable {
+    /// The start value, read from the core's defaults; `None` for outputs (initial = calculated).
+    pub fn start(&self) -> Option<Value> {
+        let cfg = ModelConfig::default();
+        match self.slot {
+            Slot::Param(get, _) => Some(Value::Real(get(&cfg))),
+            Slot::Input(get, _) => Some(Value::Real(get(&Inputs::default()))),
+            Slot::Output(_) | Slot::WheelLift => None,
+            Slot::Mode => Some(Value::Integer(mode_value(cfg.mode))),
+            Slot::PendulumSource => Some(Value::Integer(source_value(cfg.pendulum_source))),
+            Slot::StopOnWheelLift => Some(Value::Boolean(false)),
+        }
+    }
+}
+
+/// FMI value of a mode (1-based position in `Mode::ALL`).
+pub fn mode_value(m: Mode) -> i32 {
+    Mode::ALL.iter().position(|x| *x == m).map_or(0, |i| i as i32 + 1)
+}
+/// The mode of an FMI value, if valid.
+pub fn mode_from_value(v: i32) -> Option<Mode> {
+    usize::try_from(v).ok().and_then(|v| v.checked_sub(1)).and_then(|i| Mode::ALL.get(i).copied())
+}
+/// FMI value of a pendulum source (1-based position in `PendulumSource::ALL`).
+pub fn source_value(s: PendulumSource) -> i32 {
+    PendulumSource::ALL.iter().position(|x| *x == s).map_or(0, |i| i as i32 + 1)
+}
+/// The pendulum source of an FMI value, if valid.
+pub fn source_from_value(v: i32) -> Option<PendulumSource> {
+    usize::try_from(v).ok().and_then(|v| v.checked_sub(1)).and_then(|i| PendulumSource::ALL.get(i).copied())
+}
+
+macro_rules! input {
+    ($vr:expr, $name:literal, $($f:ident).+, $unit:literal, $min:expr, $max:expr, $desc:literal) => {
+        Variable {
+            vr: $vr,
+            name: $name,
+            ty: Type::Real,
+            causality: Causality::Input,
+            variability: Variability::Continuous,
+            initial: None,
+            unit: Some($unit),
+            min: $min,
+            max: $max,
+            description: $desc,
+            slot: Slot::Input(|u: &Inputs| u.$($f).+, |u: &mut Inputs, v: f64| u.$($f).+ = v),
+        }
+    };
+}
+
+macro_rules! output {
+    ($vr:expr, $i:expr, $unit:literal, $desc:literal) => {
+        Variable {
+            vr: $vr,
+            name: Outputs::NAMES[$i],
+            ty: Type::Real,
+            causality: Causality::Output,
+            variability: Variability::Continuous,
+            initial: Some(Initial::Calculated),
+            unit: Some($unit),
+            min: None,
+            max: None,
+            description: $desc,
+            slot: Slot::Output($i),
+        }
+    };
+}
+
+macro_rules! param {
+    ($vr:expr, $name:literal, $($f:ident).+, $var:ident, $unit:literal, $min:expr, $max:expr, $desc:literal) => {
+        Variable {
+            vr: $vr,
+            name: $name,
+            ty: Type::Real,
+            causality: Causality::Parameter,
+            variability: Variability::$var,
+            initial: Some(Initial::Exact),
+            unit: Some($unit),
+            min: $min,
+            max: $max,
+            description: $desc,
+            slot: Slot::Param(|c: &ModelConfig| c.$($f).+, |c: &mut ModelConfig, v: f64| c.$($f).+ = v),
+        }
+    };
+}
+
+const ZERO: Option<f64> = Some(0.0);
+
+/// Every variable; the value reference of a row is its position (checked at compile time below).
+pub const VARIABLES: &[Variable] = &[
+    // Inputs.
+    input!(0, "a_y", a_y, "m/s2", None, None,
+        "Lateral acceleration of the tank (modes roll_plane and tank; ignored in mode vehicle)"),
+    input!(1, "steer", steer, "rad", None, None,
+        "Steer input; road-wheel angle = steer / steering_ratio (mode vehicle; ignored otherwise)"),
+    input!(2, "fill", fill, "1", ZERO, Some(1.0), "Liquid volume fraction of the tank, 0..1"),
+    // Outputs, in the order of Outputs::NAMES.
+    output!(3, 0, "rad", "Sprung-mass roll angle phi"),
+    output!(4, 1, "rad", "Trammel pendulum angle theta, 0 at rest"),
+    output!(5, 2, "N", "Lateral slosh force of the liquid on the tank F_Y"),
+    output!(6, 3, "N", "Vertical force of the liquid on the tank F_Z (includes its weight)"),
+    output!(7, 4, "N.m", "Liquid roll moment about the tank's lowest point"),
+    output!(8, 5, "m/s2", "Lateral acceleration: vehicle a_y in mode vehicle, else the input a_y"),
+    output!(9, 6, "rad/s", "Yaw rate r"),
+    output!(10, 7, "rad", "Sideslip angle beta"),
+    output!(11, 8, "rad/s", "Roll rate phi'"),
+    output!(12, 9, "rad/s", "Pendulum rate theta'"),
+    output!(13, 10, "1", "Load-transfer ratio LTR"),
+    Variable {
+        vr: 14,
+        name: Outputs::NAMES[11],
+        ty: Type::Boolean,
+        causality: Causality::Output,
+        variability: Variability::Discrete,
+        initial: Some(Initial::Calculated),
+        unit: None,
+        min: None,
+        max: None,
+        description: "Wheel lift: abs(load_transfer_ratio) >= 1",
+        slot: Slot::WheelLift,
+    },
+    output!(15, 12, "Hz", "Linear slosh natural frequency at the current fill (0 without a slosh degree of freedom)"),
+    // Parameters.
+    Variable {
+        vr: 16,
+        name: "mode",
+        ty: Type::Enumeration(EnumType::Mode),
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        unit: None,
+        min: None,
+        max: None,
+        description: "Operating mode: vehicle, roll_plane or tank",
+        slot: Slot::Mode,
+    },
+    param!(17, "tank_half_width", tank.a, Fixed, "m", ZERO, None, "Tank horizontal semi-axis a (> 0; default tank T3)"),
+    param!(18, "tank_half_height", tank.b, Fixed, "m", ZERO, None, "Tank vertical semi-axis b (> 0; default tank T3)"),
+    param!(19, "tank_length", tank_length, Fixed, "m", ZERO, None, "Tank length L (> 0)"),
+    param!(20, "liquid_density", liquid_density, Fixed, "kg/m3", ZERO, None, "Liquid density rho (> 0)"),
+    Variable {
+        vr: 21,
+        name: "pendulum_source",
+        ty: Type::Enumeration(EnumType::PendulumSource),
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        unit: None,
+        min: None,
+        max: None,
+        description: "Source of the trammel-pendulum parameters",
+        slot: Slot::PendulumSource,
+    },
+    param!(22, "slosh_damping_ratio", slosh_damping_ratio, Tunable, "1", ZERO, None,
+        "Slosh damping ratio zeta (>= 0): c_theta = 2 zeta omega m_p a_p^2"),
+    param!(23, "speed", speed, Tunable, "m/s", ZERO, None, "Forward speed V (> 0 in mode vehicle, >= 0 otherwise)"),
+    param!(24, "steering_ratio", steering_ratio, Fixed, "1", ZERO, None, "Steering ratio: road-wheel angle = steer / steering_ratio (> 0)"),
+    Variable {
+        vr: 25,
+        name: "stop_on_wheel_lift",
+        ty: Type::Boolean,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        unit: None,
+        min: None,
+        max: None,
+        description: "When true, a step that reaches abs(load_transfer_ratio) >= 1 returns fmi2Discard and the FMU asks to terminate",
+        slot: Slot::StopOnWheelLift,
+    },
+    param!(26, "vehicle.sprung_mass", truck.sprung_mass, Fixed, "kg", ZERO, None, "Sprung mass m_s (> 0); its CG is at the tank bottom"),
+    param!(27, "vehicle.unsprung_mass", truck.unsprung_mass, Fixed, "kg", ZERO, None, "Unsprung mass m_u (>= 0); it does not roll"),
+    param!(28, "vehicle.front_axle_distance", truck.front_axle_distance, Fixed, "m", ZERO, None, "Distance from the CG to the front axle l_f (> 0)"),
+    param!(29, "vehicle.rear_axle_distance", truck.rear_axle_distance, Fixed, "m", ZERO, None, "Distance from the CG to the rear axle l_r (> 0)"),
+    param!(30, "vehicle.roll_inertia", truck.roll_inertia, Fixed, "kg.m2", ZERO, None, "Roll inertia of the sprung mass about its CG I_x (> 0)"),
+    param!(31, "vehicle.roll_yaw_inertia", truck.roll_yaw_inertia, Fixed, "kg.m2", None, None, "Roll-yaw product of inertia I_xz (finite)"),
+    param!(32, "vehicle.yaw_inertia", truck.yaw_inertia, Fixed, "kg.m2", ZERO, None, "Yaw inertia I_z without the liquid (> 0)"),
+    param!(33, "vehicle.roll_stiffness", truck.roll_stiffness, Fixed, "N.m/rad", ZERO, None, "Total suspension roll stiffness k_phi (> 0)"),
+    param!(34, "vehicle.roll_damping", truck.roll_damping, Fixed, "N.m.s/rad", ZERO, None, "Total suspension roll damping c_phi (>= 0)"),
+    param!(35, "vehicle.sprung_cg_height", truck.sprung_cg_height, Fixed, "m", ZERO, None, "Height of the sprung CG (tank bottom) above the roll axis h_s (>= 0)"),
+    param!(36, "vehicle.roll_axis_height", truck.roll_axis_height, Fixed, "m", ZERO, None, "Height of the roll axis above ground h_R (>= 0)"),
+    param!(37, "vehicle.unsprung_cg_height", truck.unsprung_cg_height, Fixed, "m", ZERO, None, "Height of the unsprung CG above ground h_u (>= 0)"),
+    param!(38, "vehicle.track_width", truck.track_width, Fixed, "m", ZERO, None, "Track width T (> 0)"),
+    param!(39, "vehicle.front_cornering_stiffness", truck.front_cornering_stiffness, Fixed, "N/rad", ZERO, None, "Front axle cornering stiffness C_f (> 0)"),
+    param!(40, "vehicle.rear_cornering_stiffness", truck.rear_cornering_stiffness, Fixed, "N/rad", ZERO, None, "Rear axle cornering stiffness C_r (> 0)"),
+    param!(41, "solver.tolerance", solver.tolerance, Fixed, "1", Some(1e-14), Some(1e-2), "Relative tolerance of the internal Dormand-Prince 5(4) solver, in [1e-14, 1e-2]"),
+    param!(42, "solver.max_step", solver.max_step, Fixed, "s", ZERO, None, "Largest internal solver step (> 0)"),
+];
+
+// The value reference of each row is its index: lookups are O(1) and never ambiguous.
+const _: () = {
+    let mut i = 0;
+    while i < VARIABLES.len() {
+        assert!(VARIABLES[i].vr as usize == i);
+        i += 1;
+    }
+};
+
+/// The row of a value reference.
+pub fn variable(vr: u32) -> Option<&'static Variable> {
+    VARIABLES.get(vr as usize)
+}
+
+/// The row of a name.
+pub fn by_name(name: &str) -> Option<&'static Variable> {
+    VARIABLES.iter().find(|v| v.name == name)
+}
+
+/// Unit definitions: name and SI base-unit exponents (kg, m, s, rad).
+pub struct Unit {
+    pub name: &'static str,
+    pub kg: i32,
+    pub m: i32,
+    pub s: i32,
+    pub rad: i32,
+}
+
+pub const UNITS: &[Unit] = &[
+    Unit { name: "1", kg: 0, m: 0, s: 0, rad: 0 },
+    Unit { name: "Hz", kg: 0, m: 0, s: -1, rad: 0 },
+    Unit { name: "N", kg: 1, m: 1, s: -2, rad: 0 },
+    Unit { name: "N.m", kg: 1, m: 2, s: -2, rad: 0 },
+    Unit { name: "N.m.s/rad", kg: 1, m: 2, s: -1, rad: -1 },
+    Unit { name: "N.m/rad", kg: 1, m: 2, s: -2, rad: -1 },
+    Unit { name: "N/rad", kg: 1, m: 1, s: -2, rad: -1 },
+    Unit { name: "kg", kg: 1, m: 0, s: 0, rad: 0 },
+    Unit { name: "kg.m2", kg: 1, m: 2, s: 0, rad: 0 },
+    Unit { name: "kg/m3", kg: 1, m: -3, s: 0, rad: 0 },
+    Unit { name: "m", kg: 0, m: 1, s: 0, rad: 0 },
+    Unit { name: "m/s", kg: 0, m: 1, s: -1, rad: 0 },
+    Unit { name: "m/s2", kg: 0, m: 1, s: -2, rad: 0 },
+    Unit { name: "rad", kg: 0, m: 0, s: 0, rad: 1 },
+    Unit { name: "rad/s", kg: 0, m: 0, s: -1, rad: 1 },
+    Unit { name: "s", kg: 0, m: 0, s: 1, rad: 0 },
+];
+
+/// Log categories of the FMU (`LogCategories`), in the order of the instance's enable flags.
+pub const LOG_CATEGORIES: [(&str, &str); 3] = [
+    ("logStatusError", "Errors: rejected calls and values, integration failures"),
+    ("logStatusWarning", "Warnings: extrapolated pendulum fit, wheel lift"),
+    ("logEvents", "Events: wheel lift, ignored experiment settings"),
+];

@@ -1,0 +1,199 @@
+//! `modelDescription.xml`, written from the variable table, and the GUID derived from its content.
+
+use std::fmt::Write;
+
+use super::variables::{Causality, EnumType, Type, Value, Variable, LOG_CATEGORIES, UNITS, VARIABLES};
+
+pub const MODEL_NAME: &str = "TankerSlosh";
+pub const MODEL_IDENTIFIER: &str = "TankerSlosh";
+/// DefaultExperiment (INTERFACES.md): start 0 s, stop 60 s, step 0.01 s.
+pub const DEFAULT_START_TIME: f64 = 0.0;
+pub const DEFAULT_STOP_TIME: f64 = 60.0;
+pub const DEFAULT_STEP_SIZE: f64 = 0.01;
+
+/// Capability flags of the `CoSimulation` element, in the order written.
+pub const CO_SIMULATION_FLAGS: [(&str, &str); 10] = [
+    ("needsExecutionTool", "false"),
+    ("canHandleVariableCommunicationStepSize", "true"),
+    ("canInterpolateInputs", "false"),
+    ("maxOutputDerivativeOrder", "0"),
+    ("canRunAsynchronuously", "false"),
+    ("canBeInstantiatedOnlyOncePerProcess", "false"),
+    ("canNotUseMemoryManagementFunctions", "true"),
+    ("canGetAndSetFMUstate", "true"),
+    ("canSerializeFMUstate", "true"),
+    ("providesDirectionalDerivative", "false"),
+];
+
+/// XML attribute escaping.
+pub fn escape(s: &str) -> String {
+    let mut o = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => o.push_str("&amp;"),
+            '<' => o.push_str("&lt;"),
+            '>' => o.push_str("&gt;"),
+            '"' => o.push_str("&quot;"),
+            '\'' => o.push_str("&apos;"),
+            c => o.push(c),
+        }
+    }
+    o
+}
+
+/// A real number as written to XML: Rust's shortest round-trip form (`{:?}`), a valid xs:double.
+pub fn real(v: f64) -> String {
+    format!("{v:?}")
+}
+
+/// A value as written to a `start` attribute.
+pub fn value_text(v: Value) -> String {
+    match v {
+        Value::Real(x) => real(x),
+        Value::Integer(i) => i.to_string(),
+        Value::Boolean(b) => b.to_string(),
+    }
+}
+
+fn type_element(v: &Variable) -> String {
+    let mut e = format!("<{}", v.ty.element());
+    if let Type::Enumeration(t) = v.ty {
+        let _ = write!(e, " declaredType=\"{}\"", t.name());
+    }
+    if let Some(u) = v.unit {
+        let _ = write!(e, " unit=\"{}\"", escape(u));
+    }
+    if let Some(m) = v.min {
+        let _ = write!(e, " min=\"{}\"", real(m));
+    }
+    if let Some(m) = v.max {
+        let _ = write!(e, " max=\"{}\"", real(m));
+    }
+    if let Some(s) = v.start() {
+        let _ = write!(e, " start=\"{}\"", value_text(s));
+    }
+    e.push_str("/>");
+    e
+}
+
+/// The model description with the given `guid` attribute.
+fn render(guid: &str) -> String {
+    let mut x = String::with_capacity(16 * 1024);
+    let _ = writeln!(x, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>");
+    let _ = writeln!(x, "<fmiModelDescription");
+    let _ = writeln!(x, "  fmiVersion=\"2.0\"");
+    let _ = writeln!(x, "  modelName=\"{MODEL_NAME}\"");
+    let _ = writeln!(x, "  guid=\"{guid}\"");
+    let _ = writeln!(
+        x,
+        "  description=\"Rollover physics of a partially filled tank truck: yaw-roll-slosh vehicle with a trammel-pendulum liquid\""
+    );
+    let _ = writeln!(x, "  generationTool=\"tanker-slosh {}\"", env!("CARGO_PKG_VERSION"));
+    let _ = writeln!(x, "  variableNamingConvention=\"structured\"");
+    let _ = writeln!(x, "  numberOfEventIndicators=\"0\">");
+    let _ = write!(x, "  <CoSimulation\n    modelIdentifier=\"{MODEL_IDENTIFIER}\"");
+    for (k, v) in CO_SIMULATION_FLAGS {
+        let _ = write!(x, "\n    {k}=\"{v}\"");
+    }
+    let _ = writeln!(x, "/>");
+
+    let _ = writeln!(x, "  <UnitDefinitions>");
+    for u in UNITS {
+        let _ = write!(x, "    <Unit name=\"{}\"><BaseUnit", escape(u.name));
+        for (k, e) in [("kg", u.kg), ("m", u.m), ("s", u.s), ("rad", u.rad)] {
+            if e != 0 {
+                let _ = write!(x, " {k}=\"{e}\"");
+            }
+        }
+        let _ = writeln!(x, "/></Unit>");
+    }
+    let _ = writeln!(x, "  </UnitDefinitions>");
+
+    let _ = writeln!(x, "  <TypeDefinitions>");
+    for t in EnumType::ALL {
+        let _ = writeln!(x, "    <SimpleType name=\"{}\">", t.name());
+        let _ = writeln!(x, "      <Enumeration>");
+        for it in t.items() {
+            let _ = write!(x, "        <Item name=\"{}\" value=\"{}\"", escape(it.name), it.value);
+            if let Some(d) = it.description {
+                let _ = write!(x, " description=\"{}\"", escape(d));
+            }
+            let _ = writeln!(x, "/>");
+        }
+        let _ = writeln!(x, "      </Enumeration>");
+        let _ = writeln!(x, "    </SimpleType>");
+    }
+    let _ = writeln!(x, "  </TypeDefinitions>");
+
+    let _ = writeln!(x, "  <LogCategories>");
+    for (name, d) in LOG_CATEGORIES {
+        let _ = writeln!(x, "    <Category name=\"{name}\" description=\"{}\"/>", escape(d));
+    }
+    let _ = writeln!(x, "  </LogCategories>");
+
+    let _ = writeln!(
+        x,
+        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" stepSize=\"{}\"/>",
+        DEFAULT_START_TIME, DEFAULT_STOP_TIME, DEFAULT_STEP_SIZE
+    );
+
+    let _ = writeln!(x, "  <ModelVariables>");
+    for v in VARIABLES {
+        let _ = writeln!(x, "    <!-- index {} -->", v.vr + 1);
+        let _ = write!(
+            x,
+            "    <ScalarVariable\n      name=\"{}\"\n      valueReference=\"{}\"\n      description=\"{}\"\n      causality=\"{}\"\n      variability=\"{}\"",
+            escape(v.name),
+            v.vr,
+            escape(v.description),
+            v.causality.name(),
+            v.variability.name()
+        );
+        if let Some(i) = v.initial {
+            let _ = write!(x, "\n      initial=\"{}\"", i.name());
+        }
+        let _ = writeln!(x, ">");
+        let _ = writeln!(x, "      {}", type_element(v));
+        let _ = writeln!(x, "    </ScalarVariable>");
+    }
+    let _ = writeln!(x, "  </ModelVariables>");
+
+    let _ = writeln!(x, "  <ModelStructure>");
+    let _ = writeln!(x, "    <Outputs>");
+    for v in VARIABLES.iter().filter(|v| v.causality == Causality::Output) {
+        let _ = writeln!(x, "      <Unknown index=\"{}\"/>", v.vr + 1);
+    }
+    let _ = writeln!(x, "    </Outputs>");
+    let _ = writeln!(x, "    <InitialUnknowns>");
+    for v in VARIABLES.iter().filter(|v| v.causality == Causality::Output) {
+        let _ = writeln!(x, "      <Unknown index=\"{}\"/>", v.vr + 1);
+    }
+    let _ = writeln!(x, "    </InitialUnknowns>");
+    let _ = writeln!(x, "  </ModelStructure>");
+    let _ = writeln!(x, "</fmiModelDescription>");
+    x
+}
+
+/// FNV-1a, 128 bit.
+pub fn fnv1a_128(bytes: &[u8]) -> u128 {
+    const OFFSET: u128 = 0x6c62272e07bb014262b821756295c58d;
+    const PRIME: u128 = 0x0000000001000000000000000000013B;
+    let mut h = OFFSET;
+    for b in bytes {
+        h ^= *b as u128;
+        h = h.wrapping_mul(PRIME);
+    }
+    h
+}
+
+/// The GUID: FNV-1a 128 of the model description written with an empty guid, as `{8-4-4-4-12}`.
+pub fn guid() -> String {
+    let h = fnv1a_128(render("").as_bytes());
+    let hex = format!("{h:032x}");
+    format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32])
+}
+
+/// The complete `modelDescription.xml`.
+pub fn model_description() -> String {
+    render(&guid())
+}

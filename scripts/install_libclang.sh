@@ -3,8 +3,9 @@
 # Call it from scripts/test.sh before `cargo test`.
 set -euo pipefail
 have_libclang() {
-  ldconfig -p 2>/dev/null | grep -q 'libclang\(-[0-9.]*\)\?\.so' && return 0
-  ls /usr/lib/llvm-*/lib/libclang*.so* >/dev/null 2>&1
+  # libclang.so or libclang-N.so (not libclang-cpp, which bindgen cannot use).
+  ldconfig -p 2>/dev/null | grep -Eq 'libclang(-[0-9.]+)?\.so' && return 0
+  ls /usr/lib/llvm-*/lib/libclang.so* >/dev/null 2>&1
 }
 if have_libclang; then
   exit 0

@@ -480,7 +480,7 @@ impl Instance {
         }
         if !(t.is_finite() && (t - now).abs() <= TIME_TOLERANCE * now.abs().max(1.0)) {
             return self.error(format_args!(
-                "{F}: currentCommunicationPoint = {t} is invalid: must equal the current time {now} s (within {TIME_TOLERANCE} relative)"
+                "{F}: currentCommunicationPoint = {t} is invalid: must equal the current time {now} s (within {TIME_TOLERANCE:e} relative)"
             ));
         }
         if let Err(e) = self.model.step(h) {

@@ -280,7 +280,8 @@ fn model_exchange_and_unsupported_functions_are_refused_with_a_message() {
         next_event_time: 0.0,
     };
     let (xp, bp, evp) = (x.as_mut_ptr(), &mut b as *mut Fmi2Boolean, &mut ev as *mut Fmi2EventInfo);
-    let calls: Vec<(&str, Box<dyn Fn() -> Fmi2Status>)> = vec![
+    type Calls<'a> = Vec<(&'static str, Box<dyn Fn() -> Fmi2Status + 'a>)>;
+    let calls: Calls = vec![
         ("fmi2EnterEventMode", Box::new(|| unsafe { fmi2EnterEventMode(f.c) })),
         ("fmi2NewDiscreteStates", Box::new(|| unsafe { fmi2NewDiscreteStates(f.c, evp) })),
         ("fmi2EnterContinuousTimeMode", Box::new(|| unsafe { fmi2EnterContinuousTimeMode(f.c) })),

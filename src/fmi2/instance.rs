@@ -69,13 +69,16 @@ impl Write for MsgBuf {
 }
 
 /// Calls the host's logger with format "%s" and the text as the variadic argument.
-pub fn emit(cb: &Fmi2CallbackFunctions, name: *const c_char, status: Fmi2Status, cat: usize, args: fmt::Arguments) {
+///
+/// # Safety
+/// `name` must be a NUL-terminated string valid for the call, `cb` the host's callbacks.
+pub unsafe fn emit(cb: &Fmi2CallbackFunctions, name: *const c_char, status: Fmi2Status, cat: usize, args: fmt::Arguments) {
     let Some(logger) = cb.logger else { return };
     let mut m = MsgBuf::new();
     let _ = m.write_fmt(args);
     let cat = CATEGORY_CSTR[cat].as_ptr() as *const c_char;
     // SAFETY: the host gave this logger in fmi2Instantiate; all strings are NUL-terminated and live
-    // for the call; the format "%s" consumes exactly the one variadic char* argument.
+    // for the call (the caller vouches for `name`); "%s" consumes exactly the one variadic char*.
     unsafe { logger(cb.component_environment, name, status, cat, c"%s".as_ptr(), m.as_ptr()) }
 }
 
@@ -138,7 +141,8 @@ impl Instance {
         let always = status.severity() >= Fmi2Status::Error.severity();
         if let Some(&first) = cats.first() {
             if always || cats.iter().any(|c| self.enabled(*c)) {
-                emit(&self.callbacks, self.name.as_ptr(), status, first, args);
+                // SAFETY: `name` is the instance's own CString.
+                unsafe { emit(&self.callbacks, self.name.as_ptr(), status, first, args) };
             }
         }
     }

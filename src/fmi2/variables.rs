@@ -84,7 +84,8 @@ impl EnumType {
         }
     }
 
-    pub fn len(self) -> usize {
+    /// Number of items.
+    pub fn count(self) -> usize {
         match self {
             EnumType::Mode => Mode::ALL.len(),
             EnumType::PendulumSource => PendulumSource::ALL.len(),
@@ -105,7 +106,7 @@ impl EnumType {
     }
 
     pub fn items(self) -> impl Iterator<Item = Item> {
-        (0..self.len()).map(move |i| self.item(i))
+        (0..self.count()).map(move |i| self.item(i))
     }
 }
 

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The main job: builds in release and runs the default study on the built-in T3 truck.
+# The main job: builds in release and the FMU, runs the default study on the built-in T3 truck and
+# writes the report of the paper's studies (report/index.html).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --release --quiet
@@ -26,3 +27,6 @@ print(f"  peak roll, sloshing liquid: {t:.4f} rad   rigid cargo (ordinary truck)
 print(f"  peak |LTR| with sloshing: {l:.3f}")
 print(f"  CSVs in {out}/")
 PY
+./target/release/tanker report --out report
+echo "FMU:    target/fmu/TankerSlosh.fmu"
+echo "Report: report/index.html"

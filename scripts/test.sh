@@ -5,6 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 echo "== Rust tests"
+bash scripts/install_libclang.sh   # the fmi importer crate (a dev-dependency) needs libclang
 cargo test --release --all-targets
 
 if ls tests/python/test_*.py >/dev/null 2>&1; then

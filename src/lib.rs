@@ -18,6 +18,7 @@ pub mod params;
 pub mod pendulum;
 pub mod studies;
 pub mod vehicle;
+pub mod fmi2;
 
 pub use params::{LiquidModel, Mode, ModelConfig, ParamError, PendulumSource, SolverSettings, TruckParams};
 pub use pendulum::PendulumParams;

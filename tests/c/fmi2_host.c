@@ -198,7 +198,9 @@ int main(int argc, char **argv) {
     b = F.instantiate("b", fmi2CoSimulation, guid, uri, &cb, 0, 0);
     CHECK(a && b, "instantiate");
     if (!a || !b) return 1;
-    CHECK(F.setReal(a, &vr_fill, 1, &fill_a) == fmi2OK && F.setReal(b, &vr_fill, 1, &fill_b) == fmi2OK, "fill");
+    CHECK(F.setReal(a, &vr_fill, 1, &fill_a) == fmi2OK, "fill a");
+    /* Volume 0.3 is height 0.34, outside the fitted box of eq (39): a warning, once. */
+    CHECK(F.setReal(b, &vr_fill, 1, &fill_b) == fmi2Warning, "fill b warns");
     CHECK(F.setReal(a, &vr_ratio, 1, &ratio) == fmi2OK && F.setReal(b, &vr_ratio, 1, &ratio) == fmi2OK, "ratio");
     CHECK(F.setupExperiment(a, 0, 0.0, 0.0, 1, 20.0) == fmi2OK && F.setupExperiment(b, 0, 0.0, 0.0, 1, 20.0) == fmi2OK,
           "setup");

@@ -8,6 +8,11 @@
 #include <stdint.h>
 
 /**
+ * Largest number of lift-off / landing events reported in a TankerThreshold.
+ */
+#define TANKER_MAX_LIFT_EVENTS 8
+
+/**
  * Status code of every tanker_ function.
  */
 typedef enum TankerStatus {
@@ -75,6 +80,24 @@ typedef enum TankerTank {
   TANKER_T4 = 4,
   TANKER_T5 = 5,
 } TankerTank;
+
+/**
+ * Method of a quasi-static threshold.
+ */
+typedef enum TankerThresholdMethod {
+  /**
+   * The ordinary truck: the same mass rigid at the static liquid centroid.
+   */
+  TANKER_METHOD_ORDINARY = 1,
+  /**
+   * Quasi-static: the liquid centroid follows the tilted free surface (eqs 9-12).
+   */
+  TANKER_METHOD_QUASI_STATIC = 2,
+  /**
+   * Improved quasi-static: with the amplification coefficients (eqs 16-22).
+   */
+  TANKER_METHOD_IMPROVED = 3,
+} TankerThresholdMethod;
 
 /**
  * An opaque dynamic model.
@@ -327,6 +350,203 @@ typedef struct TankerPendulum {
   int32_t extrapolated;
 } TankerPendulum;
 
+/**
+ * The tractor tank-semitrailer of the quasi-static model (MODEL.md section 3; * values are
+ * assumptions, see there). Fill with tanker_semitrailer_default().
+ */
+typedef struct TankerSemitrailerParams {
+  /**
+   * Suspension roll stiffness, tractor steer axle [N m/rad].
+   */
+  double k_f1;
+  /**
+   * Suspension roll stiffness, tractor drive axle [N m/rad].
+   */
+  double k_f2;
+  /**
+   * Suspension roll stiffness, trailer axle group [N m/rad].
+   */
+  double k_f3;
+  /**
+   * Tyre roll stiffness, axle 1 [N m/rad].
+   */
+  double k_t1;
+  /**
+   * Tyre roll stiffness, axle 2 [N m/rad].
+   */
+  double k_t2;
+  /**
+   * Tyre roll stiffness, axle 3 [N m/rad].
+   */
+  double k_t3;
+  /**
+   * Torsional stiffness of the tractor frame [N m/rad].
+   */
+  double k_tr;
+  /**
+   * Roll stiffness of the fifth-wheel coupling [N m/rad].
+   */
+  double k_c;
+  /**
+   * Roll centre above the unsprung CG, axle 1 [m].
+   */
+  double z_u1;
+  /**
+   * Roll centre above the unsprung CG, axle 2 [m].
+   */
+  double z_u2;
+  /**
+   * Roll centre above the unsprung CG, axle 3 [m].
+   */
+  double z_u3;
+  /**
+   * Tractor front sprung CG above roll centre 1 [m].
+   */
+  double z_r1;
+  /**
+   * Tractor rear sprung CG above roll centre 2 [m].
+   */
+  double z_r2;
+  /**
+   * Trailer tare sprung CG above roll centre 3 [m].
+   */
+  double z_r3;
+  /**
+   * Unsprung CG (tyre) height, axle 1 [m].
+   */
+  double r_t1;
+  /**
+   * Unsprung CG (tyre) height, axle 2 [m].
+   */
+  double r_t2;
+  /**
+   * Unsprung CG (tyre) height, axle 3 [m].
+   */
+  double r_t3;
+  /**
+   * Fifth-wheel (kingpin) height above ground [m].
+   */
+  double h_5;
+  /**
+   * Track width, axle 1 [m].
+   */
+  double t_1;
+  /**
+   * Track width, axle 2 [m].
+   */
+  double t_2;
+  /**
+   * Track width, axle 3 [m].
+   */
+  double t_3;
+  /**
+   * Height of the tank bottom above ground [m].
+   */
+  double tank_bottom;
+  /**
+   * Tractor sprung mass on the front axle [kg].
+   */
+  double m_f;
+  /**
+   * Tractor sprung mass on the rear axle [kg].
+   */
+  double m_r;
+  /**
+   * Unsprung mass, axle 1 [kg].
+   */
+  double m_u1;
+  /**
+   * Unsprung mass, axle 2 [kg].
+   */
+  double m_u2;
+  /**
+   * Unsprung mass, axle 3 [kg].
+   */
+  double m_u3;
+  /**
+   * Trailer tare sprung mass [kg].
+   */
+  double m_t;
+  /**
+   * Share of the trailer tare weight on the kingpin [-].
+   */
+  double kappa_t;
+  /**
+   * Share of the kingpin load carried by the tractor steer axle [-].
+   */
+  double kappa_fr;
+  /**
+   * Tank length [m].
+   */
+  double tank_length;
+  /**
+   * Relative volumes (= lengths) of the four compartments, front to rear [-].
+   */
+  double compartment_volumes[4];
+  /**
+   * Longitudinal centres of the compartments behind the kingpin [m].
+   */
+  double compartment_centres[4];
+  /**
+   * Trailer axle group behind the kingpin [m].
+   */
+  double axle_group_distance;
+  /**
+   * Liquid density [kg/m^3].
+   */
+  double liquid_density;
+} TankerSemitrailerParams;
+
+/**
+ * A quasi-static rollover threshold and how the equilibrium path got there.
+ */
+typedef struct TankerThreshold {
+  /**
+   * Rollover threshold [g]: the largest a_y on the path up to axles 2 and 3 both lifted.
+   */
+  double a_y;
+  /**
+   * 1 when axles 2 and 3 both lifted on the traced path, else 0.
+   */
+  int32_t both_lifted;
+  /**
+   * 1 when a_y peaked before axles 2 and 3 had both lifted (the threshold is that peak).
+   */
+  int32_t peaked;
+  /**
+   * Roll angles at the threshold: sprung th_s1..th_s3, unsprung th_u1..th_u3 [rad].
+   */
+  double roll[6];
+  /**
+   * Number of lift-off and landing events on the path (may exceed TANKER_MAX_LIFT_EVENTS).
+   */
+  int32_t lift_events;
+  /**
+   * Axle (1, 2, 3) of the first TANKER_MAX_LIFT_EVENTS events; positive lift-off, negative landing.
+   */
+  int32_t lift_axle[TANKER_MAX_LIFT_EVENTS];
+  /**
+   * Lateral acceleration at those events [g].
+   */
+  double lift_a_y[TANKER_MAX_LIFT_EVENTS];
+  /**
+   * Rigid-vehicle limit T / (2 h) of the same loads [g].
+   */
+  double rigid_limit;
+  /**
+   * 1 when a roll angle exceeds 0.2 rad at the threshold (small-angle terms no longer hold).
+   */
+  int32_t warn_large_roll;
+  /**
+   * 1 when the cap on the lateral centroid shift is active (improved method).
+   */
+  int32_t warn_centroid_cap;
+  /**
+   * 1 when the amplification coefficients were clamped to their fitted box (improved method).
+   */
+  int32_t warn_amplification_clamped;
+} TankerThreshold;
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -402,6 +622,24 @@ enum TankerStatus tanker_pendulum(double a,
                                   double fill,
                                   int32_t source,
                                   struct TankerPendulum *out);
+
+/**
+ * Fills `out` with the default tractor tank-semitrailer (MODEL.md section 3).
+ */
+enum TankerStatus tanker_semitrailer_default(struct TankerSemitrailerParams *out);
+
+/**
+ * Quasi-static rollover threshold of the tractor tank-semitrailer `params` with paper tank `tank`
+ * (1..5 = T1..T5), all compartments at volume fraction `fill`, by `method` (a
+ * TankerThresholdMethod value); `paper_centroid` nonzero uses the paper's eq (8) centroid instead of
+ * the exact one.
+ */
+enum TankerStatus tanker_threshold(const struct TankerSemitrailerParams *params,
+                                   int32_t tank,
+                                   double fill,
+                                   int32_t method,
+                                   int32_t paper_centroid,
+                                   struct TankerThreshold *out);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -160,6 +160,30 @@ static void nulls_and_bad_values(void) {
     tanker_model_free(m);
 }
 
+static void thresholds(void) {
+    TankerSemitrailerParams v;
+    TankerThreshold o, q, i;
+    CHECK(tanker_semitrailer_default(NULL) == TANKER_NULL_POINTER, "semitrailer_default(NULL)");
+    CHECK(tanker_semitrailer_default(&v) == TANKER_OK, "semitrailer_default");
+    CHECK(tanker_threshold(&v, TANKER_T3, 0.5, TANKER_METHOD_ORDINARY, 0, &o) == TANKER_OK, "ordinary");
+    CHECK(tanker_threshold(&v, TANKER_T3, 0.5, TANKER_METHOD_QUASI_STATIC, 0, &q) == TANKER_OK, "quasi-static");
+    CHECK(tanker_threshold(&v, TANKER_T3, 0.5, TANKER_METHOD_IMPROVED, 0, &i) == TANKER_OK, "improved");
+    CHECK(o.a_y > q.a_y && q.a_y > 0.0 && i.a_y > 0.0 && o.a_y < o.rigid_limit, "thresholds %g %g %g (rigid %g)",
+          o.a_y, q.a_y, i.a_y, o.rigid_limit);
+    CHECK(q.both_lifted == 1 && q.lift_events >= 2 && q.lift_axle[0] > 0, "lift sequence");
+    printf("thresholds T3 at 50%% volume: ordinary %.4f g, quasi-static %.4f g, improved %.4f g\n", o.a_y, q.a_y, i.a_y);
+    CHECK(tanker_threshold(NULL, TANKER_T3, 0.5, 2, 0, &q) == TANKER_NULL_POINTER, "threshold(NULL params)");
+    CHECK(tanker_threshold(&v, TANKER_T3, 0.5, 2, 0, NULL) == TANKER_NULL_POINTER, "threshold(NULL out)");
+    CHECK(tanker_threshold(&v, 0, 0.5, 2, 0, &q) == TANKER_INVALID_ARGUMENT, "tank 0");
+    CHECK(tanker_threshold(&v, TANKER_T3, 0.5, 9, 0, &q) == TANKER_INVALID_ARGUMENT, "method 9");
+    CHECK(strstr(tanker_last_error(), "method = 9") != NULL, "message: %s", tanker_last_error());
+    CHECK(tanker_threshold(&v, TANKER_T3, 1.5, 2, 0, &q) == TANKER_INVALID_ARGUMENT, "fill 1.5");
+    CHECK(strstr(tanker_last_error(), "1.5") != NULL, "message: %s", tanker_last_error());
+    v.m_t = -100.0;
+    CHECK(tanker_threshold(&v, TANKER_T3, 0.5, 2, 0, &q) == TANKER_INVALID_ARGUMENT, "negative mass");
+    CHECK(strstr(tanker_last_error(), "m_t") != NULL, "message: %s", tanker_last_error());
+}
+
 int main(int argc, char **argv) {
     if (argc < 2) {
         fprintf(stderr, "usage: %s SERPENTINE.csv\n", argv[0]);
@@ -167,6 +191,7 @@ int main(int argc, char **argv) {
     }
     serpentine_matches_cli(argv[1]);
     nulls_and_bad_values();
+    thresholds();
     if (failures) {
         fprintf(stderr, "capi_host: %d check(s) failed\n", failures);
         return 1;

@@ -4,22 +4,12 @@ use tanker_slosh::modal::{ellipse_modes, ModalOptions};
 use tanker_slosh::tank::height_fraction;
 use tanker_slosh::{LiquidModel, PendulumParams, PendulumSource, TankPreset};
 
-use crate::simulate::parse_tank;
+use crate::simulate::TankArgs;
 
 #[derive(clap::Args, Debug)]
 pub struct PendulumArgs {
-    /// Paper tank T1..T5; overridden by --a/--b.
-    #[arg(long, default_value = "T3")]
-    pub tank: String,
-    /// Tank horizontal semi-axis a [m] (with --b).
-    #[arg(long, requires = "b", allow_negative_numbers = true)]
-    pub a: Option<f64>,
-    /// Tank vertical semi-axis b [m] (with --a).
-    #[arg(long, requires = "a", allow_negative_numbers = true)]
-    pub b: Option<f64>,
-    /// Liquid volume fraction, 0..1.
-    #[arg(long, default_value_t = 0.6, allow_negative_numbers = true)]
-    pub fill: f64,
+    #[command(flatten)]
+    pub tank: TankArgs,
     /// paper (eq 39 fit) | modal (finite-element sloshing modes).
     #[arg(long, default_value = "paper")]
     pub source: String,
@@ -43,8 +33,8 @@ pub fn run(args: &PendulumArgs) -> Result<(), String> {
     }
     let source = PendulumSource::parse(&args.source)
         .ok_or_else(|| format!("unknown source '{}' (expected paper or modal)", args.source))?;
-    let section = parse_tank(&args.tank, args.a, args.b)?;
-    let p = PendulumParams::new(section, args.tank_length, args.density, args.fill, source, LiquidModel::Sloshing)
+    let section = args.tank.section()?;
+    let p = PendulumParams::new(section, args.tank_length, args.density, args.tank.fill, source, LiquidModel::Sloshing)
         .map_err(|e| e.to_string())?;
     let mesh = if source == PendulumSource::Modal && p.has_slosh() {
         let m = ellipse_modes(section.a, section.b, p.level.height_fraction, &ModalOptions::default())
@@ -56,7 +46,7 @@ pub fn run(args: &PendulumArgs) -> Result<(), String> {
     };
     if args.json {
         let v = serde_json::json!({
-            "a": section.a, "b": section.b, "fill": args.fill, "height_fraction": p.level.height_fraction,
+            "a": section.a, "b": section.b, "fill": args.tank.fill, "height_fraction": p.level.height_fraction,
             "mass": p.mass, "pendulum_mass": p.pendulum_mass, "fixed_mass": p.fixed_mass,
             "a_p": p.a_p, "b_p": p.b_p, "h_f": p.h_f, "frequency_hz": p.frequency_hz(),
             "source": source.name(), "extrapolated": p.extrapolated, "mesh": mesh,
@@ -65,7 +55,7 @@ pub fn run(args: &PendulumArgs) -> Result<(), String> {
         return Ok(());
     }
     println!("tank a = {:.4} m, b = {:.4} m (a/b {:.3}), volume fill {}, height fill {:.4}", section.a, section.b,
-        section.aspect_ratio(), args.fill, p.level.height_fraction);
+        section.aspect_ratio(), args.tank.fill, p.level.height_fraction);
     println!("source            {}", source.name());
     println!("liquid mass m     {:.2} kg", p.mass);
     println!("pendulum mass m_p {:.2} kg ({:.4} m)", p.pendulum_mass, p.pendulum_mass / p.mass.max(f64::MIN_POSITIVE));

@@ -10,18 +10,8 @@ pub struct SimulateArgs {
     /// vehicle | roll_plane | tank (default: vehicle; tank for the forced maneuver).
     #[arg(long)]
     pub mode: Option<String>,
-    /// Paper tank T1..T5 (default T3); overridden by --a/--b.
-    #[arg(long, default_value = "T3")]
-    pub tank: String,
-    /// Tank horizontal semi-axis a [m] (with --b).
-    #[arg(long, requires = "b", allow_negative_numbers = true)]
-    pub a: Option<f64>,
-    /// Tank vertical semi-axis b [m] (with --a).
-    #[arg(long, requires = "a", allow_negative_numbers = true)]
-    pub b: Option<f64>,
-    /// Liquid volume fraction, 0..1.
-    #[arg(long, default_value_t = 0.6, allow_negative_numbers = true)]
-    pub fill: f64,
+    #[command(flatten)]
+    pub tank: TankArgs,
     /// circle | serpentine | step | forced.
     #[arg(long, default_value = "circle")]
     pub maneuver: String,
@@ -66,22 +56,41 @@ pub struct SimulateArgs {
     pub out: Option<std::path::PathBuf>,
 }
 
+/// The tank and its fill, shared by the subcommands that take one.
+#[derive(clap::Args, Debug)]
+pub struct TankArgs {
+    /// Paper tank T1..T5 (default T3); overridden by --a/--b.
+    #[arg(long, default_value = "T3")]
+    pub tank: String,
+    /// Tank horizontal semi-axis a [m] (with --b).
+    #[arg(long, requires = "b", allow_negative_numbers = true)]
+    pub a: Option<f64>,
+    /// Tank vertical semi-axis b [m] (with --a).
+    #[arg(long, requires = "a", allow_negative_numbers = true)]
+    pub b: Option<f64>,
+    /// Liquid volume fraction, 0..1.
+    #[arg(long, default_value_t = 0.6, allow_negative_numbers = true)]
+    pub fill: f64,
+}
+
+impl TankArgs {
+    /// The tank section from --tank or --a/--b.
+    pub fn section(&self) -> Result<TankSection, String> {
+        match (self.a, self.b) {
+            (Some(a), Some(b)) => TankSection::new(a, b).map_err(|e| e.to_string()),
+            _ => TankPreset::parse(&self.tank)
+                .map(TankPreset::section)
+                .ok_or_else(|| format!("unknown tank '{}' (expected T1, T2, T3, T4 or T5)", self.tank)),
+        }
+    }
+}
+
 /// Parses a mode name as the interfaces spell it.
 pub fn parse_mode(s: &str) -> Result<Mode, String> {
     Mode::ALL
         .into_iter()
         .find(|m| m.name() == s)
         .ok_or_else(|| format!("unknown mode '{s}' (expected vehicle, roll_plane or tank)"))
-}
-
-/// The tank section from --tank or --a/--b.
-pub fn parse_tank(tank: &str, a: Option<f64>, b: Option<f64>) -> Result<TankSection, String> {
-    match (a, b) {
-        (Some(a), Some(b)) => TankSection::new(a, b).map_err(|e| e.to_string()),
-        _ => TankPreset::parse(tank)
-            .map(TankPreset::section)
-            .ok_or_else(|| format!("unknown tank '{tank}' (expected T1, T2, T3, T4 or T5)")),
-    }
 }
 
 pub fn run(args: &SimulateArgs) -> Result<(), String> {
@@ -100,7 +109,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
     };
     let mut config = ModelConfig {
         mode,
-        tank: parse_tank(&args.tank, args.a, args.b)?,
+        tank: args.tank.section()?,
         tank_length: args.tank_length,
         liquid_density: args.density,
         liquid,
@@ -115,7 +124,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
     if let Some(h) = args.max_step {
         config.solver.max_step = h;
     }
-    let inputs = Inputs { fill: args.fill, ..Inputs::default() };
+    let inputs = Inputs { fill: args.tank.fill, ..Inputs::default() };
     let mut model = Model::with_inputs(config, inputs).map_err(|e| e.to_string())?;
     let amplitude = if mode == Mode::Vehicle { args.steer } else { args.accel };
     let man = Maneuver::new(kind, amplitude);

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="TankerSlosh"
-  guid="{0d79d9a0-7f13-defb-e35e-da71abefe68f}"
+  guid="{3c56d2b2-c4fb-992d-559a-95b0caa0f298}"
   description="Rollover physics of a partially filled tank truck: yaw-roll-slosh vehicle with a trammel-pendulum liquid"
   generationTool="tanker-slosh 0.1.0"
   variableNamingConvention="structured"
@@ -47,8 +47,8 @@
     </SimpleType>
     <SimpleType name="PendulumSource">
       <Enumeration>
-        <Item name="paper" value="1"/>
-        <Item name="modal" value="2"/>
+        <Item name="paper" value="1" description="the paper&apos;s eq (39) fit, valid for height fill 0.4-0.9 and a/b 1-2"/>
+        <Item name="modal" value="2" description="first antisymmetric mode of linear potential sloshing (finite elements), any fill"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>

@@ -119,6 +119,14 @@ impl PendulumSource {
 
     /// Every source, in the order of the FMU's enumeration items.
     pub const ALL: [PendulumSource; 2] = [PendulumSource::Paper, PendulumSource::Modal];
+    /// One line on what the source is.
+    pub fn description(self) -> &'static str {
+        match self {
+            PendulumSource::Paper => "the paper's eq (39) fit, valid for height fill 0.4-0.9 and a/b 1-2",
+            PendulumSource::Modal => "first antisymmetric mode of linear potential sloshing (finite elements), any fill",
+        }
+    }
+
     pub fn name(self) -> &'static str {
         match self {
             PendulumSource::Paper => "paper",

@@ -100,7 +100,8 @@ impl EnumType {
                 Item { value: i as i32 + 1, name: m.name(), description: Some(mode_description(m)) }
             }
             EnumType::PendulumSource => {
-                Item { value: i as i32 + 1, name: PendulumSource::ALL[i].name(), description: None }
+                let p = PendulumSource::ALL[i];
+                Item { value: i as i32 + 1, name: p.name(), description: Some(p.description()) }
             }
         }
     }

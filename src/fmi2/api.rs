@@ -111,7 +111,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     instance_name: Fmi2String,
     fmu_type: c_int,
     fmu_guid: Fmi2String,
-    _fmu_resource_location: Fmi2String,
+    fmu_resource_location: Fmi2String,
     functions: *const Fmi2CallbackFunctions,
     _visible: Fmi2Boolean,
     logging_on: Fmi2Boolean,
@@ -145,10 +145,38 @@ pub unsafe extern "C" fn fmi2Instantiate(
             ));
             return ptr::null_mut();
         }
+        // The FMU reads no resources, so a NULL location is accepted; a given one must be a URI.
+        if !fmu_resource_location.is_null() {
+            let loc = CStr::from_ptr(fmu_resource_location);
+            if let Err(limit) = check_uri(loc.to_bytes()) {
+                emit(&cb, instance_name, Fmi2Status::Error, CAT_ERROR, format_args!(
+                    "{F}: fmuResourceLocation = \"{}\" is invalid: {limit}",
+                    loc.to_string_lossy()
+                ));
+                return ptr::null_mut();
+            }
+        }
         let inst = Instance::new(CString::from(name), cb, logging_on != FMI2_FALSE, &guid);
         Box::into_raw(Box::new(inst)) as Fmi2Component
     }));
     r.unwrap_or(ptr::null_mut())
+}
+
+/// Checks that `s` is a URI (RFC 3986): a scheme (ALPHA *( ALPHA / DIGIT / "+" / "-" / "." )), ":",
+/// then no control characters; a `file:` URI must carry an absolute path. `Err` holds the limit.
+fn check_uri(s: &[u8]) -> Result<(), &'static str> {
+    const WANT: &str = "must be a URI (RFC 3986) of the resources directory, such as file:///path/to/resources";
+    let Some(colon) = s.iter().position(|&b| b == b':') else { return Err(WANT) };
+    let (scheme, rest) = (&s[..colon], &s[colon + 1..]);
+    let scheme_ok = scheme.first().is_some_and(|b| b.is_ascii_alphabetic())
+        && scheme.iter().all(|b| b.is_ascii_alphanumeric() || b"+-.".contains(b));
+    if !scheme_ok || s.iter().any(|b| b.is_ascii_control()) {
+        return Err(WANT);
+    }
+    if scheme.eq_ignore_ascii_case(b"file") && rest.first() != Some(&b'/') {
+        return Err("must be a file URI with an absolute path, such as file:///path/to/resources");
+    }
+    Ok(())
 }
 
 /// Safe with NULL and after errors; frees the instance.

@@ -82,6 +82,13 @@ pub unsafe fn emit(cb: &Fmi2CallbackFunctions, name: *const c_char, status: Fmi2
     unsafe { logger(cb.component_environment, name, status, cat, c"%s".as_ptr(), m.as_ptr()) }
 }
 
+/// The first output of `m` that is not finite, if any: parameters, inputs or a state that pass
+/// their own checks can still overflow the model (a tank of half-width 1e300, a yaw rate of 1e154).
+fn non_finite_output(m: &Model) -> Option<(&'static str, f64)> {
+    let v = m.outputs().values();
+    Outputs::NAMES.iter().zip(v).find(|(_, x)| !x.is_finite()).map(|(n, x)| (*n, x))
+}
+
 /// An instance of the FMU.
 pub struct Instance {
     pub tag: u64,
@@ -139,11 +146,11 @@ impl Instance {
     /// on for one of `cats`.
     pub fn log(&self, status: Fmi2Status, cats: &[usize], args: fmt::Arguments) {
         let always = status.severity() >= Fmi2Status::Error.severity();
-        if let Some(&first) = cats.first() {
-            if always || cats.iter().any(|c| self.enabled(*c)) {
-                // SAFETY: `name` is the instance's own CString.
-                unsafe { emit(&self.callbacks, self.name.as_ptr(), status, first, args) };
-            }
+        // The message goes out under the first of `cats` the host enabled (errors: the first).
+        let cat = if always { cats.first() } else { cats.iter().find(|c| self.enabled(**c)) };
+        if let Some(&cat) = cat {
+            // SAFETY: `name` is the instance's own CString.
+            unsafe { emit(&self.callbacks, self.name.as_ptr(), status, cat, args) };
         }
     }
 
@@ -166,11 +173,14 @@ impl Instance {
         }
     }
 
-    /// Switches debug logging; `categories` None means all of them.
+    /// Switches debug logging; `categories` None means all of them. Switching on with a list
+    /// enables only the listed categories (FMI 2.0: "only debug messages according to the
+    /// categories argument shall be printed"); switching off with a list disables those.
     pub fn set_debug_logging(&mut self, on: bool, categories: Option<[bool; 3]>) -> Fmi2Status {
         self.logging_on = on;
         match categories {
             None => self.categories = [on; 3],
+            Some(w) if on => self.categories = w,
             Some(w) => {
                 for (c, w) in self.categories.iter_mut().zip(w) {
                     if w {
@@ -187,6 +197,13 @@ impl Instance {
     pub fn setup_experiment(&mut self, tol: Option<f64>, start: f64, stop: Option<f64>) -> Fmi2Status {
         if !start.is_finite() {
             return self.error(format_args!("fmi2SetupExperiment: startTime = {start} is invalid: must be finite"));
+        }
+        if let Some(tol) = tol {
+            if !(tol.is_finite() && tol > 0.0) {
+                return self.error(format_args!(
+                    "fmi2SetupExperiment: tolerance = {tol} is invalid: must be finite and > 0 (or toleranceDefined = fmi2False)"
+                ));
+            }
         }
         if let Some(stop) = stop {
             if !(stop.is_finite() && stop >= start) {
@@ -348,6 +365,7 @@ impl Instance {
         let mut cfg = *self.model.config();
         let mut inp = self.model.inputs();
         let mut cfg_changed = false;
+        let mut what = MsgBuf::new();
         for (r, x) in vrs.iter().zip(vals.iter()) {
             let v = match self.row(F, "Real", *r) {
                 Ok(v) => v,
@@ -359,6 +377,7 @@ impl Instance {
             if !x.is_finite() {
                 return self.error(format_args!("{F}: {}", ParamError::new(v.name, *x, "must be finite")));
             }
+            let _ = write!(what, "{}{} = {x}", if what.len == 0 { "" } else { ", " }, v.name);
             match v.slot {
                 Slot::Param(_, set) => {
                     set(&mut cfg, *x);
@@ -368,12 +387,13 @@ impl Instance {
                 _ => {}
             }
         }
-        self.commit(F, cfg_changed.then_some(cfg), inp)
+        self.commit(F, cfg_changed.then_some(cfg), inp, what.as_str())
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], vals: &[i32]) -> Fmi2Status {
         const F: &str = "fmi2SetInteger";
         let mut cfg = *self.model.config();
+        let mut what = MsgBuf::new();
         for (r, x) in vrs.iter().zip(vals.iter()) {
             let v = match self.row(F, "Integer", *r) {
                 Ok(v) => v,
@@ -389,6 +409,7 @@ impl Instance {
                 }
                 this.error(format_args!("{F}: {} = {x} is invalid: must be one of {}", v.name, allowed.as_str()))
             };
+            let _ = write!(what, "{}{} = {x}", if what.len == 0 { "" } else { ", " }, v.name);
             match v.slot {
                 Slot::Mode => match mode_from_value(*x) {
                     Some(m) => cfg.mode = m,
@@ -402,7 +423,7 @@ impl Instance {
             }
         }
         let inp = self.model.inputs();
-        self.commit(F, Some(cfg), inp)
+        self.commit(F, Some(cfg), inp, what.as_str())
     }
 
     /// fmi2Boolean values: 0 is false, anything else true.
@@ -426,7 +447,7 @@ impl Instance {
     }
 
     /// Validates and applies a new configuration and inputs at once; nothing changes on error.
-    fn commit(&mut self, fname: &str, cfg: Option<ModelConfig>, inp: Inputs) -> Fmi2Status {
+    fn commit(&mut self, fname: &str, cfg: Option<ModelConfig>, inp: Inputs, what: &str) -> Fmi2Status {
         if let Some(cfg) = &cfg {
             if let Err(e) = cfg.validate() {
                 return self.error(format_args!("{fname}: {e}"));
@@ -443,6 +464,11 @@ impl Instance {
         }
         if let Err(e) = m.set_inputs(inp) {
             return self.error(format_args!("{fname}: {e}"));
+        }
+        if let Some((out, x)) = non_finite_output(&m) {
+            return self.error(format_args!(
+                "{fname}: {what} is invalid: it makes the output {out} = {x}; every output must stay finite"
+            ));
         }
         self.model = m;
         self.after_change(fname)
@@ -487,8 +513,15 @@ impl Instance {
                 "{F}: currentCommunicationPoint = {t} is invalid: must equal the current time {now} s (within {TIME_TOLERANCE:e} relative)"
             ));
         }
+        let before = self.model.snapshot();
         if let Err(e) = self.model.step(h) {
             return self.error(format_args!("{F}: step from t = {now} s with h = {h} s failed: {e}"));
+        }
+        if let Some((out, x)) = non_finite_output(&self.model) {
+            self.model.set_state(&before).expect("a snapshot of a valid model is valid");
+            return self.error(format_args!(
+                "{F}: step from t = {now} s with h = {h} s failed: the output {out} = {x} is not finite (the state overflows)"
+            ));
         }
         self.outputs = self.model.outputs();
         let mut status = Fmi2Status::Ok;
@@ -588,8 +621,21 @@ impl Instance {
     pub fn deserialize(&self, bytes: &[u8]) -> Result<Saved, Fmi2Status> {
         const F: &str = "fmi2DeSerializeFMUstate";
         let s = serialize::decode(bytes, self.fingerprint).map_err(|e| self.error(format_args!("{F}: {e}")))?;
+        // A step-size proposal the integrator would refuse at once (it needs h > 1e-14 max(1, |t|))
+        // would leave an instance that can never step again.
+        let (h, floor) = (s.model.h_next, 1e-14 * s.model.time.abs().max(1.0));
+        if h != 0.0 && h.is_finite() && h <= floor {
+            return Err(self.error(format_args!(
+                "{F}: serialized state solver.h_next = {h:e} is invalid: must be 0 or > {floor:e} s (1e-14 max(1, |time|))"
+            )));
+        }
         match Self::model_of(&s) {
-            Ok(_) => Ok(s),
+            Ok(m) => match non_finite_output(&m) {
+                None => Ok(s),
+                Some((out, x)) => Err(self.error(format_args!(
+                    "{F}: serialized state is invalid: it gives the output {out} = {x}; every output must be finite"
+                ))),
+            },
             Err(e) => Err(self.error(format_args!("{F}: serialized state holds an invalid value: {e}"))),
         }
     }

@@ -448,6 +448,13 @@ pub extern "C" fn tanker_model_new(
             inputs_of(unsafe { &*inputs })
         };
         match Model::with_inputs(config, u) {
+            Ok(model) if non_finite_output(&model).is_some() => {
+                let (name, x) = non_finite_output(&model).unwrap_or(("", 0.0));
+                set_thread_error(&format!(
+                    "params are invalid: they make the output {name} = {x}; every output must be finite (a dimension or mass too large?)"
+                ));
+                TankerStatus::TankerInvalidArgument
+            }
             Ok(model) => {
                 let h = Box::new(TankerModel { model, error: CString::default() });
                 // SAFETY: checked non-NULL.
@@ -460,6 +467,13 @@ pub extern "C" fn tanker_model_new(
             }
         }
     })
+}
+
+/// The first output of `m` that is not finite: values that pass their own checks can still
+/// overflow the model (a tank half-width of 1e100 gave NaN forces).
+fn non_finite_output(m: &Model) -> Option<(&'static str, f64)> {
+    let v = m.outputs().values();
+    crate::vehicle::Outputs::NAMES.iter().zip(v).find(|(_, x)| !x.is_finite()).map(|(n, x)| (*n, x))
 }
 
 fn with_model(model: *mut TankerModel, f: impl FnOnce(&mut TankerModel) -> Result<(), crate::Error>) -> TankerStatus {
@@ -502,6 +516,12 @@ pub extern "C" fn tanker_model_step(
             // Restore the inputs too: nothing of a failed call remains.
             h.model.set_state(&before).expect("a snapshot of a valid model is valid");
             return Err(e);
+        }
+        if non_finite_output(&h.model).is_some() {
+            // The outputs overflow (huge inputs): a failed step, as when the equations do.
+            let t = h.model.time();
+            h.model.set_state(&before).expect("a snapshot of a valid model is valid");
+            return Err(crate::Error::Integration(crate::integrate::IntegrationError::NonFinite { t }));
         }
         if !out.is_null() {
             // SAFETY: non-NULL.

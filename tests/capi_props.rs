@@ -122,9 +122,17 @@ proptest! {
             && p.truck.sprung_mass.is_finite() && p.truck.sprung_mass > 0.0
             && p.speed.is_finite() && p.speed > 0.0
             && p.slosh_damping_ratio.is_finite() && p.slosh_damping_ratio >= 0.0;
-        if valid {
+        // Valid values that are huge (1e300) may overflow the model: then refused, never NaN outputs.
+        let moderate = values[..6].iter().all(|v| v.abs() < 1e100);
+        if valid && (moderate || s == TankerStatus::TankerOk) {
             prop_assert_eq!(s, TankerStatus::TankerOk);
             prop_assert!(!m.is_null());
+            prop_assert!(finite(&outputs(m)), "non-finite outputs {:?}", outputs(m));
+        } else if valid {
+            prop_assert_eq!(s, TankerStatus::TankerInvalidArgument);
+            let msg = unsafe { std::ffi::CStr::from_ptr(tanker_last_error()) }.to_string_lossy().into_owned();
+            prop_assert!(msg.contains("must be finite"), "message: {}", msg);
+            prop_assert!(m.is_null());
         } else {
             prop_assert_eq!(s, TankerStatus::TankerInvalidArgument);
             prop_assert!(m.is_null());

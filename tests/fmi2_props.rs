@@ -296,7 +296,9 @@ impl Run {
                     Some(r) if r.variability == Variability::Fixed && s == State::StepComplete => Want::Fail,
                     Some(_) if !x.is_finite() => Want::Fail,
                     Some(r) if r.name == "fill" && !(0.0..=1.0).contains(&x) => Want::Fail,
-                    Some(r) if r.causality == Causality::Input => Want::Succeed,
+                    // A valid input succeeds unless earlier wild parameters (a subnormal density)
+                    // make the model overflow with it: then it is refused like them.
+                    Some(r) if r.causality == Causality::Input && tame(f.inst()) => Want::Succeed,
                     Some(_) => Want::Either,
                 };
                 let want = want_if(Kind::Set, want);

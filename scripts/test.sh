@@ -7,6 +7,8 @@ cd "$(dirname "$0")/.."
 echo "== Rust tests"
 bash scripts/install_libclang.sh   # the fmi importer crate (a dev-dependency) needs libclang
 cargo test --release --all-targets
+echo "== Soak (10^6 FMI steps; free-pendulum energy)"
+cargo test --release --test soak -- --ignored --test-threads 1
 
 if ls tests/python/test_*.py >/dev/null 2>&1; then
   echo "== FMU build"

@@ -1,0 +1,88 @@
+#!/usr/bin/env bash
+# Runs the criterion benches (benches/core.rs, fmu.rs, studies.rs) in release and prints one table:
+# figure, measured (criterion's median), goal, met?. The numbers come from criterion's
+# <target>/criterion/<name>/new/estimates.json, not from its text output.
+#   scripts/bench.sh               run all benches, then print the table
+#   scripts/bench.sh --table-only  print the table of the last run
+#   scripts/bench.sh -- <filter>   pass a filter to criterion (e.g. serpentine)
+# Single-threaded figures; the machine load (uptime) is printed before and after, since other work
+# on a shared machine inflates wall-clock times.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+target="${CARGO_TARGET_DIR:-target}"
+log="$target/bench.log"
+mkdir -p "$target"
+if [ "${1:-}" != "--table-only" ]; then
+  [ "${1:-}" = "--" ] && shift
+  echo "load before: $(uptime)"
+  cargo bench --bench core --bench fmu --bench studies -- "$@" 2>&1 | tee "$log"
+  echo "load after:  $(uptime)"
+fi
+python3 - "$target/criterion" "$log" <<'PY'
+import json, os, re, sys
+root, log = sys.argv[1], sys.argv[2]
+
+def median_ns(name):
+    p = os.path.join(root, name, "new", "estimates.json")
+    if not os.path.exists(p):
+        return None
+    with open(p) as f:
+        return json.load(f)["median"]["point_estimate"]
+
+def fmt_t(ns):
+    if ns is None:
+        return "not run"
+    for unit, div in (("s", 1e9), ("ms", 1e6), ("us", 1e3)):
+        if ns >= div:
+            return f"{ns / div:.3g} {unit}"
+    return f"{ns:.3g} ns"
+
+SIM = 600.0     # simulated seconds of the serpentine benches
+N = 600_000     # 1 ms communication steps in it
+rows = []
+def row(figure, measured, goal, met):
+    rows.append((figure, measured, goal, "-" if met is None else ("yes" if met else "NO")))
+
+rhs = median_ns("rhs_vehicle")
+row("one right-hand side (vehicle, structured 4x4 solve)", fmt_t(rhs), "~70 ns (issue's estimate)",
+    None if rhs is None else rhs <= 70)
+held = median_ns("fmi2_do_step_1ms/inputs_held")
+row("fmi2DoStep 1 ms, inputs held", fmt_t(held), "<= 200 ns", None if held is None else held <= 200)
+chg = median_ns("fmi2_do_step_1ms/input_changed")
+row("fmi2SetReal + fmi2DoStep 1 ms + fmi2GetReal (steer changed)", fmt_t(chg), "<= 200 ns",
+    None if chg is None else chg <= 200)
+fmi = median_ns("serpentine_600s_1ms/fmi")
+core = median_ns("serpentine_600s_1ms/core")
+if fmi is not None:
+    rtf = SIM / (fmi * 1e-9)
+    row("serpentine 600 s at 1 ms through fmi2*: wall time", fmt_t(fmi), "<= 120 ms", fmi <= 120e6)
+    row("  real-time factor (600 s / wall)", f"{rtf:,.0f}x", ">= 5,000x", rtf >= 5000)
+    row("  per communication step", fmt_t(fmi / N), "<= 200 ns", fmi / N <= 200)
+if core is not None:
+    row("serpentine 600 s at 1 ms through the core (same loop)", fmt_t(core), "-", None)
+    row("  real-time factor", f"{SIM / (core * 1e-9):,.0f}x", "-", None)
+if fmi is not None and core is not None:
+    ratio = fmi / core
+    row("FMI layer overhead (fmi / core - 1)", f"{100 * (ratio - 1):+.1f} %", "<= 10 %", ratio <= 1.10)
+for m in ("bs3", "dopri5"):
+    t = median_ns(f"serpentine_600s_1ms/state_only_{m}")
+    if t is not None:
+        row(f"  core, state only, {m}", fmt_t(t), "-", None)
+qs = median_ns("quasi_static/threshold_table")
+row("quasi-static threshold table (165 thresholds)", fmt_t(qs), "< 5 ms", None if qs is None else qs < 5e6)
+md = median_ns("modal/ellipse_default_mesh")
+row("one modal solve, default mesh (T3, D_h 0.6)", fmt_t(md), "< 20 ms", None if md is None else md < 20e6)
+
+w = [max(len(r[i]) for r in rows + [("figure", "measured", "goal", "met?")]) for i in range(4)]
+line = lambda r: "| " + " | ".join(c.ljust(w[i]) for i, c in enumerate(r)) + " |"
+print()
+print(line(("figure", "measured", "goal", "met?")))
+print("|" + "|".join("-" * (x + 2) for x in w) + "|")
+for r in rows:
+    print(line(r))
+if os.path.exists(log):
+    with open(log) as f:
+        for l in f:
+            if l.startswith(("work ", "default solver", "serpentine ")):
+                print(l.rstrip())
+PY

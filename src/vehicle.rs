@@ -3,11 +3,12 @@
 //!
 //! State x = [beta, r, phi, phi', theta, theta'] (sideslip, yaw rate, roll, roll rate, pendulum angle
 //! and rate). The equations of motion are written M(q) [beta', r', phi'', theta'']^T = f(x, delta, V)
-//! and solved with a 4x4 LU each evaluation. Rolling bodies: sprung mass m_s at (0, h_s), fixed liquid
+//! and solved with the known zeros of M (r' through the yaw row, then a closed-form 3x3; see
+//! [`Model::accelerations`]), equal to a general LU of [`Model::equations`] (tests/core.rs). Rolling bodies: sprung mass m_s at (0, h_s), fixed liquid
 //! m_f at (0, h_s + h_f) and the ball m_p at (a_p sin theta, h_s + b - b_p cos theta) in the rolling
 //! tank frame measured from the roll axis; the unsprung mass only translates.
 
-use nalgebra::{Matrix3, Matrix4, SVector, Vector3, Vector4};
+use nalgebra::{Matrix4, SVector, Vector4};
 
 use crate::integrate::{Integrator, StepStats};
 use crate::params::{check_finite, check_fraction, check_positive, LiquidModel, Mode, ModelConfig, ParamError};
@@ -140,6 +141,11 @@ struct Bodies {
     m_total: f64,
     iz: f64,
     c_th: f64,
+    /// Sums over the bodies that do not slosh (s and f): m_s + m_f, m_s h_s + m_f h1 and
+    /// m_s h_s^2 + m_f h1^2 (the lean right-hand side needs only these).
+    m_sf: f64,
+    mh_sf: f64,
+    mh2_sf: f64,
 }
 
 /// Positions, velocities and accelerations of one rolling body in the yaw frame.
@@ -157,12 +163,10 @@ struct BodyKin {
     az0: f64,
 }
 
-/// The assembled equations and the body kinematics they came from.
+/// The assembled equations (the reference assembly of [`Model::equations`]).
 struct Built {
     m: Matrix4<f64>,
     f: Vector4<f64>,
-    kin: [BodyKin; 3],
-    v: f64,
 }
 
 /// Everything one evaluation yields: the state derivative and what the outputs need.
@@ -343,7 +347,7 @@ impl Model {
         }
         let mut solver = self.solver;
         let mut k = self.k_first;
-        let stats = solver.advance(|_, x| self.evaluate(x).xdot, &mut t, &mut x, t_end, &mut k)?;
+        let stats = solver.advance(|_, x| self.rhs(x), &mut t, &mut x, t_end, &mut k)?;
         self.solver = solver;
         self.time = t;
         self.x = x;
@@ -364,14 +368,14 @@ impl Model {
         (e.m, e.f)
     }
 
-    fn build(&self, x: &State) -> Built {
+    /// The bodies s, f, p with their kinematics at `x`, and the speed V of the mode.
+    #[inline]
+    fn body_kinematics(&self, x: &State) -> ([(f64, BodyKin); 3], f64) {
         let bd = &self.bodies;
         let cfg = &self.config;
-        let tr = &cfg.truck;
         let mode = cfg.mode;
-        let slosh = self.pendulum.has_slosh();
         let v = if mode == Mode::Vehicle { cfg.speed } else { 0.0 };
-        let (beta, r) = (x[idx::BETA], x[idx::R]);
+        let r = x[idx::R];
         let (phi, phid) = (x[idx::PHI], x[idx::PHI_DOT]);
         let (th, thd) = (x[idx::THETA], x[idx::THETA_DOT]);
         let (s, c) = phi.sin_cos();
@@ -411,6 +415,20 @@ impl Model {
                 ),
             ),
         ];
+        (bodies, v)
+    }
+
+    fn build(&self, x: &State) -> Built {
+        let bd = &self.bodies;
+        let cfg = &self.config;
+        let tr = &cfg.truck;
+        let mode = cfg.mode;
+        let slosh = self.pendulum.has_slosh();
+        let (bodies, v) = self.body_kinematics(x);
+        let (beta, r) = (x[idx::BETA], x[idx::R]);
+        let (phi, phid) = (x[idx::PHI], x[idx::PHI_DOT]);
+        let thd = x[idx::THETA_DOT];
+        let base = if mode == Mode::Vehicle { v * r } else { self.inputs.a_y };
         let p = bodies[2].1;
 
         let mut m = Matrix4::<f64>::zeros();
@@ -470,29 +488,130 @@ impl Model {
                 f[i] = 0.0;
             }
         }
-        Built { m, f, kin: [bodies[0].1, bodies[1].1, bodies[2].1], v }
+        Built { m, f }
     }
 
     /// Evaluates the equations of motion at state `x` with the current inputs.
     pub fn evaluate(&self, x: &State) -> Evaluation {
-        let Built { m, f, kin, v } = self.build(x);
+        self.evaluation_with(x, self.accelerations(x))
+    }
+
+    /// dx/dt at state `x` with the current inputs: what the integrator needs and nothing else
+    /// (bit-for-bit `evaluate(x).xdot`).
+    #[inline]
+    pub fn rhs(&self, x: &State) -> State {
+        xdot_of(x, &self.accelerations(x))
+    }
+
+    /// The evaluation at `x` given its accelerations [beta', r', phi'', theta''] (from
+    /// [`Model::accelerations`] at the same `x` and inputs): body kinematics only, no solve.
+    fn evaluation_with(&self, x: &State, acc: Vector4<f64>) -> Evaluation {
+        let (kin, v) = self.kinematics(x);
         let r = x[idx::R];
-        let acc = solve_structured(&m, &f);
-        let (betad, rd, phidd, thdd) = (acc[0], acc[1], acc[2], acc[3]);
+        let (betad, phidd, thdd) = (acc[0], acc[2], acc[3]);
         let mut body_acc = [(0.0, 0.0); 3];
         let mut body_pos = [(0.0, 0.0); 3];
         for (i, k) in kin.iter().enumerate() {
             body_acc[i] = (v * betad + k.yt * thdd - k.z * phidd + k.ay0, k.zt * thdd + k.y * phidd + k.az0);
             body_pos[i] = (k.y, k.z);
         }
-        let xdot = State::from([betad, rd, x[idx::PHI_DOT], phidd, x[idx::THETA_DOT], thdd]);
+        let xdot = xdot_of(x, &acc);
         let a_y = if self.config.mode == Mode::Vehicle { v * (betad + r) } else { self.inputs.a_y };
         Evaluation { xdot, acc, body_acc, body_pos, a_y }
     }
 
+    /// Positions, velocities and known acceleration parts of the bodies s, f, p (as [`Model::build`]
+    /// computes them) and the speed V of the mode.
+    fn kinematics(&self, x: &State) -> ([BodyKin; 3], f64) {
+        let (b, v) = self.body_kinematics(x);
+        ([b[0].1, b[1].1, b[2].1], v)
+    }
+
+    /// The accelerations [beta', r', phi'', theta''] at `x` with the current inputs: the equations
+    /// of [`Model::equations`] assembled with the known zeros of M and the closed-form sums over the
+    /// two bodies that do not slosh, then solved as [`solve_structured`] does (tests/core.rs keeps
+    /// it equal to a general LU solve of [`Model::equations`]). NaN when M is singular.
+    #[inline(always)]
+    pub fn accelerations(&self, x: &State) -> Vector4<f64> {
+        let bd = &self.bodies;
+        let cfg = &self.config;
+        let tr = &cfg.truck;
+        let vehicle = cfg.mode == Mode::Vehicle;
+        let rolls = cfg.mode != Mode::Tank;
+        let slosh = self.pendulum.has_slosh();
+        let v = if vehicle { cfg.speed } else { 0.0 };
+        let (beta, r, phi, phid, th, thd) = (x[0], x[1], x[2], x[3], x[4], x[5]);
+        let (s, c) = phi.sin_cos();
+        let (sth, cth) = th.sin_cos();
+        let base = if vehicle { v * r } else { self.inputs.a_y };
+        // The ball in the tank frame (y, z), its theta-derivatives, then rotated by phi.
+        let (y, z) = (bd.a_p * sth, bd.bc - bd.b_p * cth);
+        let (yth, zth) = (bd.a_p * cth, bd.b_p * sth);
+        let (ytt, ztt) = (-y, bd.b_p * cth);
+        let py = y * c - z * s;
+        let pz = y * s + z * c;
+        let pyt = yth * c - zth * s;
+        let pzt = yth * s + zth * c;
+        let yttr = ytt * c - ztt * s;
+        let zttr = ytt * s + ztt * c;
+        let (phid2, thd2, r2) = (phid * phid, thd * thd, r * r);
+        let pyd = pyt * thd - pz * phid;
+        let pay0 = base + yttr * thd2 - 2.0 * pzt * thd * phid - py * (phid2 + r2);
+        let paz0 = zttr * thd2 + 2.0 * pyt * thd * phid - pz * phid2;
+        let mp = bd.m_p;
+        // Sums over the bodies; s and f sit on the tank axis (y = 0, no theta dependence).
+        let (mh, mh2) = (bd.mh_sf, bd.mh2_sf);
+        let sum_mz = mh * c + mp * pz;
+        let sum_my2 = mh2 * s * s + mp * py * py;
+        let sum_mr2 = mh2 + mp * (y * y + z * z);
+        let sum_may0 = bd.m_sf * base + mh * s * (phid2 + r2) + mp * pay0;
+        let yaw_extra = r * (2.0 * phid * mh2 * s * c - v * beta * mh * s) + mp * py * (2.0 * r * pyd + r * v * beta);
+        let roll_f = mh * (c * base + s * G) + mh2 * s * c * r2 + mp * (pz * pay0 - py * (paz0 + G));
+        let (ff, fr) = if vehicle {
+            let delta = self.inputs.steer / cfg.steering_ratio;
+            (
+                tr.front_cornering_stiffness * (delta - beta - tr.front_axle_distance * r / v),
+                tr.rear_cornering_stiffness * (-beta + tr.rear_axle_distance * r / v),
+            )
+        } else {
+            (0.0, 0.0)
+        };
+        let coupling = mp * (y * zth - z * yth);
+        // Lateral row (0), yaw row (1), roll row (2), slosh row (3); zeros of M left out.
+        let (mut m00, mut m02, mut m03) = (bd.m_total * v, -sum_mz, mp * pyt);
+        let mut f0 = ff + fr - tr.unsprung_mass * base - sum_may0;
+        let (mut m11, mut m12) = (bd.iz + sum_my2, -tr.roll_yaw_inertia);
+        let mut f1 = tr.front_axle_distance * ff - tr.rear_axle_distance * fr - yaw_extra;
+        let (mut m20, mut m21, mut m22, mut m23) = (-v * sum_mz, -tr.roll_yaw_inertia, tr.roll_inertia + sum_mr2, coupling);
+        let mut f2 = -tr.roll_stiffness * phi - tr.roll_damping * phid + roll_f;
+        let (mut m30, mut m32, mut m33) = (mp * v * pyt, coupling, mp * (yth * yth + zth * zth));
+        let mut f3 = -bd.c_th * thd - mp * (pyt * pay0 + pzt * (paz0 + G));
+        // Accelerations a mode (or a missing slosh DOF) does not have: identity rows and columns.
+        if !vehicle {
+            (m00, m02, m03, m20, m30, f0) = (1.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+            (m11, m12, m21, f1) = (1.0, 0.0, 0.0, 0.0);
+        }
+        if !rolls {
+            (m22, m02, m20, m23, m32, m12, m21, f2) = (1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+        }
+        if !slosh {
+            (m33, m03, m30, m23, m32, f3) = (1.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+        }
+        // r' through the yaw row, then the 3x3 system in (beta', phi'', theta'').
+        let inv11 = 1.0 / m11;
+        let k = m21 * inv11;
+        let y3 = solve3([[m00, m02, m03], [m20, m22 - k * m12, m23], [m30, m32, m33]], [f0, f2 - k * f1, f3]);
+        Vector4::new(y3[0], (f1 - m12 * y3[1]) * inv11, y3[1], y3[2])
+    }
+
     /// The outputs at the current time and state.
     pub fn outputs(&self) -> Outputs {
-        let ev = self.evaluate(&self.x);
+        // After a step the integrator's last stage is f(time, x) with these inputs: its
+        // accelerations are exactly what `evaluate` would compute, so only the kinematics remain.
+        let ev = match &self.k_first {
+            Some(k) => self.evaluation_with(&self.x, Vector4::new(k[0], k[1], k[3], k[5])),
+            None => self.evaluate(&self.x),
+        };
         let bd = &self.bodies;
         let tr = &self.config.truck;
         let x = &self.x;
@@ -601,19 +720,38 @@ impl Model {
 pub fn solve_structured(m: &Matrix4<f64>, f: &Vector4<f64>) -> Vector4<f64> {
     let inv11 = 1.0 / m[(1, 1)];
     let c = m[(2, 1)] * inv11;
-    let a = Matrix3::new(
-        m[(0, 0)], m[(0, 2)], m[(0, 3)],
-        m[(2, 0)], m[(2, 2)] - c * m[(1, 2)], m[(2, 3)],
-        m[(3, 0)], m[(3, 2)], m[(3, 3)],
-    );
-    let g = Vector3::new(f[0], f[2] - c * f[1], f[3]);
-    match a.try_inverse() {
-        Some(inv) => {
-            let y = inv * g;
-            Vector4::new(y[0], (f[1] - m[(1, 2)] * y[1]) * inv11, y[1], y[2])
-        }
-        None => Vector4::repeat(f64::NAN),
+    let a = [
+        [m[(0, 0)], m[(0, 2)], m[(0, 3)]],
+        [m[(2, 0)], m[(2, 2)] - c * m[(1, 2)], m[(2, 3)]],
+        [m[(3, 0)], m[(3, 2)], m[(3, 3)]],
+    ];
+    let y = solve3(a, [f[0], f[2] - c * f[1], f[3]]);
+    Vector4::new(y[0], (f[1] - m[(1, 2)] * y[1]) * inv11, y[1], y[2])
+}
+
+/// Solves the 3x3 system a y = g in closed form (adjugate over determinant). NaN when singular.
+#[inline(always)]
+fn solve3(a: [[f64; 3]; 3], g: [f64; 3]) -> [f64; 3] {
+    let [[a00, a01, a02], [a10, a11, a12], [a20, a21, a22]] = a;
+    let c00 = a11 * a22 - a12 * a21;
+    let c01 = a12 * a20 - a10 * a22;
+    let c02 = a10 * a21 - a11 * a20;
+    let det = a00 * c00 + a01 * c01 + a02 * c02;
+    if det == 0.0 {
+        return [f64::NAN; 3];
     }
+    let inv = 1.0 / det;
+    [
+        (c00 * g[0] + (a02 * a21 - a01 * a22) * g[1] + (a01 * a12 - a02 * a11) * g[2]) * inv,
+        (c01 * g[0] + (a00 * a22 - a02 * a20) * g[1] + (a02 * a10 - a00 * a12) * g[2]) * inv,
+        (c02 * g[0] + (a01 * a20 - a00 * a21) * g[1] + (a00 * a11 - a01 * a10) * g[2]) * inv,
+    ]
+}
+
+/// dx/dt from the state and the accelerations [beta', r', phi'', theta''].
+#[inline(always)]
+fn xdot_of(x: &State, acc: &Vector4<f64>) -> State {
+    State::from([acc[0], acc[1], x[idx::PHI_DOT], acc[2], x[idx::THETA_DOT], acc[3]])
 }
 
 /// Names of the state components, as the interfaces spell them.
@@ -666,6 +804,9 @@ impl Bodies {
             m_total: tr.sprung_mass + tr.unsprung_mass + liquid,
             iz: tr.yaw_inertia + liquid * config.tank_length * config.tank_length / 12.0,
             c_th: p.damping_coefficient(config.slosh_damping_ratio),
+            m_sf: tr.sprung_mass + p.fixed_mass,
+            mh_sf: tr.sprung_mass * h_s + p.fixed_mass * (h_s + p.h_f),
+            mh2_sf: tr.sprung_mass * h_s * h_s + p.fixed_mass * (h_s + p.h_f) * (h_s + p.h_f),
         }
     }
 }

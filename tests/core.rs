@@ -426,3 +426,61 @@ fn structured_solve_equals_general_lu() {
         }
     }
 }
+
+/// The lean right-hand side of the integrator (closed-form sums over the bodies that do not
+/// slosh, known zeros of M) solves the same equations as a general LU of `Model::equations`, in
+/// every mode; `rhs` is bit-for-bit `evaluate(x).xdot`.
+#[test]
+fn lean_accelerations_equal_general_lu() {
+    let mut seed = 987654u64;
+    let mut rnd = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed % 2_000_001) as f64 / 1_000_000.0 - 1.0
+    };
+    for mode in Mode::ALL {
+        for liquid in [LiquidModel::Sloshing, LiquidModel::Rigid] {
+            for fill in [0.0, 0.3, 0.7, 1.0] {
+                let cfg = ModelConfig { mode, liquid, slosh_damping_ratio: 0.1, ..ModelConfig::default() };
+                let m = Model::with_inputs(cfg, Inputs { steer: 0.05, a_y: 2.0, fill }).unwrap();
+                for _ in 0..200 {
+                    let x = State::from_fn(|i, _| rnd() * if i == 4 { 3.0 } else { 0.5 });
+                    let (mm, f) = m.equations(&x);
+                    let general = mm.lu().solve(&f).unwrap();
+                    let lean = m.accelerations(&x);
+                    let scale = general.abs().max().max(1e-300);
+                    assert!(
+                        (general - lean).abs().max() <= 1e-12 * scale,
+                        "{mode:?} {liquid:?} fill {fill}: {general} vs {lean}"
+                    );
+                    let ev = m.evaluate(&x);
+                    assert_eq!(m.rhs(&x), ev.xdot);
+                    assert_eq!(ev.acc, lean);
+                }
+            }
+        }
+    }
+}
+
+/// Outputs right after a step reuse the integrator's last stage; they equal, bit for bit, the
+/// outputs of the same state evaluated from scratch.
+#[test]
+fn outputs_after_step_equal_fresh_evaluation() {
+    for mode in Mode::ALL {
+        let cfg = ModelConfig { mode, steering_ratio: 20.0, ..ModelConfig::default() };
+        let mut m = Model::with_inputs(cfg, Inputs { steer: 0.1, a_y: 2.0, fill: 0.6 }).unwrap();
+        for k in 0..300 {
+            if k % 7 == 0 {
+                let mut u = m.inputs();
+                u.steer = 0.1 * (k as f64 * 0.01).sin();
+                u.a_y = 2.0 * (k as f64 * 0.01).cos();
+                m.set_inputs(u).unwrap();
+            }
+            m.step(0.01).unwrap();
+            let mut fresh = m.clone();
+            fresh.set_state(&m.snapshot()).unwrap();
+            assert_eq!(m.outputs(), fresh.outputs(), "{mode:?} step {k}");
+        }
+    }
+}

@@ -91,7 +91,10 @@ pub struct Instance {
     categories: [bool; 3],
     pub state: State,
     model: Model,
+    /// The outputs at the model's time, state and inputs; recomputed lazily after a change of
+    /// inputs or parameters (`outputs_stale`), eagerly after a step (wheel-lift events need them).
     outputs: Outputs,
+    outputs_stale: bool,
     stop_on_wheel_lift: bool,
     lifted: bool,
     warned_extrapolated: bool,
@@ -117,6 +120,7 @@ impl Instance {
             state: State::Instantiated,
             model,
             outputs,
+            outputs_stale: false,
             stop_on_wheel_lift: false,
             lifted: false,
             warned_extrapolated: false,
@@ -234,6 +238,7 @@ impl Instance {
     pub fn reset(&mut self) -> Fmi2Status {
         self.model = default_model();
         self.outputs = self.model.outputs();
+        self.outputs_stale = false;
         self.stop_on_wheel_lift = false;
         self.lifted = self.outputs.wheel_lift;
         self.warned_extrapolated = false;
@@ -292,7 +297,17 @@ impl Instance {
         }
     }
 
+    /// Recomputes the outputs if an input or parameter changed since they were computed.
+    #[inline]
+    fn refresh_outputs(&mut self) {
+        if self.outputs_stale {
+            self.outputs = self.model.outputs();
+            self.outputs_stale = false;
+        }
+    }
+
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Fmi2Status {
+        self.refresh_outputs();
         for (r, o) in vrs.iter().zip(out.iter_mut()) {
             match self.row("fmi2GetReal", "Real", *r) {
                 Ok(v) => *o = self.real_value(v),
@@ -318,6 +333,7 @@ impl Instance {
     }
 
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> Fmi2Status {
+        self.refresh_outputs();
         for (r, o) in vrs.iter().zip(out.iter_mut()) {
             let v = match self.row("fmi2GetBoolean", "Boolean", *r) {
                 Ok(v) => v,
@@ -435,22 +451,41 @@ impl Instance {
         if let Err(e) = inp.validate() {
             return self.error(format_args!("{fname}: {e}"));
         }
-        let mut m = self.model.clone();
-        if let Some(cfg) = cfg {
-            if let Err(e) = m.set_config(cfg) {
-                return self.error(format_args!("{fname}: {e}"));
+        match cfg {
+            // Inputs only (every communication step of a master): `set_inputs` changes nothing on
+            // error, so no copy of the model is needed.
+            None => {
+                let changed = inp != self.model.inputs();
+                if let Err(e) = self.model.set_inputs(inp) {
+                    return self.error(format_args!("{fname}: {e}"));
+                }
+                if !changed {
+                    // The same values again: the outputs stay valid.
+                    return self.warn_extrapolated(fname);
+                }
+            }
+            Some(cfg) => {
+                let mut m = self.model.clone();
+                if let Err(e) = m.set_config(cfg) {
+                    return self.error(format_args!("{fname}: {e}"));
+                }
+                if let Err(e) = m.set_inputs(inp) {
+                    return self.error(format_args!("{fname}: {e}"));
+                }
+                self.model = m;
             }
         }
-        if let Err(e) = m.set_inputs(inp) {
-            return self.error(format_args!("{fname}: {e}"));
-        }
-        self.model = m;
         self.after_change(fname)
     }
 
-    /// Recomputes the outputs and warns once when the pendulum fit is extrapolated.
+    /// Marks the outputs for recomputation and warns once when the pendulum fit is extrapolated.
     fn after_change(&mut self, fname: &str) -> Fmi2Status {
-        self.outputs = self.model.outputs();
+        self.outputs_stale = true;
+        self.warn_extrapolated(fname)
+    }
+
+    /// Warns once when the pendulum fit is extrapolated.
+    fn warn_extrapolated(&mut self, fname: &str) -> Fmi2Status {
         let p = self.model.pendulum();
         if p.extrapolated && !self.warned_extrapolated {
             self.warned_extrapolated = true;
@@ -491,6 +526,7 @@ impl Instance {
             return self.error(format_args!("{F}: step from t = {now} s with h = {h} s failed: {e}"));
         }
         self.outputs = self.model.outputs();
+        self.outputs_stale = false;
         let mut status = Fmi2Status::Ok;
         let lift = self.outputs.wheel_lift;
         if lift && !self.lifted {
@@ -573,6 +609,7 @@ impl Instance {
         };
         self.model = m;
         self.outputs = self.model.outputs();
+        self.outputs_stale = false;
         self.stop_on_wheel_lift = s.stop_on_wheel_lift;
         self.lifted = s.lifted;
         self.warned_extrapolated = s.warned_extrapolated;
@@ -594,7 +631,8 @@ impl Instance {
         }
     }
 
-    pub fn outputs(&self) -> &Outputs {
+    pub fn outputs(&mut self) -> &Outputs {
+        self.refresh_outputs();
         &self.outputs
     }
 }

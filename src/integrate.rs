@@ -53,20 +53,40 @@ pub struct StepStats {
 /// The embedded pair used by an [`Integrator`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Method {
-    /// Dormand-Prince 5(4): 6 new evaluations a step.
+    /// The cheaper pair for the interval of each [`Integrator::advance`] call: Bogacki-Shampine
+    /// up to [`AUTO_BS3_MAX_INTERVAL`], Dormand-Prince beyond. At the default tolerance 1e-8 both
+    /// take one internal step per 1 ms or 2 ms communication step of the benches' serpentine,
+    /// where BS3 costs 3 evaluations and DOPRI5 6; at 5 ms and longer BS3 needs several internal
+    /// steps and DOPRI5 is cheaper (benches/core.rs prints the work per simulated second).
     #[default]
+    Auto,
+    /// Dormand-Prince 5(4): 6 new evaluations a step.
     Dopri5,
     /// Bogacki-Shampine 3(2): 3 new evaluations a step.
     Bs3,
 }
 
+/// Longest interval [s] for which [`Method::Auto`] uses Bogacki-Shampine.
+pub const AUTO_BS3_MAX_INTERVAL: f64 = 2e-3;
+
 impl Method {
-    pub const ALL: [Method; 2] = [Method::Dopri5, Method::Bs3];
-    /// Interface name: `dopri5`, `bs3`.
+    pub const ALL: [Method; 3] = [Method::Auto, Method::Dopri5, Method::Bs3];
+    /// Interface name: `auto`, `dopri5`, `bs3`.
     pub fn name(self) -> &'static str {
         match self {
+            Method::Auto => "auto",
             Method::Dopri5 => "dopri5",
             Method::Bs3 => "bs3",
+        }
+    }
+
+    /// The pair that integrates an interval of `dt` seconds (resolves [`Method::Auto`]).
+    #[inline]
+    pub fn for_interval(self, dt: f64) -> Method {
+        match self {
+            Method::Auto if dt <= AUTO_BS3_MAX_INTERVAL * (1.0 + 1e-9) => Method::Bs3,
+            Method::Auto => Method::Dopri5,
+            m => m,
         }
     }
 }
@@ -160,9 +180,9 @@ impl Integrator {
     where
         F: FnMut(f64, &SVector<f64, N>) -> SVector<f64, N>,
     {
-        match self.method {
-            Method::Dopri5 => self.run(&DOPRI5, f, t, x, t_end, k_first),
+        match self.method.for_interval(t_end - *t) {
             Method::Bs3 => self.run(&BS3, f, t, x, t_end, k_first),
+            _ => self.run(&DOPRI5, f, t, x, t_end, k_first),
         }
     }
 

@@ -29,19 +29,23 @@ fn config(method: Option<Method>) -> ModelConfig {
 fn rhs(c: &mut Criterion) {
     let m = Model::with_inputs(ModelConfig::default(), Inputs { steer: 0.05, fill: 0.6, ..Inputs::default() }).unwrap();
     let x = State::from([0.01, 0.1, 0.05, 0.01, -0.2, 0.1]);
-    c.bench_function("rhs_vehicle", |b| b.iter(|| black_box(m.evaluate(black_box(&x)).xdot)));
+    c.bench_function("rhs_vehicle", |b| b.iter(|| black_box(m.rhs(black_box(&x)))));
 }
 
 /// The serpentine through the core; with `outputs`, reads the outputs each step as the FMU does.
 fn serpentine(cfg: ModelConfig, outputs: bool) -> (f64, u64, u64) {
+    serpentine_at(cfg, outputs, STEP)
+}
+
+fn serpentine_at(cfg: ModelConfig, outputs: bool, step: f64) -> (f64, u64, u64) {
     let mut m = Model::with_inputs(cfg, Inputs { fill: 0.6, ..Inputs::default() }).unwrap();
     let mut u = m.inputs();
     let (mut evals, mut steps) = (0u64, 0u64);
-    let n = (SECONDS / STEP).round() as usize;
+    let n = (SECONDS / step).round() as usize;
     for k in 0..n {
-        u.steer = steer_at(k as f64 * STEP);
+        u.steer = steer_at(k as f64 * step);
         m.set_inputs(u).unwrap();
-        let s = m.step(STEP).unwrap();
+        let s = m.step(step).unwrap();
         evals += s.evaluations as u64;
         steps += (s.accepted + s.rejected) as u64;
         if outputs {
@@ -55,14 +59,16 @@ fn serpentine(cfg: ModelConfig, outputs: bool) -> (f64, u64, u64) {
 fn serpentine_core(c: &mut Criterion) {
     let d = ModelConfig::default().solver;
     eprintln!("default solver: {} tolerance {:e} max_step {} s", d.method.name(), d.tolerance, d.max_step);
-    for method in Method::ALL {
-        let (roll, evals, steps) = serpentine(config(Some(method)), false);
-        eprintln!(
-            "work {}: {:.0} right-hand sides and {:.0} internal steps per simulated second at {STEP} s communication steps (final roll {roll:.9e})",
-            method.name(),
-            evals as f64 / SECONDS,
-            steps as f64 / SECONDS,
-        );
+    for step in [1e-3, 2e-3, 5e-3, 1e-2, 1e-1] {
+        for method in Method::ALL {
+            let (roll, evals, steps) = serpentine_at(config(Some(method)), false, step);
+            eprintln!(
+                "work {}: {:.0} right-hand sides and {:.0} internal steps per simulated second at {step} s communication steps (final roll {roll:.9e})",
+                method.name(),
+                evals as f64 / SECONDS,
+                steps as f64 / SECONDS,
+            );
+        }
     }
     let mut g = c.benchmark_group("serpentine_600s_1ms");
     g.sample_size(10);

@@ -269,7 +269,9 @@ impl Integrator {
                 continue;
             }
             // Step-size proposal (standard controller, safety 0.9, factor bounds [0.2, 5]).
-            let fac = if err == 0.0 { 5.0 } else { (0.9 * err.powf(exponent)).clamp(0.2, 5.0) };
+            // err^(-1/q); for q = 3 through cbrt, several times cheaper than powf.
+            let scale = if tab.q == 3.0 { 1.0 / err.cbrt() } else { err.powf(exponent) };
+            let fac = if err == 0.0 { 5.0 } else { (0.9 * scale).clamp(0.2, 5.0) };
             if err <= 1.0 {
                 stats.accepted += 1;
                 tc = if hs == remaining { t_end } else { tc + hs };

@@ -370,7 +370,8 @@ impl Model {
 
     /// The bodies s, f, p with their kinematics at `x`, and the speed V of the mode.
     #[inline]
-    fn body_kinematics(&self, x: &State) -> ([(f64, BodyKin); 3], f64) {
+    /// Also returns (sin phi, cos phi).
+    fn body_kinematics(&self, x: &State) -> ([(f64, BodyKin); 3], f64, (f64, f64)) {
         let bd = &self.bodies;
         let cfg = &self.config;
         let mode = cfg.mode;
@@ -415,7 +416,7 @@ impl Model {
                 ),
             ),
         ];
-        (bodies, v)
+        (bodies, v, (s, c))
     }
 
     fn build(&self, x: &State) -> Built {
@@ -424,7 +425,7 @@ impl Model {
         let tr = &cfg.truck;
         let mode = cfg.mode;
         let slosh = self.pendulum.has_slosh();
-        let (bodies, v) = self.body_kinematics(x);
+        let (bodies, v, _) = self.body_kinematics(x);
         let (beta, r) = (x[idx::BETA], x[idx::R]);
         let (phi, phid) = (x[idx::PHI], x[idx::PHI_DOT]);
         let thd = x[idx::THETA_DOT];
@@ -506,7 +507,14 @@ impl Model {
     /// The evaluation at `x` given its accelerations [beta', r', phi'', theta''] (from
     /// [`Model::accelerations`] at the same `x` and inputs): body kinematics only, no solve.
     fn evaluation_with(&self, x: &State, acc: Vector4<f64>) -> Evaluation {
-        let (kin, v) = self.kinematics(x);
+        self.evaluation_and_roll(x, acc).0
+    }
+
+    /// [`Model::evaluation_with`] and (sin phi, cos phi).
+    #[inline]
+    fn evaluation_and_roll(&self, x: &State, acc: Vector4<f64>) -> (Evaluation, (f64, f64)) {
+        let (b, v, sc) = self.body_kinematics(x);
+        let kin = [b[0].1, b[1].1, b[2].1];
         let r = x[idx::R];
         let (betad, phidd, thdd) = (acc[0], acc[2], acc[3]);
         let mut body_acc = [(0.0, 0.0); 3];
@@ -517,14 +525,7 @@ impl Model {
         }
         let xdot = xdot_of(x, &acc);
         let a_y = if self.config.mode == Mode::Vehicle { v * (betad + r) } else { self.inputs.a_y };
-        Evaluation { xdot, acc, body_acc, body_pos, a_y }
-    }
-
-    /// Positions, velocities and known acceleration parts of the bodies s, f, p (as [`Model::build`]
-    /// computes them) and the speed V of the mode.
-    fn kinematics(&self, x: &State) -> ([BodyKin; 3], f64) {
-        let (b, v) = self.body_kinematics(x);
-        ([b[0].1, b[1].1, b[2].1], v)
+        (Evaluation { xdot, acc, body_acc, body_pos, a_y }, sc)
     }
 
     /// The accelerations [beta', r', phi'', theta''] at `x` with the current inputs: the equations
@@ -608,15 +609,15 @@ impl Model {
     pub fn outputs(&self) -> Outputs {
         // After a step the integrator's last stage is f(time, x) with these inputs: its
         // accelerations are exactly what `evaluate` would compute, so only the kinematics remain.
-        let ev = match &self.k_first {
-            Some(k) => self.evaluation_with(&self.x, Vector4::new(k[0], k[1], k[3], k[5])),
-            None => self.evaluate(&self.x),
+        let acc = match &self.k_first {
+            Some(k) => Vector4::new(k[0], k[1], k[3], k[5]),
+            None => self.accelerations(&self.x),
         };
+        let (ev, (s, c)) = self.evaluation_and_roll(&self.x, acc);
         let bd = &self.bodies;
         let tr = &self.config.truck;
         let x = &self.x;
         let masses = [bd.m_s, bd.m_f, bd.m_p];
-        let (s, c) = x[idx::PHI].sin_cos();
         let (y_bot, z_bot) = (-bd.h_s * s, bd.h_s * c);
         let (mut fy, mut fz, mut mom) = (0.0, 0.0, 0.0);
         for i in 1..3 {

@@ -106,6 +106,33 @@ impl Outputs {
         "slosh_frequency",
     ];
 
+    /// Output `i` of [`Outputs::values`] without building the array (NaN past the end).
+    #[inline]
+    pub fn value(&self, i: usize) -> f64 {
+        match i {
+            0 => self.roll_angle,
+            1 => self.pendulum_angle,
+            2 => self.slosh_force,
+            3 => self.slosh_force_vertical,
+            4 => self.slosh_moment,
+            5 => self.lateral_acceleration,
+            6 => self.yaw_rate,
+            7 => self.sideslip,
+            8 => self.roll_rate,
+            9 => self.pendulum_rate,
+            10 => self.load_transfer_ratio,
+            11 => {
+                if self.wheel_lift {
+                    1.0
+                } else {
+                    0.0
+                }
+            }
+            12 => self.slosh_frequency,
+            _ => f64::NAN,
+        }
+    }
+
     /// Output values in the order of [`Outputs::NAMES`] (`wheel_lift` as 0 or 1).
     pub fn values(&self) -> [f64; 13] {
         [

@@ -484,3 +484,15 @@ fn outputs_after_step_equal_fresh_evaluation() {
         }
     }
 }
+
+/// `Outputs::value(i)` is `Outputs::values()[i]`.
+#[test]
+fn output_value_by_index_equals_values() {
+    let mut m = Model::with_inputs(ModelConfig::default(), Inputs { steer: 0.05, ..Inputs::default() }).unwrap();
+    m.step(0.5).unwrap();
+    let o = m.outputs();
+    for (i, v) in o.values().iter().enumerate() {
+        assert_eq!(o.value(i).to_bits(), v.to_bits(), "{}", tanker_slosh::Outputs::NAMES[i]);
+    }
+    assert!(o.value(13).is_nan());
+}

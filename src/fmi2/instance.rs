@@ -257,7 +257,9 @@ impl Instance {
                 VARIABLES.len()
             )));
         };
-        if v.ty.family() != family {
+        let f = v.ty.family();
+        // Same literal first (no memcmp on the per-step path), then by content.
+        if !(std::ptr::eq(f, family) || f == family) {
             return Err(self.error(format_args!(
                 "{fname}: value reference = {vr} ({}) is invalid: the variable is a {}, use fmi2Get/Set{}",
                 v.name,
@@ -292,7 +294,7 @@ impl Instance {
         match v.slot {
             Slot::Param(get, _) => get(self.model.config()),
             Slot::Input(get, _) => get(&self.model.inputs()),
-            Slot::Output(i) => self.outputs.values()[i],
+            Slot::Output(i) => self.outputs.value(i),
             _ => f64::NAN,
         }
     }

@@ -5,6 +5,9 @@
 #   scripts/bench.sh               run all benches, then print the table
 #   scripts/bench.sh --table-only  print the table of the last run
 #   scripts/bench.sh -- <filter>   pass a filter to criterion (e.g. serpentine)
+# Then, when target/fmu/TankerSlosh.fmu exists (scripts/build_fmu.sh), the 60 s serpentine through
+# the C timing host (benches/hosts/fmi2_timing.c) and through fmpy.simulate_fmu (with $PYTHON,
+# default .venv/bin/python, when it has fmpy): where a master's time goes.
 # Single-threaded figures; the machine load (uptime) is printed before and after, since other work
 # on a shared machine inflates wall-clock times.
 set -euo pipefail
@@ -86,3 +89,19 @@ if os.path.exists(log):
             if l.startswith(("work ", "default solver", "serpentine ")):
                 print(l.rstrip())
 PY
+fmu=target/fmu/TankerSlosh.fmu
+if [ "${1:-}" != "--table-only" ] && [ -f "$fmu" ]; then
+  echo
+  echo "== 60 s serpentine at 1 ms through a C master and through fmpy (load: $(uptime | sed 's/.*load/load/'))"
+  rm -rf "$target/bench-fmu" && mkdir -p "$target/bench-fmu" && unzip -q -o "$fmu" -d "$target/bench-fmu"
+  if command -v cc >/dev/null 2>&1; then
+    cc -std=c99 -O2 -Wall -Wextra -D_POSIX_C_SOURCE=200809L benches/hosts/fmi2_timing.c -ldl -lm -o "$target/fmi2_timing"
+    "$target/fmi2_timing" "$target/bench-fmu" 60 5
+  fi
+  py="${PYTHON:-.venv/bin/python}"
+  if [ -x "$py" ] && "$py" -c "import fmpy" 2>/dev/null; then
+    "$py" benches/hosts/fmpy_serpentine.py "$fmu" 60 3 2>&1 | grep -v "^Warning: missing input"
+  else
+    echo "(fmpy comparison skipped: no fmpy at $py; set PYTHON)"
+  fi
+fi

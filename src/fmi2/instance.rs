@@ -89,6 +89,9 @@ fn non_finite_output(m: &Model) -> Option<(&'static str, f64)> {
     Outputs::NAMES.iter().zip(v).find(|(_, x)| !x.is_finite()).map(|(n, x)| (*n, x))
 }
 
+/// Inputs above this magnitude (rad or m/s^2) are checked for overflowing outputs when set.
+const INPUT_CHECK_LIMIT: f64 = 1e6;
+
 /// An instance of the FMU.
 pub struct Instance {
     pub tag: u64,
@@ -98,7 +101,10 @@ pub struct Instance {
     categories: [bool; 3],
     pub state: State,
     model: Model,
+    /// The outputs at the model's time, state and inputs; recomputed lazily after a change of
+    /// inputs or parameters (`outputs_stale`), eagerly after a step (wheel-lift events need them).
     outputs: Outputs,
+    outputs_stale: bool,
     stop_on_wheel_lift: bool,
     lifted: bool,
     warned_extrapolated: bool,
@@ -124,6 +130,7 @@ impl Instance {
             state: State::Instantiated,
             model,
             outputs,
+            outputs_stale: false,
             stop_on_wheel_lift: false,
             lifted: false,
             warned_extrapolated: false,
@@ -251,6 +258,7 @@ impl Instance {
     pub fn reset(&mut self) -> Fmi2Status {
         self.model = default_model();
         self.outputs = self.model.outputs();
+        self.outputs_stale = false;
         self.stop_on_wheel_lift = false;
         self.lifted = self.outputs.wheel_lift;
         self.warned_extrapolated = false;
@@ -269,7 +277,9 @@ impl Instance {
                 VARIABLES.len()
             )));
         };
-        if v.ty.family() != family {
+        let f = v.ty.family();
+        // Same literal first (no memcmp on the per-step path), then by content.
+        if !(std::ptr::eq(f, family) || f == family) {
             return Err(self.error(format_args!(
                 "{fname}: value reference = {vr} ({}) is invalid: the variable is a {}, use fmi2Get/Set{}",
                 v.name,
@@ -304,12 +314,22 @@ impl Instance {
         match v.slot {
             Slot::Param(get, _) => get(self.model.config()),
             Slot::Input(get, _) => get(&self.model.inputs()),
-            Slot::Output(i) => self.outputs.values()[i],
+            Slot::Output(i) => self.outputs.value(i),
             _ => f64::NAN,
         }
     }
 
+    /// Recomputes the outputs if an input or parameter changed since they were computed.
+    #[inline]
+    fn refresh_outputs(&mut self) {
+        if self.outputs_stale {
+            self.outputs = self.model.outputs();
+            self.outputs_stale = false;
+        }
+    }
+
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Fmi2Status {
+        self.refresh_outputs();
         for (r, o) in vrs.iter().zip(out.iter_mut()) {
             match self.row("fmi2GetReal", "Real", *r) {
                 Ok(v) => *o = self.real_value(v),
@@ -335,6 +355,7 @@ impl Instance {
     }
 
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> Fmi2Status {
+        self.refresh_outputs();
         for (r, o) in vrs.iter().zip(out.iter_mut()) {
             let v = match self.row("fmi2GetBoolean", "Boolean", *r) {
                 Ok(v) => v,
@@ -456,27 +477,57 @@ impl Instance {
         if let Err(e) = inp.validate() {
             return self.error(format_args!("{fname}: {e}"));
         }
-        let mut m = self.model.clone();
-        if let Some(cfg) = cfg {
-            if let Err(e) = m.set_config(cfg) {
-                return self.error(format_args!("{fname}: {e}"));
+        match cfg {
+            // Inputs only (every communication step of a master): `set_inputs` changes nothing on
+            // error, so no copy of the model is needed.
+            None => {
+                let old = self.model.inputs();
+                if inp == old {
+                    // The same values again: the outputs stay valid.
+                    return self.warn_extrapolated(fname);
+                }
+                if let Err(e) = self.model.set_inputs(inp) {
+                    return self.error(format_args!("{fname}: {e}"));
+                }
+                // The equations are linear in steer and a_y with coefficients fixed by the (finite)
+                // state and parameters, so moderate inputs cannot make an output overflow; only
+                // huge ones are checked here (the outputs stay lazy otherwise).
+                if inp.steer.abs().max(inp.a_y.abs()) > INPUT_CHECK_LIMIT {
+                    if let Some((out, x)) = non_finite_output(&self.model) {
+                        self.model.set_inputs(old).expect("the previous inputs were valid");
+                        return self.error(format_args!(
+                            "{fname}: {what} is invalid: it makes the output {out} = {x}; every output must stay finite"
+                        ));
+                    }
+                }
+            }
+            Some(cfg) => {
+                let mut m = self.model.clone();
+                if let Err(e) = m.set_config(cfg) {
+                    return self.error(format_args!("{fname}: {e}"));
+                }
+                if let Err(e) = m.set_inputs(inp) {
+                    return self.error(format_args!("{fname}: {e}"));
+                }
+                if let Some((out, x)) = non_finite_output(&m) {
+                    return self.error(format_args!(
+                        "{fname}: {what} is invalid: it makes the output {out} = {x}; every output must stay finite"
+                    ));
+                }
+                self.model = m;
             }
         }
-        if let Err(e) = m.set_inputs(inp) {
-            return self.error(format_args!("{fname}: {e}"));
-        }
-        if let Some((out, x)) = non_finite_output(&m) {
-            return self.error(format_args!(
-                "{fname}: {what} is invalid: it makes the output {out} = {x}; every output must stay finite"
-            ));
-        }
-        self.model = m;
         self.after_change(fname)
     }
 
-    /// Recomputes the outputs and warns once when the pendulum fit is extrapolated.
+    /// Marks the outputs for recomputation and warns once when the pendulum fit is extrapolated.
     fn after_change(&mut self, fname: &str) -> Fmi2Status {
-        self.outputs = self.model.outputs();
+        self.outputs_stale = true;
+        self.warn_extrapolated(fname)
+    }
+
+    /// Warns once when the pendulum fit is extrapolated.
+    fn warn_extrapolated(&mut self, fname: &str) -> Fmi2Status {
         let p = self.model.pendulum();
         if p.extrapolated && !self.warned_extrapolated {
             self.warned_extrapolated = true;
@@ -524,6 +575,7 @@ impl Instance {
             ));
         }
         self.outputs = self.model.outputs();
+        self.outputs_stale = false;
         let mut status = Fmi2Status::Ok;
         let lift = self.outputs.wheel_lift;
         if lift && !self.lifted {
@@ -606,6 +658,7 @@ impl Instance {
         };
         self.model = m;
         self.outputs = self.model.outputs();
+        self.outputs_stale = false;
         self.stop_on_wheel_lift = s.stop_on_wheel_lift;
         self.lifted = s.lifted;
         self.warned_extrapolated = s.warned_extrapolated;
@@ -640,7 +693,8 @@ impl Instance {
         }
     }
 
-    pub fn outputs(&self) -> &Outputs {
+    pub fn outputs(&mut self) -> &Outputs {
+        self.refresh_outputs();
         &self.outputs
     }
 }

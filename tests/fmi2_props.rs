@@ -35,7 +35,7 @@ fn fingerprint(i: &Instance) -> Vec<u64> {
     let s: ModelState = m.snapshot();
     let mut v: Vec<u64> = vec![s.time.to_bits(), s.h_next.to_bits(), s.inputs.steer.to_bits(), s.inputs.a_y.to_bits(), s.inputs.fill.to_bits()];
     v.extend(s.x.iter().map(|x| x.to_bits()));
-    v.extend(i.outputs().values().iter().map(|x| x.to_bits()));
+    v.extend(i.model().outputs().values().iter().map(|x| x.to_bits()));
     for var in VARIABLES {
         if let Slot::Param(get, _) = var.slot {
             v.push(get(m.config()).to_bits());
@@ -48,7 +48,7 @@ fn fingerprint(i: &Instance) -> Vec<u64> {
 
 fn all_finite(i: &Instance) -> bool {
     let s = i.model().snapshot();
-    s.time.is_finite() && s.x.iter().all(|x| x.is_finite()) && i.outputs().values().iter().all(|x| x.is_finite())
+    s.time.is_finite() && s.x.iter().all(|x| x.is_finite()) && i.model().outputs().values().iter().all(|x| x.is_finite())
 }
 
 /// Parameters near their start values and moderate inputs: a valid step must then succeed.
@@ -297,8 +297,10 @@ impl Run {
                     Some(_) if !x.is_finite() => Want::Fail,
                     Some(r) if r.name == "fill" && !(0.0..=1.0).contains(&x) => Want::Fail,
                     // A valid input succeeds unless earlier wild parameters (a subnormal density)
-                    // make the model overflow with it: then it is refused like them.
-                    Some(r) if r.causality == Causality::Input && tame(f.inst()) => Want::Succeed,
+                    // make the model overflow with it, or it is itself huge (|x| > 1e6, e.g. a steer
+                    // of 1e300 overflows the tyre forces): then it is refused like them, with the
+                    // model unchanged (checked below for every refused call).
+                    Some(r) if r.causality == Causality::Input && tame(f.inst()) && x.abs() <= 1e6 => Want::Succeed,
                     Some(_) => Want::Either,
                 };
                 let want = want_if(Kind::Set, want);
@@ -399,14 +401,14 @@ impl Run {
                 if st == Fmi2Status::Discard {
                     // Only with stop_on_wheel_lift and a lifted wheel; then fmi2Terminated is true.
                     prop_assert!(legal(Kind::DoStep, s) && t_ok && h_ok);
-                    prop_assert!(i.outputs().wheel_lift && i.terminate_requested(), "fmi2Discard without a wheel lift");
+                    prop_assert!(i.model().outputs().wheel_lift && i.terminate_requested(), "fmi2Discard without a wheel lift");
                     let mut b = 0;
                     prop_assert_eq!(unsafe { fmi2GetBooleanStatus(c, FMI2_TERMINATED, &mut b) }, Fmi2Status::Ok);
                     prop_assert_eq!(b, 1);
                     self.state = State::StepFailed;
                     return Ok((st, Want::Succeed));
                 }
-                if i.outputs().wheel_lift && matches!(st, Fmi2Status::Ok | Fmi2Status::Warning) {
+                if i.model().outputs().wheel_lift && matches!(st, Fmi2Status::Ok | Fmi2Status::Warning) {
                     // stop_on_wheel_lift would have discarded the step.
                     let mut b = 0;
                     let rv = tanker_slosh::fmi2::variables::by_name("stop_on_wheel_lift").unwrap().vr;

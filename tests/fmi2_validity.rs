@@ -235,7 +235,7 @@ fn stop_on_wheel_lift_discards_in_vehicle_and_roll_plane_mode() {
 // ---- pendulum past +-90 degrees ---------------------------------------------------------------------
 
 fn finite_outputs(f: &Fmu) -> bool {
-    f.inst().outputs().values().iter().all(|v| v.is_finite()) && f.inst().model().snapshot().x.iter().all(|v| v.is_finite())
+    f.inst().model().outputs().values().iter().all(|v| v.is_finite()) && f.inst().model().snapshot().x.iter().all(|v| v.is_finite())
 }
 
 /// A pulse of `a_y` (tank and roll_plane modes) or steer (vehicle mode), then free motion: the
@@ -261,7 +261,7 @@ fn pendulum_past_ninety_degrees_stays_finite() {
             let s = f.step(t, dt);
             assert!(matches!(s, Fmi2Status::Ok | Fmi2Status::Warning), "{setup:?} {input} = {pulse}, t = {t}: {s:?} {}", f.last_error());
             t += dt;
-            assert!(finite_outputs(&f), "{setup:?} {input} = {pulse}, t = {t}: {:?}", f.inst().outputs());
+            assert!(finite_outputs(&f), "{setup:?} {input} = {pulse}, t = {t}: {:?}", f.inst().model().outputs());
             max_theta = max_theta.max(f.get("pendulum_angle").abs());
         }
         assert!(max_theta > half_pi, "{setup:?} {input} = {pulse}: the pendulum only reached {max_theta} rad");

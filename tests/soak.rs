@@ -75,7 +75,7 @@ fn vehicle_random_walk_million_steps() {
         let mut lift = 0;
         assert_eq!(unsafe { fmi2GetBoolean(f.c, &vr("wheel_lift"), 1, &mut lift) }, Fmi2Status::Ok);
         lifts += lift as usize;
-        max_roll = max_roll.max(f.inst().outputs().roll_angle.abs());
+        max_roll = max_roll.max(f.inst().model().outputs().roll_angle.abs());
     }
     let rss_end = rss();
     let secs = start.elapsed().as_secs_f64();

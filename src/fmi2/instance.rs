@@ -89,9 +89,6 @@ fn non_finite_output(m: &Model) -> Option<(&'static str, f64)> {
     Outputs::NAMES.iter().zip(v).find(|(_, x)| !x.is_finite()).map(|(n, x)| (*n, x))
 }
 
-/// Inputs above this magnitude (rad or m/s^2) are checked for overflowing outputs when set.
-const INPUT_CHECK_LIMIT: f64 = 1e6;
-
 /// An instance of the FMU.
 pub struct Instance {
     pub tag: u64,
@@ -482,24 +479,26 @@ impl Instance {
             // error, so no copy of the model is needed.
             None => {
                 let old = self.model.inputs();
-                if inp == old {
+                let bits = |u: &Inputs| [u.steer.to_bits(), u.a_y.to_bits(), u.fill.to_bits()];
+                if bits(&inp) == bits(&old) {
                     // The same values again: the outputs stay valid.
                     return self.warn_extrapolated(fname);
                 }
                 if let Err(e) = self.model.set_inputs(inp) {
                     return self.error(format_args!("{fname}: {e}"));
                 }
-                // The equations are linear in steer and a_y with coefficients fixed by the (finite)
-                // state and parameters, so moderate inputs cannot make an output overflow; only
-                // huge ones are checked here (the outputs stay lazy otherwise).
-                if inp.steer.abs().max(inp.a_y.abs()) > INPUT_CHECK_LIMIT {
-                    if let Some((out, x)) = non_finite_output(&self.model) {
-                        self.model.set_inputs(old).expect("the previous inputs were valid");
-                        return self.error(format_args!(
-                            "{fname}: {what} is invalid: it makes the output {out} = {x}; every output must stay finite"
-                        ));
-                    }
+                // Check that the new inputs keep every output finite (wild but legal parameters,
+                // or huge inputs, can overflow the equations); the fresh outputs are kept.
+                let o = self.model.outputs();
+                if let Some((out, x)) = Outputs::NAMES.iter().zip(o.values()).find(|(_, x)| !x.is_finite()) {
+                    self.model.set_inputs(old).expect("the previous inputs were valid");
+                    return self.error(format_args!(
+                        "{fname}: {what} is invalid: it makes the output {out} = {x}; every output must stay finite"
+                    ));
                 }
+                self.outputs = o;
+                self.outputs_stale = false;
+                return self.warn_extrapolated(fname);
             }
             Some(cfg) => {
                 let mut m = self.model.clone();

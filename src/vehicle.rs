@@ -632,6 +632,14 @@ impl Model {
         Vector4::new(y3[0], (f1 - m12 * y3[1]) * inv11, y3[1], y3[2])
     }
 
+    /// Computes the integrator's first stage f(time, x) for the current inputs now, if it is not
+    /// known: the next [`Model::step`] then reuses it, and [`Model::outputs`] needs no solve.
+    pub fn prime(&mut self) {
+        if self.k_first.is_none() {
+            self.k_first = Some(self.rhs(&self.x));
+        }
+    }
+
     /// The outputs at the current time and state.
     pub fn outputs(&self) -> Outputs {
         // After a step the integrator's last stage is f(time, x) with these inputs: its

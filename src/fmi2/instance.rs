@@ -489,6 +489,7 @@ impl Instance {
                 }
                 // Check that the new inputs keep every output finite (wild but legal parameters,
                 // or huge inputs, can overflow the equations); the fresh outputs are kept.
+                self.model.prime();
                 let o = self.model.outputs();
                 if let Some((out, x)) = Outputs::NAMES.iter().zip(o.values()).find(|(_, x)| !x.is_finite()) {
                     self.model.set_inputs(old).expect("the previous inputs were valid");

@@ -122,8 +122,9 @@ proptest! {
             && p.truck.sprung_mass.is_finite() && p.truck.sprung_mass > 0.0
             && p.speed.is_finite() && p.speed > 0.0
             && p.slosh_damping_ratio.is_finite() && p.slosh_damping_ratio >= 0.0;
-        // Valid values that are huge (1e300) may overflow the model: then refused, never NaN outputs.
-        let moderate = values[..6].iter().all(|v| v.abs() < 1e100);
+        // Valid values that are huge (1e300) or subnormal (a tank width of 5e-309 divides) may
+        // overflow the model: then refused, never NaN outputs.
+        let moderate = values[..6].iter().all(|v| v.abs() < 1e100 && (*v == 0.0 || v.abs() > 1e-100));
         if valid && (moderate || s == TankerStatus::TankerOk) {
             prop_assert_eq!(s, TankerStatus::TankerOk);
             prop_assert!(!m.is_null());

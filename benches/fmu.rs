@@ -41,7 +41,7 @@ impl Fmu {
         let guid = CString::new(tanker_slosh::fmi2::guid()).unwrap();
         let vr = |n: &str| by_name(n).unwrap_or_else(|| panic!("no variable {n}")).vr;
         unsafe {
-            let c = fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), ptr::null(), &*cb, 0, 0);
+            let c = fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), c"file:///tmp/TankerSlosh/resources".as_ptr(), &*cb, 0, 0);
             assert!(!c.is_null());
             assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::Ok);
             for (n, v) in [("steering_ratio", 20.0), ("fill", 0.6)] {

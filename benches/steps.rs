@@ -70,7 +70,7 @@ fn main() {
             let (steer, outs) = (vr("steer"), [vr("roll_angle"), vr("load_transfer_ratio")]);
             let mut y = [0.0; 2];
             unsafe {
-                let c = fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), ptr::null(), &cb, 0, 0);
+                let c = fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), c"file:///tmp/TankerSlosh/resources".as_ptr(), &cb, 0, 0);
                 assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::Ok);
                 assert_eq!(fmi2SetReal(c, &vr("steering_ratio"), 1, &20.0), Fmi2Status::Ok);
                 assert_eq!(fmi2EnterInitializationMode(c), Fmi2Status::Ok);

@@ -62,7 +62,7 @@ fn do_step_does_not_allocate() {
     let name = CString::new("alloc").unwrap();
     let guid = CString::new(tanker_slosh::fmi2::guid()).unwrap();
     unsafe {
-        let c = fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), ptr::null(), &cb, 0, 1);
+        let c = fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), c"file:///tmp/TankerSlosh/resources".as_ptr(), &cb, 0, 1);
         assert!(!c.is_null());
         assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::Ok);
         let steer = by_name("steer").unwrap().vr;

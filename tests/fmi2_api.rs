@@ -81,7 +81,7 @@ impl Fmu {
         let cb = Box::new(callbacks(&log));
         let n = CString::new(name).unwrap();
         let g = CString::new(guid.map(String::from).unwrap_or_else(tanker_slosh::fmi2::guid)).unwrap();
-        let c = unsafe { fmi2Instantiate(n.as_ptr(), ty, g.as_ptr(), ptr::null(), &*cb, 0, 1) };
+        let c = unsafe { fmi2Instantiate(n.as_ptr(), ty, g.as_ptr(), c"file:///tmp/TankerSlosh/resources".as_ptr(), &*cb, 0, 1) };
         (c, log, cb)
     }
     fn new() -> Self {
@@ -208,14 +208,14 @@ fn instantiate_checks_guid_type_and_arguments() {
     let g = CString::new(tanker_slosh::fmi2::guid()).unwrap();
     let n = CString::new("x").unwrap();
     unsafe {
-        assert!(fmi2Instantiate(n.as_ptr(), 1, g.as_ptr(), ptr::null(), ptr::null(), 0, 0).is_null());
+        assert!(fmi2Instantiate(n.as_ptr(), 1, g.as_ptr(), c"file:///tmp/TankerSlosh/resources".as_ptr(), ptr::null(), 0, 0).is_null());
         let log = Log::default();
         let cb = callbacks(&log);
-        assert!(fmi2Instantiate(ptr::null(), 1, g.as_ptr(), ptr::null(), &cb, 0, 0).is_null());
+        assert!(fmi2Instantiate(ptr::null(), 1, g.as_ptr(), c"file:///tmp/TankerSlosh/resources".as_ptr(), &cb, 0, 0).is_null());
         assert!(fmi2Instantiate(n.as_ptr(), 1, ptr::null(), ptr::null(), &cb, 0, 0).is_null());
         // A host without a logger is fine.
         let quiet = Fmi2CallbackFunctions { logger: None, ..cb };
-        let c = fmi2Instantiate(n.as_ptr(), 1, g.as_ptr(), ptr::null(), &quiet, 0, 0);
+        let c = fmi2Instantiate(n.as_ptr(), 1, g.as_ptr(), c"file:///tmp/TankerSlosh/resources".as_ptr(), &quiet, 0, 0);
         assert!(!c.is_null());
         assert_eq!(fmi2DoStep(c, 0.0, 0.1, 1), Fmi2Status::Error);
         fmi2FreeInstance(c);

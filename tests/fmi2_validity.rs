@@ -86,8 +86,17 @@ fn every_instantiate_failure_returns_null_and_logs_why() {
     }
     // NULL callbacks: NULL (there is no logger to tell).
     assert!(!instantiate(&good(), ptr::null()));
-    // Valid locations (the FMU reads no resources, so NULL is accepted too).
-    for loc in [Some("file:///tmp/TankerSlosh/resources/"), Some("file://localhost/tmp/r"), Some("FILE:/tmp/r"), Some("http://example.com/fmu/resources"), None] {
+    // A missing (NULL) location: NULL with a logged reason.
+    {
+        let log = Log::default();
+        let cb = callbacks(&log);
+        assert!(!instantiate(&Args { resources: None, ..good() }, &cb));
+        let msgs = log.msgs.lock().unwrap();
+        assert_eq!(msgs.len(), 1, "{msgs:?}");
+        assert!(msgs[0].text.contains("fmuResourceLocation = NULL is invalid"), "{msgs:?}");
+    }
+    // Valid locations.
+    for loc in [Some("file:///tmp/TankerSlosh/resources/"), Some("file://localhost/tmp/r"), Some("FILE:/tmp/r"), Some("http://example.com/fmu/resources")] {
         let log = Log::default();
         let cb = callbacks(&log);
         assert!(instantiate(&Args { resources: loc, ..good() }, &cb), "{loc:?}: {:?}", log.msgs.lock().unwrap());
@@ -102,7 +111,7 @@ fn no_logger_is_accepted_and_errors_stay_safe() {
     let log = Log::default();
     let cb = Fmi2CallbackFunctions { logger: None, ..callbacks(&log) };
     let g = CString::new(tanker_slosh::fmi2::guid()).unwrap();
-    let c = unsafe { fmi2Instantiate(c"quiet".as_ptr(), FMI2_CO_SIMULATION, g.as_ptr(), ptr::null(), &cb, 0, 1) };
+    let c = unsafe { fmi2Instantiate(c"quiet".as_ptr(), FMI2_CO_SIMULATION, g.as_ptr(), c"file:///tmp/TankerSlosh/resources".as_ptr(), &cb, 0, 1) };
     assert!(!c.is_null());
     unsafe {
         let cats = [c"logEvents".as_ptr()];

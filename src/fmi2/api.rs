@@ -145,8 +145,14 @@ pub unsafe extern "C" fn fmi2Instantiate(
             ));
             return ptr::null_mut();
         }
-        // The FMU reads no resources, so a NULL location is accepted; a given one must be a URI.
-        if !fmu_resource_location.is_null() {
+        // The location must be given and be a URI (the FMU reads no resources from it).
+        if fmu_resource_location.is_null() {
+            emit(&cb, instance_name, Fmi2Status::Error, CAT_ERROR, format_args!(
+                "{F}: fmuResourceLocation = NULL is invalid: {RESOURCE_URI}"
+            ));
+            return ptr::null_mut();
+        }
+        {
             let loc = CStr::from_ptr(fmu_resource_location);
             if let Err(limit) = check_uri(loc.to_bytes()) {
                 emit(&cb, instance_name, Fmi2Status::Error, CAT_ERROR, format_args!(
@@ -164,8 +170,11 @@ pub unsafe extern "C" fn fmi2Instantiate(
 
 /// Checks that `s` is a URI (RFC 3986): a scheme (ALPHA *( ALPHA / DIGIT / "+" / "-" / "." )), ":",
 /// then no control characters; a `file:` URI must carry an absolute path. `Err` holds the limit.
+/// What fmuResourceLocation must be.
+const RESOURCE_URI: &str = "must be a URI (RFC 3986) of the resources directory, such as file:///path/to/resources";
+
 fn check_uri(s: &[u8]) -> Result<(), &'static str> {
-    const WANT: &str = "must be a URI (RFC 3986) of the resources directory, such as file:///path/to/resources";
+    const WANT: &str = RESOURCE_URI;
     let Some(colon) = s.iter().position(|&b| b == b':') else { return Err(WANT) };
     let (scheme, rest) = (&s[..colon], &s[colon + 1..]);
     let scheme_ok = scheme.first().is_some_and(|b| b.is_ascii_alphabetic())

@@ -73,7 +73,7 @@ impl Fmu {
         let log = Box::new(Log::default());
         let cb = Box::new(callbacks(&log));
         let guid = CString::new(tanker_slosh::fmi2::guid()).unwrap();
-        let c = unsafe { fmi2Instantiate(c"test".as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), ptr::null(), &*cb, 0, 0) };
+        let c = unsafe { fmi2Instantiate(c"test".as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), c"file:///tmp/TankerSlosh/resources".as_ptr(), &*cb, 0, 0) };
         assert!(!c.is_null());
         Fmu { c, log, _cb: cb }
     }

@@ -58,9 +58,11 @@ pub enum Method {
     /// take one internal step per 1 ms or 2 ms communication step of the benches' serpentine,
     /// where BS3 costs 3 evaluations and DOPRI5 6; at 5 ms and longer BS3 needs several internal
     /// steps and DOPRI5 is cheaper (benches/core.rs prints the work per simulated second).
-    #[default]
+    /// Not the default: over 10^6 steps of 1 ms the third-order pair lets the free pendulum's energy
+    /// drift by 1.3e-5 (relative), DOPRI5 by 1e-12 (tests/soak.rs).
     Auto,
-    /// Dormand-Prince 5(4): 6 new evaluations a step.
+    /// Dormand-Prince 5(4): 6 new evaluations a step (the default).
+    #[default]
     Dopri5,
     /// Bogacki-Shampine 3(2): 3 new evaluations a step.
     Bs3,

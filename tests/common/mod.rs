@@ -4,7 +4,6 @@
 #![allow(dead_code)]
 
 use std::ffi::{c_char, c_void, CStr, CString};
-use std::ptr;
 use std::sync::Mutex;
 
 use tanker_slosh::fmi2::api::*;

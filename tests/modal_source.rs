@@ -78,3 +78,24 @@ fn cli_pendulum_modal_json() {
     let f = (1.3557 * tanker_slosh::G / r).sqrt() / (2.0 * std::f64::consts::PI);
     assert!((v["frequency_hz"].as_f64().unwrap() - f).abs() < 1e-4 * f);
 }
+
+#[test]
+fn cli_simulate_with_the_modal_source() {
+    let run = |args: &[&str]| {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_tanker")).args(args).output().unwrap();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let csv = run(&["simulate", "--source", "modal", "--tank", "T5", "--fill", "0.5", "--duration", "1"]);
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let col = header.iter().position(|h| *h == "slosh_frequency").unwrap();
+    let f_sim: f64 = csv.lines().last().unwrap().split(',').nth(col).unwrap().parse().unwrap();
+    let v: serde_json::Value =
+        serde_json::from_str(&run(&["pendulum", "--source", "modal", "--tank", "T5", "--fill", "0.5", "--json"])).unwrap();
+    let f_direct = v["frequency_hz"].as_f64().unwrap();
+    // The simulation interpolates the modal fill table (error below 1e-7 in b_p/b).
+    assert!((f_sim - f_direct).abs() < 1e-6 * f_direct, "{f_sim} vs {f_direct}");
+    let paper = run(&["simulate", "--tank", "T5", "--fill", "0.5", "--duration", "1"]);
+    let f_paper: f64 = paper.lines().last().unwrap().split(',').nth(col).unwrap().parse().unwrap();
+    assert!(f_paper != f_sim, "the source must matter");
+}

@@ -3,7 +3,7 @@
 use std::io::Write;
 
 use tanker_slosh::maneuver::{self, Maneuver, ManeuverKind};
-use tanker_slosh::{Inputs, LiquidModel, Mode, Model, ModelConfig, Outputs, TankPreset, TankSection};
+use tanker_slosh::{Inputs, LiquidModel, Mode, Model, ModelConfig, Outputs, PendulumSource, TankPreset, TankSection};
 
 #[derive(clap::Args, Debug)]
 pub struct SimulateArgs {
@@ -30,6 +30,9 @@ pub struct SimulateArgs {
     /// sloshing | rigid (rigid: the ordinary truck, liquid fixed at its static centroid).
     #[arg(long, default_value = "sloshing")]
     pub liquid: String,
+    /// Pendulum parameters: paper (eq 39 fit) | modal (finite-element sloshing modes).
+    #[arg(long, default_value = "paper")]
+    pub source: String,
     /// Slosh damping ratio zeta [-].
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     pub damping: f64,
@@ -107,8 +110,11 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
         "rigid" => LiquidModel::Rigid,
         other => return Err(format!("unknown liquid model '{other}' (expected sloshing or rigid)")),
     };
+    let pendulum_source = PendulumSource::parse(&args.source)
+        .ok_or_else(|| format!("unknown source '{}' (expected paper or modal)", args.source))?;
     let mut config = ModelConfig {
         mode,
+        pendulum_source,
         tank: args.tank.section()?,
         tank_length: args.tank_length,
         liquid_density: args.density,

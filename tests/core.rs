@@ -401,16 +401,20 @@ fn bad_inputs_keep_the_last_good_state() {
     assert_eq!(m.snapshot(), before);
 }
 
-#[test]
-fn structured_solve_equals_general_lu() {
-    use tanker_slosh::vehicle::solve_structured;
-    let mut seed = 12345u64;
-    let mut rnd = move || {
+/// A repeatable xorshift stream of numbers in [-1, 1].
+fn uniform(mut seed: u64) -> impl FnMut() -> f64 {
+    move || {
         seed ^= seed << 13;
         seed ^= seed >> 7;
         seed ^= seed << 17;
         (seed % 2_000_001) as f64 / 1_000_000.0 - 1.0
-    };
+    }
+}
+
+#[test]
+fn structured_solve_equals_general_lu() {
+    use tanker_slosh::vehicle::solve_structured;
+    let mut rnd = uniform(12345);
     for mode in Mode::ALL {
         for liquid in [LiquidModel::Sloshing, LiquidModel::Rigid] {
             let cfg = ModelConfig { mode, liquid, slosh_damping_ratio: 0.1, ..ModelConfig::default() };
@@ -432,13 +436,7 @@ fn structured_solve_equals_general_lu() {
 /// every mode; `rhs` is bit-for-bit `evaluate(x).xdot`.
 #[test]
 fn lean_accelerations_equal_general_lu() {
-    let mut seed = 987654u64;
-    let mut rnd = move || {
-        seed ^= seed << 13;
-        seed ^= seed >> 7;
-        seed ^= seed << 17;
-        (seed % 2_000_001) as f64 / 1_000_000.0 - 1.0
-    };
+    let mut rnd = uniform(987654);
     for mode in Mode::ALL {
         for liquid in [LiquidModel::Sloshing, LiquidModel::Rigid] {
             for fill in [0.0, 0.3, 0.7, 1.0] {

@@ -349,10 +349,9 @@ fn inputs_of(u: &TankerInputs) -> Inputs {
     Inputs { steer: u.steer, a_y: u.a_y, fill: u.fill }
 }
 
-fn outputs_of(m: &Model) -> TankerOutputs {
-    let o = m.outputs();
+fn outputs_of(time: f64, o: &crate::Outputs) -> TankerOutputs {
     TankerOutputs {
-        time: m.time(),
+        time,
         roll_angle: o.roll_angle,
         pendulum_angle: o.pendulum_angle,
         slosh_force: o.slosh_force,
@@ -450,14 +449,13 @@ pub extern "C" fn tanker_model_new(
             inputs_of(unsafe { &*inputs })
         };
         match Model::with_inputs(config, u) {
-            Ok(model) if non_finite_output(&model).is_some() => {
-                let (name, x) = non_finite_output(&model).unwrap_or(("", 0.0));
-                set_thread_error(&format!(
-                    "params are invalid: they make the output {name} = {x}; every output must be finite (a dimension or mass too large?)"
-                ));
-                TankerStatus::TankerInvalidArgument
-            }
             Ok(model) => {
+                if let Some((name, x)) = model.outputs().first_non_finite() {
+                    set_thread_error(&format!(
+                        "params are invalid: they make the output {name} = {x}; every output must be finite (a dimension or mass too large?)"
+                    ));
+                    return TankerStatus::TankerInvalidArgument;
+                }
                 let h = Box::new(TankerModel { model, error: CString::default() });
                 // SAFETY: checked non-NULL.
                 unsafe { out.write(Box::into_raw(h)) };
@@ -469,13 +467,6 @@ pub extern "C" fn tanker_model_new(
             }
         }
     })
-}
-
-/// The first output of `m` that is not finite: values that pass their own checks can still
-/// overflow the model (a tank half-width of 1e100 gave NaN forces).
-fn non_finite_output(m: &Model) -> Option<(&'static str, f64)> {
-    let v = m.outputs().values();
-    crate::vehicle::Outputs::NAMES.iter().zip(v).find(|(_, x)| !x.is_finite()).map(|(n, x)| (*n, x))
 }
 
 fn with_model(model: *mut TankerModel, f: impl FnOnce(&mut TankerModel) -> Result<(), crate::Error>) -> TankerStatus {
@@ -519,7 +510,8 @@ pub extern "C" fn tanker_model_step(
             h.model.set_state(&before).expect("a snapshot of a valid model is valid");
             return Err(e);
         }
-        if non_finite_output(&h.model).is_some() {
+        let o = h.model.outputs();
+        if o.first_non_finite().is_some() {
             // The outputs overflow (huge inputs): a failed step, as when the equations do.
             let t = h.model.time();
             h.model.set_state(&before).expect("a snapshot of a valid model is valid");
@@ -527,7 +519,7 @@ pub extern "C" fn tanker_model_step(
         }
         if !out.is_null() {
             // SAFETY: non-NULL.
-            unsafe { out.write(outputs_of(&h.model)) };
+            unsafe { out.write(outputs_of(h.model.time(), &o)) };
         }
         Ok(())
     })
@@ -543,8 +535,9 @@ pub extern "C" fn tanker_model_outputs(model: *const TankerModel, out: *mut Tank
         if out.is_null() {
             return null("out");
         }
-        // SAFETY: non-NULL handle, non-NULL output.
-        unsafe { out.write(outputs_of(&(*model).model)) };
+        // SAFETY: non-NULL handle from tanker_model_new, non-NULL output.
+        let m = unsafe { &(*model).model };
+        unsafe { out.write(outputs_of(m.time(), &m.outputs())) };
         TankerStatus::TankerOk
     })
 }

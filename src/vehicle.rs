@@ -133,6 +133,13 @@ impl Outputs {
         }
     }
 
+    /// The first output that is not finite, with its name (None when all are finite). Values that
+    /// pass their own checks can still overflow the model (a tank half-width of 1e100, a yaw rate
+    /// of 1e154), so the faces check the outputs too.
+    pub fn first_non_finite(&self) -> Option<(&'static str, f64)> {
+        Self::NAMES.iter().zip(self.values()).find(|(_, x)| !x.is_finite()).map(|(n, x)| (*n, x))
+    }
+
     /// Output values in the order of [`Outputs::NAMES`] (`wheel_lift` as 0 or 1).
     pub fn values(&self) -> [f64; 13] {
         [

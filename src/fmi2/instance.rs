@@ -82,13 +82,6 @@ pub unsafe fn emit(cb: &Fmi2CallbackFunctions, name: *const c_char, status: Fmi2
     unsafe { logger(cb.component_environment, name, status, cat, c"%s".as_ptr(), m.as_ptr()) }
 }
 
-/// The first output of `m` that is not finite, if any: parameters, inputs or a state that pass
-/// their own checks can still overflow the model (a tank of half-width 1e300, a yaw rate of 1e154).
-fn non_finite_output(m: &Model) -> Option<(&'static str, f64)> {
-    let v = m.outputs().values();
-    Outputs::NAMES.iter().zip(v).find(|(_, x)| !x.is_finite()).map(|(n, x)| (*n, x))
-}
-
 /// An instance of the FMU.
 pub struct Instance {
     pub tag: u64,
@@ -491,7 +484,7 @@ impl Instance {
                 // or huge inputs, can overflow the equations); the fresh outputs are kept.
                 self.model.prime();
                 let o = self.model.outputs();
-                if let Some((out, x)) = Outputs::NAMES.iter().zip(o.values()).find(|(_, x)| !x.is_finite()) {
+                if let Some((out, x)) = o.first_non_finite() {
                     self.model.set_inputs(old).expect("the previous inputs were valid");
                     return self.error(format_args!(
                         "{fname}: {what} is invalid: it makes the output {out} = {x}; every output must stay finite"
@@ -509,7 +502,7 @@ impl Instance {
                 if let Err(e) = m.set_inputs(inp) {
                     return self.error(format_args!("{fname}: {e}"));
                 }
-                if let Some((out, x)) = non_finite_output(&m) {
+                if let Some((out, x)) = m.outputs().first_non_finite() {
                     return self.error(format_args!(
                         "{fname}: {what} is invalid: it makes the output {out} = {x}; every output must stay finite"
                     ));
@@ -568,7 +561,7 @@ impl Instance {
         if let Err(e) = self.model.step(h) {
             return self.error(format_args!("{F}: step from t = {now} s with h = {h} s failed: {e}"));
         }
-        if let Some((out, x)) = non_finite_output(&self.model) {
+        if let Some((out, x)) = self.model.outputs().first_non_finite() {
             self.model.set_state(&before).expect("a snapshot of a valid model is valid");
             return self.error(format_args!(
                 "{F}: step from t = {now} s with h = {h} s failed: the output {out} = {x} is not finite (the state overflows)"
@@ -683,7 +676,7 @@ impl Instance {
             )));
         }
         match Self::model_of(&s) {
-            Ok(m) => match non_finite_output(&m) {
+            Ok(m) => match m.outputs().first_non_finite() {
                 None => Ok(s),
                 Some((out, x)) => Err(self.error(format_args!(
                     "{F}: serialized state is invalid: it gives the output {out} = {x}; every output must be finite"

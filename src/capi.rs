@@ -251,6 +251,14 @@ fn null(name: &str) -> TankerStatus {
     TankerStatus::TankerNullPointer
 }
 
+/// Builds a `$to` from the same-named fields of `$from` (the two truck structs).
+macro_rules! truck_fields {
+    ($from:expr => $to:ident) => {{
+        let f = $from;
+        $to { sprung_mass: f.sprung_mass, unsprung_mass: f.unsprung_mass, front_axle_distance: f.front_axle_distance, rear_axle_distance: f.rear_axle_distance, roll_inertia: f.roll_inertia, roll_yaw_inertia: f.roll_yaw_inertia, yaw_inertia: f.yaw_inertia, roll_stiffness: f.roll_stiffness, roll_damping: f.roll_damping, sprung_cg_height: f.sprung_cg_height, roll_axis_height: f.roll_axis_height, unsprung_cg_height: f.unsprung_cg_height, track_width: f.track_width, front_cornering_stiffness: f.front_cornering_stiffness, rear_cornering_stiffness: f.rear_cornering_stiffness }
+    }};
+}
+
 impl TankerParams {
     fn from_config(c: &ModelConfig) -> Self {
         let t = &c.truck;
@@ -274,23 +282,7 @@ impl TankerParams {
             steering_ratio: c.steering_ratio,
             solver_tolerance: c.solver.tolerance,
             solver_max_step: c.solver.max_step,
-            truck: TankerTruckParams {
-                sprung_mass: t.sprung_mass,
-                unsprung_mass: t.unsprung_mass,
-                front_axle_distance: t.front_axle_distance,
-                rear_axle_distance: t.rear_axle_distance,
-                roll_inertia: t.roll_inertia,
-                roll_yaw_inertia: t.roll_yaw_inertia,
-                yaw_inertia: t.yaw_inertia,
-                roll_stiffness: t.roll_stiffness,
-                roll_damping: t.roll_damping,
-                sprung_cg_height: t.sprung_cg_height,
-                roll_axis_height: t.roll_axis_height,
-                unsprung_cg_height: t.unsprung_cg_height,
-                track_width: t.track_width,
-                front_cornering_stiffness: t.front_cornering_stiffness,
-                rear_cornering_stiffness: t.rear_cornering_stiffness,
-            },
+            truck: truck_fields!(t => TankerTruckParams),
         }
     }
 
@@ -321,23 +313,7 @@ impl TankerParams {
             slosh_damping_ratio: p.slosh_damping_ratio,
             speed: p.speed,
             steering_ratio: p.steering_ratio,
-            truck: TruckParams {
-                sprung_mass: t.sprung_mass,
-                unsprung_mass: t.unsprung_mass,
-                front_axle_distance: t.front_axle_distance,
-                rear_axle_distance: t.rear_axle_distance,
-                roll_inertia: t.roll_inertia,
-                roll_yaw_inertia: t.roll_yaw_inertia,
-                yaw_inertia: t.yaw_inertia,
-                roll_stiffness: t.roll_stiffness,
-                roll_damping: t.roll_damping,
-                sprung_cg_height: t.sprung_cg_height,
-                roll_axis_height: t.roll_axis_height,
-                unsprung_cg_height: t.unsprung_cg_height,
-                track_width: t.track_width,
-                front_cornering_stiffness: t.front_cornering_stiffness,
-                rear_cornering_stiffness: t.rear_cornering_stiffness,
-            },
+            truck: truck_fields!(t => TruckParams),
             solver: SolverSettings { tolerance: p.solver_tolerance, max_step: p.solver_max_step, ..SolverSettings::default() },
         };
         config.validate().map_err(|e| e.to_string())?;

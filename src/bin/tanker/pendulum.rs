@@ -4,7 +4,7 @@ use tanker_slosh::modal::{ellipse_modes, ModalOptions};
 use tanker_slosh::tank::height_fraction;
 use tanker_slosh::{LiquidModel, PendulumParams, PendulumSource, TankPreset};
 
-use crate::simulate::TankArgs;
+use crate::simulate::{parse_source, TankArgs};
 
 #[derive(clap::Args, Debug)]
 pub struct PendulumArgs {
@@ -31,8 +31,7 @@ pub fn run(args: &PendulumArgs) -> Result<(), String> {
     if args.table {
         return table(args.json);
     }
-    let source = PendulumSource::parse(&args.source)
-        .ok_or_else(|| format!("unknown source '{}' (expected paper or modal)", args.source))?;
+    let source = parse_source(&args.source)?;
     let section = args.tank.section()?;
     let p = PendulumParams::new(section, args.tank_length, args.density, args.tank.fill, source, LiquidModel::Sloshing)
         .map_err(|e| e.to_string())?;

@@ -88,6 +88,11 @@ impl TankArgs {
     }
 }
 
+/// Parses a pendulum source name: `paper` or `modal`.
+pub fn parse_source(s: &str) -> Result<PendulumSource, String> {
+    PendulumSource::parse(s).ok_or_else(|| format!("unknown source '{s}' (expected paper or modal)"))
+}
+
 /// Parses a mode name as the interfaces spell it.
 pub fn parse_mode(s: &str) -> Result<Mode, String> {
     Mode::ALL
@@ -110,8 +115,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
         "rigid" => LiquidModel::Rigid,
         other => return Err(format!("unknown liquid model '{other}' (expected sloshing or rigid)")),
     };
-    let pendulum_source = PendulumSource::parse(&args.source)
-        .ok_or_else(|| format!("unknown source '{}' (expected paper or modal)", args.source))?;
+    let pendulum_source = parse_source(&args.source)?;
     let mut config = ModelConfig {
         mode,
         pendulum_source,

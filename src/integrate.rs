@@ -1,5 +1,6 @@
-//! Embedded Runge-Kutta integrators with error control: Dormand-Prince 5(4) and Bogacki-Shampine
-//! 3(2), both first-same-as-last (no paper equation; they integrate the equations of motion of
+//! Embedded Runge-Kutta integrators with error control: Dormand-Prince 5(4), the classical
+//! fourth-order method with a third-order estimate (RK4(3)), and Bogacki-Shampine 3(2), all
+//! first-same-as-last (no paper equation; they integrate the equations of motion of
 //! MODEL.md sections 4 and 5).
 //!
 //! Fixed-size state vectors (`SVector<f64, N>`): no heap allocation per step. The next step-size
@@ -53,31 +54,35 @@ pub struct StepStats {
 /// The embedded pair used by an [`Integrator`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Method {
-    /// The cheaper pair for the interval of each [`Integrator::advance`] call: Bogacki-Shampine
-    /// up to [`AUTO_BS3_MAX_INTERVAL`], Dormand-Prince beyond. At the default tolerance 1e-8 both
-    /// take one internal step per 1 ms or 2 ms communication step of the benches' serpentine,
-    /// where BS3 costs 3 evaluations and DOPRI5 6; at 5 ms and longer BS3 needs several internal
-    /// steps and DOPRI5 is cheaper (benches/core.rs prints the work per simulated second).
-    /// Not the default: over 10^6 steps of 1 ms the third-order pair lets the free pendulum's energy
-    /// drift by 1.3e-5 (relative), DOPRI5 by 1e-12 (tests/soak.rs).
-    Auto,
-    /// Dormand-Prince 5(4): 6 new evaluations a step (the default).
+    /// The cheaper pair for the interval of each [`Integrator::advance`] call: RK4(3) up to
+    /// [`AUTO_SHORT_MAX_INTERVAL`], Dormand-Prince beyond (the default). At the default tolerance
+    /// 1e-8 both take one internal step per 1 ms or 2 ms communication step of the benches'
+    /// serpentine, where RK4(3) costs 4 evaluations and DOPRI5 6; at 5 ms and longer RK4(3) needs
+    /// several internal steps and DOPRI5 is cheaper (benches/core.rs prints the work per simulated
+    /// second). Over 10^6 steps of 1 ms the free pendulum's energy drifts by about 1e-11 (relative,
+    /// tests/soak.rs asserts < 1e-10); with the third-order BS3 it drifts by 1.3e-5.
     #[default]
+    Auto,
+    /// Dormand-Prince 5(4): 6 new evaluations a step.
     Dopri5,
+    /// The classical fourth-order Runge-Kutta method with the third-order estimate
+    /// h/6 (k4 - f(t + h, x_new)): 4 new evaluations a step.
+    Rk4,
     /// Bogacki-Shampine 3(2): 3 new evaluations a step.
     Bs3,
 }
 
-/// Longest interval [s] for which [`Method::Auto`] uses Bogacki-Shampine.
-pub const AUTO_BS3_MAX_INTERVAL: f64 = 2e-3;
+/// Longest interval [s] for which [`Method::Auto`] uses RK4(3).
+pub const AUTO_SHORT_MAX_INTERVAL: f64 = 2e-3;
 
 impl Method {
-    pub const ALL: [Method; 3] = [Method::Auto, Method::Dopri5, Method::Bs3];
-    /// Interface name: `auto`, `dopri5`, `bs3`.
+    pub const ALL: [Method; 4] = [Method::Auto, Method::Dopri5, Method::Rk4, Method::Bs3];
+    /// Interface name: `auto`, `dopri5`, `rk4`, `bs3`.
     pub fn name(self) -> &'static str {
         match self {
             Method::Auto => "auto",
             Method::Dopri5 => "dopri5",
+            Method::Rk4 => "rk4",
             Method::Bs3 => "bs3",
         }
     }
@@ -86,7 +91,7 @@ impl Method {
     #[inline]
     pub fn for_interval(self, dt: f64) -> Method {
         match self {
-            Method::Auto if dt <= AUTO_BS3_MAX_INTERVAL * (1.0 + 1e-9) => Method::Bs3,
+            Method::Auto if dt <= AUTO_SHORT_MAX_INTERVAL * (1.0 + 1e-9) => Method::Rk4,
             Method::Auto => Method::Dopri5,
             m => m,
         }
@@ -128,6 +133,22 @@ const DOPRI5: Tableau<7> = Tableau {
         -1.0 / 40.0,
     ],
     q: 5.0,
+};
+
+/// Classical RK4 with a fifth stage f(t + h, x_new) (first same as last) and the third-order
+/// embedded weights (1/6, 1/3, 1/3, 0, 1/6): the error estimate is h/6 (k4 - k5).
+const RK4: Tableau<5> = Tableau {
+    c: [0.0, 1.0 / 2.0, 1.0 / 2.0, 1.0, 1.0],
+    a: [
+        [0.0; 5],
+        [1.0 / 2.0, 0.0, 0.0, 0.0, 0.0],
+        [0.0, 1.0 / 2.0, 0.0, 0.0, 0.0],
+        [0.0, 0.0, 1.0, 0.0, 0.0],
+        [1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0, 0.0],
+    ],
+    b: [1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0, 0.0],
+    e: [0.0, 0.0, 0.0, 1.0 / 6.0, -1.0 / 6.0],
+    q: 4.0,
 };
 
 const BS3: Tableau<4> = Tableau {
@@ -184,6 +205,7 @@ impl Integrator {
     {
         match self.method.for_interval(t_end - *t) {
             Method::Bs3 => self.run(&BS3, f, t, x, t_end, k_first),
+            Method::Rk4 => self.run(&RK4, f, t, x, t_end, k_first),
             _ => self.run(&DOPRI5, f, t, x, t_end, k_first),
         }
     }
@@ -271,8 +293,14 @@ impl Integrator {
                 continue;
             }
             // Step-size proposal (standard controller, safety 0.9, factor bounds [0.2, 5]).
-            // err^(-1/q); for q = 3 through cbrt, several times cheaper than powf.
-            let scale = if tab.q == 3.0 { 1.0 / err.cbrt() } else { err.powf(exponent) };
+            // err^(-1/q); for q = 3 and 4 through cbrt and sqrt, several times cheaper than powf.
+            let scale = if tab.q == 3.0 {
+                1.0 / err.cbrt()
+            } else if tab.q == 4.0 {
+                1.0 / err.sqrt().sqrt()
+            } else {
+                err.powf(exponent)
+            };
             let fac = if err == 0.0 { 5.0 } else { (0.9 * scale).clamp(0.2, 5.0) };
             if err <= 1.0 {
                 stats.accepted += 1;
@@ -321,12 +349,51 @@ mod tests {
     use super::*;
     use nalgebra::Vector2;
 
-    /// Both pairs integrate the harmonic oscillator to their tolerance, and the propagated
+    /// The order conditions (up to order 4) of the propagated weights b and of the embedded
+    /// weights b - e: order 5, 4 and 3 for DOPRI5, RK4(3) and BS3, and one less for the estimates.
+    fn orders<const S: usize>(tab: &Tableau<S>) -> (usize, usize) {
+        let (a, c) = (&tab.a, &tab.c);
+        let ac: Vec<f64> = (0..S).map(|i| (0..S).map(|j| a[i][j] * c[j]).sum()).collect();
+        let ac2: Vec<f64> = (0..S).map(|i| (0..S).map(|j| a[i][j] * c[j] * c[j]).sum()).collect();
+        let aac: Vec<f64> = (0..S).map(|i| (0..S).map(|j| a[i][j] * ac[j]).sum()).collect();
+        let order = |b: &[f64]| {
+            let dot = |v: &dyn Fn(usize) -> f64| (0..S).map(|i| b[i] * v(i)).sum::<f64>();
+            let conditions: [(usize, f64, f64); 8] = [
+                (1, dot(&|_| 1.0), 1.0),
+                (2, dot(&|i| c[i]), 0.5),
+                (3, dot(&|i| c[i] * c[i]), 1.0 / 3.0),
+                (3, dot(&|i| ac[i]), 1.0 / 6.0),
+                (4, dot(&|i| c[i].powi(3)), 0.25),
+                (4, dot(&|i| c[i] * ac[i]), 0.125),
+                (4, dot(&|i| ac2[i]), 1.0 / 12.0),
+                (4, dot(&|i| aac[i]), 1.0 / 24.0),
+            ];
+            let first_failed = conditions.iter().find(|(_, got, want)| (got - want).abs() > 1e-14);
+            first_failed.map_or(4, |(p, _, _)| p - 1)
+        };
+        let b_hat: Vec<f64> = (0..S).map(|i| tab.b[i] - tab.e[i]).collect();
+        // Each row of A sums to c (consistency).
+        for i in 0..S {
+            assert!((a[i].iter().sum::<f64>() - c[i]).abs() < 1e-14);
+        }
+        (order(&tab.b), order(&b_hat))
+    }
+
+    #[test]
+    fn order_conditions() {
+        assert_eq!(orders(&DOPRI5), (4, 4), "DOPRI5 (5 and 4: at least 4 checked here)");
+        assert_eq!(orders(&RK4), (4, 3));
+        assert_eq!(orders(&BS3), (3, 2));
+        assert_eq!((DOPRI5.q, RK4.q, BS3.q), (5.0, 4.0, 3.0));
+    }
+
+    /// Every pair integrates the harmonic oscillator to their tolerance, and the propagated
     /// solution weights equal the last stage row (first-same-as-last).
     #[test]
     fn harmonic_oscillator() {
         assert_eq!(DOPRI5.b, DOPRI5.a[6]);
         assert_eq!(BS3.b, BS3.a[3]);
+        assert_eq!(RK4.b, RK4.a[4]);
         for method in Method::ALL {
             let mut integ = Integrator::new(method, 1e-10, 1e-12, 0.1);
             let (mut t, mut x) = (0.0, Vector2::new(1.0, 0.0));

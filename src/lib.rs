@@ -11,6 +11,7 @@ pub const WATER_DENSITY: f64 = 1000.0;
 pub mod modal;
 pub mod quasi_static;
 pub mod tank;
+pub mod trig;
 pub mod capi;
 pub mod integrate;
 pub mod maneuver;

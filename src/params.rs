@@ -217,8 +217,8 @@ impl TruckParams {
 /// Settings of the internal integrator (an embedded Runge-Kutta pair with error control).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SolverSettings {
-    /// The embedded pair (default Dormand-Prince 5(4); `Auto` takes Bogacki-Shampine for calls of
-    /// up to 2 ms, cheaper but it conserves invariants less well over long runs).
+    /// The embedded pair (default `Auto`: RK4(3) for calls of up to 2 ms, Dormand-Prince 5(4) for
+    /// longer ones; see [`crate::integrate::Method`]).
     pub method: crate::integrate::Method,
     /// Relative tolerance per step [-].
     pub tolerance: f64,
@@ -228,7 +228,7 @@ pub struct SolverSettings {
 
 impl Default for SolverSettings {
     fn default() -> Self {
-        Self { method: crate::integrate::Method::Dopri5, tolerance: 1e-8, max_step: 0.05 }
+        Self { method: crate::integrate::Method::Auto, tolerance: 1e-8, max_step: 0.05 }
     }
 }
 

@@ -15,7 +15,7 @@ use crate::params::{check_finite, check_fraction, check_positive, LiquidModel, M
 use crate::params::PendulumSource;
 use crate::pendulum::{ModalTable, PendulumParams};
 use std::sync::Arc;
-use crate::{Error, G};
+use crate::{trig, Error, G};
 
 /// State vector [beta, r, phi, phi', theta, theta'] in rad and rad/s.
 pub type State = SVector<f64, 6>;
@@ -197,6 +197,24 @@ struct BodyKin {
     az0: f64,
 }
 
+/// What the outputs need from one evaluation of [`Model::accelerations`] besides the accelerations:
+/// the roll rotation and the rotated kinematics of the pendulum ball, and the lateral acceleration
+/// of the roll axis without its V beta' part.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+struct StageKinematics {
+    /// sin phi, cos phi.
+    s: f64,
+    c: f64,
+    base: f64,
+    /// The ball p: position (Y, Z), dY/dtheta, dZ/dtheta and the known parts of its accelerations.
+    py: f64,
+    pz: f64,
+    pyt: f64,
+    pzt: f64,
+    pay0: f64,
+    paz0: f64,
+}
+
 /// The assembled equations (the reference assembly of [`Model::equations`]).
 struct Built {
     m: Matrix4<f64>,
@@ -232,6 +250,8 @@ pub struct Model {
     solver: Integrator,
     /// f(time, x) with the current inputs, when known (the integrator's first stage).
     k_first: Option<State>,
+    /// The kinematics of the evaluation that gave `k_first` (meaningless while it is None).
+    k_first_kin: StageKinematics,
 }
 
 /// The part of a model that changes during a simulation: enough to continue bit-for-bit.
@@ -258,7 +278,7 @@ impl Model {
         let bodies = Bodies::new(&config, &pendulum);
         let s = &config.solver;
         let solver = Integrator::new(s.method, s.tolerance, s.tolerance * 1e-2, s.max_step);
-        Ok(Self { config, modal, pendulum, bodies, inputs, time: 0.0, x: State::zeros(), solver, k_first: None })
+        Ok(Self { config, modal, pendulum, bodies, inputs, time: 0.0, x: State::zeros(), solver, k_first: None, k_first_kin: StageKinematics::default() })
     }
 
     pub fn config(&self) -> &ModelConfig {
@@ -381,11 +401,20 @@ impl Model {
         }
         let mut solver = self.solver;
         let mut k = self.k_first;
-        let stats = solver.advance(|_, x| self.rhs(x), &mut t, &mut x, t_end, &mut k)?;
+        // The last evaluation of a successful call is its last stage, f(t_end, x_end): keep its
+        // kinematics with it for the outputs.
+        let mut kin = self.k_first_kin;
+        let rhs = |_: f64, x: &State| {
+            let (acc, k) = self.accelerations_and_kinematics(x);
+            kin = k;
+            xdot_of(x, &acc)
+        };
+        let stats = solver.advance(rhs, &mut t, &mut x, t_end, &mut k)?;
         self.solver = solver;
         self.time = t;
         self.x = x;
         self.k_first = k;
+        self.k_first_kin = kin;
         Ok(stats)
     }
 
@@ -413,7 +442,7 @@ impl Model {
         let r = x[idx::R];
         let (phi, phid) = (x[idx::PHI], x[idx::PHI_DOT]);
         let (th, thd) = (x[idx::THETA], x[idx::THETA_DOT]);
-        let (s, c) = phi.sin_cos();
+        let (s, c) = trig::sin_cos(phi);
         // Lateral acceleration of the roll axis without the unknown V beta' part.
         let base = if mode == Mode::Vehicle { v * r } else { self.inputs.a_y };
 
@@ -434,7 +463,7 @@ impl Model {
                 az0: zttr * thd * thd + 2.0 * yt * thd * phid - zz * phid * phid,
             }
         };
-        let (sth, cth) = th.sin_cos();
+        let (sth, cth) = trig::sin_cos(th);
         let bodies = [
             (bd.m_s, kin(0.0, bd.h_s, 0.0, 0.0, 0.0, 0.0)),
             (bd.m_f, kin(0.0, bd.h1, 0.0, 0.0, 0.0, 0.0)),
@@ -562,12 +591,47 @@ impl Model {
         (Evaluation { xdot, acc, body_acc, body_pos, a_y }, sc)
     }
 
+    /// The accelerations and positions of the bodies s, f, p and the lateral acceleration, from the
+    /// accelerations and kinematics of one evaluation at the current state (what
+    /// [`Model::evaluate`] gives from the general body kinematics, to rounding).
+    #[inline]
+    fn stage_evaluation(&self, acc: &Vector4<f64>, k: &StageKinematics) -> Evaluation {
+        let bd = &self.bodies;
+        let x = &self.x;
+        let v = if self.config.mode == Mode::Vehicle { self.config.speed } else { 0.0 };
+        let (r, phid) = (x[idx::R], x[idx::PHI_DOT]);
+        let (betad, phidd, thdd) = (acc[0], acc[2], acc[3]);
+        let w2 = phid * phid + r * r;
+        // s and f sit on the tank axis: rotated (0, h), no theta dependence.
+        let axis = |h: f64| {
+            let (y, z) = (-h * k.s, h * k.c);
+            ((v * betad - z * phidd + k.base - y * w2, y * phidd - z * phid * phid), (y, z))
+        };
+        let (acc_s, pos_s) = axis(bd.h_s);
+        let (acc_f, pos_f) = axis(bd.h1);
+        let acc_p = (v * betad + k.pyt * thdd - k.pz * phidd + k.pay0, k.pzt * thdd + k.py * phidd + k.paz0);
+        let a_y = if self.config.mode == Mode::Vehicle { v * (betad + r) } else { self.inputs.a_y };
+        Evaluation {
+            xdot: xdot_of(x, acc),
+            acc: *acc,
+            body_acc: [acc_s, acc_f, acc_p],
+            body_pos: [pos_s, pos_f, (k.py, k.pz)],
+            a_y,
+        }
+    }
+
     /// The accelerations [beta', r', phi'', theta''] at `x` with the current inputs: the equations
     /// of [`Model::equations`] assembled with the known zeros of M and the closed-form sums over the
     /// two bodies that do not slosh, then solved as [`solve_structured`] does (tests/core.rs keeps
     /// it equal to a general LU solve of [`Model::equations`]). NaN when M is singular.
     #[inline(always)]
     pub fn accelerations(&self, x: &State) -> Vector4<f64> {
+        self.accelerations_and_kinematics(x).0
+    }
+
+    /// [`Model::accelerations`] and the kinematics the outputs need.
+    #[inline(always)]
+    fn accelerations_and_kinematics(&self, x: &State) -> (Vector4<f64>, StageKinematics) {
         let bd = &self.bodies;
         let cfg = &self.config;
         let tr = &cfg.truck;
@@ -576,8 +640,8 @@ impl Model {
         let slosh = self.pendulum.has_slosh();
         let v = if vehicle { cfg.speed } else { 0.0 };
         let (beta, r, phi, phid, th, thd) = (x[0], x[1], x[2], x[3], x[4], x[5]);
-        let (s, c) = phi.sin_cos();
-        let (sth, cth) = th.sin_cos();
+        let (s, c) = trig::sin_cos(phi);
+        let (sth, cth) = trig::sin_cos(th);
         let base = if vehicle { v * r } else { self.inputs.a_y };
         // The ball in the tank frame (y, z), its theta-derivatives, then rotated by phi.
         let (y, z) = (bd.a_p * sth, bd.bc - bd.b_p * cth);
@@ -636,26 +700,30 @@ impl Model {
         let inv11 = 1.0 / m11;
         let k = m21 * inv11;
         let y3 = solve3([[m00, m02, m03], [m20, m22 - k * m12, m23], [m30, m32, m33]], [f0, f2 - k * f1, f3]);
-        Vector4::new(y3[0], (f1 - m12 * y3[1]) * inv11, y3[1], y3[2])
+        let kin = StageKinematics { s, c, base, py, pz, pyt, pzt, pay0, paz0 };
+        (Vector4::new(y3[0], (f1 - m12 * y3[1]) * inv11, y3[1], y3[2]), kin)
     }
 
     /// Computes the integrator's first stage f(time, x) for the current inputs now, if it is not
     /// known: the next [`Model::step`] then reuses it, and [`Model::outputs`] needs no solve.
     pub fn prime(&mut self) {
         if self.k_first.is_none() {
-            self.k_first = Some(self.rhs(&self.x));
+            let (acc, kin) = self.accelerations_and_kinematics(&self.x);
+            self.k_first = Some(xdot_of(&self.x, &acc));
+            self.k_first_kin = kin;
         }
     }
 
     /// The outputs at the current time and state.
     pub fn outputs(&self) -> Outputs {
-        // After a step the integrator's last stage is f(time, x) with these inputs: its
-        // accelerations are exactly what `evaluate` would compute, so only the kinematics remain.
-        let acc = match &self.k_first {
-            Some(k) => Vector4::new(k[0], k[1], k[3], k[5]),
-            None => self.accelerations(&self.x),
+        // After a step (or `prime`) the integrator's last stage is f(time, x) with these inputs:
+        // its accelerations and kinematics are exactly what a fresh evaluation would compute.
+        let (acc, kin) = match &self.k_first {
+            Some(k) => (Vector4::new(k[0], k[1], k[3], k[5]), self.k_first_kin),
+            None => self.accelerations_and_kinematics(&self.x),
         };
-        let (ev, (s, c)) = self.evaluation_and_roll(&self.x, acc);
+        let ev = self.stage_evaluation(&acc, &kin);
+        let (s, c) = (kin.s, kin.c);
         let bd = &self.bodies;
         let tr = &self.config.truck;
         let x = &self.x;
@@ -850,6 +918,49 @@ impl Bodies {
             m_sf: tr.sprung_mass + p.fixed_mass,
             mh_sf: tr.sprung_mass * h_s + p.fixed_mass * (h_s + p.h_f),
             mh2_sf: tr.sprung_mass * h_s * h_s + p.fixed_mass * (h_s + p.h_f) * (h_s + p.h_f),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The outputs' body accelerations and positions, built from the kinematics of the lean
+    /// evaluation, equal those of the general body kinematics of [`Model::evaluate`].
+    #[test]
+    fn stage_evaluation_equals_general_kinematics() {
+        let mut seed = 12345u64;
+        let mut rnd = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed % 2_000_001) as f64 / 1_000_000.0 - 1.0
+        };
+        for mode in Mode::ALL {
+            for fill in [0.0, 0.3, 0.7, 1.0] {
+                let cfg = ModelConfig { mode, ..ModelConfig::default() };
+                let mut m = Model::with_inputs(cfg, Inputs { steer: 0.05, a_y: 2.0, fill }).unwrap();
+                for _ in 0..200 {
+                    let x: [f64; 6] = std::array::from_fn(|i| rnd() * if i == 4 { 3.0 } else { 0.5 });
+                    let s = ModelState { time: 0.0, x, h_next: 0.0, inputs: m.inputs() };
+                    m.set_state(&s).unwrap();
+                    let x = *m.state();
+                    let general = m.evaluate(&x);
+                    let (acc, kin) = m.accelerations_and_kinematics(&x);
+                    let lean = m.stage_evaluation(&acc, &kin);
+                    assert_eq!(lean.acc, general.acc);
+                    assert_eq!(lean.xdot, general.xdot);
+                    assert_eq!(lean.a_y, general.a_y);
+                    for i in 0..3 {
+                        let (a, b) = (lean.body_acc[i], general.body_acc[i]);
+                        let scale = 1.0 + b.0.abs().max(b.1.abs());
+                        assert!((a.0 - b.0).abs() <= 1e-13 * scale && (a.1 - b.1).abs() <= 1e-13 * scale, "{mode:?} {i}: {a:?} {b:?}");
+                        let (p, q) = (lean.body_pos[i], general.body_pos[i]);
+                        assert!((p.0 - q.0).abs() <= 1e-15 && (p.1 - q.1).abs() <= 1e-15, "{mode:?} {i}: {p:?} {q:?}");
+                    }
+                }
+            }
         }
     }
 }

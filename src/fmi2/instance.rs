@@ -68,6 +68,23 @@ impl Write for MsgBuf {
     }
 }
 
+/// "name = value, ..." of the values an fmi2Set* call assigns, formatted only when an error
+/// message needs it (every value reference was checked before).
+struct Assignments<'a, T> {
+    vrs: &'a [u32],
+    vals: &'a [T],
+}
+
+impl<T: fmt::Display> fmt::Display for Assignments<'_, T> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        for (i, (r, x)) in self.vrs.iter().zip(self.vals).enumerate() {
+            let name = variable(*r).map_or("?", |v| v.name);
+            write!(f, "{}{name} = {x}", if i == 0 { "" } else { ", " })?;
+        }
+        Ok(())
+    }
+}
+
 /// Calls the host's logger with format "%s" and the text as the variadic argument.
 ///
 /// # Safety
@@ -376,7 +393,6 @@ impl Instance {
         let mut cfg = *self.model.config();
         let mut inp = self.model.inputs();
         let mut cfg_changed = false;
-        let mut what = MsgBuf::new();
         for (r, x) in vrs.iter().zip(vals.iter()) {
             let v = match self.row(F, "Real", *r) {
                 Ok(v) => v,
@@ -388,7 +404,6 @@ impl Instance {
             if !x.is_finite() {
                 return self.error(format_args!("{F}: {}", ParamError::new(v.name, *x, "must be finite")));
             }
-            let _ = write!(what, "{}{} = {x}", if what.len == 0 { "" } else { ", " }, v.name);
             match v.slot {
                 Slot::Param(_, set) => {
                     set(&mut cfg, *x);
@@ -398,13 +413,12 @@ impl Instance {
                 _ => {}
             }
         }
-        self.commit(F, cfg_changed.then_some(cfg), inp, what.as_str())
+        self.commit(F, cfg_changed.then_some(cfg), inp, &Assignments { vrs, vals })
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], vals: &[i32]) -> Fmi2Status {
         const F: &str = "fmi2SetInteger";
         let mut cfg = *self.model.config();
-        let mut what = MsgBuf::new();
         for (r, x) in vrs.iter().zip(vals.iter()) {
             let v = match self.row(F, "Integer", *r) {
                 Ok(v) => v,
@@ -420,7 +434,6 @@ impl Instance {
                 }
                 this.error(format_args!("{F}: {} = {x} is invalid: must be one of {}", v.name, allowed.as_str()))
             };
-            let _ = write!(what, "{}{} = {x}", if what.len == 0 { "" } else { ", " }, v.name);
             match v.slot {
                 Slot::Mode => match mode_from_value(*x) {
                     Some(m) => cfg.mode = m,
@@ -434,7 +447,7 @@ impl Instance {
             }
         }
         let inp = self.model.inputs();
-        self.commit(F, Some(cfg), inp, what.as_str())
+        self.commit(F, Some(cfg), inp, &Assignments { vrs, vals })
     }
 
     /// fmi2Boolean values: 0 is false, anything else true.
@@ -458,7 +471,7 @@ impl Instance {
     }
 
     /// Validates and applies a new configuration and inputs at once; nothing changes on error.
-    fn commit(&mut self, fname: &str, cfg: Option<ModelConfig>, inp: Inputs, what: &str) -> Fmi2Status {
+    fn commit(&mut self, fname: &str, cfg: Option<ModelConfig>, inp: Inputs, what: &dyn fmt::Display) -> Fmi2Status {
         if let Some(cfg) = &cfg {
             if let Err(e) = cfg.validate() {
                 return self.error(format_args!("{fname}: {e}"));
@@ -561,13 +574,14 @@ impl Instance {
         if let Err(e) = self.model.step(h) {
             return self.error(format_args!("{F}: step from t = {now} s with h = {h} s failed: {e}"));
         }
-        if let Some((out, x)) = self.model.outputs().first_non_finite() {
+        let outputs = self.model.outputs();
+        if let Some((out, x)) = outputs.first_non_finite() {
             self.model.set_state(&before).expect("a snapshot of a valid model is valid");
             return self.error(format_args!(
                 "{F}: step from t = {now} s with h = {h} s failed: the output {out} = {x} is not finite (the state overflows)"
             ));
         }
-        self.outputs = self.model.outputs();
+        self.outputs = outputs;
         self.outputs_stale = false;
         let mut status = Fmi2Status::Ok;
         let lift = self.outputs.wheel_lift;

@@ -1,0 +1,71 @@
+//! Sine and cosine of the roll and pendulum angles for the equations of motion (MODEL.md section 5,
+//! the rotations by phi and theta); no paper equation of its own.
+//!
+//! The right-hand side needs sin and cos of two angles per evaluation, and glibc's `sincos` was
+//! about a third of its cost. Angles of a rolling truck and of its sloshing liquid are almost
+//! always within +-pi/4, where the fdlibm kernel polynomials (the ones glibc and musl reduce to)
+//! are accurate to within one unit in the last place without any range reduction. Beyond that,
+//! [`sin_cos`] falls back to the standard library, so every input gets a correctly reduced result.
+
+/// fdlibm `__kernel_sin` coefficients (|x| <= pi/4).
+const S1: f64 = -1.666_666_666_666_663_243_48e-1;
+const S2: f64 = 8.333_333_333_322_489_461_24e-3;
+const S3: f64 = -1.984_126_982_985_794_931_34e-4;
+const S4: f64 = 2.755_731_370_707_006_767_89e-6;
+const S5: f64 = -2.505_076_025_340_686_341_95e-8;
+const S6: f64 = 1.589_690_995_211_550_102_21e-10;
+/// fdlibm `__kernel_cos` coefficients (|x| <= pi/4).
+const C1: f64 = 4.166_666_666_666_660_190_37e-2;
+const C2: f64 = -1.388_888_888_887_410_957_49e-3;
+const C3: f64 = 2.480_158_728_947_672_941_78e-5;
+const C4: f64 = -2.755_731_435_139_066_330_35e-7;
+const C5: f64 = 2.087_572_321_298_174_827_90e-9;
+const C6: f64 = -1.135_964_755_778_819_482_65e-11;
+
+/// (sin x, cos x). Within one unit in the last place of the correctly rounded values.
+#[inline(always)]
+pub fn sin_cos(x: f64) -> (f64, f64) {
+    if x.abs() <= std::f64::consts::FRAC_PI_4 {
+        let z = x * x;
+        let w = z * z;
+        // musl's __sin (y = 0) and __cos (y = 0).
+        let r = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
+        let s = x + z * x * (S1 + z * r);
+        let rc = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
+        let hz = 0.5 * z;
+        let wc = 1.0 - hz;
+        let c = wc + (((1.0 - wc) - hz) + z * rc);
+        (s, c)
+    } else {
+        x.sin_cos()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Distance in units in the last place between two finite values of the same sign.
+    fn ulps(a: f64, b: f64) -> u64 {
+        (a.to_bits() as i64 - b.to_bits() as i64).unsigned_abs()
+    }
+
+    #[test]
+    fn within_one_ulp_of_the_standard_library() {
+        // A deterministic sweep of [-pi/4, pi/4] (including the ends and tiny values) and beyond.
+        let mut worst = (0u64, 0u64);
+        let n = 200_001;
+        let q = std::f64::consts::FRAC_PI_4;
+        let mut xs: Vec<f64> = (0..n).map(|i| -q + 2.0 * q * i as f64 / (n - 1) as f64).collect();
+        xs.extend([0.0, -0.0, 1e-300, -1e-20, 1e-9, 7.45e-9, q, -q, q.next_down(), 1.0, -2.5, 3.0, 100.0, 1e6]);
+        for &x in &xs {
+            let (s, c) = sin_cos(x);
+            let (s0, c0) = x.sin_cos();
+            // sin near 0 changes sign with x; compare as values there.
+            let ds = if s0 == 0.0 { (s == 0.0) as u64 ^ 1 } else { ulps(s, s0) };
+            worst = (worst.0.max(ds), worst.1.max(ulps(c, c0)));
+        }
+        assert!(worst.0 <= 1 && worst.1 <= 1, "worst (sin, cos) error in ulps: {worst:?}");
+        assert!(sin_cos(f64::NAN).0.is_nan() && sin_cos(f64::INFINITY).1.is_nan());
+    }
+}

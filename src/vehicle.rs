@@ -180,6 +180,8 @@ struct Bodies {
     m_sf: f64,
     mh_sf: f64,
     mh2_sf: f64,
+    /// 1 / V in vehicle mode (0 otherwise: no tyre forces there).
+    inv_speed: f64,
 }
 
 /// Positions, velocities and accelerations of one rolling body in the yaw frame.
@@ -198,21 +200,38 @@ struct BodyKin {
 }
 
 /// What the outputs need from one evaluation of [`Model::accelerations`] besides the accelerations:
-/// the roll rotation and the rotated kinematics of the pendulum ball, and the lateral acceleration
-/// of the roll axis without its V beta' part.
+/// sin and cos of the roll and pendulum angles, and the lateral acceleration of the roll axis
+/// without its V beta' part.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 struct StageKinematics {
-    /// sin phi, cos phi.
     s: f64,
     c: f64,
+    st: f64,
+    ct: f64,
     base: f64,
-    /// The ball p: position (Y, Z), dY/dtheta, dZ/dtheta and the known parts of its accelerations.
+}
+
+/// The pendulum ball p: its position in the tank frame (y, z) from the roll axis and its
+/// theta-derivatives, and the same rotated by phi into the yaw frame (Y, Z).
+struct Ball {
+    y: f64,
+    z: f64,
+    yth: f64,
+    zth: f64,
     py: f64,
     pz: f64,
     pyt: f64,
     pzt: f64,
-    pay0: f64,
-    paz0: f64,
+}
+
+impl StageKinematics {
+    #[inline(always)]
+    fn ball(&self, bd: &Bodies) -> Ball {
+        let (s, c) = (self.s, self.c);
+        let (y, z) = (bd.a_p * self.st, bd.bc - bd.b_p * self.ct);
+        let (yth, zth) = (bd.a_p * self.ct, bd.b_p * self.st);
+        Ball { y, z, yth, zth, py: y * c - z * s, pz: y * s + z * c, pyt: yth * c - zth * s, pzt: yth * s + zth * c }
+    }
 }
 
 /// The assembled equations (the reference assembly of [`Model::equations`]).
@@ -609,13 +628,17 @@ impl Model {
         };
         let (acc_s, pos_s) = axis(bd.h_s);
         let (acc_f, pos_f) = axis(bd.h1);
-        let acc_p = (v * betad + k.pyt * thdd - k.pz * phidd + k.pay0, k.pzt * thdd + k.py * phidd + k.paz0);
+        let b = k.ball(bd);
+        let (phid2, thd2, thd) = (phid * phid, x[idx::THETA_DOT] * x[idx::THETA_DOT], x[idx::THETA_DOT]);
+        let pay0 = k.base - (b.py + bd.bc * k.s) * thd2 - 2.0 * b.pzt * thd * phid - b.py * w2;
+        let paz0 = (bd.bc * k.c - b.pz) * thd2 + 2.0 * b.pyt * thd * phid - b.pz * phid2;
+        let acc_p = (v * betad + b.pyt * thdd - b.pz * phidd + pay0, b.pzt * thdd + b.py * phidd + paz0);
         let a_y = if self.config.mode == Mode::Vehicle { v * (betad + r) } else { self.inputs.a_y };
         Evaluation {
             xdot: xdot_of(x, acc),
             acc: *acc,
             body_acc: [acc_s, acc_f, acc_p],
-            body_pos: [pos_s, pos_f, (k.py, k.pz)],
+            body_pos: [pos_s, pos_f, (b.py, b.pz)],
             a_y,
         }
     }
@@ -641,41 +664,43 @@ impl Model {
         let v = if vehicle { cfg.speed } else { 0.0 };
         let (beta, r, phi, phid, th, thd) = (x[0], x[1], x[2], x[3], x[4], x[5]);
         let (s, c) = trig::sin_cos(phi);
-        let (sth, cth) = trig::sin_cos(th);
+        let (st, ct) = trig::sin_cos(th);
         let base = if vehicle { v * r } else { self.inputs.a_y };
-        // The ball in the tank frame (y, z), its theta-derivatives, then rotated by phi.
-        let (y, z) = (bd.a_p * sth, bd.bc - bd.b_p * cth);
-        let (yth, zth) = (bd.a_p * cth, bd.b_p * sth);
-        let (ytt, ztt) = (-y, bd.b_p * cth);
-        let py = y * c - z * s;
-        let pz = y * s + z * c;
-        let pyt = yth * c - zth * s;
-        let pzt = yth * s + zth * c;
-        let yttr = ytt * c - ztt * s;
-        let zttr = ytt * s + ztt * c;
+        let kin = StageKinematics { s, c, st, ct, base };
+        let ball = kin.ball(bd);
+        let (y, z, yth, zth) = (ball.y, ball.z, ball.yth, ball.zth);
+        let (py, pz, pyt, pzt) = (ball.py, ball.pz, ball.pyt, ball.pzt);
         let (phid2, thd2, r2) = (phid * phid, thd * thd, r * r);
-        let pyd = pyt * thd - pz * phid;
-        let pay0 = base + yttr * thd2 - 2.0 * pzt * thd * phid - py * (phid2 + r2);
-        let paz0 = zttr * thd2 + 2.0 * pyt * thd * phid - pz * phid2;
+        let w2 = phid2 + r2;
+        // Rotation-invariant products of the ball's tank-frame kinematics: p . p_theta,
+        // p x p_theta and |p_theta|^2 (the rotated second theta-derivative is -(py + B s, ...)).
+        let q = y * yth + z * zth;
+        let cross = y * zth - z * yth;
+        let pay0 = base - (py + bd.bc * s) * thd2 - 2.0 * pzt * thd * phid - py * w2;
         let mp = bd.m_p;
         // Sums over the bodies; s and f sit on the tank axis (y = 0, no theta dependence).
         let (mh, mh2) = (bd.mh_sf, bd.mh2_sf);
         let sum_mz = mh * c + mp * pz;
         let sum_my2 = mh2 * s * s + mp * py * py;
         let sum_mr2 = mh2 + mp * (y * y + z * z);
-        let sum_may0 = bd.m_sf * base + mh * s * (phid2 + r2) + mp * pay0;
-        let yaw_extra = r * (2.0 * phid * mh2 * s * c - v * beta * mh * s) + mp * py * (2.0 * r * pyd + r * v * beta);
-        let roll_f = mh * (c * base + s * G) + mh2 * s * c * r2 + mp * (pz * pay0 - py * (paz0 + G));
+        let sum_may0 = bd.m_sf * base + mh * s * w2 + mp * pay0;
+        let pyd = pyt * thd - pz * phid;
+        let yaw_extra = r * (2.0 * phid * mh2 * s * c - v * beta * mh * s) + mp * py * r * (2.0 * pyd + v * beta);
+        // pz a_Y0 - py (a_Z0 + G) of the ball, and p_theta . (a_0 + G) in closed form.
+        let p_moment = base * pz - thd2 * y * bd.bc - 2.0 * thd * phid * q - r2 * py * pz - py * G;
+        let p_slosh = base * pyt + thd2 * (bd.bc * zth - q) - phid2 * q - r2 * py * pyt + pzt * G;
+        let roll_f = mh * (c * base + s * G) + mh2 * s * c * r2 + mp * p_moment;
         let (ff, fr) = if vehicle {
             let delta = self.inputs.steer / cfg.steering_ratio;
+            let r_v = r * bd.inv_speed;
             (
-                tr.front_cornering_stiffness * (delta - beta - tr.front_axle_distance * r / v),
-                tr.rear_cornering_stiffness * (-beta + tr.rear_axle_distance * r / v),
+                tr.front_cornering_stiffness * (delta - beta - tr.front_axle_distance * r_v),
+                tr.rear_cornering_stiffness * (-beta + tr.rear_axle_distance * r_v),
             )
         } else {
             (0.0, 0.0)
         };
-        let coupling = mp * (y * zth - z * yth);
+        let coupling = mp * cross;
         // Lateral row (0), yaw row (1), roll row (2), slosh row (3); zeros of M left out.
         let (mut m00, mut m02, mut m03) = (bd.m_total * v, -sum_mz, mp * pyt);
         let mut f0 = ff + fr - tr.unsprung_mass * base - sum_may0;
@@ -684,7 +709,7 @@ impl Model {
         let (mut m20, mut m21, mut m22, mut m23) = (-v * sum_mz, -tr.roll_yaw_inertia, tr.roll_inertia + sum_mr2, coupling);
         let mut f2 = -tr.roll_stiffness * phi - tr.roll_damping * phid + roll_f;
         let (mut m30, mut m32, mut m33) = (mp * v * pyt, coupling, mp * (yth * yth + zth * zth));
-        let mut f3 = -bd.c_th * thd - mp * (pyt * pay0 + pzt * (paz0 + G));
+        let mut f3 = -bd.c_th * thd - mp * p_slosh;
         // Accelerations a mode (or a missing slosh DOF) does not have: identity rows and columns.
         if !vehicle {
             (m00, m02, m03, m20, m30, f0) = (1.0, 0.0, 0.0, 0.0, 0.0, 0.0);
@@ -700,7 +725,6 @@ impl Model {
         let inv11 = 1.0 / m11;
         let k = m21 * inv11;
         let y3 = solve3([[m00, m02, m03], [m20, m22 - k * m12, m23], [m30, m32, m33]], [f0, f2 - k * f1, f3]);
-        let kin = StageKinematics { s, c, base, py, pz, pyt, pzt, pay0, paz0 };
         (Vector4::new(y3[0], (f1 - m12 * y3[1]) * inv11, y3[1], y3[2]), kin)
     }
 
@@ -918,6 +942,7 @@ impl Bodies {
             m_sf: tr.sprung_mass + p.fixed_mass,
             mh_sf: tr.sprung_mass * h_s + p.fixed_mass * (h_s + p.h_f),
             mh2_sf: tr.sprung_mass * h_s * h_s + p.fixed_mass * (h_s + p.h_f) * (h_s + p.h_f),
+            inv_speed: if config.mode == Mode::Vehicle { 1.0 / config.speed } else { 0.0 },
         }
     }
 }

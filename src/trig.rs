@@ -28,13 +28,14 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     if x.abs() <= std::f64::consts::FRAC_PI_4 {
         let z = x * x;
         let w = z * z;
-        // musl's __sin (y = 0) and __cos (y = 0).
-        let r = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
-        let s = x + z * x * (S1 + z * r);
-        let rc = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
+        // musl's __sin and __cos (tail y = 0) with the polynomials in Estrin's form: the same
+        // terms, a shorter chain of dependent operations.
+        let ps = (S1 + z * S2) + w * (S3 + z * S4) + (w * w) * (S5 + z * S6);
+        let s = x + (z * x) * ps;
+        let zr = w * ((C1 + z * C2) + w * (C3 + z * C4) + (w * w) * (C5 + z * C6));
         let hz = 0.5 * z;
         let wc = 1.0 - hz;
-        let c = wc + (((1.0 - wc) - hz) + z * rc);
+        let c = wc + (((1.0 - wc) - hz) + zr);
         (s, c)
     } else {
         x.sin_cos()

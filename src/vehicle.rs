@@ -721,10 +721,13 @@ impl Model {
         if !slosh {
             (m33, m03, m30, m23, m32, f3) = (1.0, 0.0, 0.0, 0.0, 0.0, 0.0);
         }
-        // r' through the yaw row, then the 3x3 system in (beta', phi'', theta'').
+        // r' through the yaw row (m11 times the roll row minus m21 times the yaw row: no division
+        // on the way to the 3x3 solve), then the 3x3 system in (beta', phi'', theta'').
         let inv11 = 1.0 / m11;
-        let k = m21 * inv11;
-        let y3 = solve3([[m00, m02, m03], [m20, m22 - k * m12, m23], [m30, m32, m33]], [f0, f2 - k * f1, f3]);
+        let y3 = solve3(
+            [[m00, m02, m03], [m11 * m20, m11 * m22 - m21 * m12, m11 * m23], [m30, m32, m33]],
+            [f0, m11 * f2 - m21 * f1, f3],
+        );
         (Vector4::new(y3[0], (f1 - m12 * y3[1]) * inv11, y3[1], y3[2]), kin)
     }
 

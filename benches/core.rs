@@ -1,8 +1,10 @@
 //! Speed of the model core: one right-hand side (vehicle mode, with the structured 4x4 solve) and
 //! a 600 s serpentine at 1 ms steps through the core directly: `default` does what the FMU's
 //! master loop does (set the steer, step, read roll angle and load-transfer ratio), so that its
-//! ratio to `serpentine_600s_1ms/fmi` is the FMI layer's overhead; `state_only/<method>` only
-//! steps, for each integrator. Before measuring, the work per simulated second (right-hand-side
+//! ratio to `serpentine_600s_1ms/fmi` is the FMI layer's overhead; `core_checked` also evaluates
+//! the outputs right after setting the steer, as fmi2SetReal does to refuse inputs that would make
+//! an output non-finite, so that its ratio to `fmi` is the cost of the FMI calls alone;
+//! `state_only/<method>` only steps, for each integrator. Before measuring, the work per simulated second (right-hand-side
 //! evaluations, internal steps) of each integrator is printed.
 
 use criterion::{criterion_group, criterion_main, Criterion};
@@ -35,6 +37,24 @@ fn rhs(c: &mut Criterion) {
 /// The serpentine through the core; with `outputs`, reads the outputs each step as the FMU does.
 fn serpentine(cfg: ModelConfig, outputs: bool) -> (f64, u64, u64) {
     serpentine_at(cfg, outputs, STEP)
+}
+
+/// The serpentine through the core doing what the FMU does: after setting the steer, the outputs
+/// at the new input are evaluated and checked (the step reuses that evaluation's first stage).
+fn serpentine_checked(cfg: ModelConfig) -> f64 {
+    let mut m = Model::with_inputs(cfg, Inputs { fill: 0.6, ..Inputs::default() }).unwrap();
+    let mut u = m.inputs();
+    let n = (SECONDS / STEP).round() as usize;
+    for k in 0..n {
+        u.steer = steer_at(k as f64 * STEP);
+        m.set_inputs(u).unwrap();
+        m.prime();
+        assert!(m.outputs().first_non_finite().is_none());
+        m.step(STEP).unwrap();
+        let o = m.outputs();
+        black_box((o.roll_angle, o.load_transfer_ratio));
+    }
+    m.state()[2]
 }
 
 fn serpentine_at(cfg: ModelConfig, outputs: bool, step: f64) -> (f64, u64, u64) {
@@ -73,6 +93,7 @@ fn serpentine_core(c: &mut Criterion) {
     let mut g = c.benchmark_group("serpentine_600s_1ms");
     g.sample_size(10);
     g.bench_function("core", |b| b.iter(|| black_box(serpentine(config(None), true))));
+    g.bench_function("core_checked", |b| b.iter(|| black_box(serpentine_checked(config(None)))));
     for method in Method::ALL {
         g.bench_function(format!("state_only_{}", method.name()), |b| {
             b.iter(|| black_box(serpentine(config(Some(method)), false)))

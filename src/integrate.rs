@@ -56,10 +56,10 @@ pub struct StepStats {
 pub enum Method {
     /// The cheaper pair for the interval of each [`Integrator::advance`] call: RK4(3) up to
     /// [`AUTO_SHORT_MAX_INTERVAL`], Dormand-Prince beyond (the default). At the default tolerance
-    /// 1e-8 both take one internal step per 1 ms or 2 ms communication step of the benches'
-    /// serpentine, where RK4(3) costs 4 evaluations and DOPRI5 6; at 5 ms and longer RK4(3) needs
+    /// 1e-8 both take one internal step per 1, 2 or 5 ms communication step of the benches'
+    /// serpentine, where RK4(3) costs 4 evaluations and DOPRI5 6; at 10 ms and longer RK4(3) needs
     /// several internal steps and DOPRI5 is cheaper (benches/core.rs prints the work per simulated
-    /// second). Over 10^6 steps of 1 ms the free pendulum's energy drifts by about 1e-11 (relative,
+    /// second). Over 10^6 steps of 1 ms the free pendulum's energy drifts by 3.4e-11 (relative,
     /// tests/soak.rs asserts < 1e-10); with the third-order BS3 it drifts by 1.3e-5.
     #[default]
     Auto,
@@ -73,7 +73,7 @@ pub enum Method {
 }
 
 /// Longest interval [s] for which [`Method::Auto`] uses RK4(3).
-pub const AUTO_SHORT_MAX_INTERVAL: f64 = 2e-3;
+pub const AUTO_SHORT_MAX_INTERVAL: f64 = 5e-3;
 
 impl Method {
     pub const ALL: [Method; 4] = [Method::Auto, Method::Dopri5, Method::Rk4, Method::Bs3];

@@ -217,7 +217,7 @@ impl TruckParams {
 /// Settings of the internal integrator (an embedded Runge-Kutta pair with error control).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SolverSettings {
-    /// The embedded pair (default `Auto`: RK4(3) for calls of up to 2 ms, Dormand-Prince 5(4) for
+    /// The embedded pair (default `Auto`: RK4(3) for calls of up to 5 ms, Dormand-Prince 5(4) for
     /// longer ones; see [`crate::integrate::Method`]).
     pub method: crate::integrate::Method,
     /// Relative tolerance per step [-].

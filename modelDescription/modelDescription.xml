@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="TankerSlosh"
-  guid="{3c56d2b2-c4fb-992d-559a-95b0caa0f298}"
+  guid="{7bf55bb6-c93a-81fb-664a-b361cd125139}"
   description="Rollover physics of a partially filled tank truck: yaw-roll-slosh vehicle with a trammel-pendulum liquid"
   generationTool="tanker-slosh 0.1.0"
   variableNamingConvention="structured"
@@ -470,7 +470,7 @@
     <ScalarVariable
       name="solver.tolerance"
       valueReference="41"
-      description="Relative tolerance of the internal Dormand-Prince 5(4) solver, in [1e-14, 1e-2]"
+      description="Relative tolerance per step of the internal Runge-Kutta solver (RK4(3) for communication steps of up to 5 ms, Dormand-Prince 5(4) beyond), in [1e-14, 1e-2]"
       causality="parameter"
       variability="fixed"
       initial="exact">

@@ -8,6 +8,8 @@
 # Then, when target/fmu/TankerSlosh.fmu exists (scripts/build_fmu.sh), the 60 s serpentine through
 # the C timing host (benches/hosts/fmi2_timing.c) and through fmpy.simulate_fmu (with $PYTHON,
 # default .venv/bin/python, when it has fmpy): where a master's time goes.
+# Then the serpentine through the core and through fmi2* run interleaved (benches/steps.rs), for a
+# ratio that the drift of a shared machine's load between criterion benches does not distort.
 # Single-threaded figures; the machine load (uptime) is printed before and after, since other work
 # on a shared machine inflates wall-clock times.
 set -euo pipefail
@@ -94,6 +96,30 @@ if os.path.exists(log):
             if l.startswith(("work ", "default solver", "serpentine ")):
                 print(l.rstrip())
 PY
+if [ "${1:-}" != "--table-only" ]; then
+  # Criterion runs one bench after another, minutes apart; on a shared machine the load drifts in
+  # between. For the FMI/core ratio, run the same loops (benches/steps.rs) interleaved instead:
+  # core, fmi, fmi_held, core, ... and take each one's fastest run.
+  steps=$(cargo bench --bench steps --no-run --message-format=json 2>/dev/null \
+    | python3 -c 'import json,sys; print([json.loads(l)["executable"] for l in sys.stdin if "\"executable\":\"" in l][-1])')
+  echo
+  echo "== 600 s serpentine at 1 ms, interleaved, fastest of 7 (load: $(uptime | sed 's/.*load/load/'))"
+  python3 - "$steps" <<'PY'
+import subprocess, sys, time
+exe, n, reps = sys.argv[1], 600_000, 7
+best = {}
+for _ in range(reps):
+    for what in ("core", "fmi", "fmi_held"):
+        t = time.perf_counter()
+        subprocess.run([exe, what, str(n)], stdout=subprocess.DEVNULL, check=True)
+        best[what] = min(best.get(what, 1e9), time.perf_counter() - t)
+for what, label in (("core", "core (set steer, step, outputs)"), ("fmi", "fmi2SetReal + fmi2DoStep + fmi2GetReal"),
+                    ("fmi_held", "fmi2DoStep + fmi2GetReal, steer held")):
+    t = best[what]
+    print(f"{label}: {t * 1e3:.0f} ms, {t / n * 1e9:.0f} ns per step, real-time factor {600 / t:,.0f}x")
+print(f"FMI layer overhead (fmi / core - 1): {100 * (best['fmi'] / best['core'] - 1):+.1f} %")
+PY
+fi
 fmu=target/fmu/TankerSlosh.fmu
 if [ "${1:-}" != "--table-only" ] && [ -f "$fmu" ]; then
   echo

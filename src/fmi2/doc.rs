@@ -100,8 +100,10 @@ pub fn index_html() -> String {
 
     let _ = writeln!(h, "<h2>Behaviour</h2>\n<ul>");
     for li in [
-        "fmi2DoStep integrates from the current time to t + h with the internal Dormand-Prince 5(4) solver \
-         (parameters solver.tolerance and solver.max_step); inputs are held constant over the step. \
+        "fmi2DoStep integrates from the current time to t + h with an internal embedded Runge-Kutta solver with \
+         error control: the classical fourth-order method with a third-order estimate for steps of up to 5 ms, \
+         Dormand-Prince 5(4) for longer ones (parameters solver.tolerance and solver.max_step); inputs are held \
+         constant over the step. \
          The tolerance passed to fmi2SetupExperiment is ignored.",
         "currentCommunicationPoint must equal the FMU's time (within 1e-9 relative) and h must be finite and > 0.",
         "Bad values (NaN or infinite, fill outside [0, 1], non-positive dimensions or masses, unknown value \

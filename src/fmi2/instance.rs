@@ -390,9 +390,9 @@ impl Instance {
 
     pub fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> Fmi2Status {
         const F: &str = "fmi2SetReal";
-        let mut cfg = *self.model.config();
+        // The configuration is copied only when a parameter is set (a master sets inputs every step).
+        let mut cfg: Option<ModelConfig> = None;
         let mut inp = self.model.inputs();
-        let mut cfg_changed = false;
         for (r, x) in vrs.iter().zip(vals.iter()) {
             let v = match self.row(F, "Real", *r) {
                 Ok(v) => v,
@@ -405,15 +405,12 @@ impl Instance {
                 return self.error(format_args!("{F}: {}", ParamError::new(v.name, *x, "must be finite")));
             }
             match v.slot {
-                Slot::Param(_, set) => {
-                    set(&mut cfg, *x);
-                    cfg_changed = true;
-                }
+                Slot::Param(_, set) => set(cfg.get_or_insert_with(|| *self.model.config()), *x),
                 Slot::Input(_, set) => set(&mut inp, *x),
                 _ => {}
             }
         }
-        self.commit(F, cfg_changed.then_some(cfg), inp, &Assignments { vrs, vals })
+        self.commit(F, cfg, inp, &Assignments { vrs, vals })
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], vals: &[i32]) -> Fmi2Status {

@@ -384,7 +384,7 @@ pub const VARIABLES: &[Variable] = &[
     param!(38, "vehicle.track_width", truck.track_width, Fixed, "m", ZERO, None, "Track width T (> 0)"),
     param!(39, "vehicle.front_cornering_stiffness", truck.front_cornering_stiffness, Fixed, "N/rad", ZERO, None, "Front axle cornering stiffness C_f (> 0)"),
     param!(40, "vehicle.rear_cornering_stiffness", truck.rear_cornering_stiffness, Fixed, "N/rad", ZERO, None, "Rear axle cornering stiffness C_r (> 0)"),
-    param!(41, "solver.tolerance", solver.tolerance, Fixed, "1", Some(1e-14), Some(1e-2), "Relative tolerance of the internal Dormand-Prince 5(4) solver, in [1e-14, 1e-2]"),
+    param!(41, "solver.tolerance", solver.tolerance, Fixed, "1", Some(1e-14), Some(1e-2), "Relative tolerance per step of the internal Runge-Kutta solver (RK4(3) for communication steps of up to 5 ms, Dormand-Prince 5(4) beyond), in [1e-14, 1e-2]"),
     param!(42, "solver.max_step", solver.max_step, Fixed, "s", ZERO, None, "Largest internal solver step (> 0)"),
 ];
 

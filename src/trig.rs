@@ -7,6 +7,10 @@
 //! are accurate to within one unit in the last place without any range reduction. Beyond that,
 //! [`sin_cos`] falls back to the standard library, so every input gets a correctly reduced result.
 
+// The coefficients are fdlibm's published 21-digit decimals (each rounds to the f64 its hex
+// comment in fdlibm gives), kept as published rather than shortened.
+#![allow(clippy::excessive_precision)]
+
 /// fdlibm `__kernel_sin` coefficients (|x| <= pi/4).
 const S1: f64 = -1.666_666_666_666_663_243_48e-1;
 const S2: f64 = 8.333_333_333_322_489_461_24e-3;
@@ -49,6 +53,29 @@ mod tests {
     /// Distance in units in the last place between two finite values of the same sign.
     fn ulps(a: f64, b: f64) -> u64 {
         (a.to_bits() as i64 - b.to_bits() as i64).unsigned_abs()
+    }
+
+    /// The decimal coefficients are exactly fdlibm's (its hex comments).
+    #[test]
+    fn coefficients_are_fdlibms() {
+        let bits = [S1, S2, S3, S4, S5, S6, C1, C2, C3, C4, C5, C6].map(f64::to_bits);
+        assert_eq!(
+            bits,
+            [
+                0xBFC5_5555_5555_5549,
+                0x3F81_1111_1110_F8A6,
+                0xBF2A_01A0_19C1_61D5,
+                0x3EC7_1DE3_57B1_FE7D,
+                0xBE5A_E5E6_8A2B_9CEB,
+                0x3DE5_D93A_5ACF_D57C,
+                0x3FA5_5555_5555_554C,
+                0xBF56_C16C_16C1_5177,
+                0x3EFA_01A0_19CB_1590,
+                0xBE92_7E4F_809C_52AD,
+                0x3E21_EE9E_BDB4_B1C4,
+                0xBDA8_FAE9_BE88_38D4,
+            ]
+        );
     }
 
     #[test]

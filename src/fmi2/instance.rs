@@ -338,6 +338,11 @@ impl Instance {
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Fmi2Status {
         self.refresh_outputs();
         for (r, o) in vrs.iter().zip(out.iter_mut()) {
+            // Outputs first: what a master reads every step (an output row is always a Real).
+            if let Some(Variable { slot: Slot::Output(i), .. }) = variable(*r) {
+                *o = self.outputs.value(*i);
+                continue;
+            }
             match self.row("fmi2GetReal", "Real", *r) {
                 Ok(v) => *o = self.real_value(v),
                 Err(s) => return s,

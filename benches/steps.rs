@@ -1,7 +1,8 @@
 //! A fixed workload for instruction counts (not a criterion bench): `valgrind --tool=callgrind`
 //! on this binary gives repeatable costs where wall-clock timing on a loaded machine does not.
 //!
-//!   steps <what> <n>   what = rhs | core | fmi | fmi_held; n = evaluations or 1 ms steps
+//!   steps <what> <n> [method]   what = rhs | core | fmi | fmi_held; n = evaluations or 1 ms steps;
+//!                               method (core only) = auto | dopri5 | rk4 | bs3 (default auto)
 //!
 //! `core` and `fmi` run the first n steps of the benches' serpentine (steer set, step, roll angle
 //! and load-transfer ratio read each step); `fmi_held` steps with the steer held. Each prints the
@@ -15,6 +16,7 @@ use std::ptr;
 use tanker_slosh::fmi2::api::*;
 use tanker_slosh::fmi2::types::*;
 use tanker_slosh::fmi2::variables::by_name;
+use tanker_slosh::integrate::Method;
 use tanker_slosh::vehicle::State;
 use tanker_slosh::{Inputs, Model, ModelConfig};
 
@@ -43,7 +45,10 @@ fn main() {
             println!("rhs x{n}: {acc}");
         }
         "core" => {
-            let cfg = ModelConfig { steering_ratio: 20.0, ..ModelConfig::default() };
+            let mut cfg = ModelConfig { steering_ratio: 20.0, ..ModelConfig::default() };
+            if let Some(name) = args.get(2) {
+                cfg.solver.method = *Method::ALL.iter().find(|m| m.name() == *name).expect("method: auto | dopri5 | rk4 | bs3");
+            }
             let mut m = Model::with_inputs(cfg, Inputs { fill: 0.6, ..Inputs::default() }).unwrap();
             let mut u = m.inputs();
             let mut evals = 0u64;

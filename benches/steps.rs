@@ -1,7 +1,8 @@
 //! A fixed workload for instruction counts (not a criterion bench): `valgrind --tool=callgrind`
 //! on this binary gives repeatable costs where wall-clock timing on a loaded machine does not.
 //!
-//!   steps <what> <n> [method]   what = rhs | core | fmi | fmi_held; n = evaluations or 1 ms steps;
+//!   steps <what> <n> [method]   what = rhs | core | fmi | fmi_held | instantiate; n = evaluations,
+//!                               1 ms steps or fmi2Instantiate + fmi2FreeInstance pairs;
 //!                               method (core only) = auto | dopri5 | rk4 | bs3 (default auto)
 //!
 //! `core` and `fmi` run the first n steps of the benches' serpentine (steer set, step, roll angle
@@ -61,6 +62,26 @@ fn main() {
             }
             println!("core x{n}: {evals} evaluations, roll {}", m.state()[2]);
         }
+        "instantiate" => {
+            let cb = Fmi2CallbackFunctions {
+                logger: None,
+                allocate_memory: None,
+                free_memory: None,
+                step_finished: None,
+                component_environment: ptr::null_mut(),
+            };
+            let name = CString::new("steps").unwrap();
+            let guid = CString::new(tanker_slosh::fmi2::guid()).unwrap();
+            let t = std::time::Instant::now();
+            for _ in 0..n {
+                unsafe {
+                    let c = fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), c"file:///tmp/TankerSlosh/resources".as_ptr(), &cb, 0, 0);
+                    assert!(!c.is_null());
+                    fmi2FreeInstance(black_box(c));
+                }
+            }
+            println!("instantiate x{n}: {:.2} us per fmi2Instantiate + fmi2FreeInstance", t.elapsed().as_secs_f64() * 1e6 / n.max(1) as f64);
+        }
         "fmi" | "fmi_held" => {
             let cb = Fmi2CallbackFunctions {
                 logger: None,
@@ -95,6 +116,6 @@ fn main() {
             }
             println!("{what} x{n}: roll {}", y[0]);
         }
-        _ => panic!("what = rhs | core | fmi | fmi_held"),
+        _ => panic!("what = rhs | core | fmi | fmi_held | instantiate"),
     }
 }

@@ -188,9 +188,14 @@ pub fn fnv1a_128(bytes: &[u8]) -> u128 {
 
 /// The GUID: FNV-1a 128 of the model description written with an empty guid, as `{8-4-4-4-12}`.
 pub fn guid() -> String {
-    let h = fnv1a_128(render("").as_bytes());
-    let hex = format!("{h:032x}");
-    format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32])
+    // Rendering the description takes most of fmi2Instantiate's time: do it once per process.
+    static GUID: std::sync::OnceLock<String> = std::sync::OnceLock::new();
+    GUID.get_or_init(|| {
+        let h = fnv1a_128(render("").as_bytes());
+        let hex = format!("{h:032x}");
+        format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32])
+    })
+    .clone()
 }
 
 /// The complete `modelDescription.xml`.

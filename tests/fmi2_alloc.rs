@@ -1,5 +1,7 @@
 //! fmi2DoStep allocates nothing: a counting global allocator watches 500 steps of a turn that
-//! lifts a wheel (so the event is logged through the host's logger, too) with debug logging on.
+//! lifts a wheel (so the event is logged through the host's logger, too) with debug logging on,
+//! then 2,000 steps of a master's loop (fmi2SetReal of the steer, fmi2DoStep of 1 ms, fmi2GetReal
+//! of two outputs). One test, because the counter is global to the process.
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::ffi::{c_char, c_void, CString};
@@ -83,6 +85,21 @@ fn do_step_does_not_allocate() {
         assert_eq!(ALLOCATIONS.load(Ordering::SeqCst), 0, "fmi2DoStep allocated");
         assert_eq!(warnings, 1, "the wheel lift happened and was reported");
         assert_eq!(LOGGED.load(Ordering::SeqCst) - before, 1);
+
+        // A master's loop: the steer changes every step.
+        let outs = [by_name("roll_angle").unwrap().vr, by_name("load_transfer_ratio").unwrap().vr];
+        let mut y = [0.0; 2];
+        COUNTING.store(true, Ordering::SeqCst);
+        for k in 0..2000 {
+            let u = 0.05 * (k as f64 * 1e-3).sin();
+            assert_eq!(fmi2SetReal(c, &steer, 1, &u), Fmi2Status::Ok);
+            assert!(matches!(fmi2DoStep(c, t, 1e-3, 1), Fmi2Status::Ok | Fmi2Status::Warning));
+            assert_eq!(fmi2GetReal(c, outs.as_ptr(), 2, y.as_mut_ptr()), Fmi2Status::Ok);
+            t += 1e-3;
+        }
+        COUNTING.store(false, Ordering::SeqCst);
+        assert_eq!(ALLOCATIONS.load(Ordering::SeqCst), 0, "the SetReal/DoStep/GetReal loop allocated");
+        assert!(y.iter().all(|v| v.is_finite()));
         fmi2FreeInstance(c);
     }
 }

@@ -136,7 +136,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             ));
             return ptr::null_mut();
         }
-        let guid = super::xml::guid();
+        let guid = super::xml::guid_str();
         let given = if fmu_guid.is_null() { None } else { Some(CStr::from_ptr(fmu_guid)) };
         if given.map(|g| g.to_bytes()) != Some(guid.as_bytes()) {
             let shown = given.map_or("NULL".into(), |g| g.to_string_lossy());

@@ -11,7 +11,7 @@ use crate::params::Mode;
 /// The documentation page.
 pub fn index_html() -> String {
     let mut h = String::with_capacity(32 * 1024);
-    let guid = super::xml::guid();
+    let guid = super::xml::guid_str();
     let _ = writeln!(h, "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">");
     let _ = writeln!(h, "<title>{MODEL_NAME} FMU</title>");
     let _ = writeln!(

@@ -188,17 +188,26 @@ pub fn fnv1a_128(bytes: &[u8]) -> u128 {
 
 /// The GUID: FNV-1a 128 of the model description written with an empty guid, as `{8-4-4-4-12}`.
 pub fn guid() -> String {
-    // Rendering the description takes most of fmi2Instantiate's time: do it once per process.
-    static GUID: std::sync::OnceLock<String> = std::sync::OnceLock::new();
-    GUID.get_or_init(|| {
+    guid_str().to_owned()
+}
+
+/// [`guid`] without an allocation. Rendering the description takes most of fmi2Instantiate's
+/// time, so it is done once per process; the text is kept in the static itself, not on the heap,
+/// so that nothing is left behind when a host unloads the FMU.
+pub fn guid_str() -> &'static str {
+    static GUID: std::sync::OnceLock<[u8; 38]> = std::sync::OnceLock::new();
+    let bytes = GUID.get_or_init(|| {
         let h = fnv1a_128(render("").as_bytes());
         let hex = format!("{h:032x}");
-        format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32])
-    })
-    .clone()
+        let text = format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32]);
+        let mut b = [0u8; 38];
+        b.copy_from_slice(text.as_bytes());
+        b
+    });
+    std::str::from_utf8(bytes).expect("the GUID is ASCII")
 }
 
 /// The complete `modelDescription.xml`.
 pub fn model_description() -> String {
-    render(&guid())
+    render(guid_str())
 }

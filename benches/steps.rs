@@ -27,6 +27,32 @@ fn steer_at(t: f64) -> f64 {
     0.1 * (0.4 * t).sin()
 }
 
+/// What fmi2Instantiate needs from a host without a logger or allocator.
+struct Host {
+    cb: Fmi2CallbackFunctions,
+    name: CString,
+    guid: CString,
+}
+
+impl Host {
+    fn new() -> Self {
+        let cb = Fmi2CallbackFunctions {
+            logger: None,
+            allocate_memory: None,
+            free_memory: None,
+            step_finished: None,
+            component_environment: ptr::null_mut(),
+        };
+        Host { cb, name: CString::new("steps").unwrap(), guid: CString::new(tanker_slosh::fmi2::guid()).unwrap() }
+    }
+
+    /// A Co-Simulation instance (NULL on failure); it must be freed before the host is dropped.
+    unsafe fn instantiate(&self) -> Fmi2Component {
+        let resources = c"file:///tmp/TankerSlosh/resources";
+        fmi2Instantiate(self.name.as_ptr(), FMI2_CO_SIMULATION, self.guid.as_ptr(), resources.as_ptr(), &self.cb, 0, 0)
+    }
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     // `cargo bench` passes --bench; ignore flags.
@@ -63,19 +89,11 @@ fn main() {
             println!("core x{n}: {evals} evaluations, roll {}", m.state()[2]);
         }
         "instantiate" => {
-            let cb = Fmi2CallbackFunctions {
-                logger: None,
-                allocate_memory: None,
-                free_memory: None,
-                step_finished: None,
-                component_environment: ptr::null_mut(),
-            };
-            let name = CString::new("steps").unwrap();
-            let guid = CString::new(tanker_slosh::fmi2::guid()).unwrap();
+            let host = Host::new();
             let t = std::time::Instant::now();
             for _ in 0..n {
                 unsafe {
-                    let c = fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), c"file:///tmp/TankerSlosh/resources".as_ptr(), &cb, 0, 0);
+                    let c = host.instantiate();
                     assert!(!c.is_null());
                     fmi2FreeInstance(black_box(c));
                 }
@@ -83,20 +101,12 @@ fn main() {
             println!("instantiate x{n}: {:.2} us per fmi2Instantiate + fmi2FreeInstance", t.elapsed().as_secs_f64() * 1e6 / n.max(1) as f64);
         }
         "fmi" | "fmi_held" => {
-            let cb = Fmi2CallbackFunctions {
-                logger: None,
-                allocate_memory: None,
-                free_memory: None,
-                step_finished: None,
-                component_environment: ptr::null_mut(),
-            };
-            let name = CString::new("steps").unwrap();
-            let guid = CString::new(tanker_slosh::fmi2::guid()).unwrap();
+            let host = Host::new();
             let vr = |n: &str| by_name(n).unwrap().vr;
             let (steer, outs) = (vr("steer"), [vr("roll_angle"), vr("load_transfer_ratio")]);
             let mut y = [0.0; 2];
             unsafe {
-                let c = fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), c"file:///tmp/TankerSlosh/resources".as_ptr(), &cb, 0, 0);
+                let c = host.instantiate();
                 assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::Ok);
                 assert_eq!(fmi2SetReal(c, &vr("steering_ratio"), 1, &20.0), Fmi2Status::Ok);
                 assert_eq!(fmi2EnterInitializationMode(c), Fmi2Status::Ok);

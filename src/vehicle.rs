@@ -234,6 +234,15 @@ impl StageKinematics {
     }
 }
 
+impl Ball {
+    /// The known part of the ball's lateral acceleration (all but the unknown second
+    /// derivatives), with w2 = phi'^2 + r^2; its rotated second theta-derivative is -(Y + B sin phi).
+    #[inline(always)]
+    fn a_y0(&self, k: &StageKinematics, bc: f64, phid: f64, thd: f64, w2: f64) -> f64 {
+        k.base - (self.py + bc * k.s) * (thd * thd) - 2.0 * self.pzt * thd * phid - self.py * w2
+    }
+}
+
 /// The assembled equations (the reference assembly of [`Model::equations`]).
 struct Built {
     m: Matrix4<f64>,
@@ -424,9 +433,9 @@ impl Model {
         // kinematics with it for the outputs.
         let mut kin = self.k_first_kin;
         let rhs = |_: f64, x: &State| {
-            let (acc, k) = self.accelerations_and_kinematics(x);
+            let (xdot, k) = self.rhs_and_kinematics(x);
             kin = k;
-            xdot_of(x, &acc)
+            xdot
         };
         let stats = solver.advance(rhs, &mut t, &mut x, t_end, &mut k)?;
         self.solver = solver;
@@ -452,8 +461,7 @@ impl Model {
 
     /// The bodies s, f, p with their kinematics at `x`, and the speed V of the mode.
     #[inline]
-    /// Also returns (sin phi, cos phi).
-    fn body_kinematics(&self, x: &State) -> ([(f64, BodyKin); 3], f64, (f64, f64)) {
+    fn body_kinematics(&self, x: &State) -> ([(f64, BodyKin); 3], f64) {
         let bd = &self.bodies;
         let cfg = &self.config;
         let mode = cfg.mode;
@@ -498,7 +506,7 @@ impl Model {
                 ),
             ),
         ];
-        (bodies, v, (s, c))
+        (bodies, v)
     }
 
     fn build(&self, x: &State) -> Built {
@@ -507,7 +515,7 @@ impl Model {
         let tr = &cfg.truck;
         let mode = cfg.mode;
         let slosh = self.pendulum.has_slosh();
-        let (bodies, v, _) = self.body_kinematics(x);
+        let (bodies, v) = self.body_kinematics(x);
         let (beta, r) = (x[idx::BETA], x[idx::R]);
         let (phi, phid) = (x[idx::PHI], x[idx::PHI_DOT]);
         let thd = x[idx::THETA_DOT];
@@ -589,13 +597,7 @@ impl Model {
     /// The evaluation at `x` given its accelerations [beta', r', phi'', theta''] (from
     /// [`Model::accelerations`] at the same `x` and inputs): body kinematics only, no solve.
     fn evaluation_with(&self, x: &State, acc: Vector4<f64>) -> Evaluation {
-        self.evaluation_and_roll(x, acc).0
-    }
-
-    /// [`Model::evaluation_with`] and (sin phi, cos phi).
-    #[inline]
-    fn evaluation_and_roll(&self, x: &State, acc: Vector4<f64>) -> (Evaluation, (f64, f64)) {
-        let (b, v, sc) = self.body_kinematics(x);
+        let (b, v) = self.body_kinematics(x);
         let kin = [b[0].1, b[1].1, b[2].1];
         let r = x[idx::R];
         let (betad, phidd, thdd) = (acc[0], acc[2], acc[3]);
@@ -607,7 +609,7 @@ impl Model {
         }
         let xdot = xdot_of(x, &acc);
         let a_y = if self.config.mode == Mode::Vehicle { v * (betad + r) } else { self.inputs.a_y };
-        (Evaluation { xdot, acc, body_acc, body_pos, a_y }, sc)
+        Evaluation { xdot, acc, body_acc, body_pos, a_y }
     }
 
     /// The accelerations and positions of the bodies s, f, p and the lateral acceleration, from the
@@ -629,8 +631,9 @@ impl Model {
         let (acc_s, pos_s) = axis(bd.h_s);
         let (acc_f, pos_f) = axis(bd.h1);
         let b = k.ball(bd);
-        let (phid2, thd2, thd) = (phid * phid, x[idx::THETA_DOT] * x[idx::THETA_DOT], x[idx::THETA_DOT]);
-        let pay0 = k.base - (b.py + bd.bc * k.s) * thd2 - 2.0 * b.pzt * thd * phid - b.py * w2;
+        let (phid2, thd) = (phid * phid, x[idx::THETA_DOT]);
+        let thd2 = thd * thd;
+        let pay0 = b.a_y0(k, bd.bc, phid, thd, w2);
         let paz0 = (bd.bc * k.c - b.pz) * thd2 + 2.0 * b.pyt * thd * phid - b.pz * phid2;
         let acc_p = (v * betad + b.pyt * thdd - b.pz * phidd + pay0, b.pzt * thdd + b.py * phidd + paz0);
         let a_y = if self.config.mode == Mode::Vehicle { v * (betad + r) } else { self.inputs.a_y };
@@ -650,6 +653,13 @@ impl Model {
     #[inline(always)]
     pub fn accelerations(&self, x: &State) -> Vector4<f64> {
         self.accelerations_and_kinematics(x).0
+    }
+
+    /// [`Model::rhs`] and the kinematics the outputs need.
+    #[inline(always)]
+    fn rhs_and_kinematics(&self, x: &State) -> (State, StageKinematics) {
+        let (acc, kin) = self.accelerations_and_kinematics(x);
+        (xdot_of(x, &acc), kin)
     }
 
     /// [`Model::accelerations`] and the kinematics the outputs need.
@@ -672,11 +682,11 @@ impl Model {
         let (py, pz, pyt, pzt) = (ball.py, ball.pz, ball.pyt, ball.pzt);
         let (phid2, thd2, r2) = (phid * phid, thd * thd, r * r);
         let w2 = phid2 + r2;
-        // Rotation-invariant products of the ball's tank-frame kinematics: p . p_theta,
-        // p x p_theta and |p_theta|^2 (the rotated second theta-derivative is -(py + B s, ...)).
+        // Rotation-invariant products of the ball's tank-frame kinematics: p . p_theta and
+        // p x p_theta.
         let q = y * yth + z * zth;
         let cross = y * zth - z * yth;
-        let pay0 = base - (py + bd.bc * s) * thd2 - 2.0 * pzt * thd * phid - py * w2;
+        let pay0 = ball.a_y0(&kin, bd.bc, phid, thd, w2);
         let mp = bd.m_p;
         // Sums over the bodies; s and f sit on the tank axis (y = 0, no theta dependence).
         let (mh, mh2) = (bd.mh_sf, bd.mh2_sf);
@@ -735,8 +745,8 @@ impl Model {
     /// known: the next [`Model::step`] then reuses it, and [`Model::outputs`] needs no solve.
     pub fn prime(&mut self) {
         if self.k_first.is_none() {
-            let (acc, kin) = self.accelerations_and_kinematics(&self.x);
-            self.k_first = Some(xdot_of(&self.x, &acc));
+            let (xdot, kin) = self.rhs_and_kinematics(&self.x);
+            self.k_first = Some(xdot);
             self.k_first_kin = kin;
         }
     }

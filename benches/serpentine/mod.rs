@@ -1,0 +1,149 @@
+//! The benches' serpentine, shared by benches/core.rs, fmu.rs and steps.rs: steer 0.1 sin(0.4 t)
+//! rad, steering ratio 20, fill 0.6, tank T3, 20 m/s, 1 ms communication steps; each step sets the
+//! steer, steps, and reads roll angle and load-transfer ratio. Through the core ([`core`]) and
+//! through the exported FMI 2.0 functions ([`Fmu`]), as a host calls them through the library.
+#![allow(dead_code)] // each bench uses part of it
+
+use std::ffi::CString;
+use std::hint::black_box;
+use std::ptr;
+
+use tanker_slosh::fmi2::api::*;
+use tanker_slosh::fmi2::types::*;
+use tanker_slosh::fmi2::variables::by_name;
+use tanker_slosh::integrate::Method;
+use tanker_slosh::{Inputs, Model, ModelConfig};
+
+/// Simulated seconds of the long serpentine benches.
+pub const SECONDS: f64 = 600.0;
+/// Communication step [s].
+pub const STEP: f64 = 1e-3;
+
+pub fn steer_at(t: f64) -> f64 {
+    0.1 * (0.4 * t).sin()
+}
+
+/// The serpentine's configuration, with the default integrator or `method`.
+pub fn config(method: Option<Method>) -> ModelConfig {
+    let mut cfg = ModelConfig { steering_ratio: 20.0, ..ModelConfig::default() };
+    if let Some(m) = method {
+        cfg.solver.method = m;
+    }
+    cfg
+}
+
+/// What the core loop does each step besides setting the steer and stepping.
+#[derive(Clone, Copy, PartialEq)]
+pub enum Reads {
+    /// Nothing: the state only.
+    Nothing,
+    /// The outputs after the step, as a master reads them.
+    Outputs,
+    /// Also the outputs right after setting the steer, checked finite, as fmi2SetReal does (the
+    /// step reuses that evaluation's first stage).
+    CheckedOutputs,
+}
+
+/// `n` steps of `step` seconds through the core: (final roll angle, right-hand sides, internal steps).
+pub fn core(cfg: ModelConfig, reads: Reads, step: f64, n: usize) -> (f64, u64, u64) {
+    let mut m = Model::with_inputs(cfg, Inputs { fill: 0.6, ..Inputs::default() }).unwrap();
+    let mut u = m.inputs();
+    let (mut evals, mut steps) = (0u64, 0u64);
+    for k in 0..n {
+        u.steer = steer_at(k as f64 * step);
+        m.set_inputs(u).unwrap();
+        if reads == Reads::CheckedOutputs {
+            m.prime();
+            assert!(m.outputs().first_non_finite().is_none());
+        }
+        let s = m.step(step).unwrap();
+        evals += s.evaluations as u64;
+        steps += (s.accepted + s.rejected) as u64;
+        if reads != Reads::Nothing {
+            let o = m.outputs();
+            black_box((o.roll_angle, o.load_transfer_ratio));
+        }
+    }
+    (m.state()[2], evals, steps)
+}
+
+/// What fmi2Instantiate needs from a host without a logger or allocator.
+pub struct Host {
+    cb: Box<Fmi2CallbackFunctions>,
+    name: CString,
+    guid: CString,
+}
+
+impl Host {
+    pub fn new() -> Self {
+        let cb = Box::new(Fmi2CallbackFunctions {
+            logger: None,
+            allocate_memory: None,
+            free_memory: None,
+            step_finished: None,
+            component_environment: ptr::null_mut(),
+        });
+        Host { cb, name: CString::new("bench").unwrap(), guid: CString::new(tanker_slosh::fmi2::guid()).unwrap() }
+    }
+
+    /// A Co-Simulation instance (NULL on failure); it must be freed before the host is dropped.
+    ///
+    /// # Safety
+    /// Call fmi2FreeInstance on the result while `self` lives.
+    pub unsafe fn instantiate(&self) -> Fmi2Component {
+        let resources = c"file:///tmp/TankerSlosh/resources";
+        fmi2Instantiate(self.name.as_ptr(), FMI2_CO_SIMULATION, self.guid.as_ptr(), resources.as_ptr(), &*self.cb, 0, 0)
+    }
+}
+
+/// An FMU instance initialised for the serpentine (steering ratio 20, fill 0.6), freed on drop.
+pub struct Fmu {
+    pub c: Fmi2Component,
+    _host: Host,
+    pub steer: u32,
+    pub outs: [u32; 2],
+}
+
+impl Fmu {
+    pub fn ready() -> Self {
+        let host = Host::new();
+        let vr = |n: &str| by_name(n).unwrap_or_else(|| panic!("no variable {n}")).vr;
+        unsafe {
+            let c = host.instantiate();
+            assert!(!c.is_null());
+            assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::Ok);
+            for (n, v) in [("steering_ratio", 20.0), ("fill", 0.6)] {
+                assert_eq!(fmi2SetReal(c, &vr(n), 1, &v), Fmi2Status::Ok, "{n}");
+            }
+            assert_eq!(fmi2EnterInitializationMode(c), Fmi2Status::Ok);
+            assert_eq!(fmi2ExitInitializationMode(c), Fmi2Status::Ok);
+            Fmu { c, _host: host, steer: vr("steer"), outs: [vr("roll_angle"), vr("load_transfer_ratio")] }
+        }
+    }
+
+    /// `n` serpentine steps from t = 0 (or, with `held`, steps with the steer held at 0.05 rad);
+    /// returns the final roll angle.
+    pub fn serpentine(&self, n: usize, held: bool) -> f64 {
+        let mut y = [0.0; 2];
+        unsafe {
+            if held {
+                assert_eq!(fmi2SetReal(self.c, &self.steer, 1, &0.05), Fmi2Status::Ok);
+            }
+            for k in 0..n {
+                let t = k as f64 * STEP;
+                let st = if held { Fmi2Status::Ok } else { fmi2SetReal(self.c, &self.steer, 1, &steer_at(t)) };
+                let sd = fmi2DoStep(self.c, t, STEP, 1);
+                let sg = fmi2GetReal(self.c, self.outs.as_ptr(), 2, y.as_mut_ptr());
+                assert!(st == Fmi2Status::Ok && sd == Fmi2Status::Ok && sg == Fmi2Status::Ok);
+                black_box(&y);
+            }
+        }
+        y[0]
+    }
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        unsafe { fmi2FreeInstance(self.c) }
+    }
+}

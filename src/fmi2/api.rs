@@ -550,62 +550,57 @@ pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
     call(c, Call::CancelStep, |_| Fmi2Status::Error)
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2Status) -> Fmi2Status {
-    call(c, Call::GetStatus, |inst| {
+/// The fmi2Get*Status functions: `value` checked, then the one status kind each one serves
+/// (`known`), every other kind refused by `Instance::status_unavailable`.
+unsafe fn status<T>(
+    c: Fmi2Component,
+    which: Call,
+    fname: &str,
+    kind: c_int,
+    value: *mut T,
+    known: impl FnOnce(&Instance, c_int) -> Option<T>,
+) -> Fmi2Status {
+    call(c, which, |inst| {
         if value.is_null() {
-            return null_arg(inst, "fmi2GetStatus", "value");
+            return null_arg(inst, fname, "value");
         }
-        inst.status_unavailable("fmi2GetStatus", kind)
+        match known(inst, kind) {
+            Some(v) => {
+                *value = v;
+                Fmi2Status::Ok
+            }
+            None => inst.status_unavailable(fname, kind),
+        }
     })
 }
 
 #[no_mangle]
+pub unsafe extern "C" fn fmi2GetStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2Status) -> Fmi2Status {
+    status(c, Call::GetStatus, "fmi2GetStatus", kind, value, |_, _| None)
+}
+
+#[no_mangle]
 pub unsafe extern "C" fn fmi2GetRealStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2Real) -> Fmi2Status {
-    call(c, Call::GetRealStatus, |inst| {
-        if value.is_null() {
-            return null_arg(inst, "fmi2GetRealStatus", "value");
-        }
-        if kind == FMI2_LAST_SUCCESSFUL_TIME {
-            *value = inst.last_successful_time();
-            return Fmi2Status::Ok;
-        }
-        inst.status_unavailable("fmi2GetRealStatus", kind)
+    status(c, Call::GetRealStatus, "fmi2GetRealStatus", kind, value, |inst, kind| {
+        (kind == FMI2_LAST_SUCCESSFUL_TIME).then(|| inst.last_successful_time())
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetIntegerStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2Integer) -> Fmi2Status {
-    call(c, Call::GetIntegerStatus, |inst| {
-        if value.is_null() {
-            return null_arg(inst, "fmi2GetIntegerStatus", "value");
-        }
-        inst.status_unavailable("fmi2GetIntegerStatus", kind)
-    })
+    status(c, Call::GetIntegerStatus, "fmi2GetIntegerStatus", kind, value, |_, _| None)
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetBooleanStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2Boolean) -> Fmi2Status {
-    call(c, Call::GetBooleanStatus, |inst| {
-        if value.is_null() {
-            return null_arg(inst, "fmi2GetBooleanStatus", "value");
-        }
-        if kind == FMI2_TERMINATED {
-            *value = inst.terminate_requested() as Fmi2Boolean;
-            return Fmi2Status::Ok;
-        }
-        inst.status_unavailable("fmi2GetBooleanStatus", kind)
+    status(c, Call::GetBooleanStatus, "fmi2GetBooleanStatus", kind, value, |inst, kind| {
+        (kind == FMI2_TERMINATED).then(|| inst.terminate_requested() as Fmi2Boolean)
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetStringStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2String) -> Fmi2Status {
-    call(c, Call::GetStringStatus, |inst| {
-        if value.is_null() {
-            return null_arg(inst, "fmi2GetStringStatus", "value");
-        }
-        inst.status_unavailable("fmi2GetStringStatus", kind)
-    })
+    status(c, Call::GetStringStatus, "fmi2GetStringStatus", kind, value, |_, _| None)
 }
 
 // ---- Model Exchange only: refused (the state table marks them) ----------------------------------

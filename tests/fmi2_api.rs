@@ -2,9 +2,8 @@
 //! bad inputs, FMU states and serialization, reset, several instances and threads, and equality
 //! with the core driven as `tanker simulate` drives it.
 
-use std::ffi::{c_char, c_void, CStr, CString};
+use std::ffi::{c_char, CStr, CString};
 use std::ptr;
-use std::sync::Mutex;
 
 use tanker_slosh::fmi2::api::*;
 use tanker_slosh::fmi2::serialize::LEN;
@@ -15,53 +14,8 @@ use tanker_slosh::{Inputs, Mode, Model, ModelConfig, Outputs};
 
 // ---- a host -------------------------------------------------------------------------------------
 
-#[derive(Debug, Clone)]
-struct Msg {
-    status: Fmi2Status,
-    category: String,
-    text: String,
-}
-
-#[derive(Default)]
-struct Log {
-    msgs: Mutex<Vec<Msg>>,
-}
-
-/// The test host's logger. FMI's logger is variadic; stable Rust cannot define a variadic function,
-/// so this takes the one variadic argument the FMU passes (format "%s" + one char*) as a sixth
-/// parameter. On x86_64 System V (linux64, the only platform this FMU is built for) a variadic call
-/// passes these arguments in the same registers, so the cast below is sound there.
-unsafe extern "C" fn logger(
-    env: *mut c_void,
-    _instance: *const c_char,
-    status: Fmi2Status,
-    category: *const c_char,
-    format: *const c_char,
-    arg: *const c_char,
-) {
-    let log = &*(env as *const Log);
-    assert_eq!(CStr::from_ptr(format).to_bytes(), b"%s", "the FMU must pass its text as an argument, not the format");
-    log.msgs.lock().unwrap().push(Msg {
-        status,
-        category: CStr::from_ptr(category).to_string_lossy().into_owned(),
-        text: CStr::from_ptr(arg).to_string_lossy().into_owned(),
-    });
-}
-
-type SixArgLogger =
-    unsafe extern "C" fn(*mut c_void, *const c_char, Fmi2Status, *const c_char, *const c_char, *const c_char);
-
-fn callbacks(log: &Log) -> Fmi2CallbackFunctions {
-    let f: SixArgLogger = logger;
-    Fmi2CallbackFunctions {
-        // SAFETY: see `logger`.
-        logger: Some(unsafe { std::mem::transmute::<SixArgLogger, Fmi2CallbackLogger>(f) }),
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: log as *const Log as *mut c_void,
-    }
-}
+mod common;
+use common::{callbacks, vr, Log, Msg};
 
 struct Fmu {
     c: Fmi2Component,
@@ -69,9 +23,6 @@ struct Fmu {
     _cb: Box<Fmi2CallbackFunctions>,
 }
 
-fn vr(name: &str) -> u32 {
-    by_name(name).unwrap_or_else(|| panic!("no variable {name}")).vr
-}
 
 const GUID_OK: bool = true;
 

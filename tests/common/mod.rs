@@ -1,5 +1,6 @@
-//! A test host for the exported FMI 2.0 functions (the style of tests/fmi2_api.rs), shared by
-//! tests/fmi2_props.rs, tests/fmi2_validity.rs and tests/soak.rs.
+//! A test host for the exported FMI 2.0 functions, shared by tests/fmi2_props.rs,
+//! tests/fmi2_validity.rs and tests/soak.rs. tests/fmi2_api.rs uses its logger, `Log` and `vr`,
+//! with its own `Fmu` (whose helpers assert on each call in their own way).
 
 #![allow(dead_code)]
 

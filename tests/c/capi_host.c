@@ -8,16 +8,7 @@
 
 #include "tanker_slosh.h"
 
-static int failures = 0;
-#define CHECK(cond, ...)                                   \
-    do {                                                   \
-        if (!(cond)) {                                     \
-            fprintf(stderr, "FAIL %s:%d: ", __FILE__, __LINE__); \
-            fprintf(stderr, __VA_ARGS__);                  \
-            fprintf(stderr, "\n");                         \
-            failures++;                                    \
-        }                                                  \
-    } while (0)
+#include "check.h"
 
 /* Reads the roll_angle column of a CSV written by `tanker simulate`. */
 static double *read_roll(const char *path, size_t *n) {

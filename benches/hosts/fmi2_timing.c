@@ -26,48 +26,7 @@ typedef fmi2Status (*GetReal)(fmi2Component, const fmi2ValueReference *, size_t,
 typedef fmi2Status (*SetReal)(fmi2Component, const fmi2ValueReference *, size_t, const double *);
 typedef fmi2Status (*DoStep)(fmi2Component, double, double, int);
 
-static char *slurp(const char *path) {
-    FILE *f = fopen(path, "rb");
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *s = malloc((size_t)n + 1);
-    if (fread(s, 1, (size_t)n, f) != (size_t)n) { fclose(f); free(s); return NULL; }
-    s[n] = 0;
-    fclose(f);
-    return s;
-}
-
-/* The value of attribute `attr` in the first element that contains `key`. */
-static int attr_near(const char *xml, const char *key, const char *attr, char *out, size_t cap) {
-    const char *p = strstr(xml, key);
-    if (!p) return 0;
-    while (p > xml && *p != '<') p--;
-    char pat[64];
-    snprintf(pat, sizeof pat, " %s=\"", attr);
-    const char *a = strstr(p, pat);
-    if (!a) return 0;
-    a += strlen(pat);
-    size_t n = strcspn(a, "\"");
-    if (n + 1 > cap) return 0;
-    memcpy(out, a, n);
-    out[n] = 0;
-    return 1;
-}
-
-static fmi2ValueReference vr_of(const char *xml, const char *name) {
-    char key[128], v[32];
-    snprintf(key, sizeof key, "name=\"%s\"", name);
-    if (!attr_near(xml, key, "valueReference", v, sizeof v)) { fprintf(stderr, "no variable %s\n", name); exit(2); }
-    return (fmi2ValueReference)strtoul(v, NULL, 10);
-}
-
-static void *sym(void *lib, const char *name) {
-    void *p = dlsym(lib, name);
-    if (!p) { fprintf(stderr, "missing %s\n", name); exit(2); }
-    return p;
-}
+#include "../../tests/c/fmu_host.h"
 
 int main(int argc, char **argv) {
     if (argc < 3) { fprintf(stderr, "usage: %s <unzipped FMU> <seconds> [repeats]\n", argv[0]); return 2; }
@@ -75,8 +34,8 @@ int main(int argc, char **argv) {
     int repeats = argc > 3 ? atoi(argv[3]) : 5;
     char path[4096], guid[128];
     snprintf(path, sizeof path, "%s/modelDescription.xml", argv[1]);
-    char *xml = slurp(path);
-    if (!xml || !attr_near(xml, "<fmiModelDescription", "guid", guid, sizeof guid)) { fprintf(stderr, "bad %s\n", path); return 2; }
+    char *xml = read_file(path);
+    if (!xml || !attribute_after(xml, "<fmiModelDescription", "guid", guid, sizeof guid)) { fprintf(stderr, "bad %s\n", path); return 2; }
     snprintf(path, sizeof path, "%s/binaries/linux64/TankerSlosh.so", argv[1]);
     void *lib = dlopen(path, RTLD_NOW | RTLD_LOCAL);
     if (!lib) { fprintf(stderr, "%s\n", dlerror()); return 2; }

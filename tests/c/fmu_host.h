@@ -1,0 +1,65 @@
+/* What the C masters (tests/c/fmi2_host.c, benches/hosts/fmi2_timing.c) need to load an unzipped
+ * FMU: read modelDescription.xml, find an attribute of an element, a value reference by name, and
+ * resolve exported symbols (each exits with status 2 and a message when something is missing). */
+#ifndef TANKER_TESTS_FMU_HOST_H
+#define TANKER_TESTS_FMU_HOST_H
+
+#include <dlfcn.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static char *read_file(const char *path) {
+    FILE *f = fopen(path, "rb");
+    long n;
+    char *s;
+    if (!f) return NULL;
+    fseek(f, 0, SEEK_END);
+    n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    s = malloc((size_t)n + 1);
+    if (s && fread(s, 1, (size_t)n, f) != (size_t)n) { free(s); s = NULL; }
+    if (s) s[n] = 0;
+    fclose(f);
+    return s;
+}
+
+/* The value of attribute `attr` of the first element containing `key`, copied to out. */
+static int attribute_after(const char *xml, const char *key, const char *attr, char *out, size_t cap) {
+    const char *p = strstr(xml, key), *q, *end;
+    char pat[64];
+    size_t n;
+    if (!p) return 0;
+    while (p > xml && *p != '<') p--;
+    end = strchr(p, '>');
+    snprintf(pat, sizeof pat, " %s=\"", attr);
+    q = strstr(p, pat);
+    if (!q || (end && q > end)) return 0;
+    q += strlen(pat);
+    n = (size_t)(strchr(q, '"') - q);
+    if (n + 1 > cap) return 0;
+    memcpy(out, q, n);
+    out[n] = 0;
+    return 1;
+}
+
+static unsigned int vr_of(const char *xml, const char *name) {
+    char key[96], buf[32];
+    snprintf(key, sizeof key, "name=\"%s\"", name);
+    if (!attribute_after(xml, key, "valueReference", buf, sizeof buf)) {
+        fprintf(stderr, "no variable %s\n", name);
+        exit(2);
+    }
+    return (unsigned int)strtoul(buf, NULL, 10);
+}
+
+static void *sym(void *lib, const char *name) {
+    void *p = dlsym(lib, name);
+    if (!p) {
+        fprintf(stderr, "missing symbol %s\n", name);
+        exit(2);
+    }
+    return p;
+}
+
+#endif

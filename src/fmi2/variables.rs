@@ -267,6 +267,25 @@ macro_rules! output {
     };
 }
 
+/// A fixed Integer, Enumeration or Boolean parameter without a unit, bounds or a Real slot.
+macro_rules! fixed {
+    ($vr:expr, $name:literal, $ty:expr, $slot:expr, $desc:literal) => {
+        Variable {
+            vr: $vr,
+            name: $name,
+            ty: $ty,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            unit: None,
+            min: None,
+            max: None,
+            description: $desc,
+            slot: $slot,
+        }
+    };
+}
+
 macro_rules! param {
     ($vr:expr, $name:literal, $($f:ident).+, $var:ident, $unit:literal, $min:expr, $max:expr, $desc:literal) => {
         Variable {
@@ -322,53 +341,17 @@ pub const VARIABLES: &[Variable] = &[
     },
     output!(15, 12, "Hz", "Linear slosh natural frequency at the current fill (0 without a slosh degree of freedom)"),
     // Parameters.
-    Variable {
-        vr: 16,
-        name: "mode",
-        ty: Type::Enumeration(EnumType::Mode),
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        initial: Some(Initial::Exact),
-        unit: None,
-        min: None,
-        max: None,
-        description: "Operating mode: vehicle, roll_plane or tank",
-        slot: Slot::Mode,
-    },
+    fixed!(16, "mode", Type::Enumeration(EnumType::Mode), Slot::Mode, "Operating mode: vehicle, roll_plane or tank"),
     param!(17, "tank_half_width", tank.a, Fixed, "m", ZERO, None, "Tank horizontal semi-axis a (> 0; default tank T3)"),
     param!(18, "tank_half_height", tank.b, Fixed, "m", ZERO, None, "Tank vertical semi-axis b (> 0; default tank T3)"),
     param!(19, "tank_length", tank_length, Fixed, "m", ZERO, None, "Tank length L (> 0)"),
     param!(20, "liquid_density", liquid_density, Fixed, "kg/m3", ZERO, None, "Liquid density rho (> 0)"),
-    Variable {
-        vr: 21,
-        name: "pendulum_source",
-        ty: Type::Enumeration(EnumType::PendulumSource),
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        initial: Some(Initial::Exact),
-        unit: None,
-        min: None,
-        max: None,
-        description: "Source of the trammel-pendulum parameters",
-        slot: Slot::PendulumSource,
-    },
+    fixed!(21, "pendulum_source", Type::Enumeration(EnumType::PendulumSource), Slot::PendulumSource, "Source of the trammel-pendulum parameters"),
     param!(22, "slosh_damping_ratio", slosh_damping_ratio, Tunable, "1", ZERO, None,
         "Slosh damping ratio zeta (>= 0): c_theta = 2 zeta omega m_p a_p^2"),
     param!(23, "speed", speed, Tunable, "m/s", ZERO, None, "Forward speed V (> 0 in mode vehicle, >= 0 otherwise)"),
     param!(24, "steering_ratio", steering_ratio, Fixed, "1", ZERO, None, "Steering ratio: road-wheel angle = steer / steering_ratio (> 0)"),
-    Variable {
-        vr: 25,
-        name: "stop_on_wheel_lift",
-        ty: Type::Boolean,
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        initial: Some(Initial::Exact),
-        unit: None,
-        min: None,
-        max: None,
-        description: "When true, a step that reaches abs(load_transfer_ratio) >= 1 returns fmi2Discard and the FMU asks to terminate",
-        slot: Slot::StopOnWheelLift,
-    },
+    fixed!(25, "stop_on_wheel_lift", Type::Boolean, Slot::StopOnWheelLift, "When true, a step that reaches abs(load_transfer_ratio) >= 1 returns fmi2Discard and the FMU asks to terminate"),
     param!(26, "vehicle.sprung_mass", truck.sprung_mass, Fixed, "kg", ZERO, None, "Sprung mass m_s (> 0); its CG is at the tank bottom"),
     param!(27, "vehicle.unsprung_mass", truck.unsprung_mass, Fixed, "kg", ZERO, None, "Unsprung mass m_u (>= 0); it does not roll"),
     param!(28, "vehicle.front_axle_distance", truck.front_axle_distance, Fixed, "m", ZERO, None, "Distance from the CG to the front axle l_f (> 0)"),

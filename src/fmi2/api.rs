@@ -270,48 +270,32 @@ pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
 
 // ---- values -------------------------------------------------------------------------------------
 
-macro_rules! getter {
-    ($fn:ident, $call:ident, $t:ty, $method:ident) => {
+/// fmi2Get* (`value` written: `mut`, `slice_mut`) and fmi2Set* (`value` read: `const`, `slice`):
+/// both arrays checked, then the instance's method.
+macro_rules! access {
+    ($fn:ident, $call:ident, $t:ty, $method:ident, $ptr:tt, $slice:ident) => {
         #[no_mangle]
         pub unsafe extern "C" fn $fn(
             c: Fmi2Component,
             vr: *const Fmi2ValueReference,
             nvr: usize,
-            value: *mut $t,
+            value: *$ptr $t,
         ) -> Fmi2Status {
             call(c, Call::$call, |inst| {
                 let Some(vr) = slice(vr, nvr) else { return null_arg(inst, stringify!($fn), "vr[]") };
-                let Some(value) = slice_mut(value, nvr) else { return null_arg(inst, stringify!($fn), "value[]") };
+                let Some(value) = $slice(value, nvr) else { return null_arg(inst, stringify!($fn), "value[]") };
                 inst.$method(vr, value)
             })
         }
     };
 }
 
-macro_rules! setter {
-    ($fn:ident, $call:ident, $t:ty, $method:ident) => {
-        #[no_mangle]
-        pub unsafe extern "C" fn $fn(
-            c: Fmi2Component,
-            vr: *const Fmi2ValueReference,
-            nvr: usize,
-            value: *const $t,
-        ) -> Fmi2Status {
-            call(c, Call::$call, |inst| {
-                let Some(vr) = slice(vr, nvr) else { return null_arg(inst, stringify!($fn), "vr[]") };
-                let Some(value) = slice(value, nvr) else { return null_arg(inst, stringify!($fn), "value[]") };
-                inst.$method(vr, value)
-            })
-        }
-    };
-}
-
-getter!(fmi2GetReal, GetReal, Fmi2Real, get_real);
-getter!(fmi2GetInteger, GetInteger, Fmi2Integer, get_integer);
-getter!(fmi2GetBoolean, GetBoolean, Fmi2Boolean, get_boolean);
-setter!(fmi2SetReal, SetReal, Fmi2Real, set_real);
-setter!(fmi2SetInteger, SetInteger, Fmi2Integer, set_integer);
-setter!(fmi2SetBoolean, SetBoolean, Fmi2Boolean, set_boolean);
+access!(fmi2GetReal, GetReal, Fmi2Real, get_real, mut, slice_mut);
+access!(fmi2GetInteger, GetInteger, Fmi2Integer, get_integer, mut, slice_mut);
+access!(fmi2GetBoolean, GetBoolean, Fmi2Boolean, get_boolean, mut, slice_mut);
+access!(fmi2SetReal, SetReal, Fmi2Real, set_real, const, slice);
+access!(fmi2SetInteger, SetInteger, Fmi2Integer, set_integer, const, slice);
+access!(fmi2SetBoolean, SetBoolean, Fmi2Boolean, set_boolean, const, slice);
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetString(

@@ -1,10 +1,10 @@
-//! Generates the C header from src/capi.rs with cbindgen into OUT_DIR; a test compares it with the
+//! Generates the C header from src/capi/mod.rs with cbindgen into OUT_DIR; a test compares it with the
 //! checked-in include/tanker_slosh.h. `TANKER_UPDATE_HEADER=1 cargo build` also rewrites that file.
 
 use std::path::PathBuf;
 
 fn main() {
-    println!("cargo:rerun-if-changed=src/capi.rs");
+    println!("cargo:rerun-if-changed=src/capi/mod.rs");
     println!("cargo:rerun-if-changed=cbindgen.toml");
     println!("cargo:rerun-if-env-changed=TANKER_UPDATE_HEADER");
     let dir = PathBuf::from(std::env::var("CARGO_MANIFEST_DIR").unwrap());
@@ -12,7 +12,7 @@ fn main() {
     let config = cbindgen::Config::from_file(dir.join("cbindgen.toml")).expect("cbindgen.toml");
     cbindgen::Builder::new()
         .with_config(config)
-        .with_src(dir.join("src/capi.rs"))
+        .with_src(dir.join("src/capi/mod.rs"))
         .generate()
         .expect("cbindgen could not generate the header")
         .write_to_file(&out);

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerates include/tanker_slosh.h from src/capi.rs (cbindgen, via build.rs).
+# Regenerates include/tanker_slosh.h from src/capi/mod.rs (cbindgen, via build.rs).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 TANKER_UPDATE_HEADER=1 cargo build --lib --quiet

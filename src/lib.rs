@@ -1,64 +1,36 @@
 //! tanker-slosh: rollover physics of partially filled tank vehicles.
 //!
-//! Models from Zheng et al., *Adv. Mech. Eng.* 2017, 9(6), as read by `MODEL.md`.
-//! SI units everywhere (m, kg, s, rad, N); ISO 8855 axes (x forward, y left, z up).
+//! Models from Zheng et al., *Adv. Mech. Eng.* 2017, 9(6), as the project reads them in
+//! `docs/model.md`. SI units everywhere (m, kg, s, rad, N); ISO 8855 axes (x forward, y left, z up).
+//!
+//! The crate has one core and two faces in the library, arrows pointing toward the physics:
+//! - [`physics`]: the model core (no FMI, no C, no command line);
+//! - [`fmi2`]: the FMI 2.0 face (`TankerSlosh.fmu`);
+//! - [`capi`]: the C face (`include/tanker_slosh.h`).
+//!
+//! The command line (`src/bin/tanker/`) is a third face; only it uses clap, plotters, indicatif,
+//! rayon and csv (behind the default `cli` feature), so none of them reaches the FMU's binary.
 
 /// Gravitational acceleration [m/s^2].
 pub const G: f64 = 9.81;
 /// Density of water [kg/m^3].
 pub const WATER_DENSITY: f64 = 1000.0;
 
-pub mod modal;
-pub mod quasi_static;
-pub mod tank;
-pub mod trig;
 pub mod capi;
-pub mod integrate;
-pub mod maneuver;
-pub mod params;
-pub mod pendulum;
-pub mod studies;
-pub mod vehicle;
 pub mod fmi2;
+pub mod physics;
 
+// The core's modules under their short names: the public API of the physics.
+pub use physics::rollover::quasi_static;
+pub use physics::{error, integrate, maneuver, modal, params, pendulum, rollover, tank, trig, vehicle};
+
+pub use error::Error;
 pub use params::{LiquidModel, Mode, ModelConfig, ParamError, PendulumSource, SolverSettings, TruckParams};
 pub use pendulum::PendulumParams;
 pub use tank::{CentroidMethod, TankPreset, TankSection};
 pub use vehicle::{Inputs, Model, ModelState, Outputs};
 
-/// The C header as cbindgen generates it from `src/capi.rs` now (compared with the checked-in
+/// The C header as cbindgen generates it from `src/capi/mod.rs` now (compared with the checked-in
 /// `include/tanker_slosh.h` by a test).
 #[doc(hidden)]
 pub const GENERATED_C_HEADER: &str = include_str!(concat!(env!("OUT_DIR"), "/tanker_slosh.h"));
-
-/// Any error of the model core.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Error {
-    /// A parameter or input outside its limits.
-    Param(ParamError),
-    /// The integrator could not advance.
-    Integration(integrate::IntegrationError),
-}
-
-impl std::fmt::Display for Error {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Error::Param(e) => e.fmt(f),
-            Error::Integration(e) => e.fmt(f),
-        }
-    }
-}
-
-impl std::error::Error for Error {}
-
-impl From<ParamError> for Error {
-    fn from(e: ParamError) -> Self {
-        Error::Param(e)
-    }
-}
-
-impl From<integrate::IntegrationError> for Error {
-    fn from(e: integrate::IntegrationError) -> Self {
-        Error::Integration(e)
-    }
-}

@@ -1,4 +1,4 @@
-//! The checked-in C header must be what cbindgen generates from src/capi.rs now.
+//! The checked-in C header must be what cbindgen generates from src/capi/mod.rs now.
 
 #[test]
 fn checked_in_header_is_current() {

@@ -3,6 +3,7 @@
 use clap::{Parser, Subcommand};
 
 mod pendulum;
+mod studies;
 mod report;
 mod simulate;
 mod threshold;

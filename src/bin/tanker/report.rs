@@ -1,12 +1,12 @@
 //! `tanker report`: the paper's studies as SVG plots plus one page comparing our numbers with the
-//! paper's claims. The computation is `tanker_slosh::studies`; this module draws and writes.
+//! paper's claims. The computation is `crate::studies`; this module draws and writes.
 
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressStyle};
-use tanker_slosh::studies;
+use crate::studies;
 
 mod figures;
 mod page;

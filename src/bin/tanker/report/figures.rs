@@ -1,10 +1,10 @@
-//! The eight figures of the report, drawn from the study data of `tanker_slosh::studies`.
+//! The eight figures of the report, drawn from the study data of `crate::studies`.
 
 use std::path::Path;
 
 use plotters::prelude::SeriesLabelPosition as Pos;
 use tanker_slosh::quasi_static::Method;
-use tanker_slosh::studies::{Report, Trace, COEFFICIENTS, FIGURE_TANKS};
+use crate::studies::{Report, Trace, COEFFICIENTS, FIGURE_TANKS};
 use tanker_slosh::{PendulumSource, TankPreset};
 
 use super::plot::{figure, Line, Panel, EXTRA_COLORS, ORDINARY_COLOR, TANK_COLORS};
@@ -80,7 +80,7 @@ fn pendulum(r: &Report, path: &Path) -> Result<(), String> {
     }
     let mut panels = Vec::new();
     for (title, ylabel, get) in [
-        ("b_p / b (Fig 23)", "b_p / b", (|p: &tanker_slosh::studies::PendulumPoint| p.bp_b) as fn(&_) -> f64),
+        ("b_p / b (Fig 23)", "b_p / b", (|p: &crate::studies::PendulumPoint| p.bp_b) as fn(&_) -> f64),
         ("m_p / m (Fig 24)", "m_p / m", |p| p.mp_m),
     ] {
         let mut panel = Panel::new(format!("{title}; paper eq 39 solid, modal FE dashed"), "fill height fraction D", ylabel);

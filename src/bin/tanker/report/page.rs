@@ -5,7 +5,7 @@
 use std::fmt::Write;
 
 use tanker_slosh::quasi_static::Method;
-use tanker_slosh::studies::{Report, FIGURE_TANKS, SETTLE_BAND, STEADY_WINDOW};
+use crate::studies::{Report, FIGURE_TANKS, SETTLE_BAND, STEADY_WINDOW};
 use tanker_slosh::{PendulumSource, TankPreset};
 
 use super::figures::FILES;
@@ -232,7 +232,7 @@ fn study3(w: &mut String, r: &Report) {
         }
     }
     let _ = writeln!(w, "</table>");
-    let dev = |f: fn(&tanker_slosh::studies::PendulumPoint) -> f64| {
+    let dev = |f: fn(&crate::studies::PendulumPoint) -> f64| {
         let mut m = 0.0f64;
         for t in TankPreset::ALL {
             let (a, b) = (&r.pendulum.curve(t, PendulumSource::Paper).points, &r.pendulum.curve(t, PendulumSource::Modal).points);

@@ -15,7 +15,7 @@
 //! and the checks of the paper's claims (a)-(j) of MODEL.md section 7 ([`claims`]).
 //!
 //! Fills here are the paper's **height** fractions D_h unless a field says `volume`; the model core
-//! takes volume fractions, converted with [`crate::tank::volume_fraction`].
+//! takes volume fractions, converted with [`tanker_slosh::tank::volume_fraction`].
 //!
 //! Sweeps run in parallel with rayon. Each study takes a `tick` callback called once per finished
 //! case (for a progress bar); [`case_counts`] says how many cases each study has.
@@ -23,13 +23,13 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::maneuver::{self, Maneuver, ManeuverKind};
-use crate::modal::{ellipse_modes, ModalOptions};
-use crate::pendulum::PendulumParams;
-use crate::tank::volume_fraction;
-use crate::vehicle::idx;
-use crate::quasi_static::{amplification, threshold_table, Method, SemitrailerParams};
-use crate::{Error, Inputs, LiquidModel, Mode, Model, ModelConfig, PendulumSource, TankPreset, G};
+use tanker_slosh::maneuver::{self, Maneuver, ManeuverKind};
+use tanker_slosh::modal::{ellipse_modes, ModalOptions};
+use tanker_slosh::pendulum::PendulumParams;
+use tanker_slosh::tank::volume_fraction;
+use tanker_slosh::vehicle::idx;
+use tanker_slosh::quasi_static::{amplification, threshold_table, Method, SemitrailerParams};
+use tanker_slosh::{Error, Inputs, LiquidModel, Mode, Model, ModelConfig, PendulumSource, TankPreset, G};
 
 /// Progress callback: called once per finished case.
 pub type Tick<'a> = &'a (dyn Fn() + Sync);
@@ -159,7 +159,7 @@ impl PendulumStudy {
 fn pendulum_point(tank: TankPreset, d_h: f64, source: PendulumSource) -> Result<PendulumPoint, Error> {
     let sec = tank.section();
     let volume_fill = volume_fraction(d_h);
-    let p = PendulumParams::new(sec, TRUCK_TANK_LENGTH, crate::WATER_DENSITY, volume_fill, source, LiquidModel::Sloshing)?;
+    let p = PendulumParams::new(sec, TRUCK_TANK_LENGTH, tanker_slosh::WATER_DENSITY, volume_fill, source, LiquidModel::Sloshing)?;
     Ok(PendulumPoint {
         height_fill: d_h,
         volume_fill,
@@ -187,7 +187,7 @@ pub fn pendulum_study(tick: Tick) -> Result<PendulumStudy, Error> {
             let modal = pendulum_point(tank, d, PendulumSource::Modal)?;
             let sec = tank.section();
             let modes = ellipse_modes(sec.a, sec.b, d, &ModalOptions::default())
-                .map_err(|e| Error::Param(crate::ParamError::new("fill", d, e.message)))?;
+                .map_err(|e| Error::Param(tanker_slosh::ParamError::new("fill", d, e.message)))?;
             let total: f64 = modes.mass_fraction.iter().sum();
             let share = ModeShare {
                 tank: tank.name(),
@@ -273,7 +273,7 @@ pub fn centroid_paths(fills: &[f64]) -> Vec<CentroidPath> {
             let (mut lo, mut hi, mut sim) = (f64::INFINITY, 0.0f64, 0.0f64);
             for k in -80..=80 {
                 let th = (k as f64).to_radians();
-                let (y1, z1) = sec.centroid(&level, th, crate::CentroidMethod::Exact);
+                let (y1, z1) = sec.centroid(&level, th, tanker_slosh::CentroidMethod::Exact);
                 // Centre origin: the bottom is at z = -b.
                 let (y, z) = (y1, z1 - sec.b);
                 let dist = distance_to_ellipse(sec.a, sec.b, y, z);
@@ -525,7 +525,7 @@ pub fn forced_slosh_study(tick: Tick) -> Result<ForcedSloshStudy, Error> {
     let mut traces = traces?;
     let rigid = traces.pop().expect("two runs");
     let sloshing = traces.pop().expect("two runs");
-    let p = PendulumParams::new(tank.section(), TRUCK_TANK_LENGTH, crate::WATER_DENSITY, vol, PendulumSource::Paper, LiquidModel::Sloshing)?;
+    let p = PendulumParams::new(tank.section(), TRUCK_TANK_LENGTH, tanker_slosh::WATER_DENSITY, vol, PendulumSource::Paper, LiquidModel::Sloshing)?;
     let weight = p.mass * G;
     let peak = |tr: &Trace, ch: &str, off: f64| tr.channel(ch).iter().map(|v| (v + off).abs()).fold(0.0, f64::max);
     Ok(ForcedSloshStudy {
@@ -704,14 +704,14 @@ impl ThresholdStudy {
 
 /// Study 1.
 pub fn threshold_study() -> Result<ThresholdStudy, Error> {
-    let table = threshold_table(&SemitrailerParams::default(), crate::CentroidMethod::Exact)?;
+    let table = threshold_table(&SemitrailerParams::default(), tanker_slosh::CentroidMethod::Exact)?;
     let methods = Method::ALL
         .iter()
         .map(|&m| (m.name(), TankPreset::ALL.iter().map(|&t| (t.name(), table.thresholds(m, t).to_vec())).collect()))
         .collect();
     Ok(ThresholdStudy {
         fills: table.fills.to_vec(),
-        height_fills: table.fills.iter().map(|&v| crate::tank::height_fraction(v)).collect(),
+        height_fills: table.fills.iter().map(|&v| tanker_slosh::tank::height_fraction(v)).collect(),
         methods,
         large_roll_entries: table.results.iter().filter(|r| r.warnings.large_roll).count(),
         capped_entries: table.results.iter().filter(|r| r.warnings.y_cap_active).count(),
@@ -732,10 +732,10 @@ pub struct AmplificationStudy {
     pub minima: Vec<(&'static str, &'static str, f64, f64, f64)>,
 }
 
-/// Coefficient names in the order of [`crate::quasi_static::Amplification`].
+/// Coefficient names in the order of [`tanker_slosh::quasi_static::Amplification`].
 pub const COEFFICIENTS: [&str; 4] = ["C_H", "C_V", "F_H", "F_V"];
 
-fn coeffs(a: &crate::quasi_static::Amplification) -> [f64; 4] {
+fn coeffs(a: &tanker_slosh::quasi_static::Amplification) -> [f64; 4] {
     [a.c_h, a.c_v, a.f_h, a.f_v]
 }
 
@@ -807,7 +807,7 @@ pub struct Claim {
 }
 
 fn h(v: f64) -> f64 {
-    crate::tank::height_fraction(v)
+    tanker_slosh::tank::height_fraction(v)
 }
 
 /// Index of the largest value.

@@ -1,0 +1,27 @@
+//! The model core: the physics of partially filled tank vehicles, and nothing else.
+//!
+//! This module knows nothing of FMI, C or the command line; the faces (`crate::fmi2`,
+//! `crate::capi`, the `tanker` binary) import it, never the other way round. Equations and their
+//! departures from the printed paper are told in `docs/model.md`; each module names its sections.
+//!
+//! - [`params`]: parameter structs with defaults and the one place that names each limit;
+//! - [`tank`]: elliptic cross-section, fill conversions, level and tilted-surface centroids (section 2);
+//! - [`pendulum`]: the trammel pendulum and its eq (39) fit (section 4);
+//! - [`modal`]: linear potential sloshing by finite elements, the `modal` pendulum source (section 4);
+//! - [`vehicle`]: the single-unit yaw-roll-slosh truck and its three modes (section 5);
+//! - [`rollover`]: roll-plane rollover thresholds of the tractor tank-semitrailer (section 3);
+//! - [`integrate`]: embedded Runge-Kutta pairs with error control, no allocation per step;
+//! - [`maneuver`]: open-loop input signals of the paper's tests;
+//! - [`trig`]: sin/cos kernels for the right-hand side;
+//! - [`error`]: the core's one error type.
+
+pub mod error;
+pub mod integrate;
+pub mod maneuver;
+pub mod modal;
+pub mod params;
+pub mod pendulum;
+pub mod rollover;
+pub mod tank;
+pub mod trig;
+pub mod vehicle;

@@ -36,6 +36,10 @@ typedef enum TankerStatus {
    * An internal error was caught at the boundary (a bug: please report it).
    */
   TANKER_INTERNAL_ERROR = 4,
+  /**
+   * The linear sloshing problem (the `modal` pendulum source) could not be solved.
+   */
+  TANKER_MODAL_FAILED = 5,
 } TankerStatus;
 
 /**

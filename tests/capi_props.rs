@@ -86,9 +86,14 @@ proptest! {
                         let o = unsafe { o.assume_init() };
                         prop_assert!(finite(&o), "non-finite outputs {:?}", o);
                     } else {
-                        // Huge but finite inputs (1e300) may overflow the equations: the integrator
-                        // refuses, and the state stays as it was.
-                        prop_assert_eq!(s, TankerStatus::TankerIntegrationFailed);
+                        // Huge but finite inputs (1e300) may overflow the equations: the model refuses
+                        // them when they are set (an output would not be finite: invalid argument) or
+                        // the integrator refuses the step; the state stays as it was.
+                        prop_assert!(
+                            s == TankerStatus::TankerInvalidArgument || s == TankerStatus::TankerIntegrationFailed,
+                            "status {:?}",
+                            s
+                        );
                         let after = outputs(m);
                         prop_assert_eq!(after.time.to_bits(), before.time.to_bits());
                         prop_assert_eq!(after.roll_angle.to_bits(), before.roll_angle.to_bits());
@@ -132,7 +137,7 @@ proptest! {
         } else if valid {
             prop_assert_eq!(s, TankerStatus::TankerInvalidArgument);
             let msg = unsafe { std::ffi::CStr::from_ptr(tanker_last_error()) }.to_string_lossy().into_owned();
-            prop_assert!(msg.contains("must be finite"), "message: {}", msg);
+            prop_assert!(msg.contains("must be finite") || msg.contains("must stay finite"), "message: {}", msg);
             prop_assert!(m.is_null());
         } else {
             prop_assert_eq!(s, TankerStatus::TankerInvalidArgument);

@@ -32,6 +32,8 @@ pub enum TankerStatus {
     TankerIntegrationFailed = 3,
     /// An internal error was caught at the boundary (a bug: please report it).
     TankerInternalError = 4,
+    /// The linear sloshing problem (the `modal` pendulum source) could not be solved.
+    TankerModalFailed = 5,
 }
 
 /// Operating mode of the dynamic model.
@@ -56,12 +58,13 @@ pub enum TankerPendulumSource {
     TankerSourceModal = 2,
 }
 
-fn source_of(raw: i32) -> Result<PendulumSource, String> {
-    match raw {
-        1 => Ok(PendulumSource::Paper),
-        2 => Ok(PendulumSource::Modal),
-        s => Err(format!("pendulum_source = {s} is invalid: must be 1 (paper) or 2 (modal)")),
-    }
+fn source_of(raw: i32) -> Result<PendulumSource, crate::Error> {
+    PendulumSource::from_code(raw).ok_or_else(|| code_error("pendulum_source", raw, &PendulumSource::codes_text()))
+}
+
+/// The error for an enumeration code that names no item.
+fn code_error(name: &str, raw: i32, codes: &str) -> crate::Error {
+    crate::ParamError::new(name, raw as f64, format!("must be one of {codes}")).into()
 }
 
 /// The paper's tanks (Table 1): equal area 2.4 m^2, a/b = 1, 1.25, 1.5, 1.75, 2.
@@ -230,8 +233,9 @@ fn set_thread_error(msg: &str) {
 
 fn status_of(e: &crate::Error) -> TankerStatus {
     match e {
-        crate::Error::Param(_) => TankerStatus::TankerInvalidArgument,
+        crate::Error::Param(_) | crate::Error::NonFiniteOutput { .. } => TankerStatus::TankerInvalidArgument,
         crate::Error::Integration(_) => TankerStatus::TankerIntegrationFailed,
+        crate::Error::Modal(_) => TankerStatus::TankerModalFailed,
     }
 }
 
@@ -288,15 +292,10 @@ impl TankerParams {
 
     /// The core configuration; the mode is read as a raw integer so that a C caller's invalid enum
     /// value is an error, not undefined behaviour.
-    fn to_config(p: *const TankerParams) -> Result<ModelConfig, String> {
+    fn to_config(p: *const TankerParams) -> Result<ModelConfig, crate::Error> {
         // SAFETY: the caller checked `p` for NULL; read the mode as its underlying int.
         let raw_mode = unsafe { std::ptr::addr_of!((*p).mode).cast::<i32>().read_unaligned() };
-        let mode = match raw_mode {
-            1 => Mode::Vehicle,
-            2 => Mode::RollPlane,
-            3 => Mode::Tank,
-            m => return Err(format!("mode = {m} is invalid: must be 1 (vehicle), 2 (roll_plane) or 3 (tank)")),
-        };
+        let mode = Mode::from_code(raw_mode).ok_or_else(|| code_error("mode", raw_mode, &Mode::codes_text()))?;
         // SAFETY: as above.
         let raw_source = unsafe { std::ptr::addr_of!((*p).pendulum_source).cast::<i32>().read_unaligned() };
         let pendulum_source = source_of(raw_source)?;
@@ -316,7 +315,7 @@ impl TankerParams {
             truck: truck_fields!(t => TruckParams),
             solver: SolverSettings { tolerance: p.solver_tolerance, max_step: p.solver_max_step, ..SolverSettings::default() },
         };
-        config.validate().map_err(|e| e.to_string())?;
+        config.validate()?;
         Ok(config)
     }
 }
@@ -364,19 +363,16 @@ pub extern "C" fn tanker_params_tank(tank: i32, out: *mut TankerParams) -> Tanke
         if out.is_null() {
             return null("out");
         }
-        let Some(preset) = preset_of(tank) else {
-            set_thread_error(&format!("tank = {tank} is invalid: must be 1..5 (T1..T5)"));
-            return TankerStatus::TankerInvalidArgument;
+        let Some(preset) = TankPreset::from_code(tank) else {
+            let e = code_error("tank", tank, &TankPreset::codes_text());
+            set_thread_error(&e.to_string());
+            return status_of(&e);
         };
         let config = ModelConfig { tank: preset.section(), ..ModelConfig::default() };
         // SAFETY: checked non-NULL.
         unsafe { out.write(TankerParams::from_config(&config)) };
         TankerStatus::TankerOk
     })
-}
-
-fn preset_of(tank: i32) -> Option<TankPreset> {
-    usize::try_from(tank).ok().filter(|t| (1..=5).contains(t)).map(|t| TankPreset::ALL[t - 1])
 }
 
 /// Fills `out` with the default inputs: steer 0, a_y 0, fill 0.6.
@@ -414,8 +410,8 @@ pub extern "C" fn tanker_model_new(
         let config = match TankerParams::to_config(params) {
             Ok(c) => c,
             Err(e) => {
-                set_thread_error(&e);
-                return TankerStatus::TankerInvalidArgument;
+                set_thread_error(&e.to_string());
+                return status_of(&e);
             }
         };
         let u = if inputs.is_null() {
@@ -426,16 +422,14 @@ pub extern "C" fn tanker_model_new(
         };
         match Model::with_inputs(config, u) {
             Ok(model) => {
-                if let Some((name, x)) = model.outputs().first_non_finite() {
-                    set_thread_error(&format!(
-                        "params are invalid: they make the output {name} = {x}; every output must be finite (a dimension or mass too large?)"
-                    ));
-                    return TankerStatus::TankerInvalidArgument;
-                }
                 let h = Box::new(TankerModel { model, error: CString::default() });
                 // SAFETY: checked non-NULL.
                 unsafe { out.write(Box::into_raw(h)) };
                 TankerStatus::TankerOk
+            }
+            Err(e @ crate::Error::NonFiniteOutput { .. }) => {
+                set_thread_error(&format!("params: {e} (a dimension or mass too large?)"));
+                status_of(&e)
             }
             Err(e) => {
                 set_thread_error(&e.to_string());
@@ -487,12 +481,6 @@ pub extern "C" fn tanker_model_step(
             return Err(e);
         }
         let o = h.model.outputs();
-        if o.first_non_finite().is_some() {
-            // The outputs overflow (huge inputs): a failed step, as when the equations do.
-            let t = h.model.time();
-            h.model.set_state(&before).expect("a snapshot of a valid model is valid");
-            return Err(crate::Error::Integration(crate::integrate::IntegrationError::NonFinite { t }));
-        }
         if !out.is_null() {
             // SAFETY: non-NULL.
             unsafe { out.write(outputs_of(h.model.time(), &o)) };
@@ -572,12 +560,12 @@ pub extern "C" fn tanker_pendulum(
         if out.is_null() {
             return null("out");
         }
-        let r = (|| -> Result<PendulumParams, String> {
+        let r = (|| -> Result<PendulumParams, crate::Error> {
             let source = source_of(source)?;
-            let sec = TankSection::new(a, b).map_err(|e| e.to_string())?;
-            crate::params::check_positive("tank_length", length).map_err(|e| e.to_string())?;
-            crate::params::check_positive("liquid_density", density).map_err(|e| e.to_string())?;
-            PendulumParams::new(sec, length, density, fill, source, LiquidModel::Sloshing).map_err(|e| e.to_string())
+            let sec = TankSection::new(a, b)?;
+            crate::params::check_positive("tank_length", length)?;
+            crate::params::check_positive("liquid_density", density)?;
+            Ok(PendulumParams::new(sec, length, density, fill, source, LiquidModel::Sloshing)?)
         })();
         match r {
             Ok(p) => {
@@ -598,8 +586,8 @@ pub extern "C" fn tanker_pendulum(
                 TankerStatus::TankerOk
             }
             Err(e) => {
-                set_thread_error(&e);
-                TankerStatus::TankerInvalidArgument
+                set_thread_error(&e.to_string());
+                status_of(&e)
             }
         }
     })
@@ -767,14 +755,9 @@ pub extern "C" fn tanker_threshold(
         if out.is_null() {
             return null("out");
         }
-        let result = (|| -> Result<TankerThreshold, String> {
-            let tank = preset_of(tank).ok_or_else(|| format!("tank = {tank} is invalid: must be 1..5 (T1..T5)"))?;
-            let method = match method {
-                1 => Method::Ordinary,
-                2 => Method::QuasiStatic,
-                3 => Method::Improved,
-                m => return Err(format!("method = {m} is invalid: must be 1 (ordinary), 2 (quasi-static) or 3 (improved)")),
-            };
+        let result = (|| -> Result<TankerThreshold, crate::Error> {
+            let tank = TankPreset::from_code(tank).ok_or_else(|| code_error("tank", tank, &TankPreset::codes_text()))?;
+            let method = Method::from_code(method).ok_or_else(|| code_error("method", method, &Method::codes_text()))?;
             // SAFETY: non-NULL; plain data.
             let p = unsafe { &*params };
             let vehicle = semitrailer_fields!(p => SemitrailerParams);
@@ -782,8 +765,8 @@ pub extern "C" fn tanker_threshold(
             if paper_centroid != 0 {
                 scenario.centroid = CentroidMethod::PaperEq8;
             }
-            let th = scenario.threshold().map_err(|e| e.to_string())?;
-            let rigid = scenario.rigid_threshold().map_err(|e| e.to_string())?;
+            let th = scenario.threshold()?;
+            let rigid = scenario.rigid_threshold()?;
             let mut lift_axle = [0i32; TANKER_MAX_LIFT_EVENTS];
             let mut lift_a_y = [0.0; TANKER_MAX_LIFT_EVENTS];
             for (i, ev) in th.lift_sequence.iter().take(TANKER_MAX_LIFT_EVENTS).enumerate() {
@@ -811,8 +794,8 @@ pub extern "C" fn tanker_threshold(
                 TankerStatus::TankerOk
             }
             Err(e) => {
-                set_thread_error(&e);
-                TankerStatus::TankerInvalidArgument
+                set_thread_error(&e.to_string());
+                status_of(&e)
             }
         }
     })

@@ -9,7 +9,7 @@ use super::serialize::{self, Saved};
 use super::states::State;
 use super::types::{worst, Fmi2CallbackFunctions, Fmi2Status};
 use super::variables::{
-    mode_from_value, source_from_value, variable, Causality, EnumType, Slot, Variability, Variable, VARIABLES,
+    variable, Causality, EnumType, Slot, Variability, Variable, VARIABLES,
 };
 use crate::params::{ModelConfig, ParamError};
 use crate::pendulum::{FIT_ASPECT_RANGE, FIT_FILL_RANGE};
@@ -358,8 +358,8 @@ impl Instance {
                 Err(s) => return s,
             };
             *o = match v.slot {
-                Slot::Mode => super::variables::mode_value(self.model.config().mode),
-                Slot::PendulumSource => super::variables::source_value(self.model.config().pendulum_source),
+                Slot::Mode => self.model.config().mode.code(),
+                Slot::PendulumSource => self.model.config().pendulum_source.code(),
                 _ => 0,
             };
         }
@@ -437,11 +437,11 @@ impl Instance {
                 this.error(format_args!("{F}: {} = {x} is invalid: must be one of {}", v.name, allowed.as_str()))
             };
             match v.slot {
-                Slot::Mode => match mode_from_value(*x) {
+                Slot::Mode => match crate::Mode::from_code(*x) {
                     Some(m) => cfg.mode = m,
                     None => return bad(EnumType::Mode, self),
                 },
-                Slot::PendulumSource => match source_from_value(*x) {
+                Slot::PendulumSource => match crate::PendulumSource::from_code(*x) {
                     Some(s) => cfg.pendulum_source = s,
                     None => return bad(EnumType::PendulumSource, self),
                 },
@@ -482,50 +482,26 @@ impl Instance {
         if let Err(e) = inp.validate() {
             return self.error(format_args!("{fname}: {e}"));
         }
-        match cfg {
+        // The core refuses a change that would make an output non-finite and keeps its state, so
+        // this face only forwards and names the call and the value in the message.
+        let result = match cfg {
             // Inputs only (every communication step of a master): `set_inputs` changes nothing on
             // error, so no copy of the model is needed.
-            None => {
-                let old = self.model.inputs();
-                let bits = |u: &Inputs| [u.steer.to_bits(), u.a_y.to_bits(), u.fill.to_bits()];
-                if bits(&inp) == bits(&old) {
-                    // The same values again: the outputs stay valid.
-                    return self.warn_extrapolated(fname);
-                }
-                if let Err(e) = self.model.set_inputs(inp) {
-                    return self.error(format_args!("{fname}: {e}"));
-                }
-                // Check that the new inputs keep every output finite (wild but legal parameters,
-                // or huge inputs, can overflow the equations); the fresh outputs are kept.
-                self.model.prime();
-                let o = self.model.outputs();
-                if let Some((out, x)) = o.first_non_finite() {
-                    self.model.set_inputs(old).expect("the previous inputs were valid");
-                    return self.error(format_args!(
-                        "{fname}: {what} is invalid: it makes the output {out} = {x}; every output must stay finite"
-                    ));
-                }
-                self.outputs = o;
-                self.outputs_stale = false;
-                return self.warn_extrapolated(fname);
-            }
+            None => self.model.set_inputs(inp),
             Some(cfg) => {
                 let mut m = self.model.clone();
-                if let Err(e) = m.set_config(cfg) {
-                    return self.error(format_args!("{fname}: {e}"));
+                let r = m.set_config(cfg).and_then(|()| m.set_inputs(inp));
+                if r.is_ok() {
+                    self.model = m;
                 }
-                if let Err(e) = m.set_inputs(inp) {
-                    return self.error(format_args!("{fname}: {e}"));
-                }
-                if let Some((out, x)) = m.outputs().first_non_finite() {
-                    return self.error(format_args!(
-                        "{fname}: {what} is invalid: it makes the output {out} = {x}; every output must stay finite"
-                    ));
-                }
-                self.model = m;
+                r
             }
+        };
+        match result {
+            Ok(()) => self.after_change(fname),
+            Err(e @ crate::Error::NonFiniteOutput { .. }) => self.error(format_args!("{fname}: {what}: {e}")),
+            Err(e) => self.error(format_args!("{fname}: {e}")),
         }
-        self.after_change(fname)
     }
 
     /// Marks the outputs for recomputation and warns once when the pendulum fit is extrapolated.
@@ -572,18 +548,14 @@ impl Instance {
                 "{F}: currentCommunicationPoint = {t} is invalid: must equal the current time {now} s (within {TIME_TOLERANCE:e} relative)"
             ));
         }
-        let before = self.model.snapshot();
-        if let Err(e) = self.model.step(h) {
-            return self.error(format_args!("{F}: step from t = {now} s with h = {h} s failed: {e}"));
+        match self.model.step(h) {
+            Ok(_) => {}
+            Err(e @ crate::Error::NonFiniteOutput { .. }) => {
+                return self.error(format_args!("{F}: step from t = {now} s with h = {h} s failed (the state overflows): {e}"));
+            }
+            Err(e) => return self.error(format_args!("{F}: step from t = {now} s with h = {h} s failed: {e}")),
         }
-        let outputs = self.model.outputs();
-        if let Some((out, x)) = outputs.first_non_finite() {
-            self.model.set_state(&before).expect("a snapshot of a valid model is valid");
-            return self.error(format_args!(
-                "{F}: step from t = {now} s with h = {h} s failed: the output {out} = {x} is not finite (the state overflows)"
-            ));
-        }
-        self.outputs = outputs;
+        self.outputs = self.model.outputs();
         self.outputs_stale = false;
         let mut status = Fmi2Status::Ok;
         let lift = self.outputs.wheel_lift;
@@ -692,12 +664,8 @@ impl Instance {
             )));
         }
         match Self::model_of(&s) {
-            Ok(m) => match m.outputs().first_non_finite() {
-                None => Ok(s),
-                Some((out, x)) => Err(self.error(format_args!(
-                    "{F}: serialized state is invalid: it gives the output {out} = {x}; every output must be finite"
-                ))),
-            },
+            Ok(_) => Ok(s),
+            Err(e @ crate::Error::NonFiniteOutput { .. }) => Err(self.error(format_args!("{F}: serialized state: {e}"))),
             Err(e) => Err(self.error(format_args!("{F}: serialized state holds an invalid value: {e}"))),
         }
     }

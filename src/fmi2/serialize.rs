@@ -17,8 +17,8 @@
 //! | 40 | 8 x 35 | the configuration's reals, then time, x[0..6], h_next, steer, a_y, fill (IEEE bits) |
 //! | 320 | 4 | CRC-32 (IEEE) of bytes 0..320 |
 
+use crate::{Mode, PendulumSource};
 use super::states::State;
-use super::variables::{mode_from_value, mode_value, source_from_value, source_value};
 use crate::params::{LiquidModel, ModelConfig};
 use crate::vehicle::{Inputs, ModelState};
 
@@ -176,8 +176,8 @@ pub fn encode(s: &Saved, fingerprint: u128, out: &mut [u8; LEN]) {
         | (s.lifted as u8 * FLAG_LIFTED)
         | (s.warned_extrapolated as u8 * FLAG_WARNED)
         | (s.terminate_requested as u8 * FLAG_TERMINATE);
-    out[34] = mode_value(s.config.mode) as u8;
-    out[35] = source_value(s.config.pendulum_source) as u8;
+    out[34] = s.config.mode.code() as u8;
+    out[35] = s.config.pendulum_source.code() as u8;
     out[36] = liquid_code(s.config.liquid);
     for (i, v) in reals(s).iter().enumerate() {
         let at = REALS_AT + 8 * i;
@@ -240,8 +240,8 @@ pub fn decode(b: &[u8], fingerprint: u128) -> Result<Saved, DecodeError> {
     if flags & !(FLAG_STOP | FLAG_LIFTED | FLAG_WARNED | FLAG_TERMINATE) != 0 {
         return Err(refuse("flags", flags, "must use bits 1, 2, 4, 8 only"));
     }
-    let mode = mode_from_value(b[34] as i32).ok_or_else(|| refuse("mode", b[34], "must be a Mode value"))?;
-    let source = source_from_value(b[35] as i32)
+    let mode = Mode::from_code(b[34] as i32).ok_or_else(|| refuse("mode", b[34], "must be a Mode value"))?;
+    let source = PendulumSource::from_code(b[35] as i32)
         .ok_or_else(|| refuse("pendulum_source", b[35], "must be a PendulumSource value"))?;
     let liquid = match b[36] {
         0 => LiquidModel::Sloshing,

@@ -207,28 +207,11 @@ impl Variable {
             Slot::Param(get, _) => Some(Value::Real(get(&cfg))),
             Slot::Input(get, _) => Some(Value::Real(get(&Inputs::default()))),
             Slot::Output(_) | Slot::WheelLift => None,
-            Slot::Mode => Some(Value::Integer(mode_value(cfg.mode))),
-            Slot::PendulumSource => Some(Value::Integer(source_value(cfg.pendulum_source))),
+            Slot::Mode => Some(Value::Integer(cfg.mode.code())),
+            Slot::PendulumSource => Some(Value::Integer(cfg.pendulum_source.code())),
             Slot::StopOnWheelLift => Some(Value::Boolean(false)),
         }
     }
-}
-
-/// FMI value of a mode (1-based position in `Mode::ALL`).
-pub fn mode_value(m: Mode) -> i32 {
-    Mode::ALL.iter().position(|x| *x == m).map_or(0, |i| i as i32 + 1)
-}
-/// The mode of an FMI value, if valid.
-pub fn mode_from_value(v: i32) -> Option<Mode> {
-    usize::try_from(v).ok().and_then(|v| v.checked_sub(1)).and_then(|i| Mode::ALL.get(i).copied())
-}
-/// FMI value of a pendulum source (1-based position in `PendulumSource::ALL`).
-pub fn source_value(s: PendulumSource) -> i32 {
-    PendulumSource::ALL.iter().position(|x| *x == s).map_or(0, |i| i as i32 + 1)
-}
-/// The pendulum source of an FMI value, if valid.
-pub fn source_from_value(v: i32) -> Option<PendulumSource> {
-    usize::try_from(v).ok().and_then(|v| v.checked_sub(1)).and_then(|i| PendulumSource::ALL.get(i).copied())
 }
 
 macro_rules! input {

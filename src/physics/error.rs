@@ -1,8 +1,10 @@
-//! The core's one error type: every failure of the physics (a value outside its limits, an
-//! integrator that cannot advance) is a variant of [`Error`], so the faces map it to their own status
-//! codes by its kind.
+//! The core's one error type: every failure of the physics (a value outside its limits, a change
+//! that would make an output non-finite, an integrator that cannot advance, a modal problem that
+//! cannot be solved) is a variant of [`Error`], so the faces map it to their own status codes by its
+//! kind and forward its message.
 
-use super::integrate;
+use super::integrate::IntegrationError;
+use super::modal::ModalError;
 use super::params::ParamError;
 
 /// Any error of the model core.
@@ -10,15 +12,37 @@ use super::params::ParamError;
 pub enum Error {
     /// A parameter or input outside its limits.
     Param(ParamError),
+    /// A change (of inputs, parameters or state) that passes every limit but would make an output
+    /// non-finite, or a step whose state overflows one; the model refused it and is unchanged.
+    NonFiniteOutput {
+        /// Name of the first non-finite output (as the interfaces spell it).
+        output: &'static str,
+        /// Its value (NaN or infinite).
+        value: f64,
+    },
     /// The integrator could not advance.
-    Integration(integrate::IntegrationError),
+    Integration(IntegrationError),
+    /// The linear sloshing problem could not be set up or solved.
+    Modal(ModalError),
+}
+
+impl Error {
+    /// True for the errors a caller causes by its arguments (a value out of limits, or one that
+    /// would make an output non-finite); false for failures of the numerics.
+    pub fn is_invalid_argument(&self) -> bool {
+        matches!(self, Error::Param(_) | Error::NonFiniteOutput { .. })
+    }
 }
 
 impl std::fmt::Display for Error {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             Error::Param(e) => e.fmt(f),
+            Error::NonFiniteOutput { output, value } => {
+                write!(f, "the change is invalid: it makes the output {output} = {value}; every output must stay finite")
+            }
             Error::Integration(e) => e.fmt(f),
+            Error::Modal(e) => e.fmt(f),
         }
     }
 }
@@ -31,8 +55,14 @@ impl From<ParamError> for Error {
     }
 }
 
-impl From<integrate::IntegrationError> for Error {
-    fn from(e: integrate::IntegrationError) -> Self {
+impl From<IntegrationError> for Error {
+    fn from(e: IntegrationError) -> Self {
         Error::Integration(e)
+    }
+}
+
+impl From<ModalError> for Error {
+    fn from(e: ModalError) -> Self {
+        Error::Modal(e)
     }
 }

@@ -344,6 +344,8 @@ impl Integrator {
     }
 }
 
+coded_enum!(Method);
+
 #[cfg(test)]
 mod tests {
     use super::*;

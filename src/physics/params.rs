@@ -101,6 +101,22 @@ pub enum LiquidModel {
     Rigid,
 }
 
+impl LiquidModel {
+    /// Every model, in the order of the interfaces' codes.
+    pub const ALL: [LiquidModel; 2] = [LiquidModel::Sloshing, LiquidModel::Rigid];
+    /// Interface name: `sloshing`, `rigid`.
+    pub fn name(self) -> &'static str {
+        match self {
+            LiquidModel::Sloshing => "sloshing",
+            LiquidModel::Rigid => "rigid",
+        }
+    }
+}
+
+coded_enum!(LiquidModel);
+coded_enum!(Mode);
+coded_enum!(PendulumSource);
+
 /// Where the trammel-pendulum parameters come from (MODEL.md section 4).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum PendulumSource {

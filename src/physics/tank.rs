@@ -235,6 +235,8 @@ impl TankSection {
     }
 }
 
+coded_enum!(TankPreset);
+
 #[cfg(test)]
 mod tests {
     use super::*;

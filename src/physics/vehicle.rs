@@ -280,6 +280,9 @@ pub struct Model {
     k_first: Option<State>,
     /// The kinematics of the evaluation that gave `k_first` (meaningless while it is None).
     k_first_kin: StageKinematics,
+    /// The outputs at `time` and `x` with the current inputs, always finite (the model refuses any
+    /// change that would make one of them non-finite).
+    outputs: Outputs,
 }
 
 /// The part of a model that changes during a simulation: enough to continue bit-for-bit.
@@ -306,7 +309,34 @@ impl Model {
         let bodies = Bodies::new(&config, &pendulum);
         let s = &config.solver;
         let solver = Integrator::new(s.method, s.tolerance, s.tolerance * 1e-2, s.max_step);
-        Ok(Self { config, modal, pendulum, bodies, inputs, time: 0.0, x: State::zeros(), solver, k_first: None, k_first_kin: StageKinematics::default() })
+        let mut model = Self {
+            config,
+            modal,
+            pendulum,
+            bodies,
+            inputs,
+            time: 0.0,
+            x: State::zeros(),
+            solver,
+            k_first: None,
+            k_first_kin: StageKinematics::default(),
+            outputs: Outputs::default(),
+        };
+        model.refresh_outputs()?;
+        Ok(model)
+    }
+
+    /// Evaluates the first stage f(time, x) if it is not known and the outputs from it; refuses
+    /// (with the first non-finite output) when any output is not finite. Every change of inputs,
+    /// configuration or state goes through here, so a face never sees a non-finite output.
+    fn refresh_outputs(&mut self) -> Result<(), Error> {
+        self.prime();
+        let o = self.compute_outputs();
+        if let Some((output, value)) = o.first_non_finite() {
+            return Err(Error::NonFiniteOutput { output, value });
+        }
+        self.outputs = o;
+        Ok(())
     }
 
     pub fn config(&self) -> &ModelConfig {
@@ -331,13 +361,17 @@ impl Model {
         self.x = State::zeros();
         self.solver.restart();
         self.k_first = None;
+        // At rest with a configuration and inputs that were accepted at rest: finite.
+        let _ = self.refresh_outputs();
     }
 
-    /// Replaces the configuration (tunable parameters); the state is kept. On error nothing changes.
+    /// Replaces the configuration (tunable parameters); the state is kept. On error (a value out of
+    /// its limits, or one that would make an output non-finite) nothing changes.
     pub fn set_config(&mut self, config: ModelConfig) -> Result<(), Error> {
         config.validate()?;
         let modal = modal_table_for(&config, self.modal.as_ref());
         let pendulum = pendulum_for(&config, modal.as_deref(), self.inputs.fill)?;
+        let before = self.clone();
         self.modal = modal;
         self.bodies = Bodies::new(&config, &pendulum);
         self.pendulum = pendulum;
@@ -348,27 +382,36 @@ impl Model {
         self.config = config;
         self.k_first = None;
         self.enforce_mode();
-        Ok(())
+        self.refresh_outputs().inspect_err(|_| *self = before)
     }
 
     /// Sets the inputs; recomputes the fill-dependent parameters only when the fill changed.
-    /// On error nothing changes.
+    /// On error (an input out of its limits, or one that would make an output non-finite) nothing
+    /// changes.
     pub fn set_inputs(&mut self, inputs: Inputs) -> Result<(), Error> {
         inputs.validate()?;
+        let bits = |u: &Inputs| [u.steer.to_bits(), u.a_y.to_bits(), u.fill.to_bits()];
+        if bits(&inputs) == bits(&self.inputs) {
+            // The same values again: state, first stage and outputs stay valid.
+            return Ok(());
+        }
+        // What this call may change, to put back on error (cheap copies, no allocation).
+        let saved = (self.inputs, self.x, self.pendulum, self.bodies, self.k_first, self.k_first_kin);
         if inputs.fill != self.inputs.fill {
             let pendulum = pendulum_for(&self.config, self.modal.as_deref(), inputs.fill)?;
             self.bodies = Bodies::new(&self.config, &pendulum);
             self.pendulum = pendulum;
         }
-        if inputs != self.inputs {
-            self.k_first = None;
-        }
+        self.k_first = None;
         self.inputs = inputs;
         self.enforce_mode();
-        Ok(())
+        self.refresh_outputs().inspect_err(|_| {
+            (self.inputs, self.x, self.pendulum, self.bodies, self.k_first, self.k_first_kin) = saved;
+        })
     }
 
-    /// Sets the time and state directly (initial conditions, restoring). Validated: finite values.
+    /// Sets the time and state directly (initial conditions, restoring). Validated: finite values,
+    /// and finite outputs at that state; on error nothing changes.
     pub fn set_state(&mut self, s: &ModelState) -> Result<(), Error> {
         check_finite("time", s.time)?;
         for (i, v) in s.x.iter().enumerate() {
@@ -377,13 +420,14 @@ impl Model {
         if !(s.h_next.is_finite() && s.h_next >= 0.0) {
             return Err(ParamError::new("solver.h_next", s.h_next, "must be finite and >= 0").into());
         }
+        let before = self.clone();
         self.set_inputs(s.inputs)?;
         self.time = s.time;
         self.x = State::from_column_slice(&s.x);
         self.solver.h_next = s.h_next;
         self.k_first = None;
         self.enforce_mode();
-        Ok(())
+        self.refresh_outputs().inspect_err(|_| *self = before)
     }
 
     /// The current time, state and inputs.
@@ -438,11 +482,17 @@ impl Model {
             xdot
         };
         let stats = solver.advance(rhs, &mut t, &mut x, t_end, &mut k)?;
+        let before = (self.solver, self.time, self.x, self.k_first, self.k_first_kin);
         self.solver = solver;
         self.time = t;
         self.x = x;
         self.k_first = k;
         self.k_first_kin = kin;
+        // A state that overflows an output (huge inputs) is a failed step: nothing changes.
+        if let Err(e) = self.refresh_outputs() {
+            (self.solver, self.time, self.x, self.k_first, self.k_first_kin) = before;
+            return Err(e);
+        }
         Ok(stats)
     }
 
@@ -751,8 +801,14 @@ impl Model {
         }
     }
 
-    /// The outputs at the current time and state.
+    /// The outputs at the current time and state (kept with the state: no computation here).
+    #[inline]
     pub fn outputs(&self) -> Outputs {
+        self.outputs
+    }
+
+    /// The outputs computed from the first stage (or a fresh evaluation when it is not known).
+    fn compute_outputs(&self) -> Outputs {
         // After a step (or `prime`) the integrator's last stage is f(time, x) with these inputs:
         // its accelerations and kinematics are exactly what a fresh evaluation would compute.
         let (acc, kin) = match &self.k_first {

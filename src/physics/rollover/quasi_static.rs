@@ -1338,6 +1338,8 @@ fn solve5(k: &mut [[f64; 5]; 5], rhs: &mut [[f64; 3]; 5]) {
     }
 }
 
+coded_enum!(Method);
+
 #[cfg(test)]
 mod tests {
     use super::*;

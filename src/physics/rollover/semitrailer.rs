@@ -1,0 +1,280 @@
+//! The tractor tank-semitrailer of the quasi-static model (docs/model.md section 3): its parameters
+//! (Table 2 with the assumed values), the compartments, and the load bookkeeping of eq (9): the
+//! kingpin load W_5 = kappa_t W_t + kappa_L W_L changes with fill through the liquid's longitudinal
+//! centroid, W_fr = kappa_fr W_5 is carried by axle 1.
+
+use serde::Deserialize;
+
+use crate::params::{check_finite, check_fraction, check_non_negative, check_positive, ParamError};
+use crate::tank::TankSection;
+use crate::G;
+
+/// Number of tank compartments (volumes 2:1:1:2 by default).
+pub const N_COMPARTMENTS: usize = 4;
+
+
+/// The default tractor tank-semitrailer (MODEL.md section 3, Table 2; values marked * there are
+/// assumptions). Every field can be overridden from a TOML or JSON file (unknown keys are rejected).
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SemitrailerParams {
+    /// Suspension roll stiffness, tractor steer axle k_f1 [N m/rad].
+    pub k_f1: f64,
+    /// Suspension roll stiffness, tractor drive axle k_f2 [N m/rad].
+    pub k_f2: f64,
+    /// Suspension roll stiffness, trailer axle group k_f3 [N m/rad].
+    pub k_f3: f64,
+    /// Tyre roll stiffness, axle 1 k_t1 [N m/rad].
+    pub k_t1: f64,
+    /// Tyre roll stiffness, axle 2 k_t2 [N m/rad].
+    pub k_t2: f64,
+    /// Tyre roll stiffness, axle 3 k_t3 [N m/rad].
+    pub k_t3: f64,
+    /// Torsional stiffness of the tractor frame k_tr [N m/rad].
+    pub k_tr: f64,
+    /// Roll stiffness of the fifth-wheel coupling k_c [N m/rad].
+    pub k_c: f64,
+    /// Roll centre above the unsprung CG, axle 1 z_u1 [m] (*).
+    pub z_u1: f64,
+    /// Roll centre above the unsprung CG, axle 2 z_u2 [m] (*).
+    pub z_u2: f64,
+    /// Roll centre above the unsprung CG, axle 3 z_u3 [m].
+    pub z_u3: f64,
+    /// Sprung CG of the tractor front share above roll centre 1, z_r1 [m] (*).
+    pub z_r1: f64,
+    /// Sprung CG of the tractor rear share above roll centre 2, z_r2 [m] (*).
+    pub z_r2: f64,
+    /// Trailer tare sprung CG above roll centre 3, z_r3 [m].
+    pub z_r3: f64,
+    /// Tyre (unsprung CG) height, axle 1 R_t1 [m] (*); h_rc1 = R_t1 + z_u1.
+    pub r_t1: f64,
+    /// Tyre (unsprung CG) height, axle 2 R_t2 [m] (*).
+    pub r_t2: f64,
+    /// Tyre (unsprung CG) height, axle 3 R_t3 [m] (*).
+    pub r_t3: f64,
+    /// Fifth-wheel (kingpin) height above ground h_5 [m] (*).
+    pub h_5: f64,
+    /// Track width, axle 1 T_1 [m] (*).
+    pub t_1: f64,
+    /// Track width, axle 2 T_2 [m] (*).
+    pub t_2: f64,
+    /// Track width, axle 3 T_3 [m] (*).
+    pub t_3: f64,
+    /// Height of the tank bottom above ground [m] (*).
+    pub tank_bottom: f64,
+    /// Tractor sprung mass carried by the front axle, W_f / g [kg] (*).
+    pub m_f: f64,
+    /// Tractor sprung mass carried by the rear axle, W_r / g [kg] (*).
+    pub m_r: f64,
+    /// Unsprung mass, axle 1 [kg] (*).
+    pub m_u1: f64,
+    /// Unsprung mass, axle 2 [kg] (*).
+    pub m_u2: f64,
+    /// Unsprung mass, axle 3 [kg] (*).
+    pub m_u3: f64,
+    /// Trailer tare sprung mass, W_t / g [kg] (*).
+    pub m_t: f64,
+    /// Share of the trailer tare weight carried by the kingpin kappa_t [-] (*).
+    pub kappa_t: f64,
+    /// Share of the kingpin load carried by the tractor steer axle kappa_fr [-] (*).
+    pub kappa_fr: f64,
+    /// Tank length [m].
+    pub tank_length: f64,
+    /// Relative volumes (= lengths) of the four compartments, front to rear [-].
+    pub compartment_volumes: [f64; N_COMPARTMENTS],
+    /// Longitudinal centres of the compartments behind the kingpin [m].
+    pub compartment_centres: [f64; N_COMPARTMENTS],
+    /// Distance of the trailer axle group behind the kingpin [m]; kappa_L = 1 - x_L / this.
+    pub axle_group_distance: f64,
+    /// Liquid density [kg/m^3].
+    pub liquid_density: f64,
+}
+
+impl Default for SemitrailerParams {
+    fn default() -> Self {
+        Self {
+            k_f1: 240e3,
+            k_f2: 302e3,
+            k_f3: 500e3,
+            k_t1: 2737e3,
+            k_t2: 2660e3,
+            k_t3: 1773e3,
+            k_tr: 100e3,
+            k_c: 5000e3,
+            z_u1: 0.2,
+            z_u2: 0.25,
+            z_u3: 0.1,
+            z_r1: 0.6,
+            z_r2: 0.5,
+            z_r3: 0.3,
+            r_t1: 0.5,
+            r_t2: 0.5,
+            r_t3: 0.5,
+            h_5: 1.3,
+            t_1: 2.04,
+            t_2: 1.83,
+            t_3: 1.83,
+            tank_bottom: 1.2,
+            m_f: 4300.0,
+            m_r: 1300.0,
+            m_u1: 700.0,
+            m_u2: 2000.0,
+            m_u3: 2100.0,
+            m_t: 6000.0,
+            kappa_t: 0.4,
+            kappa_fr: 0.1,
+            tank_length: 12.0,
+            compartment_volumes: [2.0, 1.0, 1.0, 2.0],
+            compartment_centres: [3.0, 6.0, 8.0, 11.0],
+            axle_group_distance: 10.0,
+            liquid_density: crate::WATER_DENSITY,
+        }
+    }
+}
+
+impl SemitrailerParams {
+    /// Validates every field; the error names it as `vehicle.<field>`.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        for (n, v) in [
+            ("k_f1", self.k_f1),
+            ("k_f2", self.k_f2),
+            ("k_f3", self.k_f3),
+            ("k_t1", self.k_t1),
+            ("k_t2", self.k_t2),
+            ("k_t3", self.k_t3),
+            ("k_tr", self.k_tr),
+            ("k_c", self.k_c),
+            ("r_t1", self.r_t1),
+            ("r_t2", self.r_t2),
+            ("r_t3", self.r_t3),
+            ("h_5", self.h_5),
+            ("t_1", self.t_1),
+            ("t_2", self.t_2),
+            ("t_3", self.t_3),
+            ("tank_bottom", self.tank_bottom),
+            ("m_f", self.m_f),
+            ("m_r", self.m_r),
+            ("m_t", self.m_t),
+            ("tank_length", self.tank_length),
+            ("axle_group_distance", self.axle_group_distance),
+            ("liquid_density", self.liquid_density),
+        ] {
+            check_positive(&format!("vehicle.{n}"), v)?;
+        }
+        for (n, v) in [
+            ("z_u1", self.z_u1),
+            ("z_u2", self.z_u2),
+            ("z_u3", self.z_u3),
+            ("z_r1", self.z_r1),
+            ("z_r2", self.z_r2),
+            ("z_r3", self.z_r3),
+            ("m_u1", self.m_u1),
+            ("m_u2", self.m_u2),
+            ("m_u3", self.m_u3),
+        ] {
+            check_non_negative(&format!("vehicle.{n}"), v)?;
+        }
+        check_fraction("vehicle.kappa_t", self.kappa_t)?;
+        check_fraction("vehicle.kappa_fr", self.kappa_fr)?;
+        for i in 0..N_COMPARTMENTS {
+            check_positive(&format!("vehicle.compartment_volumes[{i}]"), self.compartment_volumes[i])?;
+            check_finite(&format!("vehicle.compartment_centres[{i}]"), self.compartment_centres[i])?;
+        }
+        Ok(())
+    }
+
+    /// A copy with every roll stiffness (k_f*, k_t*, k_tr, k_c) multiplied by `factor`.
+    pub fn with_stiffness_scaled(mut self, factor: f64) -> Self {
+        for k in [
+            &mut self.k_f1,
+            &mut self.k_f2,
+            &mut self.k_f3,
+            &mut self.k_t1,
+            &mut self.k_t2,
+            &mut self.k_t3,
+            &mut self.k_tr,
+            &mut self.k_c,
+        ] {
+            *k *= factor;
+        }
+        self
+    }
+
+    /// Roll-centre heights h_rci = R_ti + z_ui [m].
+    pub fn roll_centre_heights(&self) -> [f64; 3] {
+        [self.r_t1 + self.z_u1, self.r_t2 + self.z_u2, self.r_t3 + self.z_u3]
+    }
+
+    /// Lengths of the compartments [m] (tank length split in the ratio of `compartment_volumes`).
+    pub fn compartment_lengths(&self) -> [f64; N_COMPARTMENTS] {
+        let sum: f64 = self.compartment_volumes.iter().sum();
+        self.compartment_volumes.map(|v| self.tank_length * v / sum)
+    }
+
+    pub(super) fn k_f(&self) -> [f64; 3] {
+        [self.k_f1, self.k_f2, self.k_f3]
+    }
+    pub(super) fn k_t(&self) -> [f64; 3] {
+        [self.k_t1, self.k_t2, self.k_t3]
+    }
+    pub(super) fn z_u(&self) -> [f64; 3] {
+        [self.z_u1, self.z_u2, self.z_u3]
+    }
+    pub(super) fn r_t(&self) -> [f64; 3] {
+        [self.r_t1, self.r_t2, self.r_t3]
+    }
+    pub(super) fn track(&self) -> [f64; 3] {
+        [self.t_1, self.t_2, self.t_3]
+    }
+}
+
+/// How the liquid is treated.
+
+/// The weights of (9) for one loading. Weights in N.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Loads {
+    /// Liquid weight per compartment W_Li [N].
+    pub w_liquid: [f64; N_COMPARTMENTS],
+    /// Total liquid weight W_L [N].
+    pub w_l: f64,
+    /// Liquid kingpin share kappa_L = 1 - x_L / axle_group_distance [-] (x_L the liquid centroid).
+    pub kappa_l: f64,
+    /// Kingpin load W_5 = kappa_t W_t + kappa_L W_L [N].
+    pub w_5: f64,
+    /// Kingpin load carried by axle 1, W_fr = kappa_fr W_5 [N].
+    pub w_fr: f64,
+    /// Sprung loads W_s1, W_s2, W_s3 [N].
+    pub w_s: [f64; 3],
+    /// Unsprung weights W_u1..3 [N].
+    pub w_u: [f64; 3],
+    /// Axle loads W_i = W_si + W_ui [N].
+    pub w: [f64; 3],
+}
+
+/// One point of the equilibrium path.
+
+pub(super) fn compute_loads(v: &SemitrailerParams, sec: &TankSection, fills: &[f64; N_COMPARTMENTS]) -> Loads {
+    let lengths = v.compartment_lengths();
+    let mut w_liquid = [0.0; N_COMPARTMENTS];
+    let mut w_l = 0.0;
+    let mut moment = 0.0;
+    for c in 0..N_COMPARTMENTS {
+        w_liquid[c] = sec.liquid_mass(lengths[c], v.liquid_density, fills[c]) * G;
+        w_l += w_liquid[c];
+        moment += w_liquid[c] * v.compartment_centres[c];
+    }
+    let x_l = if w_l > 0.0 {
+        moment / w_l
+    } else {
+        // No liquid: the centroid of the tank volume (kappa_L does not matter).
+        (0..N_COMPARTMENTS).map(|c| lengths[c] * v.compartment_centres[c]).sum::<f64>() / v.tank_length
+    };
+    let kappa_l = 1.0 - x_l / v.axle_group_distance;
+    let w_t = v.m_t * G;
+    let w_5 = v.kappa_t * w_t + kappa_l * w_l;
+    let w_fr = v.kappa_fr * w_5;
+    let w_s = [v.m_f * G + w_fr, v.m_r * G + w_5 - w_fr, w_t + w_l - w_5];
+    let w_u = [v.m_u1 * G, v.m_u2 * G, v.m_u3 * G];
+    let w = [w_s[0] + w_u[0], w_s[1] + w_u[1], w_s[2] + w_u[2]];
+    Loads { w_liquid, w_l, kappa_l, w_5, w_fr, w_s, w_u, w }
+}

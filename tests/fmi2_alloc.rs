@@ -1,24 +1,42 @@
 //! fmi2DoStep allocates nothing: a counting global allocator watches 500 steps of a turn that
 //! lifts a wheel (so the event is logged through the host's logger, too) with debug logging on,
 //! then 2,000 steps of a master's loop (fmi2SetReal of the steer, fmi2DoStep of 1 ms, fmi2GetReal
-//! of two outputs). One test, because the counter is global to the process.
+//! of two outputs). Allocations are counted on the test's own thread only.
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::ffi::{c_char, c_void, CString};
 use std::ptr;
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::cell::Cell;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 use tanker_slosh::fmi2::api::*;
 use tanker_slosh::fmi2::types::*;
 use tanker_slosh::fmi2::variables::by_name;
 
 struct Counting;
-static COUNTING: AtomicBool = AtomicBool::new(false);
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+thread_local! {
+    /// Counting is per thread: the test harness's own threads may allocate at any time.
+    static ON: Cell<bool> = const { Cell::new(false) };
+}
+
+/// Turns counting on or off for the calling thread.
+struct Counter;
+impl Counter {
+    fn store(&self, on: bool, _: Ordering) {
+        ON.with(|c| c.set(on));
+    }
+}
+static COUNTING: Counter = Counter;
+
+fn counting() -> bool {
+    ON.try_with(|c| c.get()).unwrap_or(false)
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        if COUNTING.load(Ordering::SeqCst) {
+        if counting() {
             ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
         }
         System.alloc(l)
@@ -27,7 +45,7 @@ unsafe impl GlobalAlloc for Counting {
         System.dealloc(p, l)
     }
     unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
-        if COUNTING.load(Ordering::SeqCst) {
+        if counting() {
             ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
         }
         System.realloc(p, l, n)

@@ -192,6 +192,7 @@ impl Integrator {
     /// Integrates x' = f(t, x) from `*t` to `t_end` (> `*t`), updating `t` and `x` only on success.
     /// `k_first`, when given, must be f(*t, x) (the previous call's last stage); on success it holds
     /// f(t_end, x_end) for the next call.
+    #[inline]
     pub fn advance<const N: usize, F>(
         &mut self,
         f: F,

@@ -383,10 +383,13 @@ impl Model {
             // The same values again: state, first stage and outputs stay valid.
             return Ok(());
         }
-        // What this call may change, to put back on error (cheap copies, no allocation).
-        let saved = (self.inputs, self.x, self.pendulum, self.bodies, self.k_first, self.k_first_kin);
+        // What this call may change, to put back on error (copies, no allocation); the
+        // fill-dependent parameters only when the fill changes.
+        let saved = (self.inputs, self.x, self.k_first, self.k_first_kin);
+        let mut saved_fill = None;
         if inputs.fill != self.inputs.fill {
             let pendulum = pendulum_for(&self.config, self.modal.as_deref(), inputs.fill)?;
+            saved_fill = Some((self.pendulum, self.bodies));
             self.bodies = Bodies::new(&self.config, &pendulum);
             self.pendulum = pendulum;
         }
@@ -394,7 +397,10 @@ impl Model {
         self.inputs = inputs;
         self.enforce_mode();
         self.refresh_outputs().inspect_err(|_| {
-            (self.inputs, self.x, self.pendulum, self.bodies, self.k_first, self.k_first_kin) = saved;
+            (self.inputs, self.x, self.k_first, self.k_first_kin) = saved;
+            if let Some((pendulum, bodies)) = saved_fill {
+                (self.pendulum, self.bodies) = (pendulum, bodies);
+            }
         })
     }
 
@@ -470,17 +476,18 @@ impl Model {
             xdot
         };
         let stats = solver.advance(rhs, &mut t, &mut x, t_end, &mut k)?;
-        let before = (self.solver, self.time, self.x, self.k_first, self.k_first_kin);
+        // A state that overflows an output (huge inputs) is a failed step: nothing changes. The
+        // outputs come from the last stage, f(t_end, x_end), which the integrator always leaves.
+        let outputs = self.outputs_at(&x, k.as_ref(), &kin);
+        if let Some((output, value)) = outputs.first_non_finite() {
+            return Err(Error::NonFiniteOutput { output, value });
+        }
         self.solver = solver;
         self.time = t;
         self.x = x;
         self.k_first = k;
         self.k_first_kin = kin;
-        // A state that overflows an output (huge inputs) is a failed step: nothing changes.
-        if let Err(e) = self.refresh_outputs() {
-            (self.solver, self.time, self.x, self.k_first, self.k_first_kin) = before;
-            return Err(e);
-        }
+        self.outputs = outputs;
         Ok(stats)
     }
 
@@ -500,9 +507,8 @@ impl Model {
     /// accelerations and kinematics of one evaluation at the current state (what
     /// [`Model::evaluate`] gives from the general body kinematics, to rounding).
     #[inline]
-    fn stage_evaluation(&self, acc: &Vector4<f64>, k: &StageKinematics) -> Evaluation {
+    fn stage_evaluation(&self, x: &State, acc: &Vector4<f64>, k: &StageKinematics) -> Evaluation {
         let bd = &self.bodies;
-        let x = &self.x;
         let v = if self.config.mode == Mode::Vehicle { self.config.speed } else { 0.0 };
         let (r, phid) = (x[idx::R], x[idx::PHI_DOT]);
         let (betad, phidd, thdd) = (acc[0], acc[2], acc[3]);
@@ -643,17 +649,22 @@ impl Model {
 
     /// The outputs computed from the first stage (or a fresh evaluation when it is not known).
     fn compute_outputs(&self) -> Outputs {
+        self.outputs_at(&self.x, self.k_first.as_ref(), &self.k_first_kin)
+    }
+
+    /// The outputs at state `x` with the current inputs, from its first stage `k_first` (and that
+    /// stage's kinematics `kin`) when known.
+    fn outputs_at(&self, x: &State, k_first: Option<&State>, kin: &StageKinematics) -> Outputs {
         // After a step (or `prime`) the integrator's last stage is f(time, x) with these inputs:
         // its accelerations and kinematics are exactly what a fresh evaluation would compute.
-        let (acc, kin) = match &self.k_first {
-            Some(k) => (Vector4::new(k[0], k[1], k[3], k[5]), self.k_first_kin),
-            None => self.accelerations_and_kinematics(&self.x),
+        let (acc, kin) = match k_first {
+            Some(k) => (Vector4::new(k[0], k[1], k[3], k[5]), *kin),
+            None => self.accelerations_and_kinematics(x),
         };
-        let ev = self.stage_evaluation(&acc, &kin);
+        let ev = self.stage_evaluation(x, &acc, &kin);
         let (s, c) = (kin.s, kin.c);
         let bd = &self.bodies;
         let tr = &self.config.truck;
-        let x = &self.x;
         let masses = [bd.m_s, bd.m_f, bd.m_p];
         let (y_bot, z_bot) = (-bd.h_s * s, bd.h_s * c);
         let (mut fy, mut fz, mut mom) = (0.0, 0.0, 0.0);
@@ -828,7 +839,7 @@ mod tests {
                     let x = *m.state();
                     let general = m.evaluate(&x);
                     let (acc, kin) = m.accelerations_and_kinematics(&x);
-                    let lean = m.stage_evaluation(&acc, &kin);
+                    let lean = m.stage_evaluation(&x, &acc, &kin);
                     assert_eq!(lean.acc, general.acc);
                     assert_eq!(lean.xdot, general.xdot);
                     assert_eq!(lean.a_y, general.a_y);

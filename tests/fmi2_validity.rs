@@ -59,11 +59,6 @@ fn every_instantiate_failure_returns_null_and_logs_why() {
         ("wrong fmuGUID", Args { guid: Some("{00000000-0000-0000-0000-000000000000}".into()), ..good() }, &["fmuGUID = {00000000", "must be {"]),
         ("fmuGUID in other case", Args { guid: Some(guid.to_uppercase()), ..good() }, &["fmuGUID", "must be"]),
         ("fmuGUID with a trailing blank", Args { guid: Some(format!("{guid} ")), ..good() }, &["fmuGUID", "must be"]),
-        ("empty fmuResourceLocation", Args { resources: Some(""), ..good() }, &["fmuResourceLocation = \"\"", "must be a URI"]),
-        ("fmuResourceLocation a bare path", Args { resources: Some("/tmp/TankerSlosh/resources"), ..good() }, &["fmuResourceLocation = \"/tmp/TankerSlosh/resources\"", "must be a URI"]),
-        ("fmuResourceLocation with a bad scheme", Args { resources: Some("1file:///tmp"), ..good() }, &["fmuResourceLocation", "must be a URI"]),
-        ("fmuResourceLocation a relative file URI", Args { resources: Some("file:resources"), ..good() }, &["fmuResourceLocation = \"file:resources\"", "absolute path"]),
-        ("fmuResourceLocation with a control character", Args { resources: Some("file:///tmp/\nx"), ..good() }, &["fmuResourceLocation", "must be a URI"]),
     ];
     for (what, args, words) in &cases {
         let log = Log::default();
@@ -86,17 +81,8 @@ fn every_instantiate_failure_returns_null_and_logs_why() {
     }
     // NULL callbacks: NULL (there is no logger to tell).
     assert!(!instantiate(&good(), ptr::null()));
-    // A missing (NULL) location: NULL with a logged reason.
-    {
-        let log = Log::default();
-        let cb = callbacks(&log);
-        assert!(!instantiate(&Args { resources: None, ..good() }, &cb));
-        let msgs = log.msgs.lock().unwrap();
-        assert_eq!(msgs.len(), 1, "{msgs:?}");
-        assert!(msgs[0].text.contains("fmuResourceLocation = NULL is invalid"), "{msgs:?}");
-    }
-    // Valid locations.
-    for loc in [Some("file:///tmp/TankerSlosh/resources/"), Some("file://localhost/tmp/r"), Some("FILE:/tmp/r"), Some("http://example.com/fmu/resources")] {
+    // Any resource location is accepted (tests/fmi2_resources.rs); with logging off nothing is logged.
+    for loc in [Some("file:///tmp/TankerSlosh/resources/"), Some("file://localhost/tmp/r"), Some("FILE:/tmp/r"), Some("http://example.com/fmu/resources"), None, Some("")] {
         let log = Log::default();
         let cb = callbacks(&log);
         assert!(instantiate(&Args { resources: loc, ..good() }, &cb), "{loc:?}: {:?}", log.msgs.lock().unwrap());

@@ -10,7 +10,7 @@ use std::ffi::{c_char, c_int, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
 
-use super::instance::{emit, Instance, CAT_ERROR, INSTANCE_TAG};
+use super::instance::{emit, Instance, CAT_ERROR, CAT_EVENTS, INSTANCE_TAG};
 use super::serialize::{BoxedState, LEN, STATE_TAG};
 use super::states::{allowed, rule, Call, State};
 use super::types::*;
@@ -145,47 +145,43 @@ pub unsafe extern "C" fn fmi2Instantiate(
             ));
             return ptr::null_mut();
         }
-        // The location must be given and be a URI (the FMU reads no resources from it).
-        if fmu_resource_location.is_null() {
-            emit(&cb, instance_name, Fmi2Status::Error, CAT_ERROR, format_args!(
-                "{F}: fmuResourceLocation = NULL is invalid: {RESOURCE_URI}"
-            ));
-            return ptr::null_mut();
-        }
-        {
-            let loc = CStr::from_ptr(fmu_resource_location);
-            if let Err(limit) = check_uri(loc.to_bytes()) {
-                emit(&cb, instance_name, Fmi2Status::Error, CAT_ERROR, format_args!(
-                    "{F}: fmuResourceLocation = \"{}\" is invalid: {limit}",
-                    loc.to_string_lossy()
-                ));
-                return ptr::null_mut();
-            }
-        }
+        // Any location is accepted: the FMU reads no resources. An unusual one (NULL, "", not a
+        // file: URI with an absolute path) is only noted at logEvents, since importers pass NULL or
+        // "" when the archive has no resources/ folder.
         let inst = Instance::new(CString::from(name), cb, logging_on != FMI2_FALSE, &guid);
+        let loc = (!fmu_resource_location.is_null()).then(|| CStr::from_ptr(fmu_resource_location));
+        if let Some(why) = unusual_location(loc.map(|l| l.to_bytes())) {
+            let shown = loc.map_or("NULL".into(), |l| format!("\"{}\"", l.to_string_lossy()));
+            inst.log(Fmi2Status::Ok, &[CAT_EVENTS], format_args!(
+                "{F}: fmuResourceLocation = {shown} is unusual ({why}); accepted: this FMU reads no resources"
+            ));
+        }
         Box::into_raw(Box::new(inst)) as Fmi2Component
     }));
     r.unwrap_or(ptr::null_mut())
 }
 
-/// Checks that `s` is a URI (RFC 3986): a scheme (ALPHA *( ALPHA / DIGIT / "+" / "-" / "." )), ":",
-/// then no control characters; a `file:` URI must carry an absolute path. `Err` holds the limit.
-/// What fmuResourceLocation must be.
-const RESOURCE_URI: &str = "must be a URI (RFC 3986) of the resources directory, such as file:///path/to/resources";
-
-fn check_uri(s: &[u8]) -> Result<(), &'static str> {
-    const WANT: &str = RESOURCE_URI;
-    let Some(colon) = s.iter().position(|&b| b == b':') else { return Err(WANT) };
+/// Why a resource location is unusual, or None for the usual kind: a `file:` URI (RFC 3986 scheme,
+/// no control characters) with an absolute path, such as file:///path/to/resources.
+fn unusual_location(s: Option<&[u8]>) -> Option<&'static str> {
+    let Some(s) = s else { return Some("missing") };
+    if s.is_empty() {
+        return Some("empty");
+    }
+    let Some(colon) = s.iter().position(|&b| b == b':') else { return Some("not a URI") };
     let (scheme, rest) = (&s[..colon], &s[colon + 1..]);
     let scheme_ok = scheme.first().is_some_and(|b| b.is_ascii_alphabetic())
         && scheme.iter().all(|b| b.is_ascii_alphanumeric() || b"+-.".contains(b));
     if !scheme_ok || s.iter().any(|b| b.is_ascii_control()) {
-        return Err(WANT);
+        return Some("not a URI");
     }
-    if scheme.eq_ignore_ascii_case(b"file") && rest.first() != Some(&b'/') {
-        return Err("must be a file URI with an absolute path, such as file:///path/to/resources");
+    if !scheme.eq_ignore_ascii_case(b"file") {
+        return Some("not a file: URI");
     }
-    Ok(())
+    if rest.first() != Some(&b'/') {
+        return Some("a file: URI without an absolute path");
+    }
+    None
 }
 
 /// Safe with NULL and after errors; frees the instance.

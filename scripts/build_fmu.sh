@@ -1,10 +1,24 @@
 #!/usr/bin/env bash
-# Builds the shared library in release and packages target/fmu/TankerSlosh.fmu (FMI 2.0 CS):
-# modelDescription.xml, binaries/linux64/TankerSlosh.so, documentation/index.html.
-# Honours CARGO_TARGET_DIR for the build; the FMU always lands in <repo>/target/fmu/.
+# Builds the shared library in release for Linux and (cross-compiled, scripts/build_windows.sh) for
+# Windows x86-64 and packages target/fmu/TankerSlosh.fmu (FMI 2.0): modelDescription.xml,
+# binaries/linux64/TankerSlosh.so, binaries/win64/TankerSlosh.dll, documentation/index.html.
+# The archive's binaries are stripped (no debug information, no static symbol table); the unstripped
+# libraries stay in the target dir for debugging. Honours CARGO_TARGET_DIR for the build; the FMU
+# always lands in <repo>/target/fmu/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --release --quiet --lib --bin package_fmu
 tdir=$(cargo metadata --format-version 1 --no-deps | python3 -c 'import json,sys; print(json.load(sys.stdin)["target_directory"])')
-mkdir -p target/fmu
-"$tdir/release/package_fmu" --lib "$tdir/release/libtanker_slosh.so" --out target/fmu/TankerSlosh.fmu
+dll=$(bash scripts/build_windows.sh)
+stage=target/fmu/stage
+rm -rf "$stage" && mkdir -p "$stage"
+strip --strip-all -o "$stage/TankerSlosh.so" "$tdir/release/libtanker_slosh.so"
+x86_64-w64-mingw32-strip --strip-all -o "$stage/TankerSlosh.dll" "$dll"
+for b in "$stage/TankerSlosh.so" "$stage/TankerSlosh.dll"; do
+  if objdump -h "$b" 2>/dev/null | grep -q '\.debug' || x86_64-w64-mingw32-objdump -h "$b" 2>/dev/null | grep -q '\.debug'; then
+    echo "build_fmu.sh: $b still has debug sections" >&2
+    exit 1
+  fi
+done
+"$tdir/release/package_fmu" --lib "$stage/TankerSlosh.so" --win-lib "$stage/TankerSlosh.dll" --out target/fmu/TankerSlosh.fmu
+ls -l target/fmu/TankerSlosh.fmu "$stage"/TankerSlosh.* | awk '{print "  " $5 " bytes  " $NF}'

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Runs every test the project has: Rust (unit, integration, CLI), Python (fmpy) and C hosts.
-# Installs what the tests need (a Python venv with fmpy, a C compiler, valgrind) when missing.
+# Runs every test the project has: Rust (unit, integration, CLI), Python (fmpy), the Windows DLL under
+# wine and C hosts. Installs what the tests need (a Python venv with fmpy, a C compiler, valgrind, the
+# mingw-w64 cross toolchain and wine) when missing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -17,6 +18,9 @@ if ls tests/python/test_*.py >/dev/null 2>&1; then
   bash scripts/setup_venv.sh
   .venv/bin/python -m pytest -q tests/python
 fi
+
+echo "== Windows (wine)"
+bash scripts/test_windows.sh
 
 if [ -f scripts/test_c.sh ]; then
   echo "== C hosts"

@@ -1,8 +1,11 @@
-//! Packages `TankerSlosh.fmu` (FMI 2.0 Co-Simulation) from the built shared library, with
-//! `modelDescription.xml` and `documentation/index.html` generated from the variable table.
+//! Packages `TankerSlosh.fmu` (FMI 2.0) from the built shared libraries, with
+//! `modelDescription.xml` and `documentation/index.html` generated from the variable table: the
+//! Linux library as `binaries/linux64/TankerSlosh.so`, the Windows one as
+//! `binaries/win64/TankerSlosh.dll` (each optional, at least one). The libraries go in as given
+//! (scripts/build_fmu.sh strips them first).
 //!
 //! ```text
-//! package_fmu --lib target/release/libtanker_slosh.so --out target/fmu/TankerSlosh.fmu
+//! package_fmu --lib target/fmu/stage/TankerSlosh.so [--win-lib target/fmu/stage/TankerSlosh.dll] --out target/fmu/TankerSlosh.fmu
 //! package_fmu --write-model-description [--root DIR]   # rewrites DIR/modelDescription/modelDescription.xml
 //! ```
 
@@ -14,22 +17,33 @@ use tanker_slosh::fmi2::{doc, model_description, MODEL_IDENTIFIER};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, ZipWriter};
 
-const USAGE: &str = "usage: package_fmu --lib PATH/libtanker_slosh.so --out PATH/TankerSlosh.fmu\n       \
+const USAGE: &str = "usage: package_fmu [--lib PATH/libtanker_slosh.so] [--win-lib PATH/tanker_slosh.dll] --out PATH/TankerSlosh.fmu\n       \
                      package_fmu --write-model-description [--root DIR]";
 
-fn package(lib: &PathBuf, out: &PathBuf) -> Result<(), String> {
-    let so = std::fs::read(lib).map_err(|e| format!("cannot read {}: {e}", lib.display()))?;
+/// The binaries of the archive: (path in the archive, library to read).
+fn binaries(lib: Option<PathBuf>, win_lib: Option<PathBuf>) -> Vec<(String, PathBuf)> {
+    let mut b = Vec::new();
+    if let Some(l) = lib {
+        b.push((format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), l));
+    }
+    if let Some(l) = win_lib {
+        b.push((format!("binaries/win64/{MODEL_IDENTIFIER}.dll"), l));
+    }
+    b
+}
+
+fn package(libs: &[(String, PathBuf)], out: &PathBuf) -> Result<(), String> {
+    let mut entries: Vec<(String, Vec<u8>)> = vec![("modelDescription.xml".into(), model_description().into_bytes())];
+    for (name, lib) in libs {
+        entries.push((name.clone(), std::fs::read(lib).map_err(|e| format!("cannot read {}: {e}", lib.display()))?));
+    }
+    entries.push(("documentation/index.html".into(), doc::index_html().into_bytes()));
     if let Some(dir) = out.parent() {
         std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     }
     let file = std::fs::File::create(out).map_err(|e| format!("cannot write {}: {e}", out.display()))?;
     let mut zip = ZipWriter::new(file);
     let opts = SimpleFileOptions::default().compression_method(CompressionMethod::Deflated).unix_permissions(0o644);
-    let entries: [(String, Vec<u8>); 3] = [
-        ("modelDescription.xml".into(), model_description().into_bytes()),
-        (format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), so),
-        ("documentation/index.html".into(), doc::index_html().into_bytes()),
-    ];
     for (name, data) in entries {
         zip.start_file(name.as_str(), opts).map_err(|e| format!("zip {name}: {e}"))?;
         zip.write_all(&data).map_err(|e| format!("zip {name}: {e}"))?;
@@ -40,10 +54,11 @@ fn package(lib: &PathBuf, out: &PathBuf) -> Result<(), String> {
 
 fn run() -> Result<(), String> {
     let mut args = std::env::args().skip(1);
-    let (mut lib, mut out, mut root, mut write_md) = (None, None, PathBuf::from("."), false);
+    let (mut lib, mut win_lib, mut out, mut root, mut write_md) = (None, None, None, PathBuf::from("."), false);
     while let Some(a) = args.next() {
         match a.as_str() {
             "--lib" => lib = Some(PathBuf::from(args.next().ok_or(USAGE)?)),
+            "--win-lib" => win_lib = Some(PathBuf::from(args.next().ok_or(USAGE)?)),
             "--out" => out = Some(PathBuf::from(args.next().ok_or(USAGE)?)),
             "--root" => root = PathBuf::from(args.next().ok_or(USAGE)?),
             "--write-model-description" => write_md = true,
@@ -60,13 +75,14 @@ fn run() -> Result<(), String> {
         std::fs::write(&path, model_description()).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
         println!("wrote {}", path.display());
     }
-    match (lib, out) {
-        (Some(lib), Some(out)) => {
-            package(&lib, &out)?;
+    let libs = binaries(lib, win_lib);
+    match (libs.is_empty(), out) {
+        (false, Some(out)) => {
+            package(&libs, &out)?;
             println!("wrote {}", out.display());
             Ok(())
         }
-        (None, None) if write_md => Ok(()),
+        (true, None) if write_md => Ok(()),
         _ => Err(USAGE.to_string()),
     }
 }

@@ -1,7 +1,7 @@
-/* A minimal FMI 2.0 co-simulation master in C: dlopens binaries/linux64/TankerSlosh.so from an
- * unzipped FMU (argv[1]), runs two instances at once (instantiate -> setup -> init -> doStep loop ->
- * terminate -> free) and checks FMU state save/restore and serialization bit-for-bit. */
-#include <dlfcn.h>
+/* A minimal FMI 2.0 master in C: loads binaries/linux64/TankerSlosh.so (binaries/win64/TankerSlosh.dll
+ * when built for Windows) from an unzipped FMU (argv[1]), and for the interface argv[2] ("cs", the
+ * default; the only one so far) runs two instances at once (instantiate -> setup -> init -> doStep
+ * loop -> terminate -> free) and checks FMU state save/restore and serialization bit-for-bit. */
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -93,8 +93,8 @@ int main(int argc, char **argv) {
     fmi2Byte *blob;
     int k;
 
-    if (argc < 2) {
-        fprintf(stderr, "usage: %s UNZIPPED_FMU_DIR\n", argv[0]);
+    if (argc < 2 || (argc > 2 && strcmp(argv[2], "cs") != 0)) {
+        fprintf(stderr, "usage: %s UNZIPPED_FMU_DIR [cs]\n", argv[0]);
         return 2;
     }
     snprintf(path, sizeof path, "%s/modelDescription.xml", argv[1]);
@@ -109,12 +109,9 @@ int main(int argc, char **argv) {
     vr_ratio = vr_of(xml, "steering_ratio");
     free(xml);
 
-    snprintf(path, sizeof path, "%s/binaries/linux64/TankerSlosh.so", argv[1]);
-    lib = dlopen(path, RTLD_NOW | RTLD_LOCAL);
-    if (!lib) {
-        fprintf(stderr, "dlopen: %s\n", dlerror());
-        return 2;
-    }
+    snprintf(path, sizeof path, "%s/binaries/" FMU_PLATFORM "/TankerSlosh" FMU_EXTENSION, argv[1]);
+    lib = lib_open(path);
+    if (!lib) return 2;
     *(void **)&F.instantiate = sym(lib, "fmi2Instantiate");
     *(void **)&F.freeInstance = sym(lib, "fmi2FreeInstance");
     *(void **)&F.setupExperiment = sym(lib, "fmi2SetupExperiment");
@@ -198,7 +195,7 @@ int main(int argc, char **argv) {
     F.freeInstance(a);
     F.freeInstance(b);
     F.freeInstance(NULL);
-    dlclose(lib);
+    lib_close(lib);
     if (failures) {
         fprintf(stderr, "fmi2_host: %d check(s) failed\n", failures);
         return 1;

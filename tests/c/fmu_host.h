@@ -1,10 +1,10 @@
 /* What the C masters (tests/c/fmi2_host.c, benches/hosts/fmi2_timing.c) need to load an unzipped
  * FMU: read modelDescription.xml, find an attribute of an element, a value reference by name, and
- * resolve exported symbols (each exits with status 2 and a message when something is missing). */
+ * load the platform's binary and resolve exported symbols (dlopen/dlsym; LoadLibrary/GetProcAddress
+ * on Windows). Each exits with status 2 and a message when something is missing. */
 #ifndef TANKER_TESTS_FMU_HOST_H
 #define TANKER_TESTS_FMU_HOST_H
 
-#include <dlfcn.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -53,8 +53,44 @@ static unsigned int vr_of(const char *xml, const char *name) {
     return (unsigned int)strtoul(buf, NULL, 10);
 }
 
+#ifdef _WIN32
+#include <windows.h>
+/* The FMI 2.0 platform folder under binaries/ and the binary's extension. */
+#define FMU_PLATFORM "win64"
+#define FMU_EXTENSION ".dll"
+
+static inline void *lib_open(const char *path) {
+    HMODULE h = LoadLibraryA(path);
+    if (!h) fprintf(stderr, "LoadLibrary %s: error %lu\n", path, (unsigned long)GetLastError());
+    return (void *)h;
+}
+
+static inline void lib_close(void *lib) { FreeLibrary((HMODULE)lib); }
+
+static inline void *lib_sym(void *lib, const char *name) {
+    FARPROC f = GetProcAddress((HMODULE)lib, name);
+    void *p;
+    memcpy(&p, &f, sizeof p); /* a function pointer as void *, without a cast ISO C forbids */
+    return p;
+}
+#else
+#include <dlfcn.h>
+#define FMU_PLATFORM "linux64"
+#define FMU_EXTENSION ".so"
+
+static inline void *lib_open(const char *path) {
+    void *h = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+    if (!h) fprintf(stderr, "dlopen: %s\n", dlerror());
+    return h;
+}
+
+static inline void lib_close(void *lib) { dlclose(lib); }
+
+static inline void *lib_sym(void *lib, const char *name) { return dlsym(lib, name); }
+#endif
+
 static void *sym(void *lib, const char *name) {
-    void *p = dlsym(lib, name);
+    void *p = lib_sym(lib, name);
     if (!p) {
         fprintf(stderr, "missing symbol %s\n", name);
         exit(2);

@@ -6,6 +6,6 @@ PY=${PYTHON:-python3}
 if [ ! -x .venv/bin/python ]; then
   "$PY" -m venv .venv
 fi
-if ! .venv/bin/python -c 'import fmpy, pytest, numpy, dask.distributed' 2>/dev/null; then
+if ! .venv/bin/python -c 'import fmpy, pytest, numpy, scipy, dask.distributed' 2>/dev/null; then
   .venv/bin/python -m pip install --quiet --disable-pip-version-check -r scripts/requirements.txt
 fi

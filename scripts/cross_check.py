@@ -142,15 +142,17 @@ def main():
     p.add_argument("--tanker", required=True)
     p.add_argument("--version", required=True)
     p.add_argument("--out", required=True)
+    p.add_argument("--interfaces", nargs="+", default=[i for i, _ in INTERFACES], choices=[i for i, _ in INTERFACES],
+                   help="the interfaces to write (default: all; one the FMU does not declare is skipped)")
     a = p.parse_args()
 
     with zipfile.ZipFile(a.fmu) as z:
         names = set(z.namelist())
         md = z.read("modelDescription.xml").decode()
-    interfaces = [i for i, element in INTERFACES if element in md]
+    interfaces = [i for i, element in INTERFACES if i in a.interfaces and element in md]
     platforms = [pl for pl, binary in PLATFORMS.items() if binary in names]
     for i, element in INTERFACES:
-        if i not in interfaces:
+        if i in a.interfaces and i not in interfaces:
             print(f"cross_check: {i} cases skipped: modelDescription.xml has no {element}>")
 
     out = Path(a.out) / "fmus" / "2.0"

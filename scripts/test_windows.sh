@@ -2,7 +2,7 @@
 # Tests the Windows x86-64 binary of the packaged FMU for real: compiles the C FMI host
 # (tests/c/fmi2_host.c) with mingw-w64, unpacks target/fmu/TankerSlosh.fmu and runs the host under
 # wine against binaries/win64/TankerSlosh.dll from the archive, once per interface (cs, me) that
-# modelDescription.xml declares. Installs what it needs (scripts/install_windows_toolchain.sh);
+# modelDescription.xml declares, and compares its results with the same host on binaries/linux64. Installs what it needs (scripts/install_windows_toolchain.sh);
 # packages the FMU first when it is missing (scripts/build_fmu.sh).
 #   usage: scripts/test_windows.sh [cs|me ...]   (default: cs me)
 set -euo pipefail
@@ -28,6 +28,8 @@ if x86_64-w64-mingw32-objdump -h "$dll" | grep -q '\.debug'; then
   exit 1
 fi
 x86_64-w64-mingw32-gcc -std=c99 -Wall -Wextra -Werror -pedantic -O1 tests/c/fmi2_host.c -lm -o "$out/fmi2_host.exe"
+command -v cc >/dev/null 2>&1 || { apt-get update -qq && apt-get install -y -qq gcc libc6-dev >/dev/null; }
+cc -std=c99 -Wall -Wextra -Werror -pedantic -O1 -D_POSIX_C_SOURCE=200809L tests/c/fmi2_host.c -ldl -lm -o "$out/fmi2_host"
 export WINEPREFIX="$PWD/$out/wineprefix" WINEDEBUG=-all
 mkdir -p "$WINEPREFIX"
 ifaces=("$@")
@@ -44,7 +46,16 @@ for i in "${ifaces[@]}"; do
     continue
   fi
   echo "  $i: fmi2_host.exe under wine"
-  /usr/lib/wine/wine64 "$out/fmi2_host.exe" "$out/fmu" "$i"
+  /usr/lib/wine/wine64 "$out/fmi2_host.exe" "$out/fmu" "$i" | tee "$out/win64_$i.txt"
+  # The same host built for Linux against binaries/linux64 of the same archive: the two binaries
+  # agree (same source; the C runtimes' sin/cos may differ in the last bit, so to 1e-9).
+  "$out/fmi2_host" "$out/fmu" "$i" 2>/dev/null >"$out/linux64_$i.txt"
+  python3 - "$out/win64_$i.txt" "$out/linux64_$i.txt" <<'PY'
+import re, sys
+w, l = ([float(x) for x in re.search(r"roll_angle a = (\S+) b = (\S+)", open(f).read()).groups()] for f in sys.argv[1:])
+assert all(abs(x - y) <= 1e-9 * abs(y) for x, y in zip(w, l)), f"win64 {w} vs linux64 {l}"
+print(f"  win64 and linux64 agree: roll_angle {w} vs {l}")
+PY
   ran=$((ran + 1))
 done
 [ "$ran" -gt 0 ] || { echo "test_windows.sh: no interface ran" >&2; exit 1; }

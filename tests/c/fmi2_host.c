@@ -200,6 +200,8 @@ int main(int argc, char **argv) {
         fprintf(stderr, "fmi2_host: %d check(s) failed\n", failures);
         return 1;
     }
+    /* The final roll angles, for comparing one platform's binary with another's. */
+    printf("fmi2_host: roll_angle a = %.17g b = %.17g\n", ra, rb);
     printf("fmi2_host: two instances, save/restore and serialization: all checks passed\n");
     return 0;
 }

@@ -70,11 +70,16 @@ pub struct Fmu {
 
 impl Fmu {
     pub fn new() -> Self {
+        Self::at(Some(c"file:///tmp/TankerSlosh/resources"), false)
+    }
+    /// Instantiated with `location` as fmuResourceLocation (None: NULL) and `logging_on`.
+    pub fn at(location: Option<&CStr>, logging_on: bool) -> Self {
         let log = Box::new(Log::default());
         let cb = Box::new(callbacks(&log));
         let guid = CString::new(tanker_slosh::fmi2::guid()).unwrap();
-        let c = unsafe { fmi2Instantiate(c"test".as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), c"file:///tmp/TankerSlosh/resources".as_ptr(), &*cb, 0, 0) };
-        assert!(!c.is_null());
+        let loc = location.map_or(std::ptr::null(), |l| l.as_ptr());
+        let c = unsafe { fmi2Instantiate(c"test".as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), loc, &*cb, 0, logging_on as i32) };
+        assert!(!c.is_null(), "fmuResourceLocation {location:?}: {:?}", log.msgs.lock().unwrap());
         Fmu { c, log, _cb: cb }
     }
     /// Instantiated, `setup` set, initialized: step mode at t = 0.

@@ -33,20 +33,35 @@ fn binaries(lib: Option<PathBuf>, win_lib: Option<PathBuf>) -> Vec<(String, Path
 }
 
 fn package(libs: &[(String, PathBuf)], out: &PathBuf) -> Result<(), String> {
-    let mut entries: Vec<(String, Vec<u8>)> = vec![("modelDescription.xml".into(), model_description().into_bytes())];
+    let mut entries: Vec<(String, Vec<u8>)> = vec![(
+        "modelDescription.xml".into(),
+        model_description().into_bytes(),
+    )];
     for (name, lib) in libs {
-        entries.push((name.clone(), std::fs::read(lib).map_err(|e| format!("cannot read {}: {e}", lib.display()))?));
+        entries.push((
+            name.clone(),
+            std::fs::read(lib).map_err(|e| format!("cannot read {}: {e}", lib.display()))?,
+        ));
     }
-    entries.push(("documentation/index.html".into(), doc::index_html().into_bytes()));
+    entries.push((
+        "documentation/index.html".into(),
+        doc::index_html().into_bytes(),
+    ));
     if let Some(dir) = out.parent() {
-        std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     }
-    let file = std::fs::File::create(out).map_err(|e| format!("cannot write {}: {e}", out.display()))?;
+    let file =
+        std::fs::File::create(out).map_err(|e| format!("cannot write {}: {e}", out.display()))?;
     let mut zip = ZipWriter::new(file);
-    let opts = SimpleFileOptions::default().compression_method(CompressionMethod::Deflated).unix_permissions(0o644);
+    let opts = SimpleFileOptions::default()
+        .compression_method(CompressionMethod::Deflated)
+        .unix_permissions(0o644);
     for (name, data) in entries {
-        zip.start_file(name.as_str(), opts).map_err(|e| format!("zip {name}: {e}"))?;
-        zip.write_all(&data).map_err(|e| format!("zip {name}: {e}"))?;
+        zip.start_file(name.as_str(), opts)
+            .map_err(|e| format!("zip {name}: {e}"))?;
+        zip.write_all(&data)
+            .map_err(|e| format!("zip {name}: {e}"))?;
     }
     zip.finish().map_err(|e| format!("zip: {e}"))?;
     Ok(())
@@ -54,7 +69,8 @@ fn package(libs: &[(String, PathBuf)], out: &PathBuf) -> Result<(), String> {
 
 fn run() -> Result<(), String> {
     let mut args = std::env::args().skip(1);
-    let (mut lib, mut win_lib, mut out, mut root, mut write_md) = (None, None, None, PathBuf::from("."), false);
+    let (mut lib, mut win_lib, mut out, mut root, mut write_md) =
+        (None, None, None, PathBuf::from("."), false);
     while let Some(a) = args.next() {
         match a.as_str() {
             "--lib" => lib = Some(PathBuf::from(args.next().ok_or(USAGE)?)),
@@ -72,7 +88,8 @@ fn run() -> Result<(), String> {
     if write_md {
         let path = root.join("modelDescription").join("modelDescription.xml");
         std::fs::create_dir_all(path.parent().expect("has a parent")).map_err(|e| e.to_string())?;
-        std::fs::write(&path, model_description()).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+        std::fs::write(&path, model_description())
+            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
         println!("wrote {}", path.display());
     }
     let libs = binaries(lib, win_lib);

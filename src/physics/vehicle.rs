@@ -11,11 +11,13 @@
 use nalgebra::{SVector, Vector4};
 
 use crate::integrate::{Integrator, StepStats};
-use crate::params::{check_finite, check_fraction, check_positive, LiquidModel, Mode, ModelConfig, ParamError};
 use crate::params::PendulumSource;
+use crate::params::{
+    check_finite, check_fraction, check_positive, LiquidModel, Mode, ModelConfig, ParamError,
+};
 use crate::pendulum::{ModalTable, PendulumParams};
-use std::sync::Arc;
 use crate::{trig, Error, G};
+use std::sync::Arc;
 
 /// The general (reference) assembly of the equations, the linearised check and the structured
 /// solve: what the tests compare the fast right-hand side with; not part of the documented API.
@@ -50,7 +52,11 @@ pub struct Inputs {
 
 impl Default for Inputs {
     fn default() -> Self {
-        Self { steer: 0.0, a_y: 0.0, fill: 0.6 }
+        Self {
+            steer: 0.0,
+            a_y: 0.0,
+            fill: 0.6,
+        }
     }
 }
 
@@ -144,7 +150,11 @@ impl Outputs {
     /// pass their own checks can still overflow the model (a tank half-width of 1e100, a yaw rate
     /// of 1e154), so the faces check the outputs too.
     pub fn first_non_finite(&self) -> Option<(&'static str, f64)> {
-        Self::NAMES.iter().zip(self.values()).find(|(_, x)| !x.is_finite()).map(|(n, x)| (*n, x))
+        Self::NAMES
+            .iter()
+            .zip(self.values())
+            .find(|(_, x)| !x.is_finite())
+            .map(|(n, x)| (*n, x))
     }
 
     /// Output values in the order of [`Outputs::NAMES`] (`wheel_lift` as 0 or 1).
@@ -191,7 +201,6 @@ struct Bodies {
     inv_speed: f64,
 }
 
-
 /// What the outputs need from one evaluation of [`Model::accelerations`] besides the accelerations:
 /// sin and cos of the roll and pendulum angles, and the lateral acceleration of the roll axis
 /// without its V beta' part.
@@ -223,7 +232,16 @@ impl StageKinematics {
         let (s, c) = (self.s, self.c);
         let (y, z) = (bd.a_p * self.st, bd.bc - bd.b_p * self.ct);
         let (yth, zth) = (bd.a_p * self.ct, bd.b_p * self.st);
-        Ball { y, z, yth, zth, py: y * c - z * s, pz: y * s + z * c, pyt: yth * c - zth * s, pzt: yth * s + zth * c }
+        Ball {
+            y,
+            z,
+            yth,
+            zth,
+            py: y * c - z * s,
+            pz: y * s + z * c,
+            pyt: yth * c - zth * s,
+            pzt: yth * s + zth * c,
+        }
     }
 }
 
@@ -235,7 +253,6 @@ impl Ball {
         k.base - (self.py + bc * k.s) * (thd * thd) - 2.0 * self.pzt * thd * phid - self.py * w2
     }
 }
-
 
 /// Everything one evaluation yields: the state derivative and what the outputs need.
 #[derive(Debug, Clone, Copy)]
@@ -412,7 +429,9 @@ impl Model {
             check_finite(STATE_NAMES[i], *v)?;
         }
         if !(s.h_next.is_finite() && s.h_next >= 0.0) {
-            return Err(ParamError::new("solver.h_next", s.h_next, "must be finite and >= 0").into());
+            return Err(
+                ParamError::new("solver.h_next", s.h_next, "must be finite and >= 0").into(),
+            );
         }
         let before = self.clone();
         self.set_inputs(s.inputs)?;
@@ -428,7 +447,12 @@ impl Model {
     pub fn snapshot(&self) -> ModelState {
         let mut x = [0.0; 6];
         x.copy_from_slice(self.x.as_slice());
-        ModelState { time: self.time, x, h_next: self.solver.h_next, inputs: self.inputs }
+        ModelState {
+            time: self.time,
+            x,
+            h_next: self.solver.h_next,
+            inputs: self.inputs,
+        }
     }
 
     /// Zeroes the states a mode or a missing slosh DOF does not have.
@@ -457,7 +481,10 @@ impl Model {
             return Err(ParamError::new(
                 "step size",
                 dt,
-                format!("must be <= {longest} s ({} internal steps of solver.max_step)", crate::integrate::MAX_STEPS),
+                format!(
+                    "must be <= {longest} s ({} internal steps of solver.max_step)",
+                    crate::integrate::MAX_STEPS
+                ),
             )
             .into());
         }
@@ -509,14 +536,24 @@ impl Model {
     #[inline]
     fn stage_evaluation(&self, x: &State, acc: &Vector4<f64>, k: &StageKinematics) -> Evaluation {
         let bd = &self.bodies;
-        let v = if self.config.mode == Mode::Vehicle { self.config.speed } else { 0.0 };
+        let v = if self.config.mode == Mode::Vehicle {
+            self.config.speed
+        } else {
+            0.0
+        };
         let (r, phid) = (x[idx::R], x[idx::PHI_DOT]);
         let (betad, phidd, thdd) = (acc[0], acc[2], acc[3]);
         let w2 = phid * phid + r * r;
         // s and f sit on the tank axis: rotated (0, h), no theta dependence.
         let axis = |h: f64| {
             let (y, z) = (-h * k.s, h * k.c);
-            ((v * betad - z * phidd + k.base - y * w2, y * phidd - z * phid * phid), (y, z))
+            (
+                (
+                    v * betad - z * phidd + k.base - y * w2,
+                    y * phidd - z * phid * phid,
+                ),
+                (y, z),
+            )
         };
         let (acc_s, pos_s) = axis(bd.h_s);
         let (acc_f, pos_f) = axis(bd.h1);
@@ -525,8 +562,15 @@ impl Model {
         let thd2 = thd * thd;
         let pay0 = b.a_y0(k, bd.bc, phid, thd, w2);
         let paz0 = (bd.bc * k.c - b.pz) * thd2 + 2.0 * b.pyt * thd * phid - b.pz * phid2;
-        let acc_p = (v * betad + b.pyt * thdd - b.pz * phidd + pay0, b.pzt * thdd + b.py * phidd + paz0);
-        let a_y = if self.config.mode == Mode::Vehicle { v * (betad + r) } else { self.inputs.a_y };
+        let acc_p = (
+            v * betad + b.pyt * thdd - b.pz * phidd + pay0,
+            b.pzt * thdd + b.py * phidd + paz0,
+        );
+        let a_y = if self.config.mode == Mode::Vehicle {
+            v * (betad + r)
+        } else {
+            self.inputs.a_y
+        };
         Evaluation {
             xdot: xdot_of(x, acc),
             acc: *acc,
@@ -585,7 +629,8 @@ impl Model {
         let sum_mr2 = mh2 + mp * (y * y + z * z);
         let sum_may0 = bd.m_sf * base + mh * s * w2 + mp * pay0;
         let pyd = pyt * thd - pz * phid;
-        let yaw_extra = r * (2.0 * phid * mh2 * s * c - v * beta * mh * s) + mp * py * r * (2.0 * pyd + v * beta);
+        let yaw_extra = r * (2.0 * phid * mh2 * s * c - v * beta * mh * s)
+            + mp * py * r * (2.0 * pyd + v * beta);
         // pz a_Y0 - py (a_Z0 + G) of the ball, and p_theta . (a_0 + G) in closed form.
         let p_moment = base * pz - thd2 * y * bd.bc - 2.0 * thd * phid * q - r2 * py * pz - py * G;
         let p_slosh = base * pyt + thd2 * (bd.bc * zth - q) - phid2 * q - r2 * py * pyt + pzt * G;
@@ -606,7 +651,12 @@ impl Model {
         let mut f0 = ff + fr - tr.unsprung_mass * base - sum_may0;
         let (mut m11, mut m12) = (bd.iz + sum_my2, -tr.roll_yaw_inertia);
         let mut f1 = tr.front_axle_distance * ff - tr.rear_axle_distance * fr - yaw_extra;
-        let (mut m20, mut m21, mut m22, mut m23) = (-v * sum_mz, -tr.roll_yaw_inertia, tr.roll_inertia + sum_mr2, coupling);
+        let (mut m20, mut m21, mut m22, mut m23) = (
+            -v * sum_mz,
+            -tr.roll_yaw_inertia,
+            tr.roll_inertia + sum_mr2,
+            coupling,
+        );
         let mut f2 = -tr.roll_stiffness * phi - tr.roll_damping * phid + roll_f;
         let (mut m30, mut m32, mut m33) = (mp * v * pyt, coupling, mp * (yth * yth + zth * zth));
         let mut f3 = -bd.c_th * thd - mp * p_slosh;
@@ -625,10 +675,17 @@ impl Model {
         // on the way to the 3x3 solve), then the 3x3 system in (beta', phi'', theta'').
         let inv11 = 1.0 / m11;
         let y3 = solve3(
-            [[m00, m02, m03], [m11 * m20, m11 * m22 - m21 * m12, m11 * m23], [m30, m32, m33]],
+            [
+                [m00, m02, m03],
+                [m11 * m20, m11 * m22 - m21 * m12, m11 * m23],
+                [m30, m32, m33],
+            ],
             [f0, m11 * f2 - m21 * f1, f3],
         );
-        (Vector4::new(y3[0], (f1 - m12 * y3[1]) * inv11, y3[1], y3[2]), kin)
+        (
+            Vector4::new(y3[0], (f1 - m12 * y3[1]) * inv11, y3[1], y3[2]),
+            kin,
+        )
     }
 
     /// Computes the integrator's first stage f(time, x) for the current inputs now, if it is not
@@ -721,7 +778,8 @@ impl Model {
         let ay = v * r;
         let (mp, ap, bp) = (bd.m_p, bd.a_p, bd.b_p);
         let (phi, theta) = if mp > 0.0 {
-            let phi = (sm * ay + mp * ap * ap * ay / bp) / (tr.roll_stiffness - G * sm - mp * G * ap * ap / bp);
+            let phi = (sm * ay + mp * ap * ap * ay / bp)
+                / (tr.roll_stiffness - G * sm - mp * G * ap * ap / bp);
             (phi, -ap * (ay + G * phi) / (G * bp))
         } else {
             (sm * ay / (tr.roll_stiffness - G * sm), 0.0)
@@ -752,11 +810,25 @@ pub(crate) fn solve3(a: [[f64; 3]; 3], g: [f64; 3]) -> [f64; 3] {
 /// dx/dt from the state and the accelerations [beta', r', phi'', theta''].
 #[inline(always)]
 pub(crate) fn xdot_of(x: &State, acc: &Vector4<f64>) -> State {
-    State::from([acc[0], acc[1], x[idx::PHI_DOT], acc[2], x[idx::THETA_DOT], acc[3]])
+    State::from([
+        acc[0],
+        acc[1],
+        x[idx::PHI_DOT],
+        acc[2],
+        x[idx::THETA_DOT],
+        acc[3],
+    ])
 }
 
 /// Names of the state components, as the interfaces spell them.
-pub const STATE_NAMES: [&str; 6] = ["sideslip", "yaw_rate", "roll_angle", "roll_rate", "pendulum_angle", "pendulum_rate"];
+pub const STATE_NAMES: [&str; 6] = [
+    "sideslip",
+    "yaw_rate",
+    "roll_angle",
+    "roll_rate",
+    "pendulum_angle",
+    "pendulum_rate",
+];
 
 /// The modal table for `config` (None for the paper source); reuses `old` for the same tank section.
 fn modal_table_for(config: &ModelConfig, old: Option<&Arc<ModalTable>>) -> Option<Arc<ModalTable>> {
@@ -769,9 +841,19 @@ fn modal_table_for(config: &ModelConfig, old: Option<&Arc<ModalTable>>) -> Optio
     }
 }
 
-fn pendulum_for(config: &ModelConfig, modal: Option<&ModalTable>, fill: f64) -> Result<PendulumParams, ParamError> {
+fn pendulum_for(
+    config: &ModelConfig,
+    modal: Option<&ModalTable>,
+    fill: f64,
+) -> Result<PendulumParams, ParamError> {
     if let Some(table) = modal {
-        return PendulumParams::from_table(table, config.tank_length, config.liquid_density, fill, config.liquid);
+        return PendulumParams::from_table(
+            table,
+            config.tank_length,
+            config.liquid_density,
+            fill,
+            config.liquid,
+        );
     }
     PendulumParams::new(
         config.tank,
@@ -808,7 +890,11 @@ impl Bodies {
             m_sf: tr.sprung_mass + p.fixed_mass,
             mh_sf: tr.sprung_mass * h_s + p.fixed_mass * (h_s + p.h_f),
             mh2_sf: tr.sprung_mass * h_s * h_s + p.fixed_mass * (h_s + p.h_f) * (h_s + p.h_f),
-            inv_speed: if config.mode == Mode::Vehicle { 1.0 / config.speed } else { 0.0 },
+            inv_speed: if config.mode == Mode::Vehicle {
+                1.0 / config.speed
+            } else {
+                0.0
+            },
         }
     }
 }
@@ -830,11 +916,28 @@ mod tests {
         };
         for mode in Mode::ALL {
             for fill in [0.0, 0.3, 0.7, 1.0] {
-                let cfg = ModelConfig { mode, ..ModelConfig::default() };
-                let mut m = Model::with_inputs(cfg, Inputs { steer: 0.05, a_y: 2.0, fill }).unwrap();
+                let cfg = ModelConfig {
+                    mode,
+                    ..ModelConfig::default()
+                };
+                let mut m = Model::with_inputs(
+                    cfg,
+                    Inputs {
+                        steer: 0.05,
+                        a_y: 2.0,
+                        fill,
+                    },
+                )
+                .unwrap();
                 for _ in 0..200 {
-                    let x: [f64; 6] = std::array::from_fn(|i| rnd() * if i == 4 { 3.0 } else { 0.5 });
-                    let s = ModelState { time: 0.0, x, h_next: 0.0, inputs: m.inputs() };
+                    let x: [f64; 6] =
+                        std::array::from_fn(|i| rnd() * if i == 4 { 3.0 } else { 0.5 });
+                    let s = ModelState {
+                        time: 0.0,
+                        x,
+                        h_next: 0.0,
+                        inputs: m.inputs(),
+                    };
                     m.set_state(&s).unwrap();
                     let x = *m.state();
                     let general = m.evaluate(&x);
@@ -846,9 +949,16 @@ mod tests {
                     for i in 0..3 {
                         let (a, b) = (lean.body_acc[i], general.body_acc[i]);
                         let scale = 1.0 + b.0.abs().max(b.1.abs());
-                        assert!((a.0 - b.0).abs() <= 1e-13 * scale && (a.1 - b.1).abs() <= 1e-13 * scale, "{mode:?} {i}: {a:?} {b:?}");
+                        assert!(
+                            (a.0 - b.0).abs() <= 1e-13 * scale
+                                && (a.1 - b.1).abs() <= 1e-13 * scale,
+                            "{mode:?} {i}: {a:?} {b:?}"
+                        );
                         let (p, q) = (lean.body_pos[i], general.body_pos[i]);
-                        assert!((p.0 - q.0).abs() <= 1e-15 && (p.1 - q.1).abs() <= 1e-15, "{mode:?} {i}: {p:?} {q:?}");
+                        assert!(
+                            (p.0 - q.0).abs() <= 1e-15 && (p.1 - q.1).abs() <= 1e-15,
+                            "{mode:?} {i}: {p:?} {q:?}"
+                        );
                     }
                 }
             }

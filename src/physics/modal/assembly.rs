@@ -20,10 +20,19 @@ pub(super) struct System {
 }
 
 /// Assembles the blocks of `mesh` (whose coordinates `map` gives); refuses a folded mesh.
-pub(super) fn assemble(mesh: &Mesh, map: &dyn Fn(f64, f64) -> (f64, f64), opts: &ModalOptions) -> Result<System, ModalError> {
+pub(super) fn assemble(
+    mesh: &Mesh,
+    map: &dyn Fn(f64, f64) -> (f64, f64),
+    opts: &ModalOptions,
+) -> Result<System, ModalError> {
     let (p, nloc, ns) = (mesh.p, mesh.nloc, mesh.n_surface_cells);
     let (kind, id) = (&mesh.kind, &mesh.id);
-    let (n_int, n_surf, bw, elems) = (mesh.n_interior, mesh.n_surface, mesh.band_width, &mesh.elems);
+    let (n_int, n_surf, bw, elems) = (
+        mesh.n_interior,
+        mesh.n_surface,
+        mesh.band_width,
+        &mesh.elems,
+    );
     let mut kii = Band::new(n_int, bw);
     let mut kff = DMatrix::<f64>::zeros(n_surf, n_surf);
     // Coupling K_if stored per surface column: (interior row, value).
@@ -110,7 +119,13 @@ pub(super) fn assemble(mesh: &Mesh, map: &dyn Fn(f64, f64) -> (f64, f64), opts: 
         }
     }
 
-    Ok(System { k_interior: kii, k_surface: kff, k_coupling: kif, m_surface: mf, half_mesh_area: mesh_area })
+    Ok(System {
+        k_interior: kii,
+        k_surface: kff,
+        k_coupling: kif,
+        m_surface: mf,
+        half_mesh_area: mesh_area,
+    })
 }
 
 /// 7-point, degree-5 rule on the reference triangle (Dunavant): (xi, eta, weight), weights sum to

@@ -10,9 +10,19 @@ use super::ModalError;
 
 /// Circular frequencies [rad/s] (ascending) and mass fractions of the antisymmetric modes, for a
 /// liquid segment of `area` whose surface unknowns lie at `surface_y`.
-pub(super) fn modes(system: System, surface_y: &[f64], area: f64) -> Result<(Vec<f64>, Vec<f64>), ModalError> {
+pub(super) fn modes(
+    system: System,
+    surface_y: &[f64],
+    area: f64,
+) -> Result<(Vec<f64>, Vec<f64>), ModalError> {
     // Static condensation S = K_ff - K_fi K_ii^-1 K_if, one column at a time.
-    let System { k_interior: mut kii, k_surface: kff, k_coupling: kif, m_surface: mf, .. } = system;
+    let System {
+        k_interior: mut kii,
+        k_surface: kff,
+        k_coupling: kif,
+        m_surface: mf,
+        ..
+    } = system;
     let n_int = kii.n;
     let n_surf = kff.nrows();
     kii.factor()?;

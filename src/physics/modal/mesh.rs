@@ -47,7 +47,13 @@ pub(super) struct Mesh {
 impl Mesh {
     /// Builds the mesh of the map `(s, t) -> (y, z)` for a free surface of half-width `l` over a
     /// liquid of `depth`; `collapse`: the side `s = 1` is a single point (the corner).
-    pub fn build(map: &dyn Fn(f64, f64) -> (f64, f64), collapse: bool, l: f64, depth: f64, opts: &ModalOptions) -> Mesh {
+    pub fn build(
+        map: &dyn Fn(f64, f64) -> (f64, f64),
+        collapse: bool,
+        l: f64,
+        depth: f64,
+        opts: &ModalOptions,
+    ) -> Mesh {
         let p = opts.order as usize;
         let (ns, nd) = (opts.n_surface, opts.n_depth);
         let (imax, jmax) = (p * ns, p * nd);

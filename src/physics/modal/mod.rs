@@ -289,7 +289,12 @@ fn solve(
             mass_fraction,
             surface_half_width: l,
             area,
-            mesh: MeshInfo { nodes: mesh.n_nodes, elements: mesh.elems.len(), surface_nodes: mesh.n_surface, order: opts.order },
+            mesh: MeshInfo {
+                nodes: mesh.n_nodes,
+                elements: mesh.elems.len(),
+                surface_nodes: mesh.n_surface,
+                order: opts.order,
+            },
         },
         mesh_area,
     ))

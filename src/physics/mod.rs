@@ -9,12 +9,14 @@
 //! - [`pendulum`]: the trammel pendulum and its eq (39) fit (section 4);
 //! - [`modal`]: linear potential sloshing by finite elements, the `modal` pendulum source (section 4);
 //! - [`vehicle`]: the single-unit yaw-roll-slosh truck and its three modes (section 5);
+//! - [`articulated`]: the tractor tank-semitrailer in motion, yaw-roll-slosh (section 8);
 //! - [`rollover`]: roll-plane rollover thresholds of the tractor tank-semitrailer (section 3);
 //! - [`integrate`]: embedded Runge-Kutta pairs with error control, no allocation per step;
 //! - [`maneuver`]: open-loop input signals of the paper's tests;
 //! - [`trig`]: sin/cos kernels for the right-hand side;
 //! - [`error`]: the core's one error type.
 
+pub mod articulated;
 pub mod error;
 pub mod integrate;
 pub mod maneuver;

@@ -1,0 +1,521 @@
+//! Equations of motion of the tractor tank-semitrailer (docs/model.md section 8): Kane's form
+//! (equivalently Lagrange's with the hitch built into the kinematics) with the inertia linearised
+//! about straight running at rest, so that the mass matrix M is constant for one fill and mode and is
+//! inverted once; the applied forces (gravity, the lateral loads of the prescribed or centripetal
+//! acceleration, tyres, kingpin, springs, dampers) keep the exact lever arms of section 3's
+//! roll-plane geometry: M u' = f(q, u, inputs).
+//!
+//! Generalised speeds u = [v_1, r_1, Gamma', th_s1', th_s2', th_s3', th_u1', th_u2', th_u3',
+//! theta_1' .. theta_4'] and coordinates q = [Gamma, th_s1..3, th_u1..3, theta_1..4]; the state is
+//! x = [u, q] (24 values). ISO 8855 signs: y left, a_y > 0 and roll > 0 in a left turn (roll leans
+//! the bodies to the right, the outside), the same as section 3's "positive toward the outside".
+
+use nalgebra::SMatrix;
+
+use super::params::{ArticulatedParams, Geometry};
+use crate::params::{LiquidModel, Mode, PendulumSource};
+use crate::pendulum::{ModalTable, PendulumParams};
+use crate::quasi_static::N_COMPARTMENTS;
+use crate::tank::TankSection;
+use crate::{trig, G};
+
+/// Number of generalised speeds.
+pub const NU: usize = 13;
+/// Number of states (speeds and coordinates).
+pub const NX: usize = 24;
+/// State vector [u, q].
+pub type State = nalgebra::SVector<f64, NX>;
+/// Vector of generalised speeds or forces.
+pub type Speeds = nalgebra::SVector<f64, NU>;
+/// Mass matrix.
+pub type MassMatrix = SMatrix<f64, NU, NU>;
+
+/// Indices into [`State`].
+pub mod idx {
+    /// Tractor lateral velocity at its centre of mass v_1 [m/s].
+    pub const V1: usize = 0;
+    /// Tractor yaw rate r_1 [rad/s].
+    pub const R1: usize = 1;
+    /// Articulation rate Gamma' [rad/s].
+    pub const GAMMA_DOT: usize = 2;
+    /// Sprung roll rates th_s1'..th_s3' (3..5).
+    pub const S_DOT: usize = 3;
+    /// Unsprung roll rates th_u1'..th_u3' (6..8).
+    pub const U_DOT: usize = 6;
+    /// Pendulum rates theta_1'..theta_4' (9..12).
+    pub const TH_DOT: usize = 9;
+    /// Articulation angle Gamma = psi_1 - psi_2 [rad] (> 0 in a steady left turn).
+    pub const GAMMA: usize = 13;
+    /// Sprung roll angles th_s1..th_s3 (14..16).
+    pub const S: usize = 14;
+    /// Unsprung roll angles th_u1..th_u3 (17..19).
+    pub const U: usize = 17;
+    /// Pendulum angles theta_1..theta_4 (20..23).
+    pub const TH: usize = 20;
+    /// Offset from a generalised speed (index >= 2) to its coordinate.
+    pub const Q_OFFSET: usize = 11;
+}
+
+/// State names in the order of [`State`].
+pub const STATE_NAMES: [&str; NX] = [
+    "tractor_lateral_velocity",
+    "yaw_rate",
+    "articulation_rate",
+    "roll_rate_1",
+    "roll_rate_2",
+    "roll_rate_3",
+    "unsprung_roll_rate_1",
+    "unsprung_roll_rate_2",
+    "unsprung_roll_rate_3",
+    "pendulum_rate_1",
+    "pendulum_rate_2",
+    "pendulum_rate_3",
+    "pendulum_rate_4",
+    "articulation_angle",
+    "roll_angle_1",
+    "roll_angle_2",
+    "roll_angle_3",
+    "unsprung_roll_angle_1",
+    "unsprung_roll_angle_2",
+    "unsprung_roll_angle_3",
+    "pendulum_angle_1",
+    "pendulum_angle_2",
+    "pendulum_angle_3",
+    "pendulum_angle_4",
+];
+
+/// One compartment's liquid at its fill.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Compartment {
+    pub pendulum: PendulumParams,
+    /// Fixed mass above roll centre 3 [m].
+    pub z_fixed: f64,
+    /// Tank centre above roll centre 3, B [m].
+    pub b_centre: f64,
+    /// Slosh damping c_theta [N m s/rad].
+    pub c_th: f64,
+    /// Station behind the kingpin [m].
+    pub xi: f64,
+    /// Whether theta is a degree of freedom (sloshing cargo, 0 < fill < 1).
+    pub active: bool,
+}
+
+/// Everything the right-hand side needs at one fill and mode (derived, never in a snapshot).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Bodies {
+    pub mode: Mode,
+    pub speed: f64,
+    pub inv_speed: f64,
+    pub geometry: Geometry,
+    pub compartments: [Compartment; N_COMPARTMENTS],
+    /// Static axle loads W_1..W_3 [N] and kingpin load W_5 [N].
+    pub w_axle: [f64; 3],
+    pub w_5: f64,
+    /// Masses M_i = W_i / g carried by each axle group [kg] and by the kingpin [kg].
+    pub m_axle: [f64; 3],
+    pub m_5: f64,
+    /// Semitrailer mass m_2 (tare, liquid, axle group) [kg] and its centre behind the kingpin [m].
+    pub trailer_mass: f64,
+    pub trailer_xi: f64,
+    /// Sum of m z over the rigid particles of each sprung body (above its roll centre) [kg m].
+    pub mz: [f64; 3],
+    /// Mass of each sprung body's particles (with the balls) [kg].
+    pub m_body: [f64; 3],
+    /// Kingpin heights above the roll centres z_fr, z_52, z_53 [m].
+    pub z_k: [f64; 3],
+    pub kappa_fr: f64,
+    pub z_u: [f64; 3],
+    pub r_t: [f64; 3],
+    pub k_f: [f64; 3],
+    pub k_t: [f64; 3],
+    pub k_tr: f64,
+    pub k_c: f64,
+    pub c_f: [f64; 3],
+    pub c_t: [f64; 3],
+    /// Tyre moment limits W_i T_i / 2 [N m].
+    pub lim: [f64; 3],
+    pub cornering: [f64; 3],
+    /// Sum over all particles of m times the base partial velocities (P in docs/model.md 8.3).
+    pub p_base: [f64; 3],
+    /// Linear lever of the kingpin force on each speed (g_K) and the trailer's momentum row (h_K).
+    pub g_k: Speeds,
+    pub h_k: Speeds,
+    /// Which generalised speeds are degrees of freedom.
+    pub active: [bool; NU],
+    /// The constant mass matrix (inactive rows replaced by identity rows) and its inverse.
+    pub m: MassMatrix,
+    pub m_inv: MassMatrix,
+    /// Tank bottom above roll centre 3 [m].
+    pub z_bottom: f64,
+}
+
+/// Base partial velocities [v_1, r_1, Gamma'] of a tractor station x (forward of its centre).
+#[inline]
+pub fn tractor_base(x: f64) -> [f64; 3] {
+    [1.0, x, 0.0]
+}
+
+/// Base partial velocities of a semitrailer station xi behind the kingpin.
+#[inline]
+pub fn trailer_base(g: &Geometry, xi: f64) -> [f64; 3] {
+    [1.0, -(g.d1 + xi), xi]
+}
+
+impl Bodies {
+    /// The bodies of `vehicle` with compartment `fills` (volume fractions) in `mode`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        vehicle: &ArticulatedParams,
+        tank: TankSection,
+        mode: Mode,
+        speed: f64,
+        liquid: LiquidModel,
+        source: PendulumSource,
+        modal: Option<&ModalTable>,
+        slosh_damping_ratio: f64,
+        fills: &[f64; N_COMPARTMENTS],
+    ) -> Result<Self, crate::params::ParamError> {
+        let v = &vehicle.roll;
+        let y = &vehicle.yaw;
+        let g = vehicle.geometry();
+        let hrc = v.roll_centre_heights();
+        let z_bottom = v.tank_bottom - hrc[2];
+        let lengths = v.compartment_lengths();
+        let mut comps = [None; N_COMPARTMENTS];
+        for c in 0..N_COMPARTMENTS {
+            let p = match modal {
+                Some(t) => {
+                    PendulumParams::from_table(t, lengths[c], v.liquid_density, fills[c], liquid)?
+                }
+                None => PendulumParams::new(
+                    tank,
+                    lengths[c],
+                    v.liquid_density,
+                    fills[c],
+                    source,
+                    liquid,
+                )?,
+            };
+            comps[c] = Some(Compartment {
+                pendulum: p,
+                z_fixed: z_bottom + p.h_f,
+                b_centre: z_bottom + tank.b,
+                c_th: p.damping_coefficient(slosh_damping_ratio),
+                xi: g.xi_compartments[c],
+                active: p.has_slosh(),
+            });
+        }
+        let compartments = comps.map(|c| c.expect("set above"));
+
+        // Particles: (mass, base partials, roll partials as (speed index, lever) pairs).
+        let mut m = MassMatrix::zeros();
+        let mut p_base = [0.0; 3];
+        let mut h_k = Speeds::zeros();
+        let mut add = |mass: f64,
+                       base: [f64; 3],
+                       roll: &[(usize, f64)],
+                       trailer: bool,
+                       m: &mut MassMatrix| {
+            let mut w = Speeds::zeros();
+            w[0] = base[0];
+            w[1] = base[1];
+            w[2] = base[2];
+            for &(j, l) in roll {
+                w[j] += l;
+            }
+            *m += mass * w * w.transpose();
+            for k in 0..3 {
+                p_base[k] += mass * base[k];
+            }
+            if trailer {
+                h_k += mass * w;
+            }
+        };
+        let (s1, s2, s3) = (idx::S_DOT, idx::S_DOT + 1, idx::S_DOT + 2);
+        let (u1, u2, u3) = (idx::U_DOT, idx::U_DOT + 1, idx::U_DOT + 2);
+        let zu = [v.z_u1, v.z_u2, v.z_u3];
+        add(
+            v.m_f,
+            tractor_base(g.a),
+            &[(s1, -v.z_r1), (u1, -zu[0])],
+            false,
+            &mut m,
+        );
+        add(
+            v.m_r,
+            tractor_base(-g.b),
+            &[(s2, -v.z_r2), (u2, -zu[1])],
+            false,
+            &mut m,
+        );
+        add(v.m_u1, tractor_base(g.a), &[], false, &mut m);
+        add(v.m_u2, tractor_base(-g.b), &[], false, &mut m);
+        add(
+            v.m_t,
+            trailer_base(&g, g.xi_tare),
+            &[(s3, -v.z_r3), (u3, -zu[2])],
+            true,
+            &mut m,
+        );
+        add(v.m_u3, trailer_base(&g, g.l2), &[], true, &mut m);
+        let mut mz = [v.m_f * v.z_r1, v.m_r * v.z_r2, v.m_t * v.z_r3];
+        let mut m_body = [v.m_f, v.m_r, v.m_t];
+        let mut trailer_mass = v.m_t + v.m_u3;
+        let mut trailer_moment = v.m_t * g.xi_tare + v.m_u3 * g.l2;
+        let mut rods = 0.0;
+        for (c, cp) in compartments.iter().enumerate() {
+            let p = &cp.pendulum;
+            let base = trailer_base(&g, cp.xi);
+            add(
+                p.fixed_mass,
+                base,
+                &[(s3, -cp.z_fixed), (u3, -zu[2])],
+                true,
+                &mut m,
+            );
+            mz[2] += p.fixed_mass * cp.z_fixed;
+            if p.pendulum_mass > 0.0 {
+                let th = idx::TH_DOT + c;
+                add(
+                    p.pendulum_mass,
+                    base,
+                    &[(s3, -(cp.b_centre - p.b_p)), (u3, -zu[2]), (th, p.a_p)],
+                    true,
+                    &mut m,
+                );
+            }
+            m_body[2] += p.mass;
+            trailer_mass += p.mass;
+            trailer_moment += p.mass * cp.xi;
+            rods += p.mass * lengths[c] * lengths[c] / 12.0;
+        }
+        // Own inertias: yaw of the tractor beyond its point masses, of the semitrailer tare and the
+        // liquid rods (about r_2 = r_1 - Gamma'), roll of every body about its own centre.
+        let point = (v.m_f + v.m_u1) * g.a * g.a + (v.m_r + v.m_u2) * g.b * g.b;
+        m[(1, 1)] += y.tractor_yaw_inertia - point;
+        let i2 = y.trailer_yaw_inertia + rods;
+        m[(1, 1)] += i2;
+        m[(1, 2)] -= i2;
+        m[(2, 1)] -= i2;
+        m[(2, 2)] += i2;
+        let share = y.tractor_roll_inertia / (v.m_f + v.m_r);
+        m[(s1, s1)] += share * v.m_f;
+        m[(s2, s2)] += share * v.m_r;
+        m[(s3, s3)] += y.trailer_roll_inertia;
+        for i in 0..3 {
+            m[(u1 + i, u1 + i)] += y.unsprung_roll_inertia[i];
+        }
+
+        // Static loads from the stations (moment balance of each unit): section 3's (9).
+        let trailer_xi = trailer_moment / trailer_mass;
+        let m_5 = trailer_mass * (1.0 - trailer_xi / g.l2);
+        let m3 = trailer_mass - m_5;
+        let front = v.m_f + v.m_u1;
+        let rear = v.m_r + v.m_u2;
+        let m_axle = [
+            front + v.kappa_fr * m_5,
+            rear + (1.0 - v.kappa_fr) * m_5,
+            m3,
+        ];
+        let w_axle = m_axle.map(|x| x * G);
+        let tracks = [v.t_1, v.t_2, v.t_3];
+        let z_k = [v.h_5 - hrc[0], v.h_5 - hrc[1], v.h_5 - hrc[2]];
+        let mut g_k = Speeds::zeros();
+        g_k[s1] = v.kappa_fr * z_k[0];
+        g_k[u1] = v.kappa_fr * zu[0];
+        g_k[s2] = (1.0 - v.kappa_fr) * z_k[1];
+        g_k[u2] = (1.0 - v.kappa_fr) * zu[1];
+        g_k[s3] = -z_k[2];
+        g_k[u3] = -zu[2];
+
+        let mut active = [false; NU];
+        for (j, a) in active.iter_mut().enumerate() {
+            *a = match j {
+                0..=2 => mode == Mode::Vehicle,
+                3..=8 => mode != Mode::Tank,
+                _ => compartments[j - idx::TH_DOT].active,
+            };
+        }
+        // Vehicle mode: the kingpin force F_K = h_K . u' + ... enters the roll rows (M - g_K h_K^T).
+        if mode == Mode::Vehicle {
+            m -= g_k * h_k.transpose();
+        }
+        for j in 0..NU {
+            if !active[j] {
+                for k in 0..NU {
+                    m[(j, k)] = 0.0;
+                }
+                m[(j, j)] = 1.0;
+            }
+        }
+        let m_inv = m.try_inverse().ok_or_else(|| {
+            crate::params::ParamError::new(
+                "vehicle",
+                f64::NAN,
+                "mass matrix is singular (check the inertias)",
+            )
+        })?;
+        Ok(Self {
+            mode,
+            speed,
+            inv_speed: if mode == Mode::Vehicle {
+                1.0 / speed
+            } else {
+                0.0
+            },
+            geometry: g,
+            compartments,
+            w_axle,
+            w_5: m_5 * G,
+            m_axle,
+            m_5,
+            trailer_mass,
+            trailer_xi,
+            mz,
+            m_body,
+            z_k,
+            kappa_fr: v.kappa_fr,
+            z_u: zu,
+            r_t: [v.r_t1, v.r_t2, v.r_t3],
+            k_f: [v.k_f1, v.k_f2, v.k_f3],
+            k_t: [v.k_t1, v.k_t2, v.k_t3],
+            k_tr: v.k_tr,
+            k_c: v.k_c,
+            c_f: y.suspension_damping,
+            c_t: y.tyre_damping,
+            lim: std::array::from_fn(|i| w_axle[i] * tracks[i] / 2.0),
+            cornering: y.cornering_stiffness,
+            p_base,
+            g_k,
+            h_k,
+            active,
+            m,
+            m_inv,
+            z_bottom,
+        })
+    }
+
+    /// Tyre roll moment of axle i at unsprung roll `u`: k_ti u limited to +-W_i T_i / 2 (lift-off).
+    #[inline(always)]
+    pub fn tyre_moment(&self, i: usize, u: f64) -> f64 {
+        (self.k_t[i] * u).clamp(-self.lim[i], self.lim[i])
+    }
+
+    /// Lateral tyre forces F_1..F_3 [N] (vehicle mode: linear tyres; otherwise the static shares
+    /// M_i a_y of the prescribed acceleration).
+    #[inline(always)]
+    pub fn tyre_forces(&self, x: &State, delta: f64, a_y: f64) -> [f64; 3] {
+        if self.mode != Mode::Vehicle {
+            return self.m_axle.map(|m| m * a_y);
+        }
+        let g = &self.geometry;
+        let (v1, r1, gd, gamma) = (x[idx::V1], x[idx::R1], x[idx::GAMMA_DOT], x[idx::GAMMA]);
+        let iv = self.inv_speed;
+        let c = &self.cornering;
+        [
+            c[0] * (delta - (v1 + g.a * r1) * iv),
+            c[1] * (-(v1 - g.b * r1) * iv),
+            c[2] * (-(v1 - (g.d1 + g.l2) * r1 + g.l2 * gd) * iv - gamma),
+        ]
+    }
+
+    /// The lateral acceleration every particle's base carries besides M u': V r_1 (vehicle) or the
+    /// prescribed a_y.
+    #[inline(always)]
+    pub fn base_acceleration(&self, x: &State, a_y: f64) -> f64 {
+        if self.mode == Mode::Vehicle {
+            self.speed * x[idx::R1]
+        } else {
+            a_y
+        }
+    }
+
+    /// The applied generalised forces f(q, u) (docs/model.md section 8.3).
+    #[inline(always)]
+    pub fn forces(&self, x: &State, delta: f64, a_y: f64) -> Speeds {
+        let mut f = Speeds::zeros();
+        let a = self.base_acceleration(x, a_y);
+        let tyre = self.tyre_forces(x, delta, a_y);
+        let vehicle = self.mode == Mode::Vehicle;
+        let mut sc = [(0.0, 1.0); 3];
+        let mut uc = [(0.0, 1.0); 3];
+        for i in 0..3 {
+            sc[i] = trig::sin_cos(x[idx::S + i]);
+            uc[i] = trig::sin_cos(x[idx::U + i]);
+        }
+        // Kingpin lateral force without its M u' part: m_2 a - F_3 (vehicle) or M_5 a_y.
+        let f_k = if vehicle {
+            self.trailer_mass * a - tyre[2]
+        } else {
+            self.m_5 * a_y
+        };
+        if vehicle {
+            let g = &self.geometry;
+            let e = [tractor_base(g.a), tractor_base(-g.b), trailer_base(g, g.l2)];
+            for k in 0..3 {
+                f[k] =
+                    tyre[0] * e[0][k] + tyre[1] * e[1][k] + tyre[2] * e[2][k] - a * self.p_base[k];
+            }
+        }
+        let w5 = self.w_5;
+        let kf = [self.kappa_fr, 1.0 - self.kappa_fr, -1.0];
+        for i in 0..3 {
+            let (ss, cs) = sc[i];
+            let (su, cu) = uc[i];
+            let (s, u) = (x[idx::S + i], x[idx::U + i]);
+            let (sd, ud) = (x[idx::S_DOT + i], x[idx::U_DOT + i]);
+            let susp = self.k_f[i] * (s - u) + self.c_f[i] * (sd - ud);
+            // Rigid particles of body i, the kingpin's share on it, gravity and the lateral load.
+            let kp = kf[i] * self.z_k[i] * (f_k * cs + w5 * ss);
+            f[idx::S_DOT + i] += self.mz[i] * (G * ss + a * cs) + kp - susp;
+            let kpu = kf[i] * self.z_u[i] * (f_k * cu + w5 * su);
+            f[idx::U_DOT + i] += self.m_body[i] * self.z_u[i] * (G * su + a * cu) + kpu + susp
+                - self.tyre_moment(i, u)
+                - self.c_t[i] * ud
+                + tyre[i] * self.r_t[i] * cu;
+        }
+        let (s1, s2, s3) = (x[idx::S], x[idx::S + 1], x[idx::S + 2]);
+        f[idx::S_DOT] += self.k_tr * (s2 - s1);
+        f[idx::S_DOT + 1] += -self.k_tr * (s2 - s1) + self.k_c * (s3 - s2);
+        f[idx::S_DOT + 2] += -self.k_c * (s3 - s2);
+        // Balls: their s3 moment (the rigid z-part is in m_body z_u3 via u3 only), and theta rows.
+        let (ss, cs) = sc[2];
+        for (c, cp) in self.compartments.iter().enumerate() {
+            let p = &cp.pendulum;
+            if p.pendulum_mass == 0.0 {
+                continue;
+            }
+            let th = x[idx::TH + c];
+            let (st, ct) = trig::sin_cos(th);
+            let (yb, zb) = (p.a_p * st, cp.b_centre - p.b_p * ct);
+            let mp = p.pendulum_mass;
+            f[idx::S_DOT + 2] += mp * (G * (zb * ss - yb * cs) + a * (yb * ss + zb * cs));
+            if cp.active {
+                let (dy, dz) = (p.a_p * ct, p.b_p * st);
+                f[idx::TH_DOT + c] = -mp * (G * (dy * ss + dz * cs) + a * (dy * cs - dz * ss))
+                    - cp.c_th * x[idx::TH_DOT + c];
+            }
+        }
+        for j in 0..NU {
+            if !self.active[j] {
+                f[j] = 0.0;
+            }
+        }
+        f
+    }
+
+    /// dx/dt and the accelerations u'.
+    #[inline(always)]
+    pub fn rhs(&self, x: &State, delta: f64, a_y: f64) -> (State, Speeds) {
+        let f = self.forces(x, delta, a_y);
+        let ud = self.m_inv * f;
+        let mut xd = State::zeros();
+        for j in 0..NU {
+            xd[j] = ud[j];
+        }
+        for j in 2..NU {
+            xd[j + idx::Q_OFFSET] = if self.active[j] { x[j] } else { 0.0 };
+        }
+        (xd, ud)
+    }
+}

@@ -1,0 +1,15 @@
+//! The tractor tank-semitrailer in motion (docs/model.md section 8): a yaw-roll-slosh model of the
+//! articulated vehicle of section 3 with one trammel pendulum (section 4) per compartment.
+//!
+//! - [`params`]: section 3's roll plane plus the yaw-plane, inertia and damping data, and the
+//!   longitudinal stations that reproduce section 3's static loads;
+//! - [`equations`]: the equations of motion M u' = f(q, u) (section 8.3);
+//! - [`model`]: the model (modes `vehicle`, `roll_plane`, `tank`), outputs, snapshots,
+//!   linearisation and the closed-form linear steady state (sections 8.4-8.5).
+
+pub mod equations;
+pub mod model;
+pub mod params;
+
+pub use model::{ArticulatedConfig, Inputs, Model, ModelState, Outputs};
+pub use params::{ArticulatedParams, Geometry, YawPlaneParams};

@@ -1,0 +1,596 @@
+//! The dynamic tractor tank-semitrailer (docs/model.md section 8): configuration, inputs, outputs,
+//! stepping with the project's integrator, snapshots, the linearisation about straight running and
+//! the closed-form linear steady state of the yaw plane.
+
+use std::sync::Arc;
+
+use nalgebra::DMatrix;
+
+use super::equations::{idx, Bodies, Speeds, State, NU, NX, STATE_NAMES};
+use super::params::ArticulatedParams;
+use crate::integrate::{Integrator, StepStats};
+use crate::params::{
+    check_finite, check_fraction, check_non_negative, check_positive, LiquidModel, Mode,
+    ParamError, PendulumSource, SolverSettings,
+};
+use crate::pendulum::ModalTable;
+use crate::quasi_static::N_COMPARTMENTS;
+use crate::tank::{TankPreset, TankSection};
+use crate::{Error, G};
+
+/// Everything the articulated model needs besides its inputs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ArticulatedConfig {
+    pub mode: Mode,
+    /// Tank cross-section (default T3); length, compartments and density are the vehicle's.
+    pub tank: TankSection,
+    pub liquid: LiquidModel,
+    pub pendulum_source: PendulumSource,
+    /// Slosh damping ratio zeta [-] of every compartment.
+    pub slosh_damping_ratio: f64,
+    /// Forward speed V [m/s] (vehicle mode).
+    pub speed: f64,
+    /// Road-wheel angle = steer / steering_ratio [-].
+    pub steering_ratio: f64,
+    pub vehicle: ArticulatedParams,
+    pub solver: SolverSettings,
+}
+
+impl Default for ArticulatedConfig {
+    fn default() -> Self {
+        Self {
+            mode: Mode::Vehicle,
+            tank: TankPreset::T3.section(),
+            liquid: LiquidModel::Sloshing,
+            pendulum_source: PendulumSource::Paper,
+            slosh_damping_ratio: 0.0,
+            speed: 20.0,
+            steering_ratio: 1.0,
+            vehicle: ArticulatedParams::default(),
+            solver: SolverSettings::default(),
+        }
+    }
+}
+
+impl ArticulatedConfig {
+    /// Validates every parameter (the same rules as the single unit's [`crate::ModelConfig`]).
+    pub fn validate(&self) -> Result<(), ParamError> {
+        TankSection::new(self.tank.a, self.tank.b)?;
+        check_non_negative("slosh_damping_ratio", self.slosh_damping_ratio)?;
+        if self.mode == Mode::Vehicle {
+            check_positive("speed", self.speed)?;
+        } else {
+            check_non_negative("speed", self.speed)?;
+        }
+        check_positive("steering_ratio", self.steering_ratio)?;
+        self.vehicle.validate()?;
+        self.solver.validate()
+    }
+}
+
+/// Inputs held constant over a step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Inputs {
+    /// Steer input [rad]; road-wheel angle = steer / steering_ratio (vehicle mode).
+    pub steer: f64,
+    /// Prescribed lateral acceleration [m/s^2] (roll_plane and tank modes).
+    pub a_y: f64,
+    /// Volume fraction of each compartment, front to rear [-].
+    pub fills: [f64; N_COMPARTMENTS],
+}
+
+impl Default for Inputs {
+    fn default() -> Self {
+        Self {
+            steer: 0.0,
+            a_y: 0.0,
+            fills: [0.6; N_COMPARTMENTS],
+        }
+    }
+}
+
+impl Inputs {
+    /// Validates the inputs (finite; each fill in [0, 1], named `fill_1`..`fill_4`).
+    pub fn validate(&self) -> Result<(), ParamError> {
+        check_finite("steer", self.steer)?;
+        check_finite("a_y", self.a_y)?;
+        for (i, f) in self.fills.iter().enumerate() {
+            check_fraction(FILL_NAMES[i], *f)?;
+        }
+        Ok(())
+    }
+}
+
+/// Names of the per-compartment fill inputs.
+pub const FILL_NAMES: [&str; N_COMPARTMENTS] = ["fill_1", "fill_2", "fill_3", "fill_4"];
+
+/// Outputs (names of INTERFACES.md, "Additions of the second round").
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Outputs {
+    /// Semitrailer sprung roll th_s3 [rad].
+    pub roll_angle: f64,
+    /// Sprung roll th_s1..th_s3 [rad].
+    pub roll_angles: [f64; 3],
+    /// Unsprung roll th_u1..th_u3 [rad].
+    pub unsprung_roll_angles: [f64; 3],
+    /// Load-transfer ratio per axle group, k_ti th_ui / (W_i T_i / 2) limited to [-1, 1].
+    pub load_transfer_ratios: [f64; 3],
+    /// The axle value of largest magnitude.
+    pub load_transfer_ratio: f64,
+    /// Articulation angle Gamma [rad].
+    pub articulation_angle: f64,
+    /// Lateral acceleration of the semitrailer's centre of mass [m/s^2].
+    pub trailer_lateral_acceleration: f64,
+    /// Semitrailer yaw rate r_1 - Gamma' [rad/s].
+    pub trailer_yaw_rate: f64,
+    /// Tractor lateral acceleration at its centre of mass [m/s^2].
+    pub lateral_acceleration: f64,
+    /// Tractor yaw rate [rad/s].
+    pub yaw_rate: f64,
+    /// Tractor sideslip v_1 / V [rad].
+    pub sideslip: f64,
+    /// Pendulum angle per compartment [rad].
+    pub pendulum_angles: [f64; N_COMPARTMENTS],
+    /// Lateral force of the liquid on the tank, all compartments [N].
+    pub slosh_force: f64,
+    /// Roll moment of the liquid about the tank's lowest point, all compartments [N m].
+    pub slosh_moment: f64,
+    /// Some axle's inner wheels lifted (abs(LTR_i) >= 1).
+    pub wheel_lift: bool,
+}
+
+impl Outputs {
+    /// Output names in the order of [`Outputs::values`].
+    pub const NAMES: [&'static str; 24] = [
+        "roll_angle",
+        "roll_angle_1",
+        "roll_angle_2",
+        "roll_angle_3",
+        "unsprung_roll_angle_1",
+        "unsprung_roll_angle_2",
+        "unsprung_roll_angle_3",
+        "load_transfer_ratio_1",
+        "load_transfer_ratio_2",
+        "load_transfer_ratio_3",
+        "load_transfer_ratio",
+        "articulation_angle",
+        "trailer_lateral_acceleration",
+        "trailer_yaw_rate",
+        "lateral_acceleration",
+        "yaw_rate",
+        "sideslip",
+        "pendulum_angle_1",
+        "pendulum_angle_2",
+        "pendulum_angle_3",
+        "pendulum_angle_4",
+        "slosh_force",
+        "slosh_moment",
+        "wheel_lift",
+    ];
+
+    /// Output values in the order of [`Outputs::NAMES`] (`wheel_lift` as 0 or 1).
+    pub fn values(&self) -> [f64; 24] {
+        let [s1, s2, s3] = self.roll_angles;
+        let [u1, u2, u3] = self.unsprung_roll_angles;
+        let [l1, l2, l3] = self.load_transfer_ratios;
+        let [p1, p2, p3, p4] = self.pendulum_angles;
+        [
+            self.roll_angle,
+            s1,
+            s2,
+            s3,
+            u1,
+            u2,
+            u3,
+            l1,
+            l2,
+            l3,
+            self.load_transfer_ratio,
+            self.articulation_angle,
+            self.trailer_lateral_acceleration,
+            self.trailer_yaw_rate,
+            self.lateral_acceleration,
+            self.yaw_rate,
+            self.sideslip,
+            p1,
+            p2,
+            p3,
+            p4,
+            self.slosh_force,
+            self.slosh_moment,
+            if self.wheel_lift { 1.0 } else { 0.0 },
+        ]
+    }
+
+    /// The first output that is not finite, with its name.
+    pub fn first_non_finite(&self) -> Option<(&'static str, f64)> {
+        Self::NAMES
+            .iter()
+            .zip(self.values())
+            .find(|(_, x)| !x.is_finite())
+            .map(|(n, x)| (*n, x))
+    }
+}
+
+/// The part of a model that changes during a simulation: enough to continue bit-for-bit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ModelState {
+    pub time: f64,
+    pub x: [f64; NX],
+    pub h_next: f64,
+    pub inputs: Inputs,
+}
+
+/// The articulated tank-vehicle model: configuration, inputs, time and state.
+#[derive(Debug, Clone)]
+pub struct Model {
+    config: ArticulatedConfig,
+    modal: Option<Arc<ModalTable>>,
+    bodies: Bodies,
+    inputs: Inputs,
+    time: f64,
+    x: State,
+    solver: Integrator,
+    k_first: Option<State>,
+}
+
+impl Model {
+    /// A model at time 0, at rest, with default inputs (every compartment at 0.6).
+    pub fn new(config: ArticulatedConfig) -> Result<Self, Error> {
+        Self::with_inputs(config, Inputs::default())
+    }
+
+    /// A model at time 0, at rest, with the given inputs.
+    pub fn with_inputs(config: ArticulatedConfig, inputs: Inputs) -> Result<Self, Error> {
+        config.validate()?;
+        inputs.validate()?;
+        let modal = modal_table_for(&config, None);
+        let bodies = bodies_for(&config, modal.as_deref(), &inputs.fills)?;
+        let s = &config.solver;
+        let solver = Integrator::new(s.method, s.tolerance, s.tolerance * 1e-2, s.max_step);
+        Ok(Self {
+            config,
+            modal,
+            bodies,
+            inputs,
+            time: 0.0,
+            x: State::zeros(),
+            solver,
+            k_first: None,
+        })
+    }
+
+    pub fn config(&self) -> &ArticulatedConfig {
+        &self.config
+    }
+    pub fn bodies(&self) -> &Bodies {
+        &self.bodies
+    }
+    pub fn inputs(&self) -> Inputs {
+        self.inputs
+    }
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+    pub fn state(&self) -> &State {
+        &self.x
+    }
+
+    /// Back to time 0, at rest; keeps configuration and inputs.
+    pub fn reset(&mut self) {
+        self.time = 0.0;
+        self.x = State::zeros();
+        self.solver.restart();
+        self.k_first = None;
+    }
+
+    /// Replaces the configuration; the state is kept. On error nothing changes.
+    pub fn set_config(&mut self, config: ArticulatedConfig) -> Result<(), Error> {
+        config.validate()?;
+        let modal = modal_table_for(&config, self.modal.as_ref());
+        let bodies = bodies_for(&config, modal.as_deref(), &self.inputs.fills)?;
+        self.modal = modal;
+        self.bodies = bodies;
+        self.solver.method = config.solver.method;
+        self.solver.rtol = config.solver.tolerance;
+        self.solver.atol = config.solver.tolerance * 1e-2;
+        self.solver.max_step = config.solver.max_step;
+        self.config = config;
+        self.k_first = None;
+        self.enforce_mode();
+        Ok(())
+    }
+
+    /// Sets the inputs; rebuilds the bodies only when a fill changed. On error nothing changes.
+    pub fn set_inputs(&mut self, inputs: Inputs) -> Result<(), Error> {
+        inputs.validate()?;
+        if inputs.fills != self.inputs.fills {
+            self.bodies = bodies_for(&self.config, self.modal.as_deref(), &inputs.fills)?;
+        }
+        if inputs != self.inputs {
+            self.k_first = None;
+        }
+        self.inputs = inputs;
+        self.enforce_mode();
+        Ok(())
+    }
+
+    /// Sets time, state and inputs (initial conditions, restoring). Validated: finite values.
+    pub fn set_state(&mut self, s: &ModelState) -> Result<(), Error> {
+        check_finite("time", s.time)?;
+        for (i, v) in s.x.iter().enumerate() {
+            check_finite(STATE_NAMES[i], *v)?;
+        }
+        if !(s.h_next.is_finite() && s.h_next >= 0.0) {
+            return Err(
+                ParamError::new("solver.h_next", s.h_next, "must be finite and >= 0").into(),
+            );
+        }
+        self.set_inputs(s.inputs)?;
+        self.time = s.time;
+        self.x = State::from_column_slice(&s.x);
+        self.solver.h_next = s.h_next;
+        self.k_first = None;
+        self.enforce_mode();
+        Ok(())
+    }
+
+    /// The current time, state and inputs.
+    pub fn snapshot(&self) -> ModelState {
+        let mut x = [0.0; NX];
+        x.copy_from_slice(self.x.as_slice());
+        ModelState {
+            time: self.time,
+            x,
+            h_next: self.solver.h_next,
+            inputs: self.inputs,
+        }
+    }
+
+    /// Zeroes the states a mode does not have (a rigid compartment keeps its pendulum state).
+    fn enforce_mode(&mut self) {
+        let mode = self.config.mode;
+        if mode != Mode::Vehicle {
+            for j in [idx::V1, idx::R1, idx::GAMMA_DOT, idx::GAMMA] {
+                self.x[j] = 0.0;
+            }
+        }
+        if mode == Mode::Tank {
+            for j in 0..6 {
+                self.x[idx::S_DOT + j] = 0.0;
+                self.x[idx::S + j] = 0.0;
+            }
+        }
+    }
+
+    /// Road-wheel angle [rad].
+    pub fn road_wheel_angle(&self) -> f64 {
+        self.inputs.steer / self.config.steering_ratio
+    }
+
+    /// dx/dt at `x` with the current inputs.
+    #[inline]
+    pub fn rhs(&self, x: &State) -> State {
+        self.bodies
+            .rhs(x, self.road_wheel_angle(), self.inputs.a_y)
+            .0
+    }
+
+    /// Advances by `dt` [s] with the inputs held constant.
+    pub fn step(&mut self, dt: f64) -> Result<StepStats, Error> {
+        check_positive("step size", dt)?;
+        let longest = crate::integrate::MAX_STEPS as f64 * self.config.solver.max_step;
+        if dt > longest {
+            return Err(ParamError::new(
+                "step size",
+                dt,
+                format!(
+                    "must be <= {longest} s ({} internal steps of solver.max_step)",
+                    crate::integrate::MAX_STEPS
+                ),
+            )
+            .into());
+        }
+        let t_end = self.time + dt;
+        if t_end <= self.time {
+            return Err(ParamError::new("step size", dt, "too small to advance the time").into());
+        }
+        let mut t = self.time;
+        let mut x = self.x;
+        let mut solver = self.solver;
+        let mut k = self.k_first;
+        let (delta, a_y) = (self.road_wheel_angle(), self.inputs.a_y);
+        let bodies = &self.bodies;
+        let stats = solver.advance(
+            |_, x: &State| bodies.rhs(x, delta, a_y).0,
+            &mut t,
+            &mut x,
+            t_end,
+            &mut k,
+        )?;
+        self.solver = solver;
+        self.time = t;
+        self.x = x;
+        self.k_first = k;
+        Ok(stats)
+    }
+
+    /// The outputs at the current time and state.
+    pub fn outputs(&self) -> Outputs {
+        let bd = &self.bodies;
+        let x = &self.x;
+        let (delta, a_in) = (self.road_wheel_angle(), self.inputs.a_y);
+        let ud: Speeds = match &self.k_first {
+            Some(k) => Speeds::from_fn(|j, _| k[j]),
+            None => bd.rhs(x, delta, a_in).1,
+        };
+        let a = bd.base_acceleration(x, a_in);
+        let g = &bd.geometry;
+        let vehicle = bd.mode == Mode::Vehicle;
+        let base = |w: [f64; 3]| {
+            if vehicle {
+                w[0] * ud[0] + w[1] * ud[1] + w[2] * ud[2]
+            } else {
+                0.0
+            }
+        };
+        let mut ltr = [0.0; 3];
+        let mut lift = false;
+        for (i, l) in ltr.iter_mut().enumerate() {
+            let u = x[idx::U + i];
+            lift |= (bd.k_t[i] * u).abs() >= bd.lim[i];
+            *l = bd.tyre_moment(i, u) / bd.lim[i];
+        }
+        let largest = ltr
+            .iter()
+            .copied()
+            .fold(0.0_f64, |m, v| if v.abs() > m.abs() { v } else { m });
+        // Liquid forces on the tank (fixed masses and balls), lateral with the linearised
+        // accelerations, vertical = weight; moment about the tank's lowest point.
+        let (s3, u3) = (x[idx::S + 2], x[idx::U + 2]);
+        let (ss, cs) = s3.sin_cos();
+        let (su, cu) = u3.sin_cos();
+        let zu3 = bd.z_u[2];
+        let pos = |y: f64, z: f64| (-zu3 * su + y * cs - z * ss, zu3 * cu + y * ss + z * cs);
+        let bottom = pos(0.0, bd.z_bottom);
+        let (mut fy, mut mom) = (0.0, 0.0);
+        for (c, cp) in self.bodies.compartments.iter().enumerate() {
+            let p = &cp.pendulum;
+            let b = trailer_base(g, cp.xi);
+            let a_rel_f = -cp.z_fixed * ud[idx::S_DOT + 2] - zu3 * ud[idx::U_DOT + 2];
+            let fyf = -p.fixed_mass * (a + base(b) + a_rel_f);
+            let (yf, zf) = pos(0.0, cp.z_fixed);
+            let mut fyc = fyf;
+            mom += (yf - bottom.0) * (-p.fixed_mass * G) - (zf - bottom.1) * fyf;
+            if p.pendulum_mass > 0.0 {
+                let th = x[idx::TH + c];
+                let (yb, zb) = (p.a_p * th.sin(), cp.b_centre - p.b_p * th.cos());
+                let a_rel = p.a_p * ud[idx::TH_DOT + c]
+                    - (cp.b_centre - p.b_p) * ud[idx::S_DOT + 2]
+                    - zu3 * ud[idx::U_DOT + 2];
+                let fyp = -p.pendulum_mass * (a + base(b) + a_rel);
+                let (yp, zp) = pos(yb, zb);
+                mom += (yp - bottom.0) * (-p.pendulum_mass * G) - (zp - bottom.1) * fyp;
+                fyc += fyp;
+            }
+            fy += fyc;
+        }
+        let tractor_ay = if vehicle { ud[idx::V1] + a } else { a_in };
+        let trailer_ay = if vehicle {
+            tractor_ay + base(trailer_base(g, bd.trailer_xi)) - ud[idx::V1]
+        } else {
+            a_in
+        };
+        let v = if vehicle { self.config.speed } else { 0.0 };
+        Outputs {
+            roll_angle: x[idx::S + 2],
+            roll_angles: std::array::from_fn(|i| x[idx::S + i]),
+            unsprung_roll_angles: std::array::from_fn(|i| x[idx::U + i]),
+            load_transfer_ratios: ltr,
+            load_transfer_ratio: largest,
+            articulation_angle: x[idx::GAMMA],
+            trailer_lateral_acceleration: trailer_ay,
+            trailer_yaw_rate: x[idx::R1] - x[idx::GAMMA_DOT],
+            lateral_acceleration: tractor_ay,
+            yaw_rate: x[idx::R1],
+            sideslip: if v > 0.0 { x[idx::V1] / v } else { 0.0 },
+            pendulum_angles: std::array::from_fn(|c| x[idx::TH + c]),
+            slosh_force: fy,
+            slosh_moment: mom,
+            wheel_lift: lift,
+        }
+    }
+
+    /// Indices of the states that are degrees of freedom in this mode and loading.
+    pub fn active_states(&self) -> Vec<usize> {
+        let act = &self.bodies.active;
+        let mut v: Vec<usize> = (0..NU).filter(|&j| act[j]).collect();
+        v.extend((2..NU).filter(|&j| act[j]).map(|j| j + idx::Q_OFFSET));
+        v
+    }
+
+    /// Jacobian of the right-hand side at `x` over the active states (central differences), the
+    /// linearisation of docs/model.md section 8.5.
+    pub fn jacobian(&self, x: &State) -> DMatrix<f64> {
+        let act = self.active_states();
+        let n = act.len();
+        let mut j = DMatrix::zeros(n, n);
+        for (c, &k) in act.iter().enumerate() {
+            let h = 1e-7 * (1.0 + x[k].abs());
+            let (mut xp, mut xm) = (*x, *x);
+            xp[k] += h;
+            xm[k] -= h;
+            let (fp, fm) = (self.rhs(&xp), self.rhs(&xm));
+            for (r, &i) in act.iter().enumerate() {
+                j[(r, c)] = (fp[i] - fm[i]) / (2.0 * h);
+            }
+        }
+        j
+    }
+
+    /// Eigenvalues of the linearisation about straight running at rest (zero steer), sorted by
+    /// decreasing real part.
+    pub fn eigenvalues(&self) -> Vec<nalgebra::Complex<f64>> {
+        let mut m = self.clone();
+        m.inputs.steer = 0.0;
+        m.inputs.a_y = 0.0;
+        let j = m.jacobian(&State::zeros());
+        let mut ev: Vec<_> = j.complex_eigenvalues().iter().copied().collect();
+        ev.sort_by(|a, b| b.re.partial_cmp(&a.re).unwrap_or(std::cmp::Ordering::Equal));
+        ev
+    }
+}
+
+use super::equations::trailer_base;
+
+fn modal_table_for(
+    config: &ArticulatedConfig,
+    old: Option<&Arc<ModalTable>>,
+) -> Option<Arc<ModalTable>> {
+    if config.pendulum_source != PendulumSource::Modal || config.liquid == LiquidModel::Rigid {
+        return None;
+    }
+    match old {
+        Some(t) if t.section == config.tank => Some(t.clone()),
+        _ => Some(Arc::new(ModalTable::new(config.tank))),
+    }
+}
+
+fn bodies_for(
+    config: &ArticulatedConfig,
+    modal: Option<&ModalTable>,
+    fills: &[f64; N_COMPARTMENTS],
+) -> Result<Bodies, ParamError> {
+    Bodies::new(
+        &config.vehicle,
+        config.tank,
+        config.mode,
+        config.speed,
+        config.liquid,
+        config.pendulum_source,
+        modal,
+        config.slosh_damping_ratio,
+        fills,
+    )
+}
+
+/// The closed-form linear steady state of the yaw plane (docs/model.md section 8.4): yaw rate
+/// [rad/s], tractor lateral velocity [m/s] and articulation angle [rad] at road-wheel angle `delta`
+/// and speed `v`, with M_i = W_i / g the axle loads (as masses) and the stations of `geometry`.
+pub fn linear_steady_state(
+    geometry: &super::params::Geometry,
+    m_axle: [f64; 3],
+    cornering: [f64; 3],
+    kappa_fr: f64,
+    v: f64,
+    delta: f64,
+) -> (f64, f64, f64) {
+    let g = geometry;
+    let k = m_axle[0] / cornering[0] - m_axle[1] / cornering[1];
+    let r = v * delta / (g.l1 + k * v * v);
+    let v1 = g.b * r - v * v * r * m_axle[1] / cornering[1];
+    let gamma = r
+        * ((g.l2 - kappa_fr * g.l1) / v
+            + v * (m_axle[1] / cornering[1] - m_axle[2] / cornering[2]));
+    (r, v1, gamma)
+}

@@ -4,7 +4,9 @@
 
 use tanker_slosh::articulated::equations::idx;
 use tanker_slosh::articulated::model::linear_steady_state;
-use tanker_slosh::articulated::{ArticulatedConfig, ArticulatedParams, Inputs, Model, ModelState};
+use tanker_slosh::articulated::{
+    ArticulatedConfig, ArticulatedParams, Inputs, Model, ModelState, RollGeometry,
+};
 use tanker_slosh::quasi_static::{Method, Scenario};
 use tanker_slosh::{LiquidModel, Mode, TankPreset, G};
 
@@ -147,5 +149,199 @@ fn roll_plane_steady_state_is_the_quasi_static_equilibrium() {
             (order - 2.0).abs() < 0.1,
             "{fills:?}: the difference falls with order {order}, not 2"
         );
+    }
+}
+
+/// Ramps a_y at `rate` [g/s] in roll_plane mode until a wheel lifts; returns (a_y [g], axle 1-based)
+/// at the first lift, the crossing of abs(LTR_i) = 1 located by linear interpolation in time.
+fn ramp_to_first_lift(
+    liquid: LiquidModel,
+    geometry: RollGeometry,
+    fills: [f64; 4],
+    rate: f64,
+) -> (f64, usize) {
+    let mut cfg = config(Mode::RollPlane, liquid);
+    cfg.solver.tolerance = 1e-10;
+    cfg.roll_geometry = geometry;
+    let mut m = Model::with_inputs(
+        cfg,
+        Inputs {
+            fills,
+            ..Inputs::default()
+        },
+    )
+    .unwrap();
+    let dt = 0.01;
+    let mut prev = m.outputs();
+    loop {
+        let t = m.time();
+        let a_next = rate * (t + dt);
+        // The input is held over a step: a staircase of 0.01 s steps at a slow rate.
+        m.set_inputs(Inputs {
+            a_y: (rate * (t + 0.5 * dt)) * G,
+            fills,
+            ..Inputs::default()
+        })
+        .unwrap();
+        m.step(dt).unwrap();
+        let o = m.outputs();
+        for i in 0..3 {
+            let (l0, l1) = (
+                prev.load_transfer_ratios[i].abs(),
+                o.load_transfer_ratios[i].abs(),
+            );
+            if l1 >= 1.0 {
+                let s = (1.0 - l0) / (l1 - l0);
+                return (rate * (t + s * dt), i + 1);
+            }
+        }
+        prev = o;
+        assert!(a_next < 1.0, "no wheel lift up to 1 g");
+    }
+}
+
+/// Check 2 of section 8: a slow a_y ramp in roll_plane mode with rigid cargo lifts the first wheel
+/// at section 3's first lift-off a_y (ordinary truck, same parameters and fills) within 1%, and on the
+/// same axle. With sloshing cargo the difference from section 3's quasi-static method is reported
+/// (the pendulum's static deflection is not the exact centroid shift).
+#[test]
+fn slow_ramp_lifts_first_wheel_at_quasi_static_lift_off() {
+    let v = ArticulatedParams::paper();
+    for fills in [[0.5; 4], [1.0; 4], [0.8, 0.0, 0.8, 0.5]] {
+        let qs = scenario(&v, fills, Method::Ordinary).threshold().unwrap();
+        let first = qs.lift_sequence[0];
+        let (a_dyn, axle) =
+            ramp_to_first_lift(LiquidModel::Rigid, RollGeometry::SmallAngle, fills, 0.002);
+        let rel = (a_dyn - first.a_y) / first.a_y;
+        let (a_exact, axle_exact) =
+            ramp_to_first_lift(LiquidModel::Rigid, RollGeometry::Exact, fills, 0.002);
+        println!(
+            "rigid fills {fills:?}: quasi-static first lift {:.5} g axle {} at th_s3 {:.4} rad; dynamic, small-angle levers {a_dyn:.5} g axle {axle} (relative {rel:+.3e}); exact levers {a_exact:.5} g axle {axle_exact} ({:+.2}%)",
+            first.a_y,
+            first.axle,
+            first.th_s3,
+            100.0 * (a_exact - first.a_y) / first.a_y
+        );
+        assert_eq!(axle, first.axle, "{fills:?}");
+        assert!(rel.abs() < 0.01, "{fills:?}: {a_dyn} vs {}", first.a_y);
+    }
+    for fills in [[0.5; 4], [0.7; 4], [0.8, 0.0, 0.8, 0.5]] {
+        let qs = scenario(&v, fills, Method::QuasiStatic)
+            .threshold()
+            .unwrap();
+        let first = qs.lift_sequence[0];
+        let (a_dyn, axle) =
+            ramp_to_first_lift(LiquidModel::Sloshing, RollGeometry::Exact, fills, 0.002);
+        println!(
+            "sloshing fills {fills:?}: dynamic first lift {a_dyn:.5} g axle {axle}; quasi-static method {:.5} g axle {}; difference {:+.2}%",
+            first.a_y,
+            first.axle,
+            100.0 * (a_dyn - first.a_y) / first.a_y
+        );
+        assert!(a_dyn > 0.0 && a_dyn < 1.0);
+    }
+}
+
+/// The linear steady state of a tractor-semitrailer with linear tyres, derived in docs/model.md
+/// section 8.4 from the lateral and yaw balances of both units (written here from the loads of
+/// section 3 and the stations, independently of the model's equations): (r, Gamma).
+fn closed_form(v: &ArticulatedParams, fills: [f64; 4], speed: f64, delta: f64) -> (f64, f64) {
+    let ld = scenario(v, fills, Method::Ordinary).loads().unwrap();
+    let m = ld.w.map(|w| w / G);
+    let c = v.yaw.cornering_stiffness;
+    let (l1, l2, kappa) = (
+        v.yaw.tractor_wheelbase,
+        v.roll.axle_group_distance,
+        v.roll.kappa_fr,
+    );
+    let r = speed * delta / (l1 + speed * speed * (m[0] / c[0] - m[1] / c[1]));
+    let gamma = r * ((l2 - kappa * l1) / speed + speed * (m[1] / c[1] - m[2] / c[2]));
+    (r, gamma)
+}
+
+/// Check 3 of section 8: vehicle mode, steady turn at small steer: yaw rate and articulation angle
+/// equal the closed-form linear steady state within 1e-6 relative, and at low speed tend to the
+/// kinematic values r = V delta / L_1 and Gamma = (L_2 - kappa_fr L_1) delta / L_1 (the kingpin
+/// kappa_fr L_1 ahead of the drive axle).
+#[test]
+fn steady_turn_matches_closed_form_and_kinematics() {
+    let v = ArticulatedParams::paper();
+    let delta = 1e-3;
+    for fills in [[0.6; 4], [0.8, 0.0, 0.8, 0.5]] {
+        for speed in [0.5, 5.0, 15.0, 20.0, 25.0] {
+            let mut cfg = config(Mode::Vehicle, LiquidModel::Rigid);
+            cfg.speed = speed;
+            let m = Model::with_inputs(
+                cfg,
+                Inputs {
+                    steer: delta,
+                    fills,
+                    ..Inputs::default()
+                },
+            )
+            .unwrap();
+            let m = settle(m, 1e-10, 2000.0);
+            let o = m.outputs();
+            let (r, gamma) = closed_form(&v, fills, speed, delta);
+            let (er, eg) = ((o.yaw_rate - r) / r, (o.articulation_angle - gamma) / gamma);
+            let (rk, gk) = (
+                speed * delta / v.yaw.tractor_wheelbase,
+                (v.roll.axle_group_distance - v.roll.kappa_fr * v.yaw.tractor_wheelbase) * delta
+                    / v.yaw.tractor_wheelbase,
+            );
+            println!(
+                "fills {fills:?} V {speed}: r {:.9e} (closed form {r:.9e}, rel {er:+.2e}; kinematic {rk:.6e}), Gamma {:.9e} (closed form {gamma:.9e}, rel {eg:+.2e}; kinematic {gk:.6e})",
+                o.yaw_rate, o.articulation_angle
+            );
+            assert!(er.abs() < 1e-6 && eg.abs() < 1e-6, "V {speed}: {er} {eg}");
+            if speed <= 0.5 {
+                assert!(((o.yaw_rate - rk) / rk).abs() < 1e-3);
+                assert!(((o.articulation_angle - gk) / gk).abs() < 1e-3);
+            }
+        }
+    }
+}
+
+/// Check 4 of section 8: the linearisation about straight running (numerical Jacobian of the
+/// right-hand side) has every eigenvalue in the left half-plane at the default speeds (rigid cargo;
+/// sloshing cargo without slosh damping keeps its pendulum modes on the imaginary axis up to the
+/// coupling), printed against speed for docs/model.md.
+#[test]
+fn linearised_eigenvalues_are_stable_at_default_speeds() {
+    for liquid in [LiquidModel::Rigid, LiquidModel::Sloshing] {
+        for speed in [5.0, 10.0, 15.0, 20.0, 25.0, 30.0] {
+            let mut cfg = config(Mode::Vehicle, liquid);
+            cfg.speed = speed;
+            let m = Model::with_inputs(
+                cfg,
+                Inputs {
+                    fills: [0.6; 4],
+                    ..Inputs::default()
+                },
+            )
+            .unwrap();
+            let ev = m.eigenvalues();
+            let lowest: Vec<String> = ev
+                .iter()
+                .filter(|e| e.im >= 0.0)
+                .take(8)
+                .map(|e| format!("{:.3}{:+.3}i", e.re, e.im))
+                .collect();
+            println!(
+                "{liquid:?} V {speed}: largest real part {:.3e}; leading {}",
+                ev[0].re,
+                lowest.join(", ")
+            );
+            let bound = if liquid == LiquidModel::Rigid {
+                0.0
+            } else {
+                1e-6
+            };
+            assert!(
+                ev[0].re < bound,
+                "{liquid:?} V {speed}: unstable eigenvalue {}",
+                ev[0]
+            );
+        }
     }
 }

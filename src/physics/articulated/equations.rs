@@ -84,6 +84,29 @@ pub const STATE_NAMES: [&str; NX] = [
     "pendulum_angle_4",
 ];
 
+/// Lever arms of the applied forces in the roll angles th_s, th_u (the pendulum angles are always
+/// exact).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum RollGeometry {
+    /// Exact: sin and cos of the roll angles (the default).
+    #[default]
+    Exact,
+    /// Section 3's small-angle forms: sin th -> th, cos th -> 1, so that the static equations are
+    /// section 3's (10)-(11) term by term.
+    SmallAngle,
+}
+
+impl RollGeometry {
+    pub const ALL: [RollGeometry; 2] = [RollGeometry::Exact, RollGeometry::SmallAngle];
+    /// Interface name: `exact`, `small_angle`.
+    pub fn name(self) -> &'static str {
+        match self {
+            RollGeometry::Exact => "exact",
+            RollGeometry::SmallAngle => "small_angle",
+        }
+    }
+}
+
 /// One compartment's liquid at its fill.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Compartment {
@@ -104,6 +127,7 @@ pub struct Compartment {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Bodies {
     pub mode: Mode,
+    pub roll_geometry: RollGeometry,
     pub speed: f64,
     pub inv_speed: f64,
     pub geometry: Geometry,
@@ -168,6 +192,7 @@ impl Bodies {
         vehicle: &ArticulatedParams,
         tank: TankSection,
         mode: Mode,
+        roll_geometry: RollGeometry,
         speed: f64,
         liquid: LiquidModel,
         source: PendulumSource,
@@ -357,6 +382,7 @@ impl Bodies {
         })?;
         Ok(Self {
             mode,
+            roll_geometry,
             speed,
             inv_speed: if mode == Mode::Vehicle {
                 1.0 / speed
@@ -440,8 +466,11 @@ impl Bodies {
         let mut sc = [(0.0, 1.0); 3];
         let mut uc = [(0.0, 1.0); 3];
         for i in 0..3 {
-            sc[i] = trig::sin_cos(x[idx::S + i]);
-            uc[i] = trig::sin_cos(x[idx::U + i]);
+            let (s, u) = (x[idx::S + i], x[idx::U + i]);
+            (sc[i], uc[i]) = match self.roll_geometry {
+                RollGeometry::Exact => (trig::sin_cos(s), trig::sin_cos(u)),
+                RollGeometry::SmallAngle => ((s, 1.0), (u, 1.0)),
+            };
         }
         // Kingpin lateral force without its M u' part: m_2 a - F_3 (vehicle) or M_5 a_y.
         let f_k = if vehicle {

@@ -11,5 +11,6 @@ pub mod equations;
 pub mod model;
 pub mod params;
 
+pub use equations::RollGeometry;
 pub use model::{ArticulatedConfig, Inputs, Model, ModelState, Outputs};
 pub use params::{ArticulatedParams, Geometry, YawPlaneParams};

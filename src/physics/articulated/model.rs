@@ -6,7 +6,7 @@ use std::sync::Arc;
 
 use nalgebra::DMatrix;
 
-use super::equations::{idx, Bodies, Speeds, State, NU, NX, STATE_NAMES};
+use super::equations::{idx, Bodies, RollGeometry, Speeds, State, NU, NX, STATE_NAMES};
 use super::params::ArticulatedParams;
 use crate::integrate::{Integrator, StepStats};
 use crate::params::{
@@ -22,6 +22,8 @@ use crate::{Error, G};
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ArticulatedConfig {
     pub mode: Mode,
+    /// Lever arms in the roll angles: exact (default) or section 3's small-angle forms.
+    pub roll_geometry: RollGeometry,
     /// Tank cross-section (default T3); length, compartments and density are the vehicle's.
     pub tank: TankSection,
     pub liquid: LiquidModel,
@@ -40,6 +42,7 @@ impl Default for ArticulatedConfig {
     fn default() -> Self {
         Self {
             mode: Mode::Vehicle,
+            roll_geometry: RollGeometry::Exact,
             tank: TankPreset::T3.section(),
             liquid: LiquidModel::Sloshing,
             pendulum_source: PendulumSource::Paper,
@@ -565,6 +568,7 @@ fn bodies_for(
         &config.vehicle,
         config.tank,
         config.mode,
+        config.roll_geometry,
         config.speed,
         config.liquid,
         config.pendulum_source,

@@ -77,8 +77,18 @@ fn serpentine_core(c: &mut Criterion) {
 /// reading the outputs each step as the single unit's `core` row does.
 fn articulated_serpentine(n: usize) -> (f64, u64) {
     use tanker_slosh::articulated::{ArticulatedConfig, Inputs as AInputs, Model as AModel};
-    let cfg = ArticulatedConfig { steering_ratio: 20.0, ..ArticulatedConfig::default() };
-    let mut m = AModel::with_inputs(cfg, AInputs { fills: [0.6; 4], ..AInputs::default() }).unwrap();
+    let cfg = ArticulatedConfig {
+        steering_ratio: 20.0,
+        ..ArticulatedConfig::default()
+    };
+    let mut m = AModel::with_inputs(
+        cfg,
+        AInputs {
+            fills: [0.6; 4],
+            ..AInputs::default()
+        },
+    )
+    .unwrap();
     let mut u = m.inputs();
     let mut evals = 0;
     let mut roll = 0.0;
@@ -100,8 +110,12 @@ fn articulated_vs_single(c: &mut Criterion) {
     eprintln!("work per 60 s: articulated {e} right-hand sides, single unit {e1}");
     let mut g = c.benchmark_group("serpentine_60s_1ms");
     g.sample_size(10);
-    g.bench_function("single_unit", |b| b.iter(|| black_box(serpentine::core(config(None), Reads::Outputs, STEP, n))));
-    g.bench_function("tractor_semitrailer", |b| b.iter(|| black_box(articulated_serpentine(n))));
+    g.bench_function("single_unit", |b| {
+        b.iter(|| black_box(serpentine::core(config(None), Reads::Outputs, STEP, n)))
+    });
+    g.bench_function("tractor_semitrailer", |b| {
+        b.iter(|| black_box(articulated_serpentine(n)))
+    });
     g.finish();
 }
 

@@ -327,11 +327,17 @@ fn linearised_eigenvalues_are_stable_at_default_speeds() {
                 .take(8)
                 .map(|e| format!("{:.3}{:+.3}i", e.re, e.im))
                 .collect();
+            let fastest = ev.iter().map(|e| e.norm()).fold(0.0, f64::max);
             println!(
-                "{liquid:?} V {speed}: largest real part {:.3e}; leading {}",
+                "{liquid:?} V {speed}: largest real part {:.3e}; largest magnitude {fastest:.1}; leading {}",
                 ev[0].re,
                 lowest.join(", ")
             );
+            if speed == 20.0 {
+                let mut by_size = ev.clone();
+                by_size.sort_by(|a, b| b.norm().partial_cmp(&a.norm()).unwrap());
+                println!("  fastest: {:?}", &by_size[..6]);
+            }
             let bound = if liquid == LiquidModel::Rigid {
                 0.0
             } else {
@@ -352,7 +358,11 @@ fn linearised_eigenvalues_are_stable_at_default_speeds() {
 fn snapshot_restores_bit_for_bit() {
     let mut cfg = ArticulatedConfig::default();
     cfg.slosh_damping_ratio = 0.05;
-    let inputs = Inputs { steer: 0.02, fills: [0.8, 0.0, 0.8, 0.5], ..Inputs::default() };
+    let inputs = Inputs {
+        steer: 0.02,
+        fills: [0.8, 0.0, 0.8, 0.5],
+        ..Inputs::default()
+    };
     let mut a = Model::with_inputs(cfg, inputs).unwrap();
     for _ in 0..500 {
         a.step(1e-3).unwrap();
@@ -361,7 +371,10 @@ fn snapshot_restores_bit_for_bit() {
     let mut b = Model::new(cfg).unwrap();
     b.set_state(&snap).unwrap();
     for k in 0..2000 {
-        let u = Inputs { steer: 0.02 * (0.4 * k as f64 * 1e-3).cos(), ..inputs };
+        let u = Inputs {
+            steer: 0.02 * (0.4 * k as f64 * 1e-3).cos(),
+            ..inputs
+        };
         a.set_inputs(u).unwrap();
         b.set_inputs(u).unwrap();
         a.step(1e-3).unwrap();
@@ -378,26 +391,54 @@ fn snapshot_restores_bit_for_bit() {
 fn bad_inputs_name_variable_value_and_limit() {
     let mut m = Model::new(ArticulatedConfig::default()).unwrap();
     let before = m.snapshot();
-    let err = m.set_inputs(Inputs { fills: [0.5, 1.5, 0.5, 0.5], ..Inputs::default() }).unwrap_err();
+    let err = m
+        .set_inputs(Inputs {
+            fills: [0.5, 1.5, 0.5, 0.5],
+            ..Inputs::default()
+        })
+        .unwrap_err();
     let msg = err.to_string();
-    assert!(msg.contains("fill_2") && msg.contains("1.5") && msg.contains("[0, 1]"), "{msg}");
-    assert!(m.set_inputs(Inputs { steer: f64::NAN, ..Inputs::default() }).unwrap_err().to_string().contains("steer"));
+    assert!(
+        msg.contains("fill_2") && msg.contains("1.5") && msg.contains("[0, 1]"),
+        "{msg}"
+    );
+    assert!(m
+        .set_inputs(Inputs {
+            steer: f64::NAN,
+            ..Inputs::default()
+        })
+        .unwrap_err()
+        .to_string()
+        .contains("steer"));
     assert_eq!(m.snapshot(), before);
     let mut cfg = ArticulatedConfig::default();
     cfg.vehicle.roll.k_f1 = -1.0;
     let msg = Model::new(cfg).unwrap_err().to_string();
-    assert!(msg.contains("vehicle.k_f1") && msg.contains("-1") && msg.contains("> 0"), "{msg}");
+    assert!(
+        msg.contains("vehicle.k_f1") && msg.contains("-1") && msg.contains("> 0"),
+        "{msg}"
+    );
     let mut cfg = ArticulatedConfig::default();
     cfg.vehicle.yaw.cornering_stiffness[2] = 0.0;
-    assert!(Model::new(cfg).unwrap_err().to_string().contains("vehicle.cornering_stiffness[2]"));
+    assert!(Model::new(cfg)
+        .unwrap_err()
+        .to_string()
+        .contains("vehicle.cornering_stiffness[2]"));
     let mut cfg = ArticulatedConfig::default();
     cfg.vehicle.yaw.tractor_yaw_inertia = 1.0;
-    assert!(Model::new(cfg).unwrap_err().to_string().contains("vehicle.tractor_yaw_inertia"));
+    assert!(Model::new(cfg)
+        .unwrap_err()
+        .to_string()
+        .contains("vehicle.tractor_yaw_inertia"));
     let mut cfg = ArticulatedConfig::default();
     cfg.speed = 0.0;
     assert!(Model::new(cfg).unwrap_err().to_string().contains("speed"));
     assert!(m.step(-1.0).is_err());
     let mut s = before;
     s.x[idx::S] = f64::INFINITY;
-    assert!(m.set_state(&s).unwrap_err().to_string().contains("roll_angle_1"));
+    assert!(m
+        .set_state(&s)
+        .unwrap_err()
+        .to_string()
+        .contains("roll_angle_1"));
 }

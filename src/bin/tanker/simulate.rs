@@ -9,6 +9,13 @@ use tanker_slosh::{
 
 #[derive(clap::Args, Debug)]
 pub struct SimulateArgs {
+    /// single-unit (the paper's truck, section 5) | tractor-semitrailer (section 8).
+    #[arg(long, default_value = "single-unit")]
+    pub vehicle: String,
+    /// Tractor-semitrailer: volume fraction of each compartment, front to rear (e.g.
+    /// 0.8,0,0.8,0.5); without it every compartment takes --fill.
+    #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
+    pub fills: Option<Vec<f64>>,
     /// vehicle | roll_plane | tank (default: vehicle; tank for the forced maneuver).
     #[arg(long)]
     pub mode: Option<String>,
@@ -38,9 +45,10 @@ pub struct SimulateArgs {
     /// Slosh damping ratio zeta [-].
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     pub damping: f64,
-    /// Tank length [m].
-    #[arg(long, default_value_t = 5.3, allow_negative_numbers = true)]
-    pub tank_length: f64,
+    /// Tank length [m] (default 5.3 m for the single unit, the vehicle's 12 m for the
+    /// tractor-semitrailer).
+    #[arg(long, allow_negative_numbers = true)]
+    pub tank_length: Option<f64>,
     /// Liquid density [kg/m^3].
     #[arg(long, default_value_t = 1000.0, allow_negative_numbers = true)]
     pub density: f64,
@@ -110,6 +118,19 @@ pub fn parse_mode(s: &str) -> Result<Mode, String> {
 }
 
 pub fn run(args: &SimulateArgs) -> Result<(), String> {
+    match args.vehicle.as_str() {
+        "single-unit" => {
+            if args.fills.is_some() {
+                return Err("--fills needs --vehicle tractor-semitrailer (the single unit has one tank: use --fill)".into());
+            }
+        }
+        "tractor-semitrailer" => return run_articulated(args),
+        other => {
+            return Err(format!(
+                "unknown vehicle '{other}' (expected single-unit or tractor-semitrailer)"
+            ))
+        }
+    }
     let kind = ManeuverKind::parse(&args.maneuver).ok_or_else(|| {
         format!(
             "unknown maneuver '{}' (expected circle, serpentine, step or forced)",
@@ -135,7 +156,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
         mode,
         pendulum_source,
         tank: args.tank.section()?,
-        tank_length: args.tank_length,
+        tank_length: args.tank_length.unwrap_or(5.3),
         liquid_density: args.density,
         liquid,
         slosh_damping_ratio: args.damping,
@@ -202,6 +223,140 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
     .map_err(|e| e.to_string())?;
     if let Some(e) = io_err {
         return Err(format!("write failed: {e}"));
+    }
+    w.flush().map_err(|e| e.to_string())
+}
+
+/// The liquid model from --liquid.
+fn parse_liquid(s: &str) -> Result<LiquidModel, String> {
+    match s {
+        "sloshing" => Ok(LiquidModel::Sloshing),
+        "rigid" => Ok(LiquidModel::Rigid),
+        other => Err(format!(
+            "unknown liquid model '{other}' (expected sloshing or rigid)"
+        )),
+    }
+}
+
+/// The compartment fills from --fills (four values) or --fill (every compartment).
+pub fn compartment_fills(fills: &Option<Vec<f64>>, fill: f64) -> Result<[f64; 4], String> {
+    match fills {
+        None => Ok([fill; 4]),
+        Some(v) if v.len() == 4 => Ok([v[0], v[1], v[2], v[3]]),
+        Some(v) => Err(format!(
+            "--fills takes 4 values (one per compartment, front to rear), got {}",
+            v.len()
+        )),
+    }
+}
+
+/// `tanker simulate --vehicle tractor-semitrailer`: the articulated model of section 8, with the
+/// maneuver's signal as steer (vehicle mode) or a_y (roll_plane and tank modes) held over each
+/// output interval, writing the articulated outputs as CSV.
+fn run_articulated(args: &SimulateArgs) -> Result<(), String> {
+    use tanker_slosh::articulated::{
+        ArticulatedConfig, Inputs as AInputs, Model as AModel, Outputs as AOutputs,
+    };
+    let kind = ManeuverKind::parse(&args.maneuver).ok_or_else(|| {
+        format!(
+            "unknown maneuver '{}' (expected circle, serpentine, step or forced)",
+            args.maneuver
+        )
+    })?;
+    let mode = match &args.mode {
+        Some(m) => parse_mode(m)?,
+        None if kind == ManeuverKind::Forced => Mode::Tank,
+        None => Mode::Vehicle,
+    };
+    let mut config = ArticulatedConfig {
+        mode,
+        tank: args.tank.section()?,
+        liquid: parse_liquid(&args.liquid)?,
+        pendulum_source: parse_source(&args.source)?,
+        slosh_damping_ratio: args.damping,
+        speed: args.speed,
+        steering_ratio: args.steering_ratio,
+        ..ArticulatedConfig::default()
+    };
+    config.vehicle.roll.liquid_density = args.density;
+    if let Some(l) = args.tank_length {
+        config.vehicle.roll.tank_length = l;
+    }
+    if let Some(t) = args.tolerance {
+        config.solver.tolerance = t;
+    }
+    if let Some(h) = args.max_step {
+        config.solver.max_step = h;
+    }
+    let fills = compartment_fills(&args.fills, args.tank.fill)?;
+    let mut model = AModel::with_inputs(
+        config,
+        AInputs {
+            fills,
+            ..AInputs::default()
+        },
+    )
+    .map_err(|e| e.to_string())?;
+    let amplitude = if mode == Mode::Vehicle {
+        args.steer
+    } else {
+        args.accel
+    };
+    let man = Maneuver::new(kind, amplitude);
+    man.check_mode(mode).map_err(|e| e.to_string())?;
+    if !(args.dt.is_finite() && args.dt > 0.0) {
+        return Err(format!(
+            "dt = {} is invalid: must be finite and > 0",
+            args.dt
+        ));
+    }
+    if !(args.duration.is_finite() && args.duration > 0.0) {
+        return Err(format!(
+            "duration = {} is invalid: must be finite and > 0",
+            args.duration
+        ));
+    }
+    let sink: Box<dyn Write> = match &args.out {
+        Some(p) => Box::new(
+            std::fs::File::create(p).map_err(|e| format!("cannot write {}: {e}", p.display()))?,
+        ),
+        None => Box::new(std::io::stdout().lock()),
+    };
+    let mut w = std::io::BufWriter::new(sink);
+    let mut header = String::from("time");
+    for n in AOutputs::NAMES {
+        header.push(',');
+        header.push_str(n);
+    }
+    writeln!(w, "{header}").map_err(|e| e.to_string())?;
+    let n = (args.duration / args.dt).round() as usize;
+    let mut line = String::with_capacity(600);
+    for k in 0..=n {
+        let t = model.time();
+        let mut u = model.inputs();
+        let v = man.value(t);
+        if mode == Mode::Vehicle {
+            u.steer = v;
+        } else {
+            u.a_y = v;
+        }
+        model.set_inputs(u).map_err(|e| e.to_string())?;
+        let out = model.outputs();
+        if let Some((name, x)) = out.first_non_finite() {
+            return Err(format!("output {name} = {x} at t = {t} s is not finite"));
+        }
+        line.clear();
+        line.push_str(&t.to_string());
+        for x in out.values() {
+            line.push(',');
+            line.push_str(&x.to_string());
+        }
+        writeln!(w, "{line}").map_err(|e| e.to_string())?;
+        if k < n {
+            model
+                .step(args.dt)
+                .map_err(|e| format!("at t = {t} s: {e}"))?;
+        }
     }
     w.flush().map_err(|e| e.to_string())
 }

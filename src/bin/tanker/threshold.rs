@@ -24,6 +24,10 @@ pub struct ThresholdArgs {
     /// Free-surface centroid: exact | eq8 (the paper's eq 8).
     #[arg(long, default_value = "exact")]
     pub centroid: String,
+    /// Per-compartment volume fills, front to rear (e.g. 0.8,0,0.8,0.5): the thresholds of that one
+    /// loading instead of the table over equal fills.
+    #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
+    pub fills: Option<Vec<f64>>,
     /// Machine-readable output.
     #[arg(long)]
     pub json: bool,
@@ -117,6 +121,10 @@ pub fn run(args: &ThresholdArgs) -> Result<(), String> {
         Some(p) => load_vehicle(p)?,
         None => SemitrailerParams::default(),
     };
+    if let Some(f) = &args.fills {
+        let fills = crate::simulate::compartment_fills(&Some(f.clone()), 0.0)?;
+        return run_fills(&vehicle, &tanks, &methods, centroid, fills, args.json);
+    }
     let table = threshold_table(&vehicle, centroid).map_err(|e| e.to_string())?;
     let rigid: Vec<Vec<f64>> = tanks
         .iter()
@@ -271,4 +279,69 @@ fn print_text(
     println!(
         "       b amplification coefficients clamped to their fitted box / tapered above D = 0.8."
     );
+}
+
+/// `tanker threshold --fills a,b,c,d`: every method and tank at one uneven loading.
+fn run_fills(
+    vehicle: &SemitrailerParams,
+    tanks: &[TankPreset],
+    methods: &[Method],
+    centroid: CentroidMethod,
+    fills: [f64; 4],
+    json: bool,
+) -> Result<(), String> {
+    let mut rows = Vec::new();
+    for &m in methods {
+        for &t in tanks {
+            let sc = Scenario {
+                fills,
+                centroid,
+                ..Scenario::new(*vehicle, t, fills[0], m)
+            };
+            rows.push((m, t, sc.threshold().map_err(|e| e.to_string())?));
+        }
+    }
+    if json {
+        let mut out = Map::new();
+        for (m, t, r) in &rows {
+            let e = out
+                .entry(m.name().to_string())
+                .or_insert_with(|| Value::Object(Map::new()));
+            e.as_object_mut().expect("object").insert(
+                t.name().to_string(),
+                json!({
+                    "threshold": r.a_y,
+                    "end": end_name(r.end),
+                    "peaked": r.peaked,
+                    "roll": r.at.roll,
+                    "lift_sequence": r.lift_sequence.iter().map(|e| json!({"axle": e.axle, "a_y": e.a_y, "th_s3": e.th_s3, "event": if e.lift { "lift" } else { "land" }})).collect::<Vec<_>>(),
+                    "warnings": r.warnings.messages(),
+                }),
+            );
+        }
+        let v = json!({"units": "g", "fill_measure": "volume fraction", "fills": fills.to_vec(), "methods": out});
+        println!("{}", serde_json::to_string_pretty(&v).expect("json"));
+        return Ok(());
+    }
+    println!("Rollover thresholds [g] of the tractor tank-semitrailer (MODEL.md section 3), compartment fills {fills:?}");
+    println!(
+        "{:<14} {:<4} {:>9} {:>9}  first lift",
+        "method", "tank", "threshold", "th_s3"
+    );
+    for (m, t, r) in &rows {
+        let first = r
+            .lift_sequence
+            .first()
+            .map(|e| format!("axle {} at {:.4} g", e.axle, e.a_y))
+            .unwrap_or_default();
+        println!(
+            "{:<14} {:<4} {:>9.4} {:>9.4}  {first} {}",
+            m.name(),
+            t.name(),
+            r.a_y,
+            r.at.roll[2],
+            flags(r)
+        );
+    }
+    Ok(())
 }

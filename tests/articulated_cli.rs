@@ -1,0 +1,172 @@
+//! The command line's tractor-semitrailer (docs/model.md section 8) through the `tanker` binary.
+
+use std::process::Command;
+
+use tanker_slosh::quasi_static::{Method, Scenario, SemitrailerParams};
+use tanker_slosh::TankPreset;
+
+fn tanker(args: &[&str]) -> (bool, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_tanker"))
+        .args(args)
+        .output()
+        .expect("run tanker");
+    (
+        out.status.success(),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+/// `simulate --vehicle tractor-semitrailer --mode roll_plane --maneuver circle --accel A --liquid
+/// rigid` holds a constant a_y: its last row's roll angles are section 3's ordinary equilibrium at
+/// A / g (the same vehicle, computed here with the quasi-static library), within the small-angle
+/// difference of docs/model.md 8.5 (1e-3 at 0.02 g); the header carries the section's columns.
+#[test]
+fn roll_plane_circle_holds_the_quasi_static_equilibrium() {
+    let a = 0.02 * tanker_slosh::G;
+    let accel = a.to_string();
+    let (ok, out, err) = tanker(&[
+        "simulate",
+        "--vehicle",
+        "tractor-semitrailer",
+        "--fills",
+        "0.8,0,0.8,0.5",
+        "--liquid",
+        "rigid",
+        "--mode",
+        "roll_plane",
+        "--maneuver",
+        "circle",
+        "--accel",
+        &accel,
+        "--duration",
+        "60",
+        "--dt",
+        "1",
+        "--tolerance",
+        "1e-12",
+    ]);
+    assert!(ok, "{err}");
+    let mut lines = out.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    for name in [
+        "roll_angle",
+        "roll_angle_1",
+        "unsprung_roll_angle_3",
+        "load_transfer_ratio_2",
+        "load_transfer_ratio",
+        "articulation_angle",
+        "trailer_lateral_acceleration",
+        "trailer_yaw_rate",
+        "pendulum_angle_4",
+        "slosh_force",
+        "slosh_moment",
+        "wheel_lift",
+    ] {
+        assert!(header.contains(&name), "column {name} missing: {header:?}");
+    }
+    let last: Vec<f64> = out
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .map(|x| x.parse().unwrap())
+        .collect();
+    let col = |n: &str| last[header.iter().position(|h| *h == n).unwrap()];
+    let sc = Scenario {
+        fills: [0.8, 0.0, 0.8, 0.5],
+        ..Scenario::new(
+            SemitrailerParams::default(),
+            TankPreset::T3,
+            0.8,
+            Method::Ordinary,
+        )
+    };
+    // Secant on the path parameter th_s3 for a_y = 0.02 g.
+    let eq = |p: f64| sc.equilibrium_at(p).unwrap().unwrap();
+    let (mut p0, mut p1, mut a0) = (0.0, 1e-3, 0.0);
+    let mut a1 = eq(p1).a_y;
+    for _ in 0..40 {
+        if (a1 - 0.02).abs() < 1e-15 {
+            break;
+        }
+        let p2 = p1 + (0.02 - a1) * (p1 - p0) / (a1 - a0);
+        (p0, a0, p1) = (p1, a1, p2);
+        a1 = eq(p1).a_y;
+    }
+    let qs = eq(p1).roll;
+    let names = [
+        "roll_angle_1",
+        "roll_angle_2",
+        "roll_angle_3",
+        "unsprung_roll_angle_1",
+        "unsprung_roll_angle_2",
+        "unsprung_roll_angle_3",
+    ];
+    for (i, n) in names.iter().enumerate() {
+        let rel = (col(n) - qs[i]) / qs[i];
+        assert!(rel.abs() < 1e-3, "{n}: {} vs {} ({rel:e})", col(n), qs[i]);
+    }
+    assert_eq!(col("roll_angle"), col("roll_angle_3"));
+    assert_eq!(col("wheel_lift"), 0.0);
+}
+
+/// `threshold --fills` with four equal fills gives the table's value at that fill (the two paths
+/// through the command line agree), and an uneven loading lands between the equal loadings that
+/// hold less and more liquid (0 and 0.8 everywhere); bad --fills are refused by name.
+#[test]
+fn threshold_takes_per_compartment_fills() {
+    let get = |args: &[&str]| -> serde_json::Value {
+        let (ok, out, err) = tanker(args);
+        assert!(ok, "{err}");
+        serde_json::from_str(&out).unwrap()
+    };
+    let one = get(&[
+        "threshold",
+        "--tank",
+        "T3",
+        "--method",
+        "ordinary",
+        "--fills",
+        "0.5,0.5,0.5,0.5",
+        "--json",
+    ]);
+    let table = get(&[
+        "threshold",
+        "--tank",
+        "T3",
+        "--method",
+        "ordinary",
+        "--json",
+    ]);
+    let a = one["methods"]["ordinary"]["T3"]["threshold"]
+        .as_f64()
+        .unwrap();
+    let b = table["methods"]["ordinary"]["T3"][5].as_f64().unwrap();
+    assert_eq!(a, b);
+    let uneven = get(&[
+        "threshold",
+        "--tank",
+        "T3",
+        "--method",
+        "ordinary",
+        "--fills",
+        "0.8,0,0.8,0.5",
+        "--json",
+    ]);
+    let u = uneven["methods"]["ordinary"]["T3"]["threshold"]
+        .as_f64()
+        .unwrap();
+    let (empty, full08) = (
+        table["methods"]["ordinary"]["T3"][0].as_f64().unwrap(),
+        table["methods"]["ordinary"]["T3"][8].as_f64().unwrap(),
+    );
+    assert!(u < empty && u > full08, "{full08} < {u} < {empty}");
+    let (ok, _, err) = tanker(&["threshold", "--fills", "0.5,1.2,0.5,0.5"]);
+    assert!(
+        !ok && err.contains("fill[1]") && err.contains("1.2"),
+        "{err}"
+    );
+    let (ok, _, err) = tanker(&["threshold", "--fills", "0.5,0.5"]);
+    assert!(!ok && err.contains("4 values"), "{err}");
+}

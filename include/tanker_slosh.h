@@ -100,6 +100,11 @@ typedef enum TankerThresholdMethod {
 } TankerThresholdMethod;
 
 /**
+ * An opaque articulated model.
+ */
+typedef struct TankerArticulatedModel TankerArticulatedModel;
+
+/**
  * An opaque dynamic model.
  */
 typedef struct TankerModel TankerModel;
@@ -547,6 +552,190 @@ typedef struct TankerThreshold {
   int32_t warn_amplification_clamped;
 } TankerThreshold;
 
+/**
+ * Yaw-plane, inertia and damping data of the tractor-semitrailer (docs/model.md section 8.7).
+ */
+typedef struct TankerYawPlaneParams {
+  /**
+   * Tractor wheelbase L_1 [m].
+   */
+  double tractor_wheelbase;
+  /**
+   * Cornering stiffness of the axle groups 1..3 [N/rad].
+   */
+  double cornering_stiffness[3];
+  /**
+   * Yaw inertia of the whole tractor about its centre of mass [kg m^2].
+   */
+  double tractor_yaw_inertia;
+  /**
+   * Roll inertia of the tractor's sprung mass about its centre of mass [kg m^2].
+   */
+  double tractor_roll_inertia;
+  /**
+   * Yaw inertia of the semitrailer tare about its centre of mass [kg m^2].
+   */
+  double trailer_yaw_inertia;
+  /**
+   * Roll inertia of the semitrailer tare about its centre of mass [kg m^2].
+   */
+  double trailer_roll_inertia;
+  /**
+   * Roll inertia of each axle group about its centre [kg m^2].
+   */
+  double unsprung_roll_inertia[3];
+  /**
+   * Suspension roll damping per axle group [N m s/rad].
+   */
+  double suspension_damping[3];
+  /**
+   * Tyre roll damping per axle group [N m s/rad].
+   */
+  double tyre_damping[3];
+} TankerYawPlaneParams;
+
+/**
+ * Parameters of the articulated model. Fill with tanker_articulated_params_default().
+ */
+typedef struct TankerArticulatedParams {
+  /**
+   * Operating mode (TankerMode value).
+   */
+  int32_t mode;
+  /**
+   * Tank horizontal semi-axis a [m].
+   */
+  double tank_half_width;
+  /**
+   * Tank vertical semi-axis b [m].
+   */
+  double tank_half_height;
+  /**
+   * Nonzero: rigid cargo (section 3's ordinary truck).
+   */
+  int32_t rigid_liquid;
+  /**
+   * Source of the pendulum parameters (TankerPendulumSource value).
+   */
+  int32_t pendulum_source;
+  /**
+   * Slosh damping ratio zeta [-].
+   */
+  double slosh_damping_ratio;
+  /**
+   * Forward speed V [m/s] (vehicle mode).
+   */
+  double speed;
+  /**
+   * Road-wheel angle = steer / steering_ratio [-].
+   */
+  double steering_ratio;
+  /**
+   * Integrator relative tolerance [-].
+   */
+  double solver_tolerance;
+  /**
+   * Largest internal integrator step [s].
+   */
+  double solver_max_step;
+  /**
+   * The roll plane (section 3's parameters; tank length, compartments and density included).
+   */
+  struct TankerSemitrailerParams roll;
+  /**
+   * The yaw-plane data.
+   */
+  struct TankerYawPlaneParams yaw;
+} TankerArticulatedParams;
+
+/**
+ * Inputs of the articulated model, held constant over one step.
+ */
+typedef struct TankerArticulatedInputs {
+  /**
+   * Steer input [rad] (vehicle mode).
+   */
+  double steer;
+  /**
+   * Prescribed lateral acceleration [m/s^2] (roll-plane and tank modes).
+   */
+  double a_y;
+  /**
+   * Volume fraction of each compartment, front to rear [-].
+   */
+  double fills[4];
+} TankerArticulatedInputs;
+
+/**
+ * Outputs of the articulated model at its current time.
+ */
+typedef struct TankerArticulatedOutputs {
+  /**
+   * Model time [s].
+   */
+  double time;
+  /**
+   * Semitrailer sprung roll th_s3 [rad].
+   */
+  double roll_angle;
+  /**
+   * Sprung roll th_s1..th_s3 [rad].
+   */
+  double roll_angles[3];
+  /**
+   * Unsprung roll th_u1..th_u3 [rad].
+   */
+  double unsprung_roll_angles[3];
+  /**
+   * Load-transfer ratio per axle group [-].
+   */
+  double load_transfer_ratios[3];
+  /**
+   * The axle load-transfer ratio of largest magnitude [-].
+   */
+  double load_transfer_ratio;
+  /**
+   * Articulation angle [rad].
+   */
+  double articulation_angle;
+  /**
+   * Semitrailer lateral acceleration at its centre of mass [m/s^2].
+   */
+  double trailer_lateral_acceleration;
+  /**
+   * Semitrailer yaw rate [rad/s].
+   */
+  double trailer_yaw_rate;
+  /**
+   * Tractor lateral acceleration [m/s^2].
+   */
+  double lateral_acceleration;
+  /**
+   * Tractor yaw rate [rad/s].
+   */
+  double yaw_rate;
+  /**
+   * Tractor sideslip [rad].
+   */
+  double sideslip;
+  /**
+   * Pendulum angle per compartment [rad].
+   */
+  double pendulum_angles[4];
+  /**
+   * Lateral force of all liquid on the tank [N].
+   */
+  double slosh_force;
+  /**
+   * Roll moment of all liquid about the tank's lowest point [N m].
+   */
+  double slosh_moment;
+  /**
+   * 1 when some axle's inner wheels lifted, else 0.
+   */
+  int32_t wheel_lift;
+} TankerArticulatedOutputs;
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -640,6 +829,47 @@ enum TankerStatus tanker_threshold(const struct TankerSemitrailerParams *params,
                                    int32_t method,
                                    int32_t paper_centroid,
                                    struct TankerThreshold *out);
+
+/**
+ * Fills `out` with the default articulated model: vehicle mode, tank T3, sloshing cargo, paper
+ * pendulum, 20 m/s, section 3's vehicle and the published yaw-plane data (docs/model.md 8.7).
+ */
+enum TankerStatus tanker_articulated_params_default(struct TankerArticulatedParams *out);
+
+/**
+ * Creates an articulated model at time 0, at rest, with `params` and initial `inputs` (NULL: every
+ * compartment at 0.6, no steer). On success `*out` holds a handle to free with
+ * tanker_articulated_free(); on error `*out` is NULL and tanker_last_error() says why.
+ */
+enum TankerStatus tanker_articulated_new(const struct TankerArticulatedParams *params,
+                                         const struct TankerArticulatedInputs *inputs,
+                                         struct TankerArticulatedModel **out);
+
+/**
+ * Sets `inputs`, advances the articulated model by `dt` [s] and writes the outputs at the new time
+ * to `out` (may be NULL). On error the model keeps its last good state and inputs.
+ */
+enum TankerStatus tanker_articulated_step(struct TankerArticulatedModel *model,
+                                          double dt,
+                                          const struct TankerArticulatedInputs *inputs,
+                                          struct TankerArticulatedOutputs *out);
+
+/**
+ * Writes the articulated model's outputs at its current time to `out`.
+ */
+enum TankerStatus tanker_articulated_outputs(const struct TankerArticulatedModel *model,
+                                             struct TankerArticulatedOutputs *out);
+
+/**
+ * The message of the articulated model's last error ("" if none). NULL model: the thread's last
+ * error.
+ */
+const char *tanker_articulated_last_error(const struct TankerArticulatedModel *model);
+
+/**
+ * Frees an articulated model; NULL is ignored.
+ */
+void tanker_articulated_free(struct TankerArticulatedModel *model);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -932,3 +932,399 @@ pub extern "C" fn tanker_threshold(
         }
     })
 }
+
+// ---------------------------------------------------------------------------------------------
+// The tractor tank-semitrailer in motion (docs/model.md section 8).
+
+/// Yaw-plane, inertia and damping data of the tractor-semitrailer (docs/model.md section 8.7).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TankerYawPlaneParams {
+    /// Tractor wheelbase L_1 [m].
+    pub tractor_wheelbase: f64,
+    /// Cornering stiffness of the axle groups 1..3 [N/rad].
+    pub cornering_stiffness: [f64; 3],
+    /// Yaw inertia of the whole tractor about its centre of mass [kg m^2].
+    pub tractor_yaw_inertia: f64,
+    /// Roll inertia of the tractor's sprung mass about its centre of mass [kg m^2].
+    pub tractor_roll_inertia: f64,
+    /// Yaw inertia of the semitrailer tare about its centre of mass [kg m^2].
+    pub trailer_yaw_inertia: f64,
+    /// Roll inertia of the semitrailer tare about its centre of mass [kg m^2].
+    pub trailer_roll_inertia: f64,
+    /// Roll inertia of each axle group about its centre [kg m^2].
+    pub unsprung_roll_inertia: [f64; 3],
+    /// Suspension roll damping per axle group [N m s/rad].
+    pub suspension_damping: [f64; 3],
+    /// Tyre roll damping per axle group [N m s/rad].
+    pub tyre_damping: [f64; 3],
+}
+
+/// Parameters of the articulated model. Fill with tanker_articulated_params_default().
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TankerArticulatedParams {
+    /// Operating mode (TankerMode value).
+    pub mode: i32,
+    /// Tank horizontal semi-axis a [m].
+    pub tank_half_width: f64,
+    /// Tank vertical semi-axis b [m].
+    pub tank_half_height: f64,
+    /// Nonzero: rigid cargo (section 3's ordinary truck).
+    pub rigid_liquid: i32,
+    /// Source of the pendulum parameters (TankerPendulumSource value).
+    pub pendulum_source: i32,
+    /// Slosh damping ratio zeta [-].
+    pub slosh_damping_ratio: f64,
+    /// Forward speed V [m/s] (vehicle mode).
+    pub speed: f64,
+    /// Road-wheel angle = steer / steering_ratio [-].
+    pub steering_ratio: f64,
+    /// Integrator relative tolerance [-].
+    pub solver_tolerance: f64,
+    /// Largest internal integrator step [s].
+    pub solver_max_step: f64,
+    /// The roll plane (section 3's parameters; tank length, compartments and density included).
+    pub roll: TankerSemitrailerParams,
+    /// The yaw-plane data.
+    pub yaw: TankerYawPlaneParams,
+}
+
+/// Inputs of the articulated model, held constant over one step.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TankerArticulatedInputs {
+    /// Steer input [rad] (vehicle mode).
+    pub steer: f64,
+    /// Prescribed lateral acceleration [m/s^2] (roll-plane and tank modes).
+    pub a_y: f64,
+    /// Volume fraction of each compartment, front to rear [-].
+    pub fills: [f64; 4],
+}
+
+/// Outputs of the articulated model at its current time.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TankerArticulatedOutputs {
+    /// Model time [s].
+    pub time: f64,
+    /// Semitrailer sprung roll th_s3 [rad].
+    pub roll_angle: f64,
+    /// Sprung roll th_s1..th_s3 [rad].
+    pub roll_angles: [f64; 3],
+    /// Unsprung roll th_u1..th_u3 [rad].
+    pub unsprung_roll_angles: [f64; 3],
+    /// Load-transfer ratio per axle group [-].
+    pub load_transfer_ratios: [f64; 3],
+    /// The axle load-transfer ratio of largest magnitude [-].
+    pub load_transfer_ratio: f64,
+    /// Articulation angle [rad].
+    pub articulation_angle: f64,
+    /// Semitrailer lateral acceleration at its centre of mass [m/s^2].
+    pub trailer_lateral_acceleration: f64,
+    /// Semitrailer yaw rate [rad/s].
+    pub trailer_yaw_rate: f64,
+    /// Tractor lateral acceleration [m/s^2].
+    pub lateral_acceleration: f64,
+    /// Tractor yaw rate [rad/s].
+    pub yaw_rate: f64,
+    /// Tractor sideslip [rad].
+    pub sideslip: f64,
+    /// Pendulum angle per compartment [rad].
+    pub pendulum_angles: [f64; 4],
+    /// Lateral force of all liquid on the tank [N].
+    pub slosh_force: f64,
+    /// Roll moment of all liquid about the tank's lowest point [N m].
+    pub slosh_moment: f64,
+    /// 1 when some axle's inner wheels lifted, else 0.
+    pub wheel_lift: i32,
+}
+
+/// An opaque articulated model.
+pub struct TankerArticulatedModel {
+    model: crate::articulated::Model,
+    error: CString,
+}
+
+fn articulated_config_of(
+    p: &TankerArticulatedParams,
+) -> Result<crate::articulated::ArticulatedConfig, String> {
+    use crate::articulated::{ArticulatedConfig, ArticulatedParams, YawPlaneParams};
+    let mode = match p.mode {
+        1 => Mode::Vehicle,
+        2 => Mode::RollPlane,
+        3 => Mode::Tank,
+        m => {
+            return Err(format!(
+                "mode = {m} is invalid: must be 1 (vehicle), 2 (roll_plane) or 3 (tank)"
+            ))
+        }
+    };
+    let r = &p.roll;
+    let y = &p.yaw;
+    let config = ArticulatedConfig {
+        mode,
+        tank: TankSection {
+            a: p.tank_half_width,
+            b: p.tank_half_height,
+        },
+        liquid: if p.rigid_liquid != 0 {
+            LiquidModel::Rigid
+        } else {
+            LiquidModel::Sloshing
+        },
+        pendulum_source: source_of(p.pendulum_source)?,
+        slosh_damping_ratio: p.slosh_damping_ratio,
+        speed: p.speed,
+        steering_ratio: p.steering_ratio,
+        vehicle: ArticulatedParams {
+            roll: semitrailer_fields!(r => SemitrailerParams),
+            yaw: YawPlaneParams {
+                tractor_wheelbase: y.tractor_wheelbase,
+                cornering_stiffness: y.cornering_stiffness,
+                tractor_yaw_inertia: y.tractor_yaw_inertia,
+                tractor_roll_inertia: y.tractor_roll_inertia,
+                trailer_yaw_inertia: y.trailer_yaw_inertia,
+                trailer_roll_inertia: y.trailer_roll_inertia,
+                unsprung_roll_inertia: y.unsprung_roll_inertia,
+                suspension_damping: y.suspension_damping,
+                tyre_damping: y.tyre_damping,
+            },
+        },
+        solver: SolverSettings {
+            tolerance: p.solver_tolerance,
+            max_step: p.solver_max_step,
+            ..SolverSettings::default()
+        },
+        ..ArticulatedConfig::default()
+    };
+    config.validate().map_err(|e| e.to_string())?;
+    Ok(config)
+}
+
+fn articulated_inputs_of(i: &TankerArticulatedInputs) -> crate::articulated::Inputs {
+    crate::articulated::Inputs {
+        steer: i.steer,
+        a_y: i.a_y,
+        fills: i.fills,
+    }
+}
+
+fn articulated_outputs_of(time: f64, o: &crate::articulated::Outputs) -> TankerArticulatedOutputs {
+    TankerArticulatedOutputs {
+        time,
+        roll_angle: o.roll_angle,
+        roll_angles: o.roll_angles,
+        unsprung_roll_angles: o.unsprung_roll_angles,
+        load_transfer_ratios: o.load_transfer_ratios,
+        load_transfer_ratio: o.load_transfer_ratio,
+        articulation_angle: o.articulation_angle,
+        trailer_lateral_acceleration: o.trailer_lateral_acceleration,
+        trailer_yaw_rate: o.trailer_yaw_rate,
+        lateral_acceleration: o.lateral_acceleration,
+        yaw_rate: o.yaw_rate,
+        sideslip: o.sideslip,
+        pendulum_angles: o.pendulum_angles,
+        slosh_force: o.slosh_force,
+        slosh_moment: o.slosh_moment,
+        wheel_lift: o.wheel_lift as i32,
+    }
+}
+
+/// Fills `out` with the default articulated model: vehicle mode, tank T3, sloshing cargo, paper
+/// pendulum, 20 m/s, section 3's vehicle and the published yaw-plane data (docs/model.md 8.7).
+#[no_mangle]
+pub extern "C" fn tanker_articulated_params_default(
+    out: *mut TankerArticulatedParams,
+) -> TankerStatus {
+    guard(|| {
+        if out.is_null() {
+            return null("out");
+        }
+        let c = crate::articulated::ArticulatedConfig::default();
+        let r = c.vehicle.roll;
+        let y = c.vehicle.yaw;
+        let p = TankerArticulatedParams {
+            mode: 1,
+            tank_half_width: c.tank.a,
+            tank_half_height: c.tank.b,
+            rigid_liquid: 0,
+            pendulum_source: 1,
+            slosh_damping_ratio: c.slosh_damping_ratio,
+            speed: c.speed,
+            steering_ratio: c.steering_ratio,
+            solver_tolerance: c.solver.tolerance,
+            solver_max_step: c.solver.max_step,
+            roll: semitrailer_fields!(r => TankerSemitrailerParams),
+            yaw: TankerYawPlaneParams {
+                tractor_wheelbase: y.tractor_wheelbase,
+                cornering_stiffness: y.cornering_stiffness,
+                tractor_yaw_inertia: y.tractor_yaw_inertia,
+                tractor_roll_inertia: y.tractor_roll_inertia,
+                trailer_yaw_inertia: y.trailer_yaw_inertia,
+                trailer_roll_inertia: y.trailer_roll_inertia,
+                unsprung_roll_inertia: y.unsprung_roll_inertia,
+                suspension_damping: y.suspension_damping,
+                tyre_damping: y.tyre_damping,
+            },
+        };
+        // SAFETY: checked non-NULL.
+        unsafe { out.write(p) };
+        TankerStatus::TankerOk
+    })
+}
+
+/// Creates an articulated model at time 0, at rest, with `params` and initial `inputs` (NULL: every
+/// compartment at 0.6, no steer). On success `*out` holds a handle to free with
+/// tanker_articulated_free(); on error `*out` is NULL and tanker_last_error() says why.
+#[no_mangle]
+pub extern "C" fn tanker_articulated_new(
+    params: *const TankerArticulatedParams,
+    inputs: *const TankerArticulatedInputs,
+    out: *mut *mut TankerArticulatedModel,
+) -> TankerStatus {
+    guard(|| {
+        if out.is_null() {
+            return null("out");
+        }
+        // SAFETY: checked non-NULL.
+        unsafe { out.write(std::ptr::null_mut()) };
+        if params.is_null() {
+            return null("params");
+        }
+        // SAFETY: non-NULL; plain data (the enums are read as i32).
+        let config = match articulated_config_of(unsafe { &*params }) {
+            Ok(c) => c,
+            Err(e) => {
+                set_thread_error(&e);
+                return TankerStatus::TankerInvalidArgument;
+            }
+        };
+        let u = if inputs.is_null() {
+            crate::articulated::Inputs::default()
+        } else {
+            // SAFETY: non-NULL; plain data.
+            articulated_inputs_of(unsafe { &*inputs })
+        };
+        match crate::articulated::Model::with_inputs(config, u) {
+            Ok(model) => {
+                if let Some((name, x)) = model.outputs().first_non_finite() {
+                    set_thread_error(&format!(
+                        "params are invalid: they make the output {name} = {x}"
+                    ));
+                    return TankerStatus::TankerInvalidArgument;
+                }
+                let h = Box::new(TankerArticulatedModel {
+                    model,
+                    error: CString::default(),
+                });
+                // SAFETY: checked non-NULL.
+                unsafe { out.write(Box::into_raw(h)) };
+                TankerStatus::TankerOk
+            }
+            Err(e) => {
+                set_thread_error(&e.to_string());
+                status_of(&e)
+            }
+        }
+    })
+}
+
+/// Sets `inputs`, advances the articulated model by `dt` [s] and writes the outputs at the new time
+/// to `out` (may be NULL). On error the model keeps its last good state and inputs.
+#[no_mangle]
+pub extern "C" fn tanker_articulated_step(
+    model: *mut TankerArticulatedModel,
+    dt: f64,
+    inputs: *const TankerArticulatedInputs,
+    out: *mut TankerArticulatedOutputs,
+) -> TankerStatus {
+    guard(|| {
+        if model.is_null() {
+            return null("model");
+        }
+        if inputs.is_null() {
+            return null("inputs");
+        }
+        // SAFETY: non-NULL handle from tanker_articulated_new, not yet freed (caller's contract).
+        let h = unsafe { &mut *model };
+        let before = h.model.snapshot();
+        // SAFETY: non-NULL; plain data.
+        let u = articulated_inputs_of(unsafe { &*inputs });
+        let result = (|| -> Result<(), crate::Error> {
+            h.model.set_inputs(u)?;
+            h.model.step(dt)?;
+            let o = h.model.outputs();
+            if o.first_non_finite().is_some() {
+                return Err(crate::Error::Integration(
+                    crate::integrate::IntegrationError::NonFinite { t: h.model.time() },
+                ));
+            }
+            Ok(())
+        })();
+        match result {
+            Ok(()) => {
+                if !out.is_null() {
+                    // SAFETY: non-NULL.
+                    unsafe {
+                        out.write(articulated_outputs_of(h.model.time(), &h.model.outputs()))
+                    };
+                }
+                TankerStatus::TankerOk
+            }
+            Err(e) => {
+                h.model
+                    .set_state(&before)
+                    .expect("a snapshot of a valid model is valid");
+                let msg = e.to_string();
+                set_thread_error(&msg);
+                h.error = CString::new(msg).unwrap_or_default();
+                status_of(&e)
+            }
+        }
+    })
+}
+
+/// Writes the articulated model's outputs at its current time to `out`.
+#[no_mangle]
+pub extern "C" fn tanker_articulated_outputs(
+    model: *const TankerArticulatedModel,
+    out: *mut TankerArticulatedOutputs,
+) -> TankerStatus {
+    guard(|| {
+        if model.is_null() {
+            return null("model");
+        }
+        if out.is_null() {
+            return null("out");
+        }
+        // SAFETY: non-NULL handle, non-NULL output.
+        let m = unsafe { &(*model).model };
+        unsafe { out.write(articulated_outputs_of(m.time(), &m.outputs())) };
+        TankerStatus::TankerOk
+    })
+}
+
+/// The message of the articulated model's last error ("" if none). NULL model: the thread's last
+/// error.
+#[no_mangle]
+pub extern "C" fn tanker_articulated_last_error(
+    model: *const TankerArticulatedModel,
+) -> *const c_char {
+    if model.is_null() {
+        return tanker_last_error();
+    }
+    // SAFETY: non-NULL handle.
+    unsafe { (*model).error.as_ptr() }
+}
+
+/// Frees an articulated model; NULL is ignored.
+#[no_mangle]
+pub extern "C" fn tanker_articulated_free(model: *mut TankerArticulatedModel) {
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        if !model.is_null() {
+            // SAFETY: a handle from tanker_articulated_new, freed once (caller's contract).
+            drop(unsafe { Box::from_raw(model) });
+        }
+    }));
+}

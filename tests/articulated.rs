@@ -3,7 +3,6 @@
 //! closed-form linear steady state, kinematics, and statics.
 
 use tanker_slosh::articulated::equations::idx;
-use tanker_slosh::articulated::model::linear_steady_state;
 use tanker_slosh::articulated::{
     ArticulatedConfig, ArticulatedParams, Inputs, Model, ModelState, RollGeometry,
 };
@@ -441,4 +440,51 @@ fn bad_inputs_name_variable_value_and_limit() {
         .unwrap_err()
         .to_string()
         .contains("roll_angle_1"));
+}
+
+/// `tank` mode (roll and yaw frozen, a_y prescribed): each compartment's pendulum settles at the
+/// trammel pendulum's static deflection tan(theta) = -(a_p / b_p) a_y / g (section 4's equation at
+/// rest in the accelerating tank; negative: the liquid moves to the outside), each with its own fill.
+#[test]
+fn tank_mode_pendulums_settle_at_static_deflection() {
+    let mut cfg = config(Mode::Tank, LiquidModel::Sloshing);
+    cfg.slosh_damping_ratio = 0.2;
+    let fills = [0.5, 0.7, 0.0, 0.9];
+    let a = 0.1 * G;
+    let m = settle(
+        Model::with_inputs(
+            cfg,
+            Inputs {
+                a_y: a,
+                fills,
+                ..Inputs::default()
+            },
+        )
+        .unwrap(),
+        1e-11,
+        2000.0,
+    );
+    let o = m.outputs();
+    for c in 0..4 {
+        let p = &m.bodies().compartments[c].pendulum;
+        let expected = if p.pendulum_mass > 0.0 {
+            (-(p.a_p / p.b_p) * a / G).atan()
+        } else {
+            0.0
+        };
+        println!(
+            "compartment {c} fill {}: theta {:.9} expected {expected:.9}",
+            fills[c], o.pendulum_angles[c]
+        );
+        assert!(
+            (o.pendulum_angles[c] - expected).abs() <= 1e-9 * (1.0 + expected.abs()),
+            "{c}"
+        );
+    }
+    assert_eq!(o.roll_angles, [0.0; 3]);
+    assert!(
+        o.slosh_force < 0.0,
+        "the liquid pushes the tank outward: {}",
+        o.slosh_force
+    );
 }

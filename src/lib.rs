@@ -21,6 +21,7 @@ pub mod fmi2;
 pub mod physics;
 
 // The core's modules under their short names: the public API of the physics.
+pub use physics::articulated;
 pub use physics::rollover::quasi_static;
 pub use physics::{
     error, integrate, maneuver, modal, params, pendulum, rollover, tank, trig, vehicle,

@@ -1,0 +1,490 @@
+//! Tests of the tractor tank-semitrailer in motion (docs/model.md section 8), each against a fact
+//! independent of the dynamic model: section 3's quasi-static model of the same parameters, the
+//! closed-form linear steady state, kinematics, and statics.
+
+use tanker_slosh::articulated::equations::idx;
+use tanker_slosh::articulated::{
+    ArticulatedConfig, ArticulatedParams, Inputs, Model, ModelState, RollGeometry,
+};
+use tanker_slosh::quasi_static::{Method, Scenario};
+use tanker_slosh::{LiquidModel, Mode, TankPreset, G};
+
+const TANK: TankPreset = TankPreset::T3;
+
+fn config(mode: Mode, liquid: LiquidModel) -> ArticulatedConfig {
+    let mut c = ArticulatedConfig {
+        mode,
+        liquid,
+        tank: TANK.section(),
+        ..ArticulatedConfig::default()
+    };
+    c.solver.tolerance = 1e-12;
+    c
+}
+
+fn scenario(v: &ArticulatedParams, fills: [f64; 4], method: Method) -> Scenario {
+    Scenario {
+        fills,
+        ..Scenario::new(v.roll, TANK, fills[0], method)
+    }
+}
+
+/// Simulates until the state settles (max change over 1 s below `tol` relative), returns the model.
+fn settle(mut m: Model, tol: f64, max_time: f64) -> Model {
+    let mut last = *m.state();
+    while m.time() < max_time {
+        for _ in 0..10 {
+            m.step(0.1).unwrap();
+        }
+        let x = *m.state();
+        let scale = x.amax().max(1e-300);
+        if (x - last).amax() <= tol * scale {
+            return m;
+        }
+        last = x;
+    }
+    panic!("did not settle within {max_time} s: {:?}", m.state());
+}
+
+/// The quasi-static equilibrium (section 3) at lateral acceleration `a_g` [g]: the path is
+/// parameterised by th_s3, so the th_s3 giving `a_g` is found by the secant method.
+fn quasi_static_at(sc: &Scenario, a_g: f64) -> [f64; 6] {
+    let (mut p0, mut p1) = (0.0, 1e-3);
+    let eq = |p: f64| sc.equilibrium_at(p).unwrap().expect("on the path");
+    let (mut a0, mut a1) = (0.0, eq(p1).a_y);
+    for _ in 0..50 {
+        let p2 = p1 + (a_g - a1) * (p1 - p0) / (a1 - a0);
+        (p0, a0, p1) = (p1, a1, p2);
+        a1 = eq(p1).a_y;
+        if (a1 - a_g).abs() < 1e-15 {
+            break;
+        }
+    }
+    eq(p1).roll
+}
+
+/// Section 8's yaw-plane geometry reproduces section 3's loads (9) by statics, at any fills:
+/// independent fact = `quasi_static::Scenario::loads`, computed from kappa_t, kappa_L, kappa_fr.
+#[test]
+fn stations_reproduce_section_3_loads() {
+    let v = ArticulatedParams::paper();
+    for fills in [
+        [0.0; 4],
+        [1.0; 4],
+        [0.5; 4],
+        [0.8, 0.0, 0.8, 0.5],
+        [0.1, 0.9, 0.3, 0.0],
+    ] {
+        let m = Model::with_inputs(
+            config(Mode::Vehicle, LiquidModel::Rigid),
+            Inputs {
+                fills,
+                ..Inputs::default()
+            },
+        )
+        .unwrap();
+        let ld = scenario(&v, fills, Method::Ordinary).loads().unwrap();
+        let b = m.bodies();
+        for i in 0..3 {
+            assert!(
+                (b.w_axle[i] - ld.w[i]).abs() <= 1e-9 * ld.w[i],
+                "{fills:?} axle {i}: {} vs {}",
+                b.w_axle[i],
+                ld.w[i]
+            );
+        }
+        assert!(
+            (b.w_5 - ld.w_5).abs() <= 1e-9 * ld.w_5,
+            "{fills:?}: W_5 {} vs {}",
+            b.w_5,
+            ld.w_5
+        );
+    }
+}
+
+/// Check 1 of section 8: roll plane, rigid cargo, constant a_y = 0.02 g: the six steady roll angles
+/// equal section 3's ordinary-truck equilibrium within 1e-3 relative, and the difference (from the
+/// small-angle forms of section 3) falls like a_y^2.
+#[test]
+fn roll_plane_steady_state_is_the_quasi_static_equilibrium() {
+    let v = ArticulatedParams::paper();
+    for fills in [[0.5; 4], [0.8, 0.0, 0.8, 0.5], [1.0; 4]] {
+        let sc = scenario(&v, fills, Method::Ordinary);
+        let mut errs = Vec::new();
+        for a_g in [0.02, 0.01] {
+            let inputs = Inputs {
+                a_y: a_g * G,
+                fills,
+                ..Inputs::default()
+            };
+            let m = settle(
+                Model::with_inputs(config(Mode::RollPlane, LiquidModel::Rigid), inputs).unwrap(),
+                1e-11,
+                200.0,
+            );
+            let qs = quasi_static_at(&sc, a_g);
+            let x = m.state();
+            let dynamic = [
+                x[idx::S],
+                x[idx::S + 1],
+                x[idx::S + 2],
+                x[idx::U],
+                x[idx::U + 1],
+                x[idx::U + 2],
+            ];
+            let rel = (0..6)
+                .map(|i| ((dynamic[i] - qs[i]) / qs[i]).abs())
+                .fold(0.0, f64::max);
+            println!("fills {fills:?} a_y {a_g} g: dynamic {dynamic:?}\n  quasi-static {qs:?}\n  largest relative difference {rel:.3e}");
+            errs.push(rel);
+        }
+        assert!(errs[0] < 1e-3, "{fills:?}: {}", errs[0]);
+        let order = (errs[0] / errs[1]).log2();
+        println!(
+            "fills {fills:?}: difference ratio 0.02 g / 0.01 g = {:.3} (order {order:.3})",
+            errs[0] / errs[1]
+        );
+        assert!(
+            (order - 2.0).abs() < 0.1,
+            "{fills:?}: the difference falls with order {order}, not 2"
+        );
+    }
+}
+
+/// Ramps a_y at `rate` [g/s] in roll_plane mode until a wheel lifts; returns (a_y [g], axle 1-based)
+/// at the first lift, the crossing of abs(LTR_i) = 1 located by linear interpolation in time.
+fn ramp_to_first_lift(
+    liquid: LiquidModel,
+    geometry: RollGeometry,
+    fills: [f64; 4],
+    rate: f64,
+) -> (f64, usize) {
+    let mut cfg = config(Mode::RollPlane, liquid);
+    cfg.solver.tolerance = 1e-10;
+    cfg.roll_geometry = geometry;
+    let mut m = Model::with_inputs(
+        cfg,
+        Inputs {
+            fills,
+            ..Inputs::default()
+        },
+    )
+    .unwrap();
+    let dt = 0.01;
+    let mut prev = m.outputs();
+    loop {
+        let t = m.time();
+        let a_next = rate * (t + dt);
+        // The input is held over a step: a staircase of 0.01 s steps at a slow rate.
+        m.set_inputs(Inputs {
+            a_y: (rate * (t + 0.5 * dt)) * G,
+            fills,
+            ..Inputs::default()
+        })
+        .unwrap();
+        m.step(dt).unwrap();
+        let o = m.outputs();
+        for i in 0..3 {
+            let (l0, l1) = (
+                prev.load_transfer_ratios[i].abs(),
+                o.load_transfer_ratios[i].abs(),
+            );
+            if l1 >= 1.0 {
+                let s = (1.0 - l0) / (l1 - l0);
+                return (rate * (t + s * dt), i + 1);
+            }
+        }
+        prev = o;
+        assert!(a_next < 1.0, "no wheel lift up to 1 g");
+    }
+}
+
+/// Check 2 of section 8: a slow a_y ramp in roll_plane mode with rigid cargo lifts the first wheel
+/// at section 3's first lift-off a_y (ordinary truck, same parameters and fills) within 1%, and on the
+/// same axle. With sloshing cargo the difference from section 3's quasi-static method is reported
+/// (the pendulum's static deflection is not the exact centroid shift).
+#[test]
+fn slow_ramp_lifts_first_wheel_at_quasi_static_lift_off() {
+    let v = ArticulatedParams::paper();
+    for fills in [[0.5; 4], [1.0; 4], [0.8, 0.0, 0.8, 0.5]] {
+        let qs = scenario(&v, fills, Method::Ordinary).threshold().unwrap();
+        let first = qs.lift_sequence[0];
+        let (a_dyn, axle) =
+            ramp_to_first_lift(LiquidModel::Rigid, RollGeometry::SmallAngle, fills, 0.002);
+        let rel = (a_dyn - first.a_y) / first.a_y;
+        let (a_exact, axle_exact) =
+            ramp_to_first_lift(LiquidModel::Rigid, RollGeometry::Exact, fills, 0.002);
+        println!(
+            "rigid fills {fills:?}: quasi-static first lift {:.5} g axle {} at th_s3 {:.4} rad; dynamic, small-angle levers {a_dyn:.5} g axle {axle} (relative {rel:+.3e}); exact levers {a_exact:.5} g axle {axle_exact} ({:+.2}%)",
+            first.a_y,
+            first.axle,
+            first.th_s3,
+            100.0 * (a_exact - first.a_y) / first.a_y
+        );
+        assert_eq!(axle, first.axle, "{fills:?}");
+        assert!(rel.abs() < 0.01, "{fills:?}: {a_dyn} vs {}", first.a_y);
+    }
+    for fills in [[0.5; 4], [0.7; 4], [0.8, 0.0, 0.8, 0.5]] {
+        let qs = scenario(&v, fills, Method::QuasiStatic)
+            .threshold()
+            .unwrap();
+        let first = qs.lift_sequence[0];
+        let (a_dyn, axle) =
+            ramp_to_first_lift(LiquidModel::Sloshing, RollGeometry::Exact, fills, 0.002);
+        println!(
+            "sloshing fills {fills:?}: dynamic first lift {a_dyn:.5} g axle {axle}; quasi-static method {:.5} g axle {}; difference {:+.2}%",
+            first.a_y,
+            first.axle,
+            100.0 * (a_dyn - first.a_y) / first.a_y
+        );
+        assert!(a_dyn > 0.0 && a_dyn < 1.0);
+    }
+}
+
+/// The linear steady state of a tractor-semitrailer with linear tyres, derived in docs/model.md
+/// section 8.4 from the lateral and yaw balances of both units (written here from the loads of
+/// section 3 and the stations, independently of the model's equations): (r, Gamma).
+fn closed_form(v: &ArticulatedParams, fills: [f64; 4], speed: f64, delta: f64) -> (f64, f64) {
+    let ld = scenario(v, fills, Method::Ordinary).loads().unwrap();
+    let m = ld.w.map(|w| w / G);
+    let c = v.yaw.cornering_stiffness;
+    let (l1, l2, kappa) = (
+        v.yaw.tractor_wheelbase,
+        v.roll.axle_group_distance,
+        v.roll.kappa_fr,
+    );
+    let r = speed * delta / (l1 + speed * speed * (m[0] / c[0] - m[1] / c[1]));
+    let gamma = r * ((l2 - kappa * l1) / speed + speed * (m[1] / c[1] - m[2] / c[2]));
+    (r, gamma)
+}
+
+/// Check 3 of section 8: vehicle mode, steady turn at small steer: yaw rate and articulation angle
+/// equal the closed-form linear steady state within 1e-6 relative, and at low speed tend to the
+/// kinematic values r = V delta / L_1 and Gamma = (L_2 - kappa_fr L_1) delta / L_1 (the kingpin
+/// kappa_fr L_1 ahead of the drive axle).
+#[test]
+fn steady_turn_matches_closed_form_and_kinematics() {
+    let v = ArticulatedParams::paper();
+    let delta = 1e-3;
+    for fills in [[0.6; 4], [0.8, 0.0, 0.8, 0.5]] {
+        for speed in [0.5, 5.0, 15.0, 20.0, 25.0] {
+            let mut cfg = config(Mode::Vehicle, LiquidModel::Rigid);
+            cfg.speed = speed;
+            let m = Model::with_inputs(
+                cfg,
+                Inputs {
+                    steer: delta,
+                    fills,
+                    ..Inputs::default()
+                },
+            )
+            .unwrap();
+            let m = settle(m, 1e-10, 2000.0);
+            let o = m.outputs();
+            let (r, gamma) = closed_form(&v, fills, speed, delta);
+            let (er, eg) = ((o.yaw_rate - r) / r, (o.articulation_angle - gamma) / gamma);
+            let (rk, gk) = (
+                speed * delta / v.yaw.tractor_wheelbase,
+                (v.roll.axle_group_distance - v.roll.kappa_fr * v.yaw.tractor_wheelbase) * delta
+                    / v.yaw.tractor_wheelbase,
+            );
+            println!(
+                "fills {fills:?} V {speed}: r {:.9e} (closed form {r:.9e}, rel {er:+.2e}; kinematic {rk:.6e}), Gamma {:.9e} (closed form {gamma:.9e}, rel {eg:+.2e}; kinematic {gk:.6e})",
+                o.yaw_rate, o.articulation_angle
+            );
+            assert!(er.abs() < 1e-6 && eg.abs() < 1e-6, "V {speed}: {er} {eg}");
+            if speed <= 0.5 {
+                assert!(((o.yaw_rate - rk) / rk).abs() < 1e-3);
+                assert!(((o.articulation_angle - gk) / gk).abs() < 1e-3);
+            }
+        }
+    }
+}
+
+/// Check 4 of section 8: the linearisation about straight running (numerical Jacobian of the
+/// right-hand side) has every eigenvalue in the left half-plane at the default speeds (rigid cargo;
+/// sloshing cargo without slosh damping keeps its pendulum modes on the imaginary axis up to the
+/// coupling), printed against speed for docs/model.md.
+#[test]
+fn linearised_eigenvalues_are_stable_at_default_speeds() {
+    for liquid in [LiquidModel::Rigid, LiquidModel::Sloshing] {
+        for speed in [5.0, 10.0, 15.0, 20.0, 25.0, 30.0] {
+            let mut cfg = config(Mode::Vehicle, liquid);
+            cfg.speed = speed;
+            let m = Model::with_inputs(
+                cfg,
+                Inputs {
+                    fills: [0.6; 4],
+                    ..Inputs::default()
+                },
+            )
+            .unwrap();
+            let ev = m.eigenvalues();
+            let lowest: Vec<String> = ev
+                .iter()
+                .filter(|e| e.im >= 0.0)
+                .take(8)
+                .map(|e| format!("{:.3}{:+.3}i", e.re, e.im))
+                .collect();
+            let fastest = ev.iter().map(|e| e.norm()).fold(0.0, f64::max);
+            println!(
+                "{liquid:?} V {speed}: largest real part {:.3e}; largest magnitude {fastest:.1}; leading {}",
+                ev[0].re,
+                lowest.join(", ")
+            );
+            if speed == 20.0 {
+                let mut by_size = ev.clone();
+                by_size.sort_by(|a, b| b.norm().partial_cmp(&a.norm()).unwrap());
+                println!("  fastest: {:?}", &by_size[..6]);
+            }
+            let bound = if liquid == LiquidModel::Rigid {
+                0.0
+            } else {
+                1e-6
+            };
+            assert!(
+                ev[0].re < bound,
+                "{liquid:?} V {speed}: unstable eigenvalue {}",
+                ev[0]
+            );
+        }
+    }
+}
+
+/// A snapshot restores the run bit for bit (the state is time, x, the integrator's next step and the
+/// inputs: nothing else carries over), in vehicle mode with sloshing cargo and uneven fills.
+#[test]
+fn snapshot_restores_bit_for_bit() {
+    let mut cfg = ArticulatedConfig::default();
+    cfg.slosh_damping_ratio = 0.05;
+    let inputs = Inputs {
+        steer: 0.02,
+        fills: [0.8, 0.0, 0.8, 0.5],
+        ..Inputs::default()
+    };
+    let mut a = Model::with_inputs(cfg, inputs).unwrap();
+    for _ in 0..500 {
+        a.step(1e-3).unwrap();
+    }
+    let snap: ModelState = a.snapshot();
+    let mut b = Model::new(cfg).unwrap();
+    b.set_state(&snap).unwrap();
+    for k in 0..2000 {
+        let u = Inputs {
+            steer: 0.02 * (0.4 * k as f64 * 1e-3).cos(),
+            ..inputs
+        };
+        a.set_inputs(u).unwrap();
+        b.set_inputs(u).unwrap();
+        a.step(1e-3).unwrap();
+        b.step(1e-3).unwrap();
+    }
+    assert_eq!(a.snapshot(), b.snapshot());
+    assert_eq!(a.outputs(), b.outputs());
+    assert!(a.outputs().articulation_angle.abs() > 0.0 && a.outputs().pendulum_angles[0] != 0.0);
+}
+
+/// Bad inputs and parameters are refused with the variable, the value and the limit (the single
+/// unit's rules, `crate::params`), and a refused call changes nothing.
+#[test]
+fn bad_inputs_name_variable_value_and_limit() {
+    let mut m = Model::new(ArticulatedConfig::default()).unwrap();
+    let before = m.snapshot();
+    let err = m
+        .set_inputs(Inputs {
+            fills: [0.5, 1.5, 0.5, 0.5],
+            ..Inputs::default()
+        })
+        .unwrap_err();
+    let msg = err.to_string();
+    assert!(
+        msg.contains("fill_2") && msg.contains("1.5") && msg.contains("[0, 1]"),
+        "{msg}"
+    );
+    assert!(m
+        .set_inputs(Inputs {
+            steer: f64::NAN,
+            ..Inputs::default()
+        })
+        .unwrap_err()
+        .to_string()
+        .contains("steer"));
+    assert_eq!(m.snapshot(), before);
+    let mut cfg = ArticulatedConfig::default();
+    cfg.vehicle.roll.k_f1 = -1.0;
+    let msg = Model::new(cfg).unwrap_err().to_string();
+    assert!(
+        msg.contains("vehicle.k_f1") && msg.contains("-1") && msg.contains("> 0"),
+        "{msg}"
+    );
+    let mut cfg = ArticulatedConfig::default();
+    cfg.vehicle.yaw.cornering_stiffness[2] = 0.0;
+    assert!(Model::new(cfg)
+        .unwrap_err()
+        .to_string()
+        .contains("vehicle.cornering_stiffness[2]"));
+    let mut cfg = ArticulatedConfig::default();
+    cfg.vehicle.yaw.tractor_yaw_inertia = 1.0;
+    assert!(Model::new(cfg)
+        .unwrap_err()
+        .to_string()
+        .contains("vehicle.tractor_yaw_inertia"));
+    let mut cfg = ArticulatedConfig::default();
+    cfg.speed = 0.0;
+    assert!(Model::new(cfg).unwrap_err().to_string().contains("speed"));
+    assert!(m.step(-1.0).is_err());
+    let mut s = before;
+    s.x[idx::S] = f64::INFINITY;
+    assert!(m
+        .set_state(&s)
+        .unwrap_err()
+        .to_string()
+        .contains("roll_angle_1"));
+}
+
+/// `tank` mode (roll and yaw frozen, a_y prescribed): each compartment's pendulum settles at the
+/// trammel pendulum's static deflection tan(theta) = -(a_p / b_p) a_y / g (section 4's equation at
+/// rest in the accelerating tank; negative: the liquid moves to the outside), each with its own fill.
+#[test]
+fn tank_mode_pendulums_settle_at_static_deflection() {
+    let mut cfg = config(Mode::Tank, LiquidModel::Sloshing);
+    cfg.slosh_damping_ratio = 0.2;
+    let fills = [0.5, 0.7, 0.0, 0.9];
+    let a = 0.1 * G;
+    let m = settle(
+        Model::with_inputs(
+            cfg,
+            Inputs {
+                a_y: a,
+                fills,
+                ..Inputs::default()
+            },
+        )
+        .unwrap(),
+        1e-11,
+        2000.0,
+    );
+    let o = m.outputs();
+    for c in 0..4 {
+        let p = &m.bodies().compartments[c].pendulum;
+        let expected = if p.pendulum_mass > 0.0 {
+            (-(p.a_p / p.b_p) * a / G).atan()
+        } else {
+            0.0
+        };
+        println!(
+            "compartment {c} fill {}: theta {:.9} expected {expected:.9}",
+            fills[c], o.pendulum_angles[c]
+        );
+        assert!(
+            (o.pendulum_angles[c] - expected).abs() <= 1e-9 * (1.0 + expected.abs()),
+            "{c}"
+        );
+    }
+    assert_eq!(o.roll_angles, [0.0; 3]);
+    assert!(
+        o.slosh_force < 0.0,
+        "the liquid pushes the tank outward: {}",
+        o.slosh_force
+    );
+}

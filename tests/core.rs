@@ -313,6 +313,34 @@ fn ordinary_truck_pendulum_angle_stays_zero() {
     assert!(max_roll > 1e-3, "the truck rolls: {max_roll}");
 }
 
+/// The ordinary truck in a steady circle (T3, volume fill 0.6, road-wheel angle 0.1/20 rad,
+/// 20 m/s, 150 s to let the roll damper settle it) leans at the rigid closed form: the roll moment
+/// balance of the rigid bodies s (at h_s) and the frozen liquid (at h_s + h_cg0) on the roll axis,
+/// k phi = S (a_y cos phi + g sin phi) + r^2 sin phi cos phi sum m_i h_i^2, S = sum m_i h_i
+/// (docs/model.md section 5), solved here by fixed-point iteration from the run's a_y and r.
+#[test]
+fn ordinary_truck_steady_roll_is_the_rigid_closed_form() {
+    let out = tanker(&[
+        "simulate", "--maneuver", "circle", "--liquid", "rigid", "--tank", "T3", "--fill", "0.6", "--steer", "0.1",
+        "--steering-ratio", "20", "--duration", "150",
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let row = read_last_row(&String::from_utf8(out.stdout).unwrap());
+    let tr = tanker_slosh::TruckParams::default();
+    let p = PendulumParams::new(TankPreset::T3.section(), 5.3, 1000.0, 0.6, PendulumSource::Paper, LiquidModel::Rigid)
+        .unwrap();
+    let (h_s, h_l) = (tr.sprung_cg_height, tr.sprung_cg_height + p.level.h_cg0);
+    let s = tr.sprung_mass * h_s + p.mass * h_l;
+    let j = tr.sprung_mass * h_s * h_s + p.mass * h_l * h_l;
+    let (ay, r) = (row["lateral_acceleration"], row["yaw_rate"]);
+    let mut phi = 0.0f64;
+    for _ in 0..100 {
+        phi = (s * (ay * phi.cos() + G * phi.sin()) + r * r * phi.sin() * phi.cos() * j) / tr.roll_stiffness;
+    }
+    assert_relative_eq!(row["roll_angle"], phi, max_relative = 1e-7);
+    assert!(phi > 0.005 && phi < 0.05, "{phi}");
+}
+
 #[test]
 fn simulate_rejects_bad_arguments_with_one_line() {
     for (args, needle) in [

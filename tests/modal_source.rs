@@ -19,7 +19,8 @@ fn modal_bp_agrees_with_eq39_inside_its_box() {
         }
     }
     eprintln!("largest |b_p/b modal - eq 39| inside the box: {worst:.4}");
-    assert!(worst < 0.03, "{worst}");
+    // The README: "Inside the fitted box the two agree within 0.027 in b_p/b".
+    assert!(worst < 0.027, "{worst}");
 }
 
 #[test]

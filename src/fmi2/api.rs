@@ -620,3 +620,14 @@ model_exchange_only!(
     x_nominal: *mut Fmi2Real,
     nx: usize
 );
+
+// ---- test hook ----------------------------------------------------------------------------------
+
+/// Test hook, not an FMI function and not exported to C: runs an instance call (as
+/// fmi2GetReal, allowed in step mode) whose body panics, so that a test can prove the path every
+/// instance function shares: the panic is caught, logged as fmi2Fatal and the instance goes to
+/// the fatal state (tests/fmi2_robustness_extra.rs). No host input reaches a panic.
+#[doc(hidden)]
+pub unsafe fn panic_in_call_for_tests(c: Fmi2Component) -> Fmi2Status {
+    call(c, Call::GetReal, |_| panic!("deliberate panic of the test hook"))
+}

@@ -52,6 +52,16 @@ fn finite(o: &TankerOutputs) -> bool {
     .all(|v| v.is_finite())
 }
 
+/// The time and all 13 outputs, bit for bit (wheel_lift as 0/1).
+fn bits(o: &TankerOutputs) -> Vec<u64> {
+    [o.time, o.roll_angle, o.pendulum_angle, o.slosh_force, o.slosh_force_vertical, o.slosh_moment,
+        o.lateral_acceleration, o.yaw_rate, o.sideslip, o.roll_rate, o.pendulum_rate, o.load_transfer_ratio,
+        o.wheel_lift as i32 as f64, o.slosh_frequency]
+    .iter()
+    .map(|v| v.to_bits())
+    .collect()
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
 
@@ -77,11 +87,8 @@ proptest! {
                         prop_assert_eq!(s, TankerStatus::TankerInvalidArgument);
                         let msg = unsafe { std::ffi::CStr::from_ptr(tanker_model_last_error(m)) }.to_string_lossy().into_owned();
                         prop_assert!(msg.contains(" = ") && msg.contains("invalid"), "message: {}", msg);
-                        let after = outputs(m);
-                        prop_assert_eq!(after.time.to_bits(), before.time.to_bits());
-                        prop_assert_eq!(after.roll_angle.to_bits(), before.roll_angle.to_bits());
-                        prop_assert_eq!(after.pendulum_angle.to_bits(), before.pendulum_angle.to_bits());
-                        prop_assert_eq!(after.yaw_rate.to_bits(), before.yaw_rate.to_bits());
+                        // Every output (and the time) is what it was, bit for bit.
+                        prop_assert_eq!(bits(&outputs(m)), bits(&before));
                     } else if s == TankerStatus::TankerOk {
                         let o = unsafe { o.assume_init() };
                         prop_assert!(finite(&o), "non-finite outputs {:?}", o);
@@ -89,9 +96,7 @@ proptest! {
                         // Huge but finite inputs (1e300) may overflow the equations: the integrator
                         // refuses, and the state stays as it was.
                         prop_assert_eq!(s, TankerStatus::TankerIntegrationFailed);
-                        let after = outputs(m);
-                        prop_assert_eq!(after.time.to_bits(), before.time.to_bits());
-                        prop_assert_eq!(after.roll_angle.to_bits(), before.roll_angle.to_bits());
+                        prop_assert_eq!(bits(&outputs(m)), bits(&before));
                     }
                 }
                 Call::Reset => {

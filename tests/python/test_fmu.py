@@ -388,3 +388,20 @@ def test_bad_parameter_before_initialization(slave, model, name, value, words):
     s.fmu.doStep(0.0, 0.1)
     s.fmu.freeFMUstate(saved)
 
+
+
+def test_archive_holds_documentation_of_every_variable(fmu_path, model):
+    """The archive scripts/build_fmu.sh writes holds modelDescription.xml, the linux64 binary and
+    documentation/index.html (FMI 2.0 section 2.4), and the page names every variable with its unit."""
+    import zipfile
+
+    with zipfile.ZipFile(fmu_path) as z:
+        names = set(z.namelist())
+        assert {"modelDescription.xml", "binaries/linux64/TankerSlosh.so", "documentation/index.html"} <= names
+        page = z.read("documentation/index.html").decode()
+    md, _, variables = model
+    assert page.lstrip().lower().startswith(("<!doctype html", "<html", "<?xml"))
+    for v in md.modelVariables:
+        assert v.name in page, v.name
+        if v.unit:
+            assert v.unit in page, (v.name, v.unit)

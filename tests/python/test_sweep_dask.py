@@ -9,13 +9,10 @@ import sys
 import pytest
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-FMU = os.path.join(ROOT, "target", "fmu", "TankerSlosh.fmu")
-TANKER = os.path.join(ROOT, "target", "release", "tanker")
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
 
+import dask.distributed as distributed  # noqa: E402  (scripts/requirements.txt: a missing dask fails)
 import sweep_dask  # noqa: E402  (imports dask and fmpy only where it uses them)
-
-needs_fmu = pytest.mark.skipif(not os.path.isfile(FMU), reason=f"no FMU at {FMU} (scripts/build_fmu.sh builds it)")
 
 
 def test_tank_dimensions_match_the_paper_table():
@@ -28,15 +25,13 @@ def test_tank_dimensions_match_the_paper_table():
         sweep_dask.tank_dimensions("T9")
 
 
-@needs_fmu
-def test_tiny_sweep_on_two_workers(tmp_path):
-    distributed = pytest.importorskip("dask.distributed", reason="dask[distributed] from scripts/requirements.txt")
+def test_tiny_sweep_on_two_workers(tmp_path, fmu_path):
     cases = sweep_dask.cases(["T1", "T5"], [0.5], [20.0], [0.1, 4.0], 20.0, "serpentine", 10.0, 0.01)
     assert len(cases) == 4
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=False,
                                   dashboard_address=None) as cl:
         with distributed.Client(cl) as client:
-            rows = sweep_dask.sweep(cases, FMU, client)
+            rows = sweep_dask.sweep(cases, fmu_path, client)
     out = tmp_path / "sweep.csv"
     sweep_dask.write_csv(rows, str(out))
     with open(out) as f:
@@ -57,16 +52,14 @@ def test_tiny_sweep_on_two_workers(tmp_path):
         assert float(l["peak_roll"]) > float(s["peak_roll"])
 
 
-@needs_fmu
-@pytest.mark.skipif(not os.path.isfile(TANKER), reason="no release tanker binary")
-def test_sweep_row_matches_tanker_simulate(tmp_path):
+def test_sweep_row_matches_tanker_simulate(tmp_path, fmu_path, tanker):
     case = sweep_dask.cases(["T3"], [0.6], [20.0], [0.1], 20.0, "serpentine", 10.0, 0.01)[0]
-    with open(FMU, "rb") as f:
+    with open(fmu_path, "rb") as f:
         row = sweep_dask.run_case(case, f.read())
     assert row["status"] == "ok", row["message"]
     csv_path = tmp_path / "run.csv"
     subprocess.run(
-        [TANKER, "simulate", "--tank", "T3", "--fill", "0.6", "--maneuver", "serpentine", "--steer", "0.1",
+        [tanker, "simulate", "--tank", "T3", "--fill", "0.6", "--maneuver", "serpentine", "--steer", "0.1",
          "--steering-ratio", "20", "--speed", "20", "--duration", "10", "--dt", "0.01", "--out", str(csv_path)],
         check=True,
     )

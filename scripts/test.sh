@@ -9,6 +9,8 @@ bash scripts/install_libclang.sh   # the fmi importer crate (a dev-dependency) n
 cargo test --release --all-targets
 echo "== Soak (10^6 FMI steps; free-pendulum energy)"
 cargo test --release --test soak -- --ignored --test-threads 1
+echo "== Modal solver: the default mesh's accuracy as docs quote it (16 fine-mesh solves)"
+cargo test --release --test modal -- --ignored sweep_default_mesh_accuracy
 
 if ls tests/python/test_*.py >/dev/null 2>&1; then
   echo "== FMU build"

@@ -1,7 +1,7 @@
 //! Tests of the linear sloshing modal solver (`src/modal.rs`, MODEL.md section 4 `modal`).
 //!
-//! Run the printing tests with `cargo test --test modal -- --nocapture`; the timing and the mesh
-//! sweep are `#[ignore]`d and meant for `--release -- --ignored --nocapture`.
+//! Run the printing tests with `cargo test --test modal -- --nocapture`; the mesh-accuracy sweep
+//! is `#[ignore]`d (about 8 s) and run by scripts/test.sh with `--release -- --ignored`.
 
 use approx::assert_relative_eq;
 use std::f64::consts::PI;
@@ -222,13 +222,38 @@ fn frequencies_scale_with_size_and_ellipse_reduces_to_circle_shape() {
     assert_eq!(m1.mesh.nodes, 33 * 17 - 16 - 8);
 }
 
+/// Sum rule of the discrete modes (see `sum_rule_holds_for_the_discrete_modes`):
+/// sum_n (m_n/m) g / omega_n^2 = (2 l^3 / 3) / area.
+fn sum_rule_error(m: &SloshModes) -> f64 {
+    let sum: f64 = m
+        .omega
+        .iter()
+        .zip(&m.mass_fraction)
+        .map(|(w, f)| f * G / (w * w))
+        .sum();
+    let exact = 2.0 * m.surface_half_width.powi(3) / 3.0 / m.area;
+    (sum - exact).abs() / exact
+}
+
+/// The coarsest meshes (one or two cells) solve, and even their few modes satisfy the discrete sum
+/// rule to round-off (it is exact for any mesh: y lies in the surface element space).
 #[test]
 fn coarsest_meshes_solve() {
     for o in [mesh(1, 1, 1, 1.0), mesh(1, 1, 2, 1.0), mesh(2, 1, 1, 4.0)] {
         let m = ellipse_modes(1.0, 1.0, 0.5, &o).unwrap();
         assert!(m.omega.iter().all(|w| w.is_finite() && *w > 0.0));
+        assert!(
+            sum_rule_error(&m) <= 1e-11,
+            "{o:?}: ellipse sum rule {:e}",
+            sum_rule_error(&m)
+        );
         let r = rectangle_modes(1.0, 1.0, &o).unwrap();
         assert!(r.omega.iter().all(|w| w.is_finite() && *w > 0.0));
+        assert!(
+            sum_rule_error(&r) <= 1e-11,
+            "{o:?}: rectangle sum rule {:e}",
+            sum_rule_error(&r)
+        );
     }
 }
 
@@ -303,42 +328,76 @@ fn invalid_inputs_give_errors_not_panics() {
     }
 }
 
-/// Release timing of one default ellipse solve (not an assertion: the machine is shared).
-/// `cargo test --release --test modal -- --ignored --nocapture timing`
-#[test]
-#[ignore]
-fn timing_default_ellipse_solve() {
-    let o = ModalOptions::default();
-    let n = 200;
-    let t = std::time::Instant::now();
-    let mut acc = 0.0;
-    for i in 0..n {
-        let d = 0.3 + 0.4 * (i as f64) / (n as f64);
-        acc += ellipse_modes(1.0705, 0.7137, d, &o).unwrap().omega[0];
-    }
-    let dt = t.elapsed() / n;
-    eprintln!("default ellipse solve: {dt:?} per solve (checksum {acc:.6})");
-}
-
-/// Accuracy sweep of the default mesh against a 64 x 32 mesh (numbers quoted in the module doc).
+/// The accuracy of the default mesh that `src/physics/modal.rs` quotes ("Default mesh, accuracy and
+/// cost"), against the finest mesh of the sweep (P2 64 x 32, grading 2), asserted to the quoted two
+/// digits: relative error of omega_1^2 at most 2.0e-4 for a/b = 1 and 2 at fill heights 0.02-0.95
+/// (7.5e-4 at 0.98), of the first-mode mass fraction at most 7.6e-5 (1.8e-4 at 0.98), and 4.1e-6
+/// for omega_1^2 of the half-full circle. Ignored in the default run (16 fine solves, about 8 s on
+/// 2 cores); scripts/test.sh runs it:
+/// `cargo test --release --test modal -- --ignored sweep_default_mesh_accuracy`.
+/// (The solve time the docs quote is measured by the criterion bench `modal/ellipse_default_mesh`
+/// in benches/studies.rs, scripts/bench.sh.)
 #[test]
 #[ignore]
 fn sweep_default_mesh_accuracy() {
     let fills = [0.02, 0.05, 0.2, 0.5, 0.8, 0.9, 0.95, 0.98];
     let fine = mesh(64, 32, 2, 2.0);
-    for &(a, b) in &[(1.0, 1.0), (1.2361, 0.618)] {
-        let mut s = String::new();
+    let sweep = |(a, b): (f64, f64)| {
+        let mut worst = [0.0f64; 4];
         for &d in &fills {
             let r = ellipse_modes(a, b, d, &fine).unwrap();
             let m = ellipse_modes(a, b, d, &ModalOptions::default()).unwrap();
-            s += &format!(
-                "\n  D_h {d}: omega^2 {:.2e}, m_1/m {:.2e}  (omega_1 {:.5} rad/s, m_1/m {:.5})",
-                (m.omega[0] / r.omega[0]).powi(2) - 1.0,
-                m.mass_fraction[0] / r.mass_fraction[0] - 1.0,
-                r.omega[0],
-                r.mass_fraction[0]
+            let e_w = ((m.omega[0] / r.omega[0]).powi(2) - 1.0).abs();
+            let e_m = (m.mass_fraction[0] / r.mass_fraction[0] - 1.0).abs();
+            eprintln!(
+                "a/b = {:.2}, D_h {d}: omega^2 {e_w:.2e}, m_1/m {e_m:.2e}",
+                a / b
             );
+            let j = if d > 0.96 { 2 } else { 0 };
+            worst[j] = worst[j].max(e_w);
+            worst[j + 1] = worst[j + 1].max(e_m);
+            if a == b && d == 0.5 {
+                assert!(
+                    e_w < 4.15e-6,
+                    "half-full circle omega^2 error {e_w:.3e} (docs: 4.1e-6)"
+                );
+            }
         }
-        eprintln!("a/b = {:.2}:{s}", a / b);
-    }
+        worst
+    };
+    let worst: Vec<[f64; 4]> = std::thread::scope(|s| {
+        let h: Vec<_> = [(1.0, 1.0), (1.2361, 0.618)]
+            .into_iter()
+            .map(|ab| s.spawn(move || sweep(ab)))
+            .collect();
+        h.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    let w = |k: usize| worst.iter().map(|x| x[k]).fold(0.0, f64::max);
+    eprintln!(
+        "largest: omega^2 {:.2e} (0.98: {:.2e}), m_1/m {:.2e} (0.98: {:.2e})",
+        w(0),
+        w(2),
+        w(1),
+        w(3)
+    );
+    assert!(
+        w(0) < 2.05e-4,
+        "omega^2 error {:.3e} over 0.02-0.95 (docs: 2.0e-4)",
+        w(0)
+    );
+    assert!(
+        w(2) < 7.55e-4,
+        "omega^2 error {:.3e} at 0.98 (docs: 7.5e-4)",
+        w(2)
+    );
+    assert!(
+        w(1) < 7.65e-5,
+        "m_1/m error {:.3e} over 0.02-0.95 (docs: 7.6e-5)",
+        w(1)
+    );
+    assert!(
+        w(3) < 1.85e-4,
+        "m_1/m error {:.3e} at 0.98 (docs: 1.8e-4)",
+        w(3)
+    );
 }

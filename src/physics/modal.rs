@@ -49,9 +49,9 @@
 //! sweep (P2 64 x 32, grading 2): half-full circle 4.1e-6 (also 4.1e-6 against the extrapolated
 //! limit 1.3557269475 of `omega^2 R / g`); for `a/b = 1` and `a/b = 2` at fill heights 0.02 to 0.95
 //! at most 2.0e-4 (7.5e-4 at 0.98); first-mode mass fraction within 7.6e-5 over 0.02 to 0.95
-//! (1.8e-4 at 0.98). One ellipse solve took 2.4 ms in release on the shared 2-core development
-//! machine (the ignored tests `timing_default_ellipse_solve` and `sweep_default_mesh_accuracy`
-//! in `tests/modal.rs` reproduce these numbers).
+//! (1.8e-4 at 0.98); `sweep_default_mesh_accuracy` in `tests/modal.rs` asserts these figures
+//! (scripts/test.sh runs it). The cost of one solve is measured by the criterion bench
+//! `modal/ellipse_default_mesh` (benches/studies.rs; docs/benchmarks.md).
 
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use std::fmt;

@@ -82,5 +82,9 @@ fn paper_source_half_full_t3() {
         p.omega
     );
     // T3's b from docs/model.md section 2: equal area A = 2.4 m^2, b = sqrt(A / (pi a/b)).
-    assert!((sec.b - (2.4 / (std::f64::consts::PI * 1.5)).sqrt()).abs() < 1e-12, "b {}", sec.b);
+    assert!(
+        (sec.b - (2.4 / (std::f64::consts::PI * 1.5)).sqrt()).abs() < 1e-12,
+        "b {}",
+        sec.b
+    );
 }

@@ -92,7 +92,10 @@ fn logarithmic_decrement_equals_damping_ratio() {
             }
         }
     }
-    eprintln!("largest relative error: decrement {:.1e}, damped period {:.1e}", worst.0, worst.1);
+    eprintln!(
+        "largest relative error: decrement {:.1e}, damped period {:.1e}",
+        worst.0, worst.1
+    );
 }
 
 /// Without damping (the paper's zeta = 0) successive maxima keep their height (decrement below

@@ -1,5 +1,10 @@
-//! Input signals of the paper's tests (MODEL.md section 5, "Maneuvers"; eqs 40 and 46) and a driver
-//! that runs a [`Model`] through one with a zero-order hold per output interval, as an FMU master does.
+//! Input signals of the paper's tests (MODEL.md section 5, "Maneuvers"; eqs 40 and 46), the
+//! open-loop steer manoeuvres of the dynamic rollover thresholds (docs/model.md section 9: ramp
+//! steer, step steer, single and double lane change, fishhook) and a driver that runs a [`Model`]
+//! through one with a zero-order hold per output interval, as an FMU master does.
+//!
+//! The section 9 manoeuvres are steering-wheel angles A u(t) with a unit shape u (road wheel =
+//! steer / steering ratio): continuous everywhere, smooth between the [`Maneuver::breakpoints`].
 
 use crate::params::{check_finite, check_positive, Mode, ParamError};
 use crate::vehicle::{Model, Outputs};
@@ -9,6 +14,19 @@ use crate::{Error, G};
 pub const PAPER_OMEGA: f64 = 0.4;
 /// Amplitude of the forced-slosh lateral acceleration, 0.2 g [m/s^2] (eq 40).
 pub const FORCED_AMPLITUDE: f64 = 0.2 * G;
+/// Default ramp time of the ramp steer [s] (docs/model.md section 9).
+pub const RAMP_TIME: f64 = 60.0;
+/// Rise time of the step steer (J-turn, ISO 7401) [s].
+pub const STEP_RISE_TIME: f64 = 0.2;
+/// How long the step steer holds its amplitude after the rise [s] (two slosh periods and more).
+pub const STEP_HOLD_TIME: f64 = 4.8;
+/// Default steer frequency of the lane changes [Hz].
+pub const LANE_CHANGE_FREQUENCY: f64 = 0.5;
+/// Time the lane changes run on after their steer has returned to 0 [s] (as the fishhook's final
+/// hold): the roll and the liquid respond after the steer.
+pub const SETTLE_TIME: f64 = 3.0;
+/// Fishhook (NHTSA): rise to A, hold, reverse to -A, final hold [s].
+pub const FISHHOOK_TIMES: [f64; 4] = [0.25, 0.25, 0.5, 3.0];
 
 /// The shape of the driving signal.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -21,17 +39,81 @@ pub enum ManeuverKind {
     Step,
     /// Forced tank slosh: a_y = 0.2 g sin(0.4 t) (eq 40); drives a_y, never steer.
     Forced,
+    /// A t / T_ramp up to `ramp_time`, then held (quasi-static, the ISO 14792 idea).
+    RampSteer,
+    /// J-turn (ISO 7401): a cosine rise to A in 0.2 s, held for [`STEP_HOLD_TIME`].
+    StepSteer,
+    /// Single sine (ISO 14791, SAE J2179): A sin(2 pi f t) for one period 1/f, then 0.
+    LaneChange,
+    /// A single sine, a hold of 1/f at 0, and the opposite single sine, then 0.
+    DoubleLaneChange,
+    /// NHTSA fishhook: cosine rise to A in 0.25 s, hold 0.25 s, cosine to -A in 0.5 s, hold 3 s.
+    Fishhook,
 }
 
 impl ManeuverKind {
-    pub fn parse(s: &str) -> Option<Self> {
-        match s {
-            "circle" => Some(Self::Circle),
-            "serpentine" => Some(Self::Serpentine),
-            "step" => Some(Self::Step),
-            "forced" => Some(Self::Forced),
-            _ => None,
+    /// Every kind, in the order of the interfaces.
+    pub const ALL: [ManeuverKind; 9] = [
+        Self::Circle,
+        Self::Serpentine,
+        Self::Step,
+        Self::Forced,
+        Self::RampSteer,
+        Self::StepSteer,
+        Self::LaneChange,
+        Self::DoubleLaneChange,
+        Self::Fishhook,
+    ];
+    /// The open-loop steer manoeuvres of the dynamic rollover thresholds (docs/model.md section 9).
+    pub const ROLLOVER: [ManeuverKind; 5] =
+        [Self::RampSteer, Self::StepSteer, Self::LaneChange, Self::DoubleLaneChange, Self::Fishhook];
+
+    /// Interface name: `circle`, `serpentine`, `step`, `forced`, `ramp-steer`, `step-steer`,
+    /// `lane-change`, `double-lane-change`, `fishhook`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Circle => "circle",
+            Self::Serpentine => "serpentine",
+            Self::Step => "step",
+            Self::Forced => "forced",
+            Self::RampSteer => "ramp-steer",
+            Self::StepSteer => "step-steer",
+            Self::LaneChange => "lane-change",
+            Self::DoubleLaneChange => "double-lane-change",
+            Self::Fishhook => "fishhook",
         }
+    }
+
+    /// Parses an interface name (see [`ManeuverKind::name`]).
+    pub fn parse(s: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|k| k.name() == s)
+    }
+
+    /// The names of `kinds`, comma-separated (for error messages).
+    pub fn names(kinds: &[ManeuverKind]) -> String {
+        kinds.iter().map(|k| k.name()).collect::<Vec<_>>().join(", ")
+    }
+
+    /// Whether the steer frequency ([`Maneuver::frequency`]) shapes this kind (the lane changes).
+    pub fn uses_frequency(self) -> bool {
+        matches!(self, Self::LaneChange | Self::DoubleLaneChange)
+    }
+
+    /// Whether this is a lane change (single or double), where rearward amplification is defined.
+    pub fn is_lane_change(self) -> bool {
+        self.uses_frequency()
+    }
+}
+
+/// Half-cosine rise from 0 at s <= 0 to 1 at s >= 1 (continuous first derivative).
+#[inline]
+fn cosine_rise(s: f64) -> f64 {
+    if s <= 0.0 {
+        0.0
+    } else if s >= 1.0 {
+        1.0
+    } else {
+        0.5 * (1.0 - (std::f64::consts::PI * s).cos())
     }
 }
 
@@ -45,32 +127,121 @@ pub struct Maneuver {
     pub omega: f64,
     /// Time of the step [s].
     pub step_time: f64,
+    /// Steer frequency f of the lane changes [Hz].
+    pub frequency: f64,
+    /// Ramp time of the ramp steer [s].
+    pub ramp_time: f64,
 }
 
 impl Maneuver {
     pub fn new(kind: ManeuverKind, amplitude: f64) -> Self {
         let amplitude = if kind == ManeuverKind::Forced { FORCED_AMPLITUDE } else { amplitude };
-        Self { kind, amplitude, omega: PAPER_OMEGA, step_time: 1.0 }
+        Self {
+            kind,
+            amplitude,
+            omega: PAPER_OMEGA,
+            step_time: 1.0,
+            frequency: LANE_CHANGE_FREQUENCY,
+            ramp_time: RAMP_TIME,
+        }
     }
 
-    /// The signal at time `t` [s].
-    pub fn value(&self, t: f64) -> f64 {
+    /// The same maneuver with amplitude `amplitude`.
+    pub fn with_amplitude(self, amplitude: f64) -> Self {
+        Self { amplitude, ..self }
+    }
+
+    /// The unit shape u(t) of the signal (value = amplitude * u); t in s from the start.
+    #[inline]
+    pub fn shape(&self, t: f64) -> f64 {
+        use std::f64::consts::TAU;
         match self.kind {
-            ManeuverKind::Circle => self.amplitude,
-            ManeuverKind::Serpentine | ManeuverKind::Forced => self.amplitude * (self.omega * t).sin(),
+            ManeuverKind::Circle => 1.0,
+            ManeuverKind::Serpentine | ManeuverKind::Forced => (self.omega * t).sin(),
             ManeuverKind::Step => {
                 if t >= self.step_time {
-                    self.amplitude
+                    1.0
                 } else {
                     0.0
+                }
+            }
+            ManeuverKind::RampSteer => (t / self.ramp_time).clamp(0.0, 1.0),
+            ManeuverKind::StepSteer => cosine_rise(t / STEP_RISE_TIME),
+            ManeuverKind::LaneChange => {
+                let p = 1.0 / self.frequency;
+                if t > 0.0 && t < p {
+                    (TAU * self.frequency * t).sin()
+                } else {
+                    0.0
+                }
+            }
+            ManeuverKind::DoubleLaneChange => {
+                let p = 1.0 / self.frequency;
+                if t > 0.0 && t < p {
+                    (TAU * self.frequency * t).sin()
+                } else if t > 2.0 * p && t < 3.0 * p {
+                    -(TAU * self.frequency * (t - 2.0 * p)).sin()
+                } else {
+                    0.0
+                }
+            }
+            ManeuverKind::Fishhook => {
+                let [rise, hold, reverse, _] = FISHHOOK_TIMES;
+                if t < rise + hold {
+                    cosine_rise(t / rise)
+                } else {
+                    1.0 - 2.0 * cosine_rise((t - rise - hold) / reverse)
                 }
             }
         }
     }
 
-    /// Checks that the maneuver can drive a model in `mode`.
+    /// The signal at time `t` [s].
+    #[inline]
+    pub fn value(&self, t: f64) -> f64 {
+        self.amplitude * self.shape(t)
+    }
+
+    /// Duration of a section 9 manoeuvre [s] (its steer and what follows it: the lane changes run
+    /// on for [`SETTLE_TIME`]); None for the paper's signals, which have no end.
+    pub fn duration(&self) -> Option<f64> {
+        let p = 1.0 / self.frequency;
+        match self.kind {
+            ManeuverKind::Circle | ManeuverKind::Serpentine | ManeuverKind::Step | ManeuverKind::Forced => None,
+            ManeuverKind::RampSteer => Some(self.ramp_time),
+            ManeuverKind::StepSteer => Some(STEP_RISE_TIME + STEP_HOLD_TIME),
+            ManeuverKind::LaneChange => Some(p + SETTLE_TIME),
+            ManeuverKind::DoubleLaneChange => Some(3.0 * p + SETTLE_TIME),
+            ManeuverKind::Fishhook => Some(FISHHOOK_TIMES.iter().sum()),
+        }
+    }
+
+    /// The times in (0, duration] where the signal's first derivative jumps (a driver ends an
+    /// integration interval there); the signal is smooth in between.
+    pub fn breakpoints(&self) -> impl Iterator<Item = f64> {
+        let p = 1.0 / self.frequency;
+        let [rise, hold, reverse, _] = FISHHOOK_TIMES;
+        let (list, n): ([f64; 3], usize) = match self.kind {
+            ManeuverKind::Step => ([self.step_time, 0.0, 0.0], 1),
+            ManeuverKind::RampSteer => ([self.ramp_time, 0.0, 0.0], 1),
+            ManeuverKind::StepSteer => ([STEP_RISE_TIME, 0.0, 0.0], 1),
+            ManeuverKind::LaneChange => ([p, 0.0, 0.0], 1),
+            ManeuverKind::DoubleLaneChange => ([p, 2.0 * p, 3.0 * p], 3),
+            ManeuverKind::Fishhook => ([rise, rise + hold, rise + hold + reverse], 3),
+            _ => ([0.0; 3], 0),
+        };
+        list.into_iter().take(n)
+    }
+
+    /// Checks the maneuver's values and that it can drive a model in `mode`.
     pub fn check_mode(&self, mode: Mode) -> Result<(), ParamError> {
         check_finite("amplitude", self.amplitude)?;
+        if self.kind.uses_frequency() {
+            check_positive("frequency", self.frequency)?;
+        }
+        if self.kind == ManeuverKind::RampSteer {
+            check_positive("ramp_time", self.ramp_time)?;
+        }
         if self.kind == ManeuverKind::Forced && mode == Mode::Vehicle {
             return Err(ParamError::new(
                 "mode",
@@ -112,4 +283,121 @@ pub fn run(
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn man(kind: ManeuverKind, f: f64) -> Maneuver {
+        Maneuver { frequency: f, ramp_time: 10.0, ..Maneuver::new(kind, 1.0) }
+    }
+
+    /// Largest abs(u) on a fine grid over [0, duration].
+    fn peak(m: &Maneuver) -> f64 {
+        let d = m.duration().unwrap();
+        (0..=200_000).map(|i| m.shape(d * i as f64 / 200_000.0).abs()).fold(0.0, f64::max)
+    }
+
+    /// Every name parses back to its kind, and unknown names do not (the interface names of
+    /// INTERFACES.md).
+    #[test]
+    fn names_round_trip() {
+        for k in ManeuverKind::ALL {
+            assert_eq!(ManeuverKind::parse(k.name()), Some(k));
+        }
+        for k in ManeuverKind::ROLLOVER {
+            assert!(ManeuverKind::ALL.contains(&k));
+        }
+        assert_eq!(ManeuverKind::parse("lane-change"), Some(ManeuverKind::LaneChange));
+        assert_eq!(ManeuverKind::parse("lane_change"), None);
+    }
+
+    /// The section 9 signals start at 0 (the vehicle starts at rest) and are continuous: at every
+    /// breakpoint and on a fine grid the signal changes by at most its slope bound times the
+    /// spacing (the largest slope of A sin(2 pi f t) is 2 pi f A, of a half-cosine rise over T is
+    /// pi A / (2 T)).
+    #[test]
+    fn signals_are_continuous_and_start_at_zero() {
+        for f in [0.1, 0.5, 1.5] {
+            for kind in ManeuverKind::ROLLOVER {
+                let m = man(kind, f);
+                assert_eq!(m.shape(0.0), 0.0, "{kind:?}");
+                let slope = match kind {
+                    ManeuverKind::RampSteer => 1.0 / m.ramp_time,
+                    ManeuverKind::StepSteer => std::f64::consts::PI / (2.0 * STEP_RISE_TIME),
+                    ManeuverKind::Fishhook => std::f64::consts::PI / (2.0 * FISHHOOK_TIMES[0]),
+                    _ => std::f64::consts::TAU * f,
+                };
+                let eps = 1e-9;
+                for b in m.breakpoints() {
+                    let jump = (m.shape(b + eps) - m.shape(b - eps)).abs();
+                    assert!(jump <= 2.0 * eps * slope * 1.0001, "{kind:?} f {f} at {b}: jump {jump}");
+                }
+                let d = m.duration().unwrap();
+                let n = 100_000;
+                let h = d / n as f64;
+                for i in 0..n {
+                    let (a, b) = (m.shape(i as f64 * h), m.shape((i + 1) as f64 * h));
+                    assert!((b - a).abs() <= slope * h * 1.0001, "{kind:?} f {f} at {}", i as f64 * h);
+                }
+            }
+        }
+    }
+
+    /// Peak, end value and duration of each shape as docs/model.md section 9 defines them.
+    #[test]
+    fn peaks_ends_and_durations() {
+        let f = 0.4;
+        let p = 1.0 / f;
+        let lc = man(ManeuverKind::LaneChange, f);
+        assert!((lc.shape(p / 4.0) - 1.0).abs() < 1e-15 && (lc.shape(0.75 * p) + 1.0).abs() < 1e-15);
+        assert_eq!(lc.shape(p + 0.1), 0.0);
+        assert_eq!(lc.duration(), Some(p + SETTLE_TIME));
+        let dlc = man(ManeuverKind::DoubleLaneChange, f);
+        assert_eq!(dlc.duration(), Some(3.0 * p + SETTLE_TIME));
+        for i in 0..100 {
+            let t = p * i as f64 / 100.0;
+            // The second sine is the first one's opposite, after a hold of 1/f at 0.
+            assert!((dlc.shape(t + 2.0 * p) + dlc.shape(t)).abs() < 1e-12);
+            assert_eq!(dlc.shape(p + t), 0.0);
+        }
+        let st = man(ManeuverKind::StepSteer, f);
+        assert!((st.shape(0.1) - 0.5).abs() < 1e-15);
+        assert_eq!(st.shape(STEP_RISE_TIME), 1.0);
+        assert_eq!(st.duration(), Some(5.0));
+        let fh = man(ManeuverKind::Fishhook, f);
+        assert_eq!(fh.duration(), Some(4.0));
+        assert_eq!(fh.shape(0.25), 1.0);
+        assert_eq!(fh.shape(0.5), 1.0);
+        // Halfway through the reversal a half-cosine is at 0, a linear ramp too; a quarter of
+        // the way a half-cosine is at 1 - 2 (1 - cos(pi/4))/2 = cos(pi/4).
+        assert!(fh.shape(0.75).abs() < 1e-15);
+        assert!((fh.shape(0.625) - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-15);
+        assert_eq!(fh.shape(1.0), -1.0);
+        assert_eq!(fh.shape(3.9), -1.0);
+        let ramp = man(ManeuverKind::RampSteer, f);
+        assert!((ramp.shape(2.5) - 0.25).abs() < 1e-15);
+        assert_eq!(ramp.duration(), Some(10.0));
+        for kind in ManeuverKind::ROLLOVER {
+            let m = man(kind, f);
+            assert!((peak(&m) - 1.0).abs() < 1e-8, "{kind:?}: peak {}", peak(&m));
+            assert!((m.with_amplitude(0.3).value(0.7) - 0.3 * m.shape(0.7)).abs() < 1e-16);
+        }
+    }
+
+    /// The lane change's steer integrates to 0 over its period (the vehicle ends on its old heading,
+    /// to first order), the double lane change's too.
+    #[test]
+    fn lane_changes_have_zero_mean() {
+        for kind in [ManeuverKind::LaneChange, ManeuverKind::DoubleLaneChange] {
+            let m = man(kind, 0.7);
+            let d = m.duration().unwrap();
+            let n = 200_000;
+            let h = d / n as f64;
+            let sum: f64 = (0..n).map(|i| m.shape((i as f64 + 0.5) * h) * h).sum();
+            let abs: f64 = (0..n).map(|i| m.shape((i as f64 + 0.5) * h).abs() * h).sum();
+            assert!(sum.abs() < 1e-6 * abs, "{kind:?}: {sum} of {abs}");
+        }
+    }
 }

@@ -411,6 +411,28 @@ impl Model {
 
     /// Advances the model by `dt` [s] with inputs held constant. On error the state is unchanged.
     pub fn step(&mut self, dt: f64) -> Result<StepStats, Error> {
+        let steer = self.inputs.steer;
+        self.advance(dt, move |_| steer)
+    }
+
+    /// Advances the model by `dt` [s] with the steer input a function of the absolute time,
+    /// `steer(t)` [rad], evaluated at every stage of the integrator (no hold: the result does not
+    /// depend on how a run is cut into calls, to the solver's tolerance); the other inputs are held.
+    /// Afterwards `inputs().steer` is `steer(time())`. On error the state is unchanged.
+    pub fn step_steered(&mut self, dt: f64, steer: impl Fn(f64) -> f64) -> Result<StepStats, Error> {
+        let s0 = steer(self.time);
+        check_finite("steer", s0)?;
+        if s0 != self.inputs.steer {
+            self.inputs.steer = s0;
+            self.k_first = None;
+        }
+        self.advance(dt, steer)
+    }
+
+    /// The integration of [`Model::step`] and [`Model::step_steered`]: `steer(t)` must equal the
+    /// current steer input at the current time (the cached first stage was computed with it).
+    #[inline(always)]
+    fn advance(&mut self, dt: f64, steer: impl Fn(f64) -> f64) -> Result<StepStats, Error> {
         check_positive("step size", dt)?;
         let mut t = self.time;
         let mut x = self.x;
@@ -432,12 +454,17 @@ impl Model {
         // The last evaluation of a successful call is its last stage, f(t_end, x_end): keep its
         // kinematics with it for the outputs.
         let mut kin = self.k_first_kin;
-        let rhs = |_: f64, x: &State| {
-            let (xdot, k) = self.rhs_and_kinematics(x);
+        let rhs = |ts: f64, x: &State| {
+            let (acc, k) = self.accelerations_and_kinematics_with(x, steer(ts));
             kin = k;
-            xdot
+            xdot_of(x, &acc)
         };
         let stats = solver.advance(rhs, &mut t, &mut x, t_end, &mut k)?;
+        let s_end = steer(t);
+        if !s_end.is_finite() {
+            return Err(ParamError::new("steer", s_end, "must be finite").into());
+        }
+        self.inputs.steer = s_end;
         self.solver = solver;
         self.time = t;
         self.x = x;
@@ -665,6 +692,13 @@ impl Model {
     /// [`Model::accelerations`] and the kinematics the outputs need.
     #[inline(always)]
     fn accelerations_and_kinematics(&self, x: &State) -> (Vector4<f64>, StageKinematics) {
+        self.accelerations_and_kinematics_with(x, self.inputs.steer)
+    }
+
+    /// [`Model::accelerations_and_kinematics`] with the steer input `steer` [rad] in place of the
+    /// current one.
+    #[inline(always)]
+    fn accelerations_and_kinematics_with(&self, x: &State, steer: f64) -> (Vector4<f64>, StageKinematics) {
         let bd = &self.bodies;
         let cfg = &self.config;
         let tr = &cfg.truck;
@@ -701,7 +735,7 @@ impl Model {
         let p_slosh = base * pyt + thd2 * (bd.bc * zth - q) - phid2 * q - r2 * py * pyt + pzt * G;
         let roll_f = mh * (c * base + s * G) + mh2 * s * c * r2 + mp * p_moment;
         let (ff, fr) = if vehicle {
-            let delta = self.inputs.steer / cfg.steering_ratio;
+            let delta = steer / cfg.steering_ratio;
             let r_v = r * bd.inv_speed;
             (
                 tr.front_cornering_stiffness * (delta - beta - tr.front_axle_distance * r_v),

@@ -582,6 +582,17 @@ impl SingleUnit {
     pub fn model(&self) -> &Model {
         &self.model
     }
+
+    /// The model's steer input to the signal's value now (the outputs at this instant use it).
+    fn sync_steer(&mut self) {
+        let mut u = self.model.inputs();
+        let s = self.steer.value(self.model.time());
+        if s.is_finite() && s != u.steer {
+            u.steer = s;
+            // Only the steer changes, to a finite value: cannot fail.
+            let _ = self.model.set_inputs(u);
+        }
+    }
 }
 
 impl DynamicVehicle for SingleUnit {
@@ -589,9 +600,11 @@ impl DynamicVehicle for SingleUnit {
 
     fn reset(&mut self) {
         self.model.reset();
+        self.sync_steer();
     }
     fn set_steer(&mut self, steer: Maneuver) {
         self.steer = steer;
+        self.sync_steer();
     }
     fn step(&mut self, dt: f64) -> Result<(), Error> {
         let m = self.steer;

@@ -1,0 +1,256 @@
+//! Tests of the dynamic rollover thresholds (docs/model.md section 9) of the single-unit truck.
+
+use tanker_slosh::maneuver::{Maneuver, ManeuverKind};
+use tanker_slosh::rollover::dynamic::{
+    dynamic_threshold, simulate, steady_state_threshold, steady_turn, DynamicThreshold, DynamicVehicle, SingleUnit,
+    ThresholdSettings,
+};
+use tanker_slosh::{Inputs, LiquidModel, Model, ModelConfig, TankPreset, G, WATER_DENSITY};
+
+const SPEED: f64 = 22.0;
+const RATIO: f64 = 20.0;
+
+fn config(tank: TankPreset, liquid: LiquidModel) -> ModelConfig {
+    ModelConfig { tank: tank.section(), liquid, speed: SPEED, steering_ratio: RATIO, ..ModelConfig::default() }
+}
+
+fn truck(tank: TankPreset, liquid: LiquidModel, fill: f64) -> SingleUnit {
+    let model = Model::with_inputs(config(tank, liquid), Inputs { fill, ..Inputs::default() }).unwrap();
+    SingleUnit::new(model).unwrap()
+}
+
+fn maneuver(kind: ManeuverKind, f: f64) -> Maneuver {
+    Maneuver { frequency: f, ..Maneuver::new(kind, 1.0) }
+}
+
+fn threshold(tank: TankPreset, liquid: LiquidModel, fill: f64, m: &Maneuver, s: &ThresholdSettings) -> DynamicThreshold {
+    dynamic_threshold(&mut truck(tank, liquid, fill), m, s).unwrap()
+}
+
+/// The rigid truck's steady-turn threshold derived here from the roll plane alone (MODEL.md
+/// section 5: roll equation and LTR with accelerations zero, a_Y,i = a - r^2 Y_i, r = a / V), by
+/// nested bisection: roll k phi = sum m_i h_i (a_Y,i cos phi + g sin phi) at a given a, then a with
+/// LTR = 1. Independent of the model's assembly, of Newton and of the steer.
+fn rigid_threshold_by_hand(tank: TankPreset, fill: f64) -> f64 {
+    let c = config(tank, LiquidModel::Rigid);
+    let tr = c.truck;
+    let sec = tank.section();
+    let m_l = sec.liquid_mass(c.tank_length, WATER_DENSITY, fill);
+    let h_l = tr.sprung_cg_height + sec.level(fill).unwrap().h_cg0;
+    let bodies = [(tr.sprung_mass, tr.sprung_cg_height), (m_l, h_l)];
+    let ltr = |a: f64| {
+        let r = a / SPEED;
+        let roll_residual = |phi: f64| {
+            let (s, co) = phi.sin_cos();
+            tr.roll_stiffness * phi
+                - bodies.iter().map(|&(m, h)| m * h * ((a + r * r * h * s) * co + G * s)).sum::<f64>()
+        };
+        let (mut lo, mut hi) = (0.0, 0.5);
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if roll_residual(mid) < 0.0 {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        let phi = 0.5 * (lo + hi);
+        let (s, co) = phi.sin_cos();
+        let dfz = bodies
+            .iter()
+            .map(|&(m, h)| m * ((tr.roll_axis_height + h * co) * (a + r * r * h * s) + h * s * G))
+            .sum::<f64>()
+            + tr.unsprung_mass * tr.unsprung_cg_height * a;
+        let total = (tr.unsprung_mass + tr.sprung_mass + m_l) * G;
+        2.0 / tr.track_width * dfz / total
+    };
+    let (mut lo, mut hi) = (0.0, 2.0 * G);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if ltr(mid) < 1.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi) / G
+}
+
+/// The single unit's static threshold (Newton on the nonlinear model's accelerations, then the
+/// secant on the steer) equals the rigid truck's roll-plane closed form derived independently in
+/// [`rigid_threshold_by_hand`], to 1e-9 relative, for three tanks and three fills.
+#[test]
+fn static_threshold_of_rigid_cargo_matches_the_roll_plane_by_hand() {
+    for tank in [TankPreset::T1, TankPreset::T3, TankPreset::T5] {
+        for fill in [0.2, 0.5, 0.9] {
+            let v = truck(tank, LiquidModel::Rigid, fill);
+            let s = steady_state_threshold(v.model()).unwrap();
+            let by_hand = rigid_threshold_by_hand(tank, fill);
+            assert!((s.g() - by_hand).abs() < 1e-9 * by_hand, "{tank:?} {fill}: {} vs {by_hand}", s.g());
+        }
+    }
+}
+
+/// The steady turn is an equilibrium of the simulation: started there with the same constant
+/// steer, the integrated state stays put over 5 s (to 1e-7 of its size), for sloshing and rigid
+/// cargo. The simulation's integrator and right-hand side do not use the Newton solve.
+#[test]
+fn steady_turn_is_a_fixed_point_of_the_simulation() {
+    for liquid in [LiquidModel::Sloshing, LiquidModel::Rigid] {
+        let v = truck(TankPreset::T3, liquid, 0.5);
+        let stat = steady_state_threshold(v.model()).unwrap();
+        let steer = 0.9 * stat.steer.unwrap();
+        let turn = steady_turn(v.model(), steer).unwrap();
+        let mut m = v.model().clone();
+        let mut x = [0.0; 6];
+        x.copy_from_slice(turn.state.as_slice());
+        let mut st = m.snapshot();
+        st.x = x;
+        st.inputs.steer = steer;
+        m.set_state(&st).unwrap();
+        for _ in 0..500 {
+            m.step_steered(0.01, |_| steer).unwrap();
+        }
+        let scale = turn.state.amax();
+        let moved = (m.state() - turn.state).amax();
+        assert!(moved < 1e-7 * scale, "{liquid:?}: moved {moved} of {scale}");
+        assert!((m.outputs().load_transfer_ratio - turn.ltr).abs() < 1e-6);
+    }
+}
+
+/// Issue 17's check: with a long ramp steer (60 s) the dynamic threshold tends to the static one of
+/// the same vehicle and fill, within 1 % for rigid cargo (three tanks, three fills). The
+/// quasi-static limit is a property of the dynamics, the static threshold a separate steady solve.
+#[test]
+fn long_ramp_steer_tends_to_the_static_threshold() {
+    let s = ThresholdSettings::default();
+    let m = maneuver(ManeuverKind::RampSteer, 0.5);
+    for tank in [TankPreset::T1, TankPreset::T3, TankPreset::T5] {
+        for fill in [0.3, 0.5, 0.8] {
+            let r = threshold(tank, LiquidModel::Rigid, fill, &m, &s);
+            let by_hand = rigid_threshold_by_hand(tank, fill);
+            assert!((r.dynamic_factor - 1.0).abs() < 0.01, "{tank:?} {fill}: factor {}", r.dynamic_factor);
+            assert!((r.threshold_g - by_hand).abs() < 0.01 * by_hand, "{tank:?} {fill}: {} vs {by_hand}", r.threshold_g);
+            // The steer at the lift tends to the steady turn's.
+            let st = r.static_steer.unwrap();
+            assert!((r.critical_steer - st).abs() < 0.01 * st, "{tank:?} {fill}: steer {} vs {st}", r.critical_steer);
+        }
+    }
+}
+
+/// The bisection's answer is bracketed: a run at 0.999 A lifts no wheel, one at 1.001 A does (fresh
+/// simulations, for each manoeuvre and both cargoes).
+#[test]
+fn threshold_is_bracketed() {
+    let s = ThresholdSettings::default();
+    for liquid in [LiquidModel::Sloshing, LiquidModel::Rigid] {
+        for kind in ManeuverKind::ROLLOVER {
+            if kind == ManeuverKind::RampSteer {
+                continue; // 60 s runs: covered by the ramp test
+            }
+            let m = maneuver(kind, 0.5);
+            let mut v = truck(TankPreset::T3, liquid, 0.5);
+            let r = dynamic_threshold(&mut v, &m, &s).unwrap();
+            assert!(r.safe_steer <= r.critical_steer && r.critical_steer - r.safe_steer <= 1e-4 * r.critical_steer);
+            let below = simulate(&mut v, &m.with_amplitude(0.999 * r.critical_steer), &s).unwrap();
+            let above = simulate(&mut v, &m.with_amplitude(1.001 * r.critical_steer), &s).unwrap();
+            assert!(!below.lifted && below.peak_ltr < 1.0, "{liquid:?} {kind:?}: 0.999 A lifted");
+            assert!(above.lifted, "{liquid:?} {kind:?}: 1.001 A did not lift");
+            assert!(above.lift_time < m.duration().unwrap());
+            // One roll plane: axle 1 of unit 1, and no rearward amplification without a trailer.
+            assert_eq!((r.axle, r.unit), (1, 1));
+            assert_eq!(r.rearward_amplification, None);
+        }
+    }
+}
+
+/// Results do not depend on the output step: output steps of 2, 10 and 40 ms (the last one
+/// coarser than a fifth of the 1 Hz lane change's period) give the same threshold, amplitude, lift
+/// time and peak a_y to 2e-6 relative (bracket tightened to 1e-7, so the bisection's own width
+/// does not hide a difference).
+#[test]
+fn threshold_does_not_depend_on_the_output_step() {
+    for (liquid, kind, f) in [
+        (LiquidModel::Sloshing, ManeuverKind::LaneChange, 0.5),
+        (LiquidModel::Rigid, ManeuverKind::LaneChange, 1.0),
+        (LiquidModel::Sloshing, ManeuverKind::Fishhook, 0.5),
+        (LiquidModel::Rigid, ManeuverKind::StepSteer, 0.5),
+    ] {
+        let m = maneuver(kind, f);
+        let rs: Vec<DynamicThreshold> = [0.002, 0.01, 0.04]
+            .iter()
+            .map(|&dt| {
+                let s = ThresholdSettings { output_step: dt, rel_tol: 1e-7, ..ThresholdSettings::default() };
+                threshold(TankPreset::T3, liquid, 0.5, &m, &s)
+            })
+            .collect();
+        for r in &rs[1..] {
+            let close = |a: f64, b: f64| (a - b).abs() <= 2e-6 * b.abs();
+            assert!(close(r.critical_steer, rs[0].critical_steer), "{liquid:?} {kind:?}: {r:?} vs {:?}", rs[0]);
+            assert!(close(r.threshold_g, rs[0].threshold_g), "{liquid:?} {kind:?}: {r:?} vs {:?}", rs[0]);
+            assert!(close(r.lift_time, rs[0].lift_time), "{liquid:?} {kind:?}: {r:?} vs {:?}", rs[0]);
+        }
+    }
+}
+
+/// The liquid hurts most near its own frequency (resonance of the slosh mode, MODEL.md section 9):
+/// in a lane change at the slosh frequency the sloshing cargo's dynamic factor is lower than at a
+/// quarter of it and at twice it, and lower than the rigid cargo's at the same frequency. Prints
+/// the numbers.
+#[test]
+fn sloshing_is_worst_near_the_slosh_frequency() {
+    let s = ThresholdSettings::default();
+    let fill = 0.5;
+    let f_slosh = truck(TankPreset::T3, LiquidModel::Sloshing, fill).model().pendulum().frequency_hz();
+    let at = |liquid, f| threshold(TankPreset::T3, liquid, fill, &maneuver(ManeuverKind::LaneChange, f), &s);
+    let slosh = at(LiquidModel::Sloshing, f_slosh);
+    let rigid = at(LiquidModel::Rigid, f_slosh);
+    let slow = at(LiquidModel::Sloshing, 0.25 * f_slosh);
+    let fast = at(LiquidModel::Sloshing, 2.0 * f_slosh);
+    println!(
+        "T3 fill {fill} at {SPEED} m/s, lane change at the slosh frequency {f_slosh:.4} Hz: sloshing {:.4} g \
+         (static {:.4} g, factor {:.4}), rigid {:.4} g (static {:.4} g, factor {:.4}); sloshing at {:.4} Hz \
+         factor {:.4}, at {:.4} Hz factor {:.4}",
+        slosh.threshold_g,
+        slosh.static_threshold_g,
+        slosh.dynamic_factor,
+        rigid.threshold_g,
+        rigid.static_threshold_g,
+        rigid.dynamic_factor,
+        0.25 * f_slosh,
+        slow.dynamic_factor,
+        2.0 * f_slosh,
+        fast.dynamic_factor
+    );
+    assert!(slosh.dynamic_factor < slow.dynamic_factor);
+    assert!(slosh.dynamic_factor < fast.dynamic_factor);
+    assert!(slosh.dynamic_factor < rigid.dynamic_factor);
+    assert!(slosh.threshold_g < rigid.threshold_g);
+}
+
+/// The trait's reset really starts from rest: the same threshold twice on one vehicle, and after
+/// an unrelated run in between.
+#[test]
+fn repeated_thresholds_are_identical() {
+    let s = ThresholdSettings::default();
+    let m = maneuver(ManeuverKind::LaneChange, 0.7);
+    let mut v = truck(TankPreset::T5, LiquidModel::Sloshing, 0.7);
+    let a = dynamic_threshold(&mut v, &m, &s).unwrap();
+    simulate(&mut v, &maneuver(ManeuverKind::Fishhook, 0.5).with_amplitude(5.0), &s).unwrap();
+    assert!(v.time() > 0.0);
+    let b = dynamic_threshold(&mut v, &m, &s).unwrap();
+    assert_eq!(a, b);
+}
+
+/// Bad settings and endless signals are refused with the value named.
+#[test]
+fn bad_values_are_refused() {
+    let mut v = truck(TankPreset::T3, LiquidModel::Rigid, 0.5);
+    let m = maneuver(ManeuverKind::LaneChange, 0.5);
+    let bad = ThresholdSettings { output_step: 0.0, ..ThresholdSettings::default() };
+    assert!(dynamic_threshold(&mut v, &m, &bad).unwrap_err().to_string().contains("output_step"));
+    let bad = maneuver(ManeuverKind::LaneChange, -1.0);
+    assert!(dynamic_threshold(&mut v, &bad, &ThresholdSettings::default()).unwrap_err().to_string().contains("frequency"));
+    let endless = maneuver(ManeuverKind::Serpentine, 0.5);
+    assert!(dynamic_threshold(&mut v, &endless, &ThresholdSettings::default()).is_err());
+}

@@ -228,16 +228,19 @@ fn sloshing_is_worst_near_the_slosh_frequency() {
     assert!(slosh.threshold_g < rigid.threshold_g);
 }
 
-/// The trait's reset really starts from rest: the same threshold twice on one vehicle, and after
-/// an unrelated run in between.
+/// The trait's reset really starts from rest: a run after a violent one on the same vehicle equals
+/// the run on a fresh vehicle (the outputs at t = 0 use the new signal's steer, not the last
+/// one's), and the same threshold comes out twice.
 #[test]
-fn repeated_thresholds_are_identical() {
+fn runs_start_from_rest() {
     let s = ThresholdSettings::default();
-    let m = maneuver(ManeuverKind::LaneChange, 0.7);
+    let m = maneuver(ManeuverKind::LaneChange, 0.7).with_amplitude(0.8);
+    let fresh = simulate(&mut truck(TankPreset::T5, LiquidModel::Sloshing, 0.7), &m, &s).unwrap();
     let mut v = truck(TankPreset::T5, LiquidModel::Sloshing, 0.7);
-    let a = dynamic_threshold(&mut v, &m, &s).unwrap();
     simulate(&mut v, &maneuver(ManeuverKind::Fishhook, 0.5).with_amplitude(5.0), &s).unwrap();
     assert!(v.time() > 0.0);
+    assert_eq!(simulate(&mut v, &m, &s).unwrap(), fresh);
+    let a = dynamic_threshold(&mut v, &m, &s).unwrap();
     let b = dynamic_threshold(&mut v, &m, &s).unwrap();
     assert_eq!(a, b);
 }

@@ -5,6 +5,7 @@ use clap::{Parser, Subcommand};
 mod pendulum;
 mod studies;
 mod report;
+mod rollover;
 mod simulate;
 mod threshold;
 
@@ -23,6 +24,8 @@ enum Command {
     Pendulum(pendulum::PendulumArgs),
     /// Quasi-static rollover thresholds of the tractor tank-semitrailer [g].
     Threshold(threshold::ThresholdArgs),
+    /// Dynamic rollover thresholds in steer manoeuvres (one case, or a sweep with a table and plots).
+    Rollover(rollover::RolloverArgs),
     /// The paper's studies as SVG plots and one HTML page comparing them with the paper's claims.
     Report(report::ReportArgs),
 }
@@ -34,6 +37,7 @@ fn main() {
         Command::Threshold(a) => threshold::run(a),
         Command::Pendulum(a) => pendulum::run(a),
         Command::Report(a) => report::run(a),
+        Command::Rollover(a) => rollover::run(a),
     };
     if let Err(msg) = result {
         eprintln!("tanker: {msg}");

@@ -8,7 +8,7 @@ use std::time::Instant;
 use indicatif::{ProgressBar, ProgressStyle};
 use crate::studies;
 
-mod figures;
+pub mod figures;
 mod page;
 mod plot;
 

@@ -656,14 +656,26 @@ pub struct SteadyTurn {
 /// `steer`: Newton on the model's accelerations [beta', r', phi'', theta''] = 0 in (beta, r, phi,
 /// theta) (theta only with a slosh DOF), started from the linearised closed form.
 pub fn steady_turn(model: &Model, steer: f64) -> Result<SteadyTurn, Error> {
+    steady_turn_from(model, steer, None)
+}
+
+/// [`steady_turn`] started from a nearby steady turn `guess` (continuation in the steer), else from
+/// the linearised closed form. Newton's steps are damped (at most 0.2 rad in theta, 0.05 rad in
+/// phi), and a pendulum beyond abs(theta) = pi/2 (the inverted, unstable branch) is refused.
+pub fn steady_turn_from(model: &Model, steer: f64, guess: Option<&SteadyTurn>) -> Result<SteadyTurn, Error> {
     let mut m = model.clone();
     let mut u = m.inputs();
     u.steer = steer;
     m.set_inputs(u)?;
     let n = if m.pendulum().has_slosh() { 4 } else { 3 };
-    let lin = m.linear_steady_state();
     let pos = [idx::BETA, idx::R, idx::PHI, idx::THETA];
-    let mut z = [lin[0], lin[1], lin[2], if n == 4 { lin[3] } else { 0.0 }];
+    let mut z = match guess {
+        Some(g) => [g.state[idx::BETA], g.state[idx::R], g.state[idx::PHI], g.state[idx::THETA]],
+        None => m.linear_steady_state(),
+    };
+    if n == 3 {
+        z[3] = 0.0;
+    }
     let state_of = |z: &[f64; 4]| {
         let mut x = State::zeros();
         for i in 0..4 {
@@ -673,7 +685,7 @@ pub fn steady_turn(model: &Model, steer: f64) -> Result<SteadyTurn, Error> {
     };
     let resid = |m: &Model, z: &[f64; 4]| m.accelerations(&state_of(z));
     let mut converged = false;
-    for _ in 0..50 {
+    for _ in 0..100 {
         let f0 = resid(&m, &z);
         let scale = f0.iter().take(n).fold(0.0f64, |s, v| s.max(v.abs()));
         if scale < 1e-13 {
@@ -696,21 +708,25 @@ pub fn steady_turn(model: &Model, steer: f64) -> Result<SteadyTurn, Error> {
             rhs[i] = -f0[i];
         }
         let dz = jac.lu().solve(&rhs).ok_or_else(|| ParamError::new("steer", steer, "no steady turn (singular Jacobian)"))?;
+        let damp = 1.0f64.min(0.05 / dz[2].abs().max(1e-300)).min(0.2 / dz[3].abs().max(1e-300));
         let mut step = 0.0f64;
         for j in 0..n {
-            z[j] += dz[j];
-            step = step.max(dz[j].abs() / z[j].abs().max(1e-6));
+            z[j] += damp * dz[j];
+            step = step.max((damp * dz[j]).abs() / z[j].abs().max(1e-6));
         }
         if !z.iter().all(|v| v.is_finite()) {
             break;
         }
-        if step < 1e-14 {
+        if damp == 1.0 && step < 1e-14 {
             converged = true;
             break;
         }
     }
     if !converged {
         return Err(ParamError::new("steer", steer, "no steady turn found (Newton did not converge)").into());
+    }
+    if z[3].abs() >= std::f64::consts::FRAC_PI_2 {
+        return Err(ParamError::new("steer", steer, "the steady turn's pendulum is inverted (abs(theta) >= pi/2)").into());
     }
     let x = state_of(&z);
     let mut x6 = [0.0; 6];
@@ -720,35 +736,57 @@ pub fn steady_turn(model: &Model, steer: f64) -> Result<SteadyTurn, Error> {
     Ok(SteadyTurn { steer, state: x, a_y: m.config().speed * z[1], ltr: o.load_transfer_ratio })
 }
 
-/// The single unit's static rollover threshold: the steady turn whose abs(LTR) is 1 (secant on
-/// the steering-wheel angle to 1e-12), for the model's configuration, cargo and fill.
+/// The single unit's static rollover threshold: the steady turn whose abs(LTR) is 1, for the
+/// model's configuration, cargo and fill. Continuation in the steer from a gentle turn (road wheel
+/// 0.005 rad; steps of at most 25 %, each Newton solve started from the last turn) until abs(LTR)
+/// passes 1, then the Illinois method on the bracket to abs(LTR) - 1 < 1e-12.
 pub fn steady_state_threshold(model: &Model) -> Result<StaticThreshold, Error> {
     if model.config().mode != Mode::Vehicle {
         return Err(ParamError::new("mode", 0.0, "the steady-turn threshold needs vehicle mode").into());
     }
-    // A gentle turn (road wheel 0.005 rad) and linear extrapolation to LTR = 1, then the secant.
-    let s0 = 0.005 * model.config().steering_ratio;
-    let t0 = steady_turn(model, s0)?;
-    let mut a = (s0, t0.ltr.abs() - 1.0);
-    let s1 = s0 / t0.ltr.abs();
-    let mut t = steady_turn(model, s1)?;
-    let mut b = (s1, t.ltr.abs() - 1.0);
-    for _ in 0..60 {
-        if b.1.abs() < 1e-12 {
+    let mut lo = steady_turn(model, 0.005 * model.config().steering_ratio)?;
+    let mut hi = None;
+    for _ in 0..400 {
+        let target = lo.steer / lo.ltr.abs().max(1e-12);
+        let next = target.min(lo.steer * 1.25);
+        let t = steady_turn_from(model, next, Some(&lo))?;
+        if (t.ltr.abs() - 1.0).abs() < 1e-12 {
+            return Ok(StaticThreshold { a_y: t.a_y.abs(), steer: Some(t.steer), roll: t.state[idx::PHI] });
+        }
+        if t.ltr.abs() > 1.0 {
+            hi = Some(t);
             break;
         }
-        let s = b.0 - b.1 * (b.0 - a.0) / (b.1 - a.1);
-        if !(s.is_finite() && s > 0.0) {
-            return Err(ParamError::new("steer", s, "no steady turn with abs(LTR) = 1").into());
+        lo = t;
+    }
+    let mut hi = hi.ok_or_else(|| ParamError::new("steer", lo.steer, "no steady turn with abs(LTR) = 1"))?;
+    let (mut flo, mut fhi) = (lo.ltr.abs() - 1.0, hi.ltr.abs() - 1.0);
+    let mut side = 0;
+    for _ in 0..200 {
+        let s = (lo.steer * fhi - hi.steer * flo) / (fhi - flo);
+        let s = if s > lo.steer && s < hi.steer { s } else { 0.5 * (lo.steer + hi.steer) };
+        let t = steady_turn_from(model, s, Some(&lo))?;
+        let ft = t.ltr.abs() - 1.0;
+        if ft.abs() < 1e-12 || hi.steer - lo.steer < 1e-15 * hi.steer {
+            return Ok(StaticThreshold { a_y: t.a_y.abs(), steer: Some(t.steer), roll: t.state[idx::PHI] });
         }
-        t = steady_turn(model, s)?;
-        a = b;
-        b = (s, t.ltr.abs() - 1.0);
+        if ft > 0.0 {
+            hi = t;
+            fhi = ft;
+            if side == -1 {
+                flo *= 0.5;
+            }
+            side = -1;
+        } else {
+            lo = t;
+            flo = ft;
+            if side == 1 {
+                fhi *= 0.5;
+            }
+            side = 1;
+        }
     }
-    if b.1.abs() > 1e-9 {
-        return Err(ParamError::new("steer", b.0, "the steady-turn LTR = 1 search did not converge").into());
-    }
-    Ok(StaticThreshold { a_y: t.a_y.abs(), steer: Some(t.steer), roll: t.state[idx::PHI] })
+    Err(ParamError::new("steer", lo.steer, "the steady-turn LTR = 1 search did not converge").into())
 }
 
 /// Short name of a cargo model for tables: `sloshing` or `rigid`.

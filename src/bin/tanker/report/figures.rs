@@ -222,3 +222,131 @@ fn decline(r: &Report, path: &Path) -> Result<(), String> {
     }
     figure(path, "8. Rate of decline (eq 47) vs fill, 20 m/s, steer 0.1 rad / ratio 20 (Fig 33)", (1, 2), (560, 420), &[circ, serp])
 }
+
+/// File names of the dynamic rollover figures (`tanker rollover --plot`, study 9 of the report).
+pub const ROLLOVER_FILES: [&str; 2] = ["9_rollover_frequency.svg", "9_rollover_fill.svg"];
+
+/// A curve with its own data, before it is lent to a [`Line`].
+struct OwnedLine {
+    label: String,
+    x: Vec<f64>,
+    y: Vec<f64>,
+    color: plotters::style::RGBColor,
+    dashed: bool,
+}
+
+struct OwnedPanel {
+    title: String,
+    x_label: &'static str,
+    lines: Vec<OwnedLine>,
+}
+
+fn draw_owned(path: &Path, title: &str, owned: &[OwnedPanel]) -> Result<(), String> {
+    let panels: Vec<Panel> = owned
+        .iter()
+        .map(|o| {
+            let mut p = Panel::new(o.title.clone(), o.x_label, "dynamic rollover threshold [g]").legend(Pos::UpperLeft);
+            for l in &o.lines {
+                let line = Line::new(l.label.clone(), &l.x, l.y.clone(), l.color);
+                p = p.line(if l.dashed { line.dashed() } else { line });
+            }
+            p
+        })
+        .collect();
+    let cols = panels.len().clamp(1, 3);
+    let rows = panels.len().div_ceil(cols).max(1);
+    figure(path, title, (rows, cols), (520, 420), &panels)
+}
+
+/// The distinct values of `f` over `rows`, sorted.
+fn distinct(rows: &[&crate::rollover::Row], f: impl Fn(&crate::rollover::Row) -> f64) -> Vec<f64> {
+    let mut v: Vec<f64> = rows.iter().map(|r| f(r)).collect();
+    v.sort_by(f64::total_cmp);
+    v.dedup();
+    v
+}
+
+/// Dynamic threshold against steer frequency (sloshing solid, rigid dashed, three fills, the slosh
+/// frequency of each fill marked) and dynamic against static thresholds over the fill (the
+/// dynamic one at the worst swept frequency), one panel per tank and speed.
+pub fn rollover_figures(rows: &[crate::rollover::Row], dir: &Path) -> Result<(), String> {
+    use crate::rollover::Row;
+    let ok: Vec<&Row> = rows.iter().filter(|r| r.status == "ok").collect();
+    let mut groups: Vec<(&'static str, f64)> = Vec::new();
+    for r in &ok {
+        if !groups.iter().any(|g| g.0 == r.tank && g.1 == r.speed) {
+            groups.push((r.tank, r.speed));
+        }
+    }
+    let maneuver = ok.first().map_or("", |r| r.maneuver);
+    let mut by_freq = Vec::new();
+    let mut by_fill = Vec::new();
+    for (tank, speed) in groups {
+        let g: Vec<&Row> = ok.iter().copied().filter(|r| r.tank == tank && r.speed == speed).collect();
+        let fills = distinct(&g, |r| r.fill);
+        let shown: Vec<f64> = if fills.len() <= 3 { fills.clone() } else { vec![fills[0], fills[fills.len() / 2], fills[fills.len() - 1]] };
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for r in &g {
+            if let Some(t) = r.threshold_g {
+                lo = lo.min(t);
+                hi = hi.max(t);
+            }
+        }
+        let mut lines = Vec::new();
+        for (k, &fill) in shown.iter().enumerate() {
+            let color = EXTRA_COLORS[k % 3];
+            for (liquid, dashed) in [("sloshing", false), ("rigid", true)] {
+                let mut pts: Vec<(f64, f64)> = g
+                    .iter()
+                    .filter(|r| r.fill == fill && r.liquid == liquid)
+                    .filter_map(|r| r.threshold_g.map(|t| (r.frequency, t)))
+                    .collect();
+                pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+                if !pts.is_empty() {
+                    lines.push(OwnedLine {
+                        label: format!("fill {fill} {liquid}"),
+                        x: pts.iter().map(|p| p.0).collect(),
+                        y: pts.iter().map(|p| p.1).collect(),
+                        color,
+                        dashed,
+                    });
+                }
+            }
+            if let Some(f) = g.iter().find(|r| r.fill == fill).map(|r| r.slosh_frequency).filter(|f| *f > 0.0) {
+                lines.push(OwnedLine {
+                    label: format!("slosh frequency {f:.2} Hz"),
+                    x: vec![f, f],
+                    y: vec![lo, hi],
+                    color,
+                    dashed: false,
+                });
+            }
+        }
+        by_freq.push(OwnedPanel { title: format!("{tank} at {speed} m/s"), x_label: "steer frequency [Hz]", lines });
+        // Over the fill: static (dashed) and the dynamic one at the worst swept frequency.
+        let mut lines = Vec::new();
+        for (liquid, color) in [("sloshing", TANK_COLORS[2]), ("rigid", ORDINARY_COLOR)] {
+            let (mut xs, mut dy, mut st) = (Vec::new(), Vec::new(), Vec::new());
+            for &fill in &fills {
+                let here: Vec<&&Row> = g.iter().filter(|r| r.fill == fill && r.liquid == liquid).collect();
+                let worst = here.iter().filter_map(|r| r.threshold_g).fold(f64::INFINITY, f64::min);
+                if let (true, Some(s)) = (worst.is_finite(), here.first().and_then(|r| r.static_threshold_g)) {
+                    xs.push(fill);
+                    dy.push(worst);
+                    st.push(s);
+                }
+            }
+            if !xs.is_empty() {
+                lines.push(OwnedLine { label: format!("{liquid} static"), x: xs.clone(), y: st, color, dashed: true });
+                lines.push(OwnedLine { label: format!("{liquid} dynamic (worst frequency)"), x: xs, y: dy, color, dashed: false });
+            }
+        }
+        by_fill.push(OwnedPanel { title: format!("{tank} at {speed} m/s"), x_label: "fill (volume fraction)", lines });
+    }
+    draw_owned(
+        &dir.join(ROLLOVER_FILES[0]),
+        &format!("9. Dynamic rollover threshold vs steer frequency, {maneuver} (sloshing solid, rigid dashed)"),
+        &by_freq,
+    )?;
+    draw_owned(&dir.join(ROLLOVER_FILES[1]), &format!("9. Dynamic ({maneuver}) and static rollover thresholds vs fill"), &by_fill)
+}

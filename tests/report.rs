@@ -9,7 +9,7 @@ use std::sync::OnceLock;
 
 use serde_json::Value;
 
-const FIGURES: [&str; 9] = [
+const FIGURES: [&str; 11] = [
     "1_thresholds.svg",
     "2_amplification.svg",
     "3_pendulum_parameters.svg",
@@ -19,6 +19,8 @@ const FIGURES: [&str; 9] = [
     "7_circle.svg",
     "7_serpentine.svg",
     "8_rate_of_decline.svg",
+    "9_rollover_frequency.svg",
+    "9_rollover_fill.svg",
 ];
 
 struct Run {
@@ -107,7 +109,7 @@ fn stdout_json_is_report_json() {
     let a = report_json();
     let b = &run().stdout_json;
     assert_eq!(&a, b);
-    for key in ["thresholds", "amplification", "pendulum", "free_pendulum", "forced_slosh", "vehicle", "decline", "claims", "meta"] {
+    for key in ["thresholds", "amplification", "pendulum", "free_pendulum", "forced_slosh", "vehicle", "decline", "rollover", "claims", "meta"] {
         assert!(a.get(key).is_some(), "report.json lacks {key}");
     }
 }
@@ -249,5 +251,23 @@ fn decline_table_equals_report_json() {
                 assert!(((o - tk) / o - v).abs() < 1e-12);
             }
         }
+    }
+}
+
+/// Study 9's table equals what `tanker rollover` prints for the same case (T3, fill 0.5, lane change
+/// at 0.5 Hz, the swept frequency nearest the slosh frequency 0.51 Hz, 20 m/s, ratio 20).
+#[test]
+fn rollover_table_matches_tanker_rollover() {
+    for (liquid, id) in [("sloshing", "ro-near-s-4"), ("rigid", "ro-near-r-4")] {
+        let cli: Value = serde_json::from_str(&tanker(&[
+            "rollover", "--tank", "T3", "--fill", "0.5", "--frequency", "0.5", "--speed", "20", "--liquid", liquid, "--json",
+        ]))
+        .unwrap();
+        let g = cli["threshold_g"].as_f64().unwrap();
+        let cell = page(id);
+        assert!(cell.starts_with(&format!("{g:.3}")), "{id}: page {cell} vs tanker rollover {g}");
+        let st = cli["static_threshold_g"].as_f64().unwrap();
+        let id_static = if liquid == "sloshing" { "ro-static-s-4" } else { "ro-static-r-4" };
+        assert_eq!(page(id_static), format!("{st:.3}"));
     }
 }

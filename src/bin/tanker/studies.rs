@@ -11,6 +11,8 @@
 //! 7. steady-state circular test and serpentine 0.1 sin(0.4 t) at 20 m/s, ordinary truck and
 //!    T1, T3, T5 at 80% fill (Figs 31-32; eqs 41-46);
 //! 8. rate of decline (phi_o - phi_t) / phi_o vs fill for T1-T5 (Fig 33; eq 47);
+//! 9. dynamic rollover thresholds of the single unit in a lane change (docs/model.md section 9):
+//!    T3, volume fills 0.1-0.9, steer frequencies 0.1-1.5 Hz, sloshing and rigid cargo, 20 m/s;
 //!
 //! and the checks of the paper's claims (a)-(j) of MODEL.md section 7 ([`claims`]).
 //!
@@ -1117,6 +1119,70 @@ pub fn claims(r: &Report) -> Vec<Claim> {
     out
 }
 
+// ------------------------------------------------------------------------------------ study 9
+
+/// Tank of the dynamic rollover study.
+pub const ROLLOVER_TANK: TankPreset = TankPreset::T3;
+
+/// Volume fills (0.1, ..., 0.9) and steer frequencies [Hz] (0.1, ..., 1.5) of study 9.
+pub fn rollover_grid() -> (Vec<f64>, Vec<f64>) {
+    ((1..=9).map(|i| i as f64 / 10.0).collect(), (1..=15).map(|i| i as f64 / 10.0).collect())
+}
+
+/// Study 9: the dynamic rollover map of the single unit (lane change), as `tanker rollover` sweeps it.
+#[derive(Debug, Clone, Serialize)]
+pub struct RolloverStudy {
+    pub tank: &'static str,
+    pub speed: f64,
+    pub steering_ratio: f64,
+    pub maneuver: &'static str,
+    pub rows: Vec<crate::rollover::Row>,
+}
+
+impl RolloverStudy {
+    /// The row of a fill, frequency and cargo.
+    pub fn row(&self, fill: f64, frequency: f64, liquid: &str) -> Option<&crate::rollover::Row> {
+        self.rows.iter().find(|r| r.fill == fill && r.frequency == frequency && r.liquid == liquid)
+    }
+
+    /// The lowest dynamic threshold over the frequencies at a fill, with its frequency.
+    pub fn worst(&self, fill: f64, liquid: &str) -> Option<(f64, f64)> {
+        self.rows
+            .iter()
+            .filter(|r| r.fill == fill && r.liquid == liquid)
+            .filter_map(|r| r.threshold_g.map(|t| (t, r.frequency)))
+            .min_by(|a, b| a.0.total_cmp(&b.0))
+    }
+}
+
+pub fn rollover_study(tick: Tick) -> Result<RolloverStudy, Error> {
+    use crate::rollover::{cases, sweep, Common, VehicleKind};
+    use tanker_slosh::maneuver::RAMP_TIME;
+    use tanker_slosh::rollover::dynamic::ThresholdSettings;
+    let common = Common {
+        vehicle: VehicleKind::SingleUnit,
+        maneuver: ManeuverKind::LaneChange,
+        steering_ratio: PAPER_STEERING_RATIO,
+        ramp_time: RAMP_TIME,
+        source: PendulumSource::Paper,
+        damping: 0.0,
+        settings: ThresholdSettings::default(),
+    };
+    let (fills, freqs) = rollover_grid();
+    let list = cases(&[ROLLOVER_TANK], &fills, &[PAPER_SPEED], &freqs, &[LiquidModel::Sloshing, LiquidModel::Rigid]);
+    let rows = sweep(&common, &list, tick).map_err(|e| tanker_slosh::ParamError::new("rollover", 0.0, e))?;
+    if let Some(bad) = rows.iter().find(|r| r.status != "ok") {
+        return Err(tanker_slosh::ParamError::new("rollover", bad.fill, bad.message.clone()).into());
+    }
+    Ok(RolloverStudy {
+        tank: ROLLOVER_TANK.name(),
+        speed: PAPER_SPEED,
+        steering_ratio: PAPER_STEERING_RATIO,
+        maneuver: ManeuverKind::LaneChange.name(),
+        rows,
+    })
+}
+
 // ------------------------------------------------------------------------------------ all studies
 
 /// Every study's data and the claim checks: what `tanker report` plots and prints.
@@ -1130,6 +1196,7 @@ pub struct Report {
     pub forced_slosh: ForcedSloshStudy,
     pub vehicle: VehicleStudy,
     pub decline: DeclineStudy,
+    pub rollover: RolloverStudy,
     pub claims: Vec<Claim>,
 }
 
@@ -1146,6 +1213,7 @@ pub fn run_all(tick: Tick) -> Result<Report, Error> {
     let forced_slosh = forced_slosh_study(tick)?;
     let vehicle = vehicle_study(tick)?;
     let decline = decline_study(tick)?;
+    let rollover = rollover_study(tick)?;
     let mut r = Report {
         thresholds,
         amplification,
@@ -1155,6 +1223,7 @@ pub fn run_all(tick: Tick) -> Result<Report, Error> {
         forced_slosh,
         vehicle,
         decline,
+        rollover,
         claims: Vec::new(),
     };
     r.claims = claims(&r);
@@ -1163,5 +1232,6 @@ pub fn run_all(tick: Tick) -> Result<Report, Error> {
 
 /// Number of `tick` calls of [`run_all`].
 pub fn total_cases() -> u64 {
-    2 + case_counts().iter().sum::<u64>()
+    let (fills, freqs) = rollover_grid();
+    2 + case_counts().iter().sum::<u64>() + 2 * (fills.len() * freqs.len()) as u64
 }

@@ -10,7 +10,7 @@ use tanker_slosh::{PendulumSource, TankPreset};
 use super::plot::{figure, Line, Panel, EXTRA_COLORS, ORDINARY_COLOR, TANK_COLORS};
 
 /// File names of the figures, in study order.
-pub const FILES: [&str; 9] = [
+pub const FILES: [&str; 11] = [
     "1_thresholds.svg",
     "2_amplification.svg",
     "3_pendulum_parameters.svg",
@@ -20,6 +20,8 @@ pub const FILES: [&str; 9] = [
     "7_circle.svg",
     "7_serpentine.svg",
     "8_rate_of_decline.svg",
+    ROLLOVER_FILES[0],
+    ROLLOVER_FILES[1],
 ];
 
 fn tank_color(name: &str) -> plotters::style::RGBColor {
@@ -36,7 +38,8 @@ pub fn draw_all(r: &Report, dir: &Path) -> Result<(), String> {
     forced(r, &dir.join(FILES[5]))?;
     vehicle(r, &dir.join(FILES[6]), true)?;
     vehicle(r, &dir.join(FILES[7]), false)?;
-    decline(r, &dir.join(FILES[8]))
+    decline(r, &dir.join(FILES[8]))?;
+    rollover_figures(&r.rollover.rows, dir)
 }
 
 fn thresholds(r: &Report, path: &Path) -> Result<(), String> {
@@ -238,6 +241,7 @@ struct OwnedLine {
 struct OwnedPanel {
     title: String,
     x_label: &'static str,
+    y_label: &'static str,
     lines: Vec<OwnedLine>,
 }
 
@@ -245,7 +249,7 @@ fn draw_owned(path: &Path, title: &str, owned: &[OwnedPanel]) -> Result<(), Stri
     let panels: Vec<Panel> = owned
         .iter()
         .map(|o| {
-            let mut p = Panel::new(o.title.clone(), o.x_label, "dynamic rollover threshold [g]").legend(Pos::UpperLeft);
+            let mut p = Panel::new(o.title.clone(), o.x_label, o.y_label).legend(Pos::UpperLeft);
             for l in &o.lines {
                 let line = Line::new(l.label.clone(), &l.x, l.y.clone(), l.color);
                 p = p.line(if l.dashed { line.dashed() } else { line });
@@ -284,7 +288,12 @@ pub fn rollover_figures(rows: &[crate::rollover::Row], dir: &Path) -> Result<(),
     for (tank, speed) in groups {
         let g: Vec<&Row> = ok.iter().copied().filter(|r| r.tank == tank && r.speed == speed).collect();
         let fills = distinct(&g, |r| r.fill);
-        let shown: Vec<f64> = if fills.len() <= 3 { fills.clone() } else { vec![fills[0], fills[fills.len() / 2], fills[fills.len() - 1]] };
+        // Three fills: the swept ones nearest 0.2, 0.5 and 0.8.
+        let mut shown: Vec<f64> = [0.2, 0.5, 0.8]
+            .iter()
+            .map(|&t| fills.iter().copied().min_by(|a, b| (a - t).abs().total_cmp(&(b - t).abs())).unwrap_or(t))
+            .collect();
+        shown.dedup();
         let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
         for r in &g {
             if let Some(t) = r.threshold_g {
@@ -322,7 +331,7 @@ pub fn rollover_figures(rows: &[crate::rollover::Row], dir: &Path) -> Result<(),
                 });
             }
         }
-        by_freq.push(OwnedPanel { title: format!("{tank} at {speed} m/s"), x_label: "steer frequency [Hz]", lines });
+        by_freq.push(OwnedPanel { title: format!("{tank} at {speed} m/s"), x_label: "steer frequency [Hz]", y_label: "dynamic rollover threshold [g]", lines });
         // Over the fill: static (dashed) and the dynamic one at the worst swept frequency.
         let mut lines = Vec::new();
         for (liquid, color) in [("sloshing", TANK_COLORS[2]), ("rigid", ORDINARY_COLOR)] {
@@ -341,7 +350,7 @@ pub fn rollover_figures(rows: &[crate::rollover::Row], dir: &Path) -> Result<(),
                 lines.push(OwnedLine { label: format!("{liquid} dynamic (worst frequency)"), x: xs, y: dy, color, dashed: false });
             }
         }
-        by_fill.push(OwnedPanel { title: format!("{tank} at {speed} m/s"), x_label: "fill (volume fraction)", lines });
+        by_fill.push(OwnedPanel { title: format!("{tank} at {speed} m/s"), x_label: "fill (volume fraction)", y_label: "rollover threshold [g]", lines });
     }
     draw_owned(
         &dir.join(ROLLOVER_FILES[0]),

@@ -80,6 +80,7 @@ pub fn render(r: &Report, elapsed_s: f64) -> String {
     study6(w, r);
     study7(w, r);
     study8(w, r);
+    study9(w, r);
     errata(w);
     let _ = writeln!(w, "</body>\n</html>");
     h
@@ -418,6 +419,57 @@ fn study8(w: &mut String, r: &Report) {
             }
             let _ = writeln!(w, "</tr>");
         }
+    }
+    let _ = writeln!(w, "</table>");
+}
+
+fn study9(w: &mut String, r: &Report) {
+    let ro = &r.rollover;
+    let _ = writeln!(w, "<h2>9. Dynamic rollover thresholds (docs/model.md section 9)</h2>");
+    img(w, FILES[9], "dynamic rollover threshold vs lane-change steer frequency, sloshing and rigid, three fills");
+    img(w, FILES[10], "dynamic and static rollover thresholds vs fill");
+    let _ = writeln!(
+        w,
+        "<p>Beyond the paper: the single-unit truck ({}, {} m/s, steering ratio {}) in an open-loop {} (one sine period \
+         of the steering wheel at frequency f, then 3 s straight). The dynamic threshold is the peak |a_y| up to the \
+         first wheel lift at the smallest steer amplitude that lifts a wheel (bisection to 1e-4); the static one is \
+         the steady turn with LTR = 1 of the same truck and cargo. Fills are volume fractions; the paper's slosh is \
+         undamped. Same numbers as <code>tanker rollover --tank {} --fills 0.1:0.9:0.1 --frequencies 0.1:1.5:0.1 \
+         --liquid sloshing,rigid --speed {}</code>.</p>",
+        ro.tank, ro.speed, ro.steering_ratio, ro.maneuver, ro.tank, ro.speed
+    );
+    let _ = writeln!(
+        w,
+        "<table id=\"rollover\">\n<tr><th>fill</th><th>slosh f [Hz]</th><th>static sloshing [g]</th><th>static rigid [g]</th>\
+         <th>lane change at slosh f: sloshing [g]</th><th>rigid [g]</th><th>worst sloshing [g] (at Hz)</th>\
+         <th>worst rigid [g] (at Hz)</th></tr>"
+    );
+    let (fills, _) = crate::studies::rollover_grid();
+    for (k, &fill) in fills.iter().enumerate() {
+        let Some(any) = ro.rows.iter().find(|x| x.fill == fill) else { continue };
+        // The swept frequency nearest the slosh frequency.
+        let fs = any.slosh_frequency;
+        let near = ro
+            .rows
+            .iter()
+            .map(|x| x.frequency)
+            .min_by(|a, b| (a - fs).abs().total_cmp(&(b - fs).abs()))
+            .unwrap_or(fs);
+        let g = |liquid: &str, f: f64| ro.row(fill, f, liquid).and_then(|x| x.threshold_g).map_or("-".into(), f3);
+        let st = |liquid: &str| ro.row(fill, near, liquid).and_then(|x| x.static_threshold_g).map_or("-".into(), f3);
+        let worst = |liquid: &str| ro.worst(fill, liquid).map_or("-".into(), |(t, f)| format!("{} ({f:.1})", f3(t)));
+        let _ = writeln!(
+            w,
+            "<tr><td>{fill:.1}</td><td>{fs:.3}</td><td id=\"ro-static-s-{k}\">{}</td><td id=\"ro-static-r-{k}\">{}</td>\
+             <td id=\"ro-near-s-{k}\">{} ({near:.1} Hz)</td><td id=\"ro-near-r-{k}\">{}</td><td id=\"ro-worst-s-{k}\">{}</td>\
+             <td id=\"ro-worst-r-{k}\">{}</td></tr>",
+            st("sloshing"),
+            st("rigid"),
+            g("sloshing", near),
+            g("rigid", near),
+            worst("sloshing"),
+            worst("rigid")
+        );
     }
     let _ = writeln!(w, "</table>");
 }

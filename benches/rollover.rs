@@ -13,12 +13,28 @@ use tanker_slosh::rollover::dynamic::{dynamic_threshold, SingleUnit, ThresholdSe
 use tanker_slosh::{Inputs, LiquidModel, Model, ModelConfig, TankPreset};
 
 fn model(tank: TankPreset, liquid: LiquidModel, fill: f64) -> Model {
-    let cfg = ModelConfig { tank: tank.section(), liquid, speed: 22.0, steering_ratio: 20.0, ..ModelConfig::default() };
-    Model::with_inputs(cfg, Inputs { fill, ..Inputs::default() }).unwrap()
+    let cfg = ModelConfig {
+        tank: tank.section(),
+        liquid,
+        speed: 22.0,
+        steering_ratio: 20.0,
+        ..ModelConfig::default()
+    };
+    Model::with_inputs(
+        cfg,
+        Inputs {
+            fill,
+            ..Inputs::default()
+        },
+    )
+    .unwrap()
 }
 
 fn lane_change(f: f64) -> Maneuver {
-    Maneuver { frequency: f, ..Maneuver::new(ManeuverKind::LaneChange, 1.0) }
+    Maneuver {
+        frequency: f,
+        ..Maneuver::new(ManeuverKind::LaneChange, 1.0)
+    }
 }
 
 fn one_threshold(c: &mut Criterion) {
@@ -27,11 +43,22 @@ fn one_threshold(c: &mut Criterion) {
     let s = ThresholdSettings::default();
     for liquid in [LiquidModel::Sloshing, LiquidModel::Rigid] {
         let base = model(TankPreset::T3, liquid, 0.5);
-        let name = format!("threshold_lane_change_T3_0.5_{}", if liquid == LiquidModel::Rigid { "rigid" } else { "sloshing" });
+        let name = format!(
+            "threshold_lane_change_T3_0.5_{}",
+            if liquid == LiquidModel::Rigid {
+                "rigid"
+            } else {
+                "sloshing"
+            }
+        );
         g.bench_function(name, |b| {
             b.iter(|| {
                 let mut v = SingleUnit::new(base.clone()).unwrap();
-                black_box(dynamic_threshold(&mut v, &lane_change(0.5), &s).unwrap().critical_steer)
+                black_box(
+                    dynamic_threshold(&mut v, &lane_change(0.5), &s)
+                        .unwrap()
+                        .critical_steer,
+                )
             })
         });
     }
@@ -62,11 +89,19 @@ fn map(c: &mut Criterion) {
                     let mut local = 0.0;
                     loop {
                         let k = next.fetch_add(1, Ordering::Relaxed);
-                        let Some((base, fill, f)) = cases.get(k) else { break };
+                        let Some((base, fill, f)) = cases.get(k) else {
+                            break;
+                        };
                         let mut m = base.clone();
-                        m.set_inputs(Inputs { fill: *fill, ..Inputs::default() }).unwrap();
+                        m.set_inputs(Inputs {
+                            fill: *fill,
+                            ..Inputs::default()
+                        })
+                        .unwrap();
                         let mut v = SingleUnit::new(m).unwrap();
-                        local += dynamic_threshold(&mut v, &lane_change(*f), &s).unwrap().threshold_g;
+                        local += dynamic_threshold(&mut v, &lane_change(*f), &s)
+                            .unwrap()
+                            .threshold_g;
                     }
                     *sum.lock().unwrap() += local;
                 });

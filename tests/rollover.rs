@@ -2,8 +2,8 @@
 
 use tanker_slosh::maneuver::{Maneuver, ManeuverKind};
 use tanker_slosh::rollover::dynamic::{
-    dynamic_threshold, simulate, steady_state_threshold, steady_turn, DynamicThreshold, DynamicVehicle, SingleUnit,
-    ThresholdSettings,
+    dynamic_threshold, simulate, steady_state_threshold, steady_turn, DynamicThreshold,
+    DynamicVehicle, SingleUnit, ThresholdSettings,
 };
 use tanker_slosh::{Inputs, LiquidModel, Model, ModelConfig, TankPreset, G, WATER_DENSITY};
 
@@ -11,19 +11,41 @@ const SPEED: f64 = 22.0;
 const RATIO: f64 = 20.0;
 
 fn config(tank: TankPreset, liquid: LiquidModel) -> ModelConfig {
-    ModelConfig { tank: tank.section(), liquid, speed: SPEED, steering_ratio: RATIO, ..ModelConfig::default() }
+    ModelConfig {
+        tank: tank.section(),
+        liquid,
+        speed: SPEED,
+        steering_ratio: RATIO,
+        ..ModelConfig::default()
+    }
 }
 
 fn truck(tank: TankPreset, liquid: LiquidModel, fill: f64) -> SingleUnit {
-    let model = Model::with_inputs(config(tank, liquid), Inputs { fill, ..Inputs::default() }).unwrap();
+    let model = Model::with_inputs(
+        config(tank, liquid),
+        Inputs {
+            fill,
+            ..Inputs::default()
+        },
+    )
+    .unwrap();
     SingleUnit::new(model).unwrap()
 }
 
 fn maneuver(kind: ManeuverKind, f: f64) -> Maneuver {
-    Maneuver { frequency: f, ..Maneuver::new(kind, 1.0) }
+    Maneuver {
+        frequency: f,
+        ..Maneuver::new(kind, 1.0)
+    }
 }
 
-fn threshold(tank: TankPreset, liquid: LiquidModel, fill: f64, m: &Maneuver, s: &ThresholdSettings) -> DynamicThreshold {
+fn threshold(
+    tank: TankPreset,
+    liquid: LiquidModel,
+    fill: f64,
+    m: &Maneuver,
+    s: &ThresholdSettings,
+) -> DynamicThreshold {
     dynamic_threshold(&mut truck(tank, liquid, fill), m, s).unwrap()
 }
 
@@ -43,7 +65,10 @@ fn rigid_threshold_by_hand(tank: TankPreset, fill: f64) -> f64 {
         let roll_residual = |phi: f64| {
             let (s, co) = phi.sin_cos();
             tr.roll_stiffness * phi
-                - bodies.iter().map(|&(m, h)| m * h * ((a + r * r * h * s) * co + G * s)).sum::<f64>()
+                - bodies
+                    .iter()
+                    .map(|&(m, h)| m * h * ((a + r * r * h * s) * co + G * s))
+                    .sum::<f64>()
         };
         let (mut lo, mut hi) = (0.0, 0.5);
         for _ in 0..200 {
@@ -86,7 +111,11 @@ fn static_threshold_of_rigid_cargo_matches_the_roll_plane_by_hand() {
             let v = truck(tank, LiquidModel::Rigid, fill);
             let s = steady_state_threshold(v.model()).unwrap();
             let by_hand = rigid_threshold_by_hand(tank, fill);
-            assert!((s.g() - by_hand).abs() < 1e-9 * by_hand, "{tank:?} {fill}: {} vs {by_hand}", s.g());
+            assert!(
+                (s.g() - by_hand).abs() < 1e-9 * by_hand,
+                "{tank:?} {fill}: {} vs {by_hand}",
+                s.g()
+            );
         }
     }
 }
@@ -129,11 +158,23 @@ fn long_ramp_steer_tends_to_the_static_threshold() {
         for fill in [0.3, 0.5, 0.8] {
             let r = threshold(tank, LiquidModel::Rigid, fill, &m, &s);
             let by_hand = rigid_threshold_by_hand(tank, fill);
-            assert!((r.dynamic_factor - 1.0).abs() < 0.01, "{tank:?} {fill}: factor {}", r.dynamic_factor);
-            assert!((r.threshold_g - by_hand).abs() < 0.01 * by_hand, "{tank:?} {fill}: {} vs {by_hand}", r.threshold_g);
+            assert!(
+                (r.dynamic_factor - 1.0).abs() < 0.01,
+                "{tank:?} {fill}: factor {}",
+                r.dynamic_factor
+            );
+            assert!(
+                (r.threshold_g - by_hand).abs() < 0.01 * by_hand,
+                "{tank:?} {fill}: {} vs {by_hand}",
+                r.threshold_g
+            );
             // The steer at the lift tends to the steady turn's.
             let st = r.static_steer.unwrap();
-            assert!((r.critical_steer - st).abs() < 0.01 * st, "{tank:?} {fill}: steer {} vs {st}", r.critical_steer);
+            assert!(
+                (r.critical_steer - st).abs() < 0.01 * st,
+                "{tank:?} {fill}: steer {} vs {st}",
+                r.critical_steer
+            );
         }
     }
 }
@@ -151,10 +192,16 @@ fn threshold_is_bracketed() {
             let m = maneuver(kind, 0.5);
             let mut v = truck(TankPreset::T3, liquid, 0.5);
             let r = dynamic_threshold(&mut v, &m, &s).unwrap();
-            assert!(r.safe_steer <= r.critical_steer && r.critical_steer - r.safe_steer <= 1e-4 * r.critical_steer);
+            assert!(
+                r.safe_steer <= r.critical_steer
+                    && r.critical_steer - r.safe_steer <= 1e-4 * r.critical_steer
+            );
             let below = simulate(&mut v, &m.with_amplitude(0.999 * r.critical_steer), &s).unwrap();
             let above = simulate(&mut v, &m.with_amplitude(1.001 * r.critical_steer), &s).unwrap();
-            assert!(!below.lifted && below.peak_ltr < 1.0, "{liquid:?} {kind:?}: 0.999 A lifted");
+            assert!(
+                !below.lifted && below.peak_ltr < 1.0,
+                "{liquid:?} {kind:?}: 0.999 A lifted"
+            );
             assert!(above.lifted, "{liquid:?} {kind:?}: 1.001 A did not lift");
             assert!(above.lift_time < m.duration().unwrap());
             // One roll plane: axle 1 of unit 1, and no rearward amplification without a trailer.
@@ -180,15 +227,31 @@ fn threshold_does_not_depend_on_the_output_step() {
         let rs: Vec<DynamicThreshold> = [0.002, 0.01, 0.04]
             .iter()
             .map(|&dt| {
-                let s = ThresholdSettings { output_step: dt, rel_tol: 1e-7, ..ThresholdSettings::default() };
+                let s = ThresholdSettings {
+                    output_step: dt,
+                    rel_tol: 1e-7,
+                    ..ThresholdSettings::default()
+                };
                 threshold(TankPreset::T3, liquid, 0.5, &m, &s)
             })
             .collect();
         for r in &rs[1..] {
             let close = |a: f64, b: f64| (a - b).abs() <= 2e-6 * b.abs();
-            assert!(close(r.critical_steer, rs[0].critical_steer), "{liquid:?} {kind:?}: {r:?} vs {:?}", rs[0]);
-            assert!(close(r.threshold_g, rs[0].threshold_g), "{liquid:?} {kind:?}: {r:?} vs {:?}", rs[0]);
-            assert!(close(r.lift_time, rs[0].lift_time), "{liquid:?} {kind:?}: {r:?} vs {:?}", rs[0]);
+            assert!(
+                close(r.critical_steer, rs[0].critical_steer),
+                "{liquid:?} {kind:?}: {r:?} vs {:?}",
+                rs[0]
+            );
+            assert!(
+                close(r.threshold_g, rs[0].threshold_g),
+                "{liquid:?} {kind:?}: {r:?} vs {:?}",
+                rs[0]
+            );
+            assert!(
+                close(r.lift_time, rs[0].lift_time),
+                "{liquid:?} {kind:?}: {r:?} vs {:?}",
+                rs[0]
+            );
         }
     }
 }
@@ -201,8 +264,19 @@ fn threshold_does_not_depend_on_the_output_step() {
 fn sloshing_is_worst_near_the_slosh_frequency() {
     let s = ThresholdSettings::default();
     let fill = 0.5;
-    let f_slosh = truck(TankPreset::T3, LiquidModel::Sloshing, fill).model().pendulum().frequency_hz();
-    let at = |liquid, f| threshold(TankPreset::T3, liquid, fill, &maneuver(ManeuverKind::LaneChange, f), &s);
+    let f_slosh = truck(TankPreset::T3, LiquidModel::Sloshing, fill)
+        .model()
+        .pendulum()
+        .frequency_hz();
+    let at = |liquid, f| {
+        threshold(
+            TankPreset::T3,
+            liquid,
+            fill,
+            &maneuver(ManeuverKind::LaneChange, f),
+            &s,
+        )
+    };
     let slosh = at(LiquidModel::Sloshing, f_slosh);
     let rigid = at(LiquidModel::Rigid, f_slosh);
     let slow = at(LiquidModel::Sloshing, 0.25 * f_slosh);
@@ -235,9 +309,19 @@ fn sloshing_is_worst_near_the_slosh_frequency() {
 fn runs_start_from_rest() {
     let s = ThresholdSettings::default();
     let m = maneuver(ManeuverKind::LaneChange, 0.7).with_amplitude(0.8);
-    let fresh = simulate(&mut truck(TankPreset::T5, LiquidModel::Sloshing, 0.7), &m, &s).unwrap();
+    let fresh = simulate(
+        &mut truck(TankPreset::T5, LiquidModel::Sloshing, 0.7),
+        &m,
+        &s,
+    )
+    .unwrap();
     let mut v = truck(TankPreset::T5, LiquidModel::Sloshing, 0.7);
-    simulate(&mut v, &maneuver(ManeuverKind::Fishhook, 0.5).with_amplitude(5.0), &s).unwrap();
+    simulate(
+        &mut v,
+        &maneuver(ManeuverKind::Fishhook, 0.5).with_amplitude(5.0),
+        &s,
+    )
+    .unwrap();
     assert!(v.time() > 0.0);
     assert_eq!(simulate(&mut v, &m, &s).unwrap(), fresh);
     let a = dynamic_threshold(&mut v, &m, &s).unwrap();
@@ -250,10 +334,21 @@ fn runs_start_from_rest() {
 fn bad_values_are_refused() {
     let mut v = truck(TankPreset::T3, LiquidModel::Rigid, 0.5);
     let m = maneuver(ManeuverKind::LaneChange, 0.5);
-    let bad = ThresholdSettings { output_step: 0.0, ..ThresholdSettings::default() };
-    assert!(dynamic_threshold(&mut v, &m, &bad).unwrap_err().to_string().contains("output_step"));
+    let bad = ThresholdSettings {
+        output_step: 0.0,
+        ..ThresholdSettings::default()
+    };
+    assert!(dynamic_threshold(&mut v, &m, &bad)
+        .unwrap_err()
+        .to_string()
+        .contains("output_step"));
     let bad = maneuver(ManeuverKind::LaneChange, -1.0);
-    assert!(dynamic_threshold(&mut v, &bad, &ThresholdSettings::default()).unwrap_err().to_string().contains("frequency"));
+    assert!(
+        dynamic_threshold(&mut v, &bad, &ThresholdSettings::default())
+            .unwrap_err()
+            .to_string()
+            .contains("frequency")
+    );
     let endless = maneuver(ManeuverKind::Serpentine, 0.5);
     assert!(dynamic_threshold(&mut v, &endless, &ThresholdSettings::default()).is_err());
 }

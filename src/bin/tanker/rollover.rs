@@ -15,7 +15,9 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use tanker_slosh::maneuver::{Maneuver, ManeuverKind, RAMP_TIME};
-use tanker_slosh::rollover::dynamic::{dynamic_threshold, liquid_name, DynamicThreshold, SingleUnit, ThresholdSettings};
+use tanker_slosh::rollover::dynamic::{
+    dynamic_threshold, liquid_name, DynamicThreshold, SingleUnit, ThresholdSettings,
+};
 use tanker_slosh::{Inputs, LiquidModel, Model, ModelConfig, PendulumSource, TankPreset};
 
 use crate::simulate::parse_source;
@@ -105,7 +107,9 @@ impl VehicleKind {
         match s {
             "single-unit" => Ok(Self::SingleUnit),
             "tractor-semitrailer" => Ok(Self::TractorSemitrailer),
-            _ => Err(format!("unknown vehicle '{s}' (expected single-unit or tractor-semitrailer)")),
+            _ => Err(format!(
+                "unknown vehicle '{s}' (expected single-unit or tractor-semitrailer)"
+            )),
         }
     }
 }
@@ -166,19 +170,31 @@ fn parse_liquid(s: &str) -> Result<LiquidModel, String> {
     match s.trim() {
         "sloshing" => Ok(LiquidModel::Sloshing),
         "rigid" => Ok(LiquidModel::Rigid),
-        other => Err(format!("unknown liquid model '{other}' (expected sloshing or rigid)")),
+        other => Err(format!(
+            "unknown liquid model '{other}' (expected sloshing or rigid)"
+        )),
     }
 }
 
 fn parse_tank(s: &str) -> Result<TankPreset, String> {
-    TankPreset::parse(s.trim()).ok_or_else(|| format!("unknown tank '{}' (expected T1, T2, T3, T4 or T5)", s.trim()))
+    TankPreset::parse(s.trim()).ok_or_else(|| {
+        format!(
+            "unknown tank '{}' (expected T1, T2, T3, T4 or T5)",
+            s.trim()
+        )
+    })
 }
 
 /// A list `a,b,c` or an inclusive range `start:stop:step` of numbers, each checked by `check`.
-pub fn parse_values(name: &str, s: &str, check: impl Fn(f64) -> Result<(), String>) -> Result<Vec<f64>, String> {
+pub fn parse_values(
+    name: &str,
+    s: &str,
+    check: impl Fn(f64) -> Result<(), String>,
+) -> Result<Vec<f64>, String> {
     let num = |t: &str| -> Result<f64, String> {
         let t = t.trim();
-        t.parse::<f64>().map_err(|_| format!("--{name}: '{t}' is not a number"))
+        t.parse::<f64>()
+            .map_err(|_| format!("--{name}: '{t}' is not a number"))
     };
     let values = if s.contains(':') {
         let parts: Vec<&str> = s.split(':').collect();
@@ -187,16 +203,23 @@ pub fn parse_values(name: &str, s: &str, check: impl Fn(f64) -> Result<(), Strin
         }
         let (a, b, h) = (num(parts[0])?, num(parts[1])?, num(parts[2])?);
         if !(a.is_finite() && b.is_finite() && h.is_finite() && h > 0.0 && b >= a) {
-            return Err(format!("--{name}: range '{s}' needs finite start <= stop and step > 0"));
+            return Err(format!(
+                "--{name}: range '{s}' needs finite start <= stop and step > 0"
+            ));
         }
         let n = ((b - a) / h + 1e-9).floor() as usize;
         if n > 100_000 {
             return Err(format!("--{name}: range '{s}' has more than 100000 values"));
         }
         // Round to the step's decimals so that 0.1:1.5:0.1 gives 0.3, not 0.30000000000000004.
-        (0..=n).map(|i| ((a + i as f64 * h) * 1e12).round() / 1e12).collect()
+        (0..=n)
+            .map(|i| ((a + i as f64 * h) * 1e12).round() / 1e12)
+            .collect()
     } else {
-        s.split(',').filter(|t| !t.trim().is_empty()).map(num).collect::<Result<Vec<_>, _>>()?
+        s.split(',')
+            .filter(|t| !t.trim().is_empty())
+            .map(num)
+            .collect::<Result<Vec<_>, _>>()?
     };
     if values.is_empty() {
         return Err(format!("--{name}: no values in '{s}'"));
@@ -249,7 +272,16 @@ impl Bases {
                 let key = (c.tank.name(), liquid == LiquidModel::Rigid);
                 if let std::collections::hash_map::Entry::Vacant(e) = models.entry(key) {
                     let cfg = config(common, c.tank, liquid, c.speed);
-                    e.insert(Model::with_inputs(cfg, Inputs { fill: c.fill, ..Inputs::default() }).map_err(|e| e.to_string())?);
+                    e.insert(
+                        Model::with_inputs(
+                            cfg,
+                            Inputs {
+                                fill: c.fill,
+                                ..Inputs::default()
+                            },
+                        )
+                        .map_err(|e| e.to_string())?,
+                    );
                 }
             }
         }
@@ -259,8 +291,13 @@ impl Bases {
     /// The model of a case, at rest.
     fn model(&self, common: &Common, c: &Case, liquid: LiquidModel) -> Result<Model, String> {
         let mut m = self.models[&(c.tank.name(), liquid == LiquidModel::Rigid)].clone();
-        m.set_config(config(common, c.tank, liquid, c.speed)).map_err(|e| e.to_string())?;
-        m.set_inputs(Inputs { fill: c.fill, ..Inputs::default() }).map_err(|e| e.to_string())?;
+        m.set_config(config(common, c.tank, liquid, c.speed))
+            .map_err(|e| e.to_string())?;
+        m.set_inputs(Inputs {
+            fill: c.fill,
+            ..Inputs::default()
+        })
+        .map_err(|e| e.to_string())?;
         m.reset();
         Ok(m)
     }
@@ -268,23 +305,34 @@ impl Bases {
 
 /// The dynamic threshold of a case on the chosen vehicle: the one place that knows the vehicles.
 pub fn threshold_of(common: &Common, bases: &Bases, c: &Case) -> Result<DynamicThreshold, String> {
-    let maneuver = Maneuver { frequency: c.frequency, ramp_time: common.ramp_time, ..Maneuver::new(common.maneuver, 1.0) };
+    let maneuver = Maneuver {
+        frequency: c.frequency,
+        ramp_time: common.ramp_time,
+        ..Maneuver::new(common.maneuver, 1.0)
+    };
     match common.vehicle {
         VehicleKind::SingleUnit => {
-            let mut v = SingleUnit::new(bases.model(common, c, c.liquid)?).map_err(|e| e.to_string())?;
+            let mut v =
+                SingleUnit::new(bases.model(common, c, c.liquid)?).map_err(|e| e.to_string())?;
             dynamic_threshold(&mut v, &maneuver, &common.settings).map_err(|e| e.to_string())
         }
-        VehicleKind::TractorSemitrailer => Err("the tractor-semitrailer's dynamic model is not available yet \
+        VehicleKind::TractorSemitrailer => Err(
+            "the tractor-semitrailer's dynamic model is not available yet \
              (docs/model.md section 8); use --vehicle single-unit"
-            .into()),
+                .into(),
+        ),
     }
 }
 
 /// The row of a case (errors go into its status and message).
 pub fn row_of(common: &Common, bases: &Bases, c: &Case) -> Row {
     let sloshing = bases.model(common, c, LiquidModel::Sloshing);
-    let slosh_frequency = sloshing.as_ref().map(|m| m.pendulum().frequency_hz()).unwrap_or(f64::NAN);
-    let extrapolated = c.liquid == LiquidModel::Sloshing && sloshing.as_ref().is_ok_and(|m| m.pendulum().extrapolated);
+    let slosh_frequency = sloshing
+        .as_ref()
+        .map(|m| m.pendulum().frequency_hz())
+        .unwrap_or(f64::NAN);
+    let extrapolated = c.liquid == LiquidModel::Sloshing
+        && sloshing.as_ref().is_ok_and(|m| m.pendulum().extrapolated);
     let r = threshold_of(common, bases, c);
     let ok = r.as_ref().ok();
     Row {
@@ -314,7 +362,11 @@ pub fn row_of(common: &Common, bases: &Bases, c: &Case) -> Row {
 }
 
 /// Runs every case in parallel; rows in the order of `cases`; `tick` after each case.
-pub fn sweep(common: &Common, cases: &[Case], tick: &(dyn Fn() + Sync)) -> Result<Vec<Row>, String> {
+pub fn sweep(
+    common: &Common,
+    cases: &[Case],
+    tick: &(dyn Fn() + Sync),
+) -> Result<Vec<Row>, String> {
     let bases = Bases::new(common, cases)?;
     Ok(cases
         .par_iter()
@@ -327,14 +379,26 @@ pub fn sweep(common: &Common, cases: &[Case], tick: &(dyn Fn() + Sync)) -> Resul
 }
 
 /// The full factorial of the lists, tank-major, then fill, speed, frequency, cargo.
-pub fn cases(tanks: &[TankPreset], fills: &[f64], speeds: &[f64], frequencies: &[f64], liquids: &[LiquidModel]) -> Vec<Case> {
+pub fn cases(
+    tanks: &[TankPreset],
+    fills: &[f64],
+    speeds: &[f64],
+    frequencies: &[f64],
+    liquids: &[LiquidModel],
+) -> Vec<Case> {
     let mut out = Vec::new();
     for &tank in tanks {
         for &fill in fills {
             for &speed in speeds {
                 for &frequency in frequencies {
                     for &liquid in liquids {
-                        out.push(Case { tank, fill, speed, frequency, liquid });
+                        out.push(Case {
+                            tank,
+                            fill,
+                            speed,
+                            frequency,
+                            liquid,
+                        });
                     }
                 }
             }
@@ -365,22 +429,34 @@ fn write_csv(rows: &[Row], w: impl Write) -> Result<(), String> {
 fn write_table(rows: &[Row], out: Option<&Path>, json: bool) -> Result<(), String> {
     match out {
         Some(p) => {
-            let ext = p.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
-            let f = std::fs::File::create(p).map_err(|e| format!("cannot write {}: {e}", p.display()))?;
+            let ext = p
+                .extension()
+                .and_then(|e| e.to_str())
+                .unwrap_or("")
+                .to_ascii_lowercase();
+            let f = std::fs::File::create(p)
+                .map_err(|e| format!("cannot write {}: {e}", p.display()))?;
             match ext.as_str() {
                 "csv" => write_csv(rows, std::io::BufWriter::new(f)),
                 "json" => {
                     let text = serde_json::to_string_pretty(rows).map_err(|e| e.to_string())?;
                     let mut w = std::io::BufWriter::new(f);
-                    writeln!(w, "{text}").and_then(|_| w.flush()).map_err(|e| format!("cannot write {}: {e}", p.display()))
+                    writeln!(w, "{text}")
+                        .and_then(|_| w.flush())
+                        .map_err(|e| format!("cannot write {}: {e}", p.display()))
                 }
-                _ => Err(format!("{}: unsupported table type (expected .csv or .json)", p.display())),
+                _ => Err(format!(
+                    "{}: unsupported table type (expected .csv or .json)",
+                    p.display()
+                )),
             }
         }
         None if json => {
             let text = serde_json::to_string_pretty(rows).map_err(|e| e.to_string())?;
             let mut w = std::io::stdout().lock();
-            writeln!(w, "{text}").and_then(|_| w.flush()).map_err(quiet_on_broken_pipe)
+            writeln!(w, "{text}")
+                .and_then(|_| w.flush())
+                .map_err(quiet_on_broken_pipe)
         }
         None => write_csv(rows, std::io::stdout().lock()),
     }
@@ -409,7 +485,10 @@ fn print_text(row: &Row) -> Result<(), String> {
         f(row.road_wheel_angle, 5),
         row.steering_ratio
     ));
-    s.push_str(&format!("  threshold               {} g (peak |a_y| up to the lift)\n", f(row.threshold_g, 4)));
+    s.push_str(&format!(
+        "  threshold               {} g (peak |a_y| up to the lift)\n",
+        f(row.threshold_g, 4)
+    ));
     s.push_str(&format!(
         "  wheel lift              axle {} at t = {} s\n",
         row.axle.map_or("-".into(), |a| a.to_string()),
@@ -420,18 +499,27 @@ fn print_text(row: &Row) -> Result<(), String> {
         f(row.static_threshold_g, 4),
         f(row.static_steer, 4)
     ));
-    s.push_str(&format!("  dynamic factor          {}\n", f(row.dynamic_factor, 4)));
+    s.push_str(&format!(
+        "  dynamic factor          {}\n",
+        f(row.dynamic_factor, 4)
+    ));
     s.push_str(&format!(
         "  rearward amplification  {}\n",
         match row.rearward_amplification {
             Some(v) => format!("{v:.4}"),
-            None if row.vehicle == VehicleKind::SingleUnit.name() => "none (a single unit has no trailer)".into(),
+            None if row.vehicle == VehicleKind::SingleUnit.name() =>
+                "none (a single unit has no trailer)".into(),
             None => "none (lane changes only)".into(),
         }
     ));
-    s.push_str(&format!("  slosh frequency         {:.4} Hz\n", row.slosh_frequency));
+    s.push_str(&format!(
+        "  slosh frequency         {:.4} Hz\n",
+        row.slosh_frequency
+    ));
     let mut w = std::io::stdout().lock();
-    w.write_all(s.as_bytes()).and_then(|_| w.flush()).map_err(quiet_on_broken_pipe)
+    w.write_all(s.as_bytes())
+        .and_then(|_| w.flush())
+        .map_err(quiet_on_broken_pipe)
 }
 
 /// One warning on standard error for the sloshing cases whose eq (39) fit is extrapolated.
@@ -449,19 +537,41 @@ pub fn run(args: &RolloverArgs) -> Result<(), String> {
     let vehicle = VehicleKind::parse(&args.vehicle)?;
     match args.preset.as_str() {
         "paper" => {}
-        "typical" => return Err("preset 'typical' is not available yet for tanker rollover (use paper)".into()),
+        "typical" => {
+            return Err(
+                "preset 'typical' is not available yet for tanker rollover (use paper)".into(),
+            )
+        }
         p => return Err(format!("unknown preset '{p}' (expected paper)")),
     }
     let maneuver = ManeuverKind::parse(&args.maneuver)
         .filter(|k| ManeuverKind::ROLLOVER.contains(k))
-        .ok_or_else(|| format!("unknown maneuver '{}' (expected {})", args.maneuver, ManeuverKind::names(&ManeuverKind::ROLLOVER)))?;
+        .ok_or_else(|| {
+            format!(
+                "unknown maneuver '{}' (expected {})",
+                args.maneuver,
+                ManeuverKind::names(&ManeuverKind::ROLLOVER)
+            )
+        })?;
     positive(args.steering_ratio).map_err(|e| format!("--steering-ratio: {e}"))?;
     positive(args.ramp_time).map_err(|e| format!("--ramp-time: {e}"))?;
     if !(args.damping.is_finite() && args.damping >= 0.0) {
-        return Err(format!("--damping: {} must be finite and >= 0", args.damping));
+        return Err(format!(
+            "--damping: {} must be finite and >= 0",
+            args.damping
+        ));
     }
-    let settings = ThresholdSettings { output_step: args.dt, rel_tol: args.rel_tol, ..ThresholdSettings::default() };
-    settings.validate().map_err(|e| format!("--{}", e.to_string().replace("output_step", "dt").replace('_', "-")))?;
+    let settings = ThresholdSettings {
+        output_step: args.dt,
+        rel_tol: args.rel_tol,
+        ..ThresholdSettings::default()
+    };
+    settings.validate().map_err(|e| {
+        format!(
+            "--{}",
+            e.to_string().replace("output_step", "dt").replace('_', "-")
+        )
+    })?;
     let common = Common {
         vehicle,
         maneuver,
@@ -472,7 +582,11 @@ pub fn run(args: &RolloverArgs) -> Result<(), String> {
         settings,
     };
     let tanks: Vec<TankPreset> = match &args.tanks {
-        Some(t) => t.split(',').filter(|s| !s.trim().is_empty()).map(parse_tank).collect::<Result<_, _>>()?,
+        Some(t) => t
+            .split(',')
+            .filter(|s| !s.trim().is_empty())
+            .map(parse_tank)
+            .collect::<Result<_, _>>()?,
         None => vec![parse_tank(&args.tank)?],
     };
     if tanks.is_empty() {
@@ -490,12 +604,22 @@ pub fn run(args: &RolloverArgs) -> Result<(), String> {
         Some(s) => parse_values("frequencies", s, positive)?,
         None => parse_values("frequency", &args.frequency.to_string(), positive)?,
     };
-    let liquids: Vec<LiquidModel> = args.liquid.split(',').map(parse_liquid).collect::<Result<_, _>>()?;
+    let liquids: Vec<LiquidModel> = args
+        .liquid
+        .split(',')
+        .map(parse_liquid)
+        .collect::<Result<_, _>>()?;
     let list = cases(&tanks, &fills, &speeds, &frequencies, &liquids);
     let is_sweep = list.len() > 1 || args.out.is_some() || args.plot.is_some();
     if vehicle == VehicleKind::TractorSemitrailer {
         // Refuse before any work (the message names what is missing).
-        threshold_of(&common, &Bases { models: HashMap::new() }, &list[0])?;
+        threshold_of(
+            &common,
+            &Bases {
+                models: HashMap::new(),
+            },
+            &list[0],
+        )?;
     }
     if !is_sweep {
         let bases = Bases::new(&common, &list)?;
@@ -507,7 +631,9 @@ pub fn run(args: &RolloverArgs) -> Result<(), String> {
         return if args.json {
             let text = serde_json::to_string_pretty(&case_json(&row)).map_err(|e| e.to_string())?;
             let mut w = std::io::stdout().lock();
-            writeln!(w, "{text}").and_then(|_| w.flush()).map_err(quiet_on_broken_pipe)
+            writeln!(w, "{text}")
+                .and_then(|_| w.flush())
+                .map_err(quiet_on_broken_pipe)
         } else {
             print_text(&row)
         };
@@ -515,9 +641,11 @@ pub fn run(args: &RolloverArgs) -> Result<(), String> {
     let bar = if std::io::stderr().is_terminal() {
         let b = ProgressBar::new(list.len() as u64);
         b.set_style(
-            ProgressStyle::with_template("{spinner} rollover [{bar:40}] {pos}/{len} {elapsed} eta {eta}")
-                .map_err(|e| e.to_string())?
-                .progress_chars("=> "),
+            ProgressStyle::with_template(
+                "{spinner} rollover [{bar:40}] {pos}/{len} {elapsed} eta {eta}",
+            )
+            .map_err(|e| e.to_string())?
+            .progress_chars("=> "),
         );
         b
     } else {
@@ -527,7 +655,8 @@ pub fn run(args: &RolloverArgs) -> Result<(), String> {
     let rows = sweep(&common, &list, &tick)?;
     bar.finish_and_clear();
     if let Some(dir) = &args.plot {
-        std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
         crate::report::figures::rollover_figures(&rows, dir)?;
     }
     if args.out.is_some() || args.plot.is_none() {

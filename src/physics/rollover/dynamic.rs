@@ -89,7 +89,12 @@ pub struct ThresholdSettings {
 
 impl Default for ThresholdSettings {
     fn default() -> Self {
-        Self { output_step: 0.01, rel_tol: 1e-4, refine_margin: 0.1, max_factor: 100.0 }
+        Self {
+            output_step: 0.01,
+            rel_tol: 1e-4,
+            refine_margin: 0.1,
+            max_factor: 100.0,
+        }
     }
 }
 
@@ -97,13 +102,26 @@ impl ThresholdSettings {
     pub fn validate(&self) -> Result<(), ParamError> {
         check_positive("output_step", self.output_step)?;
         if !(self.rel_tol.is_finite() && self.rel_tol >= 1e-12 && self.rel_tol <= 0.1) {
-            return Err(ParamError::new("rel_tol", self.rel_tol, "must lie in [1e-12, 0.1]"));
+            return Err(ParamError::new(
+                "rel_tol",
+                self.rel_tol,
+                "must lie in [1e-12, 0.1]",
+            ));
         }
-        if !(self.refine_margin.is_finite() && self.refine_margin > 0.0 && self.refine_margin < 1.0) {
-            return Err(ParamError::new("refine_margin", self.refine_margin, "must lie in (0, 1)"));
+        if !(self.refine_margin.is_finite() && self.refine_margin > 0.0 && self.refine_margin < 1.0)
+        {
+            return Err(ParamError::new(
+                "refine_margin",
+                self.refine_margin,
+                "must lie in (0, 1)",
+            ));
         }
         if !(self.max_factor.is_finite() && self.max_factor > 1.0) {
-            return Err(ParamError::new("max_factor", self.max_factor, "must be finite and > 1"));
+            return Err(ParamError::new(
+                "max_factor",
+                self.max_factor,
+                "must be finite and > 1",
+            ));
         }
         Ok(())
     }
@@ -195,7 +213,13 @@ fn at<V: DynamicVehicle>(v: &mut V, snap: &V::Snapshot, t0: f64, t: f64) -> Resu
 
 /// Golden-section search for the largest value of `ch` on [a, b] from the snapshot at `a`;
 /// returns (time, value), the ends included.
-fn refine_max<V: DynamicVehicle>(v: &mut V, snap: &V::Snapshot, a: f64, b: f64, ch: Channel) -> Result<(f64, f64), Error> {
+fn refine_max<V: DynamicVehicle>(
+    v: &mut V,
+    snap: &V::Snapshot,
+    a: f64,
+    b: f64,
+    ch: Channel,
+) -> Result<(f64, f64), Error> {
     const INV_PHI: f64 = 0.618_033_988_749_894_9;
     let f = |t: f64, v: &mut V| -> Result<f64, Error> {
         at(v, snap, a, t)?;
@@ -234,7 +258,13 @@ fn refine_max<V: DynamicVehicle>(v: &mut V, snap: &V::Snapshot, a: f64, b: f64, 
 
 /// The time in (a, b] where `ch` (below 1 at a, >= 1 at b) reaches 1, by the Illinois method from
 /// the snapshot at `a`.
-fn refine_crossing<V: DynamicVehicle>(v: &mut V, snap: &V::Snapshot, a: f64, b: f64, ch: Channel) -> Result<f64, Error> {
+fn refine_crossing<V: DynamicVehicle>(
+    v: &mut V,
+    snap: &V::Snapshot,
+    a: f64,
+    b: f64,
+    ch: Channel,
+) -> Result<f64, Error> {
     let f = |t: f64, v: &mut V| -> Result<f64, Error> {
         at(v, snap, a, t)?;
         Ok(read(v, ch) - 1.0)
@@ -284,12 +314,26 @@ enum From {
 }
 
 /// Simulates `maneuver` from rest to its end or to the first wheel lift.
-pub fn simulate<V: DynamicVehicle>(v: &mut V, maneuver: &Maneuver, settings: &ThresholdSettings) -> Result<Run, Error> {
+pub fn simulate<V: DynamicVehicle>(
+    v: &mut V,
+    maneuver: &Maneuver,
+    settings: &ThresholdSettings,
+) -> Result<Run, Error> {
     let duration = maneuver.duration().ok_or_else(|| {
-        ParamError::new("maneuver", 0.0, format!("{} has no end: use a section 9 manoeuvre", maneuver.kind.name()))
+        ParamError::new(
+            "maneuver",
+            0.0,
+            format!(
+                "{} has no end: use a section 9 manoeuvre",
+                maneuver.kind.name()
+            ),
+        )
     })?;
     let (na, nu) = (v.axle_count(), v.unit_count());
-    assert!((1..=MAX_AXLES).contains(&na) && (1..=MAX_UNITS).contains(&nu), "vehicle reports {na} axles and {nu} units");
+    assert!(
+        (1..=MAX_AXLES).contains(&na) && (1..=MAX_UNITS).contains(&nu),
+        "vehicle reports {na} axles and {nu} units"
+    );
     v.reset();
     v.set_steer(*maneuver);
     let dt = settings.output_step;
@@ -488,7 +532,10 @@ pub fn dynamic_threshold<V: DynamicVehicle>(
             return Err(ParamError::new(
                 "amplitude",
                 a,
-                format!("no bracket of the wheel lift within a factor {} of {first} rad", settings.max_factor),
+                format!(
+                    "no bracket of the wheel lift within a factor {} of {first} rad",
+                    settings.max_factor
+                ),
             )
             .into());
         }
@@ -512,13 +559,24 @@ pub fn dynamic_threshold<V: DynamicVehicle>(
         let width = hi.amplitude - lo.amplitude;
         let predicted = match older {
             Some(o) if o.peak_ltr != lo.peak_ltr => {
-                lo.amplitude + (1.0 - lo.peak_ltr) * (lo.amplitude - o.amplitude) / (lo.peak_ltr - o.peak_ltr)
+                lo.amplitude
+                    + (1.0 - lo.peak_ltr) * (lo.amplitude - o.amplitude)
+                        / (lo.peak_ltr - o.peak_ltr)
             }
             _ => lo.amplitude / lo.peak_ltr,
         };
-        let aim = predicted * if aim_below { 1.0 - 0.25 * settings.rel_tol } else { 1.0 + 0.25 * settings.rel_tol };
+        let aim = predicted
+            * if aim_below {
+                1.0 - 0.25 * settings.rel_tol
+            } else {
+                1.0 + 0.25 * settings.rel_tol
+            };
         let secant = fails < 2 && aim.is_finite() && aim > lo.amplitude && aim < hi.amplitude;
-        let a = if secant { aim } else { 0.5 * (lo.amplitude + hi.amplitude) };
+        let a = if secant {
+            aim
+        } else {
+            0.5 * (lo.amplitude + hi.amplitude)
+        };
         let r = run(v, a)?;
         if r.lifted {
             hi = r;
@@ -530,7 +588,11 @@ pub fn dynamic_threshold<V: DynamicVehicle>(
                 aim_below = false;
             }
         }
-        fails = if secant && hi.amplitude - lo.amplitude > 0.5 * width { fails + 1 } else { 0 };
+        fails = if secant && hi.amplitude - lo.amplitude > 0.5 * width {
+            fails + 1
+        } else {
+            0
+        };
     }
     let unit = v.axle_unit(hi.axle);
     let threshold_g = hi.peak_a_y[unit] / G;
@@ -572,11 +634,17 @@ impl SingleUnit {
     pub fn new(model: Model) -> Result<Self, Error> {
         let mut model = model;
         if model.config().mode != Mode::Vehicle {
-            let cfg = crate::params::ModelConfig { mode: Mode::Vehicle, ..*model.config() };
+            let cfg = crate::params::ModelConfig {
+                mode: Mode::Vehicle,
+                ..*model.config()
+            };
             model.set_config(cfg)?;
         }
         model.reset();
-        Ok(Self { model, steer: Maneuver::new(ManeuverKind::StepSteer, 0.0) })
+        Ok(Self {
+            model,
+            steer: Maneuver::new(ManeuverKind::StepSteer, 0.0),
+        })
     }
 
     pub fn model(&self) -> &Model {
@@ -662,7 +730,11 @@ pub fn steady_turn(model: &Model, steer: f64) -> Result<SteadyTurn, Error> {
 /// [`steady_turn`] started from a nearby steady turn `guess` (continuation in the steer), else from
 /// the linearised closed form. Newton's steps are damped (at most 0.2 rad in theta, 0.05 rad in
 /// phi), and a pendulum beyond abs(theta) = pi/2 (the inverted, unstable branch) is refused.
-pub fn steady_turn_from(model: &Model, steer: f64, guess: Option<&SteadyTurn>) -> Result<SteadyTurn, Error> {
+pub fn steady_turn_from(
+    model: &Model,
+    steer: f64,
+    guess: Option<&SteadyTurn>,
+) -> Result<SteadyTurn, Error> {
     let mut m = model.clone();
     let mut u = m.inputs();
     u.steer = steer;
@@ -670,7 +742,12 @@ pub fn steady_turn_from(model: &Model, steer: f64, guess: Option<&SteadyTurn>) -
     let n = if m.pendulum().has_slosh() { 4 } else { 3 };
     let pos = [idx::BETA, idx::R, idx::PHI, idx::THETA];
     let mut z = match guess {
-        Some(g) => [g.state[idx::BETA], g.state[idx::R], g.state[idx::PHI], g.state[idx::THETA]],
+        Some(g) => [
+            g.state[idx::BETA],
+            g.state[idx::R],
+            g.state[idx::PHI],
+            g.state[idx::THETA],
+        ],
         None => m.linear_steady_state(),
     };
     if n == 3 {
@@ -707,8 +784,13 @@ pub fn steady_turn_from(model: &Model, steer: f64, guess: Option<&SteadyTurn>) -
         for i in 0..n {
             rhs[i] = -f0[i];
         }
-        let dz = jac.lu().solve(&rhs).ok_or_else(|| ParamError::new("steer", steer, "no steady turn (singular Jacobian)"))?;
-        let damp = 1.0f64.min(0.05 / dz[2].abs().max(1e-300)).min(0.2 / dz[3].abs().max(1e-300));
+        let dz = jac
+            .lu()
+            .solve(&rhs)
+            .ok_or_else(|| ParamError::new("steer", steer, "no steady turn (singular Jacobian)"))?;
+        let damp = 1.0f64
+            .min(0.05 / dz[2].abs().max(1e-300))
+            .min(0.2 / dz[3].abs().max(1e-300));
         let mut step = 0.0f64;
         for j in 0..n {
             z[j] += damp * dz[j];
@@ -723,17 +805,37 @@ pub fn steady_turn_from(model: &Model, steer: f64, guess: Option<&SteadyTurn>) -
         }
     }
     if !converged {
-        return Err(ParamError::new("steer", steer, "no steady turn found (Newton did not converge)").into());
+        return Err(ParamError::new(
+            "steer",
+            steer,
+            "no steady turn found (Newton did not converge)",
+        )
+        .into());
     }
     if z[3].abs() >= std::f64::consts::FRAC_PI_2 {
-        return Err(ParamError::new("steer", steer, "the steady turn's pendulum is inverted (abs(theta) >= pi/2)").into());
+        return Err(ParamError::new(
+            "steer",
+            steer,
+            "the steady turn's pendulum is inverted (abs(theta) >= pi/2)",
+        )
+        .into());
     }
     let x = state_of(&z);
     let mut x6 = [0.0; 6];
     x6.copy_from_slice(x.as_slice());
-    m.set_state(&ModelState { time: 0.0, x: x6, h_next: 0.0, inputs: m.inputs() })?;
+    m.set_state(&ModelState {
+        time: 0.0,
+        x: x6,
+        h_next: 0.0,
+        inputs: m.inputs(),
+    })?;
     let o = m.outputs();
-    Ok(SteadyTurn { steer, state: x, a_y: m.config().speed * z[1], ltr: o.load_transfer_ratio })
+    Ok(SteadyTurn {
+        steer,
+        state: x,
+        a_y: m.config().speed * z[1],
+        ltr: o.load_transfer_ratio,
+    })
 }
 
 /// The single unit's static rollover threshold: the steady turn whose abs(LTR) is 1, for the
@@ -742,7 +844,9 @@ pub fn steady_turn_from(model: &Model, steer: f64, guess: Option<&SteadyTurn>) -
 /// passes 1, then the Illinois method on the bracket to abs(LTR) - 1 < 1e-12.
 pub fn steady_state_threshold(model: &Model) -> Result<StaticThreshold, Error> {
     if model.config().mode != Mode::Vehicle {
-        return Err(ParamError::new("mode", 0.0, "the steady-turn threshold needs vehicle mode").into());
+        return Err(
+            ParamError::new("mode", 0.0, "the steady-turn threshold needs vehicle mode").into(),
+        );
     }
     let mut lo = steady_turn(model, 0.005 * model.config().steering_ratio)?;
     let mut hi = None;
@@ -751,7 +855,11 @@ pub fn steady_state_threshold(model: &Model) -> Result<StaticThreshold, Error> {
         let next = target.min(lo.steer * 1.25);
         let t = steady_turn_from(model, next, Some(&lo))?;
         if (t.ltr.abs() - 1.0).abs() < 1e-12 {
-            return Ok(StaticThreshold { a_y: t.a_y.abs(), steer: Some(t.steer), roll: t.state[idx::PHI] });
+            return Ok(StaticThreshold {
+                a_y: t.a_y.abs(),
+                steer: Some(t.steer),
+                roll: t.state[idx::PHI],
+            });
         }
         if t.ltr.abs() > 1.0 {
             hi = Some(t);
@@ -759,16 +867,25 @@ pub fn steady_state_threshold(model: &Model) -> Result<StaticThreshold, Error> {
         }
         lo = t;
     }
-    let mut hi = hi.ok_or_else(|| ParamError::new("steer", lo.steer, "no steady turn with abs(LTR) = 1"))?;
+    let mut hi =
+        hi.ok_or_else(|| ParamError::new("steer", lo.steer, "no steady turn with abs(LTR) = 1"))?;
     let (mut flo, mut fhi) = (lo.ltr.abs() - 1.0, hi.ltr.abs() - 1.0);
     let mut side = 0;
     for _ in 0..200 {
         let s = (lo.steer * fhi - hi.steer * flo) / (fhi - flo);
-        let s = if s > lo.steer && s < hi.steer { s } else { 0.5 * (lo.steer + hi.steer) };
+        let s = if s > lo.steer && s < hi.steer {
+            s
+        } else {
+            0.5 * (lo.steer + hi.steer)
+        };
         let t = steady_turn_from(model, s, Some(&lo))?;
         let ft = t.ltr.abs() - 1.0;
         if ft.abs() < 1e-12 || hi.steer - lo.steer < 1e-15 * hi.steer {
-            return Ok(StaticThreshold { a_y: t.a_y.abs(), steer: Some(t.steer), roll: t.state[idx::PHI] });
+            return Ok(StaticThreshold {
+                a_y: t.a_y.abs(),
+                steer: Some(t.steer),
+                roll: t.state[idx::PHI],
+            });
         }
         if ft > 0.0 {
             hi = t;
@@ -786,7 +903,12 @@ pub fn steady_state_threshold(model: &Model) -> Result<StaticThreshold, Error> {
             side = 1;
         }
     }
-    Err(ParamError::new("steer", lo.steer, "the steady-turn LTR = 1 search did not converge").into())
+    Err(ParamError::new(
+        "steer",
+        lo.steer,
+        "the steady-turn LTR = 1 search did not converge",
+    )
+    .into())
 }
 
 /// Short name of a cargo model for tables: `sloshing` or `rigid`.

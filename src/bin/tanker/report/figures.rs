@@ -259,7 +259,9 @@ fn draw_owned(path: &Path, title: &str, owned: &[OwnedPanel]) -> Result<(), Stri
         .collect();
     let cols = panels.len().clamp(1, 3);
     let rows = panels.len().div_ceil(cols).max(1);
-    figure(path, title, (rows, cols), (520, 420), &panels)
+    // One panel gets the room of two (the figure's title is as wide as three small panels).
+    let size = if panels.len() == 1 { (900, 560) } else { (520, 420) };
+    figure(path, title, (rows, cols), size, &panels)
 }
 
 /// The distinct values of `f` over `rows`, sorted.
@@ -354,7 +356,7 @@ pub fn rollover_figures(rows: &[crate::rollover::Row], dir: &Path) -> Result<(),
     }
     draw_owned(
         &dir.join(ROLLOVER_FILES[0]),
-        &format!("9. Dynamic rollover threshold vs steer frequency, {maneuver} (sloshing solid, rigid dashed)"),
+        &format!("9. Dynamic rollover threshold vs steer frequency ({maneuver}; sloshing solid, rigid dashed)"),
         &by_freq,
     )?;
     draw_owned(&dir.join(ROLLOVER_FILES[1]), &format!("9. Dynamic ({maneuver}) and static rollover thresholds vs fill"), &by_fill)

@@ -17,6 +17,14 @@ running scheduler instead (e.g. `tcp://10.0.0.5:8786`, started with `dask schedu
 Example:
     python scripts/sweep_dask.py --tanks T1,T3,T5 --fills 0.3,0.5,0.7,0.9 --speeds 15,20,25 \
         --steers 0.05,0.1,0.2 --steering-ratio 20 --out target/sweep.csv
+
+Dynamic rollover thresholds (docs/model.md section 9) on the same cluster: `sweep_dask.py rollover`
+runs `tanker rollover --json` once per case (tank x fill x speed x steer frequency x cargo), with
+the tanker binary scattered to the workers like the FMU, and writes one CSV row per case with the
+fields of `tanker rollover` (critical_steer, threshold_g, axle, lift_time, static_threshold_g,
+dynamic_factor, rearward_amplification, ...):
+    python scripts/sweep_dask.py rollover --tanks T1,T3,T5 --fills 0.1:0.9:0.1 \
+        --frequencies 0.1:1.5:0.1 --liquids sloshing,rigid --speeds 20 --out target/rollover.csv
 """
 
 from __future__ import annotations
@@ -25,8 +33,11 @@ import argparse
 import csv
 import hashlib
 import itertools
+import json
 import math
 import os
+import stat
+import subprocess
 import sys
 import tempfile
 import threading
@@ -37,6 +48,7 @@ TANK_ASPECT = {"T1": 1.0, "T2": 1.25, "T3": 1.5, "T4": 1.75, "T5": 2.0}
 TANK_AREA = 2.4  # m^2, the paper's Table 1 (MODEL.md section 2)
 SERPENTINE_OMEGA = 0.4  # rad/s (eq 46)
 DEFAULT_FMU = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "target", "fmu", "TankerSlosh.fmu")
+DEFAULT_TANKER = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "target", "release", "tanker")
 
 COLUMNS = [
     "tank", "tank_half_width", "tank_half_height", "fill", "speed", "steer", "steering_ratio", "maneuver",
@@ -167,7 +179,182 @@ def _floats(s: str) -> list[float]:
     return [float(x) for x in s.split(",") if x.strip()]
 
 
+# ---------------------------------------------------------------------------- rollover sweep
+
+ROLLOVER_COLUMNS = [
+    "vehicle", "maneuver", "tank", "fill", "speed", "frequency", "liquid", "steering_ratio", "slosh_frequency",
+    "extrapolated", "critical_steer", "road_wheel_angle", "threshold_g", "axle", "lift_time", "static_threshold_g",
+    "static_steer", "dynamic_factor", "rearward_amplification", "runs", "status", "message", "seconds",
+]
+MANEUVERS = ["ramp-steer", "step-steer", "lane-change", "double-lane-change", "fishhook"]
+LIQUIDS = ["sloshing", "rigid"]
+
+
+@dataclass(frozen=True)
+class RolloverCase:
+    tank: str
+    fill: float
+    speed: float
+    frequency: float
+    liquid: str
+    maneuver: str = "lane-change"
+    steering_ratio: float = 20.0
+    vehicle: str = "single-unit"
+
+
+def rollover_cases(tanks, fills, speeds, frequencies, liquids, maneuver="lane-change", steering_ratio=20.0,
+                   vehicle="single-unit") -> list[RolloverCase]:
+    """The full factorial, tank-major, then fill, speed, frequency, cargo (the order of `tanker rollover`)."""
+    for t in tanks:
+        tank_dimensions(t)
+    for liquid in liquids:
+        if liquid not in LIQUIDS:
+            raise ValueError(f"unknown liquid {liquid!r} (expected sloshing or rigid)")
+    if maneuver not in MANEUVERS:
+        raise ValueError(f"unknown maneuver {maneuver!r} (expected {', '.join(MANEUVERS)})")
+    return [
+        RolloverCase(t, f, v, fr, liq, maneuver, steering_ratio, vehicle)
+        for t, f, v, fr, liq in itertools.product(tanks, fills, speeds, frequencies, liquids)
+    ]
+
+
+_BINARIES: dict[str, str] = {}
+
+
+def _binary(tanker_bytes: bytes) -> str:
+    """Writes the tanker binary once per worker process (keyed by its hash) and returns its path."""
+    key = hashlib.sha256(tanker_bytes).hexdigest()
+    with _EXTRACT_LOCK:
+        if key not in _BINARIES:
+            d = tempfile.mkdtemp(prefix=f"tankerslosh-bin-{key[:12]}-")
+            path = os.path.join(d, "tanker")
+            with open(path, "wb") as f:
+                f.write(tanker_bytes)
+            os.chmod(path, stat.S_IRWXU)
+            _BINARIES[key] = path
+    return _BINARIES[key]
+
+
+def run_rollover_case(case: RolloverCase, tanker_bytes: bytes) -> dict:
+    """One dynamic threshold by `tanker rollover --json`; its CSV row (errors are reported, not raised)."""
+    t0 = time.perf_counter()
+    row = {k: v for k, v in asdict(case).items()}
+    args = [
+        _binary(tanker_bytes), "rollover", "--vehicle", case.vehicle, "--maneuver", case.maneuver,
+        "--tank", case.tank, "--fill", repr(case.fill), "--speed", repr(case.speed), "--frequency",
+        repr(case.frequency), "--liquid", case.liquid, "--steering-ratio", repr(case.steering_ratio), "--json",
+    ]
+    try:
+        out = subprocess.run(args, capture_output=True, text=True, timeout=600)
+        if out.returncode != 0:
+            raise RuntimeError(out.stderr.strip().removeprefix("tanker: ") or f"exit status {out.returncode}")
+        got = json.loads(out.stdout)
+        row.update({k: got.get(k) for k in ROLLOVER_COLUMNS if k in got})
+        row.update(status="ok", message="")
+    except Exception as e:  # one bad case must not sink the sweep: it is reported in its row
+        row.update(status="error", message=str(e))
+    row["seconds"] = time.perf_counter() - t0
+    return row
+
+
+def rollover_sweep(case_list: list[RolloverCase], tanker_path: str, client) -> list[dict]:
+    """Runs every rollover case on the cluster behind `client`; rows in the order of `case_list`."""
+    with open(tanker_path, "rb") as f:
+        tanker_bytes = f.read()
+    blob = client.scatter(tanker_bytes, broadcast=True)
+    futures = client.map(run_rollover_case, case_list, tanker_bytes=blob, pure=False)
+    return client.gather(futures)
+
+
+def write_rollover_csv(rows: list[dict], path: str) -> None:
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=ROLLOVER_COLUMNS)
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: ("" if r.get(k) is None else r.get(k)) for k in ROLLOVER_COLUMNS})
+
+
+def values(s: str) -> list[float]:
+    """A list `a,b,c` or an inclusive range `start:stop:step` (as `tanker rollover` reads them)."""
+    if ":" in s:
+        parts = s.split(":")
+        if len(parts) != 3:
+            raise ValueError(f"a range is start:stop:step, got {s!r}")
+        a, b, h = (float(p) for p in parts)
+        if not (h > 0 and b >= a):
+            raise ValueError(f"range {s!r} needs start <= stop and step > 0")
+        n = int(math.floor((b - a) / h + 1e-9))
+        return [round(a + i * h, 12) for i in range(n + 1)]
+    return _floats(s)
+
+
+def _client(args):
+    """A client of the scheduler at --scheduler, or of a new LocalCluster (and that cluster)."""
+    from dask.distributed import Client, LocalCluster
+
+    if args.scheduler:
+        return Client(args.scheduler), None
+    # Worker processes talk over loopback only; threads use the in-process transport.
+    local = {} if args.threads else {"host": "127.0.0.1"}
+    cluster = LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=not args.threads,
+                           dashboard_address=None, **local)
+    return Client(cluster), cluster
+
+
+def rollover_main(argv) -> int:
+    p = argparse.ArgumentParser(prog="sweep_dask.py rollover",
+                                description="Dynamic rollover thresholds (tanker rollover) on a dask cluster.")
+    p.add_argument("--tanker", default=DEFAULT_TANKER, help="path of the tanker binary (default: target/release/tanker)")
+    p.add_argument("--vehicle", default="single-unit", help="single-unit | tractor-semitrailer")
+    p.add_argument("--maneuver", default="lane-change", choices=MANEUVERS)
+    p.add_argument("--tanks", default="T3", help="comma-separated paper tanks")
+    p.add_argument("--fills", default="0.2,0.5,0.8", help="volume fractions: list or start:stop:step")
+    p.add_argument("--speeds", default="20", help="speeds [m/s]: list or start:stop:step")
+    p.add_argument("--frequencies", default="0.1:1.5:0.1", help="steer frequencies [Hz]: list or start:stop:step")
+    p.add_argument("--liquids", default="sloshing,rigid", help="comma-separated: sloshing, rigid")
+    p.add_argument("--steering-ratio", type=float, default=20.0, help="road-wheel angle = steer / ratio (paper: 20)")
+    p.add_argument("--out", default="rollover.csv", help="output CSV")
+    p.add_argument("--scheduler", default=None, help="address of a running dask scheduler (default: a LocalCluster)")
+    p.add_argument("--workers", type=int, default=None, help="LocalCluster workers (default: one per core)")
+    p.add_argument("--threads", action="store_true", help="LocalCluster with threads instead of processes")
+    args = p.parse_args(argv)
+    if not os.path.isfile(args.tanker):
+        print(f"sweep_dask: no tanker binary at {args.tanker} (cargo build --release --bin tanker)", file=sys.stderr)
+        return 2
+    try:
+        tanks = [t.strip().upper() for t in args.tanks.split(",") if t.strip()]
+        liquids = [x.strip() for x in args.liquids.split(",") if x.strip()]
+        case_list = rollover_cases(tanks, values(args.fills), values(args.speeds), values(args.frequencies), liquids,
+                                   args.maneuver, args.steering_ratio, args.vehicle)
+    except ValueError as e:
+        print(f"sweep_dask: {e}", file=sys.stderr)
+        return 2
+    t0 = time.perf_counter()
+    client, cluster = _client(args)
+    try:
+        sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+        import sweep_dask as module
+
+        client.upload_file(os.path.abspath(__file__))
+        rows = module.rollover_sweep([module.RolloverCase(**asdict(c)) for c in case_list], args.tanker, client)
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+    write_rollover_csv(rows, args.out)
+    failed = [r for r in rows if r["status"] != "ok"]
+    print(f"{len(rows)} rollover cases ({len(failed)} failed) in {time.perf_counter() - t0:.1f} s -> {args.out}")
+    for r in failed[:5]:
+        print(f"  failed: {r['tank']} fill {r['fill']} speed {r['speed']} f {r['frequency']} {r['liquid']}: "
+              f"{r['message']}", file=sys.stderr)
+    return 1 if failed else 0
+
+
 def main(argv=None) -> int:
+    argv = sys.argv[1:] if argv is None else list(argv)
+    if argv and argv[0] == "rollover":
+        return rollover_main(argv[1:])
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--fmu", default=DEFAULT_FMU, help="path of TankerSlosh.fmu (default: target/fmu/TankerSlosh.fmu)")
     p.add_argument("--tanks", default="T1,T2,T3,T4,T5", help="comma-separated paper tanks")

@@ -352,3 +352,191 @@ fn bad_values_are_refused() {
     let endless = maneuver(ManeuverKind::Serpentine, 0.5);
     assert!(dynamic_threshold(&mut v, &endless, &ThresholdSettings::default()).is_err());
 }
+
+// ------------------------------------------------------------------------------ tanker rollover
+
+fn tanker(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_tanker"))
+        .args(args)
+        .output()
+        .expect("run tanker")
+}
+
+/// `tanker rollover --json` prints the fields of INTERFACES.md ("tanker rollover") and they equal
+/// the core's answer for the same case.
+#[test]
+fn cli_json_has_the_contract_fields() {
+    let out = tanker(&[
+        "rollover",
+        "--maneuver",
+        "lane-change",
+        "--speed",
+        "22",
+        "--frequency",
+        "0.5",
+        "--tank",
+        "T3",
+        "--fill",
+        "0.5",
+        "--json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for k in [
+        "critical_steer",
+        "threshold_g",
+        "axle",
+        "lift_time",
+        "static_threshold_g",
+        "dynamic_factor",
+        "rearward_amplification",
+    ] {
+        assert!(v.get(k).is_some(), "no {k}");
+    }
+    assert!(v["rearward_amplification"].is_null());
+    assert_eq!(v["axle"], 1);
+    let core = threshold(
+        TankPreset::T3,
+        LiquidModel::Sloshing,
+        0.5,
+        &maneuver(ManeuverKind::LaneChange, 0.5),
+        &ThresholdSettings::default(),
+    );
+    // serde_json's default float parsing may be off by one ulp: compare to 1e-15.
+    let same = |k: &str, x: f64| {
+        assert!(
+            (v[k].as_f64().unwrap() - x).abs() <= 1e-15 * x.abs(),
+            "{k}: {} vs {x}",
+            v[k]
+        )
+    };
+    same("critical_steer", core.critical_steer);
+    same("threshold_g", core.threshold_g);
+    same("static_threshold_g", core.static_threshold_g);
+    same("lift_time", core.lift_time);
+}
+
+/// Bad values and the missing vehicle exit with status 2 and one line that names what is wrong.
+#[test]
+fn cli_refuses_bad_values_by_name() {
+    for (args, needle) in [
+        (
+            vec!["--vehicle", "tractor-semitrailer"],
+            "not available yet",
+        ),
+        (vec!["--vehicle", "bus"], "unknown vehicle 'bus'"),
+        (
+            vec!["--maneuver", "serpentine"],
+            "unknown maneuver 'serpentine'",
+        ),
+        (vec!["--fill", "1.5"], "fill 1.5 must lie in [0, 1]"),
+        (vec!["--fills", "0.2,x"], "'x' is not a number"),
+        (vec!["--frequencies", "1.0:0.5:0.1"], "start <= stop"),
+        (
+            vec!["--frequency", "0"],
+            "--frequency: 0 must be finite and > 0",
+        ),
+        (vec!["--speed", "-3"], "--speed: -3 must be finite and > 0"),
+        (vec!["--tank", "T9"], "unknown tank 'T9'"),
+        (vec!["--liquid", "water"], "unknown liquid model 'water'"),
+        (vec!["--dt", "0"], "--dt = 0"),
+        (vec!["--steering-ratio", "0"], "--steering-ratio"),
+        (
+            vec!["--fills", "0.5,0.6", "--out", "/tmp/x.txt"],
+            "expected .csv or .json",
+        ),
+    ] {
+        let mut a = vec!["rollover"];
+        a.extend(&args);
+        let out = tanker(&a);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+        assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
+    }
+}
+
+/// A sweep writes one row per case (CSV and JSON agree) and the two plots.
+#[test]
+fn cli_sweep_writes_table_and_plots() {
+    let dir = std::env::temp_dir().join(format!("tanker-rollover-test-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv_path = dir.join("map.csv");
+    let json_path = dir.join("map.json");
+    let common = [
+        "rollover",
+        "--fills",
+        "0.3,0.7",
+        "--frequencies",
+        "0.4:0.6:0.2",
+        "--liquid",
+        "sloshing,rigid",
+        "--speed",
+        "22",
+    ];
+    let mut a: Vec<&str> = common.to_vec();
+    let (c, p) = (csv_path.to_str().unwrap(), dir.join("plots"));
+    a.extend(["--out", c, "--plot", p.to_str().unwrap()]);
+    let out = tanker(&a);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&csv_path).unwrap();
+    assert_eq!(text.lines().count(), 1 + 2 * 2 * 2);
+    assert!(text.lines().next().unwrap().contains("critical_steer"));
+    for f in ["9_rollover_frequency.svg", "9_rollover_fill.svg"] {
+        assert!(
+            std::fs::metadata(dir.join("plots").join(f)).unwrap().len() > 1000,
+            "{f}"
+        );
+    }
+    let mut a: Vec<&str> = common.to_vec();
+    a.extend(["--out", json_path.to_str().unwrap()]);
+    assert!(tanker(&a).status.success());
+    let rows: Vec<serde_json::Value> =
+        serde_json::from_str(&std::fs::read_to_string(&json_path).unwrap()).unwrap();
+    assert_eq!(rows.len(), 8);
+    // The rigid rows follow their sloshing rows, and in the lane change at 0.4 Hz (near the slosh
+    // frequency) the rigid truck needs more lateral acceleration.
+    assert_eq!(
+        (rows[0]["liquid"].as_str(), rows[1]["liquid"].as_str()),
+        (Some("sloshing"), Some("rigid"))
+    );
+    assert!(rows[1]["threshold_g"].as_f64().unwrap() > rows[0]["threshold_g"].as_f64().unwrap());
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A closed pipe on standard output ends the sweep quietly (`tanker rollover ... | head -1`).
+#[test]
+fn cli_broken_pipe_exits_quietly() {
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_tanker"))
+        .args([
+            "rollover",
+            "--fills",
+            "0.3,0.5,0.7",
+            "--frequencies",
+            "0.3:0.9:0.1",
+            "--liquid",
+            "sloshing,rigid",
+        ])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    assert!(out.status.success(), "status {:?}", out.status);
+    assert!(
+        out.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}

@@ -12,7 +12,8 @@ pub struct SimulateArgs {
     pub mode: Option<String>,
     #[command(flatten)]
     pub tank: TankArgs,
-    /// circle | serpentine | step | forced.
+    /// circle | serpentine | step | forced, or a section 9 steer manoeuvre (ramp-steer, step-steer,
+    /// lane-change at 0.5 Hz, double-lane-change, fishhook) with --steer as its amplitude.
     #[arg(long, default_value = "circle")]
     pub maneuver: String,
     /// Steer amplitude [rad] (vehicle mode); road-wheel angle = steer / steering ratio.
@@ -103,7 +104,7 @@ pub fn parse_mode(s: &str) -> Result<Mode, String> {
 
 pub fn run(args: &SimulateArgs) -> Result<(), String> {
     let kind = ManeuverKind::parse(&args.maneuver).ok_or_else(|| {
-        format!("unknown maneuver '{}' (expected circle, serpentine, step or forced)", args.maneuver)
+        format!("unknown maneuver '{}' (expected {})", args.maneuver, ManeuverKind::names(&ManeuverKind::ALL))
     })?;
     let mode = match &args.mode {
         Some(m) => parse_mode(m)?,

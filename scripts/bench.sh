@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs the criterion benches (benches/core.rs, fmu.rs, studies.rs) in release and prints one table:
+# Runs the criterion benches (benches/core.rs, fmu.rs, studies.rs, rollover.rs) in release and prints one table:
 # figure, measured (criterion's median), goal, met?. The numbers come from criterion's
 # <target>/criterion/<name>/new/estimates.json, not from its text output.
 #   scripts/bench.sh               run all benches, then print the table
@@ -20,7 +20,7 @@ mkdir -p "$target"
 if [ "${1:-}" != "--table-only" ]; then
   [ "${1:-}" = "--" ] && shift
   echo "load before: $(uptime)"
-  cargo bench --bench core --bench fmu --bench studies -- "$@" 2>&1 | tee "$log"
+  cargo bench --bench core --bench fmu --bench studies --bench rollover -- "$@" 2>&1 | tee "$log"
   echo "load after:  $(uptime)"
 fi
 python3 - "$target/criterion" "$log" <<'PY'
@@ -82,6 +82,13 @@ qs = median_ns("quasi_static/threshold_table")
 row("quasi-static threshold table (165 thresholds)", fmt_t(qs), "< 5 ms", None if qs is None else qs < 5e6)
 md = median_ns("modal/ellipse_default_mesh")
 row("one modal solve, default mesh (T3, D_h 0.6)", fmt_t(md), "< 20 ms", None if md is None else md < 20e6)
+for liquid in ("sloshing", "rigid"):
+    t = median_ns(f"rollover/threshold_lane_change_T3_0.5_{liquid}")
+    row(f"one dynamic threshold (T3 0.5, lane change 0.5 Hz, {liquid}), one core", fmt_t(t), "< 100 ms",
+        None if t is None else t < 100e6)
+mp = median_ns("rollover/map_810_two_threads")
+row("rollover map 3 tanks x 9 fills x 15 frequencies x 2 cargoes, 2 threads", fmt_t(mp), "< 60 s",
+    None if mp is None else mp < 60e9)
 
 w = [max(len(r[i]) for r in rows + [("figure", "measured", "goal", "met?")]) for i in range(4)]
 line = lambda r: "| " + " | ".join(c.ljust(w[i]) for i, c in enumerate(r)) + " |"

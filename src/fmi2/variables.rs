@@ -97,11 +97,19 @@ impl EnumType {
         match self {
             EnumType::Mode => {
                 let m = Mode::ALL[i];
-                Item { value: i as i32 + 1, name: m.name(), description: Some(mode_description(m)) }
+                Item {
+                    value: i as i32 + 1,
+                    name: m.name(),
+                    description: Some(mode_description(m)),
+                }
             }
             EnumType::PendulumSource => {
                 let p = PendulumSource::ALL[i];
-                Item { value: i as i32 + 1, name: p.name(), description: Some(p.description()) }
+                Item {
+                    value: i as i32 + 1,
+                    name: p.name(),
+                    description: Some(p.description()),
+                }
             }
         }
     }
@@ -114,8 +122,12 @@ impl EnumType {
 /// What each mode drives, for the enumeration items and the documentation.
 pub fn mode_description(mode: Mode) -> &'static str {
     match mode {
-        Mode::Vehicle => "yaw-roll-slosh truck driven by steer (road-wheel angle = steer / steering_ratio)",
-        Mode::RollPlane => "roll and slosh of the sprung body driven by the input a_y; no yaw or sideslip",
+        Mode::Vehicle => {
+            "yaw-roll-slosh truck driven by steer (road-wheel angle = steer / steering_ratio)"
+        }
+        Mode::RollPlane => {
+            "roll and slosh of the sprung body driven by the input a_y; no yaw or sideslip"
+        }
         Mode::Tank => "slosh in a tank that does not roll, driven by the input a_y",
     }
 }
@@ -216,19 +228,31 @@ impl Variable {
 
 /// FMI value of a mode (1-based position in `Mode::ALL`).
 pub fn mode_value(m: Mode) -> i32 {
-    Mode::ALL.iter().position(|x| *x == m).map_or(0, |i| i as i32 + 1)
+    Mode::ALL
+        .iter()
+        .position(|x| *x == m)
+        .map_or(0, |i| i as i32 + 1)
 }
 /// The mode of an FMI value, if valid.
 pub fn mode_from_value(v: i32) -> Option<Mode> {
-    usize::try_from(v).ok().and_then(|v| v.checked_sub(1)).and_then(|i| Mode::ALL.get(i).copied())
+    usize::try_from(v)
+        .ok()
+        .and_then(|v| v.checked_sub(1))
+        .and_then(|i| Mode::ALL.get(i).copied())
 }
 /// FMI value of a pendulum source (1-based position in `PendulumSource::ALL`).
 pub fn source_value(s: PendulumSource) -> i32 {
-    PendulumSource::ALL.iter().position(|x| *x == s).map_or(0, |i| i as i32 + 1)
+    PendulumSource::ALL
+        .iter()
+        .position(|x| *x == s)
+        .map_or(0, |i| i as i32 + 1)
 }
 /// The pendulum source of an FMI value, if valid.
 pub fn source_from_value(v: i32) -> Option<PendulumSource> {
-    usize::try_from(v).ok().and_then(|v| v.checked_sub(1)).and_then(|i| PendulumSource::ALL.get(i).copied())
+    usize::try_from(v)
+        .ok()
+        .and_then(|v| v.checked_sub(1))
+        .and_then(|i| PendulumSource::ALL.get(i).copied())
 }
 
 macro_rules! input {
@@ -400,27 +424,132 @@ pub struct Unit {
 }
 
 pub const UNITS: &[Unit] = &[
-    Unit { name: "1", kg: 0, m: 0, s: 0, rad: 0 },
-    Unit { name: "Hz", kg: 0, m: 0, s: -1, rad: 0 },
-    Unit { name: "N", kg: 1, m: 1, s: -2, rad: 0 },
-    Unit { name: "N.m", kg: 1, m: 2, s: -2, rad: 0 },
-    Unit { name: "N.m.s/rad", kg: 1, m: 2, s: -1, rad: -1 },
-    Unit { name: "N.m/rad", kg: 1, m: 2, s: -2, rad: -1 },
-    Unit { name: "N/rad", kg: 1, m: 1, s: -2, rad: -1 },
-    Unit { name: "kg", kg: 1, m: 0, s: 0, rad: 0 },
-    Unit { name: "kg.m2", kg: 1, m: 2, s: 0, rad: 0 },
-    Unit { name: "kg/m3", kg: 1, m: -3, s: 0, rad: 0 },
-    Unit { name: "m", kg: 0, m: 1, s: 0, rad: 0 },
-    Unit { name: "m/s", kg: 0, m: 1, s: -1, rad: 0 },
-    Unit { name: "m/s2", kg: 0, m: 1, s: -2, rad: 0 },
-    Unit { name: "rad", kg: 0, m: 0, s: 0, rad: 1 },
-    Unit { name: "rad/s", kg: 0, m: 0, s: -1, rad: 1 },
-    Unit { name: "s", kg: 0, m: 0, s: 1, rad: 0 },
+    Unit {
+        name: "1",
+        kg: 0,
+        m: 0,
+        s: 0,
+        rad: 0,
+    },
+    Unit {
+        name: "Hz",
+        kg: 0,
+        m: 0,
+        s: -1,
+        rad: 0,
+    },
+    Unit {
+        name: "N",
+        kg: 1,
+        m: 1,
+        s: -2,
+        rad: 0,
+    },
+    Unit {
+        name: "N.m",
+        kg: 1,
+        m: 2,
+        s: -2,
+        rad: 0,
+    },
+    Unit {
+        name: "N.m.s/rad",
+        kg: 1,
+        m: 2,
+        s: -1,
+        rad: -1,
+    },
+    Unit {
+        name: "N.m/rad",
+        kg: 1,
+        m: 2,
+        s: -2,
+        rad: -1,
+    },
+    Unit {
+        name: "N/rad",
+        kg: 1,
+        m: 1,
+        s: -2,
+        rad: -1,
+    },
+    Unit {
+        name: "kg",
+        kg: 1,
+        m: 0,
+        s: 0,
+        rad: 0,
+    },
+    Unit {
+        name: "kg.m2",
+        kg: 1,
+        m: 2,
+        s: 0,
+        rad: 0,
+    },
+    Unit {
+        name: "kg/m3",
+        kg: 1,
+        m: -3,
+        s: 0,
+        rad: 0,
+    },
+    Unit {
+        name: "m",
+        kg: 0,
+        m: 1,
+        s: 0,
+        rad: 0,
+    },
+    Unit {
+        name: "m/s",
+        kg: 0,
+        m: 1,
+        s: -1,
+        rad: 0,
+    },
+    Unit {
+        name: "m/s2",
+        kg: 0,
+        m: 1,
+        s: -2,
+        rad: 0,
+    },
+    Unit {
+        name: "rad",
+        kg: 0,
+        m: 0,
+        s: 0,
+        rad: 1,
+    },
+    Unit {
+        name: "rad/s",
+        kg: 0,
+        m: 0,
+        s: -1,
+        rad: 1,
+    },
+    Unit {
+        name: "s",
+        kg: 0,
+        m: 0,
+        s: 1,
+        rad: 0,
+    },
 ];
 
 /// Log categories of the FMU (`LogCategories`), in the order of the instance's enable flags.
 pub const LOG_CATEGORIES: [(&str, &str); 3] = [
-    ("logStatusError", "Errors: rejected calls and values, integration failures"),
-    ("logStatusWarning", "Warnings: extrapolated pendulum fit, wheel lift"),
-    ("logEvents", "Events: wheel lift, ignored experiment settings"),
+    (
+        "logStatusError",
+        "Errors: rejected calls and values, integration failures",
+    ),
+    (
+        "logStatusWarning",
+        "Warnings: extrapolated pendulum fit, wheel lift",
+    ),
+    (
+        "logEvents",
+        "Events: wheel lift, ignored experiment settings",
+    ),
 ];

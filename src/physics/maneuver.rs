@@ -65,8 +65,13 @@ impl ManeuverKind {
         Self::Fishhook,
     ];
     /// The open-loop steer manoeuvres of the dynamic rollover thresholds (docs/model.md section 9).
-    pub const ROLLOVER: [ManeuverKind; 5] =
-        [Self::RampSteer, Self::StepSteer, Self::LaneChange, Self::DoubleLaneChange, Self::Fishhook];
+    pub const ROLLOVER: [ManeuverKind; 5] = [
+        Self::RampSteer,
+        Self::StepSteer,
+        Self::LaneChange,
+        Self::DoubleLaneChange,
+        Self::Fishhook,
+    ];
 
     /// Interface name: `circle`, `serpentine`, `step`, `forced`, `ramp-steer`, `step-steer`,
     /// `lane-change`, `double-lane-change`, `fishhook`.
@@ -91,7 +96,11 @@ impl ManeuverKind {
 
     /// The names of `kinds`, comma-separated (for error messages).
     pub fn names(kinds: &[ManeuverKind]) -> String {
-        kinds.iter().map(|k| k.name()).collect::<Vec<_>>().join(", ")
+        kinds
+            .iter()
+            .map(|k| k.name())
+            .collect::<Vec<_>>()
+            .join(", ")
     }
 
     /// Whether the steer frequency ([`Maneuver::frequency`]) shapes this kind (the lane changes).
@@ -135,7 +144,11 @@ pub struct Maneuver {
 
 impl Maneuver {
     pub fn new(kind: ManeuverKind, amplitude: f64) -> Self {
-        let amplitude = if kind == ManeuverKind::Forced { FORCED_AMPLITUDE } else { amplitude };
+        let amplitude = if kind == ManeuverKind::Forced {
+            FORCED_AMPLITUDE
+        } else {
+            amplitude
+        };
         Self {
             kind,
             amplitude,
@@ -207,7 +220,10 @@ impl Maneuver {
     pub fn duration(&self) -> Option<f64> {
         let p = 1.0 / self.frequency;
         match self.kind {
-            ManeuverKind::Circle | ManeuverKind::Serpentine | ManeuverKind::Step | ManeuverKind::Forced => None,
+            ManeuverKind::Circle
+            | ManeuverKind::Serpentine
+            | ManeuverKind::Step
+            | ManeuverKind::Forced => None,
             ManeuverKind::RampSteer => Some(self.ramp_time),
             ManeuverKind::StepSteer => Some(STEP_RISE_TIME + STEP_HOLD_TIME),
             ManeuverKind::LaneChange => Some(p + SETTLE_TIME),
@@ -290,13 +306,19 @@ mod tests {
     use super::*;
 
     fn man(kind: ManeuverKind, f: f64) -> Maneuver {
-        Maneuver { frequency: f, ramp_time: 10.0, ..Maneuver::new(kind, 1.0) }
+        Maneuver {
+            frequency: f,
+            ramp_time: 10.0,
+            ..Maneuver::new(kind, 1.0)
+        }
     }
 
     /// Largest abs(u) on a fine grid over [0, duration].
     fn peak(m: &Maneuver) -> f64 {
         let d = m.duration().unwrap();
-        (0..=200_000).map(|i| m.shape(d * i as f64 / 200_000.0).abs()).fold(0.0, f64::max)
+        (0..=200_000)
+            .map(|i| m.shape(d * i as f64 / 200_000.0).abs())
+            .fold(0.0, f64::max)
     }
 
     /// Every name parses back to its kind, and unknown names do not (the interface names of
@@ -309,7 +331,10 @@ mod tests {
         for k in ManeuverKind::ROLLOVER {
             assert!(ManeuverKind::ALL.contains(&k));
         }
-        assert_eq!(ManeuverKind::parse("lane-change"), Some(ManeuverKind::LaneChange));
+        assert_eq!(
+            ManeuverKind::parse("lane-change"),
+            Some(ManeuverKind::LaneChange)
+        );
         assert_eq!(ManeuverKind::parse("lane_change"), None);
     }
 
@@ -332,14 +357,21 @@ mod tests {
                 let eps = 1e-9;
                 for b in m.breakpoints() {
                     let jump = (m.shape(b + eps) - m.shape(b - eps)).abs();
-                    assert!(jump <= 2.0 * eps * slope * 1.0001, "{kind:?} f {f} at {b}: jump {jump}");
+                    assert!(
+                        jump <= 2.0 * eps * slope * 1.0001,
+                        "{kind:?} f {f} at {b}: jump {jump}"
+                    );
                 }
                 let d = m.duration().unwrap();
                 let n = 100_000;
                 let h = d / n as f64;
                 for i in 0..n {
                     let (a, b) = (m.shape(i as f64 * h), m.shape((i + 1) as f64 * h));
-                    assert!((b - a).abs() <= slope * h * 1.0001, "{kind:?} f {f} at {}", i as f64 * h);
+                    assert!(
+                        (b - a).abs() <= slope * h * 1.0001,
+                        "{kind:?} f {f} at {}",
+                        i as f64 * h
+                    );
                 }
             }
         }
@@ -351,7 +383,9 @@ mod tests {
         let f = 0.4;
         let p = 1.0 / f;
         let lc = man(ManeuverKind::LaneChange, f);
-        assert!((lc.shape(p / 4.0) - 1.0).abs() < 1e-15 && (lc.shape(0.75 * p) + 1.0).abs() < 1e-15);
+        assert!(
+            (lc.shape(p / 4.0) - 1.0).abs() < 1e-15 && (lc.shape(0.75 * p) + 1.0).abs() < 1e-15
+        );
         assert_eq!(lc.shape(p + 0.1), 0.0);
         assert_eq!(lc.duration(), Some(p + SETTLE_TIME));
         let dlc = man(ManeuverKind::DoubleLaneChange, f);
@@ -396,7 +430,9 @@ mod tests {
             let n = 200_000;
             let h = d / n as f64;
             let sum: f64 = (0..n).map(|i| m.shape((i as f64 + 0.5) * h) * h).sum();
-            let abs: f64 = (0..n).map(|i| m.shape((i as f64 + 0.5) * h).abs() * h).sum();
+            let abs: f64 = (0..n)
+                .map(|i| m.shape((i as f64 + 0.5) * h).abs() * h)
+                .sum();
             assert!(sum.abs() < 1e-6 * abs, "{kind:?}: {sum} of {abs}");
         }
     }

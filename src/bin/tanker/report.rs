@@ -8,7 +8,7 @@ use std::time::Instant;
 use crate::studies;
 use indicatif::{ProgressBar, ProgressStyle};
 
-mod figures;
+pub mod figures;
 mod page;
 mod plot;
 

@@ -1,12 +1,15 @@
-//! Rollover thresholds (docs/model.md section 3): the quasi-static and improved quasi-static
-//! roll-plane methods of the tractor tank-semitrailer.
+//! Rollover thresholds (docs/model.md sections 3 and 9): the quasi-static and improved
+//! quasi-static roll-plane methods of the tractor tank-semitrailer, and the dynamic thresholds in
+//! steer manoeuvres.
 //!
 //! - [`semitrailer`]: the vehicle's parameters and the load bookkeeping of eq (9);
 //! - [`amplification`]: the improved method's amplification coefficients (eqs 16-22);
 //! - [`quasi_static`]: scenarios, thresholds, residuals and the threshold table;
-//! - `path` (private): the equilibrium path tracer behind them.
+//! - `path` (private): the equilibrium path tracer behind them;
+//! - [`dynamic`]: bisection on the steer amplitude of a manoeuvre until a wheel lifts (section 9).
 
 pub mod amplification;
+pub mod dynamic;
 mod path;
 pub mod quasi_static;
 pub mod semitrailer;

@@ -374,7 +374,7 @@ impl Instance {
                 Err(s) => return s,
             };
             *o = match v.slot {
-                Slot::WheelLift => self.outputs.wheel_lift as i32,
+                Slot::BoolOutput(i) => (self.outputs.value(i) != 0.0) as i32,
                 Slot::StopOnWheelLift => self.stop_on_wheel_lift as i32,
                 _ => 0,
             };

@@ -6,7 +6,8 @@
 //! defaults (`ModelConfig::default()`, `Inputs::default()`), so the FMU cannot disagree with the core.
 
 use crate::params::{Mode, ModelConfig, PendulumSource};
-use crate::vehicle::{Inputs, Outputs};
+use crate::outputs::{OutputType, OUTPUTS};
+use crate::vehicle::Inputs;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Causality {
@@ -135,10 +136,10 @@ pub enum Slot {
     Param(fn(&ModelConfig) -> f64, fn(&mut ModelConfig, f64)),
     /// A Real input.
     Input(fn(&Inputs) -> f64, fn(&mut Inputs, f64)),
-    /// A Real output: index into `Outputs::values()`.
+    /// A Real output: index into the core's outputs table (`Outputs::values()`).
     Output(usize),
-    /// The Boolean output `wheel_lift`.
-    WheelLift,
+    /// A Boolean output (`wheel_lift`, `valid`): index into the outputs table.
+    BoolOutput(usize),
     /// The Enumeration parameter `mode`.
     Mode,
     /// The Enumeration parameter `pendulum_source`.
@@ -206,7 +207,7 @@ impl Variable {
         match self.slot {
             Slot::Param(get, _) => Some(Value::Real(get(&cfg))),
             Slot::Input(get, _) => Some(Value::Real(get(&Inputs::default()))),
-            Slot::Output(_) | Slot::WheelLift => None,
+            Slot::Output(_) | Slot::BoolOutput(_) => None,
             Slot::Mode => Some(Value::Integer(cfg.mode.code())),
             Slot::PendulumSource => Some(Value::Integer(cfg.pendulum_source.code())),
             Slot::StopOnWheelLift => Some(Value::Boolean(false)),
@@ -232,20 +233,31 @@ macro_rules! input {
     };
 }
 
+/// An output row: name, unit, type and description come from the core's outputs table
+/// (`crate::outputs::OUTPUTS[$i]`); a Real is continuous, a Boolean discrete.
 macro_rules! output {
-    ($vr:expr, $i:expr, $unit:literal, $desc:literal) => {
+    ($vr:expr, $i:expr) => {
         Variable {
             vr: $vr,
-            name: Outputs::NAMES[$i],
-            ty: Type::Real,
+            name: OUTPUTS[$i].name,
+            ty: match OUTPUTS[$i].ty {
+                OutputType::Real => Type::Real,
+                OutputType::Boolean => Type::Boolean,
+            },
             causality: Causality::Output,
-            variability: Variability::Continuous,
+            variability: match OUTPUTS[$i].ty {
+                OutputType::Real => Variability::Continuous,
+                OutputType::Boolean => Variability::Discrete,
+            },
             initial: Some(Initial::Calculated),
-            unit: Some($unit),
+            unit: OUTPUTS[$i].unit,
             min: None,
             max: None,
-            description: $desc,
-            slot: Slot::Output($i),
+            description: OUTPUTS[$i].description,
+            slot: match OUTPUTS[$i].ty {
+                OutputType::Real => Slot::Output($i),
+                OutputType::Boolean => Slot::BoolOutput($i),
+            },
         }
     };
 }
@@ -297,32 +309,20 @@ pub const VARIABLES: &[Variable] = &[
     input!(1, "steer", steer, "rad", None, None,
         "Steer input; road-wheel angle = steer / steering_ratio (mode vehicle; ignored otherwise)"),
     input!(2, "fill", fill, "1", ZERO, Some(1.0), "Liquid volume fraction of the tank, 0..1"),
-    // Outputs, in the order of Outputs::NAMES.
-    output!(3, 0, "rad", "Sprung-mass roll angle phi"),
-    output!(4, 1, "rad", "Trammel pendulum angle theta, 0 at rest"),
-    output!(5, 2, "N", "Lateral slosh force of the liquid on the tank F_Y"),
-    output!(6, 3, "N", "Vertical force of the liquid on the tank F_Z (includes its weight)"),
-    output!(7, 4, "N.m", "Liquid roll moment about the tank's lowest point"),
-    output!(8, 5, "m/s2", "Lateral acceleration: vehicle a_y in mode vehicle, else the input a_y"),
-    output!(9, 6, "rad/s", "Yaw rate r"),
-    output!(10, 7, "rad", "Sideslip angle beta"),
-    output!(11, 8, "rad/s", "Roll rate phi'"),
-    output!(12, 9, "rad/s", "Pendulum rate theta'"),
-    output!(13, 10, "1", "Load-transfer ratio LTR"),
-    Variable {
-        vr: 14,
-        name: Outputs::NAMES[11],
-        ty: Type::Boolean,
-        causality: Causality::Output,
-        variability: Variability::Discrete,
-        initial: Some(Initial::Calculated),
-        unit: None,
-        min: None,
-        max: None,
-        description: "Wheel lift: abs(load_transfer_ratio) >= 1",
-        slot: Slot::WheelLift,
-    },
-    output!(15, 12, "Hz", "Linear slosh natural frequency at the current fill (0 without a slosh degree of freedom)"),
+    // Outputs: rows of the core's outputs table, in its order.
+    output!(3, 0),
+    output!(4, 1),
+    output!(5, 2),
+    output!(6, 3),
+    output!(7, 4),
+    output!(8, 5),
+    output!(9, 6),
+    output!(10, 7),
+    output!(11, 8),
+    output!(12, 9),
+    output!(13, 10),
+    output!(14, 11),
+    output!(15, 12),
     // Parameters.
     fixed!(16, "mode", Type::Enumeration(EnumType::Mode), Slot::Mode, "Operating mode: vehicle, roll_plane or tank"),
     param!(17, "tank_half_width", tank.a, Fixed, "m", ZERO, None, "Tank horizontal semi-axis a (> 0; default tank T3)"),

@@ -8,6 +8,7 @@
 //! - [`tank`]: elliptic cross-section, fill conversions, level and tilted-surface centroids (section 2);
 //! - [`pendulum`]: the trammel pendulum and its eq (39) fit (section 4);
 //! - [`modal`]: linear potential sloshing by finite elements, the `modal` pendulum source (section 4);
+//! - [`outputs`]: the outputs table (name, unit, description, accessor) every face reads;
 //! - [`vehicle`]: the single-unit yaw-roll-slosh truck and its three modes (section 5);
 //! - [`rollover`]: roll-plane rollover thresholds of the tractor tank-semitrailer (section 3);
 //! - [`integrate`]: embedded Runge-Kutta pairs with error control, no allocation per step;
@@ -22,6 +23,7 @@ pub mod error;
 pub mod integrate;
 pub mod maneuver;
 pub mod modal;
+pub mod outputs;
 pub mod params;
 pub mod pendulum;
 pub mod rollover;

@@ -3,7 +3,8 @@
 use std::io::Write;
 
 use tanker_slosh::maneuver::{self, Maneuver, ManeuverKind};
-use tanker_slosh::{Inputs, LiquidModel, Mode, Model, ModelConfig, Outputs, PendulumSource, TankPreset, TankSection};
+use tanker_slosh::outputs::OUTPUTS;
+use tanker_slosh::{Inputs, LiquidModel, Mode, Model, ModelConfig, PendulumSource, TankPreset, TankSection};
 
 #[derive(clap::Args, Debug)]
 pub struct SimulateArgs {
@@ -155,9 +156,9 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
     let mut w = std::io::BufWriter::new(sink);
     let mut io_err: Option<std::io::Error> = None;
     let mut header = String::from("time");
-    for n in Outputs::NAMES {
+    for spec in &OUTPUTS {
         header.push(',');
-        header.push_str(n);
+        header.push_str(spec.name);
     }
     writeln!(w, "{header}").map_err(|e| e.to_string())?;
     let mut line = String::with_capacity(400);

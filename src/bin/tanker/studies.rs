@@ -25,6 +25,7 @@ use serde::Serialize;
 
 use tanker_slosh::maneuver::{self, Maneuver, ManeuverKind};
 use tanker_slosh::modal::{ellipse_modes, ModalOptions};
+use tanker_slosh::outputs;
 use tanker_slosh::pendulum::PendulumParams;
 use tanker_slosh::tank::volume_fraction;
 use tanker_slosh::vehicle::idx;
@@ -354,6 +355,8 @@ fn simulate(config: ModelConfig, fill_volume: f64, man: Maneuver, duration: f64,
     let mut full_beta = Vec::new();
     let mut tr = Trace { channels: vec![Vec::new(); Trace::CHANNELS.len()], duration, ..Trace::default() };
     let mut k = 0usize;
+    // The report's channels are rows of the core's outputs table.
+    let channels = Trace::CHANNELS.map(|n| outputs::output(n).expect("a channel is an output"));
     maneuver::run(&mut model, &man, duration, SIM_DT, |t, o| {
         full_t.push(t);
         full_roll.push(o.roll_angle);
@@ -364,18 +367,7 @@ fn simulate(config: ModelConfig, fill_volume: f64, man: Maneuver, duration: f64,
         tr.wheel_lift |= o.wheel_lift;
         if k % PLOT_EVERY == 0 {
             tr.time.push(t);
-            let v = [
-                o.sideslip,
-                o.yaw_rate,
-                o.roll_rate,
-                o.roll_angle,
-                o.pendulum_angle,
-                o.pendulum_rate,
-                o.slosh_force,
-                o.slosh_force_vertical,
-                o.slosh_moment,
-                o.load_transfer_ratio,
-            ];
+            let v = channels.iter().map(|spec| spec.value(o));
             for (c, x) in tr.channels.iter_mut().zip(v) {
                 c.push(x);
             }

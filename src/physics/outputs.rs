@@ -1,0 +1,180 @@
+//! THE outputs table of the model core (docs/model.md sections 4-5): name, unit, description and
+//! accessor of every output of [`Outputs`]. The FMU's output variables (`fmi2::variables`), the
+//! command line's CSV header and units, the C struct test and the report's channels are all read
+//! from [`OUTPUTS`]; [`Outputs::NAMES`] and [`Outputs::values`] are views of it.
+
+/// Model outputs at the current time (the FMU's output variables).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Outputs {
+    /// Sprung-mass roll phi [rad].
+    pub roll_angle: f64,
+    /// Pendulum (trammel) angle theta [rad], 0 at rest: the ball's position on its elliptic path,
+    /// not the free-surface tilt (in a steady turn tan(theta) = (a_p / b_p) a_y / g).
+    pub pendulum_angle: f64,
+    /// Lateral force of the liquid on the tank F_Y [N] (yaw frame).
+    pub slosh_force: f64,
+    /// Vertical force of the liquid on the tank F_Z [N] (includes its weight).
+    pub slosh_force_vertical: f64,
+    /// Roll moment of the liquid about the tank's lowest point [N m], positive as phi.
+    pub slosh_moment: f64,
+    /// Lateral acceleration [m/s^2]: V (beta' + r) in vehicle mode, else the input.
+    pub lateral_acceleration: f64,
+    /// Yaw rate r [rad/s].
+    pub yaw_rate: f64,
+    /// Sideslip beta [rad].
+    pub sideslip: f64,
+    /// Roll rate phi' [rad/s].
+    pub roll_rate: f64,
+    /// Pendulum rate theta' [rad/s].
+    pub pendulum_rate: f64,
+    /// Load-transfer ratio (F_zR - F_zL) / sum F_z [-].
+    pub load_transfer_ratio: f64,
+    /// abs(LTR) >= 1.
+    pub wheel_lift: bool,
+    /// Linear slosh natural frequency at the current fill [Hz]; 0 without a slosh DOF.
+    pub slosh_frequency: f64,
+}
+
+/// The type of an output.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum OutputType {
+    Real,
+    /// 0 or 1 in [`Outputs::values`].
+    Boolean,
+}
+
+/// One row of the outputs table.
+#[derive(Clone, Copy)]
+pub struct OutputSpec {
+    /// Name as every face spells it.
+    pub name: &'static str,
+    /// SI unit as the FMU writes it (`1` dimensionless); None for a Boolean.
+    pub unit: Option<&'static str>,
+    pub ty: OutputType,
+    /// One line on what the output is (the FMU's variable description).
+    pub description: &'static str,
+    /// Reads the output (a Boolean as 0 or 1).
+    pub get: fn(&Outputs) -> f64,
+}
+
+impl OutputSpec {
+    /// The output's value in `o` (a Boolean as 0 or 1).
+    #[inline]
+    pub fn value(&self, o: &Outputs) -> f64 {
+        (self.get)(o)
+    }
+    /// The unit for a CSV header: the FMU's unit, `1` for a Boolean.
+    pub fn csv_unit(&self) -> &'static str {
+        self.unit.unwrap_or("1")
+    }
+}
+
+const fn flag(b: bool) -> f64 {
+    if b {
+        1.0
+    } else {
+        0.0
+    }
+}
+
+macro_rules! real {
+    ($name:ident, $unit:literal, $desc:expr) => {
+        OutputSpec {
+            name: stringify!($name),
+            unit: Some($unit),
+            ty: OutputType::Real,
+            description: $desc,
+            get: |o| o.$name,
+        }
+    };
+}
+
+/// Number of outputs.
+pub const N_OUTPUTS: usize = 13;
+
+/// Every output, in the order of [`Outputs::NAMES`] (the FMU's output variables in value-reference
+/// order, the CSV columns after `time`).
+pub const OUTPUTS: [OutputSpec; N_OUTPUTS] = [
+    real!(roll_angle, "rad", "Sprung-mass roll angle phi"),
+    real!(
+        pendulum_angle,
+        "rad",
+        "Trammel pendulum angle theta, 0 at rest"
+    ),
+    real!(
+        slosh_force,
+        "N",
+        "Lateral slosh force of the liquid on the tank F_Y"
+    ),
+    real!(
+        slosh_force_vertical,
+        "N",
+        "Vertical force of the liquid on the tank F_Z (includes its weight)"
+    ),
+    real!(
+        slosh_moment,
+        "N.m",
+        "Liquid roll moment about the tank's lowest point"
+    ),
+    real!(
+        lateral_acceleration,
+        "m/s2",
+        "Lateral acceleration: vehicle a_y in mode vehicle, else the input a_y"
+    ),
+    real!(yaw_rate, "rad/s", "Yaw rate r"),
+    real!(sideslip, "rad", "Sideslip angle beta"),
+    real!(roll_rate, "rad/s", "Roll rate phi'"),
+    real!(pendulum_rate, "rad/s", "Pendulum rate theta'"),
+    real!(load_transfer_ratio, "1", "Load-transfer ratio LTR"),
+    OutputSpec {
+        name: "wheel_lift",
+        unit: None,
+        ty: OutputType::Boolean,
+        description: "Wheel lift: abs(load_transfer_ratio) >= 1",
+        get: |o| flag(o.wheel_lift),
+    },
+    real!(
+        slosh_frequency,
+        "Hz",
+        "Linear slosh natural frequency at the current fill (0 without a slosh degree of freedom)"
+    ),
+];
+
+/// The row of an output name.
+pub fn output(name: &str) -> Option<&'static OutputSpec> {
+    OUTPUTS.iter().find(|s| s.name == name)
+}
+
+impl Outputs {
+    /// Output names in the order of [`Outputs::values`] (the FMU's output variables).
+    pub const NAMES: [&'static str; N_OUTPUTS] = {
+        let mut n = [""; N_OUTPUTS];
+        let mut i = 0;
+        while i < N_OUTPUTS {
+            n[i] = OUTPUTS[i].name;
+            i += 1;
+        }
+        n
+    };
+
+    /// Output `i` of [`Outputs::values`] without building the array (NaN past the end).
+    #[inline]
+    pub fn value(&self, i: usize) -> f64 {
+        OUTPUTS.get(i).map_or(f64::NAN, |s| s.value(self))
+    }
+
+    /// The first output that is not finite, with its name (None when all are finite). Values that
+    /// pass their own checks can still overflow the model (a tank half-width of 1e100, a yaw rate
+    /// of 1e154), so the model checks the outputs too.
+    pub fn first_non_finite(&self) -> Option<(&'static str, f64)> {
+        OUTPUTS
+            .iter()
+            .map(|s| (s.name, s.value(self)))
+            .find(|(_, x)| !x.is_finite())
+    }
+
+    /// Output values in the order of [`Outputs::NAMES`] (Booleans as 0 or 1).
+    pub fn values(&self) -> [f64; N_OUTPUTS] {
+        std::array::from_fn(|i| OUTPUTS[i].value(self))
+    }
+}

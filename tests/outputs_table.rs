@@ -1,0 +1,85 @@
+//! The core's outputs table (`tanker_slosh::outputs::OUTPUTS`) is the one list of outputs: the FMU's
+//! output variables, the C struct `TankerOutputs`, the CLI's CSV header and the report's channels
+//! follow it. Each check compares a face's own artefact (the generated header text, the CSV the
+//! binary prints, the variable table) with the table, so a face that drifts from it fails here.
+
+use tanker_slosh::fmi2::variables::{Causality, Type, VARIABLES};
+use tanker_slosh::outputs::{OutputType, OUTPUTS};
+use tanker_slosh::Outputs;
+
+/// The FMU's outputs are the table's rows, in order, with its unit, type and description.
+#[test]
+fn fmu_outputs_are_the_table() {
+    let outs: Vec<_> = VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .collect();
+    assert_eq!(outs.len(), OUTPUTS.len());
+    for (v, spec) in outs.iter().zip(&OUTPUTS) {
+        assert_eq!(v.name, spec.name);
+        assert_eq!(v.unit, spec.unit, "{}", spec.name);
+        assert_eq!(v.description, spec.description, "{}", spec.name);
+        let ty = match spec.ty {
+            OutputType::Real => Type::Real,
+            OutputType::Boolean => Type::Boolean,
+        };
+        assert_eq!(v.ty, ty, "{}", spec.name);
+    }
+    assert_eq!(
+        Outputs::NAMES.to_vec(),
+        OUTPUTS.iter().map(|s| s.name).collect::<Vec<_>>()
+    );
+}
+
+/// The fields of `TankerOutputs` in the generated C header are `time` and then the table's outputs,
+/// in order: `double` for a Real, `int32_t` for a Boolean.
+#[test]
+fn c_outputs_struct_is_the_table() {
+    let h = tanker_slosh::GENERATED_C_HEADER;
+    let start = h
+        .find("typedef struct TankerOutputs {")
+        .expect("TankerOutputs in the header");
+    let end = start
+        + h[start..]
+            .find("} TankerOutputs;")
+            .expect("end of TankerOutputs");
+    let fields: Vec<(String, String)> = h[start..end]
+        .lines()
+        .skip(1)
+        .map(str::trim)
+        .filter(|l| l.ends_with(';') && !l.starts_with('*') && !l.starts_with("/*"))
+        .map(|l| {
+            let mut w = l.trim_end_matches(';').split_whitespace();
+            (w.next().unwrap().to_string(), w.next().unwrap().to_string())
+        })
+        .collect();
+    let mut want = vec![("double".to_string(), "time".to_string())];
+    for spec in &OUTPUTS {
+        let ty = if spec.ty == OutputType::Real {
+            "double"
+        } else {
+            "int32_t"
+        };
+        want.push((ty.to_string(), spec.name.to_string()));
+    }
+    assert_eq!(fields, want);
+}
+
+/// `tanker simulate` writes `time` and then the table's outputs, in order.
+#[test]
+fn csv_header_is_the_table() {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_tanker"))
+        .args(["simulate", "--duration", "0.02"])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+    let mut want = vec!["time"];
+    want.extend(OUTPUTS.iter().map(|s| s.name));
+    assert_eq!(header, want);
+}

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="TankerSlosh"
-  guid="{7bf55bb6-c93a-81fb-664a-b361cd125139}"
+  guid="{74f69fe5-8e7d-ba4e-0eeb-c4a6f6217a24}"
   description="Rollover physics of a partially filled tank truck: yaw-roll-slosh vehicle with a trammel-pendulum liquid"
   generationTool="tanker-slosh 0.1.0"
   variableNamingConvention="structured"
@@ -49,6 +49,22 @@
       <Enumeration>
         <Item name="paper" value="1" description="the paper&apos;s eq (39) fit, valid for height fill 0.4-0.9 and a/b 1-2"/>
         <Item name="modal" value="2" description="first antisymmetric mode of linear potential sloshing (finite elements), any fill"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="LiquidModel">
+      <Enumeration>
+        <Item name="sloshing" value="1" description="the tank vehicle: fixed liquid mass plus a trammel pendulum (slosh degree of freedom)"/>
+        <Item name="rigid" value="2" description="the ordinary truck: all liquid rigid at its static centroid, no slosh degree of freedom (tanker simulate --liquid rigid)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="Tank">
+      <Enumeration>
+        <Item name="T1" value="1" description="paper tank T1 (Table 1): area 2.4 m2, a/b = 1 (circle)"/>
+        <Item name="T2" value="2" description="paper tank T2 (Table 1): area 2.4 m2, a/b = 1.25"/>
+        <Item name="T3" value="3" description="paper tank T3 (Table 1): area 2.4 m2, a/b = 1.5"/>
+        <Item name="T4" value="4" description="paper tank T4 (Table 1): area 2.4 m2, a/b = 1.75"/>
+        <Item name="T5" value="5" description="paper tank T5 (Table 1): area 2.4 m2, a/b = 2"/>
+        <Item name="custom" value="6" description="use tank_half_width and tank_half_height (default T3&apos;s axes)"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -230,7 +246,7 @@
     <ScalarVariable
       name="tank_half_width"
       valueReference="17"
-      description="Tank horizontal semi-axis a (&gt; 0; default tank T3)"
+      description="Tank horizontal semi-axis a (&gt; 0; default tank T3; used when tank = custom)"
       causality="parameter"
       variability="fixed"
       initial="exact">
@@ -240,7 +256,7 @@
     <ScalarVariable
       name="tank_half_height"
       valueReference="18"
-      description="Tank vertical semi-axis b (&gt; 0; default tank T3)"
+      description="Tank vertical semi-axis b (&gt; 0; default tank T3; used when tank = custom)"
       causality="parameter"
       variability="fixed"
       initial="exact">
@@ -485,6 +501,26 @@
       variability="fixed"
       initial="exact">
       <Real unit="s" min="0.0" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable
+      name="liquid"
+      valueReference="43"
+      description="Liquid model: sloshing (the tank vehicle) or rigid (the ordinary truck, liquid frozen at its static centroid)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Enumeration declaredType="LiquidModel" start="1"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable
+      name="tank"
+      valueReference="44"
+      description="Tank cross-section: a paper tank T1..T5 (Table 1; its axes override tank_half_width/tank_half_height) or custom (use them)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Enumeration declaredType="Tank" start="6"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

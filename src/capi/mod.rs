@@ -305,6 +305,7 @@ impl TankerParams {
         let config = ModelConfig {
             mode,
             tank: TankSection { a: p.tank_half_width, b: p.tank_half_height },
+            tank_preset: None,
             tank_length: p.tank_length,
             liquid_density: p.liquid_density,
             liquid: if p.rigid_liquid != 0 { LiquidModel::Rigid } else { LiquidModel::Sloshing },

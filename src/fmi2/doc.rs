@@ -7,6 +7,7 @@ use super::xml::{
     escape, value_text, CO_SIMULATION_FLAGS, DEFAULT_START_TIME, DEFAULT_STEP_SIZE, DEFAULT_STOP_TIME, MODEL_NAME,
 };
 use crate::params::Mode;
+use crate::tank::TankPreset;
 
 /// The documentation page.
 pub fn index_html() -> String {
@@ -50,6 +51,25 @@ pub fn index_html() -> String {
         let items = t.items().map(|it| format!("{} = <code>{}</code>", it.value, escape(it.name))).collect::<Vec<_>>();
         let _ = writeln!(h, "<p><code>{}</code>: {}</p>", t.name(), items.join(", "));
     }
+
+    let _ = writeln!(
+        h,
+        "<h2>Tanks</h2>\n<p>Parameter <code>tank</code> picks a paper tank by name (Table 1: equal area {} m<sup>2</sup>); \
+         <code>custom</code> (the default) uses <code>tank_half_width</code> and <code>tank_half_height</code>, whose \
+         defaults are T3's. A preset's axes override the two parameters, whatever order they are set in.</p>",
+        TankPreset::AREA
+    );
+    let _ = writeln!(h, "<table>\n<tr><th>tank</th><th>a/b</th><th>a (half-width) [m]</th><th>b (half-height) [m]</th></tr>");
+    for t in TankPreset::ALL {
+        let s = t.section();
+        let _ = writeln!(h, "<tr><td><code>{}</code></td><td>{}</td><td>{:.4}</td><td>{:.4}</td></tr>", t.name(), t.aspect_ratio(), s.a, s.b);
+    }
+    let _ = writeln!(h, "</table>");
+    let _ = writeln!(
+        h,
+        "<p>Parameter <code>liquid</code>: <code>sloshing</code> (default) is the tank vehicle; <code>rigid</code> is the \
+         paper's ordinary truck, the same mass rigid at the liquid's static centroid (no slosh degree of freedom).</p>"
+    );
 
     let _ = writeln!(h, "<h2>Variables</h2>");
     let _ = writeln!(

@@ -360,6 +360,8 @@ impl Instance {
             *o = match v.slot {
                 Slot::Mode => self.model.config().mode.code(),
                 Slot::PendulumSource => self.model.config().pendulum_source.code(),
+                Slot::Liquid => self.model.config().liquid.code(),
+                Slot::Tank => super::variables::tank_code(self.model.config().tank_preset),
                 _ => 0,
             };
         }
@@ -444,6 +446,14 @@ impl Instance {
                 Slot::PendulumSource => match crate::PendulumSource::from_code(*x) {
                     Some(s) => cfg.pendulum_source = s,
                     None => return bad(EnumType::PendulumSource, self),
+                },
+                Slot::Liquid => match crate::LiquidModel::from_code(*x) {
+                    Some(l) => cfg.liquid = l,
+                    None => return bad(EnumType::Liquid, self),
+                },
+                Slot::Tank => match super::variables::tank_of_code(*x) {
+                    Some(t) => cfg.tank_preset = t,
+                    None => return bad(EnumType::Tank, self),
                 },
                 _ => {}
             }

@@ -13,7 +13,8 @@
 //! | 34 | 1 | mode (FMI enumeration value) |
 //! | 35 | 1 | pendulum_source (FMI enumeration value) |
 //! | 36 | 1 | liquid model (0 sloshing, 1 rigid) |
-//! | 37 | 3 | zero |
+//! | 37 | 1 | tank preset (0 custom, 1..5 T1..T5) |
+//! | 38 | 2 | zero |
 //! | 40 | 8 x 35 | the configuration's reals, then time, x[0..6], h_next, steer, a_y, fill (IEEE bits) |
 //! | 320 | 4 | CRC-32 (IEEE) of bytes 0..320 |
 
@@ -179,6 +180,7 @@ pub fn encode(s: &Saved, fingerprint: u128, out: &mut [u8; LEN]) {
     out[34] = s.config.mode.code() as u8;
     out[35] = s.config.pendulum_source.code() as u8;
     out[36] = liquid_code(s.config.liquid);
+    out[37] = s.config.tank_preset.map_or(0, |t| t.code() as u8);
     for (i, v) in reals(s).iter().enumerate() {
         let at = REALS_AT + 8 * i;
         out[at..at + 8].copy_from_slice(&v.to_bits().to_le_bytes());
@@ -248,15 +250,19 @@ pub fn decode(b: &[u8], fingerprint: u128) -> Result<Saved, DecodeError> {
         1 => LiquidModel::Rigid,
         v => return Err(refuse("liquid", v, "must be 0 or 1")),
     };
-    if b[37..40] != [0, 0, 0] {
-        return Err(refuse("padding", format!("{:02x?}", &b[37..40]), "must be zero"));
+    let tank_preset = match b[37] {
+        0 => None,
+        v => Some(crate::TankPreset::from_code(v as i32).ok_or_else(|| refuse("tank", v, "must be 0 (custom) or 1..5 (T1..T5)"))?),
+    };
+    if b[38..40] != [0, 0] {
+        return Err(refuse("padding", format!("{:02x?}", &b[38..40]), "must be zero"));
     }
     let mut r = [0.0; N_REALS];
     for (i, v) in r.iter_mut().enumerate() {
         let at = REALS_AT + 8 * i;
         *v = f64::from_bits(u64::from_le_bytes(b[at..at + 8].try_into().expect("8 bytes")));
     }
-    let mut config = ModelConfig { mode, pendulum_source: source, liquid, ..ModelConfig::default() };
+    let mut config = ModelConfig { mode, pendulum_source: source, liquid, tank_preset, ..ModelConfig::default() };
     let mut model = ModelState { time: 0.0, x: [0.0; 6], h_next: 0.0, inputs: Inputs::default() };
     set_reals(&r, &mut config, &mut model);
     Ok(Saved {

@@ -5,7 +5,8 @@
 //! Start values are not copied here: they are read through each row's accessor from the core's
 //! defaults (`ModelConfig::default()`, `Inputs::default()`), so the FMU cannot disagree with the core.
 
-use crate::params::{Mode, ModelConfig, PendulumSource};
+use crate::params::{LiquidModel, Mode, ModelConfig, PendulumSource};
+use crate::tank::TankPreset;
 use crate::outputs::{OutputType, OUTPUTS};
 use crate::vehicle::Inputs;
 
@@ -65,6 +66,8 @@ impl Initial {
 pub enum EnumType {
     Mode,
     PendulumSource,
+    Liquid,
+    Tank,
 }
 
 /// One enumeration item: FMI value (1-based position in the core's `ALL`), name and description.
@@ -76,12 +79,14 @@ pub struct Item {
 }
 
 impl EnumType {
-    pub const ALL: [EnumType; 2] = [EnumType::Mode, EnumType::PendulumSource];
+    pub const ALL: [EnumType; 4] = [EnumType::Mode, EnumType::PendulumSource, EnumType::Liquid, EnumType::Tank];
 
     pub const fn name(self) -> &'static str {
         match self {
             EnumType::Mode => "Mode",
             EnumType::PendulumSource => "PendulumSource",
+            EnumType::Liquid => "LiquidModel",
+            EnumType::Tank => "Tank",
         }
     }
 
@@ -90,6 +95,8 @@ impl EnumType {
         match self {
             EnumType::Mode => Mode::ALL.len(),
             EnumType::PendulumSource => PendulumSource::ALL.len(),
+            EnumType::Liquid => LiquidModel::ALL.len(),
+            EnumType::Tank => TankPreset::ALL.len() + 1,
         }
     }
 
@@ -104,6 +111,14 @@ impl EnumType {
                 let p = PendulumSource::ALL[i];
                 Item { value: i as i32 + 1, name: p.name(), description: Some(p.description()) }
             }
+            EnumType::Liquid => {
+                let l = LiquidModel::ALL[i];
+                Item { value: l.code(), name: l.name(), description: Some(liquid_description(l)) }
+            }
+            EnumType::Tank => match TankPreset::ALL.get(i) {
+                Some(t) => Item { value: t.code(), name: t.name(), description: Some(tank_description(*t)) },
+                None => Item { value: TANK_CUSTOM, name: "custom", description: Some(TANK_CUSTOM_DESCRIPTION) },
+            },
         }
     }
 
@@ -118,6 +133,45 @@ pub fn mode_description(mode: Mode) -> &'static str {
         Mode::Vehicle => "yaw-roll-slosh truck driven by steer (road-wheel angle = steer / steering_ratio)",
         Mode::RollPlane => "roll and slosh of the sprung body driven by the input a_y; no yaw or sideslip",
         Mode::Tank => "slosh in a tank that does not roll, driven by the input a_y",
+    }
+}
+
+/// What each liquid model is, for the enumeration items and the documentation.
+pub fn liquid_description(l: LiquidModel) -> &'static str {
+    match l {
+        LiquidModel::Sloshing => "the tank vehicle: fixed liquid mass plus a trammel pendulum (slosh degree of freedom)",
+        LiquidModel::Rigid => {
+            "the ordinary truck: all liquid rigid at its static centroid, no slosh degree of freedom (tanker simulate --liquid rigid)"
+        }
+    }
+}
+
+/// FMI value of the `tank` item `custom` (after T1..T5, whose values are the presets' codes).
+pub const TANK_CUSTOM: i32 = 6;
+const TANK_CUSTOM_DESCRIPTION: &str = "use tank_half_width and tank_half_height (default T3's axes)";
+
+/// One line on a paper tank, for the enumeration items.
+pub fn tank_description(t: TankPreset) -> &'static str {
+    match t {
+        TankPreset::T1 => "paper tank T1 (Table 1): area 2.4 m2, a/b = 1 (circle)",
+        TankPreset::T2 => "paper tank T2 (Table 1): area 2.4 m2, a/b = 1.25",
+        TankPreset::T3 => "paper tank T3 (Table 1): area 2.4 m2, a/b = 1.5",
+        TankPreset::T4 => "paper tank T4 (Table 1): area 2.4 m2, a/b = 1.75",
+        TankPreset::T5 => "paper tank T5 (Table 1): area 2.4 m2, a/b = 2",
+    }
+}
+
+/// The FMI value of the `tank` parameter for a configuration's preset choice.
+pub fn tank_code(preset: Option<TankPreset>) -> i32 {
+    preset.map_or(TANK_CUSTOM, TankPreset::code)
+}
+
+/// The preset choice of an FMI value of `tank` (Some(None) = custom; None = not an item).
+pub fn tank_of_code(code: i32) -> Option<Option<TankPreset>> {
+    if code == TANK_CUSTOM {
+        Some(None)
+    } else {
+        TankPreset::from_code(code).map(Some)
     }
 }
 
@@ -144,6 +198,10 @@ pub enum Slot {
     Mode,
     /// The Enumeration parameter `pendulum_source`.
     PendulumSource,
+    /// The Enumeration parameter `liquid`.
+    Liquid,
+    /// The Enumeration parameter `tank` (T1..T5, custom).
+    Tank,
     /// The Boolean parameter `stop_on_wheel_lift` (held by the FMU glue, not the core).
     StopOnWheelLift,
 }
@@ -210,6 +268,8 @@ impl Variable {
             Slot::Output(_) | Slot::BoolOutput(_) => None,
             Slot::Mode => Some(Value::Integer(cfg.mode.code())),
             Slot::PendulumSource => Some(Value::Integer(cfg.pendulum_source.code())),
+            Slot::Liquid => Some(Value::Integer(cfg.liquid.code())),
+            Slot::Tank => Some(Value::Integer(tank_code(cfg.tank_preset))),
             Slot::StopOnWheelLift => Some(Value::Boolean(false)),
         }
     }
@@ -325,8 +385,8 @@ pub const VARIABLES: &[Variable] = &[
     output!(15, 12),
     // Parameters.
     fixed!(16, "mode", Type::Enumeration(EnumType::Mode), Slot::Mode, "Operating mode: vehicle, roll_plane or tank"),
-    param!(17, "tank_half_width", tank.a, Fixed, "m", ZERO, None, "Tank horizontal semi-axis a (> 0; default tank T3)"),
-    param!(18, "tank_half_height", tank.b, Fixed, "m", ZERO, None, "Tank vertical semi-axis b (> 0; default tank T3)"),
+    param!(17, "tank_half_width", tank.a, Fixed, "m", ZERO, None, "Tank horizontal semi-axis a (> 0; default tank T3; used when tank = custom)"),
+    param!(18, "tank_half_height", tank.b, Fixed, "m", ZERO, None, "Tank vertical semi-axis b (> 0; default tank T3; used when tank = custom)"),
     param!(19, "tank_length", tank_length, Fixed, "m", ZERO, None, "Tank length L (> 0)"),
     param!(20, "liquid_density", liquid_density, Fixed, "kg/m3", ZERO, None, "Liquid density rho (> 0)"),
     fixed!(21, "pendulum_source", Type::Enumeration(EnumType::PendulumSource), Slot::PendulumSource, "Source of the trammel-pendulum parameters"),
@@ -352,6 +412,10 @@ pub const VARIABLES: &[Variable] = &[
     param!(40, "vehicle.rear_cornering_stiffness", truck.rear_cornering_stiffness, Fixed, "N/rad", ZERO, None, "Rear axle cornering stiffness C_r (> 0)"),
     param!(41, "solver.tolerance", solver.tolerance, Fixed, "1", Some(1e-14), Some(1e-2), "Relative tolerance per step of the internal Runge-Kutta solver (RK4(3) for communication steps of up to 5 ms, Dormand-Prince 5(4) beyond), in [1e-14, 1e-2]"),
     param!(42, "solver.max_step", solver.max_step, Fixed, "s", ZERO, None, "Largest internal solver step (> 0)"),
+    fixed!(43, "liquid", Type::Enumeration(EnumType::Liquid), Slot::Liquid,
+        "Liquid model: sloshing (the tank vehicle) or rigid (the ordinary truck, liquid frozen at its static centroid)"),
+    fixed!(44, "tank", Type::Enumeration(EnumType::Tank), Slot::Tank,
+        "Tank cross-section: a paper tank T1..T5 (Table 1; its axes override tank_half_width/tank_half_height) or custom (use them)"),
 ];
 
 // The value reference of each row is its index: lookups are O(1) and never ambiguous.

@@ -262,8 +262,10 @@ impl SolverSettings {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ModelConfig {
     pub mode: Mode,
-    /// Tank cross-section (default T3).
+    /// Tank cross-section of a custom tank (default T3's axes); used when `tank_preset` is None.
     pub tank: TankSection,
+    /// A paper tank T1..T5 by name, or None (`custom`): use `tank`. Default None.
+    pub tank_preset: Option<TankPreset>,
     /// Tank length L [m] (default 5.3 m, the truck's).
     pub tank_length: f64,
     /// Liquid density rho [kg/m^3].
@@ -285,6 +287,7 @@ impl Default for ModelConfig {
         Self {
             mode: Mode::Vehicle,
             tank: TankPreset::T3.section(),
+            tank_preset: None,
             tank_length: 5.3,
             liquid_density: crate::WATER_DENSITY,
             liquid: LiquidModel::Sloshing,
@@ -299,6 +302,11 @@ impl Default for ModelConfig {
 }
 
 impl ModelConfig {
+    /// The tank cross-section in use: the preset's when one is chosen, else `tank`.
+    pub fn section(&self) -> TankSection {
+        self.tank_preset.map_or(self.tank, TankPreset::section)
+    }
+
     /// Validates every parameter; the first violation is returned.
     pub fn validate(&self) -> Result<(), ParamError> {
         TankSection::new(self.tank.a, self.tank.b)?;

@@ -866,8 +866,8 @@ fn modal_table_for(config: &ModelConfig, old: Option<&Arc<ModalTable>>) -> Optio
         return None;
     }
     match old {
-        Some(t) if t.section == config.tank => Some(t.clone()),
-        _ => Some(Arc::new(ModalTable::new(config.tank))),
+        Some(t) if t.section == config.section() => Some(t.clone()),
+        _ => Some(Arc::new(ModalTable::new(config.section()))),
     }
 }
 
@@ -876,7 +876,7 @@ fn pendulum_for(config: &ModelConfig, modal: Option<&ModalTable>, fill: f64) -> 
         return PendulumParams::from_table(table, config.tank_length, config.liquid_density, fill, config.liquid);
     }
     PendulumParams::new(
-        config.tank,
+        config.section(),
         config.tank_length,
         config.liquid_density,
         fill,

@@ -63,7 +63,7 @@ pub struct SimulateArgs {
 /// The tank and its fill, shared by the subcommands that take one.
 #[derive(clap::Args, Debug)]
 pub struct TankArgs {
-    /// Paper tank T1..T5 (default T3); overridden by --a/--b.
+    /// Paper tank T1..T5 (default T3), or custom (--a/--b, default T3's axes); --a/--b override it.
     #[arg(long, default_value = "T3")]
     pub tank: String,
     /// Tank horizontal semi-axis a [m] (with --b).
@@ -82,9 +82,10 @@ impl TankArgs {
     pub fn section(&self) -> Result<TankSection, String> {
         match (self.a, self.b) {
             (Some(a), Some(b)) => TankSection::new(a, b).map_err(|e| e.to_string()),
+            _ if self.tank.eq_ignore_ascii_case("custom") => Ok(TankPreset::T3.section()),
             _ => TankPreset::parse(&self.tank)
                 .map(TankPreset::section)
-                .ok_or_else(|| format!("unknown tank '{}' (expected T1, T2, T3, T4 or T5)", self.tank)),
+                .ok_or_else(|| format!("unknown tank '{}' (expected T1, T2, T3, T4, T5 or custom)", self.tank)),
         }
     }
 }
@@ -111,11 +112,9 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
         None if kind == ManeuverKind::Forced => Mode::Tank,
         None => Mode::Vehicle,
     };
-    let liquid = match args.liquid.as_str() {
-        "sloshing" => LiquidModel::Sloshing,
-        "rigid" => LiquidModel::Rigid,
-        other => return Err(format!("unknown liquid model '{other}' (expected sloshing or rigid)")),
-    };
+    let liquid = LiquidModel::from_name(&args.liquid).ok_or_else(|| {
+        format!("unknown liquid model '{}' (expected {})", args.liquid, LiquidModel::names_text())
+    })?;
     let pendulum_source = parse_source(&args.source)?;
     let mut config = ModelConfig {
         mode,

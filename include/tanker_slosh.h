@@ -310,6 +310,12 @@ typedef struct TankerOutputs {
    * Linear slosh natural frequency [Hz].
    */
   double slosh_frequency;
+  /**
+   * 1 while the model is inside its range of validity; 0 once a wheel lifted or the roll,
+   * pendulum or tyre slip angle passed its limit (docs/limits.md; the reason is in
+   * tanker_model_last_warning()). Results past that point are not physical.
+   */
+  int32_t valid;
 } TankerOutputs;
 
 /**
@@ -608,6 +614,14 @@ void tanker_model_free(struct TankerModel *model);
  * NULL model: returns the thread's last error.
  */
 const char *tanker_model_last_error(const struct TankerModel *model);
+
+/**
+ * The model's last warning ("" if none): a value past a warning limit of docs/limits.md (tank
+ * wider than road vehicles, speed, mass ratio, road-wheel angle, prescribed a_y), or the moment the
+ * model left its range of validity (output `valid` = 0) and why. Each limit is reported once per
+ * model; valid until the next call on that model. NULL model: "".
+ */
+const char *tanker_model_last_warning(const struct TankerModel *model);
 
 /**
  * The message of the calling thread's last error ("" if none), for calls without a handle;

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="TankerSlosh"
-  guid="{74f69fe5-8e7d-ba4e-0eeb-c4a6f6217a24}"
+  guid="{725d5675-7f2f-4deb-0158-e30142381175}"
   description="Rollover physics of a partially filled tank truck: yaw-roll-slosh vehicle with a trammel-pendulum liquid"
   generationTool="tanker-slosh 0.1.0"
   variableNamingConvention="structured"
@@ -116,7 +116,7 @@
     <ScalarVariable
       name="pendulum_angle"
       valueReference="4"
-      description="Trammel pendulum angle theta, 0 at rest"
+      description="Trammel pendulum angle theta, 0 at rest: where the sloshing mass m_p sits on its elliptic path (semi-axes a_p, b_p), not the free-surface tilt; in a steady turn tan(theta) = (a/b) a_y/g, the surface tilting by atan(a_y/g)"
       causality="output"
       variability="continuous"
       initial="calculated">
@@ -206,7 +206,7 @@
     <ScalarVariable
       name="load_transfer_ratio"
       valueReference="13"
-      description="Load-transfer ratio LTR"
+      description="Load-transfer ratio LTR = (F_zR - F_zL) / sum F_z (+-1: the wheels of one side carry nothing); in mode tank, that of a truck without suspension roll loaded by the liquid and the prescribed a_y"
       causality="output"
       variability="continuous"
       initial="calculated">
@@ -522,6 +522,16 @@
       initial="exact">
       <Enumeration declaredType="Tank" start="6"/>
     </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable
+      name="valid"
+      valueReference="45"
+      description="False while the model is outside its range of validity (a wheel lifted; roll, pendulum or tyre slip angle beyond its limit, docs/limits.md): results past that point are not physical"
+      causality="output"
+      variability="discrete"
+      initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -538,6 +548,7 @@
       <Unknown index="14"/>
       <Unknown index="15"/>
       <Unknown index="16"/>
+      <Unknown index="46"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="4"/>
@@ -553,6 +564,7 @@
       <Unknown index="14"/>
       <Unknown index="15"/>
       <Unknown index="16"/>
+      <Unknown index="46"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

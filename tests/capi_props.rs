@@ -126,7 +126,11 @@ proptest! {
             && p.tank_half_height.is_finite() && p.tank_length.is_finite()
             && p.truck.sprung_mass.is_finite() && p.truck.sprung_mass > 0.0
             && p.speed.is_finite() && p.speed > 0.0
-            && p.slosh_damping_ratio.is_finite() && p.slosh_damping_ratio >= 0.0;
+            && p.slosh_damping_ratio.is_finite() && p.slosh_damping_ratio >= 0.0
+            // docs/limits.md: a tank at most twice the track wide and tall, at most 70 m/s.
+            && 2.0 * p.tank_half_width <= 2.0 * p.truck.track_width
+            && 2.0 * p.tank_half_height <= 2.0 * p.truck.track_width
+            && p.speed <= 70.0;
         // Valid values that are huge (1e300) or subnormal (a tank width of 5e-309 divides) may
         // overflow the model: then refused, never NaN outputs.
         let moderate = values[..6].iter().all(|v| v.abs() < 1e100 && (*v == 0.0 || v.abs() > 1e-100));

@@ -492,5 +492,5 @@ fn output_value_by_index_equals_values() {
     for (i, v) in o.values().iter().enumerate() {
         assert_eq!(o.value(i).to_bits(), v.to_bits(), "{}", tanker_slosh::Outputs::NAMES[i]);
     }
-    assert!(o.value(13).is_nan());
+    assert!(o.value(tanker_slosh::outputs::N_OUTPUTS).is_nan());
 }

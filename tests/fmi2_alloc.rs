@@ -84,7 +84,10 @@ fn do_step_does_not_allocate() {
         COUNTING.store(false, Ordering::SeqCst);
         assert_eq!(ALLOCATIONS.load(Ordering::SeqCst), 0, "fmi2DoStep allocated");
         assert_eq!(warnings, 1, "the wheel lift happened and was reported");
-        assert_eq!(LOGGED.load(Ordering::SeqCst) - before, 1);
+        // The wheel lift, and the loss of validity once per limit it breaks (docs/limits.md: tyre
+        // slip, roll angle, wheel lift; the pendulum may stay inside its range).
+        let logged = LOGGED.load(Ordering::SeqCst) - before;
+        assert!((2..=5).contains(&logged), "{logged} messages");
 
         // A master's loop: the steer changes every step.
         let outs = [by_name("roll_angle").unwrap().vr, by_name("load_transfer_ratio").unwrap().vr];

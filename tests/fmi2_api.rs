@@ -2,6 +2,7 @@
 //! bad inputs, FMU states and serialization, reset, several instances and threads, and equality
 //! with the core driven as `tanker simulate` drives it.
 
+use tanker_slosh::outputs::{OutputType, N_OUTPUTS, OUTPUTS};
 use std::ffi::{c_char, CStr, CString};
 use std::ptr;
 
@@ -293,10 +294,13 @@ fn debug_logging_categories() {
     let all = [e.as_ptr(), w.as_ptr(), ev.as_ptr()];
     assert_eq!(unsafe { fmi2SetDebugLogging(f.c, 1, 3, all.as_ptr()) }, Fmi2Status::Ok);
     assert_eq!(unsafe { fmi2SetDebugLogging(f.c, 0, 0, ptr::null()) }, Fmi2Status::Ok);
-    // With logging off a warning (extrapolated fit at fill 0.2) is not reported, but the status is.
+    // With logging off a warning (extrapolated fit at fill 0.2) is still reported, under
+    // logStatusWarning (issue 15 item 10: a user sees warnings whatever the debug setting).
     f.clear();
     assert_eq!(f.set("fill", 0.2), Fmi2Status::Warning);
-    assert!(f.messages().is_empty(), "{:?}", f.messages());
+    let m = f.messages();
+    assert_eq!(m.len(), 1, "{m:?}");
+    assert_eq!((m[0].status, m[0].category.as_str()), (Fmi2Status::Warning, "logStatusWarning"));
     let bad = cat("logEverything");
     let s = f.get_state();
     assert_eq!(unsafe { fmi2SetDebugLogging(f.c, 1, 1, &bad.as_ptr()) }, Fmi2Status::Error);
@@ -617,7 +621,7 @@ fn fmu_equals_the_core_driver() {
         let config = ModelConfig { mode, steering_ratio: 20.0, ..ModelConfig::default() };
         let mut model = Model::with_inputs(config, Inputs { fill, ..Inputs::default() }).unwrap();
         let man = Maneuver::new(kind, amplitude);
-        let mut want: Vec<(f64, [f64; 13])> = Vec::new();
+        let mut want: Vec<(f64, [f64; N_OUTPUTS])> = Vec::new();
         maneuver::run(&mut model, &man, duration, dt, |t, o| want.push((t, o.values()))).unwrap();
 
         let mode_value = (Mode::ALL.iter().position(|m| *m == mode).unwrap() + 1) as f64;
@@ -628,9 +632,9 @@ fn fmu_equals_the_core_driver() {
         let mut got = Vec::new();
         for k in 0..=n {
             assert_eq!(f.set(input, man.value(t)), Fmi2Status::Ok);
-            let mut row = [0.0; 13];
-            for (i, name) in Outputs::NAMES.iter().enumerate() {
-                row[i] = if *name == "wheel_lift" { f.get_bool(name) as i32 as f64 } else { f.get(name) };
+            let mut row = [0.0; N_OUTPUTS];
+            for (i, spec) in OUTPUTS.iter().enumerate() {
+                row[i] = if spec.ty == OutputType::Boolean { f.get_bool(spec.name) as i32 as f64 } else { f.get(spec.name) };
             }
             got.push((t, row));
             if k < n {
@@ -641,7 +645,7 @@ fn fmu_equals_the_core_driver() {
         assert_eq!(got.len(), want.len());
         for ((tg, g), (tw, w)) in got.iter().zip(want.iter()) {
             assert_eq!(tg.to_bits(), tw.to_bits(), "{mode:?}");
-            for i in 0..13 {
+            for i in 0..N_OUTPUTS {
                 assert_eq!(g[i].to_bits(), w[i].to_bits(), "{mode:?} {kind:?} t = {tg}: {} {} vs {}", Outputs::NAMES[i], g[i], w[i]);
             }
         }

@@ -100,3 +100,20 @@ fn tank_and_liquid_survive_serialization() {
     assert_eq!(get_int(&g, "tank"), 5);
     assert_eq!(get_int(&g, "liquid"), 2);
 }
+
+/// The T1-T5 table of the README and of the FMU documentation are the presets' axes (Table 1:
+/// area 2.4 m^2, a = sqrt(A (a/b) / pi)), to the 4 decimals printed.
+#[test]
+fn tank_tables_in_readme_and_documentation() {
+    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let html = tanker_slosh::fmi2::doc::index_html();
+    for t in TankPreset::ALL {
+        let zr = t.aspect_ratio();
+        let a = (2.4 * zr / std::f64::consts::PI).sqrt();
+        let b = a / zr;
+        let row = format!("| {} | {} | {a:.4} | {b:.4} |", t.name(), zr);
+        assert!(readme.contains(&row), "README lacks {row}");
+        let cell = format!("<tr><td><code>{}</code></td><td>{zr}</td><td>{a:.4}</td><td>{b:.4}</td></tr>", t.name());
+        assert!(html.contains(&cell), "documentation lacks {cell}");
+    }
+}

@@ -11,7 +11,7 @@ use std::cell::RefCell;
 use std::ffi::{c_char, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use crate::params::{LiquidModel, Mode, ModelConfig, PendulumSource, SolverSettings, TruckParams};
+use crate::params::{Breach, LiquidModel, Mode, ModelConfig, PendulumSource, SolverSettings, TruckParams, WarnOnce};
 use crate::quasi_static::{Method, Scenario, SemitrailerParams};
 use crate::tank::CentroidMethod;
 use crate::tank::{TankPreset, TankSection};
@@ -190,6 +190,10 @@ pub struct TankerOutputs {
     pub wheel_lift: i32,
     /// Linear slosh natural frequency [Hz].
     pub slosh_frequency: f64,
+    /// 1 while the model is inside its range of validity; 0 once a wheel lifted or the roll,
+    /// pendulum or tyre slip angle passed its limit (docs/limits.md; the reason is in
+    /// tanker_model_last_warning()). Results past that point are not physical.
+    pub valid: i32,
 }
 
 /// Trammel-pendulum parameters of a tank at one fill (MODEL.md section 4).
@@ -220,6 +224,28 @@ pub struct TankerPendulum {
 pub struct TankerModel {
     model: Model,
     error: CString,
+    /// The last warning ("" if none) and the limits already warned about (each once).
+    warning: CString,
+    warned: WarnOnce,
+}
+
+impl TankerModel {
+    /// Keeps `b` as the last warning the first time its limit is broken.
+    fn warn(&mut self, what: &str, b: Option<Breach>) {
+        if let Some(b) = b {
+            if self.warned.first(b.limit) {
+                self.warning = CString::new(format!("{what}{b}").replace('\0', " ")).unwrap_or_default();
+            }
+        }
+    }
+
+    /// Warns once of what the current inputs and outputs break (after a change or a step).
+    fn warn_inputs_and_validity(&mut self) {
+        let (cfg, u) = (*self.model.config(), self.model.inputs());
+        self.warn("", cfg.input_warning(u.steer, u.a_y));
+        let t = self.model.time();
+        self.warn(&format!("t = {t} s: the model leaves its range of validity: "), self.model.outputs().invalid);
+    }
 }
 
 thread_local! {
@@ -341,6 +367,7 @@ fn outputs_of(time: f64, o: &crate::Outputs) -> TankerOutputs {
         load_transfer_ratio: o.load_transfer_ratio,
         wheel_lift: o.wheel_lift as i32,
         slosh_frequency: o.slosh_frequency,
+        valid: o.valid as i32,
     }
 }
 
@@ -423,7 +450,16 @@ pub extern "C" fn tanker_model_new(
         };
         match Model::with_inputs(config, u) {
             Ok(model) => {
-                let h = Box::new(TankerModel { model, error: CString::default() });
+                let mut h = Box::new(TankerModel {
+                    model,
+                    error: CString::default(),
+                    warning: CString::default(),
+                    warned: WarnOnce::default(),
+                });
+                for b in config.warnings() {
+                    h.warn("", Some(b));
+                }
+                h.warn_inputs_and_validity();
                 // SAFETY: checked non-NULL.
                 unsafe { out.write(Box::into_raw(h)) };
                 TankerStatus::TankerOk
@@ -481,6 +517,7 @@ pub extern "C" fn tanker_model_step(
             h.model.set_state(&before).expect("a snapshot of a valid model is valid");
             return Err(e);
         }
+        h.warn_inputs_and_validity();
         let o = h.model.outputs();
         if !out.is_null() {
             // SAFETY: non-NULL.
@@ -536,6 +573,19 @@ pub extern "C" fn tanker_model_last_error(model: *const TankerModel) -> *const c
     }
     // SAFETY: non-NULL handle.
     unsafe { (*model).error.as_ptr() }
+}
+
+/// The model's last warning ("" if none): a value past a warning limit of docs/limits.md (tank
+/// wider than road vehicles, speed, mass ratio, road-wheel angle, prescribed a_y), or the moment the
+/// model left its range of validity (output `valid` = 0) and why. Each limit is reported once per
+/// model; valid until the next call on that model. NULL model: "".
+#[no_mangle]
+pub extern "C" fn tanker_model_last_warning(model: *const TankerModel) -> *const c_char {
+    if model.is_null() {
+        return c"".as_ptr();
+    }
+    // SAFETY: non-NULL handle from tanker_model_new, not yet freed (caller's contract).
+    unsafe { (*model).warning.as_ptr() }
 }
 
 /// The message of the calling thread's last error ("" if none), for calls without a handle;

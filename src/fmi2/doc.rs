@@ -131,7 +131,15 @@ pub fn index_html() -> String {
          serialized states) return fmi2Error with a message naming the variable, the value and the limit; \
          the model keeps its last good state, and a state saved before can be restored with fmi2SetFMUstate.",
         "A wheel lift (abs(load_transfer_ratio) >= 1 at a communication point) is logged once per event. \
-         With stop_on_wheel_lift = true such a step returns fmi2Discard and fmi2GetBooleanStatus(fmi2Terminated) is true.",
+         With stop_on_wheel_lift = true such a step returns fmi2Discard and fmi2GetBooleanStatus(fmi2Terminated) is true: \
+         the simulation ends there, with a message saying so.",
+        "The output valid is false while the model is outside its range of validity (a wheel lifted; roll angle above \
+         0.15 rad, pendulum angle above 0.5 rad, axle slip angle above 0.07 rad); the first time each limit is passed \
+         a warning gives the time and the reason. Results past that point are not physical.",
+        "pendulum_angle is the trammel angle: the position of the sloshing mass on its elliptic path, not the \
+         free-surface tilt; in a steady turn tan(theta) = (a/b) a_y / g while the surface tilts by atan(a_y / g). \
+         In mode tank the tank does not roll, and load_transfer_ratio is the load transfer of a truck without \
+         suspension roll.",
         "An FMU state serializes to a versioned, length- and CRC-32-checked byte vector without pointers; \
          it restores bit for bit in any instance of this FMU and is refused otherwise.",
     ] {
@@ -143,7 +151,7 @@ pub fn index_html() -> String {
     for (n, d) in LOG_CATEGORIES {
         let _ = writeln!(h, "<li><code>{n}</code>: {}</li>", escape(d));
     }
-    let _ = writeln!(h, "</ul>\n<p>Errors are always reported through the logger; warnings and events when debug logging is on for their category.</p>");
+    let _ = writeln!(h, "</ul>\n<p>Errors are always reported through the logger, and so are warnings (status fmi2Warning, category logStatusWarning: values past a warning limit, the loss of validity, wheel lift, an extrapolated eq (39) fit, the early end of stop_on_wheel_lift) whatever the debug-logging setting; events (logEvents) when debug logging is on for their category. The limits are listed in docs/limits.md of the source.</p>");
 
     let _ = writeln!(h, "<h2>Capabilities</h2>\n<ul>");
     for (k, v) in CO_SIMULATION_FLAGS {

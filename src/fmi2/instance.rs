@@ -11,7 +11,7 @@ use super::types::{worst, Fmi2CallbackFunctions, Fmi2Status};
 use super::variables::{
     variable, Causality, EnumType, Slot, Variability, Variable, VARIABLES,
 };
-use crate::params::{ModelConfig, ParamError};
+use crate::params::{ModelConfig, ParamError, WarnOnce};
 use crate::pendulum::{FIT_ASPECT_RANGE, FIT_FILL_RANGE};
 use crate::vehicle::{Inputs, Model, Outputs};
 
@@ -115,6 +115,10 @@ pub struct Instance {
     stop_on_wheel_lift: bool,
     lifted: bool,
     warned_extrapolated: bool,
+    /// The limits of docs/limits.md already warned about (each once).
+    warned: WarnOnce,
+    /// A configuration warning was logged by the current call.
+    warned_config: bool,
     terminate_requested: bool,
     /// FNV-1a 128 of the GUID: stamps serialized states.
     fingerprint: u128,
@@ -141,6 +145,8 @@ impl Instance {
             stop_on_wheel_lift: false,
             lifted: false,
             warned_extrapolated: false,
+            warned: WarnOnce::default(),
+            warned_config: false,
             terminate_requested: false,
             fingerprint: super::xml::fnv1a_128(guid.as_bytes()),
         };
@@ -156,12 +162,21 @@ impl Instance {
         self.logging_on && self.categories[cat]
     }
 
-    /// Logs through the host. Errors and fatal errors always; other messages when debug logging is
-    /// on for one of `cats`.
+    /// Logs through the host. Errors and fatal errors always (under the first of `cats`); warnings
+    /// (status fmi2Warning or fmi2Discard) listed under `logStatusWarning` always too, under the first
+    /// of `cats` the host enabled, else `logStatusWarning`, so that a user sees them whatever the
+    /// debug setting; other messages when debug logging is on for one of `cats`.
     pub fn log(&self, status: Fmi2Status, cats: &[usize], args: fmt::Arguments) {
         let always = status.severity() >= Fmi2Status::Error.severity();
-        // The message goes out under the first of `cats` the host enabled (errors: the first).
-        let cat = if always { cats.first() } else { cats.iter().find(|c| self.enabled(**c)) };
+        let warning = status.severity() >= Fmi2Status::Warning.severity() && cats.contains(&CAT_WARNING);
+        let enabled = cats.iter().find(|c| self.enabled(**c));
+        let cat = if always {
+            cats.first()
+        } else if warning {
+            enabled.or(Some(&CAT_WARNING))
+        } else {
+            enabled
+        };
         if let Some(&cat) = cat {
             // SAFETY: `name` is the instance's own CString.
             unsafe { emit(&self.callbacks, self.name.as_ptr(), status, cat, args) };
@@ -269,6 +284,7 @@ impl Instance {
         self.stop_on_wheel_lift = false;
         self.lifted = self.outputs.wheel_lift;
         self.warned_extrapolated = false;
+        self.warned = WarnOnce::default();
         self.terminate_requested = false;
         self.state = State::Instantiated;
         Fmi2Status::Ok
@@ -494,6 +510,7 @@ impl Instance {
         }
         // The core refuses a change that would make an output non-finite and keeps its state, so
         // this face only forwards and names the call and the value in the message.
+        let config_changed = cfg.is_some();
         let result = match cfg {
             // Inputs only (every communication step of a master): `set_inputs` changes nothing on
             // error, so no copy of the model is needed.
@@ -508,7 +525,15 @@ impl Instance {
             }
         };
         match result {
-            Ok(()) => self.after_change(fname),
+            Ok(()) => {
+                let status = self.after_change(fname);
+                self.warn_limits(fname, config_changed);
+                if config_changed && self.warned_config {
+                    self.warned_config = false;
+                    return worst(status, Fmi2Status::Warning);
+                }
+                status
+            }
             Err(e @ crate::Error::NonFiniteOutput { .. }) => self.error(format_args!("{fname}: {what}: {e}")),
             Err(e) => self.error(format_args!("{fname}: {e}")),
         }
@@ -518,6 +543,27 @@ impl Instance {
     fn after_change(&mut self, fname: &str) -> Fmi2Status {
         self.outputs_stale = true;
         self.warn_extrapolated(fname)
+    }
+
+    /// Warns once per limit of docs/limits.md that the configuration (when it changed) or the inputs
+    /// break. A configuration warning makes the call return fmi2Warning (`warned_config`); an input
+    /// warning is logged only (a host's signal passing a limit is not a failed call: the output
+    /// `valid` and the log tell it).
+    fn warn_limits(&mut self, fname: &str, config_changed: bool) {
+        if config_changed {
+            for b in self.model.config().warnings() {
+                if self.warned.first(b.limit) {
+                    self.warned_config = true;
+                    self.log(Fmi2Status::Warning, &[CAT_WARNING], format_args!("{fname}: {b}"));
+                }
+            }
+        }
+        let u = self.model.inputs();
+        if let Some(b) = self.model.config().input_warning(u.steer, u.a_y) {
+            if self.warned.first(b.limit) {
+                self.log(Fmi2Status::Warning, &[CAT_WARNING], format_args!("{fname}: {b}"));
+            }
+        }
     }
 
     /// Warns once when the pendulum fit is extrapolated.
@@ -582,6 +628,19 @@ impl Instance {
             status = worst(status, Fmi2Status::Warning);
         }
         self.lifted = lift;
+        if let Some(b) = self.outputs.invalid {
+            if self.warned.first(b.limit) {
+                self.log(
+                    Fmi2Status::Warning,
+                    &[CAT_WARNING],
+                    format_args!(
+                        "{F}: t = {} s: the model leaves its range of validity (output valid = false): {b}; \
+                         results from here on are not physical",
+                        self.model.time()
+                    ),
+                );
+            }
+        }
         if lift && self.stop_on_wheel_lift {
             self.terminate_requested = true;
             self.state = State::StepFailed;
@@ -589,7 +648,11 @@ impl Instance {
                 Fmi2Status::Discard,
                 &[CAT_EVENTS, CAT_WARNING],
                 format_args!(
-                    "{F}: stop_on_wheel_lift: stopping at t = {} s (fmi2Terminated is true)",
+                    "{F}: stop_on_wheel_lift = true: a wheel lifted at t = {} s (load_transfer_ratio = {}): \
+                     the simulation ends here (this step returns fmi2Discard and fmi2Terminated is true; \
+                     the results stop at t = {} s)",
+                    self.model.time(),
+                    self.outputs.load_transfer_ratio,
                     self.model.time()
                 ),
             );

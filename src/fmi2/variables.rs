@@ -416,6 +416,7 @@ pub const VARIABLES: &[Variable] = &[
         "Liquid model: sloshing (the tank vehicle) or rigid (the ordinary truck, liquid frozen at its static centroid)"),
     fixed!(44, "tank", Type::Enumeration(EnumType::Tank), Slot::Tank,
         "Tank cross-section: a paper tank T1..T5 (Table 1; its axes override tank_half_width/tank_half_height) or custom (use them)"),
+    output!(45, 13),
 ];
 
 // The value reference of each row is its index: lookups are O(1) and never ambiguous.

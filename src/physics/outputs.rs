@@ -33,6 +33,11 @@ pub struct Outputs {
     pub wheel_lift: bool,
     /// Linear slosh natural frequency at the current fill [Hz]; 0 without a slosh DOF.
     pub slosh_frequency: f64,
+    /// The model is inside its range of validity: no wheel lifted, roll, pendulum and tyre slip
+    /// angles inside their limits (the validity rows of [`crate::params::LIMITS`], docs/limits.md).
+    pub valid: bool,
+    /// Why the model is not valid (the first limit broken and the value), None when valid.
+    pub invalid: Option<crate::params::Breach>,
 }
 
 /// The type of an output.
@@ -90,7 +95,7 @@ macro_rules! real {
 }
 
 /// Number of outputs.
-pub const N_OUTPUTS: usize = 13;
+pub const N_OUTPUTS: usize = 14;
 
 /// Every output, in the order of [`Outputs::NAMES`] (the FMU's output variables in value-reference
 /// order, the CSV columns after `time`).
@@ -99,7 +104,7 @@ pub const OUTPUTS: [OutputSpec; N_OUTPUTS] = [
     real!(
         pendulum_angle,
         "rad",
-        "Trammel pendulum angle theta, 0 at rest"
+        "Trammel pendulum angle theta, 0 at rest: where the sloshing mass m_p sits on its elliptic path (semi-axes a_p, b_p), not the free-surface tilt; in a steady turn tan(theta) = (a/b) a_y/g, the surface tilting by atan(a_y/g)"
     ),
     real!(
         slosh_force,
@@ -125,7 +130,11 @@ pub const OUTPUTS: [OutputSpec; N_OUTPUTS] = [
     real!(sideslip, "rad", "Sideslip angle beta"),
     real!(roll_rate, "rad/s", "Roll rate phi'"),
     real!(pendulum_rate, "rad/s", "Pendulum rate theta'"),
-    real!(load_transfer_ratio, "1", "Load-transfer ratio LTR"),
+    real!(
+        load_transfer_ratio,
+        "1",
+        "Load-transfer ratio LTR = (F_zR - F_zL) / sum F_z (+-1: the wheels of one side carry nothing); in mode tank, that of a truck without suspension roll loaded by the liquid and the prescribed a_y"
+    ),
     OutputSpec {
         name: "wheel_lift",
         unit: None,
@@ -138,6 +147,13 @@ pub const OUTPUTS: [OutputSpec; N_OUTPUTS] = [
         "Hz",
         "Linear slosh natural frequency at the current fill (0 without a slosh degree of freedom)"
     ),
+    OutputSpec {
+        name: "valid",
+        unit: None,
+        ty: OutputType::Boolean,
+        description: "False while the model is outside its range of validity (a wheel lifted; roll, pendulum or tyre slip angle beyond its limit, docs/limits.md): results past that point are not physical",
+        get: |o| flag(o.valid),
+    },
 ];
 
 /// The row of an output name.

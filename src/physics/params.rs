@@ -320,6 +320,289 @@ impl ModelConfig {
         }
         check_positive("steering_ratio", self.steering_ratio)?;
         self.truck.validate()?;
-        self.solver.validate()
+        self.solver.validate()?;
+        self.check_limits()
+    }
+}
+
+// ---- physical limits (docs/limits.md) -------------------------------------------------------------
+
+/// What the model does when a value passes a [`Limit`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LimitAction {
+    /// The value is refused with a [`ParamError`] naming it and the limit; nothing changes.
+    Refuse,
+    /// The value is accepted; every face warns once (FMU log at `logStatusWarning`, CLI on stderr,
+    /// C `tanker_model_last_warning`).
+    Warn,
+    /// The model leaves its range of validity: the output `valid` turns false (and a face warns once).
+    Validity,
+}
+
+impl LimitAction {
+    pub fn name(self) -> &'static str {
+        match self {
+            LimitAction::Refuse => "refuse",
+            LimitAction::Warn => "warn",
+            LimitAction::Validity => "valid = false",
+        }
+    }
+}
+
+/// One physical limit: the one place that names it, its value and why it is there.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Limit {
+    /// Bit of the limit in a [`WarnOnce`] set (unique).
+    pub bit: u32,
+    /// What is limited, in words (`road-wheel angle |steer / steering_ratio|`).
+    pub what: &'static str,
+    /// The limit's value.
+    pub value: f64,
+    /// Its unit (`rad`, `m/s`, `-` for a ratio).
+    pub unit: &'static str,
+    /// Whether the quantity must stay below (`true`) or above (`false`) the value.
+    pub upper: bool,
+    pub action: LimitAction,
+    /// Why a vehicle engineer wants it.
+    pub why: &'static str,
+}
+
+/// Tank width 2a at most this many track widths (refuse): wider, no road vehicle carries it.
+pub static TANK_WIDTH_TO_TRACK: Limit = Limit {
+    bit: 1 << 0,
+    what: "tank width 2a / vehicle.track_width",
+    value: 2.0,
+    unit: "-",
+    upper: true,
+    action: LimitAction::Refuse,
+    why: "a tank overhanging each wheel by more than half the track is no road vehicle; the roll model would turn it over at rest",
+};
+/// Tank height 2b at most this many track widths (refuse).
+pub static TANK_HEIGHT_TO_TRACK: Limit = Limit {
+    bit: 1 << 1,
+    what: "tank height 2b / vehicle.track_width",
+    value: 2.0,
+    unit: "-",
+    upper: true,
+    action: LimitAction::Refuse,
+    why: "a tank twice as tall as the track is wide is no road vehicle (its static rollover threshold would be far below any real tanker's)",
+};
+/// Forward speed at most this (refuse, mode vehicle).
+pub static SPEED_MAX: Limit = Limit {
+    bit: 1 << 2,
+    what: "speed",
+    value: 70.0,
+    unit: "m/s",
+    upper: true,
+    action: LimitAction::Refuse,
+    why: "252 km/h: no truck reaches it; a typo (km/h for m/s) is the likely cause",
+};
+/// Tank width 2a at most the legal road width (warn).
+pub static TANK_WIDTH_ROAD: Limit = Limit {
+    bit: 1 << 3,
+    what: "tank width 2a",
+    value: 2.6,
+    unit: "m",
+    upper: true,
+    action: LimitAction::Warn,
+    why: "wider than the road-vehicle width limits (EU 2.55 m, US 2.6 m)",
+};
+/// Forward speed at most this (warn, mode vehicle).
+pub static SPEED_HIGH: Limit = Limit {
+    bit: 1 << 4,
+    what: "speed",
+    value: 36.0,
+    unit: "m/s",
+    upper: true,
+    action: LimitAction::Warn,
+    why: "130 km/h, above the speed of any loaded tank truck; the linear tyre data are for road speeds",
+};
+/// Forward speed at least this (warn, mode vehicle).
+pub static SPEED_LOW: Limit = Limit {
+    bit: 1 << 5,
+    what: "speed",
+    value: 5.0,
+    unit: "m/s",
+    upper: false,
+    action: LimitAction::Warn,
+    why: "the single-track tyre model (slip angles with l r / V) is poor at walking speed and singular at 0",
+};
+/// Liquid mass of the full tank at most this many vehicle masses (warn).
+pub static LIQUID_MASS_RATIO: Limit = Limit {
+    bit: 1 << 6,
+    what: "full liquid mass / (vehicle.sprung_mass + vehicle.unsprung_mass)",
+    value: 4.0,
+    unit: "-",
+    upper: true,
+    action: LimitAction::Warn,
+    why: "road tankers carry at most about 3 times their own mass; check the tank size, length and density",
+};
+/// Road-wheel angle at most this (warn).
+pub static ROAD_WHEEL_ANGLE: Limit = Limit {
+    bit: 1 << 7,
+    what: "road-wheel angle |steer / steering_ratio|",
+    value: 0.7,
+    unit: "rad",
+    upper: true,
+    action: LimitAction::Warn,
+    why: "40 degrees, beyond the steering lock of a truck; is steer a steering-wheel angle with steering_ratio 1?",
+};
+/// Prescribed lateral acceleration at most this (warn, modes roll_plane and tank).
+pub static LATERAL_ACCELERATION: Limit = Limit {
+    bit: 1 << 8,
+    what: "prescribed lateral acceleration |a_y|",
+    value: crate::G,
+    unit: "m/s2",
+    upper: true,
+    action: LimitAction::Warn,
+    why: "1 g, beyond the tyre-road friction of any road vehicle",
+};
+/// Wheel lift: |LTR| below 1 (validity).
+pub static WHEEL_LIFT: Limit = Limit {
+    bit: 1 << 9,
+    what: "load-transfer ratio |LTR|",
+    value: 1.0,
+    unit: "-",
+    upper: true,
+    action: LimitAction::Validity,
+    why: "a wheel lifts: the model keeps both wheels on the ground, so past this the truck is rolling over and the results are not physical",
+};
+/// Roll angle at most this (validity).
+pub static ROLL_ANGLE: Limit = Limit {
+    bit: 1 << 10,
+    what: "roll angle |phi|",
+    value: 0.15,
+    unit: "rad",
+    upper: true,
+    action: LimitAction::Validity,
+    why: "8.6 degrees: beyond it a truck suspension meets its bump stops and the linear roll stiffness and damping no longer hold",
+};
+/// Pendulum angle at most this (validity).
+pub static PENDULUM_ANGLE: Limit = Limit {
+    bit: 1 << 11,
+    what: "pendulum angle |theta|",
+    value: 0.5,
+    unit: "rad",
+    upper: true,
+    action: LimitAction::Validity,
+    why: "the pendulum is tuned to the linear slosh frequency; at 0.5 rad its period is 1.6% longer and a large slosh wave reaches the tank's top or bottom, which it does not model",
+};
+/// Tyre slip angle at most this (validity, mode vehicle).
+pub static TYRE_SLIP: Limit = Limit {
+    bit: 1 << 12,
+    what: "axle slip angle |alpha|",
+    value: 0.07,
+    unit: "rad",
+    upper: true,
+    action: LimitAction::Validity,
+    why: "4 degrees, the end of the linear range of truck tyres: beyond it the lateral force saturates and the linear cornering stiffness overstates it",
+};
+
+/// Every limit, in the order of docs/limits.md.
+pub static LIMITS: [&Limit; 13] = [
+    &TANK_WIDTH_TO_TRACK,
+    &TANK_HEIGHT_TO_TRACK,
+    &SPEED_MAX,
+    &TANK_WIDTH_ROAD,
+    &SPEED_HIGH,
+    &SPEED_LOW,
+    &LIQUID_MASS_RATIO,
+    &ROAD_WHEEL_ANGLE,
+    &LATERAL_ACCELERATION,
+    &WHEEL_LIFT,
+    &ROLL_ANGLE,
+    &PENDULUM_ANGLE,
+    &TYRE_SLIP,
+];
+
+impl Limit {
+    /// The breach of this limit by `value` (its magnitude is compared), if it breaks it.
+    #[inline]
+    pub fn check(&'static self, value: f64) -> Option<Breach> {
+        let broken = if self.upper { value.abs() > self.value } else { value.abs() < self.value };
+        broken.then_some(Breach { limit: self, value })
+    }
+
+    /// For a refusing limit: the error naming the variable `name` = `raw`, the value and the limit.
+    pub fn refuse(&'static self, name: &str, raw: f64, value: f64) -> ParamError {
+        let op = if self.upper { "<=" } else { ">=" };
+        ParamError::new(name, raw, format!("{} = {value} must be {op} {} ({})", self.what, self.value, self.why))
+    }
+}
+
+/// A broken limit and the value that broke it (Copy, no allocation: checked every step).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Breach {
+    pub limit: &'static Limit,
+    pub value: f64,
+}
+
+impl fmt::Display for Breach {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let l = self.limit;
+        // No allocation: the FMU formats this on its stack during fmi2DoStep.
+        let op = if l.upper { "above" } else { "below" };
+        let (sep, unit) = if l.unit == "-" { ("", "") } else { (" ", l.unit) };
+        write!(f, "{} = {:.4} is {op} {}{sep}{unit} ({})", l.what, self.value.abs(), l.value, l.why)
+    }
+}
+
+/// The limits a face has warned about (each once).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct WarnOnce(pub u32);
+
+impl WarnOnce {
+    /// True the first time `limit` is seen (then remembered).
+    #[inline]
+    pub fn first(&mut self, limit: &Limit) -> bool {
+        let new = self.0 & limit.bit == 0;
+        self.0 |= limit.bit;
+        new
+    }
+}
+
+impl ModelConfig {
+    /// The refusing limits of docs/limits.md that involve the configuration.
+    fn check_limits(&self) -> Result<(), ParamError> {
+        let s = self.section();
+        let track = self.truck.track_width;
+        let (name_a, name_b) = match self.tank_preset {
+            Some(_) => ("tank", "tank"),
+            None => ("tank_half_width", "tank_half_height"),
+        };
+        if TANK_WIDTH_TO_TRACK.check(2.0 * s.a / track).is_some() {
+            return Err(TANK_WIDTH_TO_TRACK.refuse(name_a, s.a, 2.0 * s.a / track));
+        }
+        if TANK_HEIGHT_TO_TRACK.check(2.0 * s.b / track).is_some() {
+            return Err(TANK_HEIGHT_TO_TRACK.refuse(name_b, s.b, 2.0 * s.b / track));
+        }
+        if self.mode == Mode::Vehicle && SPEED_MAX.check(self.speed).is_some() {
+            return Err(SPEED_MAX.refuse("speed", self.speed, self.speed));
+        }
+        Ok(())
+    }
+
+    /// The warning limits the configuration breaks (docs/limits.md), in the table's order.
+    pub fn warnings(&self) -> Vec<Breach> {
+        let s = self.section();
+        let full_liquid = std::f64::consts::PI * s.a * s.b * self.tank_length * self.liquid_density;
+        let vehicle = self.truck.sprung_mass + self.truck.unsprung_mass;
+        let mut w = vec![TANK_WIDTH_ROAD.check(2.0 * s.a)];
+        if self.mode == Mode::Vehicle {
+            w.push(SPEED_HIGH.check(self.speed));
+            w.push(SPEED_LOW.check(self.speed));
+        }
+        w.push(LIQUID_MASS_RATIO.check(full_liquid / vehicle));
+        w.into_iter().flatten().collect()
+    }
+
+    /// The first warning limit the inputs break with this configuration (no allocation: checked
+    /// at every change of the inputs).
+    #[inline]
+    pub fn input_warning(&self, steer: f64, a_y: f64) -> Option<Breach> {
+        match self.mode {
+            Mode::Vehicle => ROAD_WHEEL_ANGLE.check(steer / self.steering_ratio),
+            Mode::RollPlane | Mode::Tank => LATERAL_ACCELERATION.check(a_y),
+        }
     }
 }

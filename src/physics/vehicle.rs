@@ -13,6 +13,7 @@ use nalgebra::{Matrix4, SVector, Vector4};
 use crate::integrate::{Integrator, StepStats};
 use crate::params::{check_finite, check_fraction, check_positive, LiquidModel, Mode, ModelConfig, ParamError};
 use crate::params::PendulumSource;
+use crate::params::{self as limits, Breach};
 use crate::pendulum::{ModalTable, PendulumParams};
 use std::sync::Arc;
 use crate::{trig, Error, G};
@@ -739,6 +740,7 @@ impl Model {
             sum_fz += masses[i] * (G + az);
         }
         let ltr = 2.0 / tr.track_width * dfz / sum_fz;
+        let invalid = self.validity(ltr);
         Outputs {
             roll_angle: x[idx::PHI],
             pendulum_angle: x[idx::THETA],
@@ -753,7 +755,28 @@ impl Model {
             load_transfer_ratio: ltr,
             wheel_lift: ltr.abs() >= 1.0,
             slosh_frequency: self.pendulum.frequency_hz(),
+            valid: invalid.is_none(),
+            invalid,
         }
+    }
+
+    /// The first validity limit of docs/limits.md the model breaks at the current state (wheel
+    /// lift, roll, pendulum, then the axles' slip angles), None inside its range of validity.
+    #[inline]
+    fn validity(&self, ltr: f64) -> Option<Breach> {
+        if ltr.abs() >= 1.0 {
+            return Some(Breach { limit: &limits::WHEEL_LIFT, value: ltr });
+        }
+        let x = &self.x;
+        let breach = limits::ROLL_ANGLE.check(x[idx::PHI]).or_else(|| limits::PENDULUM_ANGLE.check(x[idx::THETA]));
+        if breach.is_some() || self.config.mode != Mode::Vehicle {
+            return breach;
+        }
+        let tr = &self.config.truck;
+        let (beta, r_v) = (x[idx::BETA], x[idx::R] / self.config.speed);
+        let front = self.road_wheel_angle() - beta - tr.front_axle_distance * r_v;
+        let rear = -beta + tr.rear_axle_distance * r_v;
+        limits::TYRE_SLIP.check(front).or_else(|| limits::TYRE_SLIP.check(rear))
     }
 
     /// Linearised mass matrix and right-hand side of MODEL.md section 5 ("Check") at x_i = 0, for

@@ -2,6 +2,43 @@
 
 use clap::{Parser, Subcommand};
 
+/// `println!` for the whole binary: a closed standard output (`tanker ... | head -1`) ends the
+/// command quietly with status 0, as the reader asked for no more; other write errors exit 2.
+macro_rules! println {
+    () => {
+        $crate::out_line(format_args!(""))
+    };
+    ($($arg:tt)*) => {
+        $crate::out_line(format_args!($($arg)*))
+    };
+}
+
+/// Writes one line to standard output (see `println!` above).
+pub fn out_line(args: std::fmt::Arguments) {
+    use std::io::Write;
+    let mut o = std::io::stdout().lock();
+    if let Err(e) = o.write_fmt(args).and_then(|()| o.write_all(b"\n")) {
+        exit_on_write_error(e);
+    }
+}
+
+/// A failed write to standard output: quiet status 0 for a closed pipe, else status 2 with the error.
+fn exit_on_write_error(e: std::io::Error) -> ! {
+    if e.kind() == std::io::ErrorKind::BrokenPipe {
+        std::process::exit(0);
+    }
+    eprintln!("tanker: write failed: {e}");
+    std::process::exit(2);
+}
+
+/// The message of a failed write (exits quietly for a closed pipe).
+pub fn write_error(e: std::io::Error) -> String {
+    if e.kind() == std::io::ErrorKind::BrokenPipe {
+        exit_on_write_error(e);
+    }
+    format!("write failed: {e}")
+}
+
 mod pendulum;
 mod studies;
 mod report;

@@ -57,7 +57,11 @@ pub fn run(args: &PendulumArgs) -> Result<(), String> {
         section.aspect_ratio(), args.tank.fill, p.level.height_fraction);
     println!("source            {}", source.name());
     println!("liquid mass m     {:.2} kg", p.mass);
-    println!("pendulum mass m_p {:.2} kg ({:.4} m)", p.pendulum_mass, p.pendulum_mass / p.mass.max(f64::MIN_POSITIVE));
+    println!(
+        "pendulum mass m_p {:.2} kg (m_p / m = {:.4} of the liquid mass m)",
+        p.pendulum_mass,
+        p.pendulum_mass / p.mass.max(f64::MIN_POSITIVE)
+    );
     println!("fixed mass m_f    {:.2} kg", p.fixed_mass);
     println!("a_p               {:.5} m", p.a_p);
     println!("b_p               {:.5} m", p.b_p);

@@ -2,7 +2,8 @@
 
 use std::io::Write;
 
-use tanker_slosh::maneuver::{self, Maneuver, ManeuverKind};
+use tanker_slosh::maneuver::{self, InputTable, Maneuver, ManeuverKind};
+use tanker_slosh::params::WarnOnce;
 use tanker_slosh::outputs::OUTPUTS;
 use tanker_slosh::{Inputs, LiquidModel, Mode, Model, ModelConfig, PendulumSource, TankPreset, TankSection};
 
@@ -13,17 +14,27 @@ pub struct SimulateArgs {
     pub mode: Option<String>,
     #[command(flatten)]
     pub tank: TankArgs,
-    /// circle | serpentine | step | forced.
+    /// circle | serpentine | step | forced | file (the inputs from --input).
     #[arg(long, default_value = "circle")]
     pub maneuver: String,
-    /// Steer amplitude [rad] (vehicle mode); road-wheel angle = steer / steering ratio.
+    /// With --maneuver file: a CSV file with a header naming the columns `time` [s] and `steer`
+    /// [rad] and/or `a_y` [m/s^2] (a `name [unit]` header is accepted), one sample per row; the
+    /// inputs are interpolated linearly and held after the last row.
+    #[arg(long)]
+    pub input: Option<std::path::PathBuf>,
+    /// Write the units in the CSV header, as `name [unit]` (e.g. `roll_angle [rad]`).
+    #[arg(long)]
+    pub units: bool,
+    /// Steer amplitude [rad] (vehicle mode); road-wheel angle = steer / steering ratio, so with the
+    /// default ratio 20 it is a steering-wheel angle (the paper's 0.1 rad circle).
     #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
     pub steer: f64,
     /// Lateral-acceleration amplitude [m/s^2] for circle/serpentine/step in roll_plane and tank modes.
     #[arg(long, default_value_t = 0.2 * 9.81, allow_negative_numbers = true)]
     pub accel: f64,
-    /// Steering ratio: road-wheel angle = steer / ratio (the paper presets use 20).
-    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    /// Steering ratio: road-wheel angle = steer / ratio (default 20, a truck's, as the paper presets;
+    /// 1 makes --steer a road-wheel angle, the FMU's default).
+    #[arg(long, default_value_t = 20.0, allow_negative_numbers = true)]
     pub steering_ratio: f64,
     /// Forward speed [m/s].
     #[arg(long, default_value_t = 20.0, allow_negative_numbers = true)]
@@ -104,14 +115,41 @@ pub fn parse_mode(s: &str) -> Result<Mode, String> {
 }
 
 pub fn run(args: &SimulateArgs) -> Result<(), String> {
-    let kind = ManeuverKind::parse(&args.maneuver).ok_or_else(|| {
-        format!("unknown maneuver '{}' (expected circle, serpentine, step or forced)", args.maneuver)
-    })?;
+    let file = args.maneuver == "file";
+    let kind = if file {
+        None
+    } else {
+        Some(ManeuverKind::parse(&args.maneuver).ok_or_else(|| {
+            format!("unknown maneuver '{}' (expected circle, serpentine, step, forced or file)", args.maneuver)
+        })?)
+    };
+    let table = match (&args.input, file) {
+        (Some(p), true) => Some(read_input(p)?),
+        (None, true) => return Err("--maneuver file needs --input FILE.csv (columns time, steer and/or a_y)".into()),
+        (Some(_), false) => return Err("--input FILE needs --maneuver file".into()),
+        (None, false) => None,
+    };
     let mode = match &args.mode {
         Some(m) => parse_mode(m)?,
-        None if kind == ManeuverKind::Forced => Mode::Tank,
-        None => Mode::Vehicle,
+        None if kind == Some(ManeuverKind::Forced) => Mode::Tank,
+        None => match &table {
+            Some(t) if t.steer.is_none() => Mode::RollPlane,
+            _ => Mode::Vehicle,
+        },
     };
+    if let Some(t) = &table {
+        let (has, need) = match mode {
+            Mode::Vehicle => (t.steer.is_some(), "steer"),
+            Mode::RollPlane | Mode::Tank => (t.a_y.is_some(), "a_y"),
+        };
+        if !has {
+            return Err(format!(
+                "--input {}: mode {} is driven by {need}, and the file has no {need} column",
+                args.input.as_ref().map_or(String::new(), |p| p.display().to_string()),
+                mode.name()
+            ));
+        }
+    }
     let liquid = LiquidModel::from_name(&args.liquid).ok_or_else(|| {
         format!("unknown liquid model '{}' (expected {})", args.liquid, LiquidModel::names_text())
     })?;
@@ -137,15 +175,31 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
     let inputs = Inputs { fill: args.tank.fill, ..Inputs::default() };
     let mut model = Model::with_inputs(config, inputs).map_err(|e| e.to_string())?;
     let amplitude = if mode == Mode::Vehicle { args.steer } else { args.accel };
-    let man = Maneuver::new(kind, amplitude);
-    man.check_mode(mode).map_err(|e| e.to_string())?;
+    let man = kind.map(|k| Maneuver::new(k, amplitude));
+    if let Some(m) = &man {
+        m.check_mode(mode).map_err(|e| e.to_string())?;
+    }
     if model.pendulum().extrapolated {
         eprintln!(
             "tanker: warning: fill height {:.3} / a/b {:.3} lies outside the fitted box of eq (39) \
              (fill 0.4-0.9, a/b 1-2); the fit is extrapolated",
             model.pendulum().level.height_fraction,
-            config.tank.aspect_ratio()
+            config.section().aspect_ratio()
         );
+    }
+    let mut warned = WarnOnce::default();
+    for b in config.warnings() {
+        warned.first(b.limit);
+        eprintln!("tanker: warning: {b}");
+    }
+    if let Some(t) = &table {
+        if t.end() < args.duration {
+            eprintln!(
+                "tanker: warning: --input ends at t = {} s, before --duration {} s: its last values are held",
+                t.end(),
+                args.duration
+            );
+        }
     }
 
     let sink: Box<dyn Write> = match &args.out {
@@ -154,19 +208,51 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
     };
     let mut w = std::io::BufWriter::new(sink);
     let mut io_err: Option<std::io::Error> = None;
-    let mut header = String::from("time");
+    let mut header = String::from(if args.units { "time [s]" } else { "time" });
     for spec in &OUTPUTS {
         header.push(',');
         header.push_str(spec.name);
+        if args.units {
+            header.push_str(&format!(" [{}]", spec.csv_unit()));
+        }
     }
-    writeln!(w, "{header}").map_err(|e| e.to_string())?;
+    writeln!(w, "{header}").map_err(crate::write_error)?;
     let mut line = String::with_capacity(400);
-    maneuver::run(&mut model, &man, args.duration, args.dt, |t, out| {
+    let mut lift = Lifts::default();
+    // The input-limit warnings (road-wheel angle, prescribed a_y) come from the signal, once each.
+    let mut input_warned = warned;
+    let signal = |t: f64| {
+        let (steer, a_y) = match (&table, &man) {
+            (Some(tab), _) => tab.at(t),
+            (None, Some(m)) => {
+                let v = m.value(t);
+                if mode == Mode::Vehicle {
+                    (Some(v), None)
+                } else {
+                    (None, Some(v))
+                }
+            }
+            (None, None) => (None, None),
+        };
+        if let Some(b) = config.input_warning(steer.unwrap_or(0.0), a_y.unwrap_or(0.0)) {
+            if input_warned.first(b.limit) {
+                eprintln!("tanker: warning: t = {} s: {b}", time_text(t));
+            }
+        }
+        (steer, a_y)
+    };
+    let result = maneuver::drive(&mut model, args.duration, args.dt, signal, |t, out| {
+        lift.observe(t, out);
+        if let Some(b) = out.invalid {
+            if warned.first(b.limit) {
+                eprintln!("tanker: warning: t = {} s: the model leaves its range of validity (valid = 0 while past the limit): {b}", time_text(t));
+            }
+        }
         if io_err.is_some() {
             return;
         }
         line.clear();
-        line.push_str(&t.to_string());
+        line.push_str(&time_text(t));
         for v in out.values() {
             line.push(',');
             line.push_str(&v.to_string());
@@ -174,10 +260,108 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
         if let Err(e) = writeln!(w, "{line}") {
             io_err = Some(e);
         }
-    })
-    .map_err(|e| e.to_string())?;
+    });
+    lift.report();
+    result.map_err(|e| e.to_string())?;
     if let Some(e) = io_err {
-        return Err(format!("write failed: {e}"));
+        return Err(crate::write_error(e));
     }
-    w.flush().map_err(|e| e.to_string())
+    w.flush().map_err(crate::write_error)
+}
+
+/// A time for the CSV and messages: rounded to 1e-9 s, so that 0.01 steps print 59.99, not
+/// 59.989999999996634.
+pub fn time_text(t: f64) -> String {
+    let r = (t * 1e9).round() / 1e9;
+    format!("{}", if r == 0.0 { 0.0 } else { r })
+}
+
+/// Wheel-lift events of a run, reported on stderr (time, side, LTR) and summed up at the end.
+#[derive(Default)]
+struct Lifts {
+    lifted: bool,
+    events: usize,
+    rows: usize,
+    total: usize,
+    first: Option<f64>,
+    peak: f64,
+}
+
+/// Wheel-lift events printed one by one; later ones only counted.
+const LIFTS_PRINTED: usize = 10;
+
+impl Lifts {
+    fn observe(&mut self, t: f64, o: &tanker_slosh::Outputs) {
+        self.total += 1;
+        if o.wheel_lift {
+            self.rows += 1;
+            self.peak = self.peak.max(o.load_transfer_ratio.abs());
+            if !self.lifted {
+                self.events += 1;
+                self.first.get_or_insert(t);
+                if self.events <= LIFTS_PRINTED {
+                    // LTR > 0 loads the right wheels: the left ones lift.
+                    let side = if o.load_transfer_ratio > 0.0 { "left" } else { "right" };
+                    eprintln!(
+                        "tanker: warning: wheel lift at t = {} s: {side} wheels, axles 1 and 2 together \
+                         (single-unit roll plane), LTR = {:.4}",
+                        time_text(t),
+                        o.load_transfer_ratio
+                    );
+                }
+            }
+        }
+        self.lifted = o.wheel_lift;
+    }
+
+    fn report(&self) {
+        if let Some(t) = self.first {
+            eprintln!(
+                "tanker: warning: {} wheel-lift event(s), first at t = {} s; wheel_lift = 1 in {} of {} rows \
+                 (peak |LTR| {:.3}): the model keeps the wheels on the ground, so rows with valid = 0 are not physical",
+                self.events,
+                time_text(t),
+                self.rows,
+                self.total,
+                self.peak
+            );
+        }
+    }
+}
+
+/// Reads a `--input` CSV: a header naming `time` and `steer` and/or `a_y` (units in brackets
+/// allowed), then one sample per row.
+fn read_input(path: &std::path::Path) -> Result<InputTable, String> {
+    let name = path.display();
+    let text = std::fs::read_to_string(path).map_err(|e| format!("--input {name}: cannot read: {e}"))?;
+    let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty() && !l.starts_with('#'));
+    let (_, head) = lines.next().ok_or_else(|| format!("--input {name}: empty file"))?;
+    let cols: Vec<String> = head
+        .split(',')
+        .map(|c| c.split('[').next().unwrap_or("").trim().trim_matches('"').to_ascii_lowercase())
+        .collect();
+    let find = |n: &str| cols.iter().position(|c| c == n);
+    let it = find("time").ok_or_else(|| {
+        format!("--input {name}: the header must name a time column (found: {})", head.trim())
+    })?;
+    let (is, ia) = (find("steer"), find("a_y"));
+    if is.is_none() && ia.is_none() {
+        return Err(format!("--input {name}: the header must name a steer and/or an a_y column (found: {})", head.trim()));
+    }
+    let (mut time, mut steer, mut a_y) = (Vec::new(), Vec::new(), Vec::new());
+    for (ln, l) in lines {
+        let cells: Vec<&str> = l.split(',').map(str::trim).collect();
+        let cell = |i: usize, what: &str| -> Result<f64, String> {
+            let c = cells.get(i).ok_or_else(|| format!("--input {name}, line {}: no {what} value", ln + 1))?;
+            c.parse::<f64>().map_err(|_| format!("--input {name}, line {}: {what} = '{c}' is not a number", ln + 1))
+        };
+        time.push(cell(it, "time")?);
+        if let Some(i) = is {
+            steer.push(cell(i, "steer")?);
+        }
+        if let Some(i) = ia {
+            a_y.push(cell(i, "a_y")?);
+        }
+    }
+    InputTable::new(time, is.map(|_| steer), ia.map(|_| a_y)).map_err(|e| format!("--input {name}: {e}"))
 }

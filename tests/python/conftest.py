@@ -72,8 +72,26 @@ class Messages:
         self.items.clear()
 
 
+# fmpy 0.3.32's native logger proxy keeps ONE logger per process (the last one given to
+# addLoggerProxy), also for its default callbacks: a callbacks structure that is freed while the
+# proxy still points to it crashes the next FMU that logs. The FMU logs warnings whatever the debug
+# setting, so every callbacks structure made here is kept alive, and `restore_default_logger` puts
+# fmpy's own printing logger back after a run with a logger of its own.
+_KEEP = []
+
+
+def restore_default_logger():
+    import fmpy.fmi2 as f2
+    from fmpy.fmi1 import printLogMessage
+
+    f2.defaultCallbacks.logger = fmi2CallbackLoggerTYPE(printLogMessage)
+    _KEEP.append(f2.defaultCallbacks.logger)
+    addLoggerProxy(byref(f2.defaultCallbacks))
+
+
 def make_callbacks(messages):
     cb = fmi2CallbackFunctions()
+    _KEEP.append((cb, messages))
     cb.logger = fmi2CallbackLoggerTYPE(messages)
     cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
     cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)

@@ -22,3 +22,26 @@ def test_readme_python_example_runs(fmu_path):
     r = scope["r"]
     assert len(r["time"]) == 6001 and r["time"][-1] == 60.0
     assert math.isfinite(r["roll_angle"][-1]) and 0.0 < r["roll_angle"][-1] < 0.1
+
+
+def test_readme_c_example_builds_and_runs_as_written(tmp_path):
+    """The C example and its build commands, run as the README gives them (in the repository's top
+    directory, without LD_LIBRARY_PATH): the program finds libtanker_slosh.so and prints the state
+    at t = 10 s."""
+    import subprocess
+
+    text = (ROOT / "README.md").read_text()
+    c_src = re.findall(r"```c\n(.*?)```", text, flags=re.S)[0]
+    after = text[text.index(c_src):]
+    sh = re.findall(r"```sh\n(.*?)```", after, flags=re.S)[0]
+    (ROOT / "target").mkdir(exist_ok=True)
+    work = tmp_path / "c"
+    work.mkdir()
+    (work / "ex.c").write_text(c_src)
+    # The README's commands, with ex.c and ./ex in a scratch directory instead of the checkout.
+    script = sh.replace(" ex.c ", f" {work / 'ex.c'} ").replace("-o ex", f"-o {work / 'ex'}")
+    script = script.replace("./ex", str(work / "ex"))
+    env = {k: v for k, v in os.environ.items() if k != "LD_LIBRARY_PATH"}
+    out = subprocess.run(["bash", "-e", "-c", script], cwd=ROOT, env=env, capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.startswith("t = 10.00 s"), out.stdout

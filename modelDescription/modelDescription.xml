@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="TankerSlosh"
-  guid="{725d5675-7f2f-4deb-0158-e30142381175}"
+  guid="{1908ac17-b58b-8952-46a7-ecf6b1e8a3b2}"
   description="Rollover physics of a partially filled tank truck: yaw-roll-slosh vehicle with a trammel-pendulum liquid"
   generationTool="tanker-slosh 0.1.0"
   variableNamingConvention="structured"
@@ -70,7 +70,7 @@
   </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Errors: rejected calls and values, integration failures"/>
-    <Category name="logStatusWarning" description="Warnings: extrapolated pendulum fit, wheel lift"/>
+    <Category name="logStatusWarning" description="Warnings, logged whatever the debug setting: values past a warning limit, loss of validity, wheel lift, extrapolated pendulum fit, early end by stop_on_wheel_lift"/>
     <Category name="logEvents" description="Events: wheel lift, ignored experiment settings"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="60" stepSize="0.01"/>

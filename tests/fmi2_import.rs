@@ -53,7 +53,8 @@ fn fmi_crate_imports_and_steps_the_packaged_fmu() {
     assert_eq!(md.num_variables(), tanker_slosh::fmi2::variables::VARIABLES.len());
 
     let (steer, ratio, fill) = (vr(&imp, "steer"), vr(&imp, "steering_ratio"), vr(&imp, "fill"));
-    let outs: Vec<u32> = Outputs::NAMES.iter().filter(|n| **n != "wheel_lift").map(|n| vr(&imp, n)).collect();
+    let real = |n: &str| tanker_slosh::outputs::output(n).unwrap().ty == tanker_slosh::outputs::OutputType::Real;
+    let outs: Vec<u32> = Outputs::NAMES.iter().filter(|n| real(n)).map(|n| vr(&imp, n)).collect();
 
     let mut a = imp.instantiate_cs("a", false, true).expect("instantiate");
     assert_eq!(Common::get_version(&a), "2.0");
@@ -76,7 +77,7 @@ fn fmi_crate_imports_and_steps_the_packaged_fmu() {
         a.get_real(&outs, &mut got).unwrap();
         let want: Vec<f64> = {
             let v = core.outputs().values();
-            Outputs::NAMES.iter().zip(v).filter(|(n, _)| **n != "wheel_lift").map(|(_, x)| x).collect()
+            Outputs::NAMES.iter().zip(v).filter(|(n, _)| real(n)).map(|(_, x)| x).collect()
         };
         for (g, w) in got.iter().zip(want.iter()) {
             assert_eq!(g.to_bits(), w.to_bits(), "t = {t}");

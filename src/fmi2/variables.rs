@@ -469,6 +469,6 @@ pub const UNITS: &[Unit] = &[
 /// Log categories of the FMU (`LogCategories`), in the order of the instance's enable flags.
 pub const LOG_CATEGORIES: [(&str, &str); 3] = [
     ("logStatusError", "Errors: rejected calls and values, integration failures"),
-    ("logStatusWarning", "Warnings: extrapolated pendulum fit, wheel lift"),
+    ("logStatusWarning", "Warnings, logged whatever the debug setting: values past a warning limit, loss of validity, wheel lift, extrapolated pendulum fit, early end by stop_on_wheel_lift"),
     ("logEvents", "Events: wheel lift, ignored experiment settings"),
 ];

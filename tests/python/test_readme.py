@@ -7,7 +7,7 @@ import re
 from conftest import ROOT
 
 
-def test_readme_python_example_runs(fmu_path):
+def test_readme_python_example_runs(fmu_path, capfd):
     text = (ROOT / "README.md").read_text()
     blocks = re.findall(r"```python\n(.*?)```", text, flags=re.S)
     assert blocks, "README has no python example"
@@ -20,6 +20,9 @@ def test_readme_python_example_runs(fmu_path):
     finally:
         os.chdir(cwd)
     r = scope["r"]
+    out = capfd.readouterr()
+    # Every input is in the input table: fmpy prints no "missing input" warning.
+    assert "missing input" not in out.out + out.err, out.out
     assert len(r["time"]) == 6001 and r["time"][-1] == 60.0
     assert math.isfinite(r["roll_angle"][-1]) and 0.0 < r["roll_angle"][-1] < 0.1
 
@@ -45,3 +48,12 @@ def test_readme_c_example_builds_and_runs_as_written(tmp_path):
     out = subprocess.run(["bash", "-e", "-c", script], cwd=ROOT, env=env, capture_output=True, text=True)
     assert out.returncode == 0, out.stderr
     assert out.stdout.startswith("t = 10.00 s"), out.stdout
+
+
+def test_readme_dask_sweep_says_it_needs_the_venv():
+    """The sweep example runs `.venv/bin/python`, which only scripts/setup_venv.sh (or
+    scripts/test.sh) creates: the README says so next to it."""
+    text = (ROOT / "README.md").read_text()
+    section = text[text.index("### Larger sweeps on a cluster"):text.index("## Benchmarks")]
+    assert ".venv/bin/python" in section
+    assert "scripts/setup_venv.sh" in section and "scripts/build_fmu.sh" in section

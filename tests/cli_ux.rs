@@ -7,25 +7,45 @@ use std::io::Write;
 use std::process::{Command, Stdio};
 
 fn tanker(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_tanker")).args(args).output().expect("run tanker")
+    Command::new(env!("CARGO_BIN_EXE_tanker"))
+        .args(args)
+        .output()
+        .expect("run tanker")
 }
 
 fn ok(args: &[&str]) -> (String, String) {
     let out = tanker(args);
-    assert!(out.status.success(), "tanker {args:?}: {}", String::from_utf8_lossy(&out.stderr));
-    (String::from_utf8(out.stdout).unwrap(), String::from_utf8(out.stderr).unwrap())
+    assert!(
+        out.status.success(),
+        "tanker {args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    (
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
 }
 
 /// The CSV as (header, rows of numbers).
 fn csv(text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
     let mut lines = text.lines();
-    let header = lines.next().unwrap().split(',').map(str::to_string).collect();
-    let rows = lines.map(|l| l.split(',').map(|x| x.parse().unwrap()).collect()).collect();
+    let header = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(str::to_string)
+        .collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
     (header, rows)
 }
 
 fn col(header: &[String], name: &str) -> usize {
-    header.iter().position(|h| h == name).unwrap_or_else(|| panic!("no column {name}"))
+    header
+        .iter()
+        .position(|h| h == name)
+        .unwrap_or_else(|| panic!("no column {name}"))
 }
 
 /// Item 4: the defaults are a circle that keeps the wheels on the ground and says nothing; a run
@@ -41,10 +61,19 @@ fn defaults_keep_the_wheels_down_and_a_lift_is_reported() {
     let (out, err) = ok(&["simulate", "--steering-ratio", "1", "--duration", "5"]);
     let (h, rows) = csv(&out);
     let lift = col(&h, "wheel_lift");
-    let first = rows.iter().find(|r| r[lift] == 1.0).expect("the old default lifts a wheel");
+    let first = rows
+        .iter()
+        .find(|r| r[lift] == 1.0)
+        .expect("the old default lifts a wheel");
     let t = first[0];
-    let line = err.lines().find(|l| l.contains("wheel lift at")).unwrap_or_else(|| panic!("{err}"));
-    assert!(line.contains(&format!("t = {t} s")) && line.contains("LTR = ") && line.contains("axles"), "{line}");
+    let line = err
+        .lines()
+        .find(|l| l.contains("wheel lift at"))
+        .unwrap_or_else(|| panic!("{err}"));
+    assert!(
+        line.contains(&format!("t = {t} s")) && line.contains("LTR = ") && line.contains("axles"),
+        "{line}"
+    );
     assert!(err.contains("wheel-lift event"), "{err}");
 }
 
@@ -52,7 +81,10 @@ fn defaults_keep_the_wheels_down_and_a_lift_is_reported() {
 /// and 10, and the time column is k dt printed without drift.
 #[test]
 fn the_last_row_is_at_the_duration_and_time_is_k_dt() {
-    for (dt, want) in [("3", vec![0.0, 3.0, 6.0, 9.0, 10.0]), ("100", vec![0.0, 10.0])] {
+    for (dt, want) in [
+        ("3", vec![0.0, 3.0, 6.0, 9.0, 10.0]),
+        ("100", vec![0.0, 10.0]),
+    ] {
         let (out, _) = ok(&["simulate", "--dt", dt, "--duration", "10"]);
         let times: Vec<f64> = csv(&out).1.iter().map(|r| r[0]).collect();
         assert_eq!(times, want, "--dt {dt}");
@@ -68,7 +100,12 @@ fn the_last_row_is_at_the_duration_and_time_is_k_dt() {
 /// Item 6: a reader that closes the pipe at once (`| head -1`) ends every command quietly, status 0.
 #[test]
 fn a_closed_pipe_ends_quietly() {
-    for args in [&["threshold", "--json"][..], &["pendulum", "--table"], &["simulate"], &["threshold"]] {
+    for args in [
+        &["threshold", "--json"][..],
+        &["pendulum", "--table"],
+        &["simulate"],
+        &["threshold"],
+    ] {
         let mut child = Command::new(env!("CARGO_BIN_EXE_tanker"))
             .args(args)
             .stdout(Stdio::piped())
@@ -89,12 +126,21 @@ fn a_closed_pipe_ends_quietly() {
 #[test]
 fn pendulum_mass_fraction_reads_as_a_fraction() {
     let (text, _) = ok(&["pendulum", "--tank", "T3", "--fill", "0.6"]);
-    let line = text.lines().find(|l| l.starts_with("pendulum mass m_p")).unwrap();
+    let line = text
+        .lines()
+        .find(|l| l.starts_with("pendulum mass m_p"))
+        .unwrap();
     let (json, _) = ok(&["pendulum", "--tank", "T3", "--fill", "0.6", "--json"]);
     let v: serde_json::Value = serde_json::from_str(&json).unwrap();
     let frac = v["pendulum_mass"].as_f64().unwrap() / v["mass"].as_f64().unwrap();
-    assert!(line.contains(&format!("m_p / m = {frac:.4} of the liquid mass")), "{line} vs {frac}");
-    assert!(!line.contains(&format!("{frac:.4} m)")), "reads as metres: {line}");
+    assert!(
+        line.contains(&format!("m_p / m = {frac:.4} of the liquid mass")),
+        "{line} vs {frac}"
+    );
+    assert!(
+        !line.contains(&format!("{frac:.4} m)")),
+        "reads as metres: {line}"
+    );
 }
 
 /// Item 12: `--units` names each column's unit as `name [unit]`, from the outputs table.
@@ -110,12 +156,18 @@ fn units_in_the_header() {
     assert!(header.contains("roll_angle [rad]") && header.contains("slosh_moment [N.m]"));
     // The rows are the same numbers as without the flag.
     let (plain, _) = ok(&["simulate", "--duration", "0.1"]);
-    assert_eq!(out.lines().skip(1).collect::<Vec<_>>(), plain.lines().skip(1).collect::<Vec<_>>());
+    assert_eq!(
+        out.lines().skip(1).collect::<Vec<_>>(),
+        plain.lines().skip(1).collect::<Vec<_>>()
+    );
 }
 
 fn write_file(name: &str, text: &str) -> std::path::PathBuf {
     let p = std::env::temp_dir().join(format!("tanker-cli-ux-{}-{name}", std::process::id()));
-    std::fs::File::create(&p).unwrap().write_all(text.as_bytes()).unwrap();
+    std::fs::File::create(&p)
+        .unwrap()
+        .write_all(text.as_bytes())
+        .unwrap();
     p
 }
 
@@ -130,15 +182,37 @@ fn a_signal_file_drives_the_model() {
         fine.push_str(&format!("{t},{}\n", 0.1 * (0.4 * t).sin()));
     }
     let p = write_file("serp.csv", &fine);
-    let (file_run, _) = ok(&["simulate", "--maneuver", "file", "--input", p.to_str().unwrap(), "--duration", "20"]);
-    let (builtin, _) = ok(&["simulate", "--maneuver", "serpentine", "--steer", "0.1", "--duration", "20"]);
+    let (file_run, _) = ok(&[
+        "simulate",
+        "--maneuver",
+        "file",
+        "--input",
+        p.to_str().unwrap(),
+        "--duration",
+        "20",
+    ]);
+    let (builtin, _) = ok(&[
+        "simulate",
+        "--maneuver",
+        "serpentine",
+        "--steer",
+        "0.1",
+        "--duration",
+        "20",
+    ]);
     let ((h, a), (_, b)) = (csv(&file_run), csv(&builtin));
     assert_eq!(a.len(), b.len());
     let roll = col(&h, "roll_angle");
     let peak = b.iter().map(|r| r[roll].abs()).fold(0.0, f64::max);
     for (x, y) in a.iter().zip(&b) {
         assert_eq!(x[0], y[0]);
-        assert!((x[roll] - y[roll]).abs() <= 1e-9 * peak, "t = {}: {} vs {}", x[0], x[roll], y[roll]);
+        assert!(
+            (x[roll] - y[roll]).abs() <= 1e-9 * peak,
+            "t = {}: {} vs {}",
+            x[0],
+            x[roll],
+            y[roll]
+        );
     }
     // A ramp given by its two end points equals the same ramp sampled finely.
     let coarse = write_file("ramp2.csv", "time,a_y\n0,0\n10,3\n");
@@ -148,12 +222,28 @@ fn a_signal_file_drives_the_model() {
     }
     let dense = write_file("ramp.csv", &dense);
     let run = |p: &std::path::Path| {
-        ok(&["simulate", "--mode", "roll_plane", "--maneuver", "file", "--input", p.to_str().unwrap(), "--duration", "10"]).0
+        ok(&[
+            "simulate",
+            "--mode",
+            "roll_plane",
+            "--maneuver",
+            "file",
+            "--input",
+            p.to_str().unwrap(),
+            "--duration",
+            "10",
+        ])
+        .0
     };
     let ((h, a), (_, b)) = (csv(&run(&coarse)), csv(&run(&dense)));
     let la = col(&h, "lateral_acceleration");
     for (x, y) in a.iter().zip(&b) {
-        assert!((x[la] - 0.3 * x[0]).abs() < 1e-9, "t = {}: a_y {}", x[0], x[la]);
+        assert!(
+            (x[la] - 0.3 * x[0]).abs() < 1e-9,
+            "t = {}: a_y {}",
+            x[0],
+            x[la]
+        );
         assert!((x[la] - y[la]).abs() < 1e-9);
     }
 }
@@ -163,13 +253,31 @@ fn a_signal_file_drives_the_model() {
 #[test]
 fn a_bad_signal_file_is_refused_clearly() {
     for (name, text, needle) in [
-        ("nocol.csv", "time,speed\n0,1\n1,2\n", "steer and/or an a_y column"),
+        (
+            "nocol.csv",
+            "time,speed\n0,1\n1,2\n",
+            "steer and/or an a_y column",
+        ),
         ("notime.csv", "t,steer\n0,1\n1,2\n", "time column"),
-        ("order.csv", "time,steer\n0,0\n2,0.1\n1,0.1\n", "time (row 3) = 1 is invalid: must be greater than the previous time 2"),
-        ("nan.csv", "time,steer\n0,0\n1,abc\n", "line 3: steer = 'abc' is not a number"),
+        (
+            "order.csv",
+            "time,steer\n0,0\n2,0.1\n1,0.1\n",
+            "time (row 3) = 1 is invalid: must be greater than the previous time 2",
+        ),
+        (
+            "nan.csv",
+            "time,steer\n0,0\n1,abc\n",
+            "line 3: steer = 'abc' is not a number",
+        ),
     ] {
         let p = write_file(name, text);
-        let out = tanker(&["simulate", "--maneuver", "file", "--input", p.to_str().unwrap()]);
+        let out = tanker(&[
+            "simulate",
+            "--maneuver",
+            "file",
+            "--input",
+            p.to_str().unwrap(),
+        ]);
         assert!(!out.status.success(), "{name}");
         let err = String::from_utf8(out.stderr).unwrap();
         assert_eq!(err.trim_end().lines().count(), 1, "{err}");

@@ -8,11 +8,16 @@ mod common;
 use common::{vr, Fmu};
 use tanker_slosh::fmi2::api::*;
 use tanker_slosh::fmi2::types::Fmi2Status;
-use tanker_slosh::{Inputs, LiquidModel, Model, ModelConfig, PendulumParams, PendulumSource, TankPreset};
+use tanker_slosh::{
+    Inputs, LiquidModel, Model, ModelConfig, PendulumParams, PendulumSource, TankPreset,
+};
 
 fn get_int(f: &Fmu, name: &str) -> i32 {
     let mut x = 0;
-    assert_eq!(unsafe { fmi2GetInteger(f.c, &vr(name), 1, &mut x) }, Fmi2Status::Ok);
+    assert_eq!(
+        unsafe { fmi2GetInteger(f.c, &vr(name), 1, &mut x) },
+        Fmi2Status::Ok
+    );
     x
 }
 
@@ -31,13 +36,32 @@ fn liquid_rigid_is_the_ordinary_truck() {
         assert_eq!(f.get("pendulum_angle"), 0.0);
     }
     assert_eq!(f.get("slosh_frequency"), 0.0);
-    let cfg = ModelConfig { liquid: LiquidModel::Rigid, ..ModelConfig::default() };
-    let m = Model::with_inputs(cfg, Inputs { steer, fill: 0.6, ..Inputs::default() }).unwrap();
+    let cfg = ModelConfig {
+        liquid: LiquidModel::Rigid,
+        ..ModelConfig::default()
+    };
+    let m = Model::with_inputs(
+        cfg,
+        Inputs {
+            steer,
+            fill: 0.6,
+            ..Inputs::default()
+        },
+    )
+    .unwrap();
     let [_, r, phi, theta] = m.linear_steady_state();
     assert_eq!(theta, 0.0);
     let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
-    assert!(rel(f.get("yaw_rate"), r) < 1e-4, "{} vs {r}", f.get("yaw_rate"));
-    assert!(rel(f.get("roll_angle"), phi) < 1e-4, "{} vs {phi}", f.get("roll_angle"));
+    assert!(
+        rel(f.get("yaw_rate"), r) < 1e-4,
+        "{} vs {r}",
+        f.get("yaw_rate")
+    );
+    assert!(
+        rel(f.get("roll_angle"), phi) < 1e-4,
+        "{} vs {phi}",
+        f.get("roll_angle")
+    );
     // The sloshing default differs (the pendulum carries part of the liquid).
     let s = Fmu::ready(&[("steer", steer), ("fill", 0.6)]);
     assert_eq!(get_int(&s, "liquid"), 1);
@@ -50,7 +74,10 @@ fn liquid_out_of_range_is_refused() {
     let f = Fmu::new();
     assert_eq!(f.set("liquid", 3.0), Fmi2Status::Error);
     let e = f.last_error();
-    assert!(e.contains("liquid = 3") && e.contains("sloshing") && e.contains("rigid"), "{e}");
+    assert!(
+        e.contains("liquid = 3") && e.contains("sloshing") && e.contains("rigid"),
+        "{e}"
+    );
 }
 
 /// `tank = T1..T5` uses the paper tank's axes (the slosh frequency is that of the pendulum of the
@@ -59,9 +86,16 @@ fn liquid_out_of_range_is_refused() {
 #[test]
 fn tank_by_name_overrides_the_axes() {
     for t in TankPreset::ALL {
-        let want = PendulumParams::new(t.section(), 5.3, 1000.0, 0.6, PendulumSource::Paper, LiquidModel::Sloshing)
-            .unwrap()
-            .frequency_hz();
+        let want = PendulumParams::new(
+            t.section(),
+            5.3,
+            1000.0,
+            0.6,
+            PendulumSource::Paper,
+            LiquidModel::Sloshing,
+        )
+        .unwrap()
+        .frequency_hz();
         for setup in [
             vec![("tank", t.code() as f64), ("tank_half_width", 1.1)],
             vec![("tank_half_width", 1.1), ("tank", t.code() as f64)],
@@ -69,17 +103,35 @@ fn tank_by_name_overrides_the_axes() {
             let f = Fmu::ready(&setup);
             assert_eq!(get_int(&f, "tank"), t.code());
             let got = f.get("slosh_frequency");
-            assert!((got - want).abs() <= 1e-12 * want, "{}: {got} vs {want}", t.name());
+            assert!(
+                (got - want).abs() <= 1e-12 * want,
+                "{}: {got} vs {want}",
+                t.name()
+            );
         }
     }
     let f = Fmu::ready(&[]);
     assert_eq!(get_int(&f, "tank"), 6);
-    let t3 = PendulumParams::new(TankPreset::T3.section(), 5.3, 1000.0, 0.6, PendulumSource::Paper, LiquidModel::Sloshing)
-        .unwrap()
-        .frequency_hz();
+    let t3 = PendulumParams::new(
+        TankPreset::T3.section(),
+        5.3,
+        1000.0,
+        0.6,
+        PendulumSource::Paper,
+        LiquidModel::Sloshing,
+    )
+    .unwrap()
+    .frequency_hz();
     assert!((f.get("slosh_frequency") - t3).abs() <= 1e-12 * t3);
-    let c = Fmu::ready(&[("tank", 6.0), ("tank_half_width", 1.1), ("tank_half_height", 0.7)]);
-    assert!((c.get("slosh_frequency") - t3).abs() > 1e-3 * t3, "custom axes are used");
+    let c = Fmu::ready(&[
+        ("tank", 6.0),
+        ("tank_half_width", 1.1),
+        ("tank_half_height", 0.7),
+    ]);
+    assert!(
+        (c.get("slosh_frequency") - t3).abs() > 1e-3 * t3,
+        "custom axes are used"
+    );
     assert_eq!(Fmu::new().set("tank", 7.0), Fmi2Status::Error);
 }
 
@@ -105,7 +157,8 @@ fn tank_and_liquid_survive_serialization() {
 /// area 2.4 m^2, a = sqrt(A (a/b) / pi)), to the 4 decimals printed.
 #[test]
 fn tank_tables_in_readme_and_documentation() {
-    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let readme =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
     let html = tanker_slosh::fmi2::doc::index_html();
     for t in TankPreset::ALL {
         let zr = t.aspect_ratio();
@@ -113,7 +166,10 @@ fn tank_tables_in_readme_and_documentation() {
         let b = a / zr;
         let row = format!("| {} | {} | {a:.4} | {b:.4} |", t.name(), zr);
         assert!(readme.contains(&row), "README lacks {row}");
-        let cell = format!("<tr><td><code>{}</code></td><td>{zr}</td><td>{a:.4}</td><td>{b:.4}</td></tr>", t.name());
+        let cell = format!(
+            "<tr><td><code>{}</code></td><td>{zr}</td><td>{a:.4}</td><td>{b:.4}</td></tr>",
+            t.name()
+        );
         assert!(html.contains(&cell), "documentation lacks {cell}");
     }
 }

@@ -5,9 +5,9 @@
 //! Start values are not copied here: they are read through each row's accessor from the core's
 //! defaults (`ModelConfig::default()`, `Inputs::default()`), so the FMU cannot disagree with the core.
 
+use crate::outputs::{OutputType, OUTPUTS};
 use crate::params::{LiquidModel, Mode, ModelConfig, PendulumSource};
 use crate::tank::TankPreset;
-use crate::outputs::{OutputType, OUTPUTS};
 use crate::vehicle::Inputs;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -79,7 +79,12 @@ pub struct Item {
 }
 
 impl EnumType {
-    pub const ALL: [EnumType; 4] = [EnumType::Mode, EnumType::PendulumSource, EnumType::Liquid, EnumType::Tank];
+    pub const ALL: [EnumType; 4] = [
+        EnumType::Mode,
+        EnumType::PendulumSource,
+        EnumType::Liquid,
+        EnumType::Tank,
+    ];
 
     pub const fn name(self) -> &'static str {
         match self {
@@ -105,19 +110,39 @@ impl EnumType {
         match self {
             EnumType::Mode => {
                 let m = Mode::ALL[i];
-                Item { value: i as i32 + 1, name: m.name(), description: Some(mode_description(m)) }
+                Item {
+                    value: i as i32 + 1,
+                    name: m.name(),
+                    description: Some(mode_description(m)),
+                }
             }
             EnumType::PendulumSource => {
                 let p = PendulumSource::ALL[i];
-                Item { value: i as i32 + 1, name: p.name(), description: Some(p.description()) }
+                Item {
+                    value: i as i32 + 1,
+                    name: p.name(),
+                    description: Some(p.description()),
+                }
             }
             EnumType::Liquid => {
                 let l = LiquidModel::ALL[i];
-                Item { value: l.code(), name: l.name(), description: Some(liquid_description(l)) }
+                Item {
+                    value: l.code(),
+                    name: l.name(),
+                    description: Some(liquid_description(l)),
+                }
             }
             EnumType::Tank => match TankPreset::ALL.get(i) {
-                Some(t) => Item { value: t.code(), name: t.name(), description: Some(tank_description(*t)) },
-                None => Item { value: TANK_CUSTOM, name: "custom", description: Some(TANK_CUSTOM_DESCRIPTION) },
+                Some(t) => Item {
+                    value: t.code(),
+                    name: t.name(),
+                    description: Some(tank_description(*t)),
+                },
+                None => Item {
+                    value: TANK_CUSTOM,
+                    name: "custom",
+                    description: Some(TANK_CUSTOM_DESCRIPTION),
+                },
             },
         }
     }
@@ -130,8 +155,12 @@ impl EnumType {
 /// What each mode drives, for the enumeration items and the documentation.
 pub fn mode_description(mode: Mode) -> &'static str {
     match mode {
-        Mode::Vehicle => "yaw-roll-slosh truck driven by steer (road-wheel angle = steer / steering_ratio)",
-        Mode::RollPlane => "roll and slosh of the sprung body driven by the input a_y; no yaw or sideslip",
+        Mode::Vehicle => {
+            "yaw-roll-slosh truck driven by steer (road-wheel angle = steer / steering_ratio)"
+        }
+        Mode::RollPlane => {
+            "roll and slosh of the sprung body driven by the input a_y; no yaw or sideslip"
+        }
         Mode::Tank => "slosh in a tank that does not roll, driven by the input a_y",
     }
 }
@@ -148,7 +177,8 @@ pub fn liquid_description(l: LiquidModel) -> &'static str {
 
 /// FMI value of the `tank` item `custom` (after T1..T5, whose values are the presets' codes).
 pub const TANK_CUSTOM: i32 = 6;
-const TANK_CUSTOM_DESCRIPTION: &str = "use tank_half_width and tank_half_height (default T3's axes)";
+const TANK_CUSTOM_DESCRIPTION: &str =
+    "use tank_half_width and tank_half_height (default T3's axes)";
 
 /// One line on a paper tank, for the enumeration items.
 pub fn tank_description(t: TankPreset) -> &'static str {
@@ -448,22 +478,118 @@ pub struct Unit {
 }
 
 pub const UNITS: &[Unit] = &[
-    Unit { name: "1", kg: 0, m: 0, s: 0, rad: 0 },
-    Unit { name: "Hz", kg: 0, m: 0, s: -1, rad: 0 },
-    Unit { name: "N", kg: 1, m: 1, s: -2, rad: 0 },
-    Unit { name: "N.m", kg: 1, m: 2, s: -2, rad: 0 },
-    Unit { name: "N.m.s/rad", kg: 1, m: 2, s: -1, rad: -1 },
-    Unit { name: "N.m/rad", kg: 1, m: 2, s: -2, rad: -1 },
-    Unit { name: "N/rad", kg: 1, m: 1, s: -2, rad: -1 },
-    Unit { name: "kg", kg: 1, m: 0, s: 0, rad: 0 },
-    Unit { name: "kg.m2", kg: 1, m: 2, s: 0, rad: 0 },
-    Unit { name: "kg/m3", kg: 1, m: -3, s: 0, rad: 0 },
-    Unit { name: "m", kg: 0, m: 1, s: 0, rad: 0 },
-    Unit { name: "m/s", kg: 0, m: 1, s: -1, rad: 0 },
-    Unit { name: "m/s2", kg: 0, m: 1, s: -2, rad: 0 },
-    Unit { name: "rad", kg: 0, m: 0, s: 0, rad: 1 },
-    Unit { name: "rad/s", kg: 0, m: 0, s: -1, rad: 1 },
-    Unit { name: "s", kg: 0, m: 0, s: 1, rad: 0 },
+    Unit {
+        name: "1",
+        kg: 0,
+        m: 0,
+        s: 0,
+        rad: 0,
+    },
+    Unit {
+        name: "Hz",
+        kg: 0,
+        m: 0,
+        s: -1,
+        rad: 0,
+    },
+    Unit {
+        name: "N",
+        kg: 1,
+        m: 1,
+        s: -2,
+        rad: 0,
+    },
+    Unit {
+        name: "N.m",
+        kg: 1,
+        m: 2,
+        s: -2,
+        rad: 0,
+    },
+    Unit {
+        name: "N.m.s/rad",
+        kg: 1,
+        m: 2,
+        s: -1,
+        rad: -1,
+    },
+    Unit {
+        name: "N.m/rad",
+        kg: 1,
+        m: 2,
+        s: -2,
+        rad: -1,
+    },
+    Unit {
+        name: "N/rad",
+        kg: 1,
+        m: 1,
+        s: -2,
+        rad: -1,
+    },
+    Unit {
+        name: "kg",
+        kg: 1,
+        m: 0,
+        s: 0,
+        rad: 0,
+    },
+    Unit {
+        name: "kg.m2",
+        kg: 1,
+        m: 2,
+        s: 0,
+        rad: 0,
+    },
+    Unit {
+        name: "kg/m3",
+        kg: 1,
+        m: -3,
+        s: 0,
+        rad: 0,
+    },
+    Unit {
+        name: "m",
+        kg: 0,
+        m: 1,
+        s: 0,
+        rad: 0,
+    },
+    Unit {
+        name: "m/s",
+        kg: 0,
+        m: 1,
+        s: -1,
+        rad: 0,
+    },
+    Unit {
+        name: "m/s2",
+        kg: 0,
+        m: 1,
+        s: -2,
+        rad: 0,
+    },
+    Unit {
+        name: "rad",
+        kg: 0,
+        m: 0,
+        s: 0,
+        rad: 1,
+    },
+    Unit {
+        name: "rad/s",
+        kg: 0,
+        m: 0,
+        s: -1,
+        rad: 1,
+    },
+    Unit {
+        name: "s",
+        kg: 0,
+        m: 0,
+        s: 1,
+        rad: 0,
+    },
 ];
 
 /// Log categories of the FMU (`LogCategories`), in the order of the instance's enable flags.

@@ -49,15 +49,26 @@ pub struct Maneuver {
 
 impl Maneuver {
     pub fn new(kind: ManeuverKind, amplitude: f64) -> Self {
-        let amplitude = if kind == ManeuverKind::Forced { FORCED_AMPLITUDE } else { amplitude };
-        Self { kind, amplitude, omega: PAPER_OMEGA, step_time: 1.0 }
+        let amplitude = if kind == ManeuverKind::Forced {
+            FORCED_AMPLITUDE
+        } else {
+            amplitude
+        };
+        Self {
+            kind,
+            amplitude,
+            omega: PAPER_OMEGA,
+            step_time: 1.0,
+        }
     }
 
     /// The signal at time `t` [s].
     pub fn value(&self, t: f64) -> f64 {
         match self.kind {
             ManeuverKind::Circle => self.amplitude,
-            ManeuverKind::Serpentine | ManeuverKind::Forced => self.amplitude * (self.omega * t).sin(),
+            ManeuverKind::Serpentine | ManeuverKind::Forced => {
+                self.amplitude * (self.omega * t).sin()
+            }
             ManeuverKind::Step => {
                 if t >= self.step_time {
                     self.amplitude
@@ -172,12 +183,24 @@ pub struct InputTable {
 impl InputTable {
     /// Checks the table: at least two samples, finite values, strictly increasing time, at least
     /// one signal, every column as long as the time column. The error names the row (1-based).
-    pub fn new(time: Vec<f64>, steer: Option<Vec<f64>>, a_y: Option<Vec<f64>>) -> Result<Self, ParamError> {
+    pub fn new(
+        time: Vec<f64>,
+        steer: Option<Vec<f64>>,
+        a_y: Option<Vec<f64>>,
+    ) -> Result<Self, ParamError> {
         if time.len() < 2 {
-            return Err(ParamError::new("input rows", time.len() as f64, "must be at least 2"));
+            return Err(ParamError::new(
+                "input rows",
+                time.len() as f64,
+                "must be at least 2",
+            ));
         }
         if steer.is_none() && a_y.is_none() {
-            return Err(ParamError::new("input columns", 0.0, "must include steer and/or a_y besides time"));
+            return Err(ParamError::new(
+                "input columns",
+                0.0,
+                "must include steer and/or a_y besides time",
+            ));
         }
         for (i, t) in time.iter().enumerate() {
             check_finite(&format!("time (row {})", i + 1), *t)?;
@@ -192,7 +215,11 @@ impl InputTable {
         for (name, col) in [("steer", &steer), ("a_y", &a_y)] {
             if let Some(c) = col {
                 if c.len() != time.len() {
-                    return Err(ParamError::new(name, c.len() as f64, "column length must equal the time column's"));
+                    return Err(ParamError::new(
+                        name,
+                        c.len() as f64,
+                        "column length must equal the time column's",
+                    ));
                 }
                 for (i, v) in c.iter().enumerate() {
                     check_finite(&format!("{name} (row {})", i + 1), *v)?;
@@ -222,6 +249,9 @@ impl InputTable {
                 c[j - 1] + w * (c[j] - c[j - 1])
             }
         };
-        (self.steer.as_ref().map(interp), self.a_y.as_ref().map(interp))
+        (
+            self.steer.as_ref().map(interp),
+            self.a_y.as_ref().map(interp),
+        )
     }
 }

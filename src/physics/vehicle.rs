@@ -11,12 +11,14 @@
 use nalgebra::{Matrix4, SVector, Vector4};
 
 use crate::integrate::{Integrator, StepStats};
-use crate::params::{check_finite, check_fraction, check_positive, LiquidModel, Mode, ModelConfig, ParamError};
 use crate::params::PendulumSource;
 use crate::params::{self as limits, Breach};
+use crate::params::{
+    check_finite, check_fraction, check_positive, LiquidModel, Mode, ModelConfig, ParamError,
+};
 use crate::pendulum::{ModalTable, PendulumParams};
-use std::sync::Arc;
 use crate::{trig, Error, G};
+use std::sync::Arc;
 
 /// State vector [beta, r, phi, phi', theta, theta'] in rad and rad/s.
 pub type State = SVector<f64, 6>;
@@ -44,7 +46,11 @@ pub struct Inputs {
 
 impl Default for Inputs {
     fn default() -> Self {
-        Self { steer: 0.0, a_y: 0.0, fill: 0.6 }
+        Self {
+            steer: 0.0,
+            a_y: 0.0,
+            fill: 0.6,
+        }
     }
 }
 
@@ -130,7 +136,16 @@ impl StageKinematics {
         let (s, c) = (self.s, self.c);
         let (y, z) = (bd.a_p * self.st, bd.bc - bd.b_p * self.ct);
         let (yth, zth) = (bd.a_p * self.ct, bd.b_p * self.st);
-        Ball { y, z, yth, zth, py: y * c - z * s, pz: y * s + z * c, pyt: yth * c - zth * s, pzt: yth * s + zth * c }
+        Ball {
+            y,
+            z,
+            yth,
+            zth,
+            py: y * c - z * s,
+            pz: y * s + z * c,
+            pyt: yth * c - zth * s,
+            pzt: yth * s + zth * c,
+        }
     }
 }
 
@@ -296,7 +311,14 @@ impl Model {
             return Ok(());
         }
         // What this call may change, to put back on error (cheap copies, no allocation).
-        let saved = (self.inputs, self.x, self.pendulum, self.bodies, self.k_first, self.k_first_kin);
+        let saved = (
+            self.inputs,
+            self.x,
+            self.pendulum,
+            self.bodies,
+            self.k_first,
+            self.k_first_kin,
+        );
         if inputs.fill != self.inputs.fill {
             let pendulum = pendulum_for(&self.config, self.modal.as_deref(), inputs.fill)?;
             self.bodies = Bodies::new(&self.config, &pendulum);
@@ -306,7 +328,14 @@ impl Model {
         self.inputs = inputs;
         self.enforce_mode();
         self.refresh_outputs().inspect_err(|_| {
-            (self.inputs, self.x, self.pendulum, self.bodies, self.k_first, self.k_first_kin) = saved;
+            (
+                self.inputs,
+                self.x,
+                self.pendulum,
+                self.bodies,
+                self.k_first,
+                self.k_first_kin,
+            ) = saved;
         })
     }
 
@@ -318,7 +347,9 @@ impl Model {
             check_finite(STATE_NAMES[i], *v)?;
         }
         if !(s.h_next.is_finite() && s.h_next >= 0.0) {
-            return Err(ParamError::new("solver.h_next", s.h_next, "must be finite and >= 0").into());
+            return Err(
+                ParamError::new("solver.h_next", s.h_next, "must be finite and >= 0").into(),
+            );
         }
         let before = self.clone();
         self.set_inputs(s.inputs)?;
@@ -334,7 +365,12 @@ impl Model {
     pub fn snapshot(&self) -> ModelState {
         let mut x = [0.0; 6];
         x.copy_from_slice(self.x.as_slice());
-        ModelState { time: self.time, x, h_next: self.solver.h_next, inputs: self.inputs }
+        ModelState {
+            time: self.time,
+            x,
+            h_next: self.solver.h_next,
+            inputs: self.inputs,
+        }
     }
 
     /// Zeroes the states a mode or a missing slosh DOF does not have.
@@ -363,7 +399,10 @@ impl Model {
             return Err(ParamError::new(
                 "step size",
                 dt,
-                format!("must be <= {longest} s ({} internal steps of solver.max_step)", crate::integrate::MAX_STEPS),
+                format!(
+                    "must be <= {longest} s ({} internal steps of solver.max_step)",
+                    crate::integrate::MAX_STEPS
+                ),
             )
             .into());
         }
@@ -382,7 +421,13 @@ impl Model {
             xdot
         };
         let stats = solver.advance(rhs, &mut t, &mut x, t_end, &mut k)?;
-        let before = (self.solver, self.time, self.x, self.k_first, self.k_first_kin);
+        let before = (
+            self.solver,
+            self.time,
+            self.x,
+            self.k_first,
+            self.k_first_kin,
+        );
         self.solver = solver;
         self.time = t;
         self.x = x;
@@ -390,7 +435,13 @@ impl Model {
         self.k_first_kin = kin;
         // A state that overflows an output (huge inputs) is a failed step: nothing changes.
         if let Err(e) = self.refresh_outputs() {
-            (self.solver, self.time, self.x, self.k_first, self.k_first_kin) = before;
+            (
+                self.solver,
+                self.time,
+                self.x,
+                self.k_first,
+                self.k_first_kin,
+            ) = before;
             return Err(e);
         }
         Ok(stats)
@@ -415,13 +466,21 @@ impl Model {
         let bd = &self.bodies;
         let cfg = &self.config;
         let mode = cfg.mode;
-        let v = if mode == Mode::Vehicle { cfg.speed } else { 0.0 };
+        let v = if mode == Mode::Vehicle {
+            cfg.speed
+        } else {
+            0.0
+        };
         let r = x[idx::R];
         let (phi, phid) = (x[idx::PHI], x[idx::PHI_DOT]);
         let (th, thd) = (x[idx::THETA], x[idx::THETA_DOT]);
         let (s, c) = trig::sin_cos(phi);
         // Lateral acceleration of the roll axis without the unknown V beta' part.
-        let base = if mode == Mode::Vehicle { v * r } else { self.inputs.a_y };
+        let base = if mode == Mode::Vehicle {
+            v * r
+        } else {
+            self.inputs.a_y
+        };
 
         let kin = |y: f64, z: f64, yth: f64, zth: f64, ytt: f64, ztt: f64| -> BodyKin {
             let yy = y * c - z * s;
@@ -436,7 +495,10 @@ impl Model {
                 yt,
                 zt,
                 yd: yt * thd - zz * phid,
-                ay0: base + yttr * thd * thd - 2.0 * zt * thd * phid - yy * phid * phid - r * r * yy,
+                ay0: base + yttr * thd * thd
+                    - 2.0 * zt * thd * phid
+                    - yy * phid * phid
+                    - r * r * yy,
                 az0: zttr * thd * thd + 2.0 * yt * thd * phid - zz * phid * phid,
             }
         };
@@ -469,7 +531,11 @@ impl Model {
         let (beta, r) = (x[idx::BETA], x[idx::R]);
         let (phi, phid) = (x[idx::PHI], x[idx::PHI_DOT]);
         let thd = x[idx::THETA_DOT];
-        let base = if mode == Mode::Vehicle { v * r } else { self.inputs.a_y };
+        let base = if mode == Mode::Vehicle {
+            v * r
+        } else {
+            self.inputs.a_y
+        };
         let p = bodies[2].1;
 
         let mut m = Matrix4::<f64>::zeros();
@@ -518,7 +584,12 @@ impl Model {
         m[(3, 3)] = bd.m_p * (p.yt * p.yt + p.zt * p.zt);
         f[3] = -bd.c_th * thd - bd.m_p * (p.yt * p.ay0 + p.zt * (p.az0 + G));
 
-        let active = [mode == Mode::Vehicle, mode == Mode::Vehicle, mode != Mode::Tank, slosh];
+        let active = [
+            mode == Mode::Vehicle,
+            mode == Mode::Vehicle,
+            mode != Mode::Tank,
+            slosh,
+        ];
         for i in 0..4 {
             if !active[i] {
                 for j in 0..4 {
@@ -554,12 +625,25 @@ impl Model {
         let mut body_acc = [(0.0, 0.0); 3];
         let mut body_pos = [(0.0, 0.0); 3];
         for (i, k) in kin.iter().enumerate() {
-            body_acc[i] = (v * betad + k.yt * thdd - k.z * phidd + k.ay0, k.zt * thdd + k.y * phidd + k.az0);
+            body_acc[i] = (
+                v * betad + k.yt * thdd - k.z * phidd + k.ay0,
+                k.zt * thdd + k.y * phidd + k.az0,
+            );
             body_pos[i] = (k.y, k.z);
         }
         let xdot = xdot_of(x, &acc);
-        let a_y = if self.config.mode == Mode::Vehicle { v * (betad + r) } else { self.inputs.a_y };
-        Evaluation { xdot, acc, body_acc, body_pos, a_y }
+        let a_y = if self.config.mode == Mode::Vehicle {
+            v * (betad + r)
+        } else {
+            self.inputs.a_y
+        };
+        Evaluation {
+            xdot,
+            acc,
+            body_acc,
+            body_pos,
+            a_y,
+        }
     }
 
     /// The accelerations and positions of the bodies s, f, p and the lateral acceleration, from the
@@ -569,14 +653,24 @@ impl Model {
     fn stage_evaluation(&self, acc: &Vector4<f64>, k: &StageKinematics) -> Evaluation {
         let bd = &self.bodies;
         let x = &self.x;
-        let v = if self.config.mode == Mode::Vehicle { self.config.speed } else { 0.0 };
+        let v = if self.config.mode == Mode::Vehicle {
+            self.config.speed
+        } else {
+            0.0
+        };
         let (r, phid) = (x[idx::R], x[idx::PHI_DOT]);
         let (betad, phidd, thdd) = (acc[0], acc[2], acc[3]);
         let w2 = phid * phid + r * r;
         // s and f sit on the tank axis: rotated (0, h), no theta dependence.
         let axis = |h: f64| {
             let (y, z) = (-h * k.s, h * k.c);
-            ((v * betad - z * phidd + k.base - y * w2, y * phidd - z * phid * phid), (y, z))
+            (
+                (
+                    v * betad - z * phidd + k.base - y * w2,
+                    y * phidd - z * phid * phid,
+                ),
+                (y, z),
+            )
         };
         let (acc_s, pos_s) = axis(bd.h_s);
         let (acc_f, pos_f) = axis(bd.h1);
@@ -585,8 +679,15 @@ impl Model {
         let thd2 = thd * thd;
         let pay0 = b.a_y0(k, bd.bc, phid, thd, w2);
         let paz0 = (bd.bc * k.c - b.pz) * thd2 + 2.0 * b.pyt * thd * phid - b.pz * phid2;
-        let acc_p = (v * betad + b.pyt * thdd - b.pz * phidd + pay0, b.pzt * thdd + b.py * phidd + paz0);
-        let a_y = if self.config.mode == Mode::Vehicle { v * (betad + r) } else { self.inputs.a_y };
+        let acc_p = (
+            v * betad + b.pyt * thdd - b.pz * phidd + pay0,
+            b.pzt * thdd + b.py * phidd + paz0,
+        );
+        let a_y = if self.config.mode == Mode::Vehicle {
+            v * (betad + r)
+        } else {
+            self.inputs.a_y
+        };
         Evaluation {
             xdot: xdot_of(x, acc),
             acc: *acc,
@@ -645,7 +746,8 @@ impl Model {
         let sum_mr2 = mh2 + mp * (y * y + z * z);
         let sum_may0 = bd.m_sf * base + mh * s * w2 + mp * pay0;
         let pyd = pyt * thd - pz * phid;
-        let yaw_extra = r * (2.0 * phid * mh2 * s * c - v * beta * mh * s) + mp * py * r * (2.0 * pyd + v * beta);
+        let yaw_extra = r * (2.0 * phid * mh2 * s * c - v * beta * mh * s)
+            + mp * py * r * (2.0 * pyd + v * beta);
         // pz a_Y0 - py (a_Z0 + G) of the ball, and p_theta . (a_0 + G) in closed form.
         let p_moment = base * pz - thd2 * y * bd.bc - 2.0 * thd * phid * q - r2 * py * pz - py * G;
         let p_slosh = base * pyt + thd2 * (bd.bc * zth - q) - phid2 * q - r2 * py * pyt + pzt * G;
@@ -666,7 +768,12 @@ impl Model {
         let mut f0 = ff + fr - tr.unsprung_mass * base - sum_may0;
         let (mut m11, mut m12) = (bd.iz + sum_my2, -tr.roll_yaw_inertia);
         let mut f1 = tr.front_axle_distance * ff - tr.rear_axle_distance * fr - yaw_extra;
-        let (mut m20, mut m21, mut m22, mut m23) = (-v * sum_mz, -tr.roll_yaw_inertia, tr.roll_inertia + sum_mr2, coupling);
+        let (mut m20, mut m21, mut m22, mut m23) = (
+            -v * sum_mz,
+            -tr.roll_yaw_inertia,
+            tr.roll_inertia + sum_mr2,
+            coupling,
+        );
         let mut f2 = -tr.roll_stiffness * phi - tr.roll_damping * phid + roll_f;
         let (mut m30, mut m32, mut m33) = (mp * v * pyt, coupling, mp * (yth * yth + zth * zth));
         let mut f3 = -bd.c_th * thd - mp * p_slosh;
@@ -685,10 +792,17 @@ impl Model {
         // on the way to the 3x3 solve), then the 3x3 system in (beta', phi'', theta'').
         let inv11 = 1.0 / m11;
         let y3 = solve3(
-            [[m00, m02, m03], [m11 * m20, m11 * m22 - m21 * m12, m11 * m23], [m30, m32, m33]],
+            [
+                [m00, m02, m03],
+                [m11 * m20, m11 * m22 - m21 * m12, m11 * m23],
+                [m30, m32, m33],
+            ],
             [f0, m11 * f2 - m21 * f1, f3],
         );
-        (Vector4::new(y3[0], (f1 - m12 * y3[1]) * inv11, y3[1], y3[2]), kin)
+        (
+            Vector4::new(y3[0], (f1 - m12 * y3[1]) * inv11, y3[1], y3[2]),
+            kin,
+        )
     }
 
     /// Computes the integrator's first stage f(time, x) for the current inputs now, if it is not
@@ -765,10 +879,15 @@ impl Model {
     #[inline]
     fn validity(&self, ltr: f64) -> Option<Breach> {
         if ltr.abs() >= 1.0 {
-            return Some(Breach { limit: &limits::WHEEL_LIFT, value: ltr });
+            return Some(Breach {
+                limit: &limits::WHEEL_LIFT,
+                value: ltr,
+            });
         }
         let x = &self.x;
-        let breach = limits::ROLL_ANGLE.check(x[idx::PHI]).or_else(|| limits::PENDULUM_ANGLE.check(x[idx::THETA]));
+        let breach = limits::ROLL_ANGLE
+            .check(x[idx::PHI])
+            .or_else(|| limits::PENDULUM_ANGLE.check(x[idx::THETA]));
         if breach.is_some() || self.config.mode != Mode::Vehicle {
             return breach;
         }
@@ -776,7 +895,9 @@ impl Model {
         let (beta, r_v) = (x[idx::BETA], x[idx::R] / self.config.speed);
         let front = self.road_wheel_angle() - beta - tr.front_axle_distance * r_v;
         let rear = -beta + tr.rear_axle_distance * r_v;
-        limits::TYRE_SLIP.check(front).or_else(|| limits::TYRE_SLIP.check(rear))
+        limits::TYRE_SLIP
+            .check(front)
+            .or_else(|| limits::TYRE_SLIP.check(rear))
     }
 
     /// Linearised mass matrix and right-hand side of MODEL.md section 5 ("Check") at x_i = 0, for
@@ -793,10 +914,22 @@ impl Model {
         let (mp, ap, bp) = (bd.m_p, bd.a_p, bd.b_p);
         let lever = bd.bc - bd.b_p;
         let m = Matrix4::new(
-            bd.m_total * v, 0.0, -sm, mp * ap,
-            0.0, bd.iz, -tr.roll_yaw_inertia, 0.0,
-            -sm * v, -tr.roll_yaw_inertia, j, -mp * ap * lever,
-            mp * ap * v, 0.0, -mp * ap * lever, mp * ap * ap,
+            bd.m_total * v,
+            0.0,
+            -sm,
+            mp * ap,
+            0.0,
+            bd.iz,
+            -tr.roll_yaw_inertia,
+            0.0,
+            -sm * v,
+            -tr.roll_yaw_inertia,
+            j,
+            -mp * ap * lever,
+            mp * ap * v,
+            0.0,
+            -mp * ap * lever,
+            mp * ap * ap,
         );
         let (beta, r, phi, phid, th, thd) = (x[0], x[1], x[2], x[3], x[4], x[5]);
         let delta = self.road_wheel_angle();
@@ -805,7 +938,10 @@ impl Model {
         let f = Vector4::new(
             ff + fr - bd.m_total * v * r,
             tr.front_axle_distance * ff - tr.rear_axle_distance * fr,
-            sm * v * r - tr.roll_damping * phid - (tr.roll_stiffness - G * sm) * phi - mp * G * ap * th,
+            sm * v * r
+                - tr.roll_damping * phid
+                - (tr.roll_stiffness - G * sm) * phi
+                - mp * G * ap * th,
             -mp * ap * (v * r + G * phi) - mp * G * bp * th - bd.c_th * thd,
         );
         (m, f)
@@ -830,7 +966,8 @@ impl Model {
         let ay = v * r;
         let (mp, ap, bp) = (bd.m_p, bd.a_p, bd.b_p);
         let (phi, theta) = if mp > 0.0 {
-            let phi = (sm * ay + mp * ap * ap * ay / bp) / (tr.roll_stiffness - G * sm - mp * G * ap * ap / bp);
+            let phi = (sm * ay + mp * ap * ap * ay / bp)
+                / (tr.roll_stiffness - G * sm - mp * G * ap * ap / bp);
             (phi, -ap * (ay + G * phi) / (G * bp))
         } else {
             (sm * ay / (tr.roll_stiffness - G * sm), 0.0)
@@ -877,11 +1014,25 @@ fn solve3(a: [[f64; 3]; 3], g: [f64; 3]) -> [f64; 3] {
 /// dx/dt from the state and the accelerations [beta', r', phi'', theta''].
 #[inline(always)]
 fn xdot_of(x: &State, acc: &Vector4<f64>) -> State {
-    State::from([acc[0], acc[1], x[idx::PHI_DOT], acc[2], x[idx::THETA_DOT], acc[3]])
+    State::from([
+        acc[0],
+        acc[1],
+        x[idx::PHI_DOT],
+        acc[2],
+        x[idx::THETA_DOT],
+        acc[3],
+    ])
 }
 
 /// Names of the state components, as the interfaces spell them.
-pub const STATE_NAMES: [&str; 6] = ["sideslip", "yaw_rate", "roll_angle", "roll_rate", "pendulum_angle", "pendulum_rate"];
+pub const STATE_NAMES: [&str; 6] = [
+    "sideslip",
+    "yaw_rate",
+    "roll_angle",
+    "roll_rate",
+    "pendulum_angle",
+    "pendulum_rate",
+];
 
 /// The modal table for `config` (None for the paper source); reuses `old` for the same tank section.
 fn modal_table_for(config: &ModelConfig, old: Option<&Arc<ModalTable>>) -> Option<Arc<ModalTable>> {
@@ -894,9 +1045,19 @@ fn modal_table_for(config: &ModelConfig, old: Option<&Arc<ModalTable>>) -> Optio
     }
 }
 
-fn pendulum_for(config: &ModelConfig, modal: Option<&ModalTable>, fill: f64) -> Result<PendulumParams, ParamError> {
+fn pendulum_for(
+    config: &ModelConfig,
+    modal: Option<&ModalTable>,
+    fill: f64,
+) -> Result<PendulumParams, ParamError> {
     if let Some(table) = modal {
-        return PendulumParams::from_table(table, config.tank_length, config.liquid_density, fill, config.liquid);
+        return PendulumParams::from_table(
+            table,
+            config.tank_length,
+            config.liquid_density,
+            fill,
+            config.liquid,
+        );
     }
     PendulumParams::new(
         config.section(),
@@ -933,7 +1094,11 @@ impl Bodies {
             m_sf: tr.sprung_mass + p.fixed_mass,
             mh_sf: tr.sprung_mass * h_s + p.fixed_mass * (h_s + p.h_f),
             mh2_sf: tr.sprung_mass * h_s * h_s + p.fixed_mass * (h_s + p.h_f) * (h_s + p.h_f),
-            inv_speed: if config.mode == Mode::Vehicle { 1.0 / config.speed } else { 0.0 },
+            inv_speed: if config.mode == Mode::Vehicle {
+                1.0 / config.speed
+            } else {
+                0.0
+            },
         }
     }
 }
@@ -955,11 +1120,28 @@ mod tests {
         };
         for mode in Mode::ALL {
             for fill in [0.0, 0.3, 0.7, 1.0] {
-                let cfg = ModelConfig { mode, ..ModelConfig::default() };
-                let mut m = Model::with_inputs(cfg, Inputs { steer: 0.05, a_y: 2.0, fill }).unwrap();
+                let cfg = ModelConfig {
+                    mode,
+                    ..ModelConfig::default()
+                };
+                let mut m = Model::with_inputs(
+                    cfg,
+                    Inputs {
+                        steer: 0.05,
+                        a_y: 2.0,
+                        fill,
+                    },
+                )
+                .unwrap();
                 for _ in 0..200 {
-                    let x: [f64; 6] = std::array::from_fn(|i| rnd() * if i == 4 { 3.0 } else { 0.5 });
-                    let s = ModelState { time: 0.0, x, h_next: 0.0, inputs: m.inputs() };
+                    let x: [f64; 6] =
+                        std::array::from_fn(|i| rnd() * if i == 4 { 3.0 } else { 0.5 });
+                    let s = ModelState {
+                        time: 0.0,
+                        x,
+                        h_next: 0.0,
+                        inputs: m.inputs(),
+                    };
                     m.set_state(&s).unwrap();
                     let x = *m.state();
                     let general = m.evaluate(&x);
@@ -971,9 +1153,16 @@ mod tests {
                     for i in 0..3 {
                         let (a, b) = (lean.body_acc[i], general.body_acc[i]);
                         let scale = 1.0 + b.0.abs().max(b.1.abs());
-                        assert!((a.0 - b.0).abs() <= 1e-13 * scale && (a.1 - b.1).abs() <= 1e-13 * scale, "{mode:?} {i}: {a:?} {b:?}");
+                        assert!(
+                            (a.0 - b.0).abs() <= 1e-13 * scale
+                                && (a.1 - b.1).abs() <= 1e-13 * scale,
+                            "{mode:?} {i}: {a:?} {b:?}"
+                        );
                         let (p, q) = (lean.body_pos[i], general.body_pos[i]);
-                        assert!((p.0 - q.0).abs() <= 1e-15 && (p.1 - q.1).abs() <= 1e-15, "{mode:?} {i}: {p:?} {q:?}");
+                        assert!(
+                            (p.0 - q.0).abs() <= 1e-15 && (p.1 - q.1).abs() <= 1e-15,
+                            "{mode:?} {i}: {p:?} {q:?}"
+                        );
                     }
                 }
             }

@@ -3,9 +3,11 @@
 use std::io::Write;
 
 use tanker_slosh::maneuver::{self, InputTable, Maneuver, ManeuverKind};
-use tanker_slosh::params::WarnOnce;
 use tanker_slosh::outputs::OUTPUTS;
-use tanker_slosh::{Inputs, LiquidModel, Mode, Model, ModelConfig, PendulumSource, TankPreset, TankSection};
+use tanker_slosh::params::WarnOnce;
+use tanker_slosh::{
+    Inputs, LiquidModel, Mode, Model, ModelConfig, PendulumSource, TankPreset, TankSection,
+};
 
 #[derive(clap::Args, Debug)]
 pub struct SimulateArgs {
@@ -96,14 +98,20 @@ impl TankArgs {
             _ if self.tank.eq_ignore_ascii_case("custom") => Ok(TankPreset::T3.section()),
             _ => TankPreset::parse(&self.tank)
                 .map(TankPreset::section)
-                .ok_or_else(|| format!("unknown tank '{}' (expected T1, T2, T3, T4, T5 or custom)", self.tank)),
+                .ok_or_else(|| {
+                    format!(
+                        "unknown tank '{}' (expected T1, T2, T3, T4, T5 or custom)",
+                        self.tank
+                    )
+                }),
         }
     }
 }
 
 /// Parses a pendulum source name: `paper` or `modal`.
 pub fn parse_source(s: &str) -> Result<PendulumSource, String> {
-    PendulumSource::parse(s).ok_or_else(|| format!("unknown source '{s}' (expected paper or modal)"))
+    PendulumSource::parse(s)
+        .ok_or_else(|| format!("unknown source '{s}' (expected paper or modal)"))
 }
 
 /// Parses a mode name as the interfaces spell it.
@@ -120,12 +128,19 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
         None
     } else {
         Some(ManeuverKind::parse(&args.maneuver).ok_or_else(|| {
-            format!("unknown maneuver '{}' (expected circle, serpentine, step, forced or file)", args.maneuver)
+            format!(
+                "unknown maneuver '{}' (expected circle, serpentine, step, forced or file)",
+                args.maneuver
+            )
         })?)
     };
     let table = match (&args.input, file) {
         (Some(p), true) => Some(read_input(p)?),
-        (None, true) => return Err("--maneuver file needs --input FILE.csv (columns time, steer and/or a_y)".into()),
+        (None, true) => {
+            return Err(
+                "--maneuver file needs --input FILE.csv (columns time, steer and/or a_y)".into(),
+            )
+        }
         (Some(_), false) => return Err("--input FILE needs --maneuver file".into()),
         (None, false) => None,
     };
@@ -145,13 +160,19 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
         if !has {
             return Err(format!(
                 "--input {}: mode {} is driven by {need}, and the file has no {need} column",
-                args.input.as_ref().map_or(String::new(), |p| p.display().to_string()),
+                args.input
+                    .as_ref()
+                    .map_or(String::new(), |p| p.display().to_string()),
                 mode.name()
             ));
         }
     }
     let liquid = LiquidModel::from_name(&args.liquid).ok_or_else(|| {
-        format!("unknown liquid model '{}' (expected {})", args.liquid, LiquidModel::names_text())
+        format!(
+            "unknown liquid model '{}' (expected {})",
+            args.liquid,
+            LiquidModel::names_text()
+        )
     })?;
     let pendulum_source = parse_source(&args.source)?;
     let mut config = ModelConfig {
@@ -172,9 +193,16 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
     if let Some(h) = args.max_step {
         config.solver.max_step = h;
     }
-    let inputs = Inputs { fill: args.tank.fill, ..Inputs::default() };
+    let inputs = Inputs {
+        fill: args.tank.fill,
+        ..Inputs::default()
+    };
     let mut model = Model::with_inputs(config, inputs).map_err(|e| e.to_string())?;
-    let amplitude = if mode == Mode::Vehicle { args.steer } else { args.accel };
+    let amplitude = if mode == Mode::Vehicle {
+        args.steer
+    } else {
+        args.accel
+    };
     let man = kind.map(|k| Maneuver::new(k, amplitude));
     if let Some(m) = &man {
         m.check_mode(mode).map_err(|e| e.to_string())?;
@@ -203,7 +231,9 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
     }
 
     let sink: Box<dyn Write> = match &args.out {
-        Some(p) => Box::new(std::fs::File::create(p).map_err(|e| format!("cannot write {}: {e}", p.display()))?),
+        Some(p) => Box::new(
+            std::fs::File::create(p).map_err(|e| format!("cannot write {}: {e}", p.display()))?,
+        ),
         None => Box::new(std::io::stdout().lock()),
     };
     let mut w = std::io::BufWriter::new(sink);
@@ -301,7 +331,11 @@ impl Lifts {
                 self.first.get_or_insert(t);
                 if self.events <= LIFTS_PRINTED {
                     // LTR > 0 loads the right wheels: the left ones lift.
-                    let side = if o.load_transfer_ratio > 0.0 { "left" } else { "right" };
+                    let side = if o.load_transfer_ratio > 0.0 {
+                        "left"
+                    } else {
+                        "right"
+                    };
                     eprintln!(
                         "tanker: warning: wheel lift at t = {} s: {side} wheels, axles 1 and 2 together \
                          (single-unit roll plane), LTR = {:.4}",
@@ -333,27 +367,53 @@ impl Lifts {
 /// allowed), then one sample per row.
 fn read_input(path: &std::path::Path) -> Result<InputTable, String> {
     let name = path.display();
-    let text = std::fs::read_to_string(path).map_err(|e| format!("--input {name}: cannot read: {e}"))?;
-    let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty() && !l.starts_with('#'));
-    let (_, head) = lines.next().ok_or_else(|| format!("--input {name}: empty file"))?;
+    let text =
+        std::fs::read_to_string(path).map_err(|e| format!("--input {name}: cannot read: {e}"))?;
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty() && !l.starts_with('#'));
+    let (_, head) = lines
+        .next()
+        .ok_or_else(|| format!("--input {name}: empty file"))?;
     let cols: Vec<String> = head
         .split(',')
-        .map(|c| c.split('[').next().unwrap_or("").trim().trim_matches('"').to_ascii_lowercase())
+        .map(|c| {
+            c.split('[')
+                .next()
+                .unwrap_or("")
+                .trim()
+                .trim_matches('"')
+                .to_ascii_lowercase()
+        })
         .collect();
     let find = |n: &str| cols.iter().position(|c| c == n);
     let it = find("time").ok_or_else(|| {
-        format!("--input {name}: the header must name a time column (found: {})", head.trim())
+        format!(
+            "--input {name}: the header must name a time column (found: {})",
+            head.trim()
+        )
     })?;
     let (is, ia) = (find("steer"), find("a_y"));
     if is.is_none() && ia.is_none() {
-        return Err(format!("--input {name}: the header must name a steer and/or an a_y column (found: {})", head.trim()));
+        return Err(format!(
+            "--input {name}: the header must name a steer and/or an a_y column (found: {})",
+            head.trim()
+        ));
     }
     let (mut time, mut steer, mut a_y) = (Vec::new(), Vec::new(), Vec::new());
     for (ln, l) in lines {
         let cells: Vec<&str> = l.split(',').map(str::trim).collect();
         let cell = |i: usize, what: &str| -> Result<f64, String> {
-            let c = cells.get(i).ok_or_else(|| format!("--input {name}, line {}: no {what} value", ln + 1))?;
-            c.parse::<f64>().map_err(|_| format!("--input {name}, line {}: {what} = '{c}' is not a number", ln + 1))
+            let c = cells
+                .get(i)
+                .ok_or_else(|| format!("--input {name}, line {}: no {what} value", ln + 1))?;
+            c.parse::<f64>().map_err(|_| {
+                format!(
+                    "--input {name}, line {}: {what} = '{c}' is not a number",
+                    ln + 1
+                )
+            })
         };
         time.push(cell(it, "time")?);
         if let Some(i) = is {
@@ -363,5 +423,6 @@ fn read_input(path: &std::path::Path) -> Result<InputTable, String> {
             a_y.push(cell(i, "a_y")?);
         }
     }
-    InputTable::new(time, is.map(|_| steer), ia.map(|_| a_y)).map_err(|e| format!("--input {name}: {e}"))
+    InputTable::new(time, is.map(|_| steer), ia.map(|_| a_y))
+        .map_err(|e| format!("--input {name}: {e}"))
 }

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="TankerSlosh"
-  guid="{7bf55bb6-c93a-81fb-664a-b361cd125139}"
+  guid="{1908ac17-b58b-8952-46a7-ecf6b1e8a3b2}"
   description="Rollover physics of a partially filled tank truck: yaw-roll-slosh vehicle with a trammel-pendulum liquid"
   generationTool="tanker-slosh 0.1.0"
   variableNamingConvention="structured"
@@ -51,10 +51,26 @@
         <Item name="modal" value="2" description="first antisymmetric mode of linear potential sloshing (finite elements), any fill"/>
       </Enumeration>
     </SimpleType>
+    <SimpleType name="LiquidModel">
+      <Enumeration>
+        <Item name="sloshing" value="1" description="the tank vehicle: fixed liquid mass plus a trammel pendulum (slosh degree of freedom)"/>
+        <Item name="rigid" value="2" description="the ordinary truck: all liquid rigid at its static centroid, no slosh degree of freedom (tanker simulate --liquid rigid)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="Tank">
+      <Enumeration>
+        <Item name="T1" value="1" description="paper tank T1 (Table 1): area 2.4 m2, a/b = 1 (circle)"/>
+        <Item name="T2" value="2" description="paper tank T2 (Table 1): area 2.4 m2, a/b = 1.25"/>
+        <Item name="T3" value="3" description="paper tank T3 (Table 1): area 2.4 m2, a/b = 1.5"/>
+        <Item name="T4" value="4" description="paper tank T4 (Table 1): area 2.4 m2, a/b = 1.75"/>
+        <Item name="T5" value="5" description="paper tank T5 (Table 1): area 2.4 m2, a/b = 2"/>
+        <Item name="custom" value="6" description="use tank_half_width and tank_half_height (default T3&apos;s axes)"/>
+      </Enumeration>
+    </SimpleType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Errors: rejected calls and values, integration failures"/>
-    <Category name="logStatusWarning" description="Warnings: extrapolated pendulum fit, wheel lift"/>
+    <Category name="logStatusWarning" description="Warnings, logged whatever the debug setting: values past a warning limit, loss of validity, wheel lift, extrapolated pendulum fit, early end by stop_on_wheel_lift"/>
     <Category name="logEvents" description="Events: wheel lift, ignored experiment settings"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="60" stepSize="0.01"/>
@@ -100,7 +116,7 @@
     <ScalarVariable
       name="pendulum_angle"
       valueReference="4"
-      description="Trammel pendulum angle theta, 0 at rest"
+      description="Trammel pendulum angle theta, 0 at rest: where the sloshing mass m_p sits on its elliptic path (semi-axes a_p, b_p), not the free-surface tilt; in a steady turn tan(theta) = (a/b) a_y/g, the surface tilting by atan(a_y/g)"
       causality="output"
       variability="continuous"
       initial="calculated">
@@ -190,7 +206,7 @@
     <ScalarVariable
       name="load_transfer_ratio"
       valueReference="13"
-      description="Load-transfer ratio LTR"
+      description="Load-transfer ratio LTR = (F_zR - F_zL) / sum F_z (+-1: the wheels of one side carry nothing); in mode tank, that of a truck without suspension roll loaded by the liquid and the prescribed a_y"
       causality="output"
       variability="continuous"
       initial="calculated">
@@ -230,7 +246,7 @@
     <ScalarVariable
       name="tank_half_width"
       valueReference="17"
-      description="Tank horizontal semi-axis a (&gt; 0; default tank T3)"
+      description="Tank horizontal semi-axis a (&gt; 0; default tank T3; used when tank = custom)"
       causality="parameter"
       variability="fixed"
       initial="exact">
@@ -240,7 +256,7 @@
     <ScalarVariable
       name="tank_half_height"
       valueReference="18"
-      description="Tank vertical semi-axis b (&gt; 0; default tank T3)"
+      description="Tank vertical semi-axis b (&gt; 0; default tank T3; used when tank = custom)"
       causality="parameter"
       variability="fixed"
       initial="exact">
@@ -486,6 +502,36 @@
       initial="exact">
       <Real unit="s" min="0.0" start="0.05"/>
     </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable
+      name="liquid"
+      valueReference="43"
+      description="Liquid model: sloshing (the tank vehicle) or rigid (the ordinary truck, liquid frozen at its static centroid)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Enumeration declaredType="LiquidModel" start="1"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable
+      name="tank"
+      valueReference="44"
+      description="Tank cross-section: a paper tank T1..T5 (Table 1; its axes override tank_half_width/tank_half_height) or custom (use them)"
+      causality="parameter"
+      variability="fixed"
+      initial="exact">
+      <Enumeration declaredType="Tank" start="6"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable
+      name="valid"
+      valueReference="45"
+      description="False while the model is outside its range of validity (a wheel lifted; roll, pendulum or tyre slip angle beyond its limit, docs/limits.md): results past that point are not physical"
+      causality="output"
+      variability="discrete"
+      initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -502,6 +548,7 @@
       <Unknown index="14"/>
       <Unknown index="15"/>
       <Unknown index="16"/>
+      <Unknown index="46"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="4"/>
@@ -517,6 +564,7 @@
       <Unknown index="14"/>
       <Unknown index="15"/>
       <Unknown index="16"/>
+      <Unknown index="46"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

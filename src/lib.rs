@@ -24,7 +24,7 @@ pub mod physics;
 pub use physics::articulated;
 pub use physics::rollover::quasi_static;
 pub use physics::{
-    error, integrate, maneuver, modal, params, pendulum, rollover, tank, trig, vehicle,
+    error, integrate, maneuver, modal, outputs, params, pendulum, rollover, tank, trig, vehicle,
 };
 
 pub use error::Error;

@@ -781,5 +781,5 @@ fn output_value_by_index_equals_values() {
             tanker_slosh::Outputs::NAMES[i]
         );
     }
-    assert!(o.value(13).is_nan());
+    assert!(o.value(tanker_slosh::outputs::N_OUTPUTS).is_nan());
 }

@@ -4,6 +4,7 @@
 
 use std::ffi::{c_char, CStr, CString};
 use std::ptr;
+use tanker_slosh::outputs::{OutputType, N_OUTPUTS, OUTPUTS};
 
 use tanker_slosh::fmi2::api::*;
 use tanker_slosh::fmi2::serialize::LEN;
@@ -491,10 +492,16 @@ fn debug_logging_categories() {
         unsafe { fmi2SetDebugLogging(f.c, 0, 0, ptr::null()) },
         Fmi2Status::Ok
     );
-    // With logging off a warning (extrapolated fit at fill 0.2) is not reported, but the status is.
+    // With logging off a warning (extrapolated fit at fill 0.2) is still reported, under
+    // logStatusWarning (issue 15 item 10: a user sees warnings whatever the debug setting).
     f.clear();
     assert_eq!(f.set("fill", 0.2), Fmi2Status::Warning);
-    assert!(f.messages().is_empty(), "{:?}", f.messages());
+    let m = f.messages();
+    assert_eq!(m.len(), 1, "{m:?}");
+    assert_eq!(
+        (m[0].status, m[0].category.as_str()),
+        (Fmi2Status::Warning, "logStatusWarning")
+    );
     let bad = cat("logEverything");
     let s = f.get_state();
     assert_eq!(
@@ -1014,7 +1021,7 @@ fn fmu_equals_the_core_driver() {
         )
         .unwrap();
         let man = Maneuver::new(kind, amplitude);
-        let mut want: Vec<(f64, [f64; 13])> = Vec::new();
+        let mut want: Vec<(f64, [f64; N_OUTPUTS])> = Vec::new();
         maneuver::run(&mut model, &man, duration, dt, |t, o| {
             want.push((t, o.values()))
         })
@@ -1036,12 +1043,12 @@ fn fmu_equals_the_core_driver() {
         let mut got = Vec::new();
         for k in 0..=n {
             assert_eq!(f.set(input, man.value(t)), Fmi2Status::Ok);
-            let mut row = [0.0; 13];
-            for (i, name) in Outputs::NAMES.iter().enumerate() {
-                row[i] = if *name == "wheel_lift" {
-                    f.get_bool(name) as i32 as f64
+            let mut row = [0.0; N_OUTPUTS];
+            for (i, spec) in OUTPUTS.iter().enumerate() {
+                row[i] = if spec.ty == OutputType::Boolean {
+                    f.get_bool(spec.name) as i32 as f64
                 } else {
-                    f.get(name)
+                    f.get(spec.name)
                 };
             }
             got.push((t, row));
@@ -1053,7 +1060,7 @@ fn fmu_equals_the_core_driver() {
         assert_eq!(got.len(), want.len());
         for ((tg, g), (tw, w)) in got.iter().zip(want.iter()) {
             assert_eq!(tg.to_bits(), tw.to_bits(), "{mode:?}");
-            for i in 0..13 {
+            for i in 0..N_OUTPUTS {
                 assert_eq!(
                     g[i].to_bits(),
                     w[i].to_bits(),

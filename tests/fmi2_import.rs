@@ -72,9 +72,12 @@ fn fmi_crate_imports_and_steps_the_packaged_fmu() {
         vr(&imp, "steering_ratio"),
         vr(&imp, "fill"),
     );
+    let real = |n: &str| {
+        tanker_slosh::outputs::output(n).unwrap().ty == tanker_slosh::outputs::OutputType::Real
+    };
     let outs: Vec<u32> = Outputs::NAMES
         .iter()
-        .filter(|n| **n != "wheel_lift")
+        .filter(|n| real(n))
         .map(|n| vr(&imp, n))
         .collect();
 
@@ -120,7 +123,7 @@ fn fmi_crate_imports_and_steps_the_packaged_fmu() {
             Outputs::NAMES
                 .iter()
                 .zip(v)
-                .filter(|(n, _)| **n != "wheel_lift")
+                .filter(|(n, _)| real(n))
                 .map(|(_, x)| x)
                 .collect()
         };

@@ -8,15 +8,15 @@
 mod common;
 
 use std::ptr;
+use tanker_slosh::outputs::{OutputType, N_OUTPUTS, OUTPUTS};
 
 use common::{vr, Fmu};
 use tanker_slosh::fmi2::api::*;
 use tanker_slosh::fmi2::types::*;
-use tanker_slosh::vehicle::Outputs;
 use tanker_slosh::{Inputs, Mode, Model, ModelConfig, PendulumSource};
 
 /// The model behind an instance, bit for bit (time, state, inputs and outputs).
-fn fingerprint(f: &Fmu) -> (u64, Vec<u64>, [u64; 13]) {
+fn fingerprint(f: &Fmu) -> (u64, Vec<u64>, [u64; N_OUTPUTS]) {
     let m = f.inst().model();
     (
         m.time().to_bits(),
@@ -271,7 +271,7 @@ fn a_panic_becomes_fmi2_fatal() {
 }
 
 /// Outputs of the FMU after each of `n` steps of `dt` from `t0`.
-fn fmu_run(f: &Fmu, t0: f64, dt: f64, n: usize) -> Vec<[u64; 13]> {
+fn fmu_run(f: &Fmu, t0: f64, dt: f64, n: usize) -> Vec<[u64; N_OUTPUTS]> {
     let mut rows = Vec::new();
     for k in 0..n {
         assert_eq!(
@@ -280,12 +280,12 @@ fn fmu_run(f: &Fmu, t0: f64, dt: f64, n: usize) -> Vec<[u64; 13]> {
             "{:?}",
             f.messages()
         );
-        let mut row = [0u64; 13];
-        for (i, name) in Outputs::NAMES.iter().enumerate() {
-            row[i] = if *name == "wheel_lift" {
-                (f.get_bool(name) as i32 as f64).to_bits()
+        let mut row = [0u64; N_OUTPUTS];
+        for (i, spec) in OUTPUTS.iter().enumerate() {
+            row[i] = if spec.ty == OutputType::Boolean {
+                (f.get_bool(spec.name) as i32 as f64).to_bits()
             } else {
-                f.get(name).to_bits()
+                f.get(spec.name).to_bits()
             };
         }
         rows.push(row);
@@ -293,7 +293,7 @@ fn fmu_run(f: &Fmu, t0: f64, dt: f64, n: usize) -> Vec<[u64; 13]> {
     rows
 }
 
-fn core_run(m: &mut Model, dt: f64, n: usize) -> Vec<[u64; 13]> {
+fn core_run(m: &mut Model, dt: f64, n: usize) -> Vec<[u64; N_OUTPUTS]> {
     (0..n)
         .map(|_| {
             m.step(dt).unwrap();

@@ -10,6 +10,7 @@ use super::xml::{
     DEFAULT_STOP_TIME, MODEL_NAME,
 };
 use crate::params::Mode;
+use crate::tank::TankPreset;
 
 /// The documentation page.
 pub fn index_html() -> String {
@@ -74,6 +75,32 @@ pub fn index_html() -> String {
         let _ = writeln!(h, "<p><code>{}</code>: {}</p>", t.name(), items.join(", "));
     }
 
+    let _ = writeln!(
+        h,
+        "<h2>Tanks</h2>\n<p>Parameter <code>tank</code> picks a paper tank by name (Table 1: equal area {} m<sup>2</sup>); \
+         <code>custom</code> (the default) uses <code>tank_half_width</code> and <code>tank_half_height</code>, whose \
+         defaults are T3's. A preset's axes override the two parameters, whatever order they are set in.</p>",
+        TankPreset::AREA
+    );
+    let _ = writeln!(h, "<table>\n<tr><th>tank</th><th>a/b</th><th>a (half-width) [m]</th><th>b (half-height) [m]</th></tr>");
+    for t in TankPreset::ALL {
+        let s = t.section();
+        let _ = writeln!(
+            h,
+            "<tr><td><code>{}</code></td><td>{}</td><td>{:.4}</td><td>{:.4}</td></tr>",
+            t.name(),
+            t.aspect_ratio(),
+            s.a,
+            s.b
+        );
+    }
+    let _ = writeln!(h, "</table>");
+    let _ = writeln!(
+        h,
+        "<p>Parameter <code>liquid</code>: <code>sloshing</code> (default) is the tank vehicle; <code>rigid</code> is the \
+         paper's ordinary truck, the same mass rigid at the liquid's static centroid (no slosh degree of freedom).</p>"
+    );
+
     let _ = writeln!(h, "<h2>Variables</h2>");
     let _ = writeln!(
         h,
@@ -137,7 +164,15 @@ pub fn index_html() -> String {
          serialized states) return fmi2Error with a message naming the variable, the value and the limit; \
          the model keeps its last good state, and a state saved before can be restored with fmi2SetFMUstate.",
         "A wheel lift (abs(load_transfer_ratio) >= 1 at a communication point) is logged once per event. \
-         With stop_on_wheel_lift = true such a step returns fmi2Discard and fmi2GetBooleanStatus(fmi2Terminated) is true.",
+         With stop_on_wheel_lift = true such a step returns fmi2Discard and fmi2GetBooleanStatus(fmi2Terminated) is true: \
+         the simulation ends there, with a message saying so.",
+        "The output valid is false while the model is outside its range of validity (a wheel lifted; roll angle above \
+         0.15 rad, pendulum angle above 0.5 rad, axle slip angle above 0.07 rad); the first time each limit is passed \
+         a warning gives the time and the reason. Results past that point are not physical.",
+        "pendulum_angle is the trammel angle: the position of the sloshing mass on its elliptic path, not the \
+         free-surface tilt; in a steady turn tan(theta) = (a/b) a_y / g while the surface tilts by atan(a_y / g). \
+         In mode tank the tank does not roll, and load_transfer_ratio is the load transfer of a truck without \
+         suspension roll.",
         "An FMU state serializes to a versioned, length- and CRC-32-checked byte vector without pointers; \
          it restores bit for bit in any instance of this FMU and is refused otherwise.",
     ] {
@@ -149,7 +184,7 @@ pub fn index_html() -> String {
     for (n, d) in LOG_CATEGORIES {
         let _ = writeln!(h, "<li><code>{n}</code>: {}</li>", escape(d));
     }
-    let _ = writeln!(h, "</ul>\n<p>Errors are always reported through the logger; warnings and events when debug logging is on for their category.</p>");
+    let _ = writeln!(h, "</ul>\n<p>Errors are always reported through the logger, and so are warnings (status fmi2Warning, category logStatusWarning: values past a warning limit, the loss of validity, wheel lift, an extrapolated eq (39) fit, the early end of stop_on_wheel_lift) whatever the debug-logging setting; events (logEvents) when debug logging is on for their category. The limits are listed in docs/limits.md of the source.</p>");
 
     let _ = writeln!(h, "<h2>Capabilities</h2>\n<ul>");
     for (k, v) in CO_SIMULATION_FLAGS {

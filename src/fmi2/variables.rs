@@ -5,8 +5,10 @@
 //! Start values are not copied here: they are read through each row's accessor from the core's
 //! defaults (`ModelConfig::default()`, `Inputs::default()`), so the FMU cannot disagree with the core.
 
-use crate::params::{Mode, ModelConfig, PendulumSource};
-use crate::vehicle::{Inputs, Outputs};
+use crate::outputs::{OutputType, OUTPUTS};
+use crate::params::{LiquidModel, Mode, ModelConfig, PendulumSource};
+use crate::tank::TankPreset;
+use crate::vehicle::Inputs;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Causality {
@@ -64,6 +66,8 @@ impl Initial {
 pub enum EnumType {
     Mode,
     PendulumSource,
+    Liquid,
+    Tank,
 }
 
 /// One enumeration item: FMI value (1-based position in the core's `ALL`), name and description.
@@ -75,12 +79,19 @@ pub struct Item {
 }
 
 impl EnumType {
-    pub const ALL: [EnumType; 2] = [EnumType::Mode, EnumType::PendulumSource];
+    pub const ALL: [EnumType; 4] = [
+        EnumType::Mode,
+        EnumType::PendulumSource,
+        EnumType::Liquid,
+        EnumType::Tank,
+    ];
 
     pub const fn name(self) -> &'static str {
         match self {
             EnumType::Mode => "Mode",
             EnumType::PendulumSource => "PendulumSource",
+            EnumType::Liquid => "LiquidModel",
+            EnumType::Tank => "Tank",
         }
     }
 
@@ -89,6 +100,8 @@ impl EnumType {
         match self {
             EnumType::Mode => Mode::ALL.len(),
             EnumType::PendulumSource => PendulumSource::ALL.len(),
+            EnumType::Liquid => LiquidModel::ALL.len(),
+            EnumType::Tank => TankPreset::ALL.len() + 1,
         }
     }
 
@@ -111,6 +124,26 @@ impl EnumType {
                     description: Some(p.description()),
                 }
             }
+            EnumType::Liquid => {
+                let l = LiquidModel::ALL[i];
+                Item {
+                    value: l.code(),
+                    name: l.name(),
+                    description: Some(liquid_description(l)),
+                }
+            }
+            EnumType::Tank => match TankPreset::ALL.get(i) {
+                Some(t) => Item {
+                    value: t.code(),
+                    name: t.name(),
+                    description: Some(tank_description(*t)),
+                },
+                None => Item {
+                    value: TANK_CUSTOM,
+                    name: "custom",
+                    description: Some(TANK_CUSTOM_DESCRIPTION),
+                },
+            },
         }
     }
 
@@ -132,6 +165,46 @@ pub fn mode_description(mode: Mode) -> &'static str {
     }
 }
 
+/// What each liquid model is, for the enumeration items and the documentation.
+pub fn liquid_description(l: LiquidModel) -> &'static str {
+    match l {
+        LiquidModel::Sloshing => "the tank vehicle: fixed liquid mass plus a trammel pendulum (slosh degree of freedom)",
+        LiquidModel::Rigid => {
+            "the ordinary truck: all liquid rigid at its static centroid, no slosh degree of freedom (tanker simulate --liquid rigid)"
+        }
+    }
+}
+
+/// FMI value of the `tank` item `custom` (after T1..T5, whose values are the presets' codes).
+pub const TANK_CUSTOM: i32 = 6;
+const TANK_CUSTOM_DESCRIPTION: &str =
+    "use tank_half_width and tank_half_height (default T3's axes)";
+
+/// One line on a paper tank, for the enumeration items.
+pub fn tank_description(t: TankPreset) -> &'static str {
+    match t {
+        TankPreset::T1 => "paper tank T1 (Table 1): area 2.4 m2, a/b = 1 (circle)",
+        TankPreset::T2 => "paper tank T2 (Table 1): area 2.4 m2, a/b = 1.25",
+        TankPreset::T3 => "paper tank T3 (Table 1): area 2.4 m2, a/b = 1.5",
+        TankPreset::T4 => "paper tank T4 (Table 1): area 2.4 m2, a/b = 1.75",
+        TankPreset::T5 => "paper tank T5 (Table 1): area 2.4 m2, a/b = 2",
+    }
+}
+
+/// The FMI value of the `tank` parameter for a configuration's preset choice.
+pub fn tank_code(preset: Option<TankPreset>) -> i32 {
+    preset.map_or(TANK_CUSTOM, TankPreset::code)
+}
+
+/// The preset choice of an FMI value of `tank` (Some(None) = custom; None = not an item).
+pub fn tank_of_code(code: i32) -> Option<Option<TankPreset>> {
+    if code == TANK_CUSTOM {
+        Some(None)
+    } else {
+        TankPreset::from_code(code).map(Some)
+    }
+}
+
 /// The inputs a mode ignores.
 pub fn mode_ignores(mode: Mode) -> &'static [&'static str] {
     match mode {
@@ -147,14 +220,18 @@ pub enum Slot {
     Param(fn(&ModelConfig) -> f64, fn(&mut ModelConfig, f64)),
     /// A Real input.
     Input(fn(&Inputs) -> f64, fn(&mut Inputs, f64)),
-    /// A Real output: index into `Outputs::values()`.
+    /// A Real output: index into the core's outputs table (`Outputs::values()`).
     Output(usize),
-    /// The Boolean output `wheel_lift`.
-    WheelLift,
+    /// A Boolean output (`wheel_lift`, `valid`): index into the outputs table.
+    BoolOutput(usize),
     /// The Enumeration parameter `mode`.
     Mode,
     /// The Enumeration parameter `pendulum_source`.
     PendulumSource,
+    /// The Enumeration parameter `liquid`.
+    Liquid,
+    /// The Enumeration parameter `tank` (T1..T5, custom).
+    Tank,
     /// The Boolean parameter `stop_on_wheel_lift` (held by the FMU glue, not the core).
     StopOnWheelLift,
 }
@@ -218,9 +295,11 @@ impl Variable {
         match self.slot {
             Slot::Param(get, _) => Some(Value::Real(get(&cfg))),
             Slot::Input(get, _) => Some(Value::Real(get(&Inputs::default()))),
-            Slot::Output(_) | Slot::WheelLift => None,
+            Slot::Output(_) | Slot::BoolOutput(_) => None,
             Slot::Mode => Some(Value::Integer(cfg.mode.code())),
             Slot::PendulumSource => Some(Value::Integer(cfg.pendulum_source.code())),
+            Slot::Liquid => Some(Value::Integer(cfg.liquid.code())),
+            Slot::Tank => Some(Value::Integer(tank_code(cfg.tank_preset))),
             Slot::StopOnWheelLift => Some(Value::Boolean(false)),
         }
     }
@@ -244,20 +323,31 @@ macro_rules! input {
     };
 }
 
+/// An output row: name, unit, type and description come from the core's outputs table
+/// (`crate::outputs::OUTPUTS[$i]`); a Real is continuous, a Boolean discrete.
 macro_rules! output {
-    ($vr:expr, $i:expr, $unit:literal, $desc:literal) => {
+    ($vr:expr, $i:expr) => {
         Variable {
             vr: $vr,
-            name: Outputs::NAMES[$i],
-            ty: Type::Real,
+            name: OUTPUTS[$i].name,
+            ty: match OUTPUTS[$i].ty {
+                OutputType::Real => Type::Real,
+                OutputType::Boolean => Type::Boolean,
+            },
             causality: Causality::Output,
-            variability: Variability::Continuous,
+            variability: match OUTPUTS[$i].ty {
+                OutputType::Real => Variability::Continuous,
+                OutputType::Boolean => Variability::Discrete,
+            },
             initial: Some(Initial::Calculated),
-            unit: Some($unit),
+            unit: OUTPUTS[$i].unit,
             min: None,
             max: None,
-            description: $desc,
-            slot: Slot::Output($i),
+            description: OUTPUTS[$i].description,
+            slot: match OUTPUTS[$i].ty {
+                OutputType::Real => Slot::Output($i),
+                OutputType::Boolean => Slot::BoolOutput($i),
+            },
         }
     };
 }
@@ -309,36 +399,24 @@ pub const VARIABLES: &[Variable] = &[
     input!(1, "steer", steer, "rad", None, None,
         "Steer input; road-wheel angle = steer / steering_ratio (mode vehicle; ignored otherwise)"),
     input!(2, "fill", fill, "1", ZERO, Some(1.0), "Liquid volume fraction of the tank, 0..1"),
-    // Outputs, in the order of Outputs::NAMES.
-    output!(3, 0, "rad", "Sprung-mass roll angle phi"),
-    output!(4, 1, "rad", "Trammel pendulum angle theta, 0 at rest"),
-    output!(5, 2, "N", "Lateral slosh force of the liquid on the tank F_Y"),
-    output!(6, 3, "N", "Vertical force of the liquid on the tank F_Z (includes its weight)"),
-    output!(7, 4, "N.m", "Liquid roll moment about the tank's lowest point"),
-    output!(8, 5, "m/s2", "Lateral acceleration: vehicle a_y in mode vehicle, else the input a_y"),
-    output!(9, 6, "rad/s", "Yaw rate r"),
-    output!(10, 7, "rad", "Sideslip angle beta"),
-    output!(11, 8, "rad/s", "Roll rate phi'"),
-    output!(12, 9, "rad/s", "Pendulum rate theta'"),
-    output!(13, 10, "1", "Load-transfer ratio LTR"),
-    Variable {
-        vr: 14,
-        name: Outputs::NAMES[11],
-        ty: Type::Boolean,
-        causality: Causality::Output,
-        variability: Variability::Discrete,
-        initial: Some(Initial::Calculated),
-        unit: None,
-        min: None,
-        max: None,
-        description: "Wheel lift: abs(load_transfer_ratio) >= 1",
-        slot: Slot::WheelLift,
-    },
-    output!(15, 12, "Hz", "Linear slosh natural frequency at the current fill (0 without a slosh degree of freedom)"),
+    // Outputs: rows of the core's outputs table, in its order.
+    output!(3, 0),
+    output!(4, 1),
+    output!(5, 2),
+    output!(6, 3),
+    output!(7, 4),
+    output!(8, 5),
+    output!(9, 6),
+    output!(10, 7),
+    output!(11, 8),
+    output!(12, 9),
+    output!(13, 10),
+    output!(14, 11),
+    output!(15, 12),
     // Parameters.
     fixed!(16, "mode", Type::Enumeration(EnumType::Mode), Slot::Mode, "Operating mode: vehicle, roll_plane or tank"),
-    param!(17, "tank_half_width", tank.a, Fixed, "m", ZERO, None, "Tank horizontal semi-axis a (> 0; default tank T3)"),
-    param!(18, "tank_half_height", tank.b, Fixed, "m", ZERO, None, "Tank vertical semi-axis b (> 0; default tank T3)"),
+    param!(17, "tank_half_width", tank.a, Fixed, "m", ZERO, None, "Tank horizontal semi-axis a (> 0; default tank T3; used when tank = custom)"),
+    param!(18, "tank_half_height", tank.b, Fixed, "m", ZERO, None, "Tank vertical semi-axis b (> 0; default tank T3; used when tank = custom)"),
     param!(19, "tank_length", tank_length, Fixed, "m", ZERO, None, "Tank length L (> 0)"),
     param!(20, "liquid_density", liquid_density, Fixed, "kg/m3", ZERO, None, "Liquid density rho (> 0)"),
     fixed!(21, "pendulum_source", Type::Enumeration(EnumType::PendulumSource), Slot::PendulumSource, "Source of the trammel-pendulum parameters"),
@@ -364,6 +442,11 @@ pub const VARIABLES: &[Variable] = &[
     param!(40, "vehicle.rear_cornering_stiffness", truck.rear_cornering_stiffness, Fixed, "N/rad", ZERO, None, "Rear axle cornering stiffness C_r (> 0)"),
     param!(41, "solver.tolerance", solver.tolerance, Fixed, "1", Some(1e-14), Some(1e-2), "Relative tolerance per step of the internal Runge-Kutta solver (RK4(3) for communication steps of up to 5 ms, Dormand-Prince 5(4) beyond), in [1e-14, 1e-2]"),
     param!(42, "solver.max_step", solver.max_step, Fixed, "s", ZERO, None, "Largest internal solver step (> 0)"),
+    fixed!(43, "liquid", Type::Enumeration(EnumType::Liquid), Slot::Liquid,
+        "Liquid model: sloshing (the tank vehicle) or rigid (the ordinary truck, liquid frozen at its static centroid)"),
+    fixed!(44, "tank", Type::Enumeration(EnumType::Tank), Slot::Tank,
+        "Tank cross-section: a paper tank T1..T5 (Table 1; its axes override tank_half_width/tank_half_height) or custom (use them)"),
+    output!(45, 13),
 ];
 
 // The value reference of each row is its index: lookups are O(1) and never ambiguous.
@@ -511,16 +594,7 @@ pub const UNITS: &[Unit] = &[
 
 /// Log categories of the FMU (`LogCategories`), in the order of the instance's enable flags.
 pub const LOG_CATEGORIES: [(&str, &str); 3] = [
-    (
-        "logStatusError",
-        "Errors: rejected calls and values, integration failures",
-    ),
-    (
-        "logStatusWarning",
-        "Warnings: extrapolated pendulum fit, wheel lift",
-    ),
-    (
-        "logEvents",
-        "Events: wheel lift, ignored experiment settings",
-    ),
+    ("logStatusError", "Errors: rejected calls and values, integration failures"),
+    ("logStatusWarning", "Warnings, logged whatever the debug setting: values past a warning limit, loss of validity, wheel lift, extrapolated pendulum fit, early end by stop_on_wheel_lift"),
+    ("logEvents", "Events: wheel lift, ignored experiment settings"),
 ];

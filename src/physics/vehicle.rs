@@ -12,6 +12,7 @@ use nalgebra::{SVector, Vector4};
 
 use crate::integrate::{Integrator, StepStats};
 use crate::params::PendulumSource;
+use crate::params::{self as limits, Breach};
 use crate::params::{
     check_finite, check_fraction, check_positive, LiquidModel, Mode, ModelConfig, ParamError,
 };
@@ -70,112 +71,7 @@ impl Inputs {
     }
 }
 
-/// Model outputs at the current time (the FMU's output variables).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Outputs {
-    /// Sprung-mass roll phi [rad].
-    pub roll_angle: f64,
-    /// Pendulum angle theta [rad], 0 at rest.
-    pub pendulum_angle: f64,
-    /// Lateral force of the liquid on the tank F_Y [N] (yaw frame).
-    pub slosh_force: f64,
-    /// Vertical force of the liquid on the tank F_Z [N] (includes its weight).
-    pub slosh_force_vertical: f64,
-    /// Roll moment of the liquid about the tank's lowest point [N m], positive as phi.
-    pub slosh_moment: f64,
-    /// Lateral acceleration [m/s^2]: V (beta' + r) in vehicle mode, else the input.
-    pub lateral_acceleration: f64,
-    /// Yaw rate r [rad/s].
-    pub yaw_rate: f64,
-    /// Sideslip beta [rad].
-    pub sideslip: f64,
-    /// Roll rate phi' [rad/s].
-    pub roll_rate: f64,
-    /// Pendulum rate theta' [rad/s].
-    pub pendulum_rate: f64,
-    /// Load-transfer ratio (F_zR - F_zL) / sum F_z [-].
-    pub load_transfer_ratio: f64,
-    /// abs(LTR) >= 1.
-    pub wheel_lift: bool,
-    /// Linear slosh natural frequency at the current fill [Hz]; 0 without a slosh DOF.
-    pub slosh_frequency: f64,
-}
-
-impl Outputs {
-    /// Output names in the order of [`Outputs::values`] (the FMU's output variables).
-    pub const NAMES: [&'static str; 13] = [
-        "roll_angle",
-        "pendulum_angle",
-        "slosh_force",
-        "slosh_force_vertical",
-        "slosh_moment",
-        "lateral_acceleration",
-        "yaw_rate",
-        "sideslip",
-        "roll_rate",
-        "pendulum_rate",
-        "load_transfer_ratio",
-        "wheel_lift",
-        "slosh_frequency",
-    ];
-
-    /// Output `i` of [`Outputs::values`] without building the array (NaN past the end).
-    #[inline]
-    pub fn value(&self, i: usize) -> f64 {
-        match i {
-            0 => self.roll_angle,
-            1 => self.pendulum_angle,
-            2 => self.slosh_force,
-            3 => self.slosh_force_vertical,
-            4 => self.slosh_moment,
-            5 => self.lateral_acceleration,
-            6 => self.yaw_rate,
-            7 => self.sideslip,
-            8 => self.roll_rate,
-            9 => self.pendulum_rate,
-            10 => self.load_transfer_ratio,
-            11 => {
-                if self.wheel_lift {
-                    1.0
-                } else {
-                    0.0
-                }
-            }
-            12 => self.slosh_frequency,
-            _ => f64::NAN,
-        }
-    }
-
-    /// The first output that is not finite, with its name (None when all are finite). Values that
-    /// pass their own checks can still overflow the model (a tank half-width of 1e100, a yaw rate
-    /// of 1e154), so the faces check the outputs too.
-    pub fn first_non_finite(&self) -> Option<(&'static str, f64)> {
-        Self::NAMES
-            .iter()
-            .zip(self.values())
-            .find(|(_, x)| !x.is_finite())
-            .map(|(n, x)| (*n, x))
-    }
-
-    /// Output values in the order of [`Outputs::NAMES`] (`wheel_lift` as 0 or 1).
-    pub fn values(&self) -> [f64; 13] {
-        [
-            self.roll_angle,
-            self.pendulum_angle,
-            self.slosh_force,
-            self.slosh_force_vertical,
-            self.slosh_moment,
-            self.lateral_acceleration,
-            self.yaw_rate,
-            self.sideslip,
-            self.roll_rate,
-            self.pendulum_rate,
-            self.load_transfer_ratio,
-            if self.wheel_lift { 1.0 } else { 0.0 },
-            self.slosh_frequency,
-        ]
-    }
-}
+pub use super::outputs::Outputs;
 
 /// Mass and geometry data of the bodies at one fill (derived, never stored in a snapshot).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -539,7 +435,7 @@ impl Model {
         }
         // A state that overflows an output (huge inputs) is a failed step: nothing changes. The
         // outputs come from the last stage, f(t_end, x_end), which the integrator always leaves.
-        let outputs = self.outputs_at(&x, k.as_ref(), &kin);
+        let outputs = self.outputs_at(&x, k.as_ref(), &kin, s_end);
         if let Some((output, value)) = outputs.first_non_finite() {
             return Err(Error::NonFiniteOutput { output, value });
         }
@@ -752,12 +648,24 @@ impl Model {
 
     /// The outputs computed from the first stage (or a fresh evaluation when it is not known).
     fn compute_outputs(&self) -> Outputs {
-        self.outputs_at(&self.x, self.k_first.as_ref(), &self.k_first_kin)
+        self.outputs_at(
+            &self.x,
+            self.k_first.as_ref(),
+            &self.k_first_kin,
+            self.inputs.steer,
+        )
     }
 
-    /// The outputs at state `x` with the current inputs, from its first stage `k_first` (and that
+    /// The outputs at state `x` with the current inputs but the steer `steer` [rad], from its first
+    /// stage `k_first` (and that
     /// stage's kinematics `kin`) when known.
-    fn outputs_at(&self, x: &State, k_first: Option<&State>, kin: &StageKinematics) -> Outputs {
+    fn outputs_at(
+        &self,
+        x: &State,
+        k_first: Option<&State>,
+        kin: &StageKinematics,
+        steer: f64,
+    ) -> Outputs {
         // After a step (or `prime`) the integrator's last stage is f(time, x) with these inputs:
         // its accelerations and kinematics are exactly what a fresh evaluation would compute.
         let (acc, kin) = match k_first {
@@ -788,6 +696,7 @@ impl Model {
             sum_fz += masses[i] * (G + az);
         }
         let ltr = 2.0 / tr.track_width * dfz / sum_fz;
+        let invalid = self.validity(x, steer, ltr);
         Outputs {
             roll_angle: x[idx::PHI],
             pendulum_angle: x[idx::THETA],
@@ -802,7 +711,34 @@ impl Model {
             load_transfer_ratio: ltr,
             wheel_lift: ltr.abs() >= 1.0,
             slosh_frequency: self.pendulum.frequency_hz(),
+            valid: invalid.is_none(),
+            invalid,
         }
+    }
+
+    /// The first validity limit of docs/limits.md the model breaks at the current state (wheel
+    /// lift, roll, pendulum, then the axles' slip angles), None inside its range of validity.
+    #[inline]
+    fn validity(&self, x: &State, steer: f64, ltr: f64) -> Option<Breach> {
+        if ltr.abs() >= 1.0 {
+            return Some(Breach {
+                limit: &limits::WHEEL_LIFT,
+                value: ltr,
+            });
+        }
+        let breach = limits::ROLL_ANGLE
+            .check(x[idx::PHI])
+            .or_else(|| limits::PENDULUM_ANGLE.check(x[idx::THETA]));
+        if breach.is_some() || self.config.mode != Mode::Vehicle {
+            return breach;
+        }
+        let tr = &self.config.truck;
+        let (beta, r_v) = (x[idx::BETA], x[idx::R] / self.config.speed);
+        let front = steer / self.config.steering_ratio - beta - tr.front_axle_distance * r_v;
+        let rear = -beta + tr.rear_axle_distance * r_v;
+        limits::TYRE_SLIP
+            .check(front)
+            .or_else(|| limits::TYRE_SLIP.check(rear))
     }
 
     /// Closed-form steady state of the linearised vehicle equations at the current steer:
@@ -882,8 +818,8 @@ fn modal_table_for(config: &ModelConfig, old: Option<&Arc<ModalTable>>) -> Optio
         return None;
     }
     match old {
-        Some(t) if t.section == config.tank => Some(t.clone()),
-        _ => Some(Arc::new(ModalTable::new(config.tank))),
+        Some(t) if t.section == config.section() => Some(t.clone()),
+        _ => Some(Arc::new(ModalTable::new(config.section()))),
     }
 }
 
@@ -902,7 +838,7 @@ fn pendulum_for(
         );
     }
     PendulumParams::new(
-        config.tank,
+        config.section(),
         config.tank_length,
         config.liquid_density,
         fill,

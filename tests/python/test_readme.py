@@ -11,7 +11,7 @@ import numpy as np
 from conftest import ROOT
 
 
-def test_readme_python_example_runs(fmu_path, tanker, tmp_path):
+def test_readme_python_example_runs(fmu_path, tanker, tmp_path, capfd):
     text = (ROOT / "README.md").read_text()
     blocks = re.findall(r"```python\n(.*?)```", text, flags=re.S)
     assert blocks, "README has no python example"
@@ -24,6 +24,9 @@ def test_readme_python_example_runs(fmu_path, tanker, tmp_path):
     finally:
         os.chdir(cwd)
     r = scope["r"]
+    out = capfd.readouterr()
+    # Every input is in the input table: fmpy prints no "missing input" warning.
+    assert "missing input" not in out.out + out.err, out.out
     assert len(r["time"]) == 6001 and r["time"][-1] == 60.0
     # The same case through the command line: T3 (the FMU's default tank), volume fill 0.8, steer 0.1
     # held from t = 0, steering ratio 20, modal pendulum source, 0.01 s steps for 60 s.
@@ -44,3 +47,35 @@ def test_readme_python_example_runs(fmu_path, tanker, tmp_path):
         # 1e-9 of the channel's largest value (the roll and LTR start at 0).
         assert np.all(err <= 1e-9 * np.max(np.abs(want))), (name, err.max())
     assert 0.0 < r["roll_angle"][-1] < 0.1
+
+
+def test_readme_c_example_builds_and_runs_as_written(tmp_path):
+    """The C example and its build commands, run as the README gives them (in the repository's top
+    directory, without LD_LIBRARY_PATH): the program finds libtanker_slosh.so and prints the state
+    at t = 10 s."""
+    import subprocess
+
+    text = (ROOT / "README.md").read_text()
+    c_src = re.findall(r"```c\n(.*?)```", text, flags=re.S)[0]
+    after = text[text.index(c_src):]
+    sh = re.findall(r"```sh\n(.*?)```", after, flags=re.S)[0]
+    (ROOT / "target").mkdir(exist_ok=True)
+    work = tmp_path / "c"
+    work.mkdir()
+    (work / "ex.c").write_text(c_src)
+    # The README's commands, with ex.c and ./ex in a scratch directory instead of the checkout.
+    script = sh.replace(" ex.c ", f" {work / 'ex.c'} ").replace("-o ex", f"-o {work / 'ex'}")
+    script = script.replace("./ex", str(work / "ex"))
+    env = {k: v for k, v in os.environ.items() if k != "LD_LIBRARY_PATH"}
+    out = subprocess.run(["bash", "-e", "-c", script], cwd=ROOT, env=env, capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.startswith("t = 10.00 s"), out.stdout
+
+
+def test_readme_dask_sweep_says_it_needs_the_venv():
+    """The sweep example runs `.venv/bin/python`, which only scripts/setup_venv.sh (or
+    scripts/test.sh) creates: the README says so next to it."""
+    text = (ROOT / "README.md").read_text()
+    section = text[text.index("### Larger sweeps on a cluster"):text.index("## Benchmarks")]
+    assert ".venv/bin/python" in section
+    assert "scripts/setup_venv.sh" in section and "scripts/build_fmu.sh" in section

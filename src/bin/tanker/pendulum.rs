@@ -76,7 +76,7 @@ pub fn run(args: &PendulumArgs) -> Result<(), String> {
     println!("source            {}", source.name());
     println!("liquid mass m     {:.2} kg", p.mass);
     println!(
-        "pendulum mass m_p {:.2} kg ({:.4} m)",
+        "pendulum mass m_p {:.2} kg (m_p / m = {:.4} of the liquid mass m)",
         p.pendulum_mass,
         p.pendulum_mass / p.mass.max(f64::MIN_POSITIVE)
     );

@@ -2,11 +2,20 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="TankerSlosh"
-  guid="{7bf55bb6-c93a-81fb-664a-b361cd125139}"
+  guid="{1a0739fa-38fb-ea43-b100-545f28751735}"
   description="Rollover physics of a partially filled tank truck: yaw-roll-slosh vehicle with a trammel-pendulum liquid"
   generationTool="tanker-slosh 0.1.0"
   variableNamingConvention="structured"
-  numberOfEventIndicators="0">
+  numberOfEventIndicators="2">
+  <ModelExchange
+    modelIdentifier="TankerSlosh"
+    needsExecutionTool="false"
+    completedIntegratorStepNotNeeded="true"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="true"/>
   <CoSimulation
     modelIdentifier="TankerSlosh"
     needsExecutionTool="false"
@@ -18,7 +27,7 @@
     canNotUseMemoryManagementFunctions="true"
     canGetAndSetFMUstate="true"
     canSerializeFMUstate="true"
-    providesDirectionalDerivative="false"/>
+    providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
     <Unit name="Hz"><BaseUnit s="-1"/></Unit>
@@ -35,6 +44,7 @@
     <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
     <Unit name="rad"><BaseUnit rad="1"/></Unit>
     <Unit name="rad/s"><BaseUnit s="-1" rad="1"/></Unit>
+    <Unit name="rad/s2"><BaseUnit s="-2" rad="1"/></Unit>
     <Unit name="s"><BaseUnit s="1"/></Unit>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -486,37 +496,111 @@
       initial="exact">
       <Real unit="s" min="0.0" start="0.05"/>
     </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable
+      name="der(sideslip)"
+      valueReference="43"
+      description="Derivative of the sideslip angle beta"
+      causality="local"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="rad/s" derivative="11"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable
+      name="der(yaw_rate)"
+      valueReference="44"
+      description="Yaw acceleration r&apos;"
+      causality="local"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="rad/s2" derivative="10"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable
+      name="der(roll_angle)"
+      valueReference="45"
+      description="Derivative of the roll angle (= roll_rate)"
+      causality="local"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="rad/s" derivative="4"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable
+      name="der(roll_rate)"
+      valueReference="46"
+      description="Roll acceleration phi&apos;&apos;"
+      causality="local"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="rad/s2" derivative="12"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable
+      name="der(pendulum_angle)"
+      valueReference="47"
+      description="Derivative of the pendulum angle (= pendulum_rate)"
+      causality="local"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="rad/s" derivative="5"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable
+      name="der(pendulum_rate)"
+      valueReference="48"
+      description="Pendulum acceleration theta&apos;&apos;"
+      causality="local"
+      variability="continuous"
+      initial="calculated">
+      <Real unit="rad/s2" derivative="13"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="4"/>
-      <Unknown index="5"/>
-      <Unknown index="6"/>
-      <Unknown index="7"/>
-      <Unknown index="8"/>
-      <Unknown index="9"/>
-      <Unknown index="10"/>
-      <Unknown index="11"/>
-      <Unknown index="12"/>
-      <Unknown index="13"/>
-      <Unknown index="14"/>
-      <Unknown index="15"/>
-      <Unknown index="16"/>
+      <Unknown index="4" dependencies="4"/>
+      <Unknown index="5" dependencies="5"/>
+      <Unknown index="6" dependencies="1 2 3 4 5 10 11 12 13"/>
+      <Unknown index="7" dependencies="1 2 3 4 5 10 11 12 13"/>
+      <Unknown index="8" dependencies="1 2 3 4 5 10 11 12 13"/>
+      <Unknown index="9" dependencies="1 2 3 4 5 10 11 12 13"/>
+      <Unknown index="10" dependencies="10"/>
+      <Unknown index="11" dependencies="11"/>
+      <Unknown index="12" dependencies="12"/>
+      <Unknown index="13" dependencies="13"/>
+      <Unknown index="14" dependencies="1 2 3 4 5 10 11 12 13"/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies="3"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="44" dependencies="1 2 3 4 5 10 11 12 13"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 10 11 12 13"/>
+      <Unknown index="46" dependencies="12"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 10 11 12 13"/>
+      <Unknown index="48" dependencies="13"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 10 11 12 13"/>
+    </Derivatives>
     <InitialUnknowns>
-      <Unknown index="4"/>
-      <Unknown index="5"/>
-      <Unknown index="6"/>
-      <Unknown index="7"/>
-      <Unknown index="8"/>
-      <Unknown index="9"/>
-      <Unknown index="10"/>
-      <Unknown index="11"/>
-      <Unknown index="12"/>
-      <Unknown index="13"/>
-      <Unknown index="14"/>
-      <Unknown index="15"/>
-      <Unknown index="16"/>
+      <Unknown index="4" dependencies=""/>
+      <Unknown index="5" dependencies=""/>
+      <Unknown index="6" dependencies="1 2 3"/>
+      <Unknown index="7" dependencies="1 2 3"/>
+      <Unknown index="8" dependencies="1 2 3"/>
+      <Unknown index="9" dependencies="1 2 3"/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies="1 2 3"/>
+      <Unknown index="15" dependencies="1 2 3"/>
+      <Unknown index="16" dependencies="3"/>
+      <Unknown index="44" dependencies="1 2 3"/>
+      <Unknown index="45" dependencies="1 2 3"/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies="1 2 3"/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies="1 2 3"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

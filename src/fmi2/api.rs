@@ -16,7 +16,7 @@ use super::states::{allowed, rule, Call, State};
 use super::types::*;
 
 /// A slice from a C array; `None` when `n > 0` and the pointer is NULL.
-unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+pub(super) unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     if n == 0 {
         Some(&[])
     } else if p.is_null() {
@@ -26,7 +26,7 @@ unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     }
 }
 
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+pub(super) unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     if n == 0 {
         Some(&mut [])
     } else if p.is_null() {
@@ -48,7 +48,7 @@ fn panic_text(p: &(dyn std::any::Any + Send)) -> &str {
 
 /// Runs an instance function: NULL and tag check, state table, body in `catch_unwind`, then the
 /// one rule: the worst status decides the state (Error -> error state, Fatal -> fatal state).
-unsafe fn call(c: Fmi2Component, which: Call, body: impl FnOnce(&mut Instance) -> Fmi2Status) -> Fmi2Status {
+pub(super) unsafe fn call(c: Fmi2Component, which: Call, body: impl FnOnce(&mut Instance) -> Fmi2Status) -> Fmi2Status {
     if c.is_null() {
         return Fmi2Status::Error;
     }
@@ -59,12 +59,6 @@ unsafe fn call(c: Fmi2Component, which: Call, body: impl FnOnce(&mut Instance) -
     let r = catch_unwind(AssertUnwindSafe(|| {
         let inst = &mut *inst;
         let rule = rule(which);
-        if rule.model_exchange_only {
-            return inst.error(format_args!(
-                "{}: not supported: this FMU implements Co-Simulation only (no ModelExchange element)",
-                rule.name
-            ));
-        }
         if !allowed(which, inst.state) {
             return inst.error(format_args!("{}: illegal call sequence (state {})", rule.name, inst.state.name()));
         }
@@ -130,9 +124,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
             return ptr::null_mut();
         }
         let name = CStr::from_ptr(instance_name);
-        if fmu_type != FMI2_CO_SIMULATION {
+        if fmu_type != FMI2_CO_SIMULATION && fmu_type != FMI2_MODEL_EXCHANGE {
             emit(&cb, instance_name, Fmi2Status::Error, CAT_ERROR, format_args!(
-                "{F}: fmuType = {fmu_type} is invalid: must be fmi2CoSimulation ({FMI2_CO_SIMULATION}); this FMU implements Co-Simulation only"
+                "{F}: fmuType = {fmu_type} is invalid: must be fmi2ModelExchange ({FMI2_MODEL_EXCHANGE}) or fmi2CoSimulation ({FMI2_CO_SIMULATION})"
             ));
             return ptr::null_mut();
         }
@@ -162,7 +156,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 return ptr::null_mut();
             }
         }
-        let inst = Instance::new(CString::from(name), cb, logging_on != FMI2_FALSE, &guid);
+        let inst = Instance::new(CString::from(name), cb, logging_on != FMI2_FALSE, &guid, fmu_type == FMI2_MODEL_EXCHANGE);
         Box::into_raw(Box::new(inst)) as Fmi2Component
     }));
     r.unwrap_or(ptr::null_mut())
@@ -586,37 +580,3 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(c: Fmi2Component, kind: c_int, val
 pub unsafe extern "C" fn fmi2GetStringStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2String) -> Fmi2Status {
     status(c, Call::GetStringStatus, "fmi2GetStringStatus", kind, value, |_, _| None)
 }
-
-// ---- Model Exchange only: refused (the state table marks them) ----------------------------------
-
-macro_rules! model_exchange_only {
-    ($fn:ident, $call:ident $(, $arg:ident : $t:ty)*) => {
-        #[no_mangle]
-        pub unsafe extern "C" fn $fn(c: Fmi2Component $(, $arg: $t)*) -> Fmi2Status {
-            $(let _ = $arg;)*
-            call(c, Call::$call, |_| Fmi2Status::Error)
-        }
-    };
-}
-
-model_exchange_only!(fmi2EnterEventMode, EnterEventMode);
-model_exchange_only!(fmi2NewDiscreteStates, NewDiscreteStates, event_info: *mut Fmi2EventInfo);
-model_exchange_only!(fmi2EnterContinuousTimeMode, EnterContinuousTimeMode);
-model_exchange_only!(
-    fmi2CompletedIntegratorStep,
-    CompletedIntegratorStep,
-    no_set_fmu_state_prior_to_current_point: Fmi2Boolean,
-    enter_event_mode: *mut Fmi2Boolean,
-    terminate_simulation: *mut Fmi2Boolean
-);
-model_exchange_only!(fmi2SetTime, SetTime, time: Fmi2Real);
-model_exchange_only!(fmi2SetContinuousStates, SetContinuousStates, x: *const Fmi2Real, nx: usize);
-model_exchange_only!(fmi2GetDerivatives, GetDerivatives, derivatives: *mut Fmi2Real, nx: usize);
-model_exchange_only!(fmi2GetEventIndicators, GetEventIndicators, event_indicators: *mut Fmi2Real, ni: usize);
-model_exchange_only!(fmi2GetContinuousStates, GetContinuousStates, x: *mut Fmi2Real, nx: usize);
-model_exchange_only!(
-    fmi2GetNominalsOfContinuousStates,
-    GetNominalsOfContinuousStates,
-    x_nominal: *mut Fmi2Real,
-    nx: usize
-);

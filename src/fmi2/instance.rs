@@ -5,6 +5,7 @@
 use std::ffi::{c_char, CString};
 use std::fmt::{self, Write};
 
+use super::model_exchange::MeCache;
 use super::serialize::{self, Saved};
 use super::states::State;
 use super::types::{worst, Fmi2CallbackFunctions, Fmi2Status};
@@ -107,15 +108,20 @@ pub struct Instance {
     logging_on: bool,
     categories: [bool; 3],
     pub state: State,
-    model: Model,
+    /// Instantiated as fmi2ModelExchange (else fmi2CoSimulation).
+    pub model_exchange: bool,
+    pub(super) model: Model,
     /// The outputs at the model's time, state and inputs; recomputed lazily after a change of
     /// inputs or parameters (`outputs_stale`), eagerly after a step (wheel-lift events need them).
-    outputs: Outputs,
-    outputs_stale: bool,
-    stop_on_wheel_lift: bool,
-    lifted: bool,
+    pub(super) outputs: Outputs,
+    pub(super) outputs_stale: bool,
+    pub(super) stop_on_wheel_lift: bool,
+    /// `wheel_lift` as last decided: after each step (Co-Simulation), at events (Model Exchange).
+    pub(super) lifted: bool,
     warned_extrapolated: bool,
-    terminate_requested: bool,
+    pub(super) terminate_requested: bool,
+    /// Model Exchange: the host's time and continuous states and what was computed from them.
+    pub(super) me: MeCache,
     /// FNV-1a 128 of the GUID: stamps serialized states.
     fingerprint: u128,
 }
@@ -125,9 +131,10 @@ fn default_model() -> Model {
 }
 
 impl Instance {
-    pub fn new(name: CString, callbacks: Fmi2CallbackFunctions, logging_on: bool, guid: &str) -> Self {
+    pub fn new(name: CString, callbacks: Fmi2CallbackFunctions, logging_on: bool, guid: &str, model_exchange: bool) -> Self {
         let model = default_model();
         let outputs = model.outputs();
+        let me = MeCache::of(&model);
         let mut inst = Self {
             tag: INSTANCE_TAG,
             name,
@@ -135,6 +142,8 @@ impl Instance {
             logging_on,
             categories: [true; 3],
             state: State::Instantiated,
+            model_exchange,
+            me,
             model,
             outputs,
             outputs_stale: false,
@@ -233,6 +242,7 @@ impl Instance {
             return self.error(format_args!("fmi2SetupExperiment: {e}"));
         }
         self.model = m;
+        self.me = MeCache::of(&self.model);
         if let Some(t) = tol {
             self.log(
                 Fmi2Status::Ok,
@@ -252,7 +262,15 @@ impl Instance {
     }
 
     pub fn exit_initialization_mode(&mut self) -> Fmi2Status {
-        self.state = State::StepComplete;
+        if self.model_exchange {
+            // Model Exchange starts in event mode with wheel_lift decided at the initial state.
+            self.me = MeCache::of(&self.model);
+            self.refresh_outputs();
+            self.lifted = self.outputs.wheel_lift;
+            self.state = State::EventMode;
+        } else {
+            self.state = State::StepComplete;
+        }
         Fmi2Status::Ok
     }
 
@@ -270,6 +288,7 @@ impl Instance {
         self.lifted = self.outputs.wheel_lift;
         self.warned_extrapolated = false;
         self.terminate_requested = false;
+        self.me = MeCache::of(&self.model);
         self.state = State::Instantiated;
         Fmi2Status::Ok
     }
@@ -297,13 +316,20 @@ impl Instance {
         Ok(v)
     }
 
-    /// Whether `v` may be set now (FMI 2.0 section 4.2.4: inputs always; parameters before the end of
-    /// initialization; tunable parameters also in step mode; outputs never).
+    /// Whether `v` may be set now (FMI 2.0 sections 3.2.3 and 4.2.4: inputs always; parameters before
+    /// the end of initialization; tunable parameters also in step mode and event mode, not in
+    /// continuous-time mode; outputs and derivatives never).
     fn settable(&self, fname: &str, v: &Variable) -> Result<(), Fmi2Status> {
         match (v.causality, v.variability) {
-            (Causality::Output, _) => {
-                Err(self.error(format_args!("{fname}: {} is invalid to set: it is an output", v.name)))
-            }
+            (Causality::Output | Causality::Local, _) => Err(self.error(format_args!(
+                "{fname}: {} is invalid to set: it is {}",
+                v.name,
+                if v.causality == Causality::Output { "an output" } else { "a state derivative" }
+            ))),
+            (Causality::Parameter, _) if self.state == State::ContinuousTimeMode => Err(self.error(format_args!(
+                "{fname}: {} is invalid to set in state continuousTimeMode: parameters change only in event mode",
+                v.name
+            ))),
             (Causality::Parameter, Variability::Fixed)
                 if !matches!(self.state, State::Instantiated | State::InitializationMode) =>
             {
@@ -322,13 +348,14 @@ impl Instance {
             Slot::Param(get, _) => get(self.model.config()),
             Slot::Input(get, _) => get(&self.model.inputs()),
             Slot::Output(i) => self.outputs.value(i),
+            Slot::Derivative(i) => self.me.derivatives.map_or(f64::NAN, |d| d[i]),
             _ => f64::NAN,
         }
     }
 
     /// Recomputes the outputs if an input or parameter changed since they were computed.
     #[inline]
-    fn refresh_outputs(&mut self) {
+    pub(super) fn refresh_outputs(&mut self) {
         if self.outputs_stale {
             self.outputs = self.model.outputs();
             self.outputs_stale = false;
@@ -336,6 +363,9 @@ impl Instance {
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Fmi2Status {
+        if let Err(s) = self.me_sync("fmi2GetReal") {
+            return s;
+        }
         self.refresh_outputs();
         for (r, o) in vrs.iter().zip(out.iter_mut()) {
             // Outputs first: what a master reads every step (an output row is always a Real).
@@ -367,6 +397,9 @@ impl Instance {
     }
 
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> Fmi2Status {
+        if let Err(s) = self.me_sync("fmi2GetBoolean") {
+            return s;
+        }
         self.refresh_outputs();
         for (r, o) in vrs.iter().zip(out.iter_mut()) {
             let v = match self.row("fmi2GetBoolean", "Boolean", *r) {
@@ -374,6 +407,8 @@ impl Instance {
                 Err(s) => return s,
             };
             *o = match v.slot {
+                // Model Exchange: changes only at events (fmi2NewDiscreteStates).
+                Slot::WheelLift if self.model_exchange => self.lifted as i32,
                 Slot::WheelLift => self.outputs.wheel_lift as i32,
                 Slot::StopOnWheelLift => self.stop_on_wheel_lift as i32,
                 _ => 0,
@@ -507,6 +542,7 @@ impl Instance {
     /// Marks the outputs for recomputation and warns once when the pendulum fit is extrapolated.
     fn after_change(&mut self, fname: &str) -> Fmi2Status {
         self.outputs_stale = true;
+        self.me.invalidate();
         self.warn_extrapolated(fname)
     }
 
@@ -612,10 +648,16 @@ impl Instance {
     // ---- FMU states -----------------------------------------------------------------------------
 
     pub fn save(&self) -> Saved {
+        let mut model = self.model.snapshot();
+        if self.model_exchange {
+            // The host's time and states, even when nothing was computed from them yet.
+            model.time = self.me.time;
+            model.x.copy_from_slice(self.me.x.as_slice());
+        }
         Saved {
             state: self.state,
             config: *self.model.config(),
-            model: self.model.snapshot(),
+            model,
             stop_on_wheel_lift: self.stop_on_wheel_lift,
             lifted: self.lifted,
             warned_extrapolated: self.warned_extrapolated,
@@ -633,6 +675,16 @@ impl Instance {
 
     /// Restores a saved state exactly; nothing changes on error.
     pub fn restore(&mut self, fname: &str, s: &Saved) -> Fmi2Status {
+        if let Some(me) = s.state.model_exchange() {
+            if me != self.model_exchange {
+                return self.error(format_args!(
+                    "{fname}: the FMU state is in state {} of {}, but this instance was instantiated as {}",
+                    s.state.name(),
+                    if me { "Model Exchange" } else { "Co-Simulation" },
+                    if self.model_exchange { "fmi2ModelExchange" } else { "fmi2CoSimulation" }
+                ));
+            }
+        }
         let m = match Self::model_of(s) {
             Ok(m) => m,
             Err(e) => return self.error(format_args!("{fname}: {e}")),
@@ -644,6 +696,7 @@ impl Instance {
         self.lifted = s.lifted;
         self.warned_extrapolated = s.warned_extrapolated;
         self.terminate_requested = s.terminate_requested;
+        self.me = MeCache::of(&self.model);
         self.state = s.state;
         Fmi2Status::Ok
     }
@@ -671,6 +724,7 @@ impl Instance {
     }
 
     pub fn outputs(&mut self) -> &Outputs {
+        let _ = self.me_sync("outputs");
         self.refresh_outputs();
         &self.outputs
     }

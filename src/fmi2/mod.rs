@@ -1,11 +1,13 @@
-//! FMI 2.0 Co-Simulation glue: the whole FMU face of the model core lives here (as Reference-FMUs
+//! FMI 2.0 Co-Simulation and Model Exchange glue: the whole FMU face of the model core lives here (as Reference-FMUs
 //! keep all FMI 2.0 glue in one file). The physics stays in the core; this module only maps FMI calls
 //! onto `Model` through one variable table.
 //!
 //! - [`types`]: hand-written `#[repr(C)]` FMI 2.0 types and the status escalation rule.
 //! - [`variables`]: THE variable table (value references, names, units, causality, variability,
 //!   initial, start, min/max, descriptions).
-//! - [`states`]: THE table of which call is allowed in which state.
+//! - [`states`]: THE table of which call is allowed in which state (both interfaces).
+//! - [`structure`]: the continuous states, event indicators and `ModelStructure` dependencies.
+//! - [`model_exchange`]: the Model Exchange functions (continuous states, derivatives, events).
 //! - [`instance`]: one instance (model core plus FMI bookkeeping).
 //! - [`serialize`]: FMU states and their versioned, checksummed byte form.
 //! - [`xml`], [`doc`]: `modelDescription.xml` (and the GUID) and `documentation/index.html`, from the table.
@@ -14,8 +16,10 @@
 pub mod api;
 pub mod doc;
 pub mod instance;
+pub mod model_exchange;
 pub mod serialize;
 pub mod states;
+pub mod structure;
 pub mod types;
 pub mod variables;
 pub mod xml;

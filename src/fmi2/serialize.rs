@@ -8,7 +8,7 @@
 //! | 8 | 4 | format version ([`VERSION`]) |
 //! | 12 | 4 | total length in bytes ([`LEN`]) |
 //! | 16 | 16 | fingerprint of the FMU (FNV-1a 128 of its GUID): blobs of other FMUs are refused |
-//! | 32 | 1 | FMI state (bit of `states::State`) |
+//! | 32 | 1 | FMI state (`states::State::code`: 1, 2, 4, 8, 16, or 32 and 64 for Model Exchange's event and continuous-time modes) |
 //! | 33 | 1 | flags: 1 stop_on_wheel_lift, 2 wheel lifted, 4 extrapolation warned, 8 terminate requested |
 //! | 34 | 1 | mode (FMI enumeration value) |
 //! | 35 | 1 | pendulum_source (FMI enumeration value) |
@@ -171,7 +171,7 @@ pub fn encode(s: &Saved, fingerprint: u128, out: &mut [u8; LEN]) {
     out[8..12].copy_from_slice(&VERSION.to_le_bytes());
     out[12..16].copy_from_slice(&(LEN as u32).to_le_bytes());
     out[16..32].copy_from_slice(&fingerprint.to_le_bytes());
-    out[32] = s.state.bit();
+    out[32] = s.state.code();
     out[33] = (s.stop_on_wheel_lift as u8 * FLAG_STOP)
         | (s.lifted as u8 * FLAG_LIFTED)
         | (s.warned_extrapolated as u8 * FLAG_WARNED)
@@ -235,7 +235,7 @@ pub fn decode(b: &[u8], fingerprint: u128) -> Result<Saved, DecodeError> {
     if fp != fingerprint {
         return Err(refuse("fingerprint", format!("{fp:032x}"), "must match this FMU's GUID (state of another FMU)"));
     }
-    let state = State::from_bit(b[32]).ok_or_else(|| refuse("FMI state", b[32], "must be one of 1, 2, 4, 8, 16"))?;
+    let state = State::from_code(b[32]).ok_or_else(|| refuse("FMI state", b[32], "must be one of 1, 2, 4, 8, 16, 32, 64"))?;
     let flags = b[33];
     if flags & !(FLAG_STOP | FLAG_LIFTED | FLAG_WARNED | FLAG_TERMINATE) != 0 {
         return Err(refuse("flags", flags, "must use bits 1, 2, 4, 8 only"));

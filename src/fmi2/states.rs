@@ -1,10 +1,13 @@
-//! The FMI 2.0 Co-Simulation state machine and the one table of which call is allowed in which state
-//! (FMI 2.0.4 section 4.2.4, as Reference-FMUs' `MASK_fmi2*`). `fmi2DoStep` runs to completion, so
-//! the states *slaveStepInProgress* and *slaveStepCanceled* are never entered and have no bit here.
+//! The FMI 2.0 state machines of Co-Simulation (FMI 2.0.4 section 4.2.4) and Model Exchange (section
+//! 3.2.3) and the one table of which call is allowed in which state (as Reference-FMUs'
+//! `MASK_fmi2*`, plus the error state). `fmi2DoStep` runs to completion, so the states
+//! *slaveStepInProgress* and *slaveStepCanceled* are never entered and have no bit here. The two
+//! interfaces share instantiated, initialization mode, terminated, error and fatal; *stepComplete*
+//! and *stepFailed* belong to Co-Simulation, *eventMode* and *continuousTimeMode* to Model Exchange.
 
 /// State of one instance.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[repr(u8)]
+#[repr(u16)]
 pub enum State {
     Instantiated = 1,
     InitializationMode = 2,
@@ -17,11 +20,15 @@ pub enum State {
     Error = 32,
     /// After fmi2Fatal (a caught panic): only fmi2FreeInstance.
     Fatal = 64,
+    /// Model Exchange: after fmi2ExitInitializationMode and fmi2EnterEventMode.
+    EventMode = 128,
+    /// Model Exchange: after fmi2EnterContinuousTimeMode.
+    ContinuousTimeMode = 256,
 }
 
 impl State {
-    pub const fn bit(self) -> u8 {
-        self as u8
+    pub const fn bit(self) -> u16 {
+        self as u16
     }
     pub const fn name(self) -> &'static str {
         match self {
@@ -32,28 +39,52 @@ impl State {
             State::Terminated => "terminated",
             State::Error => "error",
             State::Fatal => "fatal",
+            State::EventMode => "eventMode",
+            State::ContinuousTimeMode => "continuousTimeMode",
         }
     }
-    /// The states an FMU state (fmi2GetFMUstate) can hold and restore.
-    pub const fn from_bit(b: u8) -> Option<State> {
+    /// The one-byte code of a state an FMU state (fmi2GetFMUstate) can hold and restore: the bit
+    /// for the Co-Simulation and shared states, 32 and 64 for the two Model Exchange states (the bits
+    /// of error and fatal, which are never saved).
+    pub const fn code(self) -> u8 {
+        match self {
+            State::EventMode => 32,
+            State::ContinuousTimeMode => 64,
+            s => s as u16 as u8,
+        }
+    }
+    /// The state of a [`State::code`].
+    pub const fn from_code(b: u8) -> Option<State> {
         match b {
             1 => Some(State::Instantiated),
             2 => Some(State::InitializationMode),
             4 => Some(State::StepComplete),
             8 => Some(State::StepFailed),
             16 => Some(State::Terminated),
+            32 => Some(State::EventMode),
+            64 => Some(State::ContinuousTimeMode),
+            _ => None,
+        }
+    }
+    /// Whether the state belongs to one interface only (`Some(true)`: Model Exchange).
+    pub const fn model_exchange(self) -> Option<bool> {
+        match self {
+            State::StepComplete | State::StepFailed => Some(false),
+            State::EventMode | State::ContinuousTimeMode => Some(true),
             _ => None,
         }
     }
 }
 
-const I: u8 = State::Instantiated.bit();
-const N: u8 = State::InitializationMode.bit();
-const C: u8 = State::StepComplete.bit();
-const F: u8 = State::StepFailed.bit();
-const T: u8 = State::Terminated.bit();
-const E: u8 = State::Error.bit();
-const NONE: u8 = 0;
+const I: u16 = State::Instantiated.bit();
+const N: u16 = State::InitializationMode.bit();
+const C: u16 = State::StepComplete.bit();
+const F: u16 = State::StepFailed.bit();
+const T: u16 = State::Terminated.bit();
+const E: u16 = State::Error.bit();
+const M: u16 = State::EventMode.bit();
+const K: u16 = State::ContinuousTimeMode.bit();
+const NONE: u16 = 0;
 
 /// Every instance function of FMI 2.0 (fmi2GetTypesPlatform, fmi2GetVersion and fmi2Instantiate
 /// need no instance and are always allowed).
@@ -89,7 +120,7 @@ pub enum Call {
     GetIntegerStatus,
     GetBooleanStatus,
     GetStringStatus,
-    // Model Exchange only: never allowed in this Co-Simulation FMU.
+    // Model Exchange only.
     EnterEventMode,
     NewDiscreteStates,
     EnterContinuousTimeMode,
@@ -102,46 +133,46 @@ pub enum Call {
     GetNominalsOfContinuousStates,
 }
 
-/// One row of the table: the C name, the allowed states and whether the call belongs to Model Exchange.
+/// One row of the table: the C name and the allowed states (Co-Simulation and Model Exchange states
+/// in one mask: a call of one interface simply lists no state of the other).
 pub struct Rule {
     pub name: &'static str,
-    pub allowed: u8,
-    pub model_exchange_only: bool,
+    pub allowed: u16,
 }
 
-const fn cs(name: &'static str, allowed: u8) -> Rule {
-    Rule { name, allowed, model_exchange_only: false }
+const fn cs(name: &'static str, allowed: u16) -> Rule {
+    Rule { name, allowed }
 }
-const fn me(name: &'static str) -> Rule {
-    Rule { name, allowed: NONE, model_exchange_only: true }
+const fn me(name: &'static str, allowed: u16) -> Rule {
+    Rule { name, allowed }
 }
 
 /// THE table: which call is allowed in which state.
 pub const fn rule(call: Call) -> Rule {
     use Call::*;
     match call {
-        SetDebugLogging => cs("fmi2SetDebugLogging", I | N | C | F | T | E),
+        SetDebugLogging => cs("fmi2SetDebugLogging", I | N | M | K | C | F | T | E),
         SetupExperiment => cs("fmi2SetupExperiment", I),
         EnterInitializationMode => cs("fmi2EnterInitializationMode", I),
         ExitInitializationMode => cs("fmi2ExitInitializationMode", N),
-        Terminate => cs("fmi2Terminate", C | F),
-        Reset => cs("fmi2Reset", I | N | C | F | T | E),
-        GetReal => cs("fmi2GetReal", N | C | F | T | E),
-        GetInteger => cs("fmi2GetInteger", N | C | F | T | E),
-        GetBoolean => cs("fmi2GetBoolean", N | C | F | T | E),
-        GetString => cs("fmi2GetString", N | C | F | T | E),
-        SetReal => cs("fmi2SetReal", I | N | C),
-        SetInteger => cs("fmi2SetInteger", I | N | C),
-        SetBoolean => cs("fmi2SetBoolean", I | N | C),
-        SetString => cs("fmi2SetString", I | N | C),
+        Terminate => cs("fmi2Terminate", M | K | C | F),
+        Reset => cs("fmi2Reset", I | N | M | K | C | F | T | E),
+        GetReal => cs("fmi2GetReal", N | M | K | C | F | T | E),
+        GetInteger => cs("fmi2GetInteger", N | M | K | C | F | T | E),
+        GetBoolean => cs("fmi2GetBoolean", N | M | K | C | F | T | E),
+        GetString => cs("fmi2GetString", N | M | K | C | F | T | E),
+        SetReal => cs("fmi2SetReal", I | N | M | K | C),
+        SetInteger => cs("fmi2SetInteger", I | N | M | C),
+        SetBoolean => cs("fmi2SetBoolean", I | N | M | C),
+        SetString => cs("fmi2SetString", I | N | M | C),
         // An FMU state is only taken in a non-erroneous state (FMI 2.0.4 section 2.1.3).
-        GetFmuState => cs("fmi2GetFMUstate", I | N | C | F | T),
-        SetFmuState => cs("fmi2SetFMUstate", I | N | C | F | T | E),
-        FreeFmuState => cs("fmi2FreeFMUstate", I | N | C | F | T | E),
-        SerializedFmuStateSize => cs("fmi2SerializedFMUstateSize", I | N | C | F | T | E),
-        SerializeFmuState => cs("fmi2SerializeFMUstate", I | N | C | F | T | E),
-        DeSerializeFmuState => cs("fmi2DeSerializeFMUstate", I | N | C | F | T | E),
-        GetDirectionalDerivative => cs("fmi2GetDirectionalDerivative", N | C | F | T | E),
+        GetFmuState => cs("fmi2GetFMUstate", I | N | M | K | C | F | T),
+        SetFmuState => cs("fmi2SetFMUstate", I | N | M | K | C | F | T | E),
+        FreeFmuState => cs("fmi2FreeFMUstate", I | N | M | K | C | F | T | E),
+        SerializedFmuStateSize => cs("fmi2SerializedFMUstateSize", I | N | M | K | C | F | T | E),
+        SerializeFmuState => cs("fmi2SerializeFMUstate", I | N | M | K | C | F | T | E),
+        DeSerializeFmuState => cs("fmi2DeSerializeFMUstate", I | N | M | K | C | F | T | E),
+        GetDirectionalDerivative => cs("fmi2GetDirectionalDerivative", N | M | K | C | F | T | E),
         SetRealInputDerivatives => cs("fmi2SetRealInputDerivatives", I | N | C),
         GetRealOutputDerivatives => cs("fmi2GetRealOutputDerivatives", C | F | T | E),
         DoStep => cs("fmi2DoStep", C),
@@ -152,16 +183,16 @@ pub const fn rule(call: Call) -> Rule {
         GetIntegerStatus => cs("fmi2GetIntegerStatus", C | F | T),
         GetBooleanStatus => cs("fmi2GetBooleanStatus", C | F | T),
         GetStringStatus => cs("fmi2GetStringStatus", C | F | T),
-        EnterEventMode => me("fmi2EnterEventMode"),
-        NewDiscreteStates => me("fmi2NewDiscreteStates"),
-        EnterContinuousTimeMode => me("fmi2EnterContinuousTimeMode"),
-        CompletedIntegratorStep => me("fmi2CompletedIntegratorStep"),
-        SetTime => me("fmi2SetTime"),
-        SetContinuousStates => me("fmi2SetContinuousStates"),
-        GetDerivatives => me("fmi2GetDerivatives"),
-        GetEventIndicators => me("fmi2GetEventIndicators"),
-        GetContinuousStates => me("fmi2GetContinuousStates"),
-        GetNominalsOfContinuousStates => me("fmi2GetNominalsOfContinuousStates"),
+        EnterEventMode => me("fmi2EnterEventMode", M | K),
+        NewDiscreteStates => me("fmi2NewDiscreteStates", M),
+        EnterContinuousTimeMode => me("fmi2EnterContinuousTimeMode", M),
+        CompletedIntegratorStep => me("fmi2CompletedIntegratorStep", K),
+        SetTime => me("fmi2SetTime", M | K),
+        SetContinuousStates => me("fmi2SetContinuousStates", K),
+        GetDerivatives => me("fmi2GetDerivatives", M | K | T | E),
+        GetEventIndicators => me("fmi2GetEventIndicators", N | M | K | T | E),
+        GetContinuousStates => me("fmi2GetContinuousStates", N | M | K | T | E),
+        GetNominalsOfContinuousStates => me("fmi2GetNominalsOfContinuousStates", I | M | K | T | E),
     }
 }
 

@@ -13,6 +13,8 @@ pub enum Causality {
     Parameter,
     Input,
     Output,
+    /// The state derivatives `der(...)` of Model Exchange.
+    Local,
 }
 
 impl Causality {
@@ -21,6 +23,7 @@ impl Causality {
             Causality::Parameter => "parameter",
             Causality::Input => "input",
             Causality::Output => "output",
+            Causality::Local => "local",
         }
     }
 }
@@ -145,6 +148,8 @@ pub enum Slot {
     PendulumSource,
     /// The Boolean parameter `stop_on_wheel_lift` (held by the FMU glue, not the core).
     StopOnWheelLift,
+    /// The derivative of continuous state `i` (index into `vehicle::State`; see `structure`).
+    Derivative(usize),
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -206,7 +211,7 @@ impl Variable {
         match self.slot {
             Slot::Param(get, _) => Some(Value::Real(get(&cfg))),
             Slot::Input(get, _) => Some(Value::Real(get(&Inputs::default()))),
-            Slot::Output(_) | Slot::WheelLift => None,
+            Slot::Output(_) | Slot::WheelLift | Slot::Derivative(_) => None,
             Slot::Mode => Some(Value::Integer(cfg.mode.code())),
             Slot::PendulumSource => Some(Value::Integer(cfg.pendulum_source.code())),
             Slot::StopOnWheelLift => Some(Value::Boolean(false)),
@@ -287,6 +292,25 @@ macro_rules! param {
     };
 }
 
+/// The derivative of continuous state `$i` (Model Exchange): a local, calculated Real.
+macro_rules! derivative {
+    ($vr:expr, $i:expr, $name:literal, $unit:literal, $desc:literal) => {
+        Variable {
+            vr: $vr,
+            name: $name,
+            ty: Type::Real,
+            causality: Causality::Local,
+            variability: Variability::Continuous,
+            initial: Some(Initial::Calculated),
+            unit: Some($unit),
+            min: None,
+            max: None,
+            description: $desc,
+            slot: Slot::Derivative($i),
+        }
+    };
+}
+
 const ZERO: Option<f64> = Some(0.0);
 
 /// Every variable; the value reference of a row is its position (checked at compile time below).
@@ -352,6 +376,13 @@ pub const VARIABLES: &[Variable] = &[
     param!(40, "vehicle.rear_cornering_stiffness", truck.rear_cornering_stiffness, Fixed, "N/rad", ZERO, None, "Rear axle cornering stiffness C_r (> 0)"),
     param!(41, "solver.tolerance", solver.tolerance, Fixed, "1", Some(1e-14), Some(1e-2), "Relative tolerance per step of the internal Runge-Kutta solver (RK4(3) for communication steps of up to 5 ms, Dormand-Prince 5(4) beyond), in [1e-14, 1e-2]"),
     param!(42, "solver.max_step", solver.max_step, Fixed, "s", ZERO, None, "Largest internal solver step (> 0)"),
+    // The derivatives of the continuous states (Model Exchange), in the order of vehicle::State.
+    derivative!(43, 0, "der(sideslip)", "rad/s", "Derivative of the sideslip angle beta"),
+    derivative!(44, 1, "der(yaw_rate)", "rad/s2", "Yaw acceleration r'"),
+    derivative!(45, 2, "der(roll_angle)", "rad/s", "Derivative of the roll angle (= roll_rate)"),
+    derivative!(46, 3, "der(roll_rate)", "rad/s2", "Roll acceleration phi''"),
+    derivative!(47, 4, "der(pendulum_angle)", "rad/s", "Derivative of the pendulum angle (= pendulum_rate)"),
+    derivative!(48, 5, "der(pendulum_rate)", "rad/s2", "Pendulum acceleration theta''"),
 ];
 
 // The value reference of each row is its index: lookups are O(1) and never ambiguous.
@@ -398,6 +429,7 @@ pub const UNITS: &[Unit] = &[
     Unit { name: "m/s2", kg: 0, m: 1, s: -2, rad: 0 },
     Unit { name: "rad", kg: 0, m: 0, s: 0, rad: 1 },
     Unit { name: "rad/s", kg: 0, m: 0, s: -1, rad: 1 },
+    Unit { name: "rad/s2", kg: 0, m: 0, s: -2, rad: 1 },
     Unit { name: "s", kg: 0, m: 0, s: 1, rad: 0 },
 ];
 

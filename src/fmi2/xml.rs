@@ -2,7 +2,8 @@
 
 use std::fmt::Write;
 
-use super::variables::{Causality, EnumType, Type, Value, Variable, LOG_CATEGORIES, UNITS, VARIABLES};
+use super::structure::{self, N_EVENT_INDICATORS, N_STATES};
+use super::variables::{Causality, EnumType, Slot, Type, Value, Variable, LOG_CATEGORIES, UNITS, VARIABLES};
 
 pub const MODEL_NAME: &str = "TankerSlosh";
 pub const MODEL_IDENTIFIER: &str = "TankerSlosh";
@@ -22,7 +23,19 @@ pub const CO_SIMULATION_FLAGS: [(&str, &str); 10] = [
     ("canNotUseMemoryManagementFunctions", "true"),
     ("canGetAndSetFMUstate", "true"),
     ("canSerializeFMUstate", "true"),
-    ("providesDirectionalDerivative", "false"),
+    ("providesDirectionalDerivative", "true"),
+];
+
+/// Capability flags of the `ModelExchange` element, in the order written (the same binary serves
+/// both interfaces).
+pub const MODEL_EXCHANGE_FLAGS: [(&str, &str); 7] = [
+    ("needsExecutionTool", "false"),
+    ("completedIntegratorStepNotNeeded", "true"),
+    ("canBeInstantiatedOnlyOncePerProcess", "false"),
+    ("canNotUseMemoryManagementFunctions", "true"),
+    ("canGetAndSetFMUstate", "true"),
+    ("canSerializeFMUstate", "true"),
+    ("providesDirectionalDerivative", "true"),
 ];
 
 /// XML attribute escaping.
@@ -72,6 +85,9 @@ fn type_element(v: &Variable) -> String {
     if let Some(s) = v.start() {
         let _ = write!(e, " start=\"{}\"", value_text(s));
     }
+    if let Slot::Derivative(i) = v.slot {
+        let _ = write!(e, " derivative=\"{}\"", structure::state_variable(i).vr + 1);
+    }
     e.push_str("/>");
     e
 }
@@ -90,7 +106,12 @@ fn render(guid: &str) -> String {
     );
     let _ = writeln!(x, "  generationTool=\"tanker-slosh {}\"", env!("CARGO_PKG_VERSION"));
     let _ = writeln!(x, "  variableNamingConvention=\"structured\"");
-    let _ = writeln!(x, "  numberOfEventIndicators=\"0\">");
+    let _ = writeln!(x, "  numberOfEventIndicators=\"{N_EVENT_INDICATORS}\">");
+    let _ = write!(x, "  <ModelExchange\n    modelIdentifier=\"{MODEL_IDENTIFIER}\"");
+    for (k, v) in MODEL_EXCHANGE_FLAGS {
+        let _ = write!(x, "\n    {k}=\"{v}\"");
+    }
+    let _ = writeln!(x, "/>");
     let _ = write!(x, "  <CoSimulation\n    modelIdentifier=\"{MODEL_IDENTIFIER}\"");
     for (k, v) in CO_SIMULATION_FLAGS {
         let _ = write!(x, "\n    {k}=\"{v}\"");
@@ -161,17 +182,33 @@ fn render(guid: &str) -> String {
     let _ = writeln!(x, "  <ModelStructure>");
     let _ = writeln!(x, "    <Outputs>");
     for v in VARIABLES.iter().filter(|v| v.causality == Causality::Output) {
-        let _ = writeln!(x, "      <Unknown index=\"{}\"/>", v.vr + 1);
+        unknown(&mut x, v, structure::output_dependencies(v));
     }
     let _ = writeln!(x, "    </Outputs>");
+    let _ = writeln!(x, "    <Derivatives>");
+    for i in 0..N_STATES {
+        unknown(&mut x, structure::derivative_variable(i), Some(structure::derivative_dependencies(i)));
+    }
+    let _ = writeln!(x, "    </Derivatives>");
     let _ = writeln!(x, "    <InitialUnknowns>");
-    for v in VARIABLES.iter().filter(|v| v.causality == Causality::Output) {
-        let _ = writeln!(x, "      <Unknown index=\"{}\"/>", v.vr + 1);
+    for v in structure::initial_unknowns() {
+        unknown(&mut x, v, structure::initial_dependencies(v));
     }
     let _ = writeln!(x, "    </InitialUnknowns>");
     let _ = writeln!(x, "  </ModelStructure>");
     let _ = writeln!(x, "</fmiModelDescription>");
     x
+}
+
+/// One `<Unknown>` of `ModelStructure`; without `dependencies` when they are not known (then it
+/// depends on every known).
+fn unknown(x: &mut String, v: &Variable, deps: Option<Vec<structure::Known>>) {
+    let _ = write!(x, "      <Unknown index=\"{}\"", v.vr + 1);
+    if let Some(d) = deps {
+        let ix: Vec<String> = structure::indices(&d).iter().map(|i| i.to_string()).collect();
+        let _ = write!(x, " dependencies=\"{}\"", ix.join(" "));
+    }
+    let _ = writeln!(x, "/>");
 }
 
 /// FNV-1a, 128 bit.

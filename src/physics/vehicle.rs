@@ -439,18 +439,34 @@ impl Model {
 
     /// Zeroes the states a mode or a missing slosh DOF does not have.
     fn enforce_mode(&mut self) {
+        let mut x = self.x;
+        self.restrict(&mut x);
+        self.x = x;
+    }
+
+    /// Zeroes in `x` the states the mode (or a missing slosh DOF) does not have: with them zero, the
+    /// equations of motion give them derivative 0, so they stay zero.
+    #[inline]
+    pub fn restrict(&self, x: &mut State) {
         if self.config.mode != Mode::Vehicle {
-            self.x[idx::BETA] = 0.0;
-            self.x[idx::R] = 0.0;
+            x[idx::BETA] = 0.0;
+            x[idx::R] = 0.0;
         }
         if self.config.mode == Mode::Tank {
-            self.x[idx::PHI] = 0.0;
-            self.x[idx::PHI_DOT] = 0.0;
+            x[idx::PHI] = 0.0;
+            x[idx::PHI_DOT] = 0.0;
         }
         if !self.pendulum.has_slosh() {
-            self.x[idx::THETA] = 0.0;
-            self.x[idx::THETA_DOT] = 0.0;
+            x[idx::THETA] = 0.0;
+            x[idx::THETA_DOT] = 0.0;
         }
+    }
+
+    /// dx/dt at the current time, state and inputs (the integrator's first stage, computed once
+    /// and kept with the state).
+    pub fn derivative(&mut self) -> State {
+        self.prime();
+        self.k_first.unwrap_or_else(|| self.rhs(&self.x))
     }
 
     /// Advances the model by `dt` [s] with inputs held constant. On error the state is unchanged.

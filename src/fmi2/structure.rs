@@ -1,0 +1,118 @@
+//! The Model Exchange structure of the FMU: the continuous states (the six of the vehicle mode,
+//! docs/model.md section 5: beta, r, phi, phi', theta, theta'), their `der(...)` variables, the two
+//! event indicators of wheel lift (abs(LTR) = 1, docs/model.md section 7), and the dependencies that
+//! `ModelStructure` declares for outputs, derivatives and initial unknowns.
+//!
+//! The dependencies are read off the equations of motion, not measured: dx/dt = (beta', r', phi',
+//! phi'', theta', theta'') where phi' and theta' are states themselves and the four accelerations
+//! solve M(x, fill) a = f(x, steer, a_y, fill), so in the union over the modes they depend on every
+//! state and every input. The outputs that are states depend on that state only; the slosh forces,
+//! the moment, the lateral acceleration and the LTR are built from the accelerations, the state and
+//! the inputs; the slosh frequency depends on the fill only; `wheel_lift` changes only at events.
+//! tests/fmi2_structure.rs compares these lists with the sparsity of a numerical Jacobian.
+
+use super::variables::{by_name, Causality, Slot, Variable, VARIABLES};
+use crate::vehicle::{idx, Outputs, STATE_NAMES};
+
+/// Number of continuous states (fixed: the unused ones of a mode keep derivative 0).
+pub const N_STATES: usize = 6;
+/// Number of event indicators: 1 - LTR and 1 + LTR.
+pub const N_EVENT_INDICATORS: usize = 2;
+
+/// A known of the continuous-time mode: an input or a continuous state.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Known {
+    /// The Real input with this name.
+    Input(&'static str),
+    /// Continuous state `i` (index into `vehicle::State`).
+    State(usize),
+}
+
+/// The Real inputs of the table.
+pub fn inputs() -> impl Iterator<Item = &'static Variable> {
+    VARIABLES.iter().filter(|v| v.causality == Causality::Input)
+}
+
+/// The variable that holds continuous state `i` (an output of the same name).
+pub fn state_variable(i: usize) -> &'static Variable {
+    by_name(STATE_NAMES[i]).expect("every state is an output variable")
+}
+
+/// The `der(...)` variable of continuous state `i`.
+pub fn derivative_variable(i: usize) -> &'static Variable {
+    VARIABLES.iter().find(|v| matches!(v.slot, Slot::Derivative(j) if j == i)).expect("every state has a der(...) row")
+}
+
+/// The continuous state an output variable holds, if it holds one.
+pub fn state_of(v: &Variable) -> Option<usize> {
+    STATE_NAMES.iter().position(|n| *n == v.name)
+}
+
+/// Everything the accelerations (and the outputs built from them) depend on: all states, all inputs.
+fn everything() -> Vec<Known> {
+    let mut k: Vec<Known> = (0..N_STATES).map(Known::State).collect();
+    k.extend(inputs().map(|v| Known::Input(v.name)));
+    k
+}
+
+/// What the derivative of state `i` depends on in continuous-time mode.
+pub fn derivative_dependencies(i: usize) -> Vec<Known> {
+    match i {
+        idx::PHI => vec![Known::State(idx::PHI_DOT)],
+        idx::THETA => vec![Known::State(idx::THETA_DOT)],
+        _ => everything(),
+    }
+}
+
+/// What an output depends on in continuous-time mode; `None` for a variable this module does not
+/// know (the `dependencies` attribute is then left out: it depends on everything).
+pub fn output_dependencies(v: &Variable) -> Option<Vec<Known>> {
+    if let Some(i) = state_of(v) {
+        return Some(vec![Known::State(i)]);
+    }
+    match v.slot {
+        Slot::Output(k) if Outputs::NAMES[k] == "slosh_frequency" => Some(vec![Known::Input("fill")]),
+        Slot::Output(k)
+            if matches!(
+                Outputs::NAMES[k],
+                "slosh_force" | "slosh_force_vertical" | "slosh_moment" | "lateral_acceleration" | "load_transfer_ratio"
+            ) =>
+        {
+            Some(everything())
+        }
+        // Changes only at events (Model Exchange) and at the end of a step (Co-Simulation).
+        Slot::WheelLift => Some(vec![]),
+        _ => None,
+    }
+}
+
+/// What an unknown depends on in initialization mode, where the knowns are the inputs (the states
+/// start at rest and are calculated, so their own dependencies drop out).
+pub fn initial_dependencies(v: &Variable) -> Option<Vec<Known>> {
+    let deps = match v.slot {
+        Slot::Derivative(i) => Some(derivative_dependencies(i)),
+        // Decided at the initial states from the LTR.
+        Slot::WheelLift => Some(everything()),
+        _ => output_dependencies(v),
+    }?;
+    Some(deps.into_iter().filter(|k| matches!(k, Known::Input(_))).collect())
+}
+
+/// The 1-based indices in `ModelVariables` of a dependency list, ascending.
+pub fn indices(deps: &[Known]) -> Vec<u32> {
+    let mut ix: Vec<u32> = deps
+        .iter()
+        .map(|k| match k {
+            Known::Input(n) => by_name(n).expect("an input of the table").vr + 1,
+            Known::State(i) => state_variable(*i).vr + 1,
+        })
+        .collect();
+    ix.sort_unstable();
+    ix.dedup();
+    ix
+}
+
+/// The initial unknowns: outputs (calculated) and the derivatives, ascending by index.
+pub fn initial_unknowns() -> impl Iterator<Item = &'static Variable> {
+    VARIABLES.iter().filter(|v| v.causality == Causality::Output || matches!(v.slot, Slot::Derivative(_)))
+}

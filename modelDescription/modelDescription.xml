@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="TankerSlosh"
-  guid="{1a0739fa-38fb-ea43-b100-545f28751735}"
+  guid="{792f6211-8c16-1f43-02d7-3846dd836316}"
   description="Rollover physics of a partially filled tank truck: yaw-roll-slosh vehicle with a trammel-pendulum liquid"
   generationTool="tanker-slosh 0.1.0"
   variableNamingConvention="structured"
@@ -574,8 +574,8 @@
       <Unknown index="16" dependencies="3"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="44" dependencies="1 2 3 4 5 10 11 12 13"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 10 11 12 13"/>
+      <Unknown index="44" dependencies="2 3 4 5 10 11 12 13"/>
+      <Unknown index="45" dependencies="2 3 4 5 10 11 12 13"/>
       <Unknown index="46" dependencies="12"/>
       <Unknown index="47" dependencies="1 2 3 4 5 10 11 12 13"/>
       <Unknown index="48" dependencies="13"/>
@@ -585,7 +585,7 @@
       <Unknown index="4" dependencies=""/>
       <Unknown index="5" dependencies=""/>
       <Unknown index="6" dependencies="1 2 3"/>
-      <Unknown index="7" dependencies="1 2 3"/>
+      <Unknown index="7" dependencies="3"/>
       <Unknown index="8" dependencies="1 2 3"/>
       <Unknown index="9" dependencies="1 2 3"/>
       <Unknown index="10" dependencies=""/>
@@ -595,8 +595,8 @@
       <Unknown index="14" dependencies="1 2 3"/>
       <Unknown index="15" dependencies="1 2 3"/>
       <Unknown index="16" dependencies="3"/>
-      <Unknown index="44" dependencies="1 2 3"/>
-      <Unknown index="45" dependencies="1 2 3"/>
+      <Unknown index="44" dependencies="2 3"/>
+      <Unknown index="45" dependencies="2 3"/>
       <Unknown index="46" dependencies=""/>
       <Unknown index="47" dependencies="1 2 3"/>
       <Unknown index="48" dependencies=""/>

@@ -152,9 +152,13 @@ fn instantiate_checks_guid_type_and_arguments() {
     let m = log.msgs.lock().unwrap().clone();
     assert!(m.iter().any(|m| m.status == Fmi2Status::Error && m.text.contains("fmuGUID") && m.text.contains(&tanker_slosh::fmi2::guid())), "{m:?}");
 
-    let (c, log, _cb) = Fmu::try_new("x", FMI2_MODEL_EXCHANGE, None);
+    // One binary serves both interfaces: fmi2ModelExchange instantiates too, any other type not.
+    let (c, _log, _cb) = Fmu::try_new("x", FMI2_MODEL_EXCHANGE, None);
+    assert!(!c.is_null());
+    unsafe { fmi2FreeInstance(c) };
+    let (c, log, _cb) = Fmu::try_new("x", 2, None);
     assert!(c.is_null());
-    assert!(log.msgs.lock().unwrap()[0].text.contains("fmuType = 0"));
+    assert!(log.msgs.lock().unwrap()[0].text.contains("fmuType = 2"));
 
     let g = CString::new(tanker_slosh::fmi2::guid()).unwrap();
     let n = CString::new("x").unwrap();
@@ -218,7 +222,7 @@ fn life_cycle_and_illegal_calls() {
 }
 
 #[test]
-fn model_exchange_and_unsupported_functions_are_refused_with_a_message() {
+fn model_exchange_calls_in_co_simulation_and_unsupported_functions_are_refused_with_a_message() {
     let f = Fmu::ready(&[]);
     let mut x = [0.0; 6];
     let mut b = 0;
@@ -251,14 +255,12 @@ fn model_exchange_and_unsupported_functions_are_refused_with_a_message() {
     for (name, c) in &calls {
         let s = f.get_state();
         assert_eq!(c(), Fmi2Status::Error, "{name}");
-        assert!(f.last_error().starts_with(&format!("{name}: not supported")), "{name}: {}", f.last_error());
+        let want = format!("{name}: illegal call sequence: a Model Exchange function, but this instance was instantiated as fmi2CoSimulation");
+        assert!(f.last_error().starts_with(&want), "{name}: {}", f.last_error());
         assert_eq!(f.set_state(s), Fmi2Status::Ok);
         f.free_state(s);
     }
     let s = f.get_state();
-    assert_eq!(unsafe { fmi2GetDirectionalDerivative(f.c, ptr::null(), 0, ptr::null(), 0, ptr::null(), ptr::null_mut()) }, Fmi2Status::Error);
-    assert!(f.last_error().contains("providesDirectionalDerivative"));
-    assert_eq!(f.set_state(s), Fmi2Status::Ok);
     assert_eq!(unsafe { fmi2SetRealInputDerivatives(f.c, ptr::null(), 0, ptr::null(), ptr::null()) }, Fmi2Status::Error);
     assert!(f.last_error().contains("canInterpolateInputs"));
     assert_eq!(f.set_state(s), Fmi2Status::Ok);

@@ -49,7 +49,7 @@ fn fmi_crate_imports_and_steps_the_packaged_fmu() {
     assert_eq!(md.model_name, "TankerSlosh");
     assert_eq!(md.guid, tanker_slosh::fmi2::guid());
     assert_eq!(md.co_simulation.as_ref().unwrap().model_identifier, "TankerSlosh");
-    assert!(md.model_exchange.is_none());
+    assert_eq!(md.model_exchange.as_ref().unwrap().model_identifier, "TankerSlosh");
     assert_eq!(md.num_variables(), tanker_slosh::fmi2::variables::VARIABLES.len());
 
     let (steer, ratio, fill) = (vr(&imp, "steer"), vr(&imp, "steering_ratio"), vr(&imp, "fill"));

@@ -45,7 +45,12 @@ fn capability_flags_and_default_experiment_as_interfaces_md() {
     ] {
         assert!(x.contains(flag), "missing {flag}");
     }
-    assert!(!x.contains("<ModelExchange"));
+    // One binary serves both interfaces; ModelExchange comes first (the schema's sequence).
+    let (me, cs) = (x.find("<ModelExchange").expect("a ModelExchange element"), x.find("<CoSimulation").unwrap());
+    assert!(me < cs);
+    assert_eq!(x.matches("modelIdentifier=\"TankerSlosh\"").count(), 2);
+    assert_eq!(x.matches("providesDirectionalDerivative=\"true\"").count(), 2);
+    assert!(x.contains("numberOfEventIndicators=\"2\""));
 }
 
 #[test]

@@ -52,7 +52,6 @@ fn every_instantiate_failure_returns_null_and_logs_why() {
     let cases: Vec<Case> = vec![
         ("NULL instanceName", Args { name: None, ..good() }, &["instanceName = NULL", "non-empty"]),
         ("empty instanceName", Args { name: Some(""), ..good() }, &["instanceName", "non-empty"]),
-        ("fmuType ModelExchange", Args { ty: FMI2_MODEL_EXCHANGE, ..good() }, &["fmuType = 0", "fmi2CoSimulation"]),
         ("fmuType out of range", Args { ty: 7, ..good() }, &["fmuType = 7", "fmi2CoSimulation"]),
         ("fmuType negative", Args { ty: -1, ..good() }, &["fmuType = -1"]),
         ("NULL fmuGUID", Args { guid: None, ..good() }, &["fmuGUID = NULL", "must be {"]),

@@ -12,7 +12,7 @@ use std::ptr;
 
 use super::instance::{emit, Instance, CAT_ERROR, INSTANCE_TAG};
 use super::serialize::{BoxedState, LEN, STATE_TAG};
-use super::states::{allowed, rule, Call, State};
+use super::states::{allowed, of_interface, rule, Call, State};
 use super::types::*;
 
 /// A slice from a C array; `None` when `n > 0` and the pointer is NULL.
@@ -59,6 +59,17 @@ pub(super) unsafe fn call(c: Fmi2Component, which: Call, body: impl FnOnce(&mut 
     let r = catch_unwind(AssertUnwindSafe(|| {
         let inst = &mut *inst;
         let rule = rule(which);
+        if !of_interface(which, inst.model_exchange) {
+            let (kind, other) = if inst.model_exchange {
+                ("fmi2ModelExchange", "a Co-Simulation")
+            } else {
+                ("fmi2CoSimulation", "a Model Exchange")
+            };
+            return inst.error(format_args!(
+                "{}: illegal call sequence: {other} function, but this instance was instantiated as {kind}",
+                rule.name
+            ));
+        }
         if !allowed(which, inst.state) {
             return inst.error(format_args!("{}: illegal call sequence (state {})", rule.name, inst.state.name()));
         }
@@ -580,3 +591,11 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(c: Fmi2Component, kind: c_int, val
 pub unsafe extern "C" fn fmi2GetStringStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2String) -> Fmi2Status {
     status(c, Call::GetStringStatus, "fmi2GetStringStatus", kind, value, |_, _| None)
 }
+
+// ---- Model Exchange: in model_exchange.rs, listed here so that every export is in `api` ----------
+
+pub use super::model_exchange::{
+    fmi2CompletedIntegratorStep, fmi2EnterContinuousTimeMode, fmi2EnterEventMode, fmi2GetContinuousStates,
+    fmi2GetDerivatives, fmi2GetEventIndicators, fmi2GetNominalsOfContinuousStates, fmi2NewDiscreteStates,
+    fmi2SetContinuousStates, fmi2SetTime,
+};

@@ -373,6 +373,11 @@ impl Instance {
                 *o = self.outputs.value(*i);
                 continue;
             }
+            // A state derivative: the model holds the current states (Model Exchange: synced above).
+            if let Some(Variable { slot: Slot::Derivative(i), .. }) = variable(*r) {
+                *o = self.model.derivative()[*i];
+                continue;
+            }
             match self.row("fmi2GetReal", "Real", *r) {
                 Ok(v) => *o = self.real_value(v),
                 Err(s) => return s,
@@ -674,16 +679,22 @@ impl Instance {
     }
 
     /// Restores a saved state exactly; nothing changes on error.
+    /// Refuses a saved state of the other interface (eventMode in a Co-Simulation instance, ...).
+    fn same_interface(&self, fname: &str, s: &Saved) -> Result<(), Fmi2Status> {
+        match s.state.model_exchange() {
+            Some(me) if me != self.model_exchange => Err(self.error(format_args!(
+                "{fname}: the FMU state is in state {} of {}, but this instance was instantiated as {}",
+                s.state.name(),
+                if me { "Model Exchange" } else { "Co-Simulation" },
+                if self.model_exchange { "fmi2ModelExchange" } else { "fmi2CoSimulation" }
+            ))),
+            _ => Ok(()),
+        }
+    }
+
     pub fn restore(&mut self, fname: &str, s: &Saved) -> Fmi2Status {
-        if let Some(me) = s.state.model_exchange() {
-            if me != self.model_exchange {
-                return self.error(format_args!(
-                    "{fname}: the FMU state is in state {} of {}, but this instance was instantiated as {}",
-                    s.state.name(),
-                    if me { "Model Exchange" } else { "Co-Simulation" },
-                    if self.model_exchange { "fmi2ModelExchange" } else { "fmi2CoSimulation" }
-                ));
-            }
+        if let Err(st) = self.same_interface(fname, s) {
+            return st;
         }
         let m = match Self::model_of(s) {
             Ok(m) => m,
@@ -708,6 +719,7 @@ impl Instance {
     pub fn deserialize(&self, bytes: &[u8]) -> Result<Saved, Fmi2Status> {
         const F: &str = "fmi2DeSerializeFMUstate";
         let s = serialize::decode(bytes, self.fingerprint).map_err(|e| self.error(format_args!("{F}: {e}")))?;
+        self.same_interface(F, &s)?;
         // A step-size proposal the integrator would refuse at once (it needs h > 1e-14 max(1, |t|))
         // would leave an instance that can never step again.
         let (h, floor) = (s.model.h_next, 1e-14 * s.model.time.abs().max(1.0));

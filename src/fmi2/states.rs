@@ -133,46 +133,54 @@ pub enum Call {
     GetNominalsOfContinuousStates,
 }
 
-/// One row of the table: the C name and the allowed states (Co-Simulation and Model Exchange states
-/// in one mask: a call of one interface simply lists no state of the other).
+/// One row of the table: the C name, the allowed states (Co-Simulation and Model Exchange states in
+/// one mask) and the interface the call belongs to (`None`: both).
 pub struct Rule {
     pub name: &'static str,
     pub allowed: u16,
+    /// `Some(true)`: Model Exchange only; `Some(false)`: Co-Simulation only.
+    pub model_exchange: Option<bool>,
 }
 
-const fn cs(name: &'static str, allowed: u16) -> Rule {
-    Rule { name, allowed }
+/// A call of both interfaces.
+const fn both(name: &'static str, allowed: u16) -> Rule {
+    Rule { name, allowed, model_exchange: None }
 }
+/// A call of Co-Simulation only.
+const fn cs(name: &'static str, allowed: u16) -> Rule {
+    Rule { name, allowed, model_exchange: Some(false) }
+}
+/// A call of Model Exchange only.
 const fn me(name: &'static str, allowed: u16) -> Rule {
-    Rule { name, allowed }
+    Rule { name, allowed, model_exchange: Some(true) }
 }
 
 /// THE table: which call is allowed in which state.
 pub const fn rule(call: Call) -> Rule {
     use Call::*;
     match call {
-        SetDebugLogging => cs("fmi2SetDebugLogging", I | N | M | K | C | F | T | E),
-        SetupExperiment => cs("fmi2SetupExperiment", I),
-        EnterInitializationMode => cs("fmi2EnterInitializationMode", I),
-        ExitInitializationMode => cs("fmi2ExitInitializationMode", N),
-        Terminate => cs("fmi2Terminate", M | K | C | F),
-        Reset => cs("fmi2Reset", I | N | M | K | C | F | T | E),
-        GetReal => cs("fmi2GetReal", N | M | K | C | F | T | E),
-        GetInteger => cs("fmi2GetInteger", N | M | K | C | F | T | E),
-        GetBoolean => cs("fmi2GetBoolean", N | M | K | C | F | T | E),
-        GetString => cs("fmi2GetString", N | M | K | C | F | T | E),
-        SetReal => cs("fmi2SetReal", I | N | M | K | C),
-        SetInteger => cs("fmi2SetInteger", I | N | M | C),
-        SetBoolean => cs("fmi2SetBoolean", I | N | M | C),
-        SetString => cs("fmi2SetString", I | N | M | C),
+        SetDebugLogging => both("fmi2SetDebugLogging", I | N | M | K | C | F | T | E),
+        SetupExperiment => both("fmi2SetupExperiment", I),
+        EnterInitializationMode => both("fmi2EnterInitializationMode", I),
+        ExitInitializationMode => both("fmi2ExitInitializationMode", N),
+        Terminate => both("fmi2Terminate", M | K | C | F),
+        Reset => both("fmi2Reset", I | N | M | K | C | F | T | E),
+        GetReal => both("fmi2GetReal", N | M | K | C | F | T | E),
+        GetInteger => both("fmi2GetInteger", N | M | K | C | F | T | E),
+        GetBoolean => both("fmi2GetBoolean", N | M | K | C | F | T | E),
+        GetString => both("fmi2GetString", N | M | K | C | F | T | E),
+        SetReal => both("fmi2SetReal", I | N | M | K | C),
+        SetInteger => both("fmi2SetInteger", I | N | M | C),
+        SetBoolean => both("fmi2SetBoolean", I | N | M | C),
+        SetString => both("fmi2SetString", I | N | M | C),
         // An FMU state is only taken in a non-erroneous state (FMI 2.0.4 section 2.1.3).
-        GetFmuState => cs("fmi2GetFMUstate", I | N | M | K | C | F | T),
-        SetFmuState => cs("fmi2SetFMUstate", I | N | M | K | C | F | T | E),
-        FreeFmuState => cs("fmi2FreeFMUstate", I | N | M | K | C | F | T | E),
-        SerializedFmuStateSize => cs("fmi2SerializedFMUstateSize", I | N | M | K | C | F | T | E),
-        SerializeFmuState => cs("fmi2SerializeFMUstate", I | N | M | K | C | F | T | E),
-        DeSerializeFmuState => cs("fmi2DeSerializeFMUstate", I | N | M | K | C | F | T | E),
-        GetDirectionalDerivative => cs("fmi2GetDirectionalDerivative", N | M | K | C | F | T | E),
+        GetFmuState => both("fmi2GetFMUstate", I | N | M | K | C | F | T),
+        SetFmuState => both("fmi2SetFMUstate", I | N | M | K | C | F | T | E),
+        FreeFmuState => both("fmi2FreeFMUstate", I | N | M | K | C | F | T | E),
+        SerializedFmuStateSize => both("fmi2SerializedFMUstateSize", I | N | M | K | C | F | T | E),
+        SerializeFmuState => both("fmi2SerializeFMUstate", I | N | M | K | C | F | T | E),
+        DeSerializeFmuState => both("fmi2DeSerializeFMUstate", I | N | M | K | C | F | T | E),
+        GetDirectionalDerivative => both("fmi2GetDirectionalDerivative", N | M | K | C | F | T | E),
         SetRealInputDerivatives => cs("fmi2SetRealInputDerivatives", I | N | C),
         GetRealOutputDerivatives => cs("fmi2GetRealOutputDerivatives", C | F | T | E),
         DoStep => cs("fmi2DoStep", C),
@@ -199,4 +207,12 @@ pub const fn rule(call: Call) -> Rule {
 /// Whether `call` is allowed in `state`.
 pub const fn allowed(call: Call, state: State) -> bool {
     rule(call).allowed & state.bit() != 0
+}
+
+/// Whether `call` belongs to the interface an instance was instantiated for.
+pub const fn of_interface(call: Call, model_exchange: bool) -> bool {
+    match rule(call).model_exchange {
+        Some(me) => me == model_exchange,
+        None => true,
+    }
 }

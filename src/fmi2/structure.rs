@@ -55,11 +55,13 @@ fn everything() -> Vec<Known> {
     k
 }
 
-/// What the derivative of state `i` depends on in continuous-time mode.
+/// What the derivative of state `i` depends on in continuous-time mode. Sideslip and yaw move in
+/// mode vehicle only, which ignores a_y.
 pub fn derivative_dependencies(i: usize) -> Vec<Known> {
     match i {
         idx::PHI => vec![Known::State(idx::PHI_DOT)],
         idx::THETA => vec![Known::State(idx::THETA_DOT)],
+        idx::BETA | idx::R => everything().into_iter().filter(|k| *k != Known::Input("a_y")).collect(),
         _ => everything(),
     }
 }
@@ -87,8 +89,13 @@ pub fn output_dependencies(v: &Variable) -> Option<Vec<Known>> {
 }
 
 /// What an unknown depends on in initialization mode, where the knowns are the inputs (the states
-/// start at rest and are calculated, so their own dependencies drop out).
+/// start at rest and are calculated, so their own dependencies drop out). At rest the vertical
+/// accelerations of the bodies vanish (they are products of rates, or of accelerations with the
+/// sines of the angles), so the vertical slosh force is the liquid's weight: fill only.
 pub fn initial_dependencies(v: &Variable) -> Option<Vec<Known>> {
+    if v.name == "slosh_force_vertical" {
+        return Some(vec![Known::Input("fill")]);
+    }
     let deps = match v.slot {
         Slot::Derivative(i) => Some(derivative_dependencies(i)),
         // Decided at the initial states from the LTR.

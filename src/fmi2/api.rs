@@ -479,17 +479,20 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: Fmi2Component,
-    _v_unknown_ref: *const Fmi2ValueReference,
-    _n_unknown: usize,
-    _v_known_ref: *const Fmi2ValueReference,
-    _n_known: usize,
-    _dv_known: *const Fmi2Real,
-    _dv_unknown: *mut Fmi2Real,
+    v_unknown_ref: *const Fmi2ValueReference,
+    n_unknown: usize,
+    v_known_ref: *const Fmi2ValueReference,
+    n_known: usize,
+    dv_known: *const Fmi2Real,
+    dv_unknown: *mut Fmi2Real,
 ) -> Fmi2Status {
     call(c, Call::GetDirectionalDerivative, |inst| {
-        inst.error(format_args!(
-            "fmi2GetDirectionalDerivative: not supported: providesDirectionalDerivative = false"
-        ))
+        const F: &str = "fmi2GetDirectionalDerivative";
+        let Some(unknowns) = slice(v_unknown_ref, n_unknown) else { return null_arg(inst, F, "vUnknown_ref") };
+        let Some(knowns) = slice(v_known_ref, n_known) else { return null_arg(inst, F, "vKnown_ref") };
+        let Some(seed) = slice(dv_known, n_known) else { return null_arg(inst, F, "dvKnown") };
+        let Some(out) = slice_mut(dv_unknown, n_unknown) else { return null_arg(inst, F, "dvUnknown") };
+        inst.directional_derivative(unknowns, knowns, seed, out)
     })
 }
 

@@ -7,6 +7,7 @@
 //!   initial, start, min/max, descriptions).
 //! - [`states`]: THE table of which call is allowed in which state (both interfaces).
 //! - [`structure`]: the continuous states, event indicators and `ModelStructure` dependencies.
+//! - [`directional`]: fmi2GetDirectionalDerivative (automatic differentiation of the core).
 //! - [`model_exchange`]: the Model Exchange functions (continuous states, derivatives, events).
 //! - [`instance`]: one instance (model core plus FMI bookkeeping).
 //! - [`serialize`]: FMU states and their versioned, checksummed byte form.
@@ -14,6 +15,7 @@
 //! - [`api`]: every exported `fmi2*` function.
 
 pub mod api;
+pub mod directional;
 pub mod doc;
 pub mod instance;
 pub mod model_exchange;

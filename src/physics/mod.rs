@@ -13,11 +13,13 @@
 //! - [`integrate`]: embedded Runge-Kutta pairs with error control, no allocation per step;
 //! - [`maneuver`]: open-loop input signals of the paper's tests;
 //! - [`trig`]: sin/cos kernels for the right-hand side;
+//! - [`dual`]: forward-mode dual numbers, the scalar the right-hand side is generic over;
 //! - [`error`]: the core's one error type;
 //! - [`coded`]: interface codes and names of the enumerations.
 
 #[macro_use]
 pub mod coded;
+pub mod dual;
 pub mod error;
 pub mod integrate;
 pub mod maneuver;

@@ -9,6 +9,9 @@
 //! tank frame measured from the roll axis; the unsprung mass only translates.
 
 use nalgebra::{Matrix4, SVector, Vector4};
+use std::ops::{Add, Div, Mul, Sub};
+
+use crate::dual::{Dual, Scalar};
 
 use crate::integrate::{Integrator, StepStats};
 use crate::params::{check_finite, check_fraction, check_positive, LiquidModel, Mode, ModelConfig, ParamError};
@@ -203,30 +206,43 @@ struct BodyKin {
 /// sin and cos of the roll and pendulum angles, and the lateral acceleration of the roll axis
 /// without its V beta' part.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
-struct StageKinematics {
-    s: f64,
-    c: f64,
-    st: f64,
-    ct: f64,
-    base: f64,
+struct StageKinematics<T = f64> {
+    s: T,
+    c: T,
+    st: T,
+    ct: T,
+    base: T,
 }
 
 /// The pendulum ball p: its position in the tank frame (y, z) from the roll axis and its
 /// theta-derivatives, and the same rotated by phi into the yaw frame (Y, Z).
-struct Ball {
-    y: f64,
-    z: f64,
-    yth: f64,
-    zth: f64,
-    py: f64,
-    pz: f64,
-    pyt: f64,
-    pzt: f64,
+struct Ball<T> {
+    y: T,
+    z: T,
+    yth: T,
+    zth: T,
+    py: T,
+    pz: T,
+    pyt: T,
+    pzt: T,
 }
 
-impl StageKinematics {
+/// The scalars the equations of motion are written over (`f64`, [`Dual`]): a [`Scalar`] that
+/// `f64` constants also combine with from the left.
+pub trait Real: Scalar
+where
+    f64: Add<Self, Output = Self> + Sub<Self, Output = Self> + Mul<Self, Output = Self> + Div<Self, Output = Self>,
+{
+}
+impl Real for f64 {}
+impl Real for Dual {}
+
+impl<T: Real> StageKinematics<T>
+where
+    f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
+{
     #[inline(always)]
-    fn ball(&self, bd: &Bodies) -> Ball {
+    fn ball(&self, bd: &Bodies) -> Ball<T> {
         let (s, c) = (self.s, self.c);
         let (y, z) = (bd.a_p * self.st, bd.bc - bd.b_p * self.ct);
         let (yth, zth) = (bd.a_p * self.ct, bd.b_p * self.st);
@@ -234,14 +250,31 @@ impl StageKinematics {
     }
 }
 
-impl Ball {
+impl<T: Real> Ball<T>
+where
+    f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
+{
     /// The known part of the ball's lateral acceleration (all but the unknown second
     /// derivatives), with w2 = phi'^2 + r^2; its rotated second theta-derivative is -(Y + B sin phi).
     #[inline(always)]
-    fn a_y0(&self, k: &StageKinematics, bc: f64, phid: f64, thd: f64, w2: f64) -> f64 {
+    fn a_y0(&self, k: &StageKinematics<T>, bc: f64, phid: T, thd: T, w2: T) -> T {
         k.base - (self.py + bc * k.s) * (thd * thd) - 2.0 * self.pzt * thd * phid - self.py * w2
     }
 }
+
+/// What the outputs need of one evaluation (generic: values or dual numbers): accelerations,
+/// body accelerations and positions (s, f, p), lateral acceleration.
+struct StageTerms<T> {
+    acc: [T; 4],
+    body_acc: [(T, T); 3],
+    body_pos: [(T, T); 3],
+    a_y: T,
+}
+
+/// The outputs with a derivative: slosh_force, slosh_force_vertical, slosh_moment,
+/// lateral_acceleration, load_transfer_ratio.
+pub const DIFFERENTIABLE_OUTPUTS: [&str; 5] =
+    ["slosh_force", "slosh_force_vertical", "slosh_moment", "lateral_acceleration", "load_transfer_ratio"];
 
 /// The assembled equations (the reference assembly of [`Model::equations`]).
 struct Built {
@@ -681,10 +714,21 @@ impl Model {
     /// The accelerations and positions of the bodies s, f, p and the lateral acceleration, from the
     /// accelerations and kinematics of one evaluation at the current state (what
     /// [`Model::evaluate`] gives from the general body kinematics, to rounding).
-    #[inline]
+    #[cfg(test)]
     fn stage_evaluation(&self, acc: &Vector4<f64>, k: &StageKinematics) -> Evaluation {
+        let mut x = [0.0; 6];
+        x.copy_from_slice(self.x.as_slice());
+        let t = self.stage_terms(&x, &[acc[0], acc[1], acc[2], acc[3]], k, self.inputs.a_y);
+        Evaluation { xdot: xdot_of(&self.x, acc), acc: *acc, body_acc: t.body_acc, body_pos: t.body_pos, a_y: t.a_y }
+    }
+
+    /// [`Model::stage_evaluation`] at state `x` over any [`Real`].
+    #[inline(always)]
+    fn stage_terms<T: Real>(&self, x: &[T; 6], acc: &[T; 4], k: &StageKinematics<T>, a_y_in: T) -> StageTerms<T>
+    where
+        f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
+    {
         let bd = &self.bodies;
-        let x = &self.x;
         let v = if self.config.mode == Mode::Vehicle { self.config.speed } else { 0.0 };
         let (r, phid) = (x[idx::R], x[idx::PHI_DOT]);
         let (betad, phidd, thdd) = (acc[0], acc[2], acc[3]);
@@ -702,14 +746,8 @@ impl Model {
         let pay0 = b.a_y0(k, bd.bc, phid, thd, w2);
         let paz0 = (bd.bc * k.c - b.pz) * thd2 + 2.0 * b.pyt * thd * phid - b.pz * phid2;
         let acc_p = (v * betad + b.pyt * thdd - b.pz * phidd + pay0, b.pzt * thdd + b.py * phidd + paz0);
-        let a_y = if self.config.mode == Mode::Vehicle { v * (betad + r) } else { self.inputs.a_y };
-        Evaluation {
-            xdot: xdot_of(x, acc),
-            acc: *acc,
-            body_acc: [acc_s, acc_f, acc_p],
-            body_pos: [pos_s, pos_f, (b.py, b.pz)],
-            a_y,
-        }
+        let a_y = if self.config.mode == Mode::Vehicle { v * (betad + r) } else { a_y_in };
+        StageTerms { acc: *acc, body_acc: [acc_s, acc_f, acc_p], body_pos: [pos_s, pos_f, (b.py, b.pz)], a_y }
     }
 
     /// The accelerations [beta', r', phi'', theta''] at `x` with the current inputs: the equations
@@ -731,6 +769,18 @@ impl Model {
     /// [`Model::accelerations`] and the kinematics the outputs need.
     #[inline(always)]
     fn accelerations_and_kinematics(&self, x: &State) -> (Vector4<f64>, StageKinematics) {
+        let (a, kin) = self.accelerations_of([x[0], x[1], x[2], x[3], x[4], x[5]], self.inputs.steer, self.inputs.a_y);
+        (Vector4::new(a[0], a[1], a[2], a[3]), kin)
+    }
+
+    /// [`Model::accelerations_and_kinematics`] over any [`Real`], with the inputs steer and a_y
+    /// given (the fill enters through the bodies): `f64` for simulation, [`Dual`] for directional
+    /// derivatives of the same code.
+    #[inline(always)]
+    fn accelerations_of<T: Real>(&self, x: [T; 6], steer: T, a_y: T) -> ([T; 4], StageKinematics<T>)
+    where
+        f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
+    {
         let bd = &self.bodies;
         let cfg = &self.config;
         let tr = &cfg.truck;
@@ -739,9 +789,9 @@ impl Model {
         let slosh = self.pendulum.has_slosh();
         let v = if vehicle { cfg.speed } else { 0.0 };
         let (beta, r, phi, phid, th, thd) = (x[0], x[1], x[2], x[3], x[4], x[5]);
-        let (s, c) = trig::sin_cos(phi);
-        let (st, ct) = trig::sin_cos(th);
-        let base = if vehicle { v * r } else { self.inputs.a_y };
+        let (s, c) = phi.sin_cos();
+        let (st, ct) = th.sin_cos();
+        let base = if vehicle { r * v } else { a_y };
         let kin = StageKinematics { s, c, st, ct, base };
         let ball = kin.ball(bd);
         let (y, z, yth, zth) = (ball.y, ball.z, ball.yth, ball.zth);
@@ -767,35 +817,36 @@ impl Model {
         let p_slosh = base * pyt + thd2 * (bd.bc * zth - q) - phid2 * q - r2 * py * pyt + pzt * G;
         let roll_f = mh * (c * base + s * G) + mh2 * s * c * r2 + mp * p_moment;
         let (ff, fr) = if vehicle {
-            let delta = self.inputs.steer / cfg.steering_ratio;
+            let delta = steer / cfg.steering_ratio;
             let r_v = r * bd.inv_speed;
             (
                 tr.front_cornering_stiffness * (delta - beta - tr.front_axle_distance * r_v),
                 tr.rear_cornering_stiffness * (-beta + tr.rear_axle_distance * r_v),
             )
         } else {
-            (0.0, 0.0)
+            (T::cst(0.0), T::cst(0.0))
         };
         let coupling = mp * cross;
         // Lateral row (0), yaw row (1), roll row (2), slosh row (3); zeros of M left out.
-        let (mut m00, mut m02, mut m03) = (bd.m_total * v, -sum_mz, mp * pyt);
+        let (mut m00, mut m02, mut m03) = (T::cst(fmul(bd.m_total, v)), -sum_mz, mp * pyt);
         let mut f0 = ff + fr - tr.unsprung_mass * base - sum_may0;
-        let (mut m11, mut m12) = (bd.iz + sum_my2, -tr.roll_yaw_inertia);
+        let (mut m11, mut m12) = (bd.iz + sum_my2, T::cst(-tr.roll_yaw_inertia));
         let mut f1 = tr.front_axle_distance * ff - tr.rear_axle_distance * fr - yaw_extra;
-        let (mut m20, mut m21, mut m22, mut m23) = (-v * sum_mz, -tr.roll_yaw_inertia, tr.roll_inertia + sum_mr2, coupling);
+        let (mut m20, mut m21, mut m22, mut m23) = (-v * sum_mz, T::cst(-tr.roll_yaw_inertia), tr.roll_inertia + sum_mr2, coupling);
         let mut f2 = -tr.roll_stiffness * phi - tr.roll_damping * phid + roll_f;
-        let (mut m30, mut m32, mut m33) = (mp * v * pyt, coupling, mp * (yth * yth + zth * zth));
+        let (mut m30, mut m32, mut m33) = (fmul(mp, v) * pyt, coupling, mp * (yth * yth + zth * zth));
         let mut f3 = -bd.c_th * thd - mp * p_slosh;
         // Accelerations a mode (or a missing slosh DOF) does not have: identity rows and columns.
+        let (one, zero) = (T::cst(1.0), T::cst(0.0));
         if !vehicle {
-            (m00, m02, m03, m20, m30, f0) = (1.0, 0.0, 0.0, 0.0, 0.0, 0.0);
-            (m11, m12, m21, f1) = (1.0, 0.0, 0.0, 0.0);
+            (m00, m02, m03, m20, m30, f0) = (one, zero, zero, zero, zero, zero);
+            (m11, m12, m21, f1) = (one, zero, zero, zero);
         }
         if !rolls {
-            (m22, m02, m20, m23, m32, m12, m21, f2) = (1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+            (m22, m02, m20, m23, m32, m12, m21, f2) = (one, zero, zero, zero, zero, zero, zero, zero);
         }
         if !slosh {
-            (m33, m03, m30, m23, m32, f3) = (1.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+            (m33, m03, m30, m23, m32, f3) = (one, zero, zero, zero, zero, zero);
         }
         // r' through the yaw row (m11 times the roll row minus m21 times the yaw row: no division
         // on the way to the 3x3 solve), then the 3x3 system in (beta', phi'', theta'').
@@ -804,7 +855,7 @@ impl Model {
             [[m00, m02, m03], [m11 * m20, m11 * m22 - m21 * m12, m11 * m23], [m30, m32, m33]],
             [f0, m11 * f2 - m21 * f1, f3],
         );
-        (Vector4::new(y3[0], (f1 - m12 * y3[1]) * inv11, y3[1], y3[2]), kin)
+        ([y3[0], (f1 - m12 * y3[1]) * inv11, y3[1], y3[2]], kin)
     }
 
     /// Computes the integrator's first stage f(time, x) for the current inputs now, if it is not
@@ -831,38 +882,16 @@ impl Model {
             Some(k) => (Vector4::new(k[0], k[1], k[3], k[5]), self.k_first_kin),
             None => self.accelerations_and_kinematics(&self.x),
         };
-        let ev = self.stage_evaluation(&acc, &kin);
-        let (s, c) = (kin.s, kin.c);
-        let bd = &self.bodies;
-        let tr = &self.config.truck;
         let x = &self.x;
-        let masses = [bd.m_s, bd.m_f, bd.m_p];
-        let (y_bot, z_bot) = (-bd.h_s * s, bd.h_s * c);
-        let (mut fy, mut fz, mut mom) = (0.0, 0.0, 0.0);
-        for i in 1..3 {
-            let fyi = -masses[i] * ev.body_acc[i].0;
-            let fzi = -masses[i] * (ev.body_acc[i].1 + G);
-            fy += fyi;
-            fz += fzi;
-            mom += (ev.body_pos[i].0 - y_bot) * fzi - (ev.body_pos[i].1 - z_bot) * fyi;
-        }
-        let mut dfz = tr.unsprung_mass * tr.unsprung_cg_height * ev.a_y
-            - (tr.roll_inertia * ev.acc[2] - tr.roll_yaw_inertia * ev.acc[1]);
-        let mut sum_fz = tr.unsprung_mass * G;
-        for i in 0..3 {
-            let (ay, az) = ev.body_acc[i];
-            let (yy, zz) = ev.body_pos[i];
-            dfz += masses[i] * ((tr.roll_axis_height + zz) * ay - yy * (G + az));
-            sum_fz += masses[i] * (G + az);
-        }
-        let ltr = 2.0 / tr.track_width * dfz / sum_fz;
+        let xa = [x[0], x[1], x[2], x[3], x[4], x[5]];
+        let [fy, fz, mom, a_y, ltr] = self.output_terms(&xa, &[acc[0], acc[1], acc[2], acc[3]], &kin, self.inputs.a_y);
         Outputs {
             roll_angle: x[idx::PHI],
             pendulum_angle: x[idx::THETA],
             slosh_force: fy,
             slosh_force_vertical: fz,
             slosh_moment: mom,
-            lateral_acceleration: ev.a_y,
+            lateral_acceleration: a_y,
             yaw_rate: x[idx::R],
             sideslip: x[idx::BETA],
             roll_rate: x[idx::PHI_DOT],
@@ -870,6 +899,98 @@ impl Model {
             load_transfer_ratio: ltr,
             wheel_lift: ltr.abs() >= 1.0,
             slosh_frequency: self.pendulum.frequency_hz(),
+        }
+    }
+
+    /// [`DIFFERENTIABLE_OUTPUTS`] at state `x` from the accelerations and kinematics of one
+    /// evaluation there, over any [`Real`]: the liquid's forces on the tank and its moment about the
+    /// tank's lowest point, the lateral acceleration, and the LTR from the roll moment balance of
+    /// the whole vehicle about the ground (docs/model.md section 5).
+    #[inline(always)]
+    fn output_terms<T: Real>(&self, x: &[T; 6], acc: &[T; 4], kin: &StageKinematics<T>, a_y_in: T) -> [T; 5]
+    where
+        f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
+    {
+        let ev = self.stage_terms(x, acc, kin, a_y_in);
+        let (s, c) = (kin.s, kin.c);
+        let bd = &self.bodies;
+        let tr = &self.config.truck;
+        let masses = [bd.m_s, bd.m_f, bd.m_p];
+        let (y_bot, z_bot) = (-bd.h_s * s, bd.h_s * c);
+        let zero = T::cst(0.0);
+        let (mut fy, mut fz, mut mom) = (zero, zero, zero);
+        for i in 1..3 {
+            let fyi = -masses[i] * ev.body_acc[i].0;
+            let fzi = -masses[i] * (ev.body_acc[i].1 + G);
+            fy = fy + fyi;
+            fz = fz + fzi;
+            mom = mom + ((ev.body_pos[i].0 - y_bot) * fzi - (ev.body_pos[i].1 - z_bot) * fyi);
+        }
+        let mut dfz = fmul(tr.unsprung_mass, tr.unsprung_cg_height) * ev.a_y
+            - (tr.roll_inertia * ev.acc[2] - tr.roll_yaw_inertia * ev.acc[1]);
+        let mut sum_fz = T::cst(fmul(tr.unsprung_mass, G));
+        for i in 0..3 {
+            let (ay, az) = ev.body_acc[i];
+            let (yy, zz) = ev.body_pos[i];
+            dfz = dfz + masses[i] * ((tr.roll_axis_height + zz) * ay - yy * (G + az));
+            sum_fz = sum_fz + masses[i] * (G + az);
+        }
+        let ltr = fdiv(2.0, tr.track_width) * dfz / sum_fz;
+        [fy, fz, mom, ev.a_y, ltr]
+    }
+
+    /// Exact directional derivatives at state `x` (restricted to the mode) with the current inputs,
+    /// along the tangent (`dx`, `d_steer`, `d_a_y`): of dx/dt and of [`DIFFERENTIABLE_OUTPUTS`].
+    /// Forward-mode automatic differentiation ([`Dual`]) of the code that [`Model::rhs`] and the
+    /// outputs run; the states a mode does not have get tangent 0, as they are zero for it.
+    pub fn directional_derivative(&self, x: &State, dx: &State, d_steer: f64, d_a_y: f64) -> (State, [f64; 5]) {
+        let (mut xr, mut dr) = (*x, *dx);
+        self.restrict(&mut xr);
+        self.restrict(&mut dr);
+        let xd: [Dual; 6] = std::array::from_fn(|i| Dual::new(xr[i], dr[i]));
+        let a_y = Dual::new(self.inputs.a_y, d_a_y);
+        let (acc, kin) = self.accelerations_of(xd, Dual::new(self.inputs.steer, d_steer), a_y);
+        let o = self.output_terms(&xd, &acc, &kin, a_y);
+        let xdot = [acc[0], acc[1], xd[idx::PHI_DOT], acc[2], xd[idx::THETA_DOT], acc[3]];
+        (State::from(xdot.map(|v| v.d)), o.map(|v| v.d))
+    }
+
+    /// d/d fill of dx/dt, of [`DIFFERENTIABLE_OUTPUTS`] and of the slosh frequency [Hz] at state
+    /// `x`: the fill enters through
+    /// the pendulum parameters (tank geometry, eq (39) or the modal table), so this one is a
+    /// fourth-order central difference with step 1e-3 (second order, one-sided, within 2e-3 of an
+    /// empty or full tank), not automatic differentiation.
+    pub fn fill_sensitivity(&self, x: &State) -> Result<(State, [f64; 5], f64), Error> {
+        let eval = |fill: f64| -> Result<(State, [f64; 5], f64), Error> {
+            let mut m = self.clone();
+            m.set_inputs(Inputs { fill, ..self.inputs })?;
+            let mut xr = *x;
+            m.restrict(&mut xr);
+            let xa = [xr[0], xr[1], xr[2], xr[3], xr[4], xr[5]];
+            let (acc, kin) = m.accelerations_of(xa, m.inputs.steer, m.inputs.a_y);
+            let o = m.output_terms(&xa, &acc, &kin, m.inputs.a_y);
+            Ok((xdot_of(&xr, &Vector4::new(acc[0], acc[1], acc[2], acc[3])), o, m.pendulum.frequency_hz()))
+        };
+        let f = self.inputs.fill;
+        let h = 1e-3;
+        let comb = |w: &[(f64, f64)], scale: f64| -> Result<(State, [f64; 5], f64), Error> {
+            let (mut d, mut o, mut fr) = (State::zeros(), [0.0; 5], 0.0);
+            for (df, wk) in w {
+                let (dk, ok, fk) = eval(f + df * h)?;
+                d += dk * *wk;
+                for (a, b) in o.iter_mut().zip(ok) {
+                    *a += wk * b;
+                }
+                fr += wk * fk;
+            }
+            Ok((d / scale, o.map(|v| v / scale), fr / scale))
+        };
+        if f - 2.0 * h >= 0.0 && f + 2.0 * h <= 1.0 {
+            comb(&[(-2.0, 1.0), (-1.0, -8.0), (1.0, 8.0), (2.0, -1.0)], 12.0 * h)
+        } else if f + 2.0 * h <= 1.0 {
+            comb(&[(0.0, -3.0), (1.0, 4.0), (2.0, -1.0)], 2.0 * h)
+        } else {
+            comb(&[(0.0, 3.0), (-1.0, -4.0), (-2.0, 1.0)], 2.0 * h)
         }
     }
 
@@ -951,14 +1072,17 @@ pub fn solve_structured(m: &Matrix4<f64>, f: &Vector4<f64>) -> Vector4<f64> {
 
 /// Solves the 3x3 system a y = g in closed form (adjugate over determinant). NaN when singular.
 #[inline(always)]
-fn solve3(a: [[f64; 3]; 3], g: [f64; 3]) -> [f64; 3] {
+fn solve3<T: Real>(a: [[T; 3]; 3], g: [T; 3]) -> [T; 3]
+where
+    f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
+{
     let [[a00, a01, a02], [a10, a11, a12], [a20, a21, a22]] = a;
     let c00 = a11 * a22 - a12 * a21;
     let c01 = a12 * a20 - a10 * a22;
     let c02 = a10 * a21 - a11 * a20;
     let det = a00 * c00 + a01 * c01 + a02 * c02;
-    if det == 0.0 {
-        return [f64::NAN; 3];
+    if det.value() == 0.0 {
+        return [T::cst(f64::NAN); 3];
     }
     let inv = 1.0 / det;
     [
@@ -966,6 +1090,17 @@ fn solve3(a: [[f64; 3]; 3], g: [f64; 3]) -> [f64; 3] {
         (c01 * g[0] + (a00 * a22 - a02 * a20) * g[1] + (a02 * a10 - a00 * a12) * g[2]) * inv,
         (c02 * g[0] + (a01 * a20 - a00 * a21) * g[1] + (a00 * a11 - a01 * a10) * g[2]) * inv,
     ]
+}
+
+/// a b and a / b of two `f64` in the generic code (where the bound `f64: Mul<T>` would otherwise
+/// shadow `f64: Mul<f64>` in type inference).
+#[inline(always)]
+fn fmul(a: f64, b: f64) -> f64 {
+    a * b
+}
+#[inline(always)]
+fn fdiv(a: f64, b: f64) -> f64 {
+    a / b
 }
 
 /// dx/dt from the state and the accelerations [beta', r', phi'', theta''].

@@ -1,0 +1,273 @@
+//! Model Exchange through the exported functions: the call table of FMI 2.0 section 3.2.3, the
+//! wheel-lift event indicators and event iteration, FMU states in continuous-time mode, and the
+//! exact directional derivatives. The independent facts: a derivative of a smooth function equals
+//! its central difference to O(h^2) (the directional derivatives are automatic differentiation,
+//! the differences plain evaluations of fmi2GetDerivatives and fmi2GetReal); the event indicators
+//! are 1 -+ LTR with the LTR that fmi2GetReal reports; a restored state gives back the same
+//! derivatives bit for bit.
+
+mod common;
+
+use std::ffi::CString;
+use std::ptr;
+
+use common::{callbacks, Log};
+use tanker_slosh::fmi2::api::*;
+use tanker_slosh::fmi2::structure::{self, N_STATES};
+use tanker_slosh::fmi2::types::*;
+use tanker_slosh::fmi2::variables::{by_name, Slot, Type, VARIABLES};
+
+struct Me {
+    c: Fmi2Component,
+    log: Box<Log>,
+    _cb: Box<Fmi2CallbackFunctions>,
+}
+
+impl Drop for Me {
+    fn drop(&mut self) {
+        unsafe { fmi2FreeInstance(self.c) };
+    }
+}
+
+fn vr(name: &str) -> u32 {
+    by_name(name).unwrap_or_else(|| panic!("{name}")).vr
+}
+
+impl Me {
+    fn new(ty: i32) -> Self {
+        let log = Box::new(Log::default());
+        let cb = Box::new(callbacks(&log));
+        let n = CString::new("me").unwrap();
+        let g = CString::new(tanker_slosh::fmi2::guid()).unwrap();
+        let c = unsafe { fmi2Instantiate(n.as_ptr(), ty, g.as_ptr(), c"file:///tmp/TankerSlosh/resources".as_ptr(), &*cb, 0, 1) };
+        assert!(!c.is_null());
+        Me { c, log, _cb: cb }
+    }
+    /// A Model Exchange instance after initialization with `setup`, in continuous-time mode.
+    fn ready(setup: &[(&str, f64)]) -> Self {
+        let f = Self::new(FMI2_MODEL_EXCHANGE);
+        assert_eq!(unsafe { fmi2SetupExperiment(f.c, 0, 0.0, 0.0, 0, 0.0) }, Fmi2Status::Ok);
+        for (n, v) in setup {
+            f.set(n, *v);
+        }
+        assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, Fmi2Status::Ok);
+        assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, Fmi2Status::Ok);
+        let mut ev = event_info();
+        assert_eq!(unsafe { fmi2NewDiscreteStates(f.c, &mut ev) }, Fmi2Status::Ok);
+        assert_eq!(unsafe { fmi2EnterContinuousTimeMode(f.c) }, Fmi2Status::Ok);
+        f
+    }
+    fn set(&self, name: &str, v: f64) {
+        let r = vr(name);
+        let s = match by_name(name).unwrap().ty {
+            Type::Real => unsafe { fmi2SetReal(self.c, &r, 1, &v) },
+            Type::Boolean => unsafe { fmi2SetBoolean(self.c, &r, 1, &(v as i32)) },
+            _ => unsafe { fmi2SetInteger(self.c, &r, 1, &(v as i32)) },
+        };
+        assert_eq!(s, Fmi2Status::Ok, "{name} = {v}: {}", self.last());
+    }
+    fn real(&self, name: &str) -> f64 {
+        let mut v = f64::NAN;
+        assert_eq!(unsafe { fmi2GetReal(self.c, &vr(name), 1, &mut v) }, Fmi2Status::Ok, "{}", self.last());
+        v
+    }
+    fn states(&self, x: &[f64; N_STATES]) {
+        assert_eq!(unsafe { fmi2SetContinuousStates(self.c, x.as_ptr(), N_STATES) }, Fmi2Status::Ok, "{}", self.last());
+    }
+    fn derivatives(&self) -> [f64; N_STATES] {
+        let mut d = [f64::NAN; N_STATES];
+        assert_eq!(unsafe { fmi2GetDerivatives(self.c, d.as_mut_ptr(), N_STATES) }, Fmi2Status::Ok, "{}", self.last());
+        d
+    }
+    fn last(&self) -> String {
+        self.log.msgs.lock().unwrap().last().map(|m| m.text.clone()).unwrap_or_default()
+    }
+}
+
+fn event_info() -> Fmi2EventInfo {
+    Fmi2EventInfo {
+        new_discrete_states_needed: 9,
+        terminate_simulation: 9,
+        nominals_of_continuous_states_changed: 9,
+        values_of_continuous_states_changed: 9,
+        next_event_time_defined: 9,
+        next_event_time: 0.0,
+    }
+}
+
+/// The unknowns of the directional derivatives: der(...) and every Real output.
+fn unknowns() -> Vec<u32> {
+    VARIABLES.iter().filter(|v| matches!(v.slot, Slot::Derivative(_) | Slot::Output(_))).map(|v| v.vr).collect()
+}
+
+/// der(...) then the Real outputs at the instance's current states and inputs.
+fn values(f: &Me) -> Vec<f64> {
+    let u = unknowns();
+    let mut v = vec![f64::NAN; u.len()];
+    assert_eq!(unsafe { fmi2GetReal(f.c, u.as_ptr(), u.len(), v.as_mut_ptr()) }, Fmi2Status::Ok, "{}", f.last());
+    v
+}
+
+const INPUTS: [&str; 3] = ["steer", "a_y", "fill"];
+
+/// Every column of the Jacobian (six states, three inputs) from fmi2GetDirectionalDerivative
+/// against central differences of fmi2GetDerivatives / fmi2GetReal, in every mode.
+#[test]
+fn directional_derivatives_equal_central_differences() {
+    let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+    let mut rnd = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed % 2_000_001) as f64 / 1_000_000.0 - 1.0
+    };
+    let u = unknowns();
+    let mut worst = 0.0f64;
+    for mode in [1.0, 2.0, 3.0] {
+        for _ in 0..3 {
+            let (steer, a_y, fill) = (0.05 * rnd(), 3.0 * rnd(), 0.65 + 0.15 * rnd());
+            let f = Me::ready(&[("mode", mode), ("slosh_damping_ratio", 0.05), ("steer", steer), ("a_y", a_y), ("fill", fill)]);
+            let x: [f64; N_STATES] = std::array::from_fn(|i| 0.2 * rnd() * if i % 2 == 1 { 2.0 } else { 1.0 });
+            f.states(&x);
+            let knowns: Vec<u32> = (0..N_STATES).map(|i| structure::state_variable(i).vr).chain(INPUTS.iter().map(|n| vr(n))).collect();
+            for (j, k) in knowns.iter().enumerate() {
+                let mut ad = vec![f64::NAN; u.len()];
+                let one = 1.0;
+                let st = unsafe { fmi2GetDirectionalDerivative(f.c, u.as_ptr(), u.len(), k, 1, &one, ad.as_mut_ptr()) };
+                assert_eq!(st, Fmi2Status::Ok, "{}", f.last());
+                let h = 1e-5;
+                let at = |d: f64| {
+                    if j < N_STATES {
+                        let mut xs = x;
+                        xs[j] += d;
+                        f.states(&xs);
+                    } else {
+                        let name = INPUTS[j - N_STATES];
+                        let base = [steer, a_y, fill][j - N_STATES];
+                        f.set(name, base + d);
+                    }
+                    values(&f)
+                };
+                let (p, m) = (at(h), at(-h));
+                at(0.0);
+                for (i, r) in u.iter().enumerate() {
+                    let cd = (p[i] - m[i]) / (2.0 * h);
+                    let name = VARIABLES[*r as usize].name;
+                    // O(h^2) truncation and rounding 1e-16 |f| / h, relative to the column's size.
+                    let scale = 1.0 + cd.abs().max(ad[i].abs()) + values(&f)[i].abs() * 1e-3;
+                    let e = (ad[i] - cd).abs() / scale;
+                    worst = worst.max(e);
+                    assert!(e < 1e-5, "mode {mode}: d {name} / d {}: exact {} central {cd}", VARIABLES[*k as usize].name, ad[i]);
+                }
+            }
+        }
+    }
+    eprintln!("largest |exact - central| / (1 + |value|): {worst:.1e}");
+}
+
+/// The event indicators are 1 - LTR and 1 + LTR; wheel_lift changes only in fmi2NewDiscreteStates,
+/// and with stop_on_wheel_lift that event asks to terminate.
+#[test]
+fn event_indicators_locate_wheel_lift_and_wheel_lift_changes_only_at_events() {
+    let f = Me::ready(&[("mode", 2.0), ("a_y", 6.0), ("stop_on_wheel_lift", 1.0)]);
+    let mut z = [0.0; 2];
+    let lift = |f: &Me| {
+        let mut b = -1;
+        assert_eq!(unsafe { fmi2GetBoolean(f.c, &vr("wheel_lift"), 1, &mut b) }, Fmi2Status::Ok);
+        b
+    };
+    // A roll angle where the LTR exceeds 1: the indicator changes sign, wheel_lift waits for the event.
+    let mut x = [0.0; N_STATES];
+    for phi in [0.0, 0.05, 0.1, 0.2, 0.3] {
+        x[2] = phi;
+        f.states(&x);
+        assert_eq!(unsafe { fmi2GetEventIndicators(f.c, z.as_mut_ptr(), 2) }, Fmi2Status::Ok);
+        let ltr = f.real("load_transfer_ratio");
+        assert_eq!(z, [1.0 - ltr, 1.0 + ltr]);
+        assert_eq!(lift(&f), 0, "wheel_lift held between events");
+        if ltr.abs() >= 1.0 {
+            break;
+        }
+    }
+    assert!(z[0] < 0.0 || z[1] < 0.0, "no state with abs(LTR) >= 1 found: {z:?}");
+    let (mut enter, mut term) = (9, 9);
+    assert_eq!(unsafe { fmi2CompletedIntegratorStep(f.c, 1, &mut enter, &mut term) }, Fmi2Status::Ok);
+    assert_eq!((enter, term), (0, 0));
+    assert_eq!(unsafe { fmi2EnterEventMode(f.c) }, Fmi2Status::Ok);
+    let mut ev = event_info();
+    assert_eq!(unsafe { fmi2NewDiscreteStates(f.c, &mut ev) }, Fmi2Status::Ok);
+    assert_eq!(lift(&f), 1);
+    assert_eq!(ev.terminate_simulation, 1);
+    assert_eq!((ev.new_discrete_states_needed, ev.values_of_continuous_states_changed, ev.next_event_time_defined), (0, 0, 0));
+    assert_eq!(unsafe { fmi2Terminate(f.c) }, Fmi2Status::Ok);
+}
+
+/// The Model Exchange table: the continuous states are set only in continuous-time mode, events
+/// only from event mode, and Co-Simulation's fmi2DoStep never in a Model Exchange instance.
+#[test]
+fn model_exchange_call_sequence() {
+    let f = Me::new(FMI2_MODEL_EXCHANGE);
+    let x = [0.0; N_STATES];
+    let mut n = [0.0; N_STATES];
+    assert_eq!(unsafe { fmi2GetNominalsOfContinuousStates(f.c, n.as_mut_ptr(), N_STATES) }, Fmi2Status::Ok);
+    assert_eq!(n, [1.0; N_STATES]);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, Fmi2Status::Ok);
+    assert_eq!(unsafe { fmi2GetContinuousStates(f.c, n.as_mut_ptr(), N_STATES) }, Fmi2Status::Ok);
+    assert_eq!(n, [0.0; N_STATES], "at rest");
+    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, Fmi2Status::Ok);
+    // Event mode: states cannot be set yet.
+    assert_eq!(unsafe { fmi2SetContinuousStates(f.c, x.as_ptr(), N_STATES) }, Fmi2Status::Error);
+    assert!(f.last().contains("illegal call sequence (state eventMode)"), "{}", f.last());
+    let f = Me::ready(&[]);
+    assert_eq!(unsafe { fmi2SetTime(f.c, 0.5) }, Fmi2Status::Ok);
+    assert_eq!(unsafe { fmi2SetContinuousStates(f.c, x.as_ptr(), 5) }, Fmi2Status::Error);
+    assert!(f.last().contains("nx = 5 is invalid: must be 6"), "{}", f.last());
+    let f = Me::ready(&[]);
+    assert_eq!(unsafe { fmi2DoStep(f.c, 0.0, 0.01, 1) }, Fmi2Status::Error);
+    assert!(f.last().contains("a Co-Simulation function"), "{}", f.last());
+    let f = Me::ready(&[]);
+    // Parameters change in event mode, not in continuous-time mode.
+    let (r, v) = (vr("speed"), 25.0);
+    assert_eq!(unsafe { fmi2SetReal(f.c, &r, 1, &v) }, Fmi2Status::Error);
+    let f = Me::ready(&[]);
+    assert_eq!(unsafe { fmi2EnterEventMode(f.c) }, Fmi2Status::Ok);
+    assert_eq!(unsafe { fmi2SetReal(f.c, &r, 1, &v) }, Fmi2Status::Ok);
+}
+
+/// An FMU state taken in continuous-time mode restores the host's time and states exactly, in the
+/// same instance and, serialized, in another; a Co-Simulation instance refuses it.
+#[test]
+fn fmu_state_in_continuous_time_mode_round_trips() {
+    let f = Me::ready(&[("steer", 0.04)]);
+    let x = [0.01, 0.05, 0.02, -0.03, 0.1, 0.2];
+    assert_eq!(unsafe { fmi2SetTime(f.c, 1.25) }, Fmi2Status::Ok);
+    f.states(&x);
+    let want = f.derivatives();
+    let mut s: Fmi2FmuState = ptr::null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(f.c, &mut s) }, Fmi2Status::Ok);
+    f.states(&[0.0; N_STATES]);
+    assert_ne!(f.derivatives(), want);
+    assert_eq!(unsafe { fmi2SetFMUstate(f.c, s) }, Fmi2Status::Ok);
+    assert_eq!(f.derivatives(), want);
+    let mut got = [0.0; N_STATES];
+    assert_eq!(unsafe { fmi2GetContinuousStates(f.c, got.as_mut_ptr(), N_STATES) }, Fmi2Status::Ok);
+    assert_eq!(got, x);
+    let mut size = 0;
+    assert_eq!(unsafe { fmi2SerializedFMUstateSize(f.c, s, &mut size) }, Fmi2Status::Ok);
+    let mut bytes = vec![0 as Fmi2Byte; size];
+    assert_eq!(unsafe { fmi2SerializeFMUstate(f.c, s, bytes.as_mut_ptr(), size) }, Fmi2Status::Ok);
+    let g = Me::ready(&[]);
+    let mut t: Fmi2FmuState = ptr::null_mut();
+    assert_eq!(unsafe { fmi2DeSerializeFMUstate(g.c, bytes.as_ptr(), size, &mut t) }, Fmi2Status::Ok);
+    assert_eq!(unsafe { fmi2SetFMUstate(g.c, t) }, Fmi2Status::Ok);
+    assert_eq!(g.derivatives(), want);
+    assert_eq!(g.real("steer"), 0.04);
+    let cs = Me::new(FMI2_CO_SIMULATION);
+    let mut u: Fmi2FmuState = ptr::null_mut();
+    assert_eq!(unsafe { fmi2DeSerializeFMUstate(cs.c, bytes.as_ptr(), size, &mut u) }, Fmi2Status::Error);
+    assert!(cs.last().contains("continuousTimeMode of Model Exchange"), "{}", cs.last());
+    unsafe {
+        fmi2FreeFMUstate(f.c, &mut s);
+        fmi2FreeFMUstate(g.c, &mut t);
+    }
+}

@@ -48,6 +48,7 @@ fn panic_text(p: &(dyn std::any::Any + Send)) -> &str {
 
 /// Runs an instance function: NULL and tag check, state table, body in `catch_unwind`, then the
 /// one rule: the worst status decides the state (Error -> error state, Fatal -> fatal state).
+#[inline(always)]
 pub(super) unsafe fn call(c: Fmi2Component, which: Call, body: impl FnOnce(&mut Instance) -> Fmi2Status) -> Fmi2Status {
     if c.is_null() {
         return Fmi2Status::Error;

@@ -79,6 +79,7 @@ impl Instance {
         Fmi2Status::Ok
     }
 
+    #[inline]
     pub fn set_continuous_states(&mut self, x: &[f64]) -> Fmi2Status {
         const F: &str = "fmi2SetContinuousStates";
         if let Err(s) = self.check_n(F, "nx", x.len(), N_STATES) {
@@ -95,6 +96,7 @@ impl Instance {
 
     /// dx/dt at the host's states: one evaluation of the core's right-hand side per new state
     /// (the states a mode does not have are zero for it and get derivative 0).
+    #[inline]
     pub fn get_derivatives(&mut self, out: &mut [f64]) -> Fmi2Status {
         const F: &str = "fmi2GetDerivatives";
         if let Err(s) = self.check_n(F, "nx", out.len(), N_STATES) {

@@ -548,7 +548,8 @@ impl Run {
                         7 => fmi2GetContinuousStates(c, xp, 6),
                         8 => fmi2GetNominalsOfContinuousStates(c, xp, 6),
                         9 => fmi2CancelStep(c),
-                        10 => fmi2GetDirectionalDerivative(c, ptr::null(), 0, ptr::null(), 0, ptr::null(), ptr::null_mut()),
+                        // fmi2GetDirectionalDerivative is supported now (tests/fmi2_model_exchange.rs).
+                        10 => fmi2CancelStep(c),
                         11 => fmi2SetRealInputDerivatives(c, ptr::null(), 0, ptr::null(), ptr::null()),
                         12 => fmi2GetRealOutputDerivatives(c, ptr::null(), 0, ptr::null(), ptr::null_mut()),
                         _ => fmi2NewDiscreteStates(c, ptr::null_mut()),

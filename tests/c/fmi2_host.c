@@ -1,6 +1,9 @@
 /* A minimal FMI 2.0 co-simulation master in C: dlopens binaries/linux64/TankerSlosh.so from an
  * unzipped FMU (argv[1]), runs two instances at once (instantiate -> setup -> init -> doStep loop ->
- * terminate -> free) and checks FMU state save/restore and serialization bit-for-bit. */
+ * terminate -> free) and checks FMU state save/restore and serialization bit-for-bit. Then the
+ * same binary as Model Exchange: an explicit Euler loop with event handling runs to the wheel-lift
+ * event (stop_on_wheel_lift), whose time must fall in the step where a Co-Simulation run of 1 ms
+ * steps first reports wheel lift (within the Euler error). */
 #include <dlfcn.h>
 #include <math.h>
 #include <stdarg.h>
@@ -46,6 +49,18 @@ typedef fmi2Status (*FreeState)(fmi2Component, fmi2FMUstate *);
 typedef fmi2Status (*SerializedSize)(fmi2Component, fmi2FMUstate, size_t *);
 typedef fmi2Status (*Serialize)(fmi2Component, fmi2FMUstate, fmi2Byte *, size_t);
 typedef fmi2Status (*DeSerialize)(fmi2Component, const fmi2Byte *, size_t, fmi2FMUstate *);
+typedef fmi2Status (*GetBoolean)(fmi2Component, const fmi2ValueReference *, size_t, fmi2Boolean *);
+typedef fmi2Status (*SetBoolean)(fmi2Component, const fmi2ValueReference *, size_t, const fmi2Boolean *);
+typedef struct {
+    fmi2Boolean newDiscreteStatesNeeded, terminateSimulation, nominalsOfContinuousStatesChanged,
+        valuesOfContinuousStatesChanged, nextEventTimeDefined;
+    fmi2Real nextEventTime;
+} fmi2EventInfo;
+typedef fmi2Status (*NewDiscreteStates)(fmi2Component, fmi2EventInfo *);
+typedef fmi2Status (*CompletedIntegratorStep)(fmi2Component, fmi2Boolean, fmi2Boolean *, fmi2Boolean *);
+typedef fmi2Status (*SetTime)(fmi2Component, fmi2Real);
+typedef fmi2Status (*Vector)(fmi2Component, fmi2Real *, size_t);
+typedef fmi2Status (*SetVector)(fmi2Component, const fmi2Real *, size_t);
 
 static struct {
     Instantiate instantiate;
@@ -61,6 +76,14 @@ static struct {
     SerializedSize serializedSize;
     Serialize serialize;
     DeSerialize deSerialize;
+    GetBoolean getBoolean;
+    SetBoolean setBoolean;
+    Simple enterEventMode, enterContinuousTimeMode;
+    NewDiscreteStates newDiscreteStates;
+    CompletedIntegratorStep completedIntegratorStep;
+    SetTime setTime;
+    SetVector setContinuousStates;
+    Vector getDerivatives, getEventIndicators, getContinuousStates;
 } F;
 
 #include "check.h"
@@ -79,13 +102,88 @@ static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status sta
 
 #include "fmu_host.h"
 
+/* The time of the first wheel lift with steer 0.1 rad, as Co-Simulation reports it: the end of the
+ * first 1 ms step that returns fmi2Discard with stop_on_wheel_lift. */
+static double cs_lift_time(const char *guid, const char *uri, const fmi2CallbackFunctions *cb, fmi2ValueReference vr_steer,
+                           fmi2ValueReference vr_stop) {
+    fmi2Component c = F.instantiate("cs", fmi2CoSimulation, guid, uri, cb, 0, 0);
+    fmi2Real steer = 0.1, t = 0.0;
+    fmi2Boolean on = 1;
+    int k;
+    CHECK(c != NULL, "instantiate CS");
+    if (!c) return -1;
+    CHECK(F.setReal(c, &vr_steer, 1, &steer) == fmi2OK && F.setBoolean(c, &vr_stop, 1, &on) == fmi2OK, "CS setup");
+    CHECK(F.setupExperiment(c, 0, 0.0, 0.0, 0, 0.0) == fmi2OK && F.enterInit(c) == fmi2OK && F.exitInit(c) == fmi2OK,
+          "CS init");
+    for (k = 0; k < 100000; k++) {
+        fmi2Status s = F.doStep(c, t, 1e-3, 1);
+        t += 1e-3;
+        if (s == fmi2Discard) break;
+        CHECK(s == fmi2OK, "CS doStep at %g", t);
+    }
+    CHECK(F.terminate(c) == fmi2OK, "CS terminate");
+    F.freeInstance(c);
+    return t;
+}
+
+/* Model Exchange: explicit Euler at h = 1e-4 s with state events from the two event indicators. */
+static void me_run(const char *guid, const char *uri, const fmi2CallbackFunctions *cb, fmi2ValueReference vr_steer,
+                   fmi2ValueReference vr_stop, fmi2ValueReference vr_lift, fmi2ValueReference vr_ltr) {
+    fmi2Component c = F.instantiate("me", fmi2ModelExchange, guid, uri, cb, 0, 0);
+    fmi2Real steer = 0.1, t = 0.0, h = 1e-4, x[6], dx[6], z[2], zprev[2], ltr = 0, t_cs;
+    fmi2Boolean on = 1, lift = -1, enter = 0, term = 0;
+    fmi2EventInfo ev;
+    int k, i, events = 0, stopped = 0;
+    CHECK(c != NULL, "instantiate ME");
+    if (!c) return;
+    CHECK(F.doStep(c, 0.0, 0.01, 1) == fmi2Error, "fmi2DoStep is refused in a Model Exchange instance");
+    F.freeInstance(c);
+    c = F.instantiate("me", fmi2ModelExchange, guid, uri, cb, 0, 0);
+    CHECK(F.setReal(c, &vr_steer, 1, &steer) == fmi2OK && F.setBoolean(c, &vr_stop, 1, &on) == fmi2OK, "ME setup");
+    CHECK(F.setupExperiment(c, 0, 0.0, 0.0, 0, 0.0) == fmi2OK && F.enterInit(c) == fmi2OK && F.exitInit(c) == fmi2OK,
+          "ME init");
+    /* Event mode after initialization: the event iteration, then continuous-time mode. */
+    CHECK(F.newDiscreteStates(c, &ev) == fmi2OK && !ev.newDiscreteStatesNeeded && !ev.terminateSimulation, "initial event");
+    CHECK(F.enterContinuousTimeMode(c) == fmi2OK, "continuous-time mode");
+    CHECK(F.getContinuousStates(c, x, 6) == fmi2OK && F.getEventIndicators(c, zprev, 2) == fmi2OK, "initial x, z");
+    for (k = 0; k < 200000 && !stopped; k++) {
+        CHECK(F.getDerivatives(c, dx, 6) == fmi2OK, "derivatives at %g", t);
+        for (i = 0; i < 6; i++) x[i] += h * dx[i];
+        t += h;
+        CHECK(F.setTime(c, t) == fmi2OK && F.setContinuousStates(c, x, 6) == fmi2OK, "set t, x");
+        CHECK(F.completedIntegratorStep(c, 1, &enter, &term) == fmi2OK && !enter && !term, "completed step");
+        CHECK(F.getEventIndicators(c, z, 2) == fmi2OK, "event indicators");
+        CHECK(F.getBoolean(c, &vr_lift, 1, &lift) == fmi2OK && lift == 0, "wheel_lift held false before the event");
+        if ((z[0] > 0) != (zprev[0] > 0) || (z[1] > 0) != (zprev[1] > 0)) {
+            events++;
+            CHECK(F.enterEventMode(c) == fmi2OK, "event mode");
+            CHECK(F.newDiscreteStates(c, &ev) == fmi2OK, "event iteration");
+            CHECK(F.getBoolean(c, &vr_lift, 1, &lift) == fmi2OK && lift == 1, "wheel_lift after the event");
+            CHECK(F.getReal(c, &vr_ltr, 1, &ltr) == fmi2OK && fabs(ltr) >= 1.0, "abs(LTR) >= 1 at the event");
+            CHECK(ev.terminateSimulation, "stop_on_wheel_lift sets terminateSimulation");
+            stopped = ev.terminateSimulation;
+            if (!stopped) CHECK(F.enterContinuousTimeMode(c) == fmi2OK, "back to continuous time");
+        }
+        zprev[0] = z[0];
+        zprev[1] = z[1];
+    }
+    CHECK(stopped && events == 1, "one wheel-lift event stops the run (%d events)", events);
+    CHECK(F.terminate(c) == fmi2OK, "ME terminate");
+    F.freeInstance(c);
+    t_cs = cs_lift_time(guid, uri, cb, vr_steer, vr_stop);
+    /* CS: the lift happens within the last 1 ms step; Euler at 1e-4 s adds an error of order 1 ms. */
+    CHECK(t > t_cs - 3e-3 && t < t_cs + 2e-3, "ME Euler event at %.6f s, CS lift in (%.3f, %.3f] s", t, t_cs - 1e-3, t_cs);
+    printf("fmi2_host: Model Exchange Euler (h = 1e-4 s) wheel lift at %.6f s; Co-Simulation (1 ms steps) in (%.3f, %.3f] s\n",
+           t, t_cs - 1e-3, t_cs);
+}
+
 int main(int argc, char **argv) {
     char path[4096], guid[128], uri[4200];
     char *xml;
     void *lib;
     const fmi2CallbackFunctions cb = {logger, calloc, free, NULL, NULL};
     fmi2Component a, b;
-    fmi2ValueReference vr_steer, vr_fill, vr_roll, vr_ratio;
+    fmi2ValueReference vr_steer, vr_fill, vr_roll, vr_ratio, vr_stop, vr_lift, vr_ltr;
     fmi2Real t = 0.0, h = 0.01, fill_a = 0.6, fill_b = 0.3, ratio = 20.0, ra = 0, rb = 0;
     fmi2FMUstate saved = NULL, restored = NULL;
     fmi2Real after_save[100], after_restore[100];
@@ -107,6 +205,9 @@ int main(int argc, char **argv) {
     vr_fill = vr_of(xml, "fill");
     vr_roll = vr_of(xml, "roll_angle");
     vr_ratio = vr_of(xml, "steering_ratio");
+    vr_stop = vr_of(xml, "stop_on_wheel_lift");
+    vr_lift = vr_of(xml, "wheel_lift");
+    vr_ltr = vr_of(xml, "load_transfer_ratio");
     free(xml);
 
     snprintf(path, sizeof path, "%s/binaries/linux64/TankerSlosh.so", argv[1]);
@@ -131,6 +232,17 @@ int main(int argc, char **argv) {
     *(void **)&F.serializedSize = sym(lib, "fmi2SerializedFMUstateSize");
     *(void **)&F.serialize = sym(lib, "fmi2SerializeFMUstate");
     *(void **)&F.deSerialize = sym(lib, "fmi2DeSerializeFMUstate");
+    *(void **)&F.getBoolean = sym(lib, "fmi2GetBoolean");
+    *(void **)&F.setBoolean = sym(lib, "fmi2SetBoolean");
+    *(void **)&F.enterEventMode = sym(lib, "fmi2EnterEventMode");
+    *(void **)&F.enterContinuousTimeMode = sym(lib, "fmi2EnterContinuousTimeMode");
+    *(void **)&F.newDiscreteStates = sym(lib, "fmi2NewDiscreteStates");
+    *(void **)&F.completedIntegratorStep = sym(lib, "fmi2CompletedIntegratorStep");
+    *(void **)&F.setTime = sym(lib, "fmi2SetTime");
+    *(void **)&F.setContinuousStates = sym(lib, "fmi2SetContinuousStates");
+    *(void **)&F.getDerivatives = sym(lib, "fmi2GetDerivatives");
+    *(void **)&F.getEventIndicators = sym(lib, "fmi2GetEventIndicators");
+    *(void **)&F.getContinuousStates = sym(lib, "fmi2GetContinuousStates");
 
     snprintf(uri, sizeof uri, "file://%s/resources", argv[1]);
     CHECK(F.instantiate("x", fmi2CoSimulation, "{wrong-guid}", uri, &cb, 0, 0) == NULL, "a wrong GUID is refused");
@@ -198,11 +310,12 @@ int main(int argc, char **argv) {
     F.freeInstance(a);
     F.freeInstance(b);
     F.freeInstance(NULL);
+    me_run(guid, uri, &cb, vr_steer, vr_stop, vr_lift, vr_ltr);
     dlclose(lib);
     if (failures) {
         fprintf(stderr, "fmi2_host: %d check(s) failed\n", failures);
         return 1;
     }
-    printf("fmi2_host: two instances, save/restore and serialization: all checks passed\n");
+    printf("fmi2_host: two instances, save/restore and serialization, Model Exchange with events: all checks passed\n");
     return 0;
 }

@@ -39,21 +39,37 @@ impl Me {
         let cb = Box::new(callbacks(&log));
         let n = CString::new("me").unwrap();
         let g = CString::new(tanker_slosh::fmi2::guid()).unwrap();
-        let c = unsafe { fmi2Instantiate(n.as_ptr(), ty, g.as_ptr(), c"file:///tmp/TankerSlosh/resources".as_ptr(), &*cb, 0, 1) };
+        let c = unsafe {
+            fmi2Instantiate(
+                n.as_ptr(),
+                ty,
+                g.as_ptr(),
+                c"file:///tmp/TankerSlosh/resources".as_ptr(),
+                &*cb,
+                0,
+                1,
+            )
+        };
         assert!(!c.is_null());
         Me { c, log, _cb: cb }
     }
     /// A Model Exchange instance after initialization with `setup`, in continuous-time mode.
     fn ready(setup: &[(&str, f64)]) -> Self {
         let f = Self::new(FMI2_MODEL_EXCHANGE);
-        assert_eq!(unsafe { fmi2SetupExperiment(f.c, 0, 0.0, 0.0, 0, 0.0) }, Fmi2Status::Ok);
+        assert_eq!(
+            unsafe { fmi2SetupExperiment(f.c, 0, 0.0, 0.0, 0, 0.0) },
+            Fmi2Status::Ok
+        );
         for (n, v) in setup {
             f.set(n, *v);
         }
         assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, Fmi2Status::Ok);
         assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, Fmi2Status::Ok);
         let mut ev = event_info();
-        assert_eq!(unsafe { fmi2NewDiscreteStates(f.c, &mut ev) }, Fmi2Status::Ok);
+        assert_eq!(
+            unsafe { fmi2NewDiscreteStates(f.c, &mut ev) },
+            Fmi2Status::Ok
+        );
         assert_eq!(unsafe { fmi2EnterContinuousTimeMode(f.c) }, Fmi2Status::Ok);
         f
     }
@@ -68,19 +84,40 @@ impl Me {
     }
     fn real(&self, name: &str) -> f64 {
         let mut v = f64::NAN;
-        assert_eq!(unsafe { fmi2GetReal(self.c, &vr(name), 1, &mut v) }, Fmi2Status::Ok, "{}", self.last());
+        assert_eq!(
+            unsafe { fmi2GetReal(self.c, &vr(name), 1, &mut v) },
+            Fmi2Status::Ok,
+            "{}",
+            self.last()
+        );
         v
     }
     fn states(&self, x: &[f64; N_STATES]) {
-        assert_eq!(unsafe { fmi2SetContinuousStates(self.c, x.as_ptr(), N_STATES) }, Fmi2Status::Ok, "{}", self.last());
+        assert_eq!(
+            unsafe { fmi2SetContinuousStates(self.c, x.as_ptr(), N_STATES) },
+            Fmi2Status::Ok,
+            "{}",
+            self.last()
+        );
     }
     fn derivatives(&self) -> [f64; N_STATES] {
         let mut d = [f64::NAN; N_STATES];
-        assert_eq!(unsafe { fmi2GetDerivatives(self.c, d.as_mut_ptr(), N_STATES) }, Fmi2Status::Ok, "{}", self.last());
+        assert_eq!(
+            unsafe { fmi2GetDerivatives(self.c, d.as_mut_ptr(), N_STATES) },
+            Fmi2Status::Ok,
+            "{}",
+            self.last()
+        );
         d
     }
     fn last(&self) -> String {
-        self.log.msgs.lock().unwrap().last().map(|m| m.text.clone()).unwrap_or_default()
+        self.log
+            .msgs
+            .lock()
+            .unwrap()
+            .last()
+            .map(|m| m.text.clone())
+            .unwrap_or_default()
     }
 }
 
@@ -97,14 +134,23 @@ fn event_info() -> Fmi2EventInfo {
 
 /// The unknowns of the directional derivatives: der(...) and every Real output.
 fn unknowns() -> Vec<u32> {
-    VARIABLES.iter().filter(|v| matches!(v.slot, Slot::Derivative(_) | Slot::Output(_))).map(|v| v.vr).collect()
+    VARIABLES
+        .iter()
+        .filter(|v| matches!(v.slot, Slot::Derivative(_) | Slot::Output(_)))
+        .map(|v| v.vr)
+        .collect()
 }
 
 /// der(...) then the Real outputs at the instance's current states and inputs.
 fn values(f: &Me) -> Vec<f64> {
     let u = unknowns();
     let mut v = vec![f64::NAN; u.len()];
-    assert_eq!(unsafe { fmi2GetReal(f.c, u.as_ptr(), u.len(), v.as_mut_ptr()) }, Fmi2Status::Ok, "{}", f.last());
+    assert_eq!(
+        unsafe { fmi2GetReal(f.c, u.as_ptr(), u.len(), v.as_mut_ptr()) },
+        Fmi2Status::Ok,
+        "{}",
+        f.last()
+    );
     v
 }
 
@@ -126,14 +172,34 @@ fn directional_derivatives_equal_central_differences() {
     for mode in [1.0, 2.0, 3.0] {
         for _ in 0..3 {
             let (steer, a_y, fill) = (0.05 * rnd(), 3.0 * rnd(), 0.65 + 0.15 * rnd());
-            let f = Me::ready(&[("mode", mode), ("slosh_damping_ratio", 0.05), ("steer", steer), ("a_y", a_y), ("fill", fill)]);
-            let x: [f64; N_STATES] = std::array::from_fn(|i| 0.2 * rnd() * if i % 2 == 1 { 2.0 } else { 1.0 });
+            let f = Me::ready(&[
+                ("mode", mode),
+                ("slosh_damping_ratio", 0.05),
+                ("steer", steer),
+                ("a_y", a_y),
+                ("fill", fill),
+            ]);
+            let x: [f64; N_STATES] =
+                std::array::from_fn(|i| 0.2 * rnd() * if i % 2 == 1 { 2.0 } else { 1.0 });
             f.states(&x);
-            let knowns: Vec<u32> = (0..N_STATES).map(|i| structure::state_variable(i).vr).chain(INPUTS.iter().map(|n| vr(n))).collect();
+            let knowns: Vec<u32> = (0..N_STATES)
+                .map(|i| structure::state_variable(i).vr)
+                .chain(INPUTS.iter().map(|n| vr(n)))
+                .collect();
             for (j, k) in knowns.iter().enumerate() {
                 let mut ad = vec![f64::NAN; u.len()];
                 let one = 1.0;
-                let st = unsafe { fmi2GetDirectionalDerivative(f.c, u.as_ptr(), u.len(), k, 1, &one, ad.as_mut_ptr()) };
+                let st = unsafe {
+                    fmi2GetDirectionalDerivative(
+                        f.c,
+                        u.as_ptr(),
+                        u.len(),
+                        k,
+                        1,
+                        &one,
+                        ad.as_mut_ptr(),
+                    )
+                };
                 assert_eq!(st, Fmi2Status::Ok, "{}", f.last());
                 let h = 1e-5;
                 let at = |d: f64| {
@@ -157,7 +223,12 @@ fn directional_derivatives_equal_central_differences() {
                     let scale = 1.0 + cd.abs().max(ad[i].abs()) + values(&f)[i].abs() * 1e-3;
                     let e = (ad[i] - cd).abs() / scale;
                     worst = worst.max(e);
-                    assert!(e < 1e-5, "mode {mode}: d {name} / d {}: exact {} central {cd}", VARIABLES[*k as usize].name, ad[i]);
+                    assert!(
+                        e < 1e-5,
+                        "mode {mode}: d {name} / d {}: exact {} central {cd}",
+                        VARIABLES[*k as usize].name,
+                        ad[i]
+                    );
                 }
             }
         }
@@ -173,7 +244,10 @@ fn event_indicators_locate_wheel_lift_and_wheel_lift_changes_only_at_events() {
     let mut z = [0.0; 2];
     let lift = |f: &Me| {
         let mut b = -1;
-        assert_eq!(unsafe { fmi2GetBoolean(f.c, &vr("wheel_lift"), 1, &mut b) }, Fmi2Status::Ok);
+        assert_eq!(
+            unsafe { fmi2GetBoolean(f.c, &vr("wheel_lift"), 1, &mut b) },
+            Fmi2Status::Ok
+        );
         b
     };
     // A roll angle where the LTR exceeds 1: the indicator changes sign, wheel_lift waits for the event.
@@ -181,7 +255,10 @@ fn event_indicators_locate_wheel_lift_and_wheel_lift_changes_only_at_events() {
     for phi in [0.0, 0.05, 0.1, 0.2, 0.3] {
         x[2] = phi;
         f.states(&x);
-        assert_eq!(unsafe { fmi2GetEventIndicators(f.c, z.as_mut_ptr(), 2) }, Fmi2Status::Ok);
+        assert_eq!(
+            unsafe { fmi2GetEventIndicators(f.c, z.as_mut_ptr(), 2) },
+            Fmi2Status::Ok
+        );
         let ltr = f.real("load_transfer_ratio");
         assert_eq!(z, [1.0 - ltr, 1.0 + ltr]);
         assert_eq!(lift(&f), 0, "wheel_lift held between events");
@@ -189,16 +266,32 @@ fn event_indicators_locate_wheel_lift_and_wheel_lift_changes_only_at_events() {
             break;
         }
     }
-    assert!(z[0] < 0.0 || z[1] < 0.0, "no state with abs(LTR) >= 1 found: {z:?}");
+    assert!(
+        z[0] < 0.0 || z[1] < 0.0,
+        "no state with abs(LTR) >= 1 found: {z:?}"
+    );
     let (mut enter, mut term) = (9, 9);
-    assert_eq!(unsafe { fmi2CompletedIntegratorStep(f.c, 1, &mut enter, &mut term) }, Fmi2Status::Ok);
+    assert_eq!(
+        unsafe { fmi2CompletedIntegratorStep(f.c, 1, &mut enter, &mut term) },
+        Fmi2Status::Ok
+    );
     assert_eq!((enter, term), (0, 0));
     assert_eq!(unsafe { fmi2EnterEventMode(f.c) }, Fmi2Status::Ok);
     let mut ev = event_info();
-    assert_eq!(unsafe { fmi2NewDiscreteStates(f.c, &mut ev) }, Fmi2Status::Ok);
+    assert_eq!(
+        unsafe { fmi2NewDiscreteStates(f.c, &mut ev) },
+        Fmi2Status::Ok
+    );
     assert_eq!(lift(&f), 1);
     assert_eq!(ev.terminate_simulation, 1);
-    assert_eq!((ev.new_discrete_states_needed, ev.values_of_continuous_states_changed, ev.next_event_time_defined), (0, 0, 0));
+    assert_eq!(
+        (
+            ev.new_discrete_states_needed,
+            ev.values_of_continuous_states_changed,
+            ev.next_event_time_defined
+        ),
+        (0, 0, 0)
+    );
     assert_eq!(unsafe { fmi2Terminate(f.c) }, Fmi2Status::Ok);
 }
 
@@ -209,22 +302,46 @@ fn model_exchange_call_sequence() {
     let f = Me::new(FMI2_MODEL_EXCHANGE);
     let x = [0.0; N_STATES];
     let mut n = [0.0; N_STATES];
-    assert_eq!(unsafe { fmi2GetNominalsOfContinuousStates(f.c, n.as_mut_ptr(), N_STATES) }, Fmi2Status::Ok);
+    assert_eq!(
+        unsafe { fmi2GetNominalsOfContinuousStates(f.c, n.as_mut_ptr(), N_STATES) },
+        Fmi2Status::Ok
+    );
     assert_eq!(n, [1.0; N_STATES]);
     assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, Fmi2Status::Ok);
-    assert_eq!(unsafe { fmi2GetContinuousStates(f.c, n.as_mut_ptr(), N_STATES) }, Fmi2Status::Ok);
+    assert_eq!(
+        unsafe { fmi2GetContinuousStates(f.c, n.as_mut_ptr(), N_STATES) },
+        Fmi2Status::Ok
+    );
     assert_eq!(n, [0.0; N_STATES], "at rest");
     assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, Fmi2Status::Ok);
     // Event mode: states cannot be set yet.
-    assert_eq!(unsafe { fmi2SetContinuousStates(f.c, x.as_ptr(), N_STATES) }, Fmi2Status::Error);
-    assert!(f.last().contains("illegal call sequence (state eventMode)"), "{}", f.last());
+    assert_eq!(
+        unsafe { fmi2SetContinuousStates(f.c, x.as_ptr(), N_STATES) },
+        Fmi2Status::Error
+    );
+    assert!(
+        f.last().contains("illegal call sequence (state eventMode)"),
+        "{}",
+        f.last()
+    );
     let f = Me::ready(&[]);
     assert_eq!(unsafe { fmi2SetTime(f.c, 0.5) }, Fmi2Status::Ok);
-    assert_eq!(unsafe { fmi2SetContinuousStates(f.c, x.as_ptr(), 5) }, Fmi2Status::Error);
-    assert!(f.last().contains("nx = 5 is invalid: must be 6"), "{}", f.last());
+    assert_eq!(
+        unsafe { fmi2SetContinuousStates(f.c, x.as_ptr(), 5) },
+        Fmi2Status::Error
+    );
+    assert!(
+        f.last().contains("nx = 5 is invalid: must be 6"),
+        "{}",
+        f.last()
+    );
     let f = Me::ready(&[]);
     assert_eq!(unsafe { fmi2DoStep(f.c, 0.0, 0.01, 1) }, Fmi2Status::Error);
-    assert!(f.last().contains("a Co-Simulation function"), "{}", f.last());
+    assert!(
+        f.last().contains("a Co-Simulation function"),
+        "{}",
+        f.last()
+    );
     let f = Me::ready(&[]);
     // Parameters change in event mode, not in continuous-time mode.
     let (r, v) = (vr("speed"), 25.0);
@@ -250,22 +367,41 @@ fn fmu_state_in_continuous_time_mode_round_trips() {
     assert_eq!(unsafe { fmi2SetFMUstate(f.c, s) }, Fmi2Status::Ok);
     assert_eq!(f.derivatives(), want);
     let mut got = [0.0; N_STATES];
-    assert_eq!(unsafe { fmi2GetContinuousStates(f.c, got.as_mut_ptr(), N_STATES) }, Fmi2Status::Ok);
+    assert_eq!(
+        unsafe { fmi2GetContinuousStates(f.c, got.as_mut_ptr(), N_STATES) },
+        Fmi2Status::Ok
+    );
     assert_eq!(got, x);
     let mut size = 0;
-    assert_eq!(unsafe { fmi2SerializedFMUstateSize(f.c, s, &mut size) }, Fmi2Status::Ok);
+    assert_eq!(
+        unsafe { fmi2SerializedFMUstateSize(f.c, s, &mut size) },
+        Fmi2Status::Ok
+    );
     let mut bytes = vec![0 as Fmi2Byte; size];
-    assert_eq!(unsafe { fmi2SerializeFMUstate(f.c, s, bytes.as_mut_ptr(), size) }, Fmi2Status::Ok);
+    assert_eq!(
+        unsafe { fmi2SerializeFMUstate(f.c, s, bytes.as_mut_ptr(), size) },
+        Fmi2Status::Ok
+    );
     let g = Me::ready(&[]);
     let mut t: Fmi2FmuState = ptr::null_mut();
-    assert_eq!(unsafe { fmi2DeSerializeFMUstate(g.c, bytes.as_ptr(), size, &mut t) }, Fmi2Status::Ok);
+    assert_eq!(
+        unsafe { fmi2DeSerializeFMUstate(g.c, bytes.as_ptr(), size, &mut t) },
+        Fmi2Status::Ok
+    );
     assert_eq!(unsafe { fmi2SetFMUstate(g.c, t) }, Fmi2Status::Ok);
     assert_eq!(g.derivatives(), want);
     assert_eq!(g.real("steer"), 0.04);
     let cs = Me::new(FMI2_CO_SIMULATION);
     let mut u: Fmi2FmuState = ptr::null_mut();
-    assert_eq!(unsafe { fmi2DeSerializeFMUstate(cs.c, bytes.as_ptr(), size, &mut u) }, Fmi2Status::Error);
-    assert!(cs.last().contains("continuousTimeMode of Model Exchange"), "{}", cs.last());
+    assert_eq!(
+        unsafe { fmi2DeSerializeFMUstate(cs.c, bytes.as_ptr(), size, &mut u) },
+        Fmi2Status::Error
+    );
+    assert!(
+        cs.last().contains("continuousTimeMode of Model Exchange"),
+        "{}",
+        cs.last()
+    );
     unsafe {
         fmi2FreeFMUstate(f.c, &mut s);
         fmi2FreeFMUstate(g.c, &mut t);

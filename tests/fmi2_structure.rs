@@ -15,7 +15,11 @@ const INPUTS: [&str; 3] = ["steer", "a_y", "fill"];
 /// The unknowns compared: the six derivatives, then the Real outputs (wheel_lift left out).
 fn unknowns() -> Vec<&'static Variable> {
     let mut u: Vec<_> = (0..N_STATES).map(structure::derivative_variable).collect();
-    u.extend(VARIABLES.iter().filter(|v| matches!(v.slot, Slot::Output(_))));
+    u.extend(
+        VARIABLES
+            .iter()
+            .filter(|v| matches!(v.slot, Slot::Output(_))),
+    );
     u
 }
 
@@ -48,7 +52,13 @@ fn values(cfg: ModelConfig, x: &State, u: Inputs) -> Vec<f64> {
     let mut m = Model::with_inputs(cfg, u).unwrap();
     let mut xs = [0.0; 6];
     xs.copy_from_slice(x.as_slice());
-    m.set_state(&ModelState { time: 0.0, x: xs, h_next: 0.0, inputs: u }).unwrap();
+    m.set_state(&ModelState {
+        time: 0.0,
+        x: xs,
+        h_next: 0.0,
+        inputs: u,
+    })
+    .unwrap();
     let d = m.derivative();
     let o = m.outputs();
     let mut v: Vec<f64> = d.iter().copied().collect();
@@ -96,7 +106,12 @@ fn configs() -> Vec<ModelConfig> {
     let mut c = Vec::new();
     for mode in Mode::ALL {
         for liquid in LiquidModel::ALL {
-            c.push(ModelConfig { mode, liquid, slosh_damping_ratio: 0.05, ..ModelConfig::default() });
+            c.push(ModelConfig {
+                mode,
+                liquid,
+                slosh_damping_ratio: 0.05,
+                ..ModelConfig::default()
+            });
         }
     }
     c
@@ -117,14 +132,32 @@ fn names() -> Vec<String> {
         .collect()
 }
 
-fn compare(what: &str, unknowns: &[&Variable], hits: &[Vec<bool>], want: impl Fn(&Variable) -> Vec<bool>) {
+fn compare(
+    what: &str,
+    unknowns: &[&Variable],
+    hits: &[Vec<bool>],
+    want: impl Fn(&Variable) -> Vec<bool>,
+) {
     let names = names();
     let mut bad = Vec::new();
     for (v, row) in unknowns.iter().zip(hits) {
         let w = want(v);
         if *row != w {
-            let show = |r: &[bool]| names.iter().zip(r).filter(|(_, b)| **b).map(|(n, _)| n.as_str()).collect::<Vec<_>>().join(" ");
-            bad.push(format!("{what} {}: numerical [{}] declared [{}]", v.name, show(row), show(&w)));
+            let show = |r: &[bool]| {
+                names
+                    .iter()
+                    .zip(r)
+                    .filter(|(_, b)| **b)
+                    .map(|(n, _)| n.as_str())
+                    .collect::<Vec<_>>()
+                    .join(" ")
+            };
+            bad.push(format!(
+                "{what} {}: numerical [{}] declared [{}]",
+                v.name,
+                show(row),
+                show(&w)
+            ));
         }
     }
     assert!(bad.is_empty(), "{}", bad.join("\n"));
@@ -144,7 +177,11 @@ fn declared_dependencies_equal_the_numerical_jacobian_sparsity() {
     for cfg in configs() {
         for _ in 0..4 {
             let x = State::from_fn(|i, _| 0.2 * rnd() * if i % 2 == 1 { 2.0 } else { 1.0 });
-            let inputs = Inputs { steer: 0.05 * rnd(), a_y: 3.0 * rnd(), fill: 0.5 + 0.3 * rnd() };
+            let inputs = Inputs {
+                steer: 0.05 * rnd(),
+                a_y: 3.0 * rnd(),
+                fill: 0.5 + 0.3 * rnd(),
+            };
             pattern(cfg, x, inputs, true, &mut hits);
         }
     }
@@ -157,11 +194,29 @@ fn declared_dependencies_equal_the_numerical_jacobian_sparsity() {
 /// Initialization: the states start at rest, so only the inputs are known.
 #[test]
 fn declared_initial_dependencies_equal_the_numerical_jacobian_sparsity_at_rest() {
-    let u: Vec<&Variable> = unknowns().into_iter().filter(|v| structure::initial_unknowns().any(|w| w.vr == v.vr)).collect();
-    assert_eq!(u.len() + 1, structure::initial_unknowns().count(), "every initial unknown but wheel_lift is compared");
+    let u: Vec<&Variable> = unknowns()
+        .into_iter()
+        .filter(|v| structure::initial_unknowns().any(|w| w.vr == v.vr))
+        .collect();
+    assert_eq!(
+        u.len() + 1,
+        structure::initial_unknowns().count(),
+        "every initial unknown but wheel_lift is compared"
+    );
     let mut hits = vec![vec![false; knowns().len()]; u.len()];
     for cfg in configs() {
-        for inputs in [Inputs { steer: 0.03, a_y: 1.5, fill: 0.4 }, Inputs { steer: -0.02, a_y: -2.0, fill: 0.7 }] {
+        for inputs in [
+            Inputs {
+                steer: 0.03,
+                a_y: 1.5,
+                fill: 0.4,
+            },
+            Inputs {
+                steer: -0.02,
+                a_y: -2.0,
+                fill: 0.7,
+            },
+        ] {
             let mut h = vec![vec![false; knowns().len()]; unknowns().len()];
             pattern(cfg, State::zeros(), inputs, false, &mut h);
             for (row, v) in hits.iter_mut().zip(&u) {
@@ -172,7 +227,9 @@ fn declared_initial_dependencies_equal_the_numerical_jacobian_sparsity_at_rest()
             }
         }
     }
-    compare("initial", &u, &hits, |v| declared(structure::initial_dependencies(v), v.name));
+    compare("initial", &u, &hits, |v| {
+        declared(structure::initial_dependencies(v), v.name)
+    });
 }
 
 /// The der(...) rows point at the states in the order of the core's state vector, which are the

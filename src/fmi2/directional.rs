@@ -24,7 +24,13 @@ struct Seed {
 impl Instance {
     /// dvUnknown = J dvKnown for the unknowns `unknowns` (state derivatives, Real outputs) and the
     /// knowns `knowns` (continuous states, inputs).
-    pub fn directional_derivative(&mut self, unknowns: &[u32], knowns: &[u32], dv_known: &[f64], out: &mut [f64]) -> Fmi2Status {
+    pub fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv_known: &[f64],
+        out: &mut [f64],
+    ) -> Fmi2Status {
         const F: &str = "fmi2GetDirectionalDerivative";
         if let Err(s) = self.me_sync(F) {
             return s;
@@ -66,7 +72,9 @@ impl Instance {
             }
         }
         let x = *self.model.state();
-        let (mut dxdot, mut dout) = self.model.directional_derivative(&x, &seed.dx, seed.steer, seed.a_y);
+        let (mut dxdot, mut dout) = self
+            .model
+            .directional_derivative(&x, &seed.dx, seed.steer, seed.a_y);
         let mut dfreq = 0.0;
         if seed.fill != 0.0 {
             match self.model.fill_sensitivity(&x) {
@@ -77,7 +85,9 @@ impl Instance {
                     }
                     dfreq = df * seed.fill;
                 }
-                Err(e) => return self.error(format_args!("{F}: derivative with respect to fill: {e}")),
+                Err(e) => {
+                    return self.error(format_args!("{F}: derivative with respect to fill: {e}"))
+                }
             }
         }
         let mut dx = seed.dx;
@@ -88,7 +98,10 @@ impl Instance {
                 Slot::Derivative(i) => dxdot[i],
                 _ if state_of(v).is_some() => dx[state_of(v).unwrap_or(0)],
                 _ if v.name == "slosh_frequency" => dfreq,
-                _ => DIFFERENTIABLE_OUTPUTS.iter().position(|n| *n == v.name).map_or(0.0, |k| dout[k]),
+                _ => DIFFERENTIABLE_OUTPUTS
+                    .iter()
+                    .position(|n| *n == v.name)
+                    .map_or(0.0, |k| dout[k]),
             };
         }
         Fmi2Status::Ok

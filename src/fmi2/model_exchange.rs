@@ -2,7 +2,7 @@
 //! docs/model.md section 5 itself. It sets the time and the six continuous states of
 //! [`super::structure`], reads their derivatives (the core's right-hand side, nothing else) and the
 //! two event indicators 1 - LTR and 1 + LTR, whose zeros are the wheel lift of docs/model.md
-//! section 7 (abs(LTR) = 1). `wheel_lift` changes only at events (fmi2NewDiscreteStates); with
+//! section 5 (abs(LTR) = 1). `wheel_lift` changes only at events (fmi2NewDiscreteStates); with
 //! `stop_on_wheel_lift` that event asks the host to terminate. The allowed calls are those of the
 //! one table in [`super::states`].
 
@@ -30,7 +30,12 @@ pub struct MeCache {
 impl MeCache {
     /// The time and state of `model`.
     pub fn of(model: &Model) -> Self {
-        Self { time: model.time(), x: *model.state(), synced: true, derivatives: None }
+        Self {
+            time: model.time(),
+            x: *model.state(),
+            synced: true,
+            derivatives: None,
+        }
     }
 
     /// After a change of inputs or parameters: the derivatives must be computed again.
@@ -48,9 +53,17 @@ impl Instance {
         }
         let mut x = [0.0; N_STATES];
         x.copy_from_slice(self.me.x.as_slice());
-        let s = ModelState { time: self.me.time, x, h_next: 0.0, inputs: self.model.inputs() };
+        let s = ModelState {
+            time: self.me.time,
+            x,
+            h_next: 0.0,
+            inputs: self.model.inputs(),
+        };
         if let Err(e) = self.model.set_state(&s) {
-            return Err(self.error(format_args!("{fname}: at t = {} s with the continuous states {x:?}: {e}", s.time)));
+            return Err(self.error(format_args!(
+                "{fname}: at t = {} s with the continuous states {x:?}: {e}",
+                s.time
+            )));
         }
         self.outputs = self.model.outputs();
         self.outputs_stale = false;
@@ -63,13 +76,17 @@ impl Instance {
         if n == want {
             Ok(())
         } else {
-            Err(self.error(format_args!("{fname}: {what} = {n} is invalid: must be {want}")))
+            Err(self.error(format_args!(
+                "{fname}: {what} = {n} is invalid: must be {want}"
+            )))
         }
     }
 
     pub fn set_time(&mut self, t: f64) -> Fmi2Status {
         if !t.is_finite() {
-            return self.error(format_args!("fmi2SetTime: time = {t} is invalid: must be finite"));
+            return self.error(format_args!(
+                "fmi2SetTime: time = {t} is invalid: must be finite"
+            ));
         }
         // The equations are autonomous: the time changes neither outputs nor derivatives.
         self.me.time = t;
@@ -86,7 +103,10 @@ impl Instance {
             return s;
         }
         if let Some((i, v)) = x.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-            return self.error(format_args!("{F}: x[{i}] ({}) = {v} is invalid: must be finite", crate::vehicle::STATE_NAMES[i]));
+            return self.error(format_args!(
+                "{F}: x[{i}] ({}) = {v} is invalid: must be finite",
+                crate::vehicle::STATE_NAMES[i]
+            ));
         }
         self.me.x = State::from_column_slice(x);
         self.me.synced = false;
@@ -152,7 +172,12 @@ impl Instance {
 
     /// Angles and rates of a rolling, sloshing truck are of order 0.1 to 1 (rad, rad/s).
     pub fn get_nominals(&mut self, out: &mut [f64]) -> Fmi2Status {
-        if let Err(s) = self.check_n("fmi2GetNominalsOfContinuousStates", "nx", out.len(), N_STATES) {
+        if let Err(s) = self.check_n(
+            "fmi2GetNominalsOfContinuousStates",
+            "nx",
+            out.len(),
+            N_STATES,
+        ) {
             return s;
         }
         out.fill(1.0);
@@ -185,7 +210,10 @@ impl Instance {
             self.log(
                 Fmi2Status::Ok,
                 &[CAT_EVENTS],
-                format_args!("{F}: stop_on_wheel_lift: terminateSimulation at t = {} s", self.me.time),
+                format_args!(
+                    "{F}: stop_on_wheel_lift: terminateSimulation at t = {} s",
+                    self.me.time
+                ),
             );
         }
         *info = Fmi2EventInfo {
@@ -201,7 +229,9 @@ impl Instance {
 }
 
 fn null_arg(inst: &Instance, fname: &str, arg: &str) -> Fmi2Status {
-    inst.error(format_args!("{fname}: {arg} = NULL is invalid: must point to the values"))
+    inst.error(format_args!(
+        "{fname}: {arg} = NULL is invalid: must point to the values"
+    ))
 }
 
 #[no_mangle]
@@ -213,7 +243,10 @@ pub unsafe extern "C" fn fmi2EnterEventMode(c: Fmi2Component) -> Fmi2Status {
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2NewDiscreteStates(c: Fmi2Component, event_info: *mut Fmi2EventInfo) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2NewDiscreteStates(
+    c: Fmi2Component,
+    event_info: *mut Fmi2EventInfo,
+) -> Fmi2Status {
     call(c, Call::NewDiscreteStates, |inst| {
         if event_info.is_null() {
             return null_arg(inst, "fmi2NewDiscreteStates", "fmi2eventInfo");
@@ -261,7 +294,11 @@ pub unsafe extern "C" fn fmi2SetTime(c: Fmi2Component, time: Fmi2Real) -> Fmi2St
 macro_rules! vector {
     ($fn:ident, $call:ident, $method:ident, $arg:literal, $p:ident : *const) => {
         #[no_mangle]
-        pub unsafe extern "C" fn $fn(c: Fmi2Component, $p: *const Fmi2Real, n: usize) -> Fmi2Status {
+        pub unsafe extern "C" fn $fn(
+            c: Fmi2Component,
+            $p: *const Fmi2Real,
+            n: usize,
+        ) -> Fmi2Status {
             call(c, Call::$call, |inst| match slice($p, n) {
                 Some(v) => inst.$method(v),
                 None => null_arg(inst, stringify!($fn), $arg),

@@ -1,6 +1,6 @@
 //! The Model Exchange structure of the FMU: the continuous states (the six of the vehicle mode,
 //! docs/model.md section 5: beta, r, phi, phi', theta, theta'), their `der(...)` variables, the two
-//! event indicators of wheel lift (abs(LTR) = 1, docs/model.md section 7), and the dependencies that
+//! event indicators of wheel lift (abs(LTR) = 1, docs/model.md section 5), and the dependencies that
 //! `ModelStructure` declares for outputs, derivatives and initial unknowns.
 //!
 //! The dependencies are read off the equations of motion, not measured: dx/dt = (beta', r', phi',
@@ -40,7 +40,10 @@ pub fn state_variable(i: usize) -> &'static Variable {
 
 /// The `der(...)` variable of continuous state `i`.
 pub fn derivative_variable(i: usize) -> &'static Variable {
-    VARIABLES.iter().find(|v| matches!(v.slot, Slot::Derivative(j) if j == i)).expect("every state has a der(...) row")
+    VARIABLES
+        .iter()
+        .find(|v| matches!(v.slot, Slot::Derivative(j) if j == i))
+        .expect("every state has a der(...) row")
 }
 
 /// The continuous state an output variable holds, if it holds one.
@@ -61,7 +64,10 @@ pub fn derivative_dependencies(i: usize) -> Vec<Known> {
     match i {
         idx::PHI => vec![Known::State(idx::PHI_DOT)],
         idx::THETA => vec![Known::State(idx::THETA_DOT)],
-        idx::BETA | idx::R => everything().into_iter().filter(|k| *k != Known::Input("a_y")).collect(),
+        idx::BETA | idx::R => everything()
+            .into_iter()
+            .filter(|k| *k != Known::Input("a_y"))
+            .collect(),
         _ => everything(),
     }
 }
@@ -73,11 +79,17 @@ pub fn output_dependencies(v: &Variable) -> Option<Vec<Known>> {
         return Some(vec![Known::State(i)]);
     }
     match v.slot {
-        Slot::Output(k) if Outputs::NAMES[k] == "slosh_frequency" => Some(vec![Known::Input("fill")]),
+        Slot::Output(k) if Outputs::NAMES[k] == "slosh_frequency" => {
+            Some(vec![Known::Input("fill")])
+        }
         Slot::Output(k)
             if matches!(
                 Outputs::NAMES[k],
-                "slosh_force" | "slosh_force_vertical" | "slosh_moment" | "lateral_acceleration" | "load_transfer_ratio"
+                "slosh_force"
+                    | "slosh_force_vertical"
+                    | "slosh_moment"
+                    | "lateral_acceleration"
+                    | "load_transfer_ratio"
             ) =>
         {
             Some(everything())
@@ -102,7 +114,11 @@ pub fn initial_dependencies(v: &Variable) -> Option<Vec<Known>> {
         Slot::WheelLift => Some(everything()),
         _ => output_dependencies(v),
     }?;
-    Some(deps.into_iter().filter(|k| matches!(k, Known::Input(_))).collect())
+    Some(
+        deps.into_iter()
+            .filter(|k| matches!(k, Known::Input(_)))
+            .collect(),
+    )
 }
 
 /// The 1-based indices in `ModelVariables` of a dependency list, ascending.
@@ -121,5 +137,7 @@ pub fn indices(deps: &[Known]) -> Vec<u32> {
 
 /// The initial unknowns: outputs (calculated) and the derivatives, ascending by index.
 pub fn initial_unknowns() -> impl Iterator<Item = &'static Variable> {
-    VARIABLES.iter().filter(|v| v.causality == Causality::Output || matches!(v.slot, Slot::Derivative(_)))
+    VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output || matches!(v.slot, Slot::Derivative(_)))
 }

@@ -70,7 +70,16 @@ impl Scalar for Dual {
     #[inline(always)]
     fn sin_cos(self) -> (Self, Self) {
         let (s, c) = crate::trig::sin_cos(self.v);
-        (Self { v: s, d: c * self.d }, Self { v: c, d: -s * self.d })
+        (
+            Self {
+                v: s,
+                d: c * self.d,
+            },
+            Self {
+                v: c,
+                d: -s * self.d,
+            },
+        )
     }
 }
 
@@ -78,21 +87,30 @@ impl Add for Dual {
     type Output = Self;
     #[inline(always)]
     fn add(self, o: Self) -> Self {
-        Self { v: self.v + o.v, d: self.d + o.d }
+        Self {
+            v: self.v + o.v,
+            d: self.d + o.d,
+        }
     }
 }
 impl Sub for Dual {
     type Output = Self;
     #[inline(always)]
     fn sub(self, o: Self) -> Self {
-        Self { v: self.v - o.v, d: self.d - o.d }
+        Self {
+            v: self.v - o.v,
+            d: self.d - o.d,
+        }
     }
 }
 impl Mul for Dual {
     type Output = Self;
     #[inline(always)]
     fn mul(self, o: Self) -> Self {
-        Self { v: self.v * o.v, d: self.d * o.v + self.v * o.d }
+        Self {
+            v: self.v * o.v,
+            d: self.d * o.v + self.v * o.d,
+        }
     }
 }
 impl Div for Dual {
@@ -100,56 +118,80 @@ impl Div for Dual {
     #[inline(always)]
     fn div(self, o: Self) -> Self {
         let q = self.v / o.v;
-        Self { v: q, d: (self.d - q * o.d) / o.v }
+        Self {
+            v: q,
+            d: (self.d - q * o.d) / o.v,
+        }
     }
 }
 impl Neg for Dual {
     type Output = Self;
     #[inline(always)]
     fn neg(self) -> Self {
-        Self { v: -self.v, d: -self.d }
+        Self {
+            v: -self.v,
+            d: -self.d,
+        }
     }
 }
 impl Add<f64> for Dual {
     type Output = Self;
     #[inline(always)]
     fn add(self, o: f64) -> Self {
-        Self { v: self.v + o, d: self.d }
+        Self {
+            v: self.v + o,
+            d: self.d,
+        }
     }
 }
 impl Sub<f64> for Dual {
     type Output = Self;
     #[inline(always)]
     fn sub(self, o: f64) -> Self {
-        Self { v: self.v - o, d: self.d }
+        Self {
+            v: self.v - o,
+            d: self.d,
+        }
     }
 }
 impl Mul<f64> for Dual {
     type Output = Self;
     #[inline(always)]
     fn mul(self, o: f64) -> Self {
-        Self { v: self.v * o, d: self.d * o }
+        Self {
+            v: self.v * o,
+            d: self.d * o,
+        }
     }
 }
 impl Div<f64> for Dual {
     type Output = Self;
     #[inline(always)]
     fn div(self, o: f64) -> Self {
-        Self { v: self.v / o, d: self.d / o }
+        Self {
+            v: self.v / o,
+            d: self.d / o,
+        }
     }
 }
 impl Add<Dual> for f64 {
     type Output = Dual;
     #[inline(always)]
     fn add(self, o: Dual) -> Dual {
-        Dual { v: self + o.v, d: o.d }
+        Dual {
+            v: self + o.v,
+            d: o.d,
+        }
     }
 }
 impl Sub<Dual> for f64 {
     type Output = Dual;
     #[inline(always)]
     fn sub(self, o: Dual) -> Dual {
-        Dual { v: self - o.v, d: -o.d }
+        Dual {
+            v: self - o.v,
+            d: -o.d,
+        }
     }
 }
 impl Div<Dual> for f64 {
@@ -157,14 +199,20 @@ impl Div<Dual> for f64 {
     #[inline(always)]
     fn div(self, o: Dual) -> Dual {
         let q = self / o.v;
-        Dual { v: q, d: -q * o.d / o.v }
+        Dual {
+            v: q,
+            d: -q * o.d / o.v,
+        }
     }
 }
 impl Mul<Dual> for f64 {
     type Output = Dual;
     #[inline(always)]
     fn mul(self, o: Dual) -> Dual {
-        Dual { v: self * o.v, d: self * o.d }
+        Dual {
+            v: self * o.v,
+            d: self * o.d,
+        }
     }
 }
 
@@ -179,7 +227,8 @@ mod tests {
             let d = Dual::new(x, 1.0);
             let (s, _) = d.sin_cos();
             let f = d * s / (1.0 + d * d);
-            let want = ((x.sin() + x * x.cos()) * (1.0 + x * x) - x * x.sin() * 2.0 * x) / (1.0 + x * x).powi(2);
+            let want = ((x.sin() + x * x.cos()) * (1.0 + x * x) - x * x.sin() * 2.0 * x)
+                / (1.0 + x * x).powi(2);
             assert!((f.d - want).abs() < 1e-15, "{x}: {} {want}", f.d);
         }
     }

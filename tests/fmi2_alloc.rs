@@ -101,5 +101,36 @@ fn do_step_does_not_allocate() {
         assert_eq!(ALLOCATIONS.load(Ordering::SeqCst), 0, "the SetReal/DoStep/GetReal loop allocated");
         assert!(y.iter().all(|v| v.is_finite()));
         fmi2FreeInstance(c);
+
+        // Model Exchange: a host's explicit Euler loop (time, states, derivatives, event
+        // indicators, outputs, one directional derivative per step) allocates nothing either.
+        let c = fmi2Instantiate(name.as_ptr(), FMI2_MODEL_EXCHANGE, guid.as_ptr(), c"file:///tmp".as_ptr(), &cb, 0, 1);
+        assert!(!c.is_null());
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::Ok);
+        assert_eq!(fmi2SetReal(c, &steer, 1, &0.05), Fmi2Status::Ok);
+        assert_eq!(fmi2EnterInitializationMode(c), Fmi2Status::Ok);
+        assert_eq!(fmi2ExitInitializationMode(c), Fmi2Status::Ok);
+        assert_eq!(fmi2EnterContinuousTimeMode(c), Fmi2Status::Ok);
+        let (mut x, mut dx, mut z, mut dd) = ([0.0; 6], [0.0; 6], [0.0; 2], [0.0; 2]);
+        let der_r = by_name("der(yaw_rate)").unwrap().vr;
+        let unknowns = [der_r, outs[1]];
+        let mut t = 0.0;
+        COUNTING.store(true, Ordering::SeqCst);
+        for _ in 0..2000 {
+            assert_eq!(fmi2GetDerivatives(c, dx.as_mut_ptr(), 6), Fmi2Status::Ok);
+            for (xi, di) in x.iter_mut().zip(dx) {
+                *xi += 1e-4 * di;
+            }
+            t += 1e-4;
+            assert_eq!(fmi2SetTime(c, t), Fmi2Status::Ok);
+            assert_eq!(fmi2SetContinuousStates(c, x.as_ptr(), 6), Fmi2Status::Ok);
+            assert_eq!(fmi2GetEventIndicators(c, z.as_mut_ptr(), 2), Fmi2Status::Ok);
+            assert_eq!(fmi2GetReal(c, outs.as_ptr(), 2, y.as_mut_ptr()), Fmi2Status::Ok);
+            assert_eq!(fmi2GetDirectionalDerivative(c, unknowns.as_ptr(), 2, &steer, 1, &1.0, dd.as_mut_ptr()), Fmi2Status::Ok);
+        }
+        COUNTING.store(false, Ordering::SeqCst);
+        assert_eq!(ALLOCATIONS.load(Ordering::SeqCst), 0, "the Model Exchange loop allocated");
+        assert!(x.iter().chain(&z).chain(&dd).all(|v| v.is_finite()) && x[1] != 0.0);
+        fmi2FreeInstance(c);
     }
 }

@@ -23,9 +23,19 @@ mod serpentine;
 use serpentine::{config, Reads, SECONDS, STEP};
 
 fn rhs(c: &mut Criterion) {
-    let m = Model::with_inputs(ModelConfig::default(), Inputs { steer: 0.05, fill: 0.6, ..Inputs::default() }).unwrap();
+    let m = Model::with_inputs(
+        ModelConfig::default(),
+        Inputs {
+            steer: 0.05,
+            fill: 0.6,
+            ..Inputs::default()
+        },
+    )
+    .unwrap();
     let x = State::from([0.01, 0.1, 0.05, 0.01, -0.2, 0.1]);
-    c.bench_function("rhs_vehicle", |b| b.iter(|| black_box(m.rhs(black_box(&x)))));
+    c.bench_function("rhs_vehicle", |b| {
+        b.iter(|| black_box(m.rhs(black_box(&x))))
+    });
 }
 
 /// Model Exchange's fmi2SetContinuousStates + fmi2GetDerivatives against one core right-hand side
@@ -34,8 +44,19 @@ fn rhs(c: &mut Criterion) {
 /// timing (blocks of each, alternating, median of the block ratios) prints the ratio, which a
 /// machine loaded by other jobs distorts less than two separate rows.
 fn me_derivatives(c: &mut Criterion) {
-    let m = Model::with_inputs(ModelConfig::default(), Inputs { steer: 0.05, fill: 0.6, ..Inputs::default() }).unwrap();
-    let xs = [[0.01, 0.1, 0.05, 0.01, -0.2, 0.1], [0.011, 0.1, 0.049, 0.012, -0.19, 0.1]];
+    let m = Model::with_inputs(
+        ModelConfig::default(),
+        Inputs {
+            steer: 0.05,
+            fill: 0.6,
+            ..Inputs::default()
+        },
+    )
+    .unwrap();
+    let xs = [
+        [0.01, 0.1, 0.05, 0.01, -0.2, 0.1],
+        [0.011, 0.1, 0.049, 0.012, -0.19, 0.1],
+    ];
     let states = xs.map(State::from);
     let me = MeInstance::new();
     let mut d = [0.0; 6];
@@ -75,7 +96,11 @@ fn me_derivatives(c: &mut Criterion) {
             set_call();
         }
         let t3 = Instant::now();
-        let (a, b, e) = ((t1 - t0).as_secs_f64(), (t2 - t1).as_secs_f64(), (t3 - t2).as_secs_f64());
+        let (a, b, e) = (
+            (t1 - t0).as_secs_f64(),
+            (t2 - t1).as_secs_f64(),
+            (t3 - t2).as_secs_f64(),
+        );
         ratios.push(b / a);
         get_ratios.push((b - e) / a);
         per.0.push(a / 2000.0);
@@ -123,7 +148,15 @@ impl MeInstance {
         let guid = CString::new(tanker_slosh::fmi2::guid()).unwrap();
         let vr = |n: &str| by_name(n).unwrap().vr;
         unsafe {
-            let c = fmi2Instantiate(c"bench".as_ptr(), FMI2_MODEL_EXCHANGE, guid.as_ptr(), c"file:///tmp".as_ptr(), &*cb, 0, 0);
+            let c = fmi2Instantiate(
+                c"bench".as_ptr(),
+                FMI2_MODEL_EXCHANGE,
+                guid.as_ptr(),
+                c"file:///tmp".as_ptr(),
+                &*cb,
+                0,
+                0,
+            );
             assert!(!c.is_null());
             fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0);
             for (n, v) in [("steer", 0.05), ("fill", 0.6)] {
@@ -159,7 +192,12 @@ fn serpentine_600s(cfg: ModelConfig, reads: Reads, step: f64) -> (f64, u64, u64)
 
 fn serpentine_core(c: &mut Criterion) {
     let d = ModelConfig::default().solver;
-    eprintln!("default solver: {} tolerance {:e} max_step {} s", d.method.name(), d.tolerance, d.max_step);
+    eprintln!(
+        "default solver: {} tolerance {:e} max_step {} s",
+        d.method.name(),
+        d.tolerance,
+        d.max_step
+    );
     for step in [1e-3, 2e-3, 5e-3, 1e-2, 1e-1] {
         for method in Method::ALL {
             let (roll, evals, steps) = serpentine_600s(config(Some(method)), Reads::Nothing, step);
@@ -173,8 +211,12 @@ fn serpentine_core(c: &mut Criterion) {
     }
     let mut g = c.benchmark_group("serpentine_600s_1ms");
     g.sample_size(10);
-    g.bench_function("core", |b| b.iter(|| black_box(serpentine_600s(config(None), Reads::Outputs, STEP))));
-    g.bench_function("core_checked", |b| b.iter(|| black_box(serpentine_600s(config(None), Reads::CheckedOutputs, STEP))));
+    g.bench_function("core", |b| {
+        b.iter(|| black_box(serpentine_600s(config(None), Reads::Outputs, STEP)))
+    });
+    g.bench_function("core_checked", |b| {
+        b.iter(|| black_box(serpentine_600s(config(None), Reads::CheckedOutputs, STEP)))
+    });
     for method in Method::ALL {
         g.bench_function(format!("state_only_{}", method.name()), |b| {
             b.iter(|| black_box(serpentine_600s(config(Some(method)), Reads::Nothing, STEP)))

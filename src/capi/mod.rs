@@ -59,7 +59,8 @@ pub enum TankerPendulumSource {
 }
 
 fn source_of(raw: i32) -> Result<PendulumSource, crate::Error> {
-    PendulumSource::from_code(raw).ok_or_else(|| code_error("pendulum_source", raw, &PendulumSource::codes_text()))
+    PendulumSource::from_code(raw)
+        .ok_or_else(|| code_error("pendulum_source", raw, &PendulumSource::codes_text()))
 }
 
 /// The error for an enumeration code that names no item.
@@ -233,7 +234,9 @@ fn set_thread_error(msg: &str) {
 
 fn status_of(e: &crate::Error) -> TankerStatus {
     match e {
-        crate::Error::Param(_) | crate::Error::NonFiniteOutput { .. } => TankerStatus::TankerInvalidArgument,
+        crate::Error::Param(_) | crate::Error::NonFiniteOutput { .. } => {
+            TankerStatus::TankerInvalidArgument
+        }
         crate::Error::Integration(_) => TankerStatus::TankerIntegrationFailed,
         crate::Error::Modal(_) => TankerStatus::TankerModalFailed,
     }
@@ -259,7 +262,23 @@ fn null(name: &str) -> TankerStatus {
 macro_rules! truck_fields {
     ($from:expr => $to:ident) => {{
         let f = $from;
-        $to { sprung_mass: f.sprung_mass, unsprung_mass: f.unsprung_mass, front_axle_distance: f.front_axle_distance, rear_axle_distance: f.rear_axle_distance, roll_inertia: f.roll_inertia, roll_yaw_inertia: f.roll_yaw_inertia, yaw_inertia: f.yaw_inertia, roll_stiffness: f.roll_stiffness, roll_damping: f.roll_damping, sprung_cg_height: f.sprung_cg_height, roll_axis_height: f.roll_axis_height, unsprung_cg_height: f.unsprung_cg_height, track_width: f.track_width, front_cornering_stiffness: f.front_cornering_stiffness, rear_cornering_stiffness: f.rear_cornering_stiffness }
+        $to {
+            sprung_mass: f.sprung_mass,
+            unsprung_mass: f.unsprung_mass,
+            front_axle_distance: f.front_axle_distance,
+            rear_axle_distance: f.rear_axle_distance,
+            roll_inertia: f.roll_inertia,
+            roll_yaw_inertia: f.roll_yaw_inertia,
+            yaw_inertia: f.yaw_inertia,
+            roll_stiffness: f.roll_stiffness,
+            roll_damping: f.roll_damping,
+            sprung_cg_height: f.sprung_cg_height,
+            roll_axis_height: f.roll_axis_height,
+            unsprung_cg_height: f.unsprung_cg_height,
+            track_width: f.track_width,
+            front_cornering_stiffness: f.front_cornering_stiffness,
+            rear_cornering_stiffness: f.rear_cornering_stiffness,
+        }
     }};
 }
 
@@ -295,25 +314,41 @@ impl TankerParams {
     fn to_config(p: *const TankerParams) -> Result<ModelConfig, crate::Error> {
         // SAFETY: the caller checked `p` for NULL; read the mode as its underlying int.
         let raw_mode = unsafe { std::ptr::addr_of!((*p).mode).cast::<i32>().read_unaligned() };
-        let mode = Mode::from_code(raw_mode).ok_or_else(|| code_error("mode", raw_mode, &Mode::codes_text()))?;
+        let mode = Mode::from_code(raw_mode)
+            .ok_or_else(|| code_error("mode", raw_mode, &Mode::codes_text()))?;
         // SAFETY: as above.
-        let raw_source = unsafe { std::ptr::addr_of!((*p).pendulum_source).cast::<i32>().read_unaligned() };
+        let raw_source = unsafe {
+            std::ptr::addr_of!((*p).pendulum_source)
+                .cast::<i32>()
+                .read_unaligned()
+        };
         let pendulum_source = source_of(raw_source)?;
         // SAFETY: non-NULL, and every other field is plain data valid for any bit pattern.
         let p = unsafe { &*p };
         let t = &p.truck;
         let config = ModelConfig {
             mode,
-            tank: TankSection { a: p.tank_half_width, b: p.tank_half_height },
+            tank: TankSection {
+                a: p.tank_half_width,
+                b: p.tank_half_height,
+            },
             tank_length: p.tank_length,
             liquid_density: p.liquid_density,
-            liquid: if p.rigid_liquid != 0 { LiquidModel::Rigid } else { LiquidModel::Sloshing },
+            liquid: if p.rigid_liquid != 0 {
+                LiquidModel::Rigid
+            } else {
+                LiquidModel::Sloshing
+            },
             pendulum_source,
             slosh_damping_ratio: p.slosh_damping_ratio,
             speed: p.speed,
             steering_ratio: p.steering_ratio,
             truck: truck_fields!(t => TruckParams),
-            solver: SolverSettings { tolerance: p.solver_tolerance, max_step: p.solver_max_step, ..SolverSettings::default() },
+            solver: SolverSettings {
+                tolerance: p.solver_tolerance,
+                max_step: p.solver_max_step,
+                ..SolverSettings::default()
+            },
         };
         config.validate()?;
         Ok(config)
@@ -321,7 +356,11 @@ impl TankerParams {
 }
 
 fn inputs_of(u: &TankerInputs) -> Inputs {
-    Inputs { steer: u.steer, a_y: u.a_y, fill: u.fill }
+    Inputs {
+        steer: u.steer,
+        a_y: u.a_y,
+        fill: u.fill,
+    }
 }
 
 fn outputs_of(time: f64, o: &crate::Outputs) -> TankerOutputs {
@@ -368,7 +407,10 @@ pub extern "C" fn tanker_params_tank(tank: i32, out: *mut TankerParams) -> Tanke
             set_thread_error(&e.to_string());
             return status_of(&e);
         };
-        let config = ModelConfig { tank: preset.section(), ..ModelConfig::default() };
+        let config = ModelConfig {
+            tank: preset.section(),
+            ..ModelConfig::default()
+        };
         // SAFETY: checked non-NULL.
         unsafe { out.write(TankerParams::from_config(&config)) };
         TankerStatus::TankerOk
@@ -384,7 +426,13 @@ pub extern "C" fn tanker_inputs_default(out: *mut TankerInputs) -> TankerStatus 
         }
         let d = Inputs::default();
         // SAFETY: checked non-NULL.
-        unsafe { out.write(TankerInputs { steer: d.steer, a_y: d.a_y, fill: d.fill }) };
+        unsafe {
+            out.write(TankerInputs {
+                steer: d.steer,
+                a_y: d.a_y,
+                fill: d.fill,
+            })
+        };
         TankerStatus::TankerOk
     })
 }
@@ -422,7 +470,10 @@ pub extern "C" fn tanker_model_new(
         };
         match Model::with_inputs(config, u) {
             Ok(model) => {
-                let h = Box::new(TankerModel { model, error: CString::default() });
+                let h = Box::new(TankerModel {
+                    model,
+                    error: CString::default(),
+                });
                 // SAFETY: checked non-NULL.
                 unsafe { out.write(Box::into_raw(h)) };
                 TankerStatus::TankerOk
@@ -439,7 +490,10 @@ pub extern "C" fn tanker_model_new(
     })
 }
 
-fn with_model(model: *mut TankerModel, f: impl FnOnce(&mut TankerModel) -> Result<(), crate::Error>) -> TankerStatus {
+fn with_model(
+    model: *mut TankerModel,
+    f: impl FnOnce(&mut TankerModel) -> Result<(), crate::Error>,
+) -> TankerStatus {
     guard(|| {
         if model.is_null() {
             return null("model");
@@ -477,7 +531,9 @@ pub extern "C" fn tanker_model_step(
         h.model.set_inputs(u)?;
         if let Err(e) = h.model.step(dt) {
             // Restore the inputs too: nothing of a failed call remains.
-            h.model.set_state(&before).expect("a snapshot of a valid model is valid");
+            h.model
+                .set_state(&before)
+                .expect("a snapshot of a valid model is valid");
             return Err(e);
         }
         let o = h.model.outputs();
@@ -491,7 +547,10 @@ pub extern "C" fn tanker_model_step(
 
 /// Writes the outputs at the current time to `out`.
 #[no_mangle]
-pub extern "C" fn tanker_model_outputs(model: *const TankerModel, out: *mut TankerOutputs) -> TankerStatus {
+pub extern "C" fn tanker_model_outputs(
+    model: *const TankerModel,
+    out: *mut TankerOutputs,
+) -> TankerStatus {
     guard(|| {
         if model.is_null() {
             return null("model");
@@ -565,7 +624,14 @@ pub extern "C" fn tanker_pendulum(
             let sec = TankSection::new(a, b)?;
             crate::params::check_positive("tank_length", length)?;
             crate::params::check_positive("liquid_density", density)?;
-            Ok(PendulumParams::new(sec, length, density, fill, source, LiquidModel::Sloshing)?)
+            Ok(PendulumParams::new(
+                sec,
+                length,
+                density,
+                fill,
+                source,
+                LiquidModel::Sloshing,
+            )?)
         })();
         match r {
             Ok(p) => {
@@ -674,7 +740,43 @@ pub struct TankerSemitrailerParams {
 macro_rules! semitrailer_fields {
     ($from:expr => $to:ident) => {{
         let f = $from;
-        $to { k_f1: f.k_f1, k_f2: f.k_f2, k_f3: f.k_f3, k_t1: f.k_t1, k_t2: f.k_t2, k_t3: f.k_t3, k_tr: f.k_tr, k_c: f.k_c, z_u1: f.z_u1, z_u2: f.z_u2, z_u3: f.z_u3, z_r1: f.z_r1, z_r2: f.z_r2, z_r3: f.z_r3, r_t1: f.r_t1, r_t2: f.r_t2, r_t3: f.r_t3, h_5: f.h_5, t_1: f.t_1, t_2: f.t_2, t_3: f.t_3, tank_bottom: f.tank_bottom, m_f: f.m_f, m_r: f.m_r, m_u1: f.m_u1, m_u2: f.m_u2, m_u3: f.m_u3, m_t: f.m_t, kappa_t: f.kappa_t, kappa_fr: f.kappa_fr, tank_length: f.tank_length, compartment_volumes: f.compartment_volumes, compartment_centres: f.compartment_centres, axle_group_distance: f.axle_group_distance, liquid_density: f.liquid_density }
+        $to {
+            k_f1: f.k_f1,
+            k_f2: f.k_f2,
+            k_f3: f.k_f3,
+            k_t1: f.k_t1,
+            k_t2: f.k_t2,
+            k_t3: f.k_t3,
+            k_tr: f.k_tr,
+            k_c: f.k_c,
+            z_u1: f.z_u1,
+            z_u2: f.z_u2,
+            z_u3: f.z_u3,
+            z_r1: f.z_r1,
+            z_r2: f.z_r2,
+            z_r3: f.z_r3,
+            r_t1: f.r_t1,
+            r_t2: f.r_t2,
+            r_t3: f.r_t3,
+            h_5: f.h_5,
+            t_1: f.t_1,
+            t_2: f.t_2,
+            t_3: f.t_3,
+            tank_bottom: f.tank_bottom,
+            m_f: f.m_f,
+            m_r: f.m_r,
+            m_u1: f.m_u1,
+            m_u2: f.m_u2,
+            m_u3: f.m_u3,
+            m_t: f.m_t,
+            kappa_t: f.kappa_t,
+            kappa_fr: f.kappa_fr,
+            tank_length: f.tank_length,
+            compartment_volumes: f.compartment_volumes,
+            compartment_centres: f.compartment_centres,
+            axle_group_distance: f.axle_group_distance,
+            liquid_density: f.liquid_density,
+        }
     }};
 }
 
@@ -756,8 +858,10 @@ pub extern "C" fn tanker_threshold(
             return null("out");
         }
         let result = (|| -> Result<TankerThreshold, crate::Error> {
-            let tank = TankPreset::from_code(tank).ok_or_else(|| code_error("tank", tank, &TankPreset::codes_text()))?;
-            let method = Method::from_code(method).ok_or_else(|| code_error("method", method, &Method::codes_text()))?;
+            let tank = TankPreset::from_code(tank)
+                .ok_or_else(|| code_error("tank", tank, &TankPreset::codes_text()))?;
+            let method = Method::from_code(method)
+                .ok_or_else(|| code_error("method", method, &Method::codes_text()))?;
             // SAFETY: non-NULL; plain data.
             let p = unsafe { &*params };
             let vehicle = semitrailer_fields!(p => SemitrailerParams);
@@ -769,8 +873,17 @@ pub extern "C" fn tanker_threshold(
             let rigid = scenario.rigid_threshold()?;
             let mut lift_axle = [0i32; TANKER_MAX_LIFT_EVENTS];
             let mut lift_a_y = [0.0; TANKER_MAX_LIFT_EVENTS];
-            for (i, ev) in th.lift_sequence.iter().take(TANKER_MAX_LIFT_EVENTS).enumerate() {
-                lift_axle[i] = if ev.lift { ev.axle as i32 } else { -(ev.axle as i32) };
+            for (i, ev) in th
+                .lift_sequence
+                .iter()
+                .take(TANKER_MAX_LIFT_EVENTS)
+                .enumerate()
+            {
+                lift_axle[i] = if ev.lift {
+                    ev.axle as i32
+                } else {
+                    -(ev.axle as i32)
+                };
                 lift_a_y[i] = ev.a_y;
             }
             Ok(TankerThreshold {

@@ -49,7 +49,11 @@ fn panic_text(p: &(dyn std::any::Any + Send)) -> &str {
 /// Runs an instance function: NULL and tag check, state table, body in `catch_unwind`, then the
 /// one rule: the worst status decides the state (Error -> error state, Fatal -> fatal state).
 #[inline(always)]
-pub(super) unsafe fn call(c: Fmi2Component, which: Call, body: impl FnOnce(&mut Instance) -> Fmi2Status) -> Fmi2Status {
+pub(super) unsafe fn call(
+    c: Fmi2Component,
+    which: Call,
+    body: impl FnOnce(&mut Instance) -> Fmi2Status,
+) -> Fmi2Status {
     if c.is_null() {
         return Fmi2Status::Error;
     }
@@ -72,7 +76,11 @@ pub(super) unsafe fn call(c: Fmi2Component, which: Call, body: impl FnOnce(&mut 
             ));
         }
         if !allowed(which, inst.state) {
-            return inst.error(format_args!("{}: illegal call sequence (state {})", rule.name, inst.state.name()));
+            return inst.error(format_args!(
+                "{}: illegal call sequence (state {})",
+                rule.name,
+                inst.state.name()
+            ));
         }
         body(inst)
     }));
@@ -97,7 +105,9 @@ pub(super) unsafe fn call(c: Fmi2Component, which: Call, body: impl FnOnce(&mut 
 }
 
 fn null_arg(inst: &Instance, fname: &str, arg: &str) -> Fmi2Status {
-    inst.error(format_args!("{fname}: {arg} = NULL is invalid: must point to the values"))
+    inst.error(format_args!(
+        "{fname}: {arg} = NULL is invalid: must point to the values"
+    ))
 }
 
 // ---- without an instance ------------------------------------------------------------------------
@@ -130,9 +140,15 @@ pub unsafe extern "C" fn fmi2Instantiate(
         const F: &str = "fmi2Instantiate";
         let anon = c"?";
         if instance_name.is_null() || *instance_name == 0 {
-            emit(&cb, anon.as_ptr(), Fmi2Status::Error, CAT_ERROR, format_args!(
-                "{F}: instanceName = NULL or empty is invalid: must be a non-empty string"
-            ));
+            emit(
+                &cb,
+                anon.as_ptr(),
+                Fmi2Status::Error,
+                CAT_ERROR,
+                format_args!(
+                    "{F}: instanceName = NULL or empty is invalid: must be a non-empty string"
+                ),
+            );
             return ptr::null_mut();
         }
         let name = CStr::from_ptr(instance_name);
@@ -143,7 +159,11 @@ pub unsafe extern "C" fn fmi2Instantiate(
             return ptr::null_mut();
         }
         let guid = super::xml::guid_str();
-        let given = if fmu_guid.is_null() { None } else { Some(CStr::from_ptr(fmu_guid)) };
+        let given = if fmu_guid.is_null() {
+            None
+        } else {
+            Some(CStr::from_ptr(fmu_guid))
+        };
         if given.map(|g| g.to_bytes()) != Some(guid.as_bytes()) {
             let shown = given.map_or("NULL".into(), |g| g.to_string_lossy());
             emit(&cb, instance_name, Fmi2Status::Error, CAT_ERROR, format_args!(
@@ -153,22 +173,38 @@ pub unsafe extern "C" fn fmi2Instantiate(
         }
         // The location must be given and be a URI (the FMU reads no resources from it).
         if fmu_resource_location.is_null() {
-            emit(&cb, instance_name, Fmi2Status::Error, CAT_ERROR, format_args!(
-                "{F}: fmuResourceLocation = NULL is invalid: {RESOURCE_URI}"
-            ));
+            emit(
+                &cb,
+                instance_name,
+                Fmi2Status::Error,
+                CAT_ERROR,
+                format_args!("{F}: fmuResourceLocation = NULL is invalid: {RESOURCE_URI}"),
+            );
             return ptr::null_mut();
         }
         {
             let loc = CStr::from_ptr(fmu_resource_location);
             if let Err(limit) = check_uri(loc.to_bytes()) {
-                emit(&cb, instance_name, Fmi2Status::Error, CAT_ERROR, format_args!(
-                    "{F}: fmuResourceLocation = \"{}\" is invalid: {limit}",
-                    loc.to_string_lossy()
-                ));
+                emit(
+                    &cb,
+                    instance_name,
+                    Fmi2Status::Error,
+                    CAT_ERROR,
+                    format_args!(
+                        "{F}: fmuResourceLocation = \"{}\" is invalid: {limit}",
+                        loc.to_string_lossy()
+                    ),
+                );
                 return ptr::null_mut();
             }
         }
-        let inst = Instance::new(CString::from(name), cb, logging_on != FMI2_FALSE, &guid, fmu_type == FMI2_MODEL_EXCHANGE);
+        let inst = Instance::new(
+            CString::from(name),
+            cb,
+            logging_on != FMI2_FALSE,
+            &guid,
+            fmu_type == FMI2_MODEL_EXCHANGE,
+        );
         Box::into_raw(Box::new(inst)) as Fmi2Component
     }));
     r.unwrap_or(ptr::null_mut())
@@ -177,14 +213,19 @@ pub unsafe extern "C" fn fmi2Instantiate(
 /// Checks that `s` is a URI (RFC 3986): a scheme (ALPHA *( ALPHA / DIGIT / "+" / "-" / "." )), ":",
 /// then no control characters; a `file:` URI must carry an absolute path. `Err` holds the limit.
 /// What fmuResourceLocation must be.
-const RESOURCE_URI: &str = "must be a URI (RFC 3986) of the resources directory, such as file:///path/to/resources";
+const RESOURCE_URI: &str =
+    "must be a URI (RFC 3986) of the resources directory, such as file:///path/to/resources";
 
 fn check_uri(s: &[u8]) -> Result<(), &'static str> {
     const WANT: &str = RESOURCE_URI;
-    let Some(colon) = s.iter().position(|&b| b == b':') else { return Err(WANT) };
+    let Some(colon) = s.iter().position(|&b| b == b':') else {
+        return Err(WANT);
+    };
     let (scheme, rest) = (&s[..colon], &s[colon + 1..]);
     let scheme_ok = scheme.first().is_some_and(|b| b.is_ascii_alphabetic())
-        && scheme.iter().all(|b| b.is_ascii_alphanumeric() || b"+-.".contains(b));
+        && scheme
+            .iter()
+            .all(|b| b.is_ascii_alphanumeric() || b"+-.".contains(b));
     if !scheme_ok || s.iter().any(|b| b.is_ascii_control()) {
         return Err(WANT);
     }
@@ -221,7 +262,9 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
 ) -> Fmi2Status {
     call(c, Call::SetDebugLogging, |inst| {
         const F: &str = "fmi2SetDebugLogging";
-        let Some(cats) = slice(categories, n_categories) else { return null_arg(inst, F, "categories") };
+        let Some(cats) = slice(categories, n_categories) else {
+            return null_arg(inst, F, "categories");
+        };
         let mut wanted = [false; 3];
         for p in cats {
             if p.is_null() {
@@ -232,7 +275,10 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
                 Err(s) => return s,
             }
         }
-        inst.set_debug_logging(logging_on != FMI2_FALSE, (!cats.is_empty()).then_some(wanted))
+        inst.set_debug_logging(
+            logging_on != FMI2_FALSE,
+            (!cats.is_empty()).then_some(wanted),
+        )
     })
 }
 
@@ -256,12 +302,16 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2Status {
-    call(c, Call::EnterInitializationMode, |inst| inst.enter_initialization_mode())
+    call(c, Call::EnterInitializationMode, |inst| {
+        inst.enter_initialization_mode()
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Status {
-    call(c, Call::ExitInitializationMode, |inst| inst.exit_initialization_mode())
+    call(c, Call::ExitInitializationMode, |inst| {
+        inst.exit_initialization_mode()
+    })
 }
 
 #[no_mangle]
@@ -297,11 +347,39 @@ macro_rules! access {
 }
 
 access!(fmi2GetReal, GetReal, Fmi2Real, get_real, mut, slice_mut);
-access!(fmi2GetInteger, GetInteger, Fmi2Integer, get_integer, mut, slice_mut);
-access!(fmi2GetBoolean, GetBoolean, Fmi2Boolean, get_boolean, mut, slice_mut);
+access!(
+    fmi2GetInteger,
+    GetInteger,
+    Fmi2Integer,
+    get_integer,
+    mut,
+    slice_mut
+);
+access!(
+    fmi2GetBoolean,
+    GetBoolean,
+    Fmi2Boolean,
+    get_boolean,
+    mut,
+    slice_mut
+);
 access!(fmi2SetReal, SetReal, Fmi2Real, set_real, const, slice);
-access!(fmi2SetInteger, SetInteger, Fmi2Integer, set_integer, const, slice);
-access!(fmi2SetBoolean, SetBoolean, Fmi2Boolean, set_boolean, const, slice);
+access!(
+    fmi2SetInteger,
+    SetInteger,
+    Fmi2Integer,
+    set_integer,
+    const,
+    slice
+);
+access!(
+    fmi2SetBoolean,
+    SetBoolean,
+    Fmi2Boolean,
+    set_boolean,
+    const,
+    slice
+);
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetString(
@@ -311,7 +389,9 @@ pub unsafe extern "C" fn fmi2GetString(
     value: *mut Fmi2String,
 ) -> Fmi2Status {
     call(c, Call::GetString, |inst| {
-        let Some(vr) = slice(vr, nvr) else { return null_arg(inst, "fmi2GetString", "vr[]") };
+        let Some(vr) = slice(vr, nvr) else {
+            return null_arg(inst, "fmi2GetString", "vr[]");
+        };
         if slice_mut(value, nvr).is_none() {
             return null_arg(inst, "fmi2GetString", "value[]");
         }
@@ -327,7 +407,9 @@ pub unsafe extern "C" fn fmi2SetString(
     value: *const Fmi2String,
 ) -> Fmi2Status {
     call(c, Call::SetString, |inst| {
-        let Some(vr) = slice(vr, nvr) else { return null_arg(inst, "fmi2SetString", "vr[]") };
+        let Some(vr) = slice(vr, nvr) else {
+            return null_arg(inst, "fmi2SetString", "vr[]");
+        };
         if slice(value, nvr).is_none() {
             return null_arg(inst, "fmi2SetString", "value[]");
         }
@@ -355,7 +437,10 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuSt
         }
         let saved = inst.save();
         if (*state).is_null() {
-            *state = Box::into_raw(Box::new(BoxedState { tag: STATE_TAG, saved })) as Fmi2FmuState;
+            *state = Box::into_raw(Box::new(BoxedState {
+                tag: STATE_TAG,
+                saved,
+            })) as Fmi2FmuState;
             return Fmi2Status::Ok;
         }
         match boxed(*state) {
@@ -388,7 +473,10 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) 
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: Fmi2Component,
+    state: *mut Fmi2FmuState,
+) -> Fmi2Status {
     call(c, Call::FreeFmuState, |inst| {
         const F: &str = "fmi2FreeFMUstate";
         if state.is_null() || (*state).is_null() {
@@ -401,20 +489,29 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: Fmi2Component, state: *mut Fmi2FmuS
                 *state = ptr::null_mut();
                 Fmi2Status::Ok
             }
-            None => inst.error(format_args!("{F}: *FMUstate = {:p} is invalid: must be a state made by this FMU", *state)),
+            None => inst.error(format_args!(
+                "{F}: *FMUstate = {:p} is invalid: must be a state made by this FMU",
+                *state
+            )),
         }
     })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: Fmi2Component, state: Fmi2FmuState, size: *mut usize) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    size: *mut usize,
+) -> Fmi2Status {
     call(c, Call::SerializedFmuStateSize, |inst| {
         const F: &str = "fmi2SerializedFMUstateSize";
         if size.is_null() {
             return null_arg(inst, F, "size");
         }
         if boxed(state).is_none() {
-            return inst.error(format_args!("{F}: FMUstate = {state:p} is invalid: must be a state made by this FMU"));
+            return inst.error(format_args!(
+                "{F}: FMUstate = {state:p} is invalid: must be a state made by this FMU"
+            ));
         }
         *size = LEN;
         Fmi2Status::Ok
@@ -431,10 +528,14 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     call(c, Call::SerializeFmuState, |inst| {
         const F: &str = "fmi2SerializeFMUstate";
         let Some(b) = boxed(state) else {
-            return inst.error(format_args!("{F}: FMUstate = {state:p} is invalid: must be a state made by this FMU"));
+            return inst.error(format_args!(
+                "{F}: FMUstate = {state:p} is invalid: must be a state made by this FMU"
+            ));
         };
         if size < LEN {
-            return inst.error(format_args!("{F}: size = {size} is invalid: must be >= {LEN} (fmi2SerializedFMUstateSize)"));
+            return inst.error(format_args!(
+                "{F}: size = {size} is invalid: must be >= {LEN} (fmi2SerializedFMUstateSize)"
+            ));
         }
         if bytes.is_null() {
             return null_arg(inst, F, "serializedState");
@@ -458,13 +559,18 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
         if state.is_null() {
             return null_arg(inst, F, "FMUstate");
         }
-        let Some(data) = slice(bytes as *const u8, size) else { return null_arg(inst, F, "serializedState") };
+        let Some(data) = slice(bytes as *const u8, size) else {
+            return null_arg(inst, F, "serializedState");
+        };
         let saved = match inst.deserialize(data) {
             Ok(s) => s,
             Err(s) => return s,
         };
         if (*state).is_null() {
-            *state = Box::into_raw(Box::new(BoxedState { tag: STATE_TAG, saved })) as Fmi2FmuState;
+            *state = Box::into_raw(Box::new(BoxedState {
+                tag: STATE_TAG,
+                saved,
+            })) as Fmi2FmuState;
             return Fmi2Status::Ok;
         }
         match boxed(*state) {
@@ -472,7 +578,10 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
                 b.saved = saved;
                 Fmi2Status::Ok
             }
-            None => inst.error(format_args!("{F}: *FMUstate = {:p} is invalid: must be NULL or a state made by this FMU", *state)),
+            None => inst.error(format_args!(
+                "{F}: *FMUstate = {:p} is invalid: must be NULL or a state made by this FMU",
+                *state
+            )),
         }
     })
 }
@@ -489,10 +598,18 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
 ) -> Fmi2Status {
     call(c, Call::GetDirectionalDerivative, |inst| {
         const F: &str = "fmi2GetDirectionalDerivative";
-        let Some(unknowns) = slice(v_unknown_ref, n_unknown) else { return null_arg(inst, F, "vUnknown_ref") };
-        let Some(knowns) = slice(v_known_ref, n_known) else { return null_arg(inst, F, "vKnown_ref") };
-        let Some(seed) = slice(dv_known, n_known) else { return null_arg(inst, F, "dvKnown") };
-        let Some(out) = slice_mut(dv_unknown, n_unknown) else { return null_arg(inst, F, "dvUnknown") };
+        let Some(unknowns) = slice(v_unknown_ref, n_unknown) else {
+            return null_arg(inst, F, "vUnknown_ref");
+        };
+        let Some(knowns) = slice(v_known_ref, n_known) else {
+            return null_arg(inst, F, "vKnown_ref");
+        };
+        let Some(seed) = slice(dv_known, n_known) else {
+            return null_arg(inst, F, "dvKnown");
+        };
+        let Some(out) = slice_mut(dv_unknown, n_unknown) else {
+            return null_arg(inst, F, "dvUnknown");
+        };
         inst.directional_derivative(unknowns, knowns, seed, out)
     })
 }
@@ -523,7 +640,9 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     _value: *mut Fmi2Real,
 ) -> Fmi2Status {
     call(c, Call::GetRealOutputDerivatives, |inst| {
-        inst.error(format_args!("fmi2GetRealOutputDerivatives: not supported: maxOutputDerivativeOrder = 0"))
+        inst.error(format_args!(
+            "fmi2GetRealOutputDerivatives: not supported: maxOutputDerivativeOrder = 0"
+        ))
     })
 }
 
@@ -534,7 +653,9 @@ pub unsafe extern "C" fn fmi2DoStep(
     communication_step_size: Fmi2Real,
     _no_set_fmu_state_prior_to_current_point: Fmi2Boolean,
 ) -> Fmi2Status {
-    call(c, Call::DoStep, |inst| inst.do_step(current_communication_point, communication_step_size))
+    call(c, Call::DoStep, |inst| {
+        inst.do_step(current_communication_point, communication_step_size)
+    })
 }
 
 #[no_mangle]
@@ -568,38 +689,84 @@ unsafe fn status<T>(
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2Status) -> Fmi2Status {
-    status(c, Call::GetStatus, "fmi2GetStatus", kind, value, |_, _| None)
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2Real) -> Fmi2Status {
-    status(c, Call::GetRealStatus, "fmi2GetRealStatus", kind, value, |inst, kind| {
-        (kind == FMI2_LAST_SUCCESSFUL_TIME).then(|| inst.last_successful_time())
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: Fmi2Component,
+    kind: c_int,
+    value: *mut Fmi2Status,
+) -> Fmi2Status {
+    status(c, Call::GetStatus, "fmi2GetStatus", kind, value, |_, _| {
+        None
     })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2Integer) -> Fmi2Status {
-    status(c, Call::GetIntegerStatus, "fmi2GetIntegerStatus", kind, value, |_, _| None)
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: Fmi2Component,
+    kind: c_int,
+    value: *mut Fmi2Real,
+) -> Fmi2Status {
+    status(
+        c,
+        Call::GetRealStatus,
+        "fmi2GetRealStatus",
+        kind,
+        value,
+        |inst, kind| (kind == FMI2_LAST_SUCCESSFUL_TIME).then(|| inst.last_successful_time()),
+    )
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2Boolean) -> Fmi2Status {
-    status(c, Call::GetBooleanStatus, "fmi2GetBooleanStatus", kind, value, |inst, kind| {
-        (kind == FMI2_TERMINATED).then(|| inst.terminate_requested() as Fmi2Boolean)
-    })
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: Fmi2Component,
+    kind: c_int,
+    value: *mut Fmi2Integer,
+) -> Fmi2Status {
+    status(
+        c,
+        Call::GetIntegerStatus,
+        "fmi2GetIntegerStatus",
+        kind,
+        value,
+        |_, _| None,
+    )
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetStringStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2String) -> Fmi2Status {
-    status(c, Call::GetStringStatus, "fmi2GetStringStatus", kind, value, |_, _| None)
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: Fmi2Component,
+    kind: c_int,
+    value: *mut Fmi2Boolean,
+) -> Fmi2Status {
+    status(
+        c,
+        Call::GetBooleanStatus,
+        "fmi2GetBooleanStatus",
+        kind,
+        value,
+        |inst, kind| (kind == FMI2_TERMINATED).then(|| inst.terminate_requested() as Fmi2Boolean),
+    )
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: Fmi2Component,
+    kind: c_int,
+    value: *mut Fmi2String,
+) -> Fmi2Status {
+    status(
+        c,
+        Call::GetStringStatus,
+        "fmi2GetStringStatus",
+        kind,
+        value,
+        |_, _| None,
+    )
 }
 
 // ---- Model Exchange: in model_exchange.rs, listed here so that every export is in `api` ----------
 
 pub use super::model_exchange::{
-    fmi2CompletedIntegratorStep, fmi2EnterContinuousTimeMode, fmi2EnterEventMode, fmi2GetContinuousStates,
-    fmi2GetDerivatives, fmi2GetEventIndicators, fmi2GetNominalsOfContinuousStates, fmi2NewDiscreteStates,
-    fmi2SetContinuousStates, fmi2SetTime,
+    fmi2CompletedIntegratorStep, fmi2EnterContinuousTimeMode, fmi2EnterEventMode,
+    fmi2GetContinuousStates, fmi2GetDerivatives, fmi2GetEventIndicators,
+    fmi2GetNominalsOfContinuousStates, fmi2NewDiscreteStates, fmi2SetContinuousStates, fmi2SetTime,
 };

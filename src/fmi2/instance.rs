@@ -9,9 +9,7 @@ use super::model_exchange::MeCache;
 use super::serialize::{self, Saved};
 use super::states::State;
 use super::types::{worst, Fmi2CallbackFunctions, Fmi2Status};
-use super::variables::{
-    variable, Causality, EnumType, Slot, Variability, Variable, VARIABLES,
-};
+use super::variables::{variable, Causality, EnumType, Slot, Variability, Variable, VARIABLES};
 use crate::params::{ModelConfig, ParamError};
 use crate::pendulum::{FIT_ASPECT_RANGE, FIT_FILL_RANGE};
 use crate::vehicle::{Inputs, Model, Outputs};
@@ -36,7 +34,10 @@ pub struct MsgBuf {
 
 impl MsgBuf {
     pub fn new() -> Self {
-        Self { buf: [0; 1024], len: 0 }
+        Self {
+            buf: [0; 1024],
+            len: 0,
+        }
     }
     /// The text as a NUL-terminated C string.
     pub fn as_ptr(&mut self) -> *const c_char {
@@ -90,14 +91,29 @@ impl<T: fmt::Display> fmt::Display for Assignments<'_, T> {
 ///
 /// # Safety
 /// `name` must be a NUL-terminated string valid for the call, `cb` the host's callbacks.
-pub unsafe fn emit(cb: &Fmi2CallbackFunctions, name: *const c_char, status: Fmi2Status, cat: usize, args: fmt::Arguments) {
+pub unsafe fn emit(
+    cb: &Fmi2CallbackFunctions,
+    name: *const c_char,
+    status: Fmi2Status,
+    cat: usize,
+    args: fmt::Arguments,
+) {
     let Some(logger) = cb.logger else { return };
     let mut m = MsgBuf::new();
     let _ = m.write_fmt(args);
     let cat = CATEGORY_CSTR[cat].as_ptr() as *const c_char;
     // SAFETY: the host gave this logger in fmi2Instantiate; all strings are NUL-terminated and live
     // for the call (the caller vouches for `name`); "%s" consumes exactly the one variadic char*.
-    unsafe { logger(cb.component_environment, name, status, cat, c"%s".as_ptr(), m.as_ptr()) }
+    unsafe {
+        logger(
+            cb.component_environment,
+            name,
+            status,
+            cat,
+            c"%s".as_ptr(),
+            m.as_ptr(),
+        )
+    }
 }
 
 /// An instance of the FMU.
@@ -127,11 +143,18 @@ pub struct Instance {
 }
 
 fn default_model() -> Model {
-    Model::with_inputs(ModelConfig::default(), Inputs::default()).expect("the core's defaults are valid")
+    Model::with_inputs(ModelConfig::default(), Inputs::default())
+        .expect("the core's defaults are valid")
 }
 
 impl Instance {
-    pub fn new(name: CString, callbacks: Fmi2CallbackFunctions, logging_on: bool, guid: &str, model_exchange: bool) -> Self {
+    pub fn new(
+        name: CString,
+        callbacks: Fmi2CallbackFunctions,
+        logging_on: bool,
+        guid: &str,
+        model_exchange: bool,
+    ) -> Self {
         let model = default_model();
         let outputs = model.outputs();
         let me = MeCache::of(&model);
@@ -170,7 +193,11 @@ impl Instance {
     pub fn log(&self, status: Fmi2Status, cats: &[usize], args: fmt::Arguments) {
         let always = status.severity() >= Fmi2Status::Error.severity();
         // The message goes out under the first of `cats` the host enabled (errors: the first).
-        let cat = if always { cats.first() } else { cats.iter().find(|c| self.enabled(**c)) };
+        let cat = if always {
+            cats.first()
+        } else {
+            cats.iter().find(|c| self.enabled(**c))
+        };
         if let Some(&cat) = cat {
             // SAFETY: `name` is the instance's own CString.
             unsafe { emit(&self.callbacks, self.name.as_ptr(), status, cat, args) };
@@ -217,9 +244,16 @@ impl Instance {
 
     // ---- life cycle -----------------------------------------------------------------------------
 
-    pub fn setup_experiment(&mut self, tol: Option<f64>, start: f64, stop: Option<f64>) -> Fmi2Status {
+    pub fn setup_experiment(
+        &mut self,
+        tol: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Fmi2Status {
         if !start.is_finite() {
-            return self.error(format_args!("fmi2SetupExperiment: startTime = {start} is invalid: must be finite"));
+            return self.error(format_args!(
+                "fmi2SetupExperiment: startTime = {start} is invalid: must be finite"
+            ));
         }
         if let Some(tol) = tol {
             if !(tol.is_finite() && tol > 0.0) {
@@ -369,12 +403,20 @@ impl Instance {
         self.refresh_outputs();
         for (r, o) in vrs.iter().zip(out.iter_mut()) {
             // Outputs first: what a master reads every step (an output row is always a Real).
-            if let Some(Variable { slot: Slot::Output(i), .. }) = variable(*r) {
+            if let Some(Variable {
+                slot: Slot::Output(i),
+                ..
+            }) = variable(*r)
+            {
                 *o = self.outputs.value(*i);
                 continue;
             }
             // A state derivative: the model holds the current states (Model Exchange: synced above).
-            if let Some(Variable { slot: Slot::Derivative(i), .. }) = variable(*r) {
+            if let Some(Variable {
+                slot: Slot::Derivative(i),
+                ..
+            }) = variable(*r)
+            {
                 *o = self.model.derivative()[*i];
                 continue;
             }
@@ -447,7 +489,10 @@ impl Instance {
                 return s;
             }
             if !x.is_finite() {
-                return self.error(format_args!("{F}: {}", ParamError::new(v.name, *x, "must be finite")));
+                return self.error(format_args!(
+                    "{F}: {}",
+                    ParamError::new(v.name, *x, "must be finite")
+                ));
             }
             match v.slot {
                 Slot::Param(_, set) => set(cfg.get_or_insert_with(|| *self.model.config()), *x),
@@ -472,9 +517,19 @@ impl Instance {
             let bad = |t: EnumType, this: &Self| {
                 let mut allowed = MsgBuf::new();
                 for (i, it) in t.items().enumerate() {
-                    let _ = write!(allowed, "{}{} ({})", if i > 0 { ", " } else { "" }, it.value, it.name);
+                    let _ = write!(
+                        allowed,
+                        "{}{} ({})",
+                        if i > 0 { ", " } else { "" },
+                        it.value,
+                        it.name
+                    );
                 }
-                this.error(format_args!("{F}: {} = {x} is invalid: must be one of {}", v.name, allowed.as_str()))
+                this.error(format_args!(
+                    "{F}: {} = {x} is invalid: must be one of {}",
+                    v.name,
+                    allowed.as_str()
+                ))
             };
             match v.slot {
                 Slot::Mode => match crate::Mode::from_code(*x) {
@@ -513,7 +568,13 @@ impl Instance {
     }
 
     /// Validates and applies a new configuration and inputs at once; nothing changes on error.
-    fn commit(&mut self, fname: &str, cfg: Option<ModelConfig>, inp: Inputs, what: &dyn fmt::Display) -> Fmi2Status {
+    fn commit(
+        &mut self,
+        fname: &str,
+        cfg: Option<ModelConfig>,
+        inp: Inputs,
+        what: &dyn fmt::Display,
+    ) -> Fmi2Status {
         if let Some(cfg) = &cfg {
             if let Err(e) = cfg.validate() {
                 return self.error(format_args!("{fname}: {e}"));
@@ -539,7 +600,9 @@ impl Instance {
         };
         match result {
             Ok(()) => self.after_change(fname),
-            Err(e @ crate::Error::NonFiniteOutput { .. }) => self.error(format_args!("{fname}: {what}: {e}")),
+            Err(e @ crate::Error::NonFiniteOutput { .. }) => {
+                self.error(format_args!("{fname}: {what}: {e}"))
+            }
             Err(e) => self.error(format_args!("{fname}: {e}")),
         }
     }
@@ -582,7 +645,9 @@ impl Instance {
         const F: &str = "fmi2DoStep";
         let now = self.model.time();
         if !(h.is_finite() && h > 0.0) {
-            return self.error(format_args!("{F}: communicationStepSize = {h} is invalid: must be finite and > 0"));
+            return self.error(format_args!(
+                "{F}: communicationStepSize = {h} is invalid: must be finite and > 0"
+            ));
         }
         if !(t.is_finite() && (t - now).abs() <= TIME_TOLERANCE * now.abs().max(1.0)) {
             return self.error(format_args!(
@@ -592,9 +657,15 @@ impl Instance {
         match self.model.step(h) {
             Ok(_) => {}
             Err(e @ crate::Error::NonFiniteOutput { .. }) => {
-                return self.error(format_args!("{F}: step from t = {now} s with h = {h} s failed (the state overflows): {e}"));
+                return self.error(format_args!(
+                    "{F}: step from t = {now} s with h = {h} s failed (the state overflows): {e}"
+                ));
             }
-            Err(e) => return self.error(format_args!("{F}: step from t = {now} s with h = {h} s failed: {e}")),
+            Err(e) => {
+                return self.error(format_args!(
+                    "{F}: step from t = {now} s with h = {h} s failed: {e}"
+                ))
+            }
         }
         self.outputs = self.model.outputs();
         self.outputs_stale = false;
@@ -718,7 +789,8 @@ impl Instance {
 
     pub fn deserialize(&self, bytes: &[u8]) -> Result<Saved, Fmi2Status> {
         const F: &str = "fmi2DeSerializeFMUstate";
-        let s = serialize::decode(bytes, self.fingerprint).map_err(|e| self.error(format_args!("{F}: {e}")))?;
+        let s = serialize::decode(bytes, self.fingerprint)
+            .map_err(|e| self.error(format_args!("{F}: {e}")))?;
         self.same_interface(F, &s)?;
         // A step-size proposal the integrator would refuse at once (it needs h > 1e-14 max(1, |t|))
         // would leave an instance that can never step again.
@@ -730,8 +802,12 @@ impl Instance {
         }
         match Self::model_of(&s) {
             Ok(_) => Ok(s),
-            Err(e @ crate::Error::NonFiniteOutput { .. }) => Err(self.error(format_args!("{F}: serialized state: {e}"))),
-            Err(e) => Err(self.error(format_args!("{F}: serialized state holds an invalid value: {e}"))),
+            Err(e @ crate::Error::NonFiniteOutput { .. }) => {
+                Err(self.error(format_args!("{F}: serialized state: {e}")))
+            }
+            Err(e) => Err(self.error(format_args!(
+                "{F}: serialized state holds an invalid value: {e}"
+            ))),
         }
     }
 

@@ -144,15 +144,27 @@ pub struct Rule {
 
 /// A call of both interfaces.
 const fn both(name: &'static str, allowed: u16) -> Rule {
-    Rule { name, allowed, model_exchange: None }
+    Rule {
+        name,
+        allowed,
+        model_exchange: None,
+    }
 }
 /// A call of Co-Simulation only.
 const fn cs(name: &'static str, allowed: u16) -> Rule {
-    Rule { name, allowed, model_exchange: Some(false) }
+    Rule {
+        name,
+        allowed,
+        model_exchange: Some(false),
+    }
 }
 /// A call of Model Exchange only.
 const fn me(name: &'static str, allowed: u16) -> Rule {
-    Rule { name, allowed, model_exchange: Some(true) }
+    Rule {
+        name,
+        allowed,
+        model_exchange: Some(true),
+    }
 }
 
 /// THE table: which call is allowed in which state.

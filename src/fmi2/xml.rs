@@ -3,7 +3,9 @@
 use std::fmt::Write;
 
 use super::structure::{self, N_EVENT_INDICATORS, N_STATES};
-use super::variables::{Causality, EnumType, Slot, Type, Value, Variable, LOG_CATEGORIES, UNITS, VARIABLES};
+use super::variables::{
+    Causality, EnumType, Slot, Type, Value, Variable, LOG_CATEGORIES, UNITS, VARIABLES,
+};
 
 pub const MODEL_NAME: &str = "TankerSlosh";
 pub const MODEL_IDENTIFIER: &str = "TankerSlosh";
@@ -104,15 +106,25 @@ fn render(guid: &str) -> String {
         x,
         "  description=\"Rollover physics of a partially filled tank truck: yaw-roll-slosh vehicle with a trammel-pendulum liquid\""
     );
-    let _ = writeln!(x, "  generationTool=\"tanker-slosh {}\"", env!("CARGO_PKG_VERSION"));
+    let _ = writeln!(
+        x,
+        "  generationTool=\"tanker-slosh {}\"",
+        env!("CARGO_PKG_VERSION")
+    );
     let _ = writeln!(x, "  variableNamingConvention=\"structured\"");
     let _ = writeln!(x, "  numberOfEventIndicators=\"{N_EVENT_INDICATORS}\">");
-    let _ = write!(x, "  <ModelExchange\n    modelIdentifier=\"{MODEL_IDENTIFIER}\"");
+    let _ = write!(
+        x,
+        "  <ModelExchange\n    modelIdentifier=\"{MODEL_IDENTIFIER}\""
+    );
     for (k, v) in MODEL_EXCHANGE_FLAGS {
         let _ = write!(x, "\n    {k}=\"{v}\"");
     }
     let _ = writeln!(x, "/>");
-    let _ = write!(x, "  <CoSimulation\n    modelIdentifier=\"{MODEL_IDENTIFIER}\"");
+    let _ = write!(
+        x,
+        "  <CoSimulation\n    modelIdentifier=\"{MODEL_IDENTIFIER}\""
+    );
     for (k, v) in CO_SIMULATION_FLAGS {
         let _ = write!(x, "\n    {k}=\"{v}\"");
     }
@@ -135,7 +147,12 @@ fn render(guid: &str) -> String {
         let _ = writeln!(x, "    <SimpleType name=\"{}\">", t.name());
         let _ = writeln!(x, "      <Enumeration>");
         for it in t.items() {
-            let _ = write!(x, "        <Item name=\"{}\" value=\"{}\"", escape(it.name), it.value);
+            let _ = write!(
+                x,
+                "        <Item name=\"{}\" value=\"{}\"",
+                escape(it.name),
+                it.value
+            );
             if let Some(d) = it.description {
                 let _ = write!(x, " description=\"{}\"", escape(d));
             }
@@ -148,7 +165,11 @@ fn render(guid: &str) -> String {
 
     let _ = writeln!(x, "  <LogCategories>");
     for (name, d) in LOG_CATEGORIES {
-        let _ = writeln!(x, "    <Category name=\"{name}\" description=\"{}\"/>", escape(d));
+        let _ = writeln!(
+            x,
+            "    <Category name=\"{name}\" description=\"{}\"/>",
+            escape(d)
+        );
     }
     let _ = writeln!(x, "  </LogCategories>");
 
@@ -181,13 +202,20 @@ fn render(guid: &str) -> String {
 
     let _ = writeln!(x, "  <ModelStructure>");
     let _ = writeln!(x, "    <Outputs>");
-    for v in VARIABLES.iter().filter(|v| v.causality == Causality::Output) {
+    for v in VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+    {
         unknown(&mut x, v, structure::output_dependencies(v));
     }
     let _ = writeln!(x, "    </Outputs>");
     let _ = writeln!(x, "    <Derivatives>");
     for i in 0..N_STATES {
-        unknown(&mut x, structure::derivative_variable(i), Some(structure::derivative_dependencies(i)));
+        unknown(
+            &mut x,
+            structure::derivative_variable(i),
+            Some(structure::derivative_dependencies(i)),
+        );
     }
     let _ = writeln!(x, "    </Derivatives>");
     let _ = writeln!(x, "    <InitialUnknowns>");
@@ -205,7 +233,10 @@ fn render(guid: &str) -> String {
 fn unknown(x: &mut String, v: &Variable, deps: Option<Vec<structure::Known>>) {
     let _ = write!(x, "      <Unknown index=\"{}\"", v.vr + 1);
     if let Some(d) = deps {
-        let ix: Vec<String> = structure::indices(&d).iter().map(|i| i.to_string()).collect();
+        let ix: Vec<String> = structure::indices(&d)
+            .iter()
+            .map(|i| i.to_string())
+            .collect();
         let _ = write!(x, " dependencies=\"{}\"", ix.join(" "));
     }
     let _ = writeln!(x, "/>");
@@ -236,7 +267,14 @@ pub fn guid_str() -> &'static str {
     let bytes = GUID.get_or_init(|| {
         let h = fnv1a_128(render("").as_bytes());
         let hex = format!("{h:032x}");
-        let text = format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32]);
+        let text = format!(
+            "{{{}-{}-{}-{}-{}}}",
+            &hex[0..8],
+            &hex[8..12],
+            &hex[12..16],
+            &hex[16..20],
+            &hex[20..32]
+        );
         let mut b = [0u8; 38];
         b.copy_from_slice(text.as_bytes());
         b

@@ -49,15 +49,26 @@ pub struct Maneuver {
 
 impl Maneuver {
     pub fn new(kind: ManeuverKind, amplitude: f64) -> Self {
-        let amplitude = if kind == ManeuverKind::Forced { FORCED_AMPLITUDE } else { amplitude };
-        Self { kind, amplitude, omega: PAPER_OMEGA, step_time: 1.0 }
+        let amplitude = if kind == ManeuverKind::Forced {
+            FORCED_AMPLITUDE
+        } else {
+            amplitude
+        };
+        Self {
+            kind,
+            amplitude,
+            omega: PAPER_OMEGA,
+            step_time: 1.0,
+        }
     }
 
     /// The signal at time `t` [s].
     pub fn value(&self, t: f64) -> f64 {
         match self.kind {
             ManeuverKind::Circle => self.amplitude,
-            ManeuverKind::Serpentine | ManeuverKind::Forced => self.amplitude * (self.omega * t).sin(),
+            ManeuverKind::Serpentine | ManeuverKind::Forced => {
+                self.amplitude * (self.omega * t).sin()
+            }
             ManeuverKind::Step => {
                 if t >= self.step_time {
                     self.amplitude

@@ -27,7 +27,8 @@ pub fn paper_fit(d: f64, z: f64) -> (f64, f64) {
         - 0.03353 * d.powi(3)
         + 0.5404 * z * d * d
         + 0.151 * z * z * d;
-    let mp_m = 0.7844 - 1.729 * d + 0.3351 * z + 1.156 * d * d + 0.7256 * z * d - 0.1254 * z * z
+    let mp_m = 0.7844 - 1.729 * d + 0.3351 * z + 1.156 * d * d + 0.7256 * z * d
+        - 0.1254 * z * z
         - 0.3219 * d.powi(3)
         - 0.9152 * z * d * d
         + 0.08043 * z * z * d;
@@ -72,7 +73,10 @@ impl ModalTable {
     const D_HI: f64 = 0.99;
 
     fn alpha_range() -> (f64, f64) {
-        (alpha_from_height_fraction(Self::D_LO), alpha_from_height_fraction(Self::D_HI))
+        (
+            alpha_from_height_fraction(Self::D_LO),
+            alpha_from_height_fraction(Self::D_HI),
+        )
     }
 
     /// Solves the modal problem at every grid point (99 default-mesh solves, about 0.2 s).
@@ -191,8 +195,14 @@ impl PendulumParams {
         volume_fraction: f64,
         liquid: LiquidModel,
     ) -> Result<Self, ParamError> {
-        let rigid =
-            Self::new(table.section, length, density, volume_fraction, PendulumSource::Paper, LiquidModel::Rigid)?;
+        let rigid = Self::new(
+            table.section,
+            length,
+            density,
+            volume_fraction,
+            PendulumSource::Paper,
+            LiquidModel::Rigid,
+        )?;
         if liquid == LiquidModel::Rigid || volume_fraction <= 0.0 || volume_fraction >= 1.0 {
             return Ok(rigid);
         }
@@ -203,13 +213,26 @@ impl PendulumParams {
     }
 
     /// Completes the parameters from b_p/b and m_p/m (eqs 23, 30, 36, 37).
-    fn from_ratios(rigid: Self, bp_b: f64, mp_m: f64, extrapolated: bool) -> Result<Self, ParamError> {
-        let Self { section, level, mass, .. } = rigid;
+    fn from_ratios(
+        rigid: Self,
+        bp_b: f64,
+        mp_m: f64,
+        extrapolated: bool,
+    ) -> Result<Self, ParamError> {
+        let Self {
+            section,
+            level,
+            mass,
+            ..
+        } = rigid;
         let z = section.aspect_ratio();
         let mp_m = mp_m.clamp(0.0, 1.0);
         let b_p = bp_b * section.b;
         if !(b_p > 0.0) || mp_m == 0.0 {
-            return Ok(Self { extrapolated, ..rigid });
+            return Ok(Self {
+                extrapolated,
+                ..rigid
+            });
         }
         let a_p = z * b_p;
         let m_p = mp_m * mass;

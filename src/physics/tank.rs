@@ -63,7 +63,9 @@ impl TankPreset {
 
     /// Parses "T1" ... "T5" (case-insensitive).
     pub fn parse(s: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|t| t.name().eq_ignore_ascii_case(s))
+        Self::ALL
+            .into_iter()
+            .find(|t| t.name().eq_ignore_ascii_case(s))
     }
 
     /// The preset's cross-section: a = sqrt(A z_r / pi), b = a / z_r.
@@ -199,7 +201,8 @@ impl TankSection {
     /// Height of the tilted free surface where it crosses the tank's vertical axis (centre origin),
     /// for slope S = tan(theta_s): h(S) = b (2 D_h - 1) sqrt(1 + a^2 S^2 / b^2).
     pub fn surface_height(&self, level: &Level, slope: f64) -> f64 {
-        self.b * (2.0 * level.height_fraction - 1.0)
+        self.b
+            * (2.0 * level.height_fraction - 1.0)
             * (1.0 + (self.a * slope / self.b).powi(2)).sqrt()
     }
 
@@ -246,13 +249,26 @@ mod tests {
     fn presets_have_equal_area() {
         for t in TankPreset::ALL {
             assert_relative_eq!(t.section().area(), 2.4, max_relative = 1e-12);
-            assert_relative_eq!(t.section().aspect_ratio(), t.aspect_ratio(), max_relative = 1e-12);
+            assert_relative_eq!(
+                t.section().aspect_ratio(),
+                t.aspect_ratio(),
+                max_relative = 1e-12
+            );
         }
         // MODEL.md's table, given to 4 decimals (some rounded, some truncated).
-        let table = [(0.8740, 0.8740), (0.9772, 0.7817), (1.0705, 0.7137), (1.1562, 0.6607), (1.2361, 0.6180)];
+        let table = [
+            (0.8740, 0.8740),
+            (0.9772, 0.7817),
+            (1.0705, 0.7137),
+            (1.1562, 0.6607),
+            (1.2361, 0.6180),
+        ];
         for (t, (a, b)) in TankPreset::ALL.into_iter().zip(table) {
             let s = t.section();
-            assert!((s.a - a).abs() < 1e-4 && (s.b - b).abs() < 1e-4, "{t:?}: {s:?}");
+            assert!(
+                (s.a - a).abs() < 1e-4 && (s.b - b).abs() < 1e-4,
+                "{t:?}: {s:?}"
+            );
         }
     }
 

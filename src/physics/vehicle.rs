@@ -14,11 +14,13 @@ use std::ops::{Add, Div, Mul, Sub};
 use crate::dual::{Dual, Scalar};
 
 use crate::integrate::{Integrator, StepStats};
-use crate::params::{check_finite, check_fraction, check_positive, LiquidModel, Mode, ModelConfig, ParamError};
 use crate::params::PendulumSource;
+use crate::params::{
+    check_finite, check_fraction, check_positive, LiquidModel, Mode, ModelConfig, ParamError,
+};
 use crate::pendulum::{ModalTable, PendulumParams};
-use std::sync::Arc;
 use crate::{trig, Error, G};
+use std::sync::Arc;
 
 /// State vector [beta, r, phi, phi', theta, theta'] in rad and rad/s.
 pub type State = SVector<f64, 6>;
@@ -46,7 +48,11 @@ pub struct Inputs {
 
 impl Default for Inputs {
     fn default() -> Self {
-        Self { steer: 0.0, a_y: 0.0, fill: 0.6 }
+        Self {
+            steer: 0.0,
+            a_y: 0.0,
+            fill: 0.6,
+        }
     }
 }
 
@@ -140,7 +146,11 @@ impl Outputs {
     /// pass their own checks can still overflow the model (a tank half-width of 1e100, a yaw rate
     /// of 1e154), so the faces check the outputs too.
     pub fn first_non_finite(&self) -> Option<(&'static str, f64)> {
-        Self::NAMES.iter().zip(self.values()).find(|(_, x)| !x.is_finite()).map(|(n, x)| (*n, x))
+        Self::NAMES
+            .iter()
+            .zip(self.values())
+            .find(|(_, x)| !x.is_finite())
+            .map(|(n, x)| (*n, x))
     }
 
     /// Output values in the order of [`Outputs::NAMES`] (`wheel_lift` as 0 or 1).
@@ -231,7 +241,10 @@ struct Ball<T> {
 /// `f64` constants also combine with from the left.
 pub trait Real: Scalar
 where
-    f64: Add<Self, Output = Self> + Sub<Self, Output = Self> + Mul<Self, Output = Self> + Div<Self, Output = Self>,
+    f64: Add<Self, Output = Self>
+        + Sub<Self, Output = Self>
+        + Mul<Self, Output = Self>
+        + Div<Self, Output = Self>,
 {
 }
 impl Real for f64 {}
@@ -246,7 +259,16 @@ where
         let (s, c) = (self.s, self.c);
         let (y, z) = (bd.a_p * self.st, bd.bc - bd.b_p * self.ct);
         let (yth, zth) = (bd.a_p * self.ct, bd.b_p * self.st);
-        Ball { y, z, yth, zth, py: y * c - z * s, pz: y * s + z * c, pyt: yth * c - zth * s, pzt: yth * s + zth * c }
+        Ball {
+            y,
+            z,
+            yth,
+            zth,
+            py: y * c - z * s,
+            pz: y * s + z * c,
+            pyt: yth * c - zth * s,
+            pzt: yth * s + zth * c,
+        }
     }
 }
 
@@ -273,8 +295,13 @@ struct StageTerms<T> {
 
 /// The outputs with a derivative: slosh_force, slosh_force_vertical, slosh_moment,
 /// lateral_acceleration, load_transfer_ratio.
-pub const DIFFERENTIABLE_OUTPUTS: [&str; 5] =
-    ["slosh_force", "slosh_force_vertical", "slosh_moment", "lateral_acceleration", "load_transfer_ratio"];
+pub const DIFFERENTIABLE_OUTPUTS: [&str; 5] = [
+    "slosh_force",
+    "slosh_force_vertical",
+    "slosh_moment",
+    "lateral_acceleration",
+    "load_transfer_ratio",
+];
 
 /// The assembled equations (the reference assembly of [`Model::equations`]).
 struct Built {
@@ -429,7 +456,14 @@ impl Model {
             return Ok(());
         }
         // What this call may change, to put back on error (cheap copies, no allocation).
-        let saved = (self.inputs, self.x, self.pendulum, self.bodies, self.k_first, self.k_first_kin);
+        let saved = (
+            self.inputs,
+            self.x,
+            self.pendulum,
+            self.bodies,
+            self.k_first,
+            self.k_first_kin,
+        );
         if inputs.fill != self.inputs.fill {
             let pendulum = pendulum_for(&self.config, self.modal.as_deref(), inputs.fill)?;
             self.bodies = Bodies::new(&self.config, &pendulum);
@@ -439,7 +473,14 @@ impl Model {
         self.inputs = inputs;
         self.enforce_mode();
         self.refresh_outputs().inspect_err(|_| {
-            (self.inputs, self.x, self.pendulum, self.bodies, self.k_first, self.k_first_kin) = saved;
+            (
+                self.inputs,
+                self.x,
+                self.pendulum,
+                self.bodies,
+                self.k_first,
+                self.k_first_kin,
+            ) = saved;
         })
     }
 
@@ -451,7 +492,9 @@ impl Model {
             check_finite(STATE_NAMES[i], *v)?;
         }
         if !(s.h_next.is_finite() && s.h_next >= 0.0) {
-            return Err(ParamError::new("solver.h_next", s.h_next, "must be finite and >= 0").into());
+            return Err(
+                ParamError::new("solver.h_next", s.h_next, "must be finite and >= 0").into(),
+            );
         }
         let before = self.clone();
         self.set_inputs(s.inputs)?;
@@ -467,7 +510,12 @@ impl Model {
     pub fn snapshot(&self) -> ModelState {
         let mut x = [0.0; 6];
         x.copy_from_slice(self.x.as_slice());
-        ModelState { time: self.time, x, h_next: self.solver.h_next, inputs: self.inputs }
+        ModelState {
+            time: self.time,
+            x,
+            h_next: self.solver.h_next,
+            inputs: self.inputs,
+        }
     }
 
     /// Zeroes the states a mode or a missing slosh DOF does not have.
@@ -512,7 +560,10 @@ impl Model {
             return Err(ParamError::new(
                 "step size",
                 dt,
-                format!("must be <= {longest} s ({} internal steps of solver.max_step)", crate::integrate::MAX_STEPS),
+                format!(
+                    "must be <= {longest} s ({} internal steps of solver.max_step)",
+                    crate::integrate::MAX_STEPS
+                ),
             )
             .into());
         }
@@ -531,7 +582,13 @@ impl Model {
             xdot
         };
         let stats = solver.advance(rhs, &mut t, &mut x, t_end, &mut k)?;
-        let before = (self.solver, self.time, self.x, self.k_first, self.k_first_kin);
+        let before = (
+            self.solver,
+            self.time,
+            self.x,
+            self.k_first,
+            self.k_first_kin,
+        );
         self.solver = solver;
         self.time = t;
         self.x = x;
@@ -539,7 +596,13 @@ impl Model {
         self.k_first_kin = kin;
         // A state that overflows an output (huge inputs) is a failed step: nothing changes.
         if let Err(e) = self.refresh_outputs() {
-            (self.solver, self.time, self.x, self.k_first, self.k_first_kin) = before;
+            (
+                self.solver,
+                self.time,
+                self.x,
+                self.k_first,
+                self.k_first_kin,
+            ) = before;
             return Err(e);
         }
         Ok(stats)
@@ -564,13 +627,21 @@ impl Model {
         let bd = &self.bodies;
         let cfg = &self.config;
         let mode = cfg.mode;
-        let v = if mode == Mode::Vehicle { cfg.speed } else { 0.0 };
+        let v = if mode == Mode::Vehicle {
+            cfg.speed
+        } else {
+            0.0
+        };
         let r = x[idx::R];
         let (phi, phid) = (x[idx::PHI], x[idx::PHI_DOT]);
         let (th, thd) = (x[idx::THETA], x[idx::THETA_DOT]);
         let (s, c) = trig::sin_cos(phi);
         // Lateral acceleration of the roll axis without the unknown V beta' part.
-        let base = if mode == Mode::Vehicle { v * r } else { self.inputs.a_y };
+        let base = if mode == Mode::Vehicle {
+            v * r
+        } else {
+            self.inputs.a_y
+        };
 
         let kin = |y: f64, z: f64, yth: f64, zth: f64, ytt: f64, ztt: f64| -> BodyKin {
             let yy = y * c - z * s;
@@ -585,7 +656,10 @@ impl Model {
                 yt,
                 zt,
                 yd: yt * thd - zz * phid,
-                ay0: base + yttr * thd * thd - 2.0 * zt * thd * phid - yy * phid * phid - r * r * yy,
+                ay0: base + yttr * thd * thd
+                    - 2.0 * zt * thd * phid
+                    - yy * phid * phid
+                    - r * r * yy,
                 az0: zttr * thd * thd + 2.0 * yt * thd * phid - zz * phid * phid,
             }
         };
@@ -618,7 +692,11 @@ impl Model {
         let (beta, r) = (x[idx::BETA], x[idx::R]);
         let (phi, phid) = (x[idx::PHI], x[idx::PHI_DOT]);
         let thd = x[idx::THETA_DOT];
-        let base = if mode == Mode::Vehicle { v * r } else { self.inputs.a_y };
+        let base = if mode == Mode::Vehicle {
+            v * r
+        } else {
+            self.inputs.a_y
+        };
         let p = bodies[2].1;
 
         let mut m = Matrix4::<f64>::zeros();
@@ -667,7 +745,12 @@ impl Model {
         m[(3, 3)] = bd.m_p * (p.yt * p.yt + p.zt * p.zt);
         f[3] = -bd.c_th * thd - bd.m_p * (p.yt * p.ay0 + p.zt * (p.az0 + G));
 
-        let active = [mode == Mode::Vehicle, mode == Mode::Vehicle, mode != Mode::Tank, slosh];
+        let active = [
+            mode == Mode::Vehicle,
+            mode == Mode::Vehicle,
+            mode != Mode::Tank,
+            slosh,
+        ];
         for i in 0..4 {
             if !active[i] {
                 for j in 0..4 {
@@ -703,12 +786,25 @@ impl Model {
         let mut body_acc = [(0.0, 0.0); 3];
         let mut body_pos = [(0.0, 0.0); 3];
         for (i, k) in kin.iter().enumerate() {
-            body_acc[i] = (v * betad + k.yt * thdd - k.z * phidd + k.ay0, k.zt * thdd + k.y * phidd + k.az0);
+            body_acc[i] = (
+                v * betad + k.yt * thdd - k.z * phidd + k.ay0,
+                k.zt * thdd + k.y * phidd + k.az0,
+            );
             body_pos[i] = (k.y, k.z);
         }
         let xdot = xdot_of(x, &acc);
-        let a_y = if self.config.mode == Mode::Vehicle { v * (betad + r) } else { self.inputs.a_y };
-        Evaluation { xdot, acc, body_acc, body_pos, a_y }
+        let a_y = if self.config.mode == Mode::Vehicle {
+            v * (betad + r)
+        } else {
+            self.inputs.a_y
+        };
+        Evaluation {
+            xdot,
+            acc,
+            body_acc,
+            body_pos,
+            a_y,
+        }
     }
 
     /// The accelerations and positions of the bodies s, f, p and the lateral acceleration, from the
@@ -719,24 +815,46 @@ impl Model {
         let mut x = [0.0; 6];
         x.copy_from_slice(self.x.as_slice());
         let t = self.stage_terms(&x, &[acc[0], acc[1], acc[2], acc[3]], k, self.inputs.a_y);
-        Evaluation { xdot: xdot_of(&self.x, acc), acc: *acc, body_acc: t.body_acc, body_pos: t.body_pos, a_y: t.a_y }
+        Evaluation {
+            xdot: xdot_of(&self.x, acc),
+            acc: *acc,
+            body_acc: t.body_acc,
+            body_pos: t.body_pos,
+            a_y: t.a_y,
+        }
     }
 
     /// [`Model::stage_evaluation`] at state `x` over any [`Real`].
     #[inline(always)]
-    fn stage_terms<T: Real>(&self, x: &[T; 6], acc: &[T; 4], k: &StageKinematics<T>, a_y_in: T) -> StageTerms<T>
+    fn stage_terms<T: Real>(
+        &self,
+        x: &[T; 6],
+        acc: &[T; 4],
+        k: &StageKinematics<T>,
+        a_y_in: T,
+    ) -> StageTerms<T>
     where
         f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
     {
         let bd = &self.bodies;
-        let v = if self.config.mode == Mode::Vehicle { self.config.speed } else { 0.0 };
+        let v = if self.config.mode == Mode::Vehicle {
+            self.config.speed
+        } else {
+            0.0
+        };
         let (r, phid) = (x[idx::R], x[idx::PHI_DOT]);
         let (betad, phidd, thdd) = (acc[0], acc[2], acc[3]);
         let w2 = phid * phid + r * r;
         // s and f sit on the tank axis: rotated (0, h), no theta dependence.
         let axis = |h: f64| {
             let (y, z) = (-h * k.s, h * k.c);
-            ((v * betad - z * phidd + k.base - y * w2, y * phidd - z * phid * phid), (y, z))
+            (
+                (
+                    v * betad - z * phidd + k.base - y * w2,
+                    y * phidd - z * phid * phid,
+                ),
+                (y, z),
+            )
         };
         let (acc_s, pos_s) = axis(bd.h_s);
         let (acc_f, pos_f) = axis(bd.h1);
@@ -745,9 +863,21 @@ impl Model {
         let thd2 = thd * thd;
         let pay0 = b.a_y0(k, bd.bc, phid, thd, w2);
         let paz0 = (bd.bc * k.c - b.pz) * thd2 + 2.0 * b.pyt * thd * phid - b.pz * phid2;
-        let acc_p = (v * betad + b.pyt * thdd - b.pz * phidd + pay0, b.pzt * thdd + b.py * phidd + paz0);
-        let a_y = if self.config.mode == Mode::Vehicle { v * (betad + r) } else { a_y_in };
-        StageTerms { acc: *acc, body_acc: [acc_s, acc_f, acc_p], body_pos: [pos_s, pos_f, (b.py, b.pz)], a_y }
+        let acc_p = (
+            v * betad + b.pyt * thdd - b.pz * phidd + pay0,
+            b.pzt * thdd + b.py * phidd + paz0,
+        );
+        let a_y = if self.config.mode == Mode::Vehicle {
+            v * (betad + r)
+        } else {
+            a_y_in
+        };
+        StageTerms {
+            acc: *acc,
+            body_acc: [acc_s, acc_f, acc_p],
+            body_pos: [pos_s, pos_f, (b.py, b.pz)],
+            a_y,
+        }
     }
 
     /// The accelerations [beta', r', phi'', theta''] at `x` with the current inputs: the equations
@@ -769,7 +899,11 @@ impl Model {
     /// [`Model::accelerations`] and the kinematics the outputs need.
     #[inline(always)]
     fn accelerations_and_kinematics(&self, x: &State) -> (Vector4<f64>, StageKinematics) {
-        let (a, kin) = self.accelerations_of([x[0], x[1], x[2], x[3], x[4], x[5]], self.inputs.steer, self.inputs.a_y);
+        let (a, kin) = self.accelerations_of(
+            [x[0], x[1], x[2], x[3], x[4], x[5]],
+            self.inputs.steer,
+            self.inputs.a_y,
+        );
         (Vector4::new(a[0], a[1], a[2], a[3]), kin)
     }
 
@@ -811,7 +945,8 @@ impl Model {
         let sum_mr2 = mh2 + mp * (y * y + z * z);
         let sum_may0 = bd.m_sf * base + mh * s * w2 + mp * pay0;
         let pyd = pyt * thd - pz * phid;
-        let yaw_extra = r * (2.0 * phid * mh2 * s * c - v * beta * mh * s) + mp * py * r * (2.0 * pyd + v * beta);
+        let yaw_extra = r * (2.0 * phid * mh2 * s * c - v * beta * mh * s)
+            + mp * py * r * (2.0 * pyd + v * beta);
         // pz a_Y0 - py (a_Z0 + G) of the ball, and p_theta . (a_0 + G) in closed form.
         let p_moment = base * pz - thd2 * y * bd.bc - 2.0 * thd * phid * q - r2 * py * pz - py * G;
         let p_slosh = base * pyt + thd2 * (bd.bc * zth - q) - phid2 * q - r2 * py * pyt + pzt * G;
@@ -832,9 +967,15 @@ impl Model {
         let mut f0 = ff + fr - tr.unsprung_mass * base - sum_may0;
         let (mut m11, mut m12) = (bd.iz + sum_my2, T::cst(-tr.roll_yaw_inertia));
         let mut f1 = tr.front_axle_distance * ff - tr.rear_axle_distance * fr - yaw_extra;
-        let (mut m20, mut m21, mut m22, mut m23) = (-v * sum_mz, T::cst(-tr.roll_yaw_inertia), tr.roll_inertia + sum_mr2, coupling);
+        let (mut m20, mut m21, mut m22, mut m23) = (
+            -v * sum_mz,
+            T::cst(-tr.roll_yaw_inertia),
+            tr.roll_inertia + sum_mr2,
+            coupling,
+        );
         let mut f2 = -tr.roll_stiffness * phi - tr.roll_damping * phid + roll_f;
-        let (mut m30, mut m32, mut m33) = (fmul(mp, v) * pyt, coupling, mp * (yth * yth + zth * zth));
+        let (mut m30, mut m32, mut m33) =
+            (fmul(mp, v) * pyt, coupling, mp * (yth * yth + zth * zth));
         let mut f3 = -bd.c_th * thd - mp * p_slosh;
         // Accelerations a mode (or a missing slosh DOF) does not have: identity rows and columns.
         let (one, zero) = (T::cst(1.0), T::cst(0.0));
@@ -843,7 +984,8 @@ impl Model {
             (m11, m12, m21, f1) = (one, zero, zero, zero);
         }
         if !rolls {
-            (m22, m02, m20, m23, m32, m12, m21, f2) = (one, zero, zero, zero, zero, zero, zero, zero);
+            (m22, m02, m20, m23, m32, m12, m21, f2) =
+                (one, zero, zero, zero, zero, zero, zero, zero);
         }
         if !slosh {
             (m33, m03, m30, m23, m32, f3) = (one, zero, zero, zero, zero, zero);
@@ -852,7 +994,11 @@ impl Model {
         // on the way to the 3x3 solve), then the 3x3 system in (beta', phi'', theta'').
         let inv11 = 1.0 / m11;
         let y3 = solve3(
-            [[m00, m02, m03], [m11 * m20, m11 * m22 - m21 * m12, m11 * m23], [m30, m32, m33]],
+            [
+                [m00, m02, m03],
+                [m11 * m20, m11 * m22 - m21 * m12, m11 * m23],
+                [m30, m32, m33],
+            ],
             [f0, m11 * f2 - m21 * f1, f3],
         );
         ([y3[0], (f1 - m12 * y3[1]) * inv11, y3[1], y3[2]], kin)
@@ -884,7 +1030,12 @@ impl Model {
         };
         let x = &self.x;
         let xa = [x[0], x[1], x[2], x[3], x[4], x[5]];
-        let [fy, fz, mom, a_y, ltr] = self.output_terms(&xa, &[acc[0], acc[1], acc[2], acc[3]], &kin, self.inputs.a_y);
+        let [fy, fz, mom, a_y, ltr] = self.output_terms(
+            &xa,
+            &[acc[0], acc[1], acc[2], acc[3]],
+            &kin,
+            self.inputs.a_y,
+        );
         Outputs {
             roll_angle: x[idx::PHI],
             pendulum_angle: x[idx::THETA],
@@ -907,7 +1058,13 @@ impl Model {
     /// tank's lowest point, the lateral acceleration, and the LTR from the roll moment balance of
     /// the whole vehicle about the ground (docs/model.md section 5).
     #[inline(always)]
-    fn output_terms<T: Real>(&self, x: &[T; 6], acc: &[T; 4], kin: &StageKinematics<T>, a_y_in: T) -> [T; 5]
+    fn output_terms<T: Real>(
+        &self,
+        x: &[T; 6],
+        acc: &[T; 4],
+        kin: &StageKinematics<T>,
+        a_y_in: T,
+    ) -> [T; 5]
     where
         f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
     {
@@ -943,7 +1100,13 @@ impl Model {
     /// along the tangent (`dx`, `d_steer`, `d_a_y`): of dx/dt and of [`DIFFERENTIABLE_OUTPUTS`].
     /// Forward-mode automatic differentiation ([`Dual`]) of the code that [`Model::rhs`] and the
     /// outputs run; the states a mode does not have get tangent 0, as they are zero for it.
-    pub fn directional_derivative(&self, x: &State, dx: &State, d_steer: f64, d_a_y: f64) -> (State, [f64; 5]) {
+    pub fn directional_derivative(
+        &self,
+        x: &State,
+        dx: &State,
+        d_steer: f64,
+        d_a_y: f64,
+    ) -> (State, [f64; 5]) {
         let (mut xr, mut dr) = (*x, *dx);
         self.restrict(&mut xr);
         self.restrict(&mut dr);
@@ -951,7 +1114,14 @@ impl Model {
         let a_y = Dual::new(self.inputs.a_y, d_a_y);
         let (acc, kin) = self.accelerations_of(xd, Dual::new(self.inputs.steer, d_steer), a_y);
         let o = self.output_terms(&xd, &acc, &kin, a_y);
-        let xdot = [acc[0], acc[1], xd[idx::PHI_DOT], acc[2], xd[idx::THETA_DOT], acc[3]];
+        let xdot = [
+            acc[0],
+            acc[1],
+            xd[idx::PHI_DOT],
+            acc[2],
+            xd[idx::THETA_DOT],
+            acc[3],
+        ];
         (State::from(xdot.map(|v| v.d)), o.map(|v| v.d))
     }
 
@@ -963,13 +1133,20 @@ impl Model {
     pub fn fill_sensitivity(&self, x: &State) -> Result<(State, [f64; 5], f64), Error> {
         let eval = |fill: f64| -> Result<(State, [f64; 5], f64), Error> {
             let mut m = self.clone();
-            m.set_inputs(Inputs { fill, ..self.inputs })?;
+            m.set_inputs(Inputs {
+                fill,
+                ..self.inputs
+            })?;
             let mut xr = *x;
             m.restrict(&mut xr);
             let xa = [xr[0], xr[1], xr[2], xr[3], xr[4], xr[5]];
             let (acc, kin) = m.accelerations_of(xa, m.inputs.steer, m.inputs.a_y);
             let o = m.output_terms(&xa, &acc, &kin, m.inputs.a_y);
-            Ok((xdot_of(&xr, &Vector4::new(acc[0], acc[1], acc[2], acc[3])), o, m.pendulum.frequency_hz()))
+            Ok((
+                xdot_of(&xr, &Vector4::new(acc[0], acc[1], acc[2], acc[3])),
+                o,
+                m.pendulum.frequency_hz(),
+            ))
         };
         let f = self.inputs.fill;
         let h = 1e-3;
@@ -986,7 +1163,10 @@ impl Model {
             Ok((d / scale, o.map(|v| v / scale), fr / scale))
         };
         if f - 2.0 * h >= 0.0 && f + 2.0 * h <= 1.0 {
-            comb(&[(-2.0, 1.0), (-1.0, -8.0), (1.0, 8.0), (2.0, -1.0)], 12.0 * h)
+            comb(
+                &[(-2.0, 1.0), (-1.0, -8.0), (1.0, 8.0), (2.0, -1.0)],
+                12.0 * h,
+            )
         } else if f + 2.0 * h <= 1.0 {
             comb(&[(0.0, -3.0), (1.0, 4.0), (2.0, -1.0)], 2.0 * h)
         } else {
@@ -1008,10 +1188,22 @@ impl Model {
         let (mp, ap, bp) = (bd.m_p, bd.a_p, bd.b_p);
         let lever = bd.bc - bd.b_p;
         let m = Matrix4::new(
-            bd.m_total * v, 0.0, -sm, mp * ap,
-            0.0, bd.iz, -tr.roll_yaw_inertia, 0.0,
-            -sm * v, -tr.roll_yaw_inertia, j, -mp * ap * lever,
-            mp * ap * v, 0.0, -mp * ap * lever, mp * ap * ap,
+            bd.m_total * v,
+            0.0,
+            -sm,
+            mp * ap,
+            0.0,
+            bd.iz,
+            -tr.roll_yaw_inertia,
+            0.0,
+            -sm * v,
+            -tr.roll_yaw_inertia,
+            j,
+            -mp * ap * lever,
+            mp * ap * v,
+            0.0,
+            -mp * ap * lever,
+            mp * ap * ap,
         );
         let (beta, r, phi, phid, th, thd) = (x[0], x[1], x[2], x[3], x[4], x[5]);
         let delta = self.road_wheel_angle();
@@ -1020,7 +1212,10 @@ impl Model {
         let f = Vector4::new(
             ff + fr - bd.m_total * v * r,
             tr.front_axle_distance * ff - tr.rear_axle_distance * fr,
-            sm * v * r - tr.roll_damping * phid - (tr.roll_stiffness - G * sm) * phi - mp * G * ap * th,
+            sm * v * r
+                - tr.roll_damping * phid
+                - (tr.roll_stiffness - G * sm) * phi
+                - mp * G * ap * th,
             -mp * ap * (v * r + G * phi) - mp * G * bp * th - bd.c_th * thd,
         );
         (m, f)
@@ -1045,7 +1240,8 @@ impl Model {
         let ay = v * r;
         let (mp, ap, bp) = (bd.m_p, bd.a_p, bd.b_p);
         let (phi, theta) = if mp > 0.0 {
-            let phi = (sm * ay + mp * ap * ap * ay / bp) / (tr.roll_stiffness - G * sm - mp * G * ap * ap / bp);
+            let phi = (sm * ay + mp * ap * ap * ay / bp)
+                / (tr.roll_stiffness - G * sm - mp * G * ap * ap / bp);
             (phi, -ap * (ay + G * phi) / (G * bp))
         } else {
             (sm * ay / (tr.roll_stiffness - G * sm), 0.0)
@@ -1106,11 +1302,25 @@ fn fdiv(a: f64, b: f64) -> f64 {
 /// dx/dt from the state and the accelerations [beta', r', phi'', theta''].
 #[inline(always)]
 fn xdot_of(x: &State, acc: &Vector4<f64>) -> State {
-    State::from([acc[0], acc[1], x[idx::PHI_DOT], acc[2], x[idx::THETA_DOT], acc[3]])
+    State::from([
+        acc[0],
+        acc[1],
+        x[idx::PHI_DOT],
+        acc[2],
+        x[idx::THETA_DOT],
+        acc[3],
+    ])
 }
 
 /// Names of the state components, as the interfaces spell them.
-pub const STATE_NAMES: [&str; 6] = ["sideslip", "yaw_rate", "roll_angle", "roll_rate", "pendulum_angle", "pendulum_rate"];
+pub const STATE_NAMES: [&str; 6] = [
+    "sideslip",
+    "yaw_rate",
+    "roll_angle",
+    "roll_rate",
+    "pendulum_angle",
+    "pendulum_rate",
+];
 
 /// The modal table for `config` (None for the paper source); reuses `old` for the same tank section.
 fn modal_table_for(config: &ModelConfig, old: Option<&Arc<ModalTable>>) -> Option<Arc<ModalTable>> {
@@ -1123,9 +1333,19 @@ fn modal_table_for(config: &ModelConfig, old: Option<&Arc<ModalTable>>) -> Optio
     }
 }
 
-fn pendulum_for(config: &ModelConfig, modal: Option<&ModalTable>, fill: f64) -> Result<PendulumParams, ParamError> {
+fn pendulum_for(
+    config: &ModelConfig,
+    modal: Option<&ModalTable>,
+    fill: f64,
+) -> Result<PendulumParams, ParamError> {
     if let Some(table) = modal {
-        return PendulumParams::from_table(table, config.tank_length, config.liquid_density, fill, config.liquid);
+        return PendulumParams::from_table(
+            table,
+            config.tank_length,
+            config.liquid_density,
+            fill,
+            config.liquid,
+        );
     }
     PendulumParams::new(
         config.tank,
@@ -1162,7 +1382,11 @@ impl Bodies {
             m_sf: tr.sprung_mass + p.fixed_mass,
             mh_sf: tr.sprung_mass * h_s + p.fixed_mass * (h_s + p.h_f),
             mh2_sf: tr.sprung_mass * h_s * h_s + p.fixed_mass * (h_s + p.h_f) * (h_s + p.h_f),
-            inv_speed: if config.mode == Mode::Vehicle { 1.0 / config.speed } else { 0.0 },
+            inv_speed: if config.mode == Mode::Vehicle {
+                1.0 / config.speed
+            } else {
+                0.0
+            },
         }
     }
 }
@@ -1184,11 +1408,28 @@ mod tests {
         };
         for mode in Mode::ALL {
             for fill in [0.0, 0.3, 0.7, 1.0] {
-                let cfg = ModelConfig { mode, ..ModelConfig::default() };
-                let mut m = Model::with_inputs(cfg, Inputs { steer: 0.05, a_y: 2.0, fill }).unwrap();
+                let cfg = ModelConfig {
+                    mode,
+                    ..ModelConfig::default()
+                };
+                let mut m = Model::with_inputs(
+                    cfg,
+                    Inputs {
+                        steer: 0.05,
+                        a_y: 2.0,
+                        fill,
+                    },
+                )
+                .unwrap();
                 for _ in 0..200 {
-                    let x: [f64; 6] = std::array::from_fn(|i| rnd() * if i == 4 { 3.0 } else { 0.5 });
-                    let s = ModelState { time: 0.0, x, h_next: 0.0, inputs: m.inputs() };
+                    let x: [f64; 6] =
+                        std::array::from_fn(|i| rnd() * if i == 4 { 3.0 } else { 0.5 });
+                    let s = ModelState {
+                        time: 0.0,
+                        x,
+                        h_next: 0.0,
+                        inputs: m.inputs(),
+                    };
                     m.set_state(&s).unwrap();
                     let x = *m.state();
                     let general = m.evaluate(&x);
@@ -1200,9 +1441,16 @@ mod tests {
                     for i in 0..3 {
                         let (a, b) = (lean.body_acc[i], general.body_acc[i]);
                         let scale = 1.0 + b.0.abs().max(b.1.abs());
-                        assert!((a.0 - b.0).abs() <= 1e-13 * scale && (a.1 - b.1).abs() <= 1e-13 * scale, "{mode:?} {i}: {a:?} {b:?}");
+                        assert!(
+                            (a.0 - b.0).abs() <= 1e-13 * scale
+                                && (a.1 - b.1).abs() <= 1e-13 * scale,
+                            "{mode:?} {i}: {a:?} {b:?}"
+                        );
                         let (p, q) = (lean.body_pos[i], general.body_pos[i]);
-                        assert!((p.0 - q.0).abs() <= 1e-15 && (p.1 - q.1).abs() <= 1e-15, "{mode:?} {i}: {p:?} {q:?}");
+                        assert!(
+                            (p.0 - q.0).abs() <= 1e-15 && (p.1 - q.1).abs() <= 1e-15,
+                            "{mode:?} {i}: {p:?} {q:?}"
+                        );
                     }
                 }
             }

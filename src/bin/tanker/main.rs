@@ -3,13 +3,17 @@
 use clap::{Parser, Subcommand};
 
 mod pendulum;
-mod studies;
 mod report;
 mod simulate;
+mod studies;
 mod threshold;
 
 #[derive(Parser)]
-#[command(name = "tanker", version, about = "Rollover physics of partially filled tank vehicles")]
+#[command(
+    name = "tanker",
+    version,
+    about = "Rollover physics of partially filled tank vehicles"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,

@@ -5,8 +5,8 @@ use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::time::Instant;
 
-use indicatif::{ProgressBar, ProgressStyle};
 use crate::studies;
+use indicatif::{ProgressBar, ProgressStyle};
 
 mod figures;
 mod page;
@@ -26,7 +26,8 @@ pub struct ReportArgs {
 
 pub fn run(args: &ReportArgs) -> Result<(), String> {
     let start = Instant::now();
-    std::fs::create_dir_all(&args.out).map_err(|e| format!("cannot create {}: {e}", args.out.display()))?;
+    std::fs::create_dir_all(&args.out)
+        .map_err(|e| format!("cannot create {}: {e}", args.out.display()))?;
     let bar = if std::io::stderr().is_terminal() {
         let b = ProgressBar::new(studies::total_cases() + FILES.len() as u64 + 1);
         b.set_style(
@@ -65,7 +66,11 @@ pub fn run(args: &ReportArgs) -> Result<(), String> {
     if args.json {
         println!("{text}");
     } else {
-        println!("report written to {} ({:.1} s)", args.out.join("index.html").display(), elapsed);
+        println!(
+            "report written to {} ({:.1} s)",
+            args.out.join("index.html").display(),
+            elapsed
+        );
     }
     Ok(())
 }

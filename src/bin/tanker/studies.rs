@@ -26,10 +26,12 @@ use serde::Serialize;
 use tanker_slosh::maneuver::{self, Maneuver, ManeuverKind};
 use tanker_slosh::modal::{ellipse_modes, ModalOptions};
 use tanker_slosh::pendulum::PendulumParams;
+use tanker_slosh::quasi_static::{amplification, threshold_table, Method, SemitrailerParams};
 use tanker_slosh::tank::volume_fraction;
 use tanker_slosh::vehicle::idx;
-use tanker_slosh::quasi_static::{amplification, threshold_table, Method, SemitrailerParams};
-use tanker_slosh::{Error, Inputs, LiquidModel, Mode, Model, ModelConfig, PendulumSource, TankPreset, G};
+use tanker_slosh::{
+    Error, Inputs, LiquidModel, Mode, Model, ModelConfig, PendulumSource, TankPreset, G,
+};
 
 /// Progress callback: called once per finished case.
 pub type Tick<'a> = &'a (dyn Fn() + Sync);
@@ -80,12 +82,12 @@ pub const FIGURE_TANKS: [TankPreset; 3] = [TankPreset::T1, TankPreset::T3, TankP
 pub fn case_counts() -> [u64; 6] {
     let np = pendulum_fills().len() as u64;
     [
-        5 * np,                                 // 3+4: one case per tank and fill (both sources)
-        0,                                      // 4 shares the cases of 3
-        FREE_ANGLES_DEG.len() as u64,           // 5
-        2,                                      // 6: sloshing and rigid
-        2 * (FIGURE_TANKS.len() as u64 + 1),    // 7: circle + serpentine, 3 tanks + ordinary
-        5 * dynamic_fills().len() as u64,       // 8
+        5 * np,                              // 3+4: one case per tank and fill (both sources)
+        0,                                   // 4 shares the cases of 3
+        FREE_ANGLES_DEG.len() as u64,        // 5
+        2,                                   // 6: sloshing and rigid
+        2 * (FIGURE_TANKS.len() as u64 + 1), // 7: circle + serpentine, 3 tanks + ordinary
+        5 * dynamic_fills().len() as u64,    // 8
     ]
 }
 
@@ -156,10 +158,21 @@ impl PendulumStudy {
     }
 }
 
-fn pendulum_point(tank: TankPreset, d_h: f64, source: PendulumSource) -> Result<PendulumPoint, Error> {
+fn pendulum_point(
+    tank: TankPreset,
+    d_h: f64,
+    source: PendulumSource,
+) -> Result<PendulumPoint, Error> {
     let sec = tank.section();
     let volume_fill = volume_fraction(d_h);
-    let p = PendulumParams::new(sec, TRUCK_TANK_LENGTH, tanker_slosh::WATER_DENSITY, volume_fill, source, LiquidModel::Sloshing)?;
+    let p = PendulumParams::new(
+        sec,
+        TRUCK_TANK_LENGTH,
+        tanker_slosh::WATER_DENSITY,
+        volume_fill,
+        source,
+        LiquidModel::Sloshing,
+    )?;
     Ok(PendulumPoint {
         height_fill: d_h,
         volume_fill,
@@ -178,8 +191,10 @@ fn pendulum_point(tank: TankPreset, d_h: f64, source: PendulumSource) -> Result<
 /// Studies 3 and 4.
 pub fn pendulum_study(tick: Tick) -> Result<PendulumStudy, Error> {
     let fills = pendulum_fills();
-    let cases: Vec<(TankPreset, f64)> =
-        TankPreset::ALL.iter().flat_map(|&t| fills.iter().map(move |&d| (t, d))).collect();
+    let cases: Vec<(TankPreset, f64)> = TankPreset::ALL
+        .iter()
+        .flat_map(|&t| fills.iter().map(move |&d| (t, d)))
+        .collect();
     let rows: Vec<Result<([PendulumPoint; 2], ModeShare), Error>> = cases
         .par_iter()
         .map(|&(tank, d)| {
@@ -212,10 +227,21 @@ pub fn pendulum_study(tick: Tick) -> Result<PendulumStudy, Error> {
             modal.push(m);
             mode_shares.push(s);
         }
-        curves.push(PendulumCurve { tank: tank.name(), source: "paper", points: paper });
-        curves.push(PendulumCurve { tank: tank.name(), source: "modal", points: modal });
+        curves.push(PendulumCurve {
+            tank: tank.name(),
+            source: "paper",
+            points: paper,
+        });
+        curves.push(PendulumCurve {
+            tank: tank.name(),
+            source: "modal",
+            points: modal,
+        });
     }
-    Ok(PendulumStudy { curves, mode_shares })
+    Ok(PendulumStudy {
+        curves,
+        mode_shares,
+    })
 }
 
 // ------------------------------------------------------------------------ claim (f): centroid path
@@ -280,10 +306,18 @@ pub fn centroid_paths(fills: &[f64]) -> Vec<CentroidPath> {
                 lo = lo.min(dist);
                 hi = hi.max(dist);
                 // Similar ellipse through the rest point: y^2/(z_r b_cg)^2 + z^2/b_cg^2 = 1.
-                let r = ((y / (sec.aspect_ratio() * level.b_cg)).powi(2) + (z / level.b_cg).powi(2)).sqrt();
+                let r = ((y / (sec.aspect_ratio() * level.b_cg)).powi(2)
+                    + (z / level.b_cg).powi(2))
+                .sqrt();
                 sim = sim.max((r - 1.0).abs());
             }
-            out.push(CentroidPath { tank: tank.name(), height_fill: d, min_distance: lo, max_distance: hi, similarity_error: sim });
+            out.push(CentroidPath {
+                tank: tank.name(),
+                height_fill: d,
+                min_distance: lo,
+                max_distance: hi,
+                similarity_error: sim,
+            });
         }
     }
     out
@@ -335,14 +369,29 @@ impl Trace {
 
     /// The thinned series of one channel.
     pub fn channel(&self, name: &str) -> &[f64] {
-        let i = Self::CHANNELS.iter().position(|c| *c == name).expect("known channel");
+        let i = Self::CHANNELS
+            .iter()
+            .position(|c| *c == name)
+            .expect("known channel");
         &self.channels[i]
     }
 }
 
 /// Runs one maneuver from rest (or from `theta0` for the pendulum) and collects a [`Trace`].
-fn simulate(config: ModelConfig, fill_volume: f64, man: Maneuver, duration: f64, theta0: f64) -> Result<Trace, Error> {
-    let mut model = Model::with_inputs(config, Inputs { fill: fill_volume, ..Inputs::default() })?;
+fn simulate(
+    config: ModelConfig,
+    fill_volume: f64,
+    man: Maneuver,
+    duration: f64,
+    theta0: f64,
+) -> Result<Trace, Error> {
+    let mut model = Model::with_inputs(
+        config,
+        Inputs {
+            fill: fill_volume,
+            ..Inputs::default()
+        },
+    )?;
     if theta0 != 0.0 {
         let mut s = model.snapshot();
         s.x[idx::THETA] = theta0;
@@ -352,7 +401,11 @@ fn simulate(config: ModelConfig, fill_volume: f64, man: Maneuver, duration: f64,
     let mut full_roll = Vec::new();
     let mut full_r = Vec::new();
     let mut full_beta = Vec::new();
-    let mut tr = Trace { channels: vec![Vec::new(); Trace::CHANNELS.len()], duration, ..Trace::default() };
+    let mut tr = Trace {
+        channels: vec![Vec::new(); Trace::CHANNELS.len()],
+        duration,
+        ..Trace::default()
+    };
     let mut k = 0usize;
     maneuver::run(&mut model, &man, duration, SIM_DT, |t, o| {
         full_t.push(t);
@@ -383,7 +436,9 @@ fn simulate(config: ModelConfig, fill_volume: f64, man: Maneuver, duration: f64,
         k += 1;
     })?;
     let t_end = *full_t.last().unwrap_or(&0.0);
-    let window: Vec<usize> = (0..full_t.len()).filter(|&i| full_t[i] >= t_end - STEADY_WINDOW).collect();
+    let window: Vec<usize> = (0..full_t.len())
+        .filter(|&i| full_t[i] >= t_end - STEADY_WINDOW)
+        .collect();
     let mean = |v: &[f64]| window.iter().map(|&i| v[i]).sum::<f64>() / window.len().max(1) as f64;
     tr.steady_roll = mean(&full_roll);
     tr.steady_yaw_rate = mean(&full_r);
@@ -415,7 +470,12 @@ pub fn paper_vehicle(tank: TankPreset, liquid: LiquidModel) -> ModelConfig {
 }
 
 fn tank_config(tank: TankPreset, liquid: LiquidModel) -> ModelConfig {
-    ModelConfig { mode: Mode::Tank, tank: tank.section(), liquid, ..paper_vehicle(tank, liquid) }
+    ModelConfig {
+        mode: Mode::Tank,
+        tank: tank.section(),
+        liquid,
+        ..paper_vehicle(tank, liquid)
+    }
 }
 
 // ------------------------------------------------------------------------------------- study 5
@@ -453,7 +513,13 @@ pub fn free_pendulum_study(tick: Tick) -> Result<FreePendulumStudy, Error> {
             let mut cfg = tank_config(tank, LiquidModel::Sloshing);
             cfg.solver.tolerance = 1e-10;
             let th0 = deg.to_radians();
-            let mut model = Model::with_inputs(cfg, Inputs { fill: vol, ..Inputs::default() })?;
+            let mut model = Model::with_inputs(
+                cfg,
+                Inputs {
+                    fill: vol,
+                    ..Inputs::default()
+                },
+            )?;
             let p = *model.pendulum();
             let mut s = model.snapshot();
             s.x[idx::THETA] = th0;
@@ -462,17 +528,24 @@ pub fn free_pendulum_study(tick: Tick) -> Result<FreePendulumStudy, Error> {
             let (mut t, mut th, mut drift) = (Vec::new(), Vec::new(), 0.0f64);
             let mut crossings = Vec::new();
             let mut prev: Option<(f64, f64)> = None;
-            maneuver::run(&mut model, &Maneuver::new(ManeuverKind::Circle, 0.0), FREE_DURATION, SIM_DT, |time, o| {
-                t.push(time);
-                th.push(o.pendulum_angle.to_degrees());
-                drift = drift.max(((p.energy(o.pendulum_angle, o.pendulum_rate) - e0) / e0).abs());
-                if let Some((t0, x0)) = prev {
-                    if x0 > 0.0 && o.pendulum_angle <= 0.0 {
-                        crossings.push(t0 + (time - t0) * x0 / (x0 - o.pendulum_angle));
+            maneuver::run(
+                &mut model,
+                &Maneuver::new(ManeuverKind::Circle, 0.0),
+                FREE_DURATION,
+                SIM_DT,
+                |time, o| {
+                    t.push(time);
+                    th.push(o.pendulum_angle.to_degrees());
+                    drift =
+                        drift.max(((p.energy(o.pendulum_angle, o.pendulum_rate) - e0) / e0).abs());
+                    if let Some((t0, x0)) = prev {
+                        if x0 > 0.0 && o.pendulum_angle <= 0.0 {
+                            crossings.push(t0 + (time - t0) * x0 / (x0 - o.pendulum_angle));
+                        }
                     }
-                }
-                prev = Some((time, o.pendulum_angle));
-            })?;
+                    prev = Some((time, o.pendulum_angle));
+                },
+            )?;
             let period = if crossings.len() >= 2 {
                 (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64
             } else {
@@ -484,11 +557,19 @@ pub fn free_pendulum_study(tick: Tick) -> Result<FreePendulumStudy, Error> {
                 period,
                 linear_period: 2.0 * std::f64::consts::PI / p.omega,
                 energy_drift: drift,
-                theta_deg: Series { label: format!("{deg:.0} deg"), x: t, y: th },
+                theta_deg: Series {
+                    label: format!("{deg:.0} deg"),
+                    x: t,
+                    y: th,
+                },
             })
         })
         .collect();
-    Ok(FreePendulumStudy { tank: tank.name(), height_fill: SLOSH_TEST_FILL, runs: runs? })
+    Ok(FreePendulumStudy {
+        tank: tank.name(),
+        height_fill: SLOSH_TEST_FILL,
+        runs: runs?,
+    })
 }
 
 // ------------------------------------------------------------------------------------- study 6
@@ -517,7 +598,13 @@ pub fn forced_slosh_study(tick: Tick) -> Result<ForcedSloshStudy, Error> {
     let traces: Result<Vec<Trace>, Error> = [LiquidModel::Sloshing, LiquidModel::Rigid]
         .par_iter()
         .map(|&liq| {
-            let tr = simulate(tank_config(tank, liq), vol, Maneuver::new(ManeuverKind::Forced, 0.0), FORCED_DURATION, 0.0);
+            let tr = simulate(
+                tank_config(tank, liq),
+                vol,
+                Maneuver::new(ManeuverKind::Forced, 0.0),
+                FORCED_DURATION,
+                0.0,
+            );
             tick();
             tr
         })
@@ -525,16 +612,37 @@ pub fn forced_slosh_study(tick: Tick) -> Result<ForcedSloshStudy, Error> {
     let mut traces = traces?;
     let rigid = traces.pop().expect("two runs");
     let sloshing = traces.pop().expect("two runs");
-    let p = PendulumParams::new(tank.section(), TRUCK_TANK_LENGTH, tanker_slosh::WATER_DENSITY, vol, PendulumSource::Paper, LiquidModel::Sloshing)?;
+    let p = PendulumParams::new(
+        tank.section(),
+        TRUCK_TANK_LENGTH,
+        tanker_slosh::WATER_DENSITY,
+        vol,
+        PendulumSource::Paper,
+        LiquidModel::Sloshing,
+    )?;
     let weight = p.mass * G;
-    let peak = |tr: &Trace, ch: &str, off: f64| tr.channel(ch).iter().map(|v| (v + off).abs()).fold(0.0, f64::max);
+    let peak = |tr: &Trace, ch: &str, off: f64| {
+        tr.channel(ch)
+            .iter()
+            .map(|v| (v + off).abs())
+            .fold(0.0, f64::max)
+    };
     Ok(ForcedSloshStudy {
         tank: tank.name(),
         height_fill: SLOSH_TEST_FILL,
         weight,
-        peak_lateral: [peak(&sloshing, "slosh_force", 0.0), peak(&rigid, "slosh_force", 0.0)],
-        peak_vertical: [peak(&sloshing, "slosh_force_vertical", weight), peak(&rigid, "slosh_force_vertical", weight)],
-        peak_moment: [peak(&sloshing, "slosh_moment", 0.0), peak(&rigid, "slosh_moment", 0.0)],
+        peak_lateral: [
+            peak(&sloshing, "slosh_force", 0.0),
+            peak(&rigid, "slosh_force", 0.0),
+        ],
+        peak_vertical: [
+            peak(&sloshing, "slosh_force_vertical", weight),
+            peak(&rigid, "slosh_force_vertical", weight),
+        ],
+        peak_moment: [
+            peak(&sloshing, "slosh_moment", 0.0),
+            peak(&rigid, "slosh_moment", 0.0),
+        ],
         slosh_frequency_hz: p.frequency_hz(),
         sloshing,
         rigid,
@@ -565,7 +673,10 @@ pub struct VehicleStudy {
 
 impl VehicleStudy {
     pub fn run(&self, label: &str) -> &VehicleRun {
-        self.runs.iter().find(|r| r.label == label).expect("known vehicle")
+        self.runs
+            .iter()
+            .find(|r| r.label == label)
+            .expect("known vehicle")
     }
 }
 
@@ -582,7 +693,13 @@ pub fn vehicle_study(tick: Tick) -> Result<VehicleStudy, Error> {
     let traces: Result<Vec<Trace>, Error> = cases
         .par_iter()
         .map(|(_, tank, liq, kind)| {
-            let tr = simulate(paper_vehicle(*tank, *liq), vol, Maneuver::new(*kind, PAPER_STEER), VEHICLE_DURATION, 0.0);
+            let tr = simulate(
+                paper_vehicle(*tank, *liq),
+                vol,
+                Maneuver::new(*kind, PAPER_STEER),
+                VEHICLE_DURATION,
+                0.0,
+            );
             tick();
             tr
         })
@@ -590,7 +707,11 @@ pub fn vehicle_study(tick: Tick) -> Result<VehicleStudy, Error> {
     let traces = traces?;
     let n = cases.len() / 2;
     let runs = (0..n)
-        .map(|i| VehicleRun { label: cases[i].0.clone(), circle: traces[i].clone(), serpentine: traces[n + i].clone() })
+        .map(|i| VehicleRun {
+            label: cases[i].0.clone(),
+            circle: traces[i].clone(),
+            serpentine: traces[n + i].clone(),
+        })
         .collect();
     Ok(VehicleStudy {
         height_fill: DYNAMIC_FIGURE_FILL,
@@ -630,29 +751,52 @@ pub struct DeclineStudy {
 
 impl DeclineStudy {
     pub fn points(&self, tank: TankPreset) -> &[DeclinePoint] {
-        &self.tanks.iter().find(|(t, _)| *t == tank.name()).expect("every tank").1
+        &self
+            .tanks
+            .iter()
+            .find(|(t, _)| *t == tank.name())
+            .expect("every tank")
+            .1
     }
 }
 
 /// Study 8.
 pub fn decline_study(tick: Tick) -> Result<DeclineStudy, Error> {
     let fills = dynamic_fills();
-    let cases: Vec<(TankPreset, f64)> =
-        TankPreset::ALL.iter().flat_map(|&t| fills.iter().map(move |&d| (t, d))).collect();
+    let cases: Vec<(TankPreset, f64)> = TankPreset::ALL
+        .iter()
+        .flat_map(|&t| fills.iter().map(move |&d| (t, d)))
+        .collect();
     let pts: Result<Vec<DeclinePoint>, Error> = cases
         .par_iter()
         .map(|&(tank, d)| {
             let vol = volume_fraction(d);
             let run = |liq, kind| {
-                simulate(paper_vehicle(tank, liq), vol, Maneuver::new(kind, PAPER_STEER), VEHICLE_DURATION, 0.0)
+                simulate(
+                    paper_vehicle(tank, liq),
+                    vol,
+                    Maneuver::new(kind, PAPER_STEER),
+                    VEHICLE_DURATION,
+                    0.0,
+                )
             };
             let ct = run(LiquidModel::Sloshing, ManeuverKind::Circle)?;
             let co = run(LiquidModel::Rigid, ManeuverKind::Circle)?;
             let st = run(LiquidModel::Sloshing, ManeuverKind::Serpentine)?;
             let so = run(LiquidModel::Rigid, ManeuverKind::Serpentine)?;
             let linear = |liq| -> Result<f64, Error> {
-                let mut m = Model::with_inputs(paper_vehicle(tank, liq), Inputs { fill: vol, ..Inputs::default() })?;
-                m.set_inputs(Inputs { steer: PAPER_STEER, fill: vol, ..Inputs::default() })?;
+                let mut m = Model::with_inputs(
+                    paper_vehicle(tank, liq),
+                    Inputs {
+                        fill: vol,
+                        ..Inputs::default()
+                    },
+                )?;
+                m.set_inputs(Inputs {
+                    steer: PAPER_STEER,
+                    fill: vol,
+                    ..Inputs::default()
+                })?;
                 Ok(m.linear_steady_state()[2])
             };
             tick();
@@ -671,7 +815,11 @@ pub fn decline_study(tick: Tick) -> Result<DeclineStudy, Error> {
         .collect();
     let pts = pts?;
     let n = fills.len();
-    let tanks = TankPreset::ALL.iter().enumerate().map(|(i, t)| (t.name(), pts[i * n..(i + 1) * n].to_vec())).collect();
+    let tanks = TankPreset::ALL
+        .iter()
+        .enumerate()
+        .map(|(i, t)| (t.name(), pts[i * n..(i + 1) * n].to_vec()))
+        .collect();
     Ok(DeclineStudy { tanks })
 }
 
@@ -697,24 +845,55 @@ pub struct ThresholdStudy {
 impl ThresholdStudy {
     /// The 11 thresholds of one method and tank.
     pub fn get(&self, method: Method, tank: TankPreset) -> &[f64] {
-        let m = &self.methods.iter().find(|(n, _)| *n == method.name()).expect("every method").1;
-        &m.iter().find(|(t, _)| *t == tank.name()).expect("every tank").1
+        let m = &self
+            .methods
+            .iter()
+            .find(|(n, _)| *n == method.name())
+            .expect("every method")
+            .1;
+        &m.iter()
+            .find(|(t, _)| *t == tank.name())
+            .expect("every tank")
+            .1
     }
 }
 
 /// Study 1.
 pub fn threshold_study() -> Result<ThresholdStudy, Error> {
-    let table = threshold_table(&SemitrailerParams::default(), tanker_slosh::CentroidMethod::Exact)?;
+    let table = threshold_table(
+        &SemitrailerParams::default(),
+        tanker_slosh::CentroidMethod::Exact,
+    )?;
     let methods = Method::ALL
         .iter()
-        .map(|&m| (m.name(), TankPreset::ALL.iter().map(|&t| (t.name(), table.thresholds(m, t).to_vec())).collect()))
+        .map(|&m| {
+            (
+                m.name(),
+                TankPreset::ALL
+                    .iter()
+                    .map(|&t| (t.name(), table.thresholds(m, t).to_vec()))
+                    .collect(),
+            )
+        })
         .collect();
     Ok(ThresholdStudy {
         fills: table.fills.to_vec(),
-        height_fills: table.fills.iter().map(|&v| tanker_slosh::tank::height_fraction(v)).collect(),
+        height_fills: table
+            .fills
+            .iter()
+            .map(|&v| tanker_slosh::tank::height_fraction(v))
+            .collect(),
         methods,
-        large_roll_entries: table.results.iter().filter(|r| r.warnings.large_roll).count(),
-        capped_entries: table.results.iter().filter(|r| r.warnings.y_cap_active).count(),
+        large_roll_entries: table
+            .results
+            .iter()
+            .filter(|r| r.warnings.large_roll)
+            .count(),
+        capped_entries: table
+            .results
+            .iter()
+            .filter(|r| r.warnings.y_cap_active)
+            .count(),
         entries: table.results.len(),
     })
 }
@@ -747,7 +926,10 @@ pub fn amplification_study() -> AmplificationStudy {
     for tank in [TankPreset::T1, TankPreset::T5] {
         for (k, name) in COEFFICIENTS.iter().enumerate() {
             for (j, &a) in accelerations.iter().enumerate() {
-                let v = height_fills.iter().map(|&d| coeffs(&amplification(tank, d, a))[k]).collect();
+                let v = height_fills
+                    .iter()
+                    .map(|&d| coeffs(&amplification(tank, d, a))[k])
+                    .collect();
                 curves.push((tank.name(), *name, j, v));
             }
         }
@@ -769,7 +951,12 @@ pub fn amplification_study() -> AmplificationStudy {
             minima.push((tank.name(), *name, best.0, best.1, best.2));
         }
     }
-    AmplificationStudy { height_fills, accelerations, curves, minima }
+    AmplificationStudy {
+        height_fills,
+        accelerations,
+        curves,
+        minima,
+    }
 }
 
 // ----------------------------------------------------------------------------------------- claims
@@ -817,9 +1004,18 @@ fn argmax(v: &[f64]) -> usize {
 
 /// The tank with the highest and the lowest value at fill index k.
 fn best_worst(study: &ThresholdStudy, m: Method, k: usize) -> (&'static str, &'static str) {
-    let vals: Vec<(f64, &'static str)> = TankPreset::ALL.iter().map(|&t| (study.get(m, t)[k], t.name())).collect();
-    let best = vals.iter().cloned().fold((f64::NEG_INFINITY, ""), |b, x| if x.0 > b.0 { x } else { b });
-    let worst = vals.iter().cloned().fold((f64::INFINITY, ""), |b, x| if x.0 < b.0 { x } else { b });
+    let vals: Vec<(f64, &'static str)> = TankPreset::ALL
+        .iter()
+        .map(|&t| (study.get(m, t)[k], t.name()))
+        .collect();
+    let best = vals.iter().cloned().fold(
+        (f64::NEG_INFINITY, ""),
+        |b, x| if x.0 > b.0 { x } else { b },
+    );
+    let worst = vals
+        .iter()
+        .cloned()
+        .fold((f64::INFINITY, ""), |b, x| if x.0 < b.0 { x } else { b });
     (best.1, worst.1)
 }
 
@@ -828,7 +1024,8 @@ fn t1_t5_crossover(study: &ThresholdStudy, m: Method) -> Option<f64> {
     let (a, b) = (study.get(m, TankPreset::T1), study.get(m, TankPreset::T5));
     (1..study.fills.len() - 2).find_map(|k| {
         let (d0, d1) = (a[k] - b[k], a[k + 1] - b[k + 1]);
-        (d0 > 0.0 && d1 <= 0.0).then(|| study.fills[k] + (study.fills[k + 1] - study.fills[k]) * d0 / (d0 - d1))
+        (d0 > 0.0 && d1 <= 0.0)
+            .then(|| study.fills[k] + (study.fills[k + 1] - study.fills[k]) * d0 / (d0 - d1))
     })
 }
 
@@ -878,7 +1075,11 @@ pub fn claims(r: &Report) -> Vec<Claim> {
         let (o, q) = (th.get(Method::Ordinary, t), th.get(Method::QuasiStatic, t));
         let drop: Vec<f64> = partial.iter().map(|&k| o[k] - q[k]).collect();
         let rel: Vec<f64> = partial.iter().map(|&k| 1.0 - q[k] / o[k]).collect();
-        abs_at.push((t.name(), th.fills[partial[argmax(&drop)]], drop[argmax(&drop)]));
+        abs_at.push((
+            t.name(),
+            th.fills[partial[argmax(&drop)]],
+            drop[argmax(&drop)],
+        ));
         rel_at.push((t.name(), th.fills[partial[argmax(&rel)]], rel[argmax(&rel)]));
     }
     let near = |v: f64| (0.3..=0.5).contains(&h(v));
@@ -907,7 +1108,10 @@ pub fn claims(r: &Report) -> Vec<Claim> {
         we_get: format!(
             "Quasi-static best/worst tank per volume fill: {}. T1 and T5 cross at volume fill {}.",
             ranking_text(th, Method::QuasiStatic),
-            match cross { Some(c) => format!("{c:.2} (height {:.2})", h(c)), None => "never".into() }
+            match cross {
+                Some(c) => format!("{c:.2} (height {:.2})", h(c)),
+                None => "never".into(),
+            }
         ),
         verdict: match (lo_ok && hi_ok, cross) {
             (true, Some(c)) if (0.4..=0.6).contains(&h(c)) => Verdict::Reproduced,
@@ -930,7 +1134,11 @@ pub fn claims(r: &Report) -> Vec<Claim> {
         }
     }
     let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
-    let (rlo, rhi) = red.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
+    let (rlo, rhi) = red
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+            (a.min(x), b.max(x))
+        });
     out.push(Claim {
         id: "d",
         figures: "Fig 9",
@@ -950,9 +1158,17 @@ pub fn claims(r: &Report) -> Vec<Claim> {
         let rel: Vec<f64> = partial.iter().map(|&k| 1.0 - i[k] / o[k]).collect();
         worst_at.push((t.name(), th.fills[partial[argmax(&rel)]]));
     }
-    let above: Vec<usize> = partial.iter().copied().filter(|&k| th.height_fills[k] > 0.45).collect();
-    let t5_best = above.iter().all(|&k| best_worst(th, Method::Improved, k).0 == "T5");
-    let t1_worst = above.iter().all(|&k| best_worst(th, Method::Improved, k).1 == "T1");
+    let above: Vec<usize> = partial
+        .iter()
+        .copied()
+        .filter(|&k| th.height_fills[k] > 0.45)
+        .collect();
+    let t5_best = above
+        .iter()
+        .all(|&k| best_worst(th, Method::Improved, k).0 == "T5");
+    let t1_worst = above
+        .iter()
+        .all(|&k| best_worst(th, Method::Improved, k).1 == "T1");
     out.push(Claim {
         id: "e",
         figures: "Fig 9",
@@ -978,7 +1194,11 @@ pub fn claims(r: &Report) -> Vec<Claim> {
             .map(|c| (c.max_distance - c.min_distance) / c.max_distance)
             .fold(0.0f64, f64::max)
     };
-    let sim = r.centroid_paths.iter().map(|c| c.similarity_error).fold(0.0f64, f64::max);
+    let sim = r
+        .centroid_paths
+        .iter()
+        .map(|c| c.similarity_error)
+        .fold(0.0f64, f64::max);
     out.push(Claim {
         id: "f",
         figures: "Figs 10-17",
@@ -994,9 +1214,18 @@ pub fn claims(r: &Report) -> Vec<Claim> {
 
     // (g)
     let ms = &r.pendulum.mode_shares;
-    let inside: Vec<&ModeShare> = ms.iter().filter(|m| (0.2..=0.9 + 1e-9).contains(&m.height_fill)).collect();
-    let min_share = inside.iter().map(|m| m.first_share).fold(f64::INFINITY, f64::min);
-    let max_second = inside.iter().map(|m| m.second / m.first).fold(0.0f64, f64::max);
+    let inside: Vec<&ModeShare> = ms
+        .iter()
+        .filter(|m| (0.2..=0.9 + 1e-9).contains(&m.height_fill))
+        .collect();
+    let min_share = inside
+        .iter()
+        .map(|m| m.first_share)
+        .fold(f64::INFINITY, f64::min);
+    let max_second = inside
+        .iter()
+        .map(|m| m.second / m.first)
+        .fold(0.0f64, f64::max);
     out.push(Claim {
         id: "g",
         figures: "Figs 21-24",
@@ -1022,8 +1251,9 @@ pub fn claims(r: &Report) -> Vec<Claim> {
         .map(|t| ((t.circle.steady_sideslip - o.steady_sideslip) / o.steady_sideslip).abs())
         .fold(0.0f64, f64::max);
     let long_settle = tank_runs.iter().all(|t| t.circle.settling_time > 10.0);
-    let large_overshoot =
-        tank_runs.iter().all(|t| (t.circle.max_roll - t.circle.steady_roll) / t.circle.steady_roll > 0.2);
+    let large_overshoot = tank_runs
+        .iter()
+        .all(|t| (t.circle.max_roll - t.circle.steady_roll) / t.circle.steady_roll > 0.2);
     let (p_o, p_t) = (0.05, [0.25, 0.10, 0.15]);
     out.push(Claim {
         id: "h",
@@ -1086,17 +1316,31 @@ pub fn claims(r: &Report) -> Vec<Claim> {
 
     // (j)
     let d = &r.decline;
-    let worst_mag = |t: TankPreset| d.points(t).iter().map(|p| p.circle_rate.abs()).fold(0.0f64, f64::max);
+    let worst_mag = |t: TankPreset| {
+        d.points(t)
+            .iter()
+            .map(|p| p.circle_rate.abs())
+            .fold(0.0f64, f64::max)
+    };
     let peak_fill = |t: TankPreset| {
         let p = d.points(t);
         p[argmax(&p.iter().map(|x| x.circle_rate.abs()).collect::<Vec<_>>())].height_fill
     };
     let mags: Vec<(TankPreset, f64)> = TankPreset::ALL.iter().map(|&t| (t, worst_mag(t))).collect();
-    let worst = mags.iter().fold(mags[0], |b, x| if x.1 > b.1 { *x } else { b });
-    let best = mags.iter().fold(mags[0], |b, x| if x.1 < b.1 { *x } else { b });
-    let all_neg = d.tanks.iter().all(|(_, p)| p.iter().all(|x| x.circle_rate < 0.0));
-    let small_fill: Vec<String> =
-        TankPreset::ALL.iter().map(|&t| format!("{:.2} ({})", d.points(t)[0].circle_rate, t.name())).collect();
+    let worst = mags
+        .iter()
+        .fold(mags[0], |b, x| if x.1 > b.1 { *x } else { b });
+    let best = mags
+        .iter()
+        .fold(mags[0], |b, x| if x.1 < b.1 { *x } else { b });
+    let all_neg = d
+        .tanks
+        .iter()
+        .all(|(_, p)| p.iter().all(|x| x.circle_rate < 0.0));
+    let small_fill: Vec<String> = TankPreset::ALL
+        .iter()
+        .map(|&t| format!("{:.2} ({})", d.points(t)[0].circle_rate, t.name()))
+        .collect();
     out.push(Claim {
         id: "j",
         figures: "Fig 33",

@@ -208,8 +208,14 @@ impl SemitrailerParams {
         check_fraction("vehicle.kappa_t", self.kappa_t)?;
         check_fraction("vehicle.kappa_fr", self.kappa_fr)?;
         for i in 0..N_COMPARTMENTS {
-            check_positive(&format!("vehicle.compartment_volumes[{i}]"), self.compartment_volumes[i])?;
-            check_finite(&format!("vehicle.compartment_centres[{i}]"), self.compartment_centres[i])?;
+            check_positive(
+                &format!("vehicle.compartment_volumes[{i}]"),
+                self.compartment_volumes[i],
+            )?;
+            check_finite(
+                &format!("vehicle.compartment_centres[{i}]"),
+                self.compartment_centres[i],
+            )?;
         }
         Ok(())
     }
@@ -233,7 +239,11 @@ impl SemitrailerParams {
 
     /// Roll-centre heights h_rci = R_ti + z_ui [m].
     pub fn roll_centre_heights(&self) -> [f64; 3] {
-        [self.r_t1 + self.z_u1, self.r_t2 + self.z_u2, self.r_t3 + self.z_u3]
+        [
+            self.r_t1 + self.z_u1,
+            self.r_t2 + self.z_u2,
+            self.r_t3 + self.z_u3,
+        ]
     }
 
     /// Lengths of the compartments [m] (tank length split in the ratio of `compartment_volumes`).
@@ -341,7 +351,10 @@ pub struct Amplification {
 }
 
 fn tank_index(tank: TankPreset) -> usize {
-    TankPreset::ALL.iter().position(|t| *t == tank).expect("preset in ALL")
+    TankPreset::ALL
+        .iter()
+        .position(|t| *t == tank)
+        .expect("preset in ALL")
 }
 
 /// Values and a_y-derivatives of [C_H, C_V, F_H, F_V] for one tank's fits.
@@ -351,13 +364,21 @@ fn amplification_raw(fits: &[[f64; 6]; 4], d_h: f64, a: f64) -> ([f64; 4], [f64;
     let a_inside = a > FIT_ACCEL.0 && a < FIT_ACCEL.1;
     let clamped = d != d_h || ac != a;
     // Taper weight toward 1 for D in [0.8, 1].
-    let w = if d_h > FIT_FILL.1 { ((d_h - FIT_FILL.1) / (1.0 - FIT_FILL.1)).min(1.0) } else { 0.0 };
+    let w = if d_h > FIT_FILL.1 {
+        ((d_h - FIT_FILL.1) / (1.0 - FIT_FILL.1)).min(1.0)
+    } else {
+        0.0
+    };
     let mut val = [0.0; 4];
     let mut der = [0.0; 4];
     for k in 0..4 {
         let c = &fits[k];
         let v = c[0] + c[1] * d + c[2] * ac + c[3] * d * d + c[4] * d * ac + c[5] * ac * ac;
-        let dv = if a_inside { c[2] + c[4] * d + 2.0 * c[5] * ac } else { 0.0 };
+        let dv = if a_inside {
+            c[2] + c[4] * d + 2.0 * c[5] * ac
+        } else {
+            0.0
+        };
         val[k] = v + (1.0 - v) * w;
         der[k] = dv * (1.0 - w);
     }
@@ -369,7 +390,13 @@ fn amplification_raw(fits: &[[f64; 6]; 4], d_h: f64, a: f64) -> ([f64; 4], [f64;
 /// (D in [0.4, 0.8], a_y in [0.1, 0.4]), then tapered linearly to 1 as D goes from 0.8 to 1.
 pub fn amplification(tank: TankPreset, d_h: f64, a_y: f64) -> Amplification {
     let (v, _, clamped) = amplification_raw(&AMPLIFICATION_FITS[tank_index(tank)], d_h, a_y);
-    Amplification { c_h: v[0], c_v: v[1], f_h: v[2], f_v: v[3], clamped }
+    Amplification {
+        c_h: v[0],
+        c_v: v[1],
+        f_h: v[2],
+        f_v: v[3],
+        clamped,
+    }
 }
 
 /// The weights of (9) for one loading. Weights in N.
@@ -462,7 +489,9 @@ impl Warnings {
             m.push("lateral centroid shift capped at (a/b) b_cg (C_H non-physical here)");
         }
         if self.amplification_clamped {
-            m.push("amplification coefficients clamped to their fitted box (D 0.4-0.8, a_y 0.1-0.4 g)");
+            m.push(
+                "amplification coefficients clamped to their fitted box (D 0.4-0.8, a_y 0.1-0.4 g)",
+            );
         }
         m
     }
@@ -507,7 +536,13 @@ impl Residual {
     /// max_j |values_j| / largest_term_j.
     pub fn relative(&self) -> f64 {
         (0..6)
-            .map(|j| if self.largest_term[j] > 0.0 { self.values[j].abs() / self.largest_term[j] } else { self.values[j].abs() })
+            .map(|j| {
+                if self.largest_term[j] > 0.0 {
+                    self.values[j].abs() / self.largest_term[j]
+                } else {
+                    self.values[j].abs()
+                }
+            })
             .fold(0.0, f64::max)
     }
 }
@@ -528,7 +563,13 @@ pub struct Scenario {
 impl Scenario {
     /// All compartments at the same volume fill, exact centroid.
     pub fn new(vehicle: SemitrailerParams, tank: TankPreset, fill: f64, method: Method) -> Self {
-        Self { vehicle, tank, fills: [fill; N_COMPARTMENTS], method, centroid: CentroidMethod::Exact }
+        Self {
+            vehicle,
+            tank,
+            fills: [fill; N_COMPARTMENTS],
+            method,
+            centroid: CentroidMethod::Exact,
+        }
     }
 
     fn validate(&self) -> Result<(), ParamError> {
@@ -542,7 +583,11 @@ impl Scenario {
     /// The weights of (9).
     pub fn loads(&self) -> Result<Loads, ParamError> {
         self.validate()?;
-        Ok(compute_loads(&self.vehicle, &self.tank.section(), &self.fills))
+        Ok(compute_loads(
+            &self.vehicle,
+            &self.tank.section(),
+            &self.fills,
+        ))
     }
 
     /// The rollover threshold (traces the equilibrium path; see [`Threshold`]).
@@ -558,7 +603,11 @@ impl Scenario {
         self.validate()?;
         check_non_negative("th_s3", th_s3)?;
         if th_s3 > MAX_TRAILER_ROLL {
-            return Err(ParamError::new("th_s3", th_s3, format!("must be <= {MAX_TRAILER_ROLL}")));
+            return Err(ParamError::new(
+                "th_s3",
+                th_s3,
+                format!("must be <= {MAX_TRAILER_ROLL}"),
+            ));
         }
         Ok(Model::new(self).equilibrium_at(th_s3))
     }
@@ -580,7 +629,8 @@ impl Scenario {
         for i in 0..3 {
             moment += ld.w_u[i] * rt[i];
         }
-        moment += G * (v.m_f * (hrc[0] + v.z_r1) + v.m_r * (hrc[1] + v.z_r2) + v.m_t * (hrc[2] + v.z_r3));
+        moment +=
+            G * (v.m_f * (hrc[0] + v.z_r1) + v.m_r * (hrc[1] + v.z_r2) + v.m_t * (hrc[2] + v.z_r3));
         for c in 0..N_COMPARTMENTS {
             let lv = sec.level_at_height(height_fraction(self.fills[c]));
             moment += ld.w_liquid[c] * (v.tank_bottom + lv.h_cg0);
@@ -646,7 +696,12 @@ impl Scenario {
             -v.k_tr * (s2 - s1),
             v.k_c * (s3 - s2),
         ];
-        let mut e3 = vec![w_t * v.z_r3 * (a + s3), -w5 * z_53 * (a + s3), -v.k_f3 * (s3 - u3), -v.k_c * (s3 - s2)];
+        let mut e3 = vec![
+            w_t * v.z_r3 * (a + s3),
+            -w5 * z_53 * (a + s3),
+            -v.k_f3 * (s3 - u3),
+            -v.k_c * (s3 - s2),
+        ];
         e3.extend_from_slice(&liquid_terms);
         let kf = v.k_f();
         let kt = v.k_t();
@@ -666,10 +721,18 @@ impl Scenario {
         put(2, &e3);
         for i in 0..3 {
             let tyre = (kt[i] * u[i]).min(ld.w[i] * tr[i] / 2.0);
-            let terms = [kf[i] * (s[i] - u[i]), ld.w_s[i] * zu[i] * (a + u[i]), -tyre, ld.w[i] * a * rt[i]];
+            let terms = [
+                kf[i] * (s[i] - u[i]),
+                ld.w_s[i] * zu[i] * (a + u[i]),
+                -tyre,
+                ld.w[i] * a * rt[i],
+            ];
             put(3 + i, &terms);
         }
-        Ok(Residual { values, largest_term: largest })
+        Ok(Residual {
+            values,
+            largest_term: largest,
+        })
     }
 }
 
@@ -687,7 +750,10 @@ fn compute_loads(v: &SemitrailerParams, sec: &TankSection, fills: &[f64; N_COMPA
         moment / w_l
     } else {
         // No liquid: the centroid of the tank volume (kappa_L does not matter).
-        (0..N_COMPARTMENTS).map(|c| lengths[c] * v.compartment_centres[c]).sum::<f64>() / v.tank_length
+        (0..N_COMPARTMENTS)
+            .map(|c| lengths[c] * v.compartment_centres[c])
+            .sum::<f64>()
+            / v.tank_length
     };
     let kappa_l = 1.0 - x_l / v.axle_group_distance;
     let w_t = v.m_t * G;
@@ -696,7 +762,16 @@ fn compute_loads(v: &SemitrailerParams, sec: &TankSection, fills: &[f64; N_COMPA
     let w_s = [v.m_f * G + w_fr, v.m_r * G + w_5 - w_fr, w_t + w_l - w_5];
     let w_u = [v.m_u1 * G, v.m_u2 * G, v.m_u3 * G];
     let w = [w_s[0] + w_u[0], w_s[1] + w_u[1], w_s[2] + w_u[2]];
-    Loads { w_liquid, w_l, kappa_l, w_5, w_fr, w_s, w_u, w }
+    Loads {
+        w_liquid,
+        w_l,
+        kappa_l,
+        w_5,
+        w_fr,
+        w_s,
+        w_u,
+        w,
+    }
 }
 
 /// The full default table: every method x tank x volume fill of [`TABLE_FILLS`].
@@ -711,7 +786,10 @@ pub struct ThresholdTable {
 impl ThresholdTable {
     /// Position of (method, tank, fill index) in `results`.
     pub fn index(method: Method, tank: TankPreset, fill: usize) -> usize {
-        let m = Method::ALL.iter().position(|x| *x == method).expect("method in ALL");
+        let m = Method::ALL
+            .iter()
+            .position(|x| *x == method)
+            .expect("method in ALL");
         (m * 5 + tank_index(tank)) * TABLE_FILLS.len() + fill
     }
 
@@ -728,18 +806,27 @@ impl ThresholdTable {
 
 /// Computes the whole table (3 methods x 5 tanks x 11 volume fills, all compartments equally filled)
 /// for `vehicle` with the given centroid formula.
-pub fn threshold_table(vehicle: &SemitrailerParams, centroid: CentroidMethod) -> Result<ThresholdTable, ParamError> {
+pub fn threshold_table(
+    vehicle: &SemitrailerParams,
+    centroid: CentroidMethod,
+) -> Result<ThresholdTable, ParamError> {
     vehicle.validate()?;
     let mut results = Vec::with_capacity(3 * 5 * TABLE_FILLS.len());
     for method in Method::ALL {
         for tank in TankPreset::ALL {
             for fill in TABLE_FILLS {
-                let sc = Scenario { centroid, ..Scenario::new(*vehicle, tank, fill, method) };
+                let sc = Scenario {
+                    centroid,
+                    ..Scenario::new(*vehicle, tank, fill, method)
+                };
                 results.push(Model::new(&sc).threshold());
             }
         }
     }
-    Ok(ThresholdTable { fills: TABLE_FILLS, results })
+    Ok(ThresholdTable {
+        fills: TABLE_FILLS,
+        results,
+    })
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -818,18 +905,31 @@ impl Model {
         let ld = compute_loads(v, &sec, &sc.fills);
         let hrc = v.roll_centre_heights();
         let (z_fr, z_52, z_53) = (v.h_5 - hrc[0], v.h_5 - hrc[1], v.h_5 - hrc[2]);
-        let mut groups = [Group { w: 0.0, bcg: 0.0, hcg0: 0.0, d_h: 0.0 }; N_COMPARTMENTS];
+        let mut groups = [Group {
+            w: 0.0,
+            bcg: 0.0,
+            hcg0: 0.0,
+            d_h: 0.0,
+        }; N_COMPARTMENTS];
         let mut n_groups = 0;
         for c in 0..N_COMPARTMENTS {
             if ld.w_liquid[c] == 0.0 {
                 continue;
             }
-            if let Some(g) = groups[..n_groups].iter_mut().find(|g| g.d_h == height_fraction(sc.fills[c])) {
+            if let Some(g) = groups[..n_groups]
+                .iter_mut()
+                .find(|g| g.d_h == height_fraction(sc.fills[c]))
+            {
                 g.w += ld.w_liquid[c];
                 continue;
             }
             let lv = sec.level_at_height(height_fraction(sc.fills[c]));
-            groups[n_groups] = Group { w: ld.w_liquid[c], bcg: lv.b_cg, hcg0: lv.h_cg0, d_h: lv.height_fraction };
+            groups[n_groups] = Group {
+                w: ld.w_liquid[c],
+                bcg: lv.b_cg,
+                hcg0: lv.h_cg0,
+                d_h: lv.height_fraction,
+            };
             n_groups += 1;
         }
         let zu = v.z_u();
@@ -998,7 +1098,11 @@ impl Model {
             if step.abs() <= NEWTON_TOL * a.abs() || step == 0.0 {
                 // Tangent at the converged point.
                 let e = self.eval(br, a, p, sp, cp);
-                return Some(Pt { p, a, da: -e.fp / e.fa });
+                return Some(Pt {
+                    p,
+                    a,
+                    da: -e.fp / e.fa,
+                });
             }
         }
         None
@@ -1012,7 +1116,10 @@ impl Model {
     fn g(&self, br: &Branch, i: usize, pt: &Pt) -> (f64, f64) {
         let j = 2 + i;
         let u = br.r0[j] + br.ra[j] * pt.a + br.rp[j] * pt.p;
-        (self.kt[i] * u - self.lim[i], self.kt[i] * (br.ra[j] * pt.da + br.rp[j]))
+        (
+            self.kt[i] * u - self.lim[i],
+            self.kt[i] * (br.ra[j] * pt.da + br.rp[j]),
+        )
     }
 
     /// True when axle i's lift state changes between on branch `br` at `pt`.
@@ -1032,7 +1139,13 @@ impl Model {
             a_y: pt.a,
             roll: [r[0], r[1], pt.p, r[2], r[3], r[4]],
             lifted: br.set,
-            tyre_moments: std::array::from_fn(|i| if br.set[i] { self.lim[i] } else { self.kt[i] * u[i] }),
+            tyre_moments: std::array::from_fn(|i| {
+                if br.set[i] {
+                    self.lim[i]
+                } else {
+                    self.kt[i] * u[i]
+                }
+            }),
         }
     }
 
@@ -1054,12 +1167,17 @@ impl Model {
             // Stay on this stretch of the branch (not another root of the same th_s3).
             let span = (ok.a - bad.a).abs() + 1e-9 * ok.a.abs();
             let inside = |q: &Pt| q.a >= ok.a.min(bad.a) - span && q.a <= ok.a.max(bad.a) + span;
-            let Some(mut pt) = self.solve(br, p, a0).filter(inside) else { break };
+            let Some(mut pt) = self.solve(br, p, a0).filter(inside) else {
+                break;
+            };
             let (mut gv, dg) = self.g(br, i, &pt);
             if dg != 0.0 {
                 let pn = pt.p - gv / dg;
                 if pn > lo && pn < hi {
-                    if let Some(q) = self.solve(br, pn, pt.a + pt.da * (pn - pt.p)).filter(inside) {
+                    if let Some(q) = self
+                        .solve(br, pn, pt.a + pt.da * (pn - pt.p))
+                        .filter(inside)
+                    {
                         pt = q;
                         gv = self.g(br, i, &pt).0;
                     }
@@ -1093,7 +1211,9 @@ impl Model {
                 p = 0.5 * (lo.p + hi.p);
             }
             let a0 = lo.a + (hi.a - lo.a) * (p - lo.p) / (hi.p - lo.p);
-            let Some(pt) = self.solve(br, p, a0) else { break };
+            let Some(pt) = self.solve(br, p, a0) else {
+                break;
+            };
             if pt.a > best.a {
                 best = pt;
             }
@@ -1160,7 +1280,11 @@ impl Model {
     fn trace(&self, stop_at: Option<f64>) -> Trace {
         let mut br = self.branch([false; 3]);
         let e0 = self.eval(&br, 0.0, 0.0, 0.0, 1.0);
-        let mut pt = Pt { p: 0.0, a: 0.0, da: -e0.fp / e0.fa };
+        let mut pt = Pt {
+            p: 0.0,
+            a: 0.0,
+            da: -e0.fp / e0.fa,
+        };
         let mut tr = Trace {
             events: Vec::new(),
             reversals: 0,
@@ -1191,7 +1315,11 @@ impl Model {
             p_scale = 0.05;
         }
         let p_end = stop_at.unwrap_or(MAX_TRAILER_ROLL).min(MAX_TRAILER_ROLL);
-        let h_max = if ordinary { f64::INFINITY } else { 0.5 * p_scale };
+        let h_max = if ordinary {
+            f64::INFINITY
+        } else {
+            0.5 * p_scale
+        };
         let h_min = 1e-6 * p_scale;
         let mut h_fail = f64::INFINITY;
         // Direction of travel in th_s3: +1, or -1 after a fold at a lift-off or landing.
@@ -1212,11 +1340,17 @@ impl Model {
             if !h.is_finite() {
                 h = p_scale;
             }
-            let p1 = if dir > 0.0 { (pt.p + h).min(p_end) } else { (pt.p - h).max(0.0) };
+            let p1 = if dir > 0.0 {
+                (pt.p + h).min(p_end)
+            } else {
+                (pt.p - h).max(0.0)
+            };
             let a_pred = pt.a + pt.da * (p1 - pt.p);
             // A converged a_y far from the tangent prediction is another root (near a fold): refuse it
             // and shorten the step.
-            let near = |q: &Pt| (q.a - a_pred).abs() <= 0.05 * pt.a.abs().max(0.01) + 0.5 * (a_pred - pt.a).abs();
+            let near = |q: &Pt| {
+                (q.a - a_pred).abs() <= 0.05 * pt.a.abs().max(0.01) + 0.5 * (a_pred - pt.a).abs()
+            };
             let Some(next) = self.solve(&br, p1, a_pred).filter(near) else {
                 h_fail = 0.5 * (p1 - pt.p).abs();
                 if h_fail < 1e-12 * p_scale {
@@ -1255,7 +1389,12 @@ impl Model {
             if let Some((i, _)) = event {
                 let mut set = br.set;
                 set[i] = !set[i];
-                tr.events.push(LiftEvent { axle: i + 1, a_y: pt.a, th_s3: pt.p, lift: set[i] });
+                tr.events.push(LiftEvent {
+                    axle: i + 1,
+                    a_y: pt.a,
+                    th_s3: pt.p,
+                    lift: set[i],
+                });
                 br = self.branch(set);
                 let (sp, cp) = pt.p.sin_cos();
                 let e = self.eval(&br, pt.a, pt.p, sp, cp);
@@ -1310,7 +1449,9 @@ struct Trace {
 /// Gaussian elimination with partial pivoting, 5x5 with three right-hand sides (in place).
 fn solve5(k: &mut [[f64; 5]; 5], rhs: &mut [[f64; 3]; 5]) {
     for col in 0..5 {
-        let piv = (col..5).max_by(|&i, &j| k[i][col].abs().total_cmp(&k[j][col].abs())).unwrap_or(col);
+        let piv = (col..5)
+            .max_by(|&i, &j| k[i][col].abs().total_cmp(&k[j][col].abs()))
+            .unwrap_or(col);
         k.swap(col, piv);
         rhs.swap(col, piv);
         let d = k[col][col];
@@ -1346,7 +1487,12 @@ mod tests {
 
     #[test]
     fn default_kappa_l_is_0_3() {
-        let sc = Scenario::new(SemitrailerParams::default(), TankPreset::T3, 0.5, Method::QuasiStatic);
+        let sc = Scenario::new(
+            SemitrailerParams::default(),
+            TankPreset::T3,
+            0.5,
+            Method::QuasiStatic,
+        );
         let ld = sc.loads().unwrap();
         assert!((ld.kappa_l - 0.3).abs() < 1e-12);
     }

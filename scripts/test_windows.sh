@@ -50,11 +50,12 @@ for i in "${ifaces[@]}"; do
   # The same host built for Linux against binaries/linux64 of the same archive: the two binaries
   # agree (same source; the C runtimes' sin/cos may differ in the last bit, so to 1e-9).
   "$out/fmi2_host" "$out/fmu" "$i" 2>/dev/null >"$out/linux64_$i.txt"
-  python3 - "$out/win64_$i.txt" "$out/linux64_$i.txt" <<'PY'
+  python3 - "$out/win64_$i.txt" "$out/linux64_$i.txt" "$i" <<'PY'
 import re, sys
-w, l = ([float(x) for x in re.search(r"roll_angle a = (\S+) b = (\S+)", open(f).read()).groups()] for f in sys.argv[1:])
+pat = r"roll_angle a = (\S+) b = (\S+)" if sys.argv[3] == "cs" else r"me lift_time = (\S+)"
+w, l = ([float(x) for x in re.search(pat, open(f).read()).groups()] for f in sys.argv[1:3])
 assert all(abs(x - y) <= 1e-9 * abs(y) for x, y in zip(w, l)), f"win64 {w} vs linux64 {l}"
-print(f"  win64 and linux64 agree: roll_angle {w} vs {l}")
+print(f"  win64 and linux64 agree ({sys.argv[3]}): {w} vs {l}")
 PY
   ran=$((ran + 1))
 done

@@ -61,7 +61,10 @@ fn fmi_crate_imports_and_steps_the_packaged_fmu() {
         md.co_simulation.as_ref().unwrap().model_identifier,
         "TankerSlosh"
     );
-    assert!(md.model_exchange.is_none());
+    assert_eq!(
+        md.model_exchange.as_ref().unwrap().model_identifier,
+        "TankerSlosh"
+    );
     assert_eq!(
         md.num_variables(),
         tanker_slosh::fmi2::variables::VARIABLES.len()

@@ -72,14 +72,6 @@ fn every_instantiate_failure_returns_null_and_logs_why() {
             &["instanceName", "non-empty"],
         ),
         (
-            "fmuType ModelExchange",
-            Args {
-                ty: FMI2_MODEL_EXCHANGE,
-                ..good()
-            },
-            &["fmuType = 0", "fmi2CoSimulation"],
-        ),
-        (
             "fmuType out of range",
             Args { ty: 7, ..good() },
             &["fmuType = 7", "fmi2CoSimulation"],

@@ -578,16 +578,6 @@ pub extern "C" fn tanker_model_step(
         }
         h.warn_inputs_and_validity();
         let o = h.model.outputs();
-        if o.first_non_finite().is_some() {
-            // The outputs overflow (huge inputs): a failed step, as when the equations do.
-            let t = h.model.time();
-            h.model
-                .set_state(&before)
-                .expect("a snapshot of a valid model is valid");
-            return Err(crate::Error::Integration(
-                crate::integrate::IntegrationError::NonFinite { t },
-            ));
-        }
         if !out.is_null() {
             // SAFETY: non-NULL.
             unsafe { out.write(outputs_of(h.model.time(), &o)) };

@@ -12,11 +12,11 @@ use std::ptr;
 
 use super::instance::{emit, Instance, CAT_ERROR, CAT_EVENTS, INSTANCE_TAG};
 use super::serialize::{BoxedState, LEN, STATE_TAG};
-use super::states::{allowed, rule, Call, State};
+use super::states::{allowed, of_interface, rule, Call, State};
 use super::types::*;
 
 /// A slice from a C array; `None` when `n > 0` and the pointer is NULL.
-unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+pub(super) unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     if n == 0 {
         Some(&[])
     } else if p.is_null() {
@@ -26,7 +26,7 @@ unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     }
 }
 
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+pub(super) unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     if n == 0 {
         Some(&mut [])
     } else if p.is_null() {
@@ -48,7 +48,8 @@ fn panic_text(p: &(dyn std::any::Any + Send)) -> &str {
 
 /// Runs an instance function: NULL and tag check, state table, body in `catch_unwind`, then the
 /// one rule: the worst status decides the state (Error -> error state, Fatal -> fatal state).
-unsafe fn call(
+#[inline(always)]
+pub(super) unsafe fn call(
     c: Fmi2Component,
     which: Call,
     body: impl FnOnce(&mut Instance) -> Fmi2Status,
@@ -63,9 +64,14 @@ unsafe fn call(
     let r = catch_unwind(AssertUnwindSafe(|| {
         let inst = &mut *inst;
         let rule = rule(which);
-        if rule.model_exchange_only {
+        if !of_interface(which, inst.model_exchange) {
+            let (kind, other) = if inst.model_exchange {
+                ("fmi2ModelExchange", "a Co-Simulation")
+            } else {
+                ("fmi2CoSimulation", "a Model Exchange")
+            };
             return inst.error(format_args!(
-                "{}: not supported: this FMU implements Co-Simulation only (no ModelExchange element)",
+                "{}: illegal call sequence: {other} function, but this instance was instantiated as {kind}",
                 rule.name
             ));
         }
@@ -146,9 +152,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
             return ptr::null_mut();
         }
         let name = CStr::from_ptr(instance_name);
-        if fmu_type != FMI2_CO_SIMULATION {
+        if fmu_type != FMI2_CO_SIMULATION && fmu_type != FMI2_MODEL_EXCHANGE {
             emit(&cb, instance_name, Fmi2Status::Error, CAT_ERROR, format_args!(
-                "{F}: fmuType = {fmu_type} is invalid: must be fmi2CoSimulation ({FMI2_CO_SIMULATION}); this FMU implements Co-Simulation only"
+                "{F}: fmuType = {fmu_type} is invalid: must be fmi2ModelExchange ({FMI2_MODEL_EXCHANGE}) or fmi2CoSimulation ({FMI2_CO_SIMULATION})"
             ));
             return ptr::null_mut();
         }
@@ -168,7 +174,13 @@ pub unsafe extern "C" fn fmi2Instantiate(
         // Any location is accepted: the FMU reads no resources. An unusual one (NULL, "", not a
         // file: URI with an absolute path) is only noted at logEvents, since importers pass NULL or
         // "" when the archive has no resources/ folder.
-        let inst = Instance::new(CString::from(name), cb, logging_on != FMI2_FALSE, &guid);
+        let inst = Instance::new(
+            CString::from(name),
+            cb,
+            logging_on != FMI2_FALSE,
+            &guid,
+            fmu_type == FMI2_MODEL_EXCHANGE,
+        );
         let loc = (!fmu_resource_location.is_null()).then(|| CStr::from_ptr(fmu_resource_location));
         if let Some(why) = unusual_location(loc.map(|l| l.to_bytes())) {
             let shown = loc.map_or("NULL".into(), |l| format!("\"{}\"", l.to_string_lossy()));
@@ -562,17 +574,28 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: Fmi2Component,
-    _v_unknown_ref: *const Fmi2ValueReference,
-    _n_unknown: usize,
-    _v_known_ref: *const Fmi2ValueReference,
-    _n_known: usize,
-    _dv_known: *const Fmi2Real,
-    _dv_unknown: *mut Fmi2Real,
+    v_unknown_ref: *const Fmi2ValueReference,
+    n_unknown: usize,
+    v_known_ref: *const Fmi2ValueReference,
+    n_known: usize,
+    dv_known: *const Fmi2Real,
+    dv_unknown: *mut Fmi2Real,
 ) -> Fmi2Status {
     call(c, Call::GetDirectionalDerivative, |inst| {
-        inst.error(format_args!(
-            "fmi2GetDirectionalDerivative: not supported: providesDirectionalDerivative = false"
-        ))
+        const F: &str = "fmi2GetDirectionalDerivative";
+        let Some(unknowns) = slice(v_unknown_ref, n_unknown) else {
+            return null_arg(inst, F, "vUnknown_ref");
+        };
+        let Some(knowns) = slice(v_known_ref, n_known) else {
+            return null_arg(inst, F, "vKnown_ref");
+        };
+        let Some(seed) = slice(dv_known, n_known) else {
+            return null_arg(inst, F, "dvKnown");
+        };
+        let Some(out) = slice_mut(dv_unknown, n_unknown) else {
+            return null_arg(inst, F, "dvUnknown");
+        };
+        inst.directional_derivative(unknowns, knowns, seed, out)
     })
 }
 
@@ -725,39 +748,13 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     )
 }
 
-// ---- Model Exchange only: refused (the state table marks them) ----------------------------------
+// ---- Model Exchange: in model_exchange.rs, listed here so that every export is in `api` ----------
 
-macro_rules! model_exchange_only {
-    ($fn:ident, $call:ident $(, $arg:ident : $t:ty)*) => {
-        #[no_mangle]
-        pub unsafe extern "C" fn $fn(c: Fmi2Component $(, $arg: $t)*) -> Fmi2Status {
-            $(let _ = $arg;)*
-            call(c, Call::$call, |_| Fmi2Status::Error)
-        }
-    };
-}
-
-model_exchange_only!(fmi2EnterEventMode, EnterEventMode);
-model_exchange_only!(fmi2NewDiscreteStates, NewDiscreteStates, event_info: *mut Fmi2EventInfo);
-model_exchange_only!(fmi2EnterContinuousTimeMode, EnterContinuousTimeMode);
-model_exchange_only!(
-    fmi2CompletedIntegratorStep,
-    CompletedIntegratorStep,
-    no_set_fmu_state_prior_to_current_point: Fmi2Boolean,
-    enter_event_mode: *mut Fmi2Boolean,
-    terminate_simulation: *mut Fmi2Boolean
-);
-model_exchange_only!(fmi2SetTime, SetTime, time: Fmi2Real);
-model_exchange_only!(fmi2SetContinuousStates, SetContinuousStates, x: *const Fmi2Real, nx: usize);
-model_exchange_only!(fmi2GetDerivatives, GetDerivatives, derivatives: *mut Fmi2Real, nx: usize);
-model_exchange_only!(fmi2GetEventIndicators, GetEventIndicators, event_indicators: *mut Fmi2Real, ni: usize);
-model_exchange_only!(fmi2GetContinuousStates, GetContinuousStates, x: *mut Fmi2Real, nx: usize);
-model_exchange_only!(
-    fmi2GetNominalsOfContinuousStates,
-    GetNominalsOfContinuousStates,
-    x_nominal: *mut Fmi2Real,
-    nx: usize
-);
+pub use super::model_exchange::{
+    fmi2CompletedIntegratorStep, fmi2EnterContinuousTimeMode, fmi2EnterEventMode,
+    fmi2GetContinuousStates, fmi2GetDerivatives, fmi2GetEventIndicators,
+    fmi2GetNominalsOfContinuousStates, fmi2NewDiscreteStates, fmi2SetContinuousStates, fmi2SetTime,
+};
 
 // ---- test hook ----------------------------------------------------------------------------------
 

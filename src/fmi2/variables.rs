@@ -15,6 +15,8 @@ pub enum Causality {
     Parameter,
     Input,
     Output,
+    /// The state derivatives `der(...)` of Model Exchange.
+    Local,
 }
 
 impl Causality {
@@ -23,6 +25,7 @@ impl Causality {
             Causality::Parameter => "parameter",
             Causality::Input => "input",
             Causality::Output => "output",
+            Causality::Local => "local",
         }
     }
 }
@@ -234,6 +237,8 @@ pub enum Slot {
     Tank,
     /// The Boolean parameter `stop_on_wheel_lift` (held by the FMU glue, not the core).
     StopOnWheelLift,
+    /// The derivative of continuous state `i` (index into `vehicle::State`; see `structure`).
+    Derivative(usize),
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -295,7 +300,7 @@ impl Variable {
         match self.slot {
             Slot::Param(get, _) => Some(Value::Real(get(&cfg))),
             Slot::Input(get, _) => Some(Value::Real(get(&Inputs::default()))),
-            Slot::Output(_) | Slot::BoolOutput(_) => None,
+            Slot::Output(_) | Slot::BoolOutput(_) | Slot::Derivative(_) => None,
             Slot::Mode => Some(Value::Integer(cfg.mode.code())),
             Slot::PendulumSource => Some(Value::Integer(cfg.pendulum_source.code())),
             Slot::Liquid => Some(Value::Integer(cfg.liquid.code())),
@@ -389,6 +394,25 @@ macro_rules! param {
     };
 }
 
+/// The derivative of continuous state `$i` (Model Exchange): a local, calculated Real.
+macro_rules! derivative {
+    ($vr:expr, $i:expr, $name:literal, $unit:literal, $desc:literal) => {
+        Variable {
+            vr: $vr,
+            name: $name,
+            ty: Type::Real,
+            causality: Causality::Local,
+            variability: Variability::Continuous,
+            initial: Some(Initial::Calculated),
+            unit: Some($unit),
+            min: None,
+            max: None,
+            description: $desc,
+            slot: Slot::Derivative($i),
+        }
+    };
+}
+
 const ZERO: Option<f64> = Some(0.0);
 
 /// Every variable; the value reference of a row is its position (checked at compile time below).
@@ -447,6 +471,13 @@ pub const VARIABLES: &[Variable] = &[
     fixed!(44, "tank", Type::Enumeration(EnumType::Tank), Slot::Tank,
         "Tank cross-section: a paper tank T1..T5 (Table 1; its axes override tank_half_width/tank_half_height) or custom (use them)"),
     output!(45, 13),
+    // The derivatives of the continuous states (Model Exchange), in the order of vehicle::State.
+    derivative!(46, 0, "der(sideslip)", "rad/s", "Derivative of the sideslip angle beta"),
+    derivative!(47, 1, "der(yaw_rate)", "rad/s2", "Yaw acceleration r'"),
+    derivative!(48, 2, "der(roll_angle)", "rad/s", "Derivative of the roll angle (= roll_rate)"),
+    derivative!(49, 3, "der(roll_rate)", "rad/s2", "Roll acceleration phi''"),
+    derivative!(50, 4, "der(pendulum_angle)", "rad/s", "Derivative of the pendulum angle (= pendulum_rate)"),
+    derivative!(51, 5, "der(pendulum_rate)", "rad/s2", "Pendulum acceleration theta''"),
 ];
 
 // The value reference of each row is its index: lookups are O(1) and never ambiguous.
@@ -581,6 +612,13 @@ pub const UNITS: &[Unit] = &[
         kg: 0,
         m: 0,
         s: -1,
+        rad: 1,
+    },
+    Unit {
+        name: "rad/s2",
+        kg: 0,
+        m: 0,
+        s: -2,
         rad: 1,
     },
     Unit {

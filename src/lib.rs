@@ -18,6 +18,7 @@ pub const WATER_DENSITY: f64 = 1000.0;
 
 pub mod capi;
 pub mod fmi2;
+pub mod fmu;
 pub mod physics;
 
 // The core's modules under their short names: the public API of the physics.

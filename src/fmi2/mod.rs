@@ -4,7 +4,7 @@
 //!
 //! - [`types`]: hand-written `#[repr(C)]` FMI 2.0 types and the status escalation rule.
 //! - [`variables`]: THE variable table (value references, names, units, causality, variability,
-//!   initial, start, min/max, descriptions).
+//!   initial, start, min/max, descriptions), in `crate::fmu` and shared with the FMI 3.0 face.
 //! - [`states`]: THE table of which call is allowed in which state.
 //! - [`instance`]: one instance (model core plus FMI bookkeeping).
 //! - [`serialize`]: FMU states and their versioned, checksummed byte form.
@@ -17,7 +17,8 @@ pub mod instance;
 pub mod serialize;
 pub mod states;
 pub mod types;
-pub mod variables;
 pub mod xml;
 
+/// THE variable table, shared with the FMI 3.0 face (`crate::fmu::variables`).
+pub use crate::fmu::variables;
 pub use xml::{guid, model_description, MODEL_IDENTIFIER};

@@ -3,12 +3,14 @@
 //! Models from Zheng et al., *Adv. Mech. Eng.* 2017, 9(6), as the project reads them in
 //! `docs/model.md`. SI units everywhere (m, kg, s, rad, N); ISO 8855 axes (x forward, y left, z up).
 //!
-//! The crate has one core and two faces in the library, arrows pointing toward the physics:
+//! The crate has one core and three faces in the library, arrows pointing toward the physics:
 //! - [`physics`]: the model core (no FMI, no C, no command line);
 //! - [`fmi2`]: the FMI 2.0 face (`TankerSlosh.fmu`);
+//! - [`fmi3`]: the FMI 3.0 face (`TankerSlosh3.fmu`);
+//! - [`fmu`]: what both FMI faces share (the variable table, FMU states, XML helpers);
 //! - [`capi`]: the C face (`include/tanker_slosh.h`).
 //!
-//! The command line (`src/bin/tanker/`) is a third face; only it uses clap, plotters, indicatif,
+//! The command line (`src/bin/tanker/`) is one more face; only it uses clap, plotters, indicatif,
 //! rayon and csv (behind the default `cli` feature), so none of them reaches the FMU's binary.
 
 /// Gravitational acceleration [m/s^2].
@@ -18,6 +20,7 @@ pub const WATER_DENSITY: f64 = 1000.0;
 
 pub mod capi;
 pub mod fmi2;
+pub mod fmi3;
 pub mod fmu;
 pub mod physics;
 

@@ -14,11 +14,31 @@
 pub mod api;
 pub mod doc;
 pub mod instance;
-pub mod serialize;
 pub mod states;
 pub mod types;
 pub mod xml;
 
 /// THE variable table, shared with the FMI 3.0 face (`crate::fmu::variables`).
 pub use crate::fmu::variables;
+/// FMU states in the serialized form shared with the FMI 3.0 face (`crate::fmu::serialize`), with
+/// this face's state machine.
+pub mod serialize {
+    pub use crate::fmu::serialize::*;
+
+    use super::states::State;
+
+    pub type Saved = crate::fmu::serialize::Saved<State>;
+    pub type BoxedState = crate::fmu::serialize::BoxedState<State>;
+
+    impl FmiState for State {
+        fn bit(self) -> u8 {
+            State::bit(self)
+        }
+        fn from_bit(b: u8) -> Option<Self> {
+            State::from_bit(b)
+        }
+        const BITS: &'static str = "1, 2, 4, 8, 16";
+    }
+}
+
 pub use xml::{guid, model_description, MODEL_IDENTIFIER};

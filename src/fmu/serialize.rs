@@ -1,4 +1,5 @@
-//! FMU states: the in-memory copy behind `fmi2FMUstate` and its serialized form.
+//! FMU states: the in-memory copy behind an `fmi2FMUstate` or `fmi3FMUState` and its serialized
+//! form, shared by the FMI faces; each face brings its state machine through [`FmiState`].
 //!
 //! Layout of the serialized form (little endian, no pointers, [`LEN`] bytes):
 //!
@@ -8,7 +9,7 @@
 //! | 8 | 4 | format version ([`VERSION`]) |
 //! | 12 | 4 | total length in bytes ([`LEN`]) |
 //! | 16 | 16 | fingerprint of the FMU (FNV-1a 128 of its GUID): blobs of other FMUs are refused |
-//! | 32 | 1 | FMI state (bit of `states::State`) |
+//! | 32 | 1 | FMI state (bit of the face's state machine, [`FmiState`]) |
 //! | 33 | 1 | flags: 1 stop_on_wheel_lift, 2 wheel lifted, 4 extrapolation warned, 8 terminate requested |
 //! | 34 | 1 | mode (FMI enumeration value) |
 //! | 35 | 1 | pendulum_source (FMI enumeration value) |
@@ -17,10 +18,9 @@
 //! | 40 | 8 x 35 | the configuration's reals, then time, x[0..6], h_next, steer, a_y, fill (IEEE bits) |
 //! | 320 | 4 | CRC-32 (IEEE) of bytes 0..320 |
 
-use crate::{Mode, PendulumSource};
-use super::states::State;
 use crate::params::{LiquidModel, ModelConfig};
 use crate::vehicle::{Inputs, ModelState};
+use crate::{Mode, PendulumSource};
 
 pub const MAGIC: [u8; 8] = *b"TKSLFMU2";
 pub const VERSION: u32 = 1;
@@ -35,10 +35,19 @@ const FLAG_LIFTED: u8 = 2;
 const FLAG_WARNED: u8 = 4;
 const FLAG_TERMINATE: u8 = 8;
 
+/// The state machine of an FMI face, as the one byte it occupies in the serialized form.
+pub trait FmiState: Copy + PartialEq + std::fmt::Debug {
+    fn bit(self) -> u8;
+    /// The states an FMU state can hold and restore; `None` for any other byte.
+    fn from_bit(b: u8) -> Option<Self>;
+    /// The bytes `from_bit` accepts, for the error message ("1, 2, 4, 8, 16").
+    const BITS: &'static str;
+}
+
 /// Everything an instance needs to continue exactly: FMI state, configuration, model state, flags.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Saved {
-    pub state: State,
+pub struct Saved<S: FmiState> {
+    pub state: S,
     pub config: ModelConfig,
     pub model: ModelState,
     pub stop_on_wheel_lift: bool,
@@ -47,14 +56,15 @@ pub struct Saved {
     pub terminate_requested: bool,
 }
 
-/// Tag of a live in-memory FMU state (guards fmi2SetFMUstate/fmi2FreeFMUstate against foreign pointers).
+/// Tag of a live in-memory FMU state (guards fmi2SetFMUstate/fmi2FreeFMUstate and their FMI 3.0
+/// twins against foreign pointers).
 pub const STATE_TAG: u64 = 0x544b_534c_5354_4154;
 
-/// What an `fmi2FMUstate` points to.
+/// What an `fmi2FMUstate` (or `fmi3FMUState`) points to.
 #[repr(C)]
-pub struct BoxedState {
+pub struct BoxedState<S: FmiState> {
     pub tag: u64,
-    pub saved: Saved,
+    pub saved: Saved<S>,
 }
 
 /// CRC-32 (IEEE 802.3, reflected, as zlib's `crc32`).
@@ -69,7 +79,7 @@ pub fn crc32(bytes: &[u8]) -> u32 {
     !c
 }
 
-fn reals(s: &Saved) -> [f64; N_REALS] {
+fn reals<S: FmiState>(s: &Saved<S>) -> [f64; N_REALS] {
     let c = &s.config;
     let t = &c.truck;
     let m = &s.model;
@@ -165,7 +175,7 @@ const fn liquid_code(l: LiquidModel) -> u8 {
 }
 
 /// Writes `s` into `out[..LEN]`.
-pub fn encode(s: &Saved, fingerprint: u128, out: &mut [u8; LEN]) {
+pub fn encode<S: FmiState>(s: &Saved<S>, fingerprint: u128, out: &mut [u8; LEN]) {
     out.fill(0);
     out[0..8].copy_from_slice(&MAGIC);
     out[8..12].copy_from_slice(&VERSION.to_le_bytes());
@@ -211,7 +221,7 @@ fn u32_at(b: &[u8], at: usize) -> u32 {
 
 /// Reads a serialized state made by this FMU (same fingerprint). Structural checks only; the values
 /// are validated again by the core when they are applied.
-pub fn decode(b: &[u8], fingerprint: u128) -> Result<Saved, DecodeError> {
+pub fn decode<S: FmiState>(b: &[u8], fingerprint: u128) -> Result<Saved<S>, DecodeError> {
     if b.len() < 16 {
         return Err(refuse("size", b.len(), format!("must be {LEN} bytes")));
     }
@@ -235,14 +245,13 @@ pub fn decode(b: &[u8], fingerprint: u128) -> Result<Saved, DecodeError> {
     if fp != fingerprint {
         return Err(refuse("fingerprint", format!("{fp:032x}"), "must match this FMU's GUID (state of another FMU)"));
     }
-    let state = State::from_bit(b[32]).ok_or_else(|| refuse("FMI state", b[32], "must be one of 1, 2, 4, 8, 16"))?;
+    let state = S::from_bit(b[32]).ok_or_else(|| refuse("FMI state", b[32], format!("must be one of {}", S::BITS)))?;
     let flags = b[33];
     if flags & !(FLAG_STOP | FLAG_LIFTED | FLAG_WARNED | FLAG_TERMINATE) != 0 {
         return Err(refuse("flags", flags, "must use bits 1, 2, 4, 8 only"));
     }
     let mode = Mode::from_code(b[34] as i32).ok_or_else(|| refuse("mode", b[34], "must be a Mode value"))?;
-    let source = PendulumSource::from_code(b[35] as i32)
-        .ok_or_else(|| refuse("pendulum_source", b[35], "must be a PendulumSource value"))?;
+    let source = PendulumSource::from_code(b[35] as i32).ok_or_else(|| refuse("pendulum_source", b[35], "must be a PendulumSource value"))?;
     let liquid = match b[36] {
         0 => LiquidModel::Sloshing,
         1 => LiquidModel::Rigid,

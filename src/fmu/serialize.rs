@@ -8,7 +8,7 @@
 //! | 0 | 8 | magic `TKSLFMU2` |
 //! | 8 | 4 | format version ([`VERSION`]) |
 //! | 12 | 4 | total length in bytes ([`LEN`]) |
-//! | 16 | 16 | fingerprint of the FMU (FNV-1a 128 of its GUID): blobs of other FMUs are refused |
+//! | 16 | 16 | fingerprint of the FMU (FNV-1a 128 of its GUID or instantiation token): blobs of other FMUs are refused |
 //! | 32 | 1 | FMI state (bit of the face's state machine, [`FmiState`]) |
 //! | 33 | 1 | flags: 1 stop_on_wheel_lift, 2 wheel lifted, 4 extrapolation warned, 8 terminate requested |
 //! | 34 | 1 | mode (FMI enumeration value) |

@@ -36,4 +36,9 @@ if [ -f tests/c/fmi2_host.c ] && [ -f target/fmu/TankerSlosh.fmu ]; then
   cc "${CFLAGS[@]}" -D_POSIX_C_SOURCE=200809L tests/c/fmi2_host.c -ldl -lm -o "$out/fmi2_host"
   "${VG[@]}" "$out/fmi2_host" "$out/fmu"
 fi
+if [ -f tests/c/fmi3_host.c ] && [ -f target/fmu/TankerSlosh3.fmu ]; then
+  rm -rf "$out/fmu3" && mkdir -p "$out/fmu3" && unzip -q -o target/fmu/TankerSlosh3.fmu -d "$out/fmu3"
+  cc "${CFLAGS[@]}" -D_POSIX_C_SOURCE=200809L tests/c/fmi3_host.c -ldl -lm -o "$out/fmi3_host"
+  "${VG[@]}" "$out/fmi3_host" "$out/fmu3"
+fi
 echo "C hosts passed"

@@ -1,0 +1,224 @@
+//! Property test of the FMI 3.0 face: random call sequences (any call in any state with any
+//! values) on one instance. The oracle is the FMI 3.0 Co-Simulation state machine written out
+//! here from the standard's text (section 4.2: which call may succeed in which state), not the
+//! face's own table; and the face's promises: nothing returns fmi3Fatal, no value becomes
+//! non-finite, an fmi3Error leaves the model unchanged and the instance in the error state, and
+//! fmi3SetFMUState brings back exactly the model that fmi3GetFMUState saved.
+
+use std::ffi::c_void;
+use std::ptr;
+
+use proptest::prelude::*;
+use tanker_slosh::fmi3::api::*;
+use tanker_slosh::fmi3::instance::Instance;
+use tanker_slosh::fmi3::states::State;
+use tanker_slosh::fmi3::types::*;
+use tanker_slosh::fmu::serialize::LEN;
+use tanker_slosh::fmu::variables::VARIABLES;
+
+#[derive(Debug, Clone)]
+enum Op {
+    EnterInit(f64),
+    ExitInit,
+    Terminate,
+    Reset,
+    SetFloat64(u32, f64),
+    SetInt64(u32, i64),
+    SetBoolean(u32, u8),
+    GetFloat64(u32),
+    DoStep(bool, f64),
+    GetState(usize),
+    SetState(usize),
+    FreeState(usize),
+    SerializeRoundTrip(usize, Option<(usize, u8)>),
+    EnterEventMode,
+}
+
+fn vr() -> impl Strategy<Value = u32> {
+    prop_oneof![8 => 0..VARIABLES.len() as u32, 1 => Just(1000u32), 1 => any::<u32>()]
+}
+
+fn value() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        6 => -3.0..3.0f64,
+        2 => 0.0..1.0f64,
+        1 => Just(f64::NAN),
+        1 => Just(f64::INFINITY),
+        1 => Just(1e300),
+        1 => Just(-1.0),
+    ]
+}
+
+fn op() -> impl Strategy<Value = Op> {
+    prop_oneof![
+        3 => (0.0..10.0f64).prop_map(Op::EnterInit),
+        1 => value().prop_map(Op::EnterInit),
+        3 => Just(Op::ExitInit),
+        2 => Just(Op::Terminate),
+        1 => Just(Op::Reset),
+        6 => (vr(), value()).prop_map(|(r, x)| Op::SetFloat64(r, x)),
+        1 => (vr(), -1i64..5).prop_map(|(r, x)| Op::SetInt64(r, x)),
+        1 => (vr(), any::<u8>()).prop_map(|(r, x)| Op::SetBoolean(r, x)),
+        2 => vr().prop_map(Op::GetFloat64),
+        8 => (prop::bool::weighted(0.9), prop_oneof![9 => 0.001..0.2f64, 1 => value()]).prop_map(|(on, h)| Op::DoStep(on, h)),
+        2 => (0..3usize).prop_map(Op::GetState),
+        2 => (0..3usize).prop_map(Op::SetState),
+        1 => (0..3usize).prop_map(Op::FreeState),
+        1 => (0..3usize, prop::option::of((0..LEN, 1..=255u8))).prop_map(|(s, m)| Op::SerializeRoundTrip(s, m)),
+        1 => Just(Op::EnterEventMode),
+    ]
+}
+
+/// FMI 3.0 section 4.2 (Co-Simulation without Event Mode): may `op` succeed in state `s`?
+fn may_succeed(op: &Op, s: State) -> bool {
+    use State::*;
+    match op {
+        Op::EnterInit(_) => s == Instantiated,
+        Op::ExitInit => s == InitializationMode,
+        Op::Terminate => matches!(s, StepMode | StepDiscarded),
+        Op::DoStep(..) => s == StepMode,
+        // Values are set before initialization, during it and in Step Mode; never after Terminate.
+        Op::SetFloat64(..) | Op::SetInt64(..) | Op::SetBoolean(..) => matches!(s, Instantiated | InitializationMode | StepMode),
+        // Only an FMU with Event Mode enters it from Step Mode; this one has none.
+        Op::EnterEventMode => false,
+        Op::GetState(_) => s != Error,
+        Op::Reset | Op::GetFloat64(_) | Op::SetState(_) | Op::FreeState(_) | Op::SerializeRoundTrip(..) => true,
+    }
+}
+
+unsafe extern "C" fn quiet(_: *mut c_void, _: Fmi3Status, _: *const std::ffi::c_char, _: *const std::ffi::c_char) {}
+
+struct Host {
+    c: Fmi3Instance,
+    slots: [Fmi3FmuState; 3],
+    saved: [Option<Vec<u64>>; 3],
+}
+
+impl Host {
+    fn new() -> Self {
+        let token = std::ffi::CString::new(tanker_slosh::fmi3::instantiation_token()).unwrap();
+        let c =
+            unsafe { fmi3InstantiateCoSimulation(c"p".as_ptr(), token.as_ptr(), ptr::null(), 0, 1, 0, 0, ptr::null(), 0, ptr::null_mut(), Some(quiet), None) };
+        assert!(!c.is_null());
+        Host { c, slots: [ptr::null_mut(); 3], saved: [None, None, None] }
+    }
+    fn inst(&self) -> &mut Instance {
+        unsafe { &mut *(self.c as *mut Instance) }
+    }
+    /// The model as bits (time, state, step proposal, inputs, outputs, configuration's reals).
+    fn fingerprint(&self) -> Vec<u64> {
+        let i = self.inst();
+        let s = i.model().snapshot();
+        let mut v = vec![s.time.to_bits(), s.h_next.to_bits(), s.inputs.steer.to_bits(), s.inputs.a_y.to_bits(), s.inputs.fill.to_bits()];
+        v.extend(s.x.iter().map(|x| x.to_bits()));
+        v.extend(i.outputs().values().iter().map(|x| x.to_bits()));
+        v
+    }
+    fn finite(&self) -> bool {
+        let i = self.inst();
+        let s = i.model().snapshot();
+        s.time.is_finite() && s.x.iter().all(|x| x.is_finite()) && i.outputs().values().iter().all(|x| x.is_finite())
+    }
+    unsafe fn apply(&mut self, op: &Op) -> Fmi3Status {
+        let c = self.c;
+        match *op {
+            Op::EnterInit(start) => fmi3EnterInitializationMode(c, 0, 0.0, start, 0, 0.0),
+            Op::ExitInit => fmi3ExitInitializationMode(c),
+            Op::Terminate => fmi3Terminate(c),
+            Op::Reset => fmi3Reset(c),
+            Op::SetFloat64(r, x) => fmi3SetFloat64(c, &r, 1, &x, 1),
+            Op::SetInt64(r, x) => fmi3SetInt64(c, &r, 1, &x, 1),
+            Op::SetBoolean(r, x) => fmi3SetBoolean(c, &r, 1, &x, 1),
+            Op::GetFloat64(r) => {
+                let mut x = f64::NAN;
+                let s = fmi3GetFloat64(c, &r, 1, &mut x, 1);
+                if s == Fmi3Status::Ok {
+                    assert!(x.is_finite(), "vr {r} read {x}");
+                }
+                s
+            }
+            Op::DoStep(on_time, h) => {
+                let now = self.inst().model().time();
+                let t = if on_time { now } else { now + 1.0 };
+                let (mut e, mut term, mut early, mut last) = (0, 0, 0, 0.0);
+                fmi3DoStep(c, t, h, 0, &mut e, &mut term, &mut early, &mut last)
+            }
+            Op::GetState(k) => {
+                let s = fmi3GetFMUState(c, &mut self.slots[k]);
+                if s == Fmi3Status::Ok {
+                    self.saved[k] = Some(self.fingerprint());
+                }
+                s
+            }
+            Op::SetState(k) => {
+                let s = fmi3SetFMUState(c, self.slots[k]);
+                if s == Fmi3Status::Ok {
+                    assert_eq!(Some(self.fingerprint()), self.saved[k], "fmi3SetFMUState restores the saved model");
+                }
+                s
+            }
+            Op::FreeState(k) => {
+                let s = fmi3FreeFMUState(c, &mut self.slots[k]);
+                if s == Fmi3Status::Ok {
+                    self.saved[k] = None;
+                }
+                s
+            }
+            Op::SerializeRoundTrip(k, mutation) => {
+                let mut buf = vec![0u8; LEN];
+                let s = fmi3SerializeFMUState(c, self.slots[k], buf.as_mut_ptr(), LEN);
+                if s != Fmi3Status::Ok {
+                    return s;
+                }
+                if let Some((at, x)) = mutation {
+                    buf[at] ^= x;
+                }
+                let s = fmi3DeserializeFMUState(c, buf.as_ptr(), LEN, &mut self.slots[k]);
+                // Any changed byte breaks the CRC-32 (it detects every single-byte error).
+                assert_eq!(s == Fmi3Status::Ok, mutation.is_none(), "deserialize of a mutated blob: {s:?}");
+                s
+            }
+            Op::EnterEventMode => fmi3EnterEventMode(c),
+        }
+    }
+}
+
+impl Drop for Host {
+    fn drop(&mut self) {
+        unsafe {
+            for s in self.slots.iter_mut() {
+                fmi3FreeFMUState(self.c, s);
+            }
+            fmi3FreeInstance(self.c);
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 512, ..ProptestConfig::default() })]
+
+    #[test]
+    fn random_call_sequences(ops in prop::collection::vec(op(), 1..60)) {
+        let mut h = Host::new();
+        for (k, op) in ops.iter().enumerate() {
+            let state = h.inst().state;
+            let before = h.fingerprint();
+            let st = unsafe { h.apply(op) };
+            prop_assert!(st != Fmi3Status::Fatal, "{op:?}: fatal");
+            prop_assert!(h.finite(), "{op:?}: non-finite value");
+            if st <= Fmi3Status::Warning {
+                prop_assert!(may_succeed(op, state), "{op:?} succeeded in state {state:?}");
+            }
+            if st == Fmi3Status::Error {
+                prop_assert_eq!(h.inst().state, State::Error, "{:?}", op);
+                prop_assert_eq!(h.fingerprint(), before, "{:?}: an error changed the model", op);
+                // Every other error is followed by fmi3Reset, so that sequences go on past errors
+                // (the others leave the error state only through fmi3Reset or fmi3SetFMUState).
+                if k % 2 == 0 {
+                    prop_assert_eq!(unsafe { fmi3Reset(h.c) }, Fmi3Status::Ok);
+                    prop_assert_eq!(h.inst().state, State::Instantiated);
+                }
+            }
+        }
+    }
+}

@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 secs=${1:-60}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(fmi2_deserialize fmi2_calls capi)
+[ ${#targets[@]} -gt 0 ] || targets=(fmi2_deserialize fmi2_calls fmi3_calls capi)
 command -v cargo-fuzz >/dev/null || cargo install cargo-fuzz
 export RUSTC_BOOTSTRAP=1
 mkdir -p fuzz/logs

@@ -55,8 +55,10 @@ impl Fmu {
         assert!(!c.is_null());
         Fmu { c, _cb: cb }
     }
-    pub fn inst(&self) -> &Instance {
-        unsafe { &*(self.c as *const Instance) }
+    /// The instance behind the handle (mutable: `Instance::outputs` refreshes stale outputs).
+    #[allow(clippy::mut_from_ref)]
+    pub fn inst(&self) -> &mut Instance {
+        unsafe { &mut *(self.c as *mut Instance) }
     }
     /// Every value finite (state, time, outputs).
     pub fn finite(&self) -> bool {

@@ -46,9 +46,7 @@ fn serpentine_core(c: &mut Criterion) {
     g.bench_function("core", |b| b.iter(|| black_box(serpentine_600s(config(None), Reads::Outputs, STEP))));
     g.bench_function("core_checked", |b| b.iter(|| black_box(serpentine_600s(config(None), Reads::CheckedOutputs, STEP))));
     for method in Method::ALL {
-        g.bench_function(format!("state_only_{}", method.name()), |b| {
-            b.iter(|| black_box(serpentine_600s(config(Some(method)), Reads::Nothing, STEP)))
-        });
+        g.bench_function(format!("state_only_{}", method.name()), |b| b.iter(|| black_box(serpentine_600s(config(Some(method)), Reads::Nothing, STEP))));
     }
     g.finish();
 }

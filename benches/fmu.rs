@@ -56,10 +56,7 @@ fn serpentine_fmi(c: &mut Criterion) {
     let t0 = Instant::now();
     let roll = f.serpentine(steps(), false);
     let wall = t0.elapsed().as_secs_f64();
-    eprintln!(
-        "serpentine {SECONDS} s at {STEP} s through fmi2*: {wall:.3} s wall, real-time factor {:.0}x (final roll {roll:.6e} rad)",
-        SECONDS / wall
-    );
+    eprintln!("serpentine {SECONDS} s at {STEP} s through fmi2*: {wall:.3} s wall, real-time factor {:.0}x (final roll {roll:.6e} rad)", SECONDS / wall);
     drop(f);
     let mut g = c.benchmark_group("serpentine_600s_1ms");
     g.sample_size(10);

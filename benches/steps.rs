@@ -28,8 +28,7 @@ fn main() {
     let n: usize = args.get(1).map(|s| s.parse().expect("n")).unwrap_or(10_000);
     match what {
         "rhs" => {
-            let m = Model::with_inputs(ModelConfig::default(), Inputs { steer: 0.05, fill: 0.6, ..Inputs::default() })
-                .unwrap();
+            let m = Model::with_inputs(ModelConfig::default(), Inputs { steer: 0.05, fill: 0.6, ..Inputs::default() }).unwrap();
             let mut x = State::from([0.01, 0.1, 0.05, 0.01, -0.2, 0.1]);
             let mut acc = 0.0;
             for i in 0..n {
@@ -39,9 +38,7 @@ fn main() {
             println!("rhs x{n}: {acc}");
         }
         "core" => {
-            let method = args.get(2).map(|name| {
-                *Method::ALL.iter().find(|m| m.name() == *name).expect("method: auto | dopri5 | rk4 | bs3")
-            });
+            let method = args.get(2).map(|name| *Method::ALL.iter().find(|m| m.name() == *name).expect("method: auto | dopri5 | rk4 | bs3"));
             let (roll, evals, _) = serpentine::core(serpentine::config(method), Reads::Outputs, STEP, n);
             println!("core x{n}: {evals} evaluations, roll {roll}");
         }

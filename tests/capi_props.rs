@@ -45,9 +45,21 @@ fn outputs(m: *mut TankerModel) -> TankerOutputs {
 }
 
 fn finite(o: &TankerOutputs) -> bool {
-    [o.time, o.roll_angle, o.pendulum_angle, o.slosh_force, o.slosh_force_vertical, o.slosh_moment,
-        o.lateral_acceleration, o.yaw_rate, o.sideslip, o.roll_rate, o.pendulum_rate, o.load_transfer_ratio,
-        o.slosh_frequency]
+    [
+        o.time,
+        o.roll_angle,
+        o.pendulum_angle,
+        o.slosh_force,
+        o.slosh_force_vertical,
+        o.slosh_moment,
+        o.lateral_acceleration,
+        o.yaw_rate,
+        o.sideslip,
+        o.roll_rate,
+        o.pendulum_rate,
+        o.load_transfer_ratio,
+        o.slosh_frequency,
+    ]
     .iter()
     .all(|v| v.is_finite())
 }

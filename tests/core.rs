@@ -3,10 +3,7 @@
 use approx::assert_relative_eq;
 use tanker_slosh::tank::{height_fraction, volume_fraction};
 use tanker_slosh::vehicle::{idx, State};
-use tanker_slosh::{
-    CentroidMethod, Inputs, LiquidModel, Mode, Model, ModelConfig, ModelState, PendulumParams, PendulumSource,
-    TankPreset, TankSection, G,
-};
+use tanker_slosh::{CentroidMethod, Inputs, LiquidModel, Mode, Model, ModelConfig, ModelState, PendulumParams, PendulumSource, TankPreset, TankSection, G};
 
 // ---------------------------------------------------------------- geometry
 
@@ -127,12 +124,7 @@ fn invalid_sections_and_fills_are_rejected_by_name() {
 // ---------------------------------------------------------------- pendulum
 
 fn tank_model(tank: TankPreset, fill: f64, damping: f64, tol: f64) -> Model {
-    let mut cfg = ModelConfig {
-        mode: Mode::Tank,
-        tank: tank.section(),
-        slosh_damping_ratio: damping,
-        ..ModelConfig::default()
-    };
+    let mut cfg = ModelConfig { mode: Mode::Tank, tank: tank.section(), slosh_damping_ratio: damping, ..ModelConfig::default() };
     cfg.solver.tolerance = tol;
     Model::with_inputs(cfg, Inputs { fill, ..Inputs::default() }).unwrap()
 }
@@ -282,8 +274,23 @@ fn simulate_circle_reaches_linear_steady_state() {
     // With the paper's zero slosh damping the slosh mode decays only through its coupling with the
     // roll damper (time constant about 20 s); a light 5% damping lets 60 s reach the steady state.
     // The nonlinear terms shift the roll by 1.4e-4 relative at steer 0.002 (quadratic in steer).
-    let out = tanker(&["simulate", "--maneuver", "circle", "--tank", "T3", "--fill", "0.6", "--steer", "0.0005",
-        "--steering-ratio", "1", "--duration", "60", "--damping", "0.05"]);
+    let out = tanker(&[
+        "simulate",
+        "--maneuver",
+        "circle",
+        "--tank",
+        "T3",
+        "--fill",
+        "0.6",
+        "--steer",
+        "0.0005",
+        "--steering-ratio",
+        "1",
+        "--duration",
+        "60",
+        "--damping",
+        "0.05",
+    ]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let row = read_last_row(&String::from_utf8(out.stdout).unwrap());
     assert_relative_eq!(row["time"], 60.0, max_relative = 1e-9);
@@ -448,10 +455,7 @@ fn lean_accelerations_equal_general_lu() {
                     let general = mm.lu().solve(&f).unwrap();
                     let lean = m.accelerations(&x);
                     let scale = general.abs().max().max(1e-300);
-                    assert!(
-                        (general - lean).abs().max() <= 1e-12 * scale,
-                        "{mode:?} {liquid:?} fill {fill}: {general} vs {lean}"
-                    );
+                    assert!((general - lean).abs().max() <= 1e-12 * scale, "{mode:?} {liquid:?} fill {fill}: {general} vs {lean}");
                     let ev = m.evaluate(&x);
                     assert_eq!(m.rhs(&x), ev.xdot);
                     assert_eq!(ev.acc, lean);

@@ -23,7 +23,6 @@ struct Fmu {
     _cb: Box<Fmi2CallbackFunctions>,
 }
 
-
 const GUID_OK: bool = true;
 
 impl Fmu {
@@ -236,17 +235,13 @@ fn model_exchange_and_unsupported_functions_are_refused_with_a_message() {
         ("fmi2EnterEventMode", Box::new(|| unsafe { fmi2EnterEventMode(f.c) })),
         ("fmi2NewDiscreteStates", Box::new(|| unsafe { fmi2NewDiscreteStates(f.c, evp) })),
         ("fmi2EnterContinuousTimeMode", Box::new(|| unsafe { fmi2EnterContinuousTimeMode(f.c) })),
-        ("fmi2CompletedIntegratorStep", Box::new(|| unsafe {
-            fmi2CompletedIntegratorStep(f.c, 1, bp, bp)
-        })),
+        ("fmi2CompletedIntegratorStep", Box::new(|| unsafe { fmi2CompletedIntegratorStep(f.c, 1, bp, bp) })),
         ("fmi2SetTime", Box::new(|| unsafe { fmi2SetTime(f.c, 1.0) })),
         ("fmi2SetContinuousStates", Box::new(|| unsafe { fmi2SetContinuousStates(f.c, xp, 6) })),
         ("fmi2GetDerivatives", Box::new(|| unsafe { fmi2GetDerivatives(f.c, xp, 6) })),
         ("fmi2GetEventIndicators", Box::new(|| unsafe { fmi2GetEventIndicators(f.c, xp, 0) })),
         ("fmi2GetContinuousStates", Box::new(|| unsafe { fmi2GetContinuousStates(f.c, xp, 6) })),
-        ("fmi2GetNominalsOfContinuousStates", Box::new(|| unsafe {
-            fmi2GetNominalsOfContinuousStates(f.c, xp, 6)
-        })),
+        ("fmi2GetNominalsOfContinuousStates", Box::new(|| unsafe { fmi2GetNominalsOfContinuousStates(f.c, xp, 6) })),
     ];
     for (name, c) in &calls {
         let s = f.get_state();
@@ -343,27 +338,49 @@ fn bad_inputs_fail_with_a_message_and_keep_the_last_good_state() {
         ("step h NaN", Box::new(|f: &Fmu| f.step(1.0, f64::NAN)), &["communicationStepSize", "NaN"]),
         ("communication point not the time", Box::new(|f: &Fmu| f.step(0.5, 0.1)), &["currentCommunicationPoint", "0.5", "must equal the current time"]),
         ("unknown value reference", Box::new(move |f: &Fmu| unsafe { fmi2SetReal(f.c, &unknown, 1, &1.0) }), &["value reference = 999", "must be <"]),
-        ("unknown value reference (get)", Box::new(move |f: &Fmu| { let mut x = 0.0; unsafe { fmi2GetReal(f.c, &unknown, 1, &mut x) } }), &["value reference = 999"]),
+        (
+            "unknown value reference (get)",
+            Box::new(move |f: &Fmu| {
+                let mut x = 0.0;
+                unsafe { fmi2GetReal(f.c, &unknown, 1, &mut x) }
+            }),
+            &["value reference = 999"],
+        ),
         ("wrong type", Box::new(|f: &Fmu| unsafe { fmi2SetReal(f.c, &vr("mode"), 1, &2.0) }), &["mode", "Enumeration", "fmi2Get/SetInteger"]),
         ("output set", Box::new(|f: &Fmu| f.set("roll_angle", 0.1)), &["roll_angle", "output"]),
         ("fixed parameter after initialization", Box::new(|f: &Fmu| f.set("tank_length", 6.0)), &["tank_length", "fixed parameter", "stepComplete"]),
         ("call in the wrong state", Box::new(|f: &Fmu| unsafe { fmi2EnterInitializationMode(f.c) }), &["fmi2EnterInitializationMode: illegal call sequence"]),
         ("NULL value array", Box::new(|f: &Fmu| unsafe { fmi2SetReal(f.c, &vr("steer"), 1, ptr::null()) }), &["value[]", "NULL"]),
-        ("corrupt serialized state", Box::new(|f: &Fmu| {
-            let s = f.get_state();
-            let mut b = f.serialize(s);
-            f.free_state(s);
-            b[100] ^= 0x40;
-            f.deserialize(&b).0
-        }), &["checksum", "corrupt"]),
-        ("truncated serialized state", Box::new(|f: &Fmu| {
-            let s = f.get_state();
-            let b = f.serialize(s);
-            f.free_state(s);
-            f.deserialize(&b[..LEN - 10]).0
-        }), &["length", "must be"]),
+        (
+            "corrupt serialized state",
+            Box::new(|f: &Fmu| {
+                let s = f.get_state();
+                let mut b = f.serialize(s);
+                f.free_state(s);
+                b[100] ^= 0x40;
+                f.deserialize(&b).0
+            }),
+            &["checksum", "corrupt"],
+        ),
+        (
+            "truncated serialized state",
+            Box::new(|f: &Fmu| {
+                let s = f.get_state();
+                let b = f.serialize(s);
+                f.free_state(s);
+                f.deserialize(&b[..LEN - 10]).0
+            }),
+            &["length", "must be"],
+        ),
         ("foreign serialized state", Box::new(|f: &Fmu| f.deserialize(&[7u8; LEN]).0), &["magic", "not a TankerSlosh FMU state"]),
-        ("foreign FMU state pointer", Box::new(|f: &Fmu| { let mut junk = [0u64; 64]; f.set_state(junk.as_mut_ptr() as Fmi2FmuState) }), &["FMUstate", "invalid"]),
+        (
+            "foreign FMU state pointer",
+            Box::new(|f: &Fmu| {
+                let mut junk = [0u64; 64];
+                f.set_state(junk.as_mut_ptr() as Fmi2FmuState)
+            }),
+            &["FMUstate", "invalid"],
+        ),
     ];
     for (what, bad, words) in &cases {
         // Reference: no error at all.

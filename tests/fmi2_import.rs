@@ -25,13 +25,7 @@ fn fmu_path() -> PathBuf {
     let lib = deps.join("libtanker_slosh.so");
     assert!(lib.exists(), "{} missing: cargo builds the cdylib with the tests", lib.display());
     let out = deps.join(format!("fmi2_import-{}", std::process::id())).join("TankerSlosh.fmu");
-    let st = std::process::Command::new(env!("CARGO_BIN_EXE_package_fmu"))
-        .arg("--lib")
-        .arg(&lib)
-        .arg("--out")
-        .arg(&out)
-        .status()
-        .unwrap();
+    let st = std::process::Command::new(env!("CARGO_BIN_EXE_package_fmu")).arg("--lib").arg(&lib).arg("--out").arg(&out).status().unwrap();
     assert!(st.success(), "package_fmu failed");
     out
 }

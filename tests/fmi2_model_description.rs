@@ -11,10 +11,7 @@ fn checked_in_model_description_is_current() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription/modelDescription.xml");
     let checked_in = std::fs::read_to_string(path).expect("modelDescription/modelDescription.xml is checked in");
     let generated = model_description();
-    assert!(
-        checked_in == generated,
-        "modelDescription/modelDescription.xml is stale: run `cargo run --bin package_fmu -- --write-model-description`"
-    );
+    assert!(checked_in == generated, "modelDescription/modelDescription.xml is stale: run `cargo run --bin package_fmu -- --write-model-description`");
 }
 
 #[test]
@@ -108,9 +105,20 @@ fn interface_rows_have_the_documented_units_and_starts() {
     assert_eq!(by_name("tank_half_height").unwrap().start(), Some(Value::Real(t3.b)));
     assert_eq!(by_name("fill").unwrap().start(), Some(Value::Real(Inputs::default().fill)));
     for f in [
-        "sprung_mass", "unsprung_mass", "front_axle_distance", "rear_axle_distance", "roll_inertia",
-        "roll_yaw_inertia", "yaw_inertia", "roll_stiffness", "roll_damping", "sprung_cg_height",
-        "roll_axis_height", "unsprung_cg_height", "track_width", "front_cornering_stiffness",
+        "sprung_mass",
+        "unsprung_mass",
+        "front_axle_distance",
+        "rear_axle_distance",
+        "roll_inertia",
+        "roll_yaw_inertia",
+        "yaw_inertia",
+        "roll_stiffness",
+        "roll_damping",
+        "sprung_cg_height",
+        "roll_axis_height",
+        "unsprung_cg_height",
+        "track_width",
+        "front_cornering_stiffness",
         "rear_cornering_stiffness",
     ] {
         let v = by_name(&format!("vehicle.{f}")).unwrap_or_else(|| panic!("vehicle.{f} missing"));

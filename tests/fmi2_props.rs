@@ -93,9 +93,7 @@ enum Kind {
 fn legal(k: Kind, s: State) -> bool {
     use State::*;
     let ok: &[State] = match k {
-        Kind::SetDebugLogging | Kind::Reset | Kind::OtherFmuState => {
-            &[Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error]
-        }
+        Kind::SetDebugLogging | Kind::Reset | Kind::OtherFmuState => &[Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error],
         Kind::Setup | Kind::EnterInit => &[Instantiated],
         Kind::ExitInit => &[InitializationMode],
         Kind::Terminate => &[StepComplete, StepFailed],
@@ -271,12 +269,8 @@ impl Run {
                 let start = [0.0, 1.5, -3.0, f64::NAN, f64::INFINITY, 1e300][*start as usize];
                 let tol = tol.map(|k| [1e-6, f64::NAN, 0.0, -1e-3, f64::INFINITY, SUB][k as usize]);
                 let stop = stop.map(|k| [10.0, f64::NAN, f64::NEG_INFINITY, start - 1.0, start][k as usize]);
-                let valid = start.is_finite()
-                    && stop.is_none_or(|x| x.is_finite() && x >= start)
-                    && tol.is_none_or(|x| x.is_finite() && x > 0.0);
-                let st = unsafe {
-                    fmi2SetupExperiment(c, tol.is_some() as i32, tol.unwrap_or(0.0), start, stop.is_some() as i32, stop.unwrap_or(0.0))
-                };
+                let valid = start.is_finite() && stop.is_none_or(|x| x.is_finite() && x >= start) && tol.is_none_or(|x| x.is_finite() && x > 0.0);
+                let st = unsafe { fmi2SetupExperiment(c, tol.is_some() as i32, tol.unwrap_or(0.0), start, stop.is_some() as i32, stop.unwrap_or(0.0)) };
                 let want = want_if(Kind::Setup, if valid { Want::Succeed } else { Want::Fail });
                 if want == Want::Succeed && st == Fmi2Status::Ok {
                     prop_assert_eq!(f.inst().model().time(), start);
@@ -337,7 +331,11 @@ impl Run {
                 let st = unsafe { fmi2SetBoolean(c, &vr_of(*v), 1, value) };
                 let want = match row(*v) {
                     Some(r) if r.ty == Type::Boolean && r.causality == Causality::Parameter => {
-                        if s == State::StepComplete { Want::Fail } else { Want::Succeed }
+                        if s == State::StepComplete {
+                            Want::Fail
+                        } else {
+                            Want::Succeed
+                        }
                     }
                     _ => Want::Fail,
                 };

@@ -60,9 +60,17 @@ fn every_instantiate_failure_returns_null_and_logs_why() {
         ("fmuGUID in other case", Args { guid: Some(guid.to_uppercase()), ..good() }, &["fmuGUID", "must be"]),
         ("fmuGUID with a trailing blank", Args { guid: Some(format!("{guid} ")), ..good() }, &["fmuGUID", "must be"]),
         ("empty fmuResourceLocation", Args { resources: Some(""), ..good() }, &["fmuResourceLocation = \"\"", "must be a URI"]),
-        ("fmuResourceLocation a bare path", Args { resources: Some("/tmp/TankerSlosh/resources"), ..good() }, &["fmuResourceLocation = \"/tmp/TankerSlosh/resources\"", "must be a URI"]),
+        (
+            "fmuResourceLocation a bare path",
+            Args { resources: Some("/tmp/TankerSlosh/resources"), ..good() },
+            &["fmuResourceLocation = \"/tmp/TankerSlosh/resources\"", "must be a URI"],
+        ),
         ("fmuResourceLocation with a bad scheme", Args { resources: Some("1file:///tmp"), ..good() }, &["fmuResourceLocation", "must be a URI"]),
-        ("fmuResourceLocation a relative file URI", Args { resources: Some("file:resources"), ..good() }, &["fmuResourceLocation = \"file:resources\"", "absolute path"]),
+        (
+            "fmuResourceLocation a relative file URI",
+            Args { resources: Some("file:resources"), ..good() },
+            &["fmuResourceLocation = \"file:resources\"", "absolute path"],
+        ),
         ("fmuResourceLocation with a control character", Args { resources: Some("file:///tmp/\nx"), ..good() }, &["fmuResourceLocation", "must be a URI"]),
     ];
     for (what, args, words) in &cases {

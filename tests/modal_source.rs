@@ -90,8 +90,7 @@ fn cli_simulate_with_the_modal_source() {
     let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
     let col = header.iter().position(|h| *h == "slosh_frequency").unwrap();
     let f_sim: f64 = csv.lines().last().unwrap().split(',').nth(col).unwrap().parse().unwrap();
-    let v: serde_json::Value =
-        serde_json::from_str(&run(&["pendulum", "--source", "modal", "--tank", "T5", "--fill", "0.5", "--json"])).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&run(&["pendulum", "--source", "modal", "--tank", "T5", "--fill", "0.5", "--json"])).unwrap();
     let f_direct = v["frequency_hz"].as_f64().unwrap();
     // The simulation interpolates the modal fill table (error below 1e-7 in b_p/b).
     assert!((f_sim - f_direct).abs() < 1e-6 * f_direct, "{f_sim} vs {f_direct}");

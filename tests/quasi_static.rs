@@ -3,8 +3,7 @@
 use std::process::Command;
 
 use tanker_slosh::quasi_static::{
-    amplification, threshold_table, Method, PathEnd, Scenario, SemitrailerParams, ThresholdTable,
-    AMPLIFICATION_FITS, TABLE_FILLS,
+    amplification, threshold_table, Method, PathEnd, Scenario, SemitrailerParams, ThresholdTable, AMPLIFICATION_FITS, TABLE_FILLS,
 };
 use tanker_slosh::tank::height_fraction;
 use tanker_slosh::{CentroidMethod, TankPreset, G};

@@ -39,11 +39,7 @@ fn run() -> &'static Run {
     RUN.get_or_init(|| {
         let dir = std::env::temp_dir().join(format!("tanker-report-test-{}-{}", std::process::id(), nanos()));
         let t = std::time::Instant::now();
-        let out = Command::new(env!("CARGO_BIN_EXE_tanker"))
-            .args(["report", "--json", "--out"])
-            .arg(&dir)
-            .output()
-            .expect("run tanker report");
+        let out = Command::new(env!("CARGO_BIN_EXE_tanker")).args(["report", "--json", "--out"]).arg(&dir).output().expect("run tanker report");
         let seconds = t.elapsed().as_secs_f64();
         assert!(out.status.success(), "tanker report failed: {}", String::from_utf8_lossy(&out.stderr));
         // stderr is not a terminal here: no progress bar output.
@@ -66,11 +62,8 @@ fn page_ids() -> &'static HashMap<String, String> {
     static IDS: OnceLock<HashMap<String, String>> = OnceLock::new();
     IDS.get_or_init(|| {
         let html = read(&run().dir.join("index.html"));
-        let doc = roxmltree::Document::parse_with_options(
-            &html,
-            roxmltree::ParsingOptions { allow_dtd: true, ..Default::default() },
-        )
-        .expect("index.html is well-formed XHTML");
+        let doc = roxmltree::Document::parse_with_options(&html, roxmltree::ParsingOptions { allow_dtd: true, ..Default::default() })
+            .expect("index.html is well-formed XHTML");
         let mut ids = HashMap::new();
         for n in doc.descendants().filter(|n| n.is_element()) {
             if let Some(id) = n.attribute("id") {
@@ -180,9 +173,7 @@ fn pendulum_table_equals_tanker_pendulum_json() {
             let key = format!("<tr id=\"{id}\" data-volume-fill=\"");
             let start = html.find(&key).unwrap_or_else(|| panic!("no row {id}")) + key.len();
             let fill = &html[start..start + html[start..].find('"').unwrap()];
-            let cli: Value =
-                serde_json::from_str(&tanker(&["pendulum", "--tank", tank, "--fill", fill, "--source", source, "--json"]))
-                    .unwrap();
+            let cli: Value = serde_json::from_str(&tanker(&["pendulum", "--tank", tank, "--fill", fill, "--source", source, "--json"])).unwrap();
             let f = |k: &str| cli[k].as_f64().unwrap();
             assert_eq!(page(&format!("{id}-bp_b")), format!("{:.4}", f("b_p") / f("b")), "{id} b_p/b");
             assert_eq!(page(&format!("{id}-mp_m")), format!("{:.4}", f("pendulum_mass") / f("mass")), "{id} m_p/m");
@@ -200,8 +191,25 @@ fn serpentine_peak_roll_equals_tanker_simulate() {
     let fill = tanker_slosh::tank::volume_fraction(0.8).to_string();
     for (label, tank, liquid) in [("T3", "T3", "sloshing"), ("T5", "T5", "sloshing"), ("ordinary", "T3", "rigid")] {
         let csv = tanker(&[
-            "simulate", "--tank", tank, "--fill", &fill, "--liquid", liquid, "--maneuver", "serpentine", "--steer",
-            "0.1", "--steering-ratio", "20", "--speed", "20", "--duration", "60", "--dt", "0.01",
+            "simulate",
+            "--tank",
+            tank,
+            "--fill",
+            &fill,
+            "--liquid",
+            liquid,
+            "--maneuver",
+            "serpentine",
+            "--steer",
+            "0.1",
+            "--steering-ratio",
+            "20",
+            "--speed",
+            "20",
+            "--duration",
+            "60",
+            "--dt",
+            "0.01",
         ]);
         let mut lines = csv.lines();
         let header: Vec<&str> = lines.next().unwrap().split(',').collect();

@@ -259,7 +259,23 @@ fn null(name: &str) -> TankerStatus {
 macro_rules! truck_fields {
     ($from:expr => $to:ident) => {{
         let f = $from;
-        $to { sprung_mass: f.sprung_mass, unsprung_mass: f.unsprung_mass, front_axle_distance: f.front_axle_distance, rear_axle_distance: f.rear_axle_distance, roll_inertia: f.roll_inertia, roll_yaw_inertia: f.roll_yaw_inertia, yaw_inertia: f.yaw_inertia, roll_stiffness: f.roll_stiffness, roll_damping: f.roll_damping, sprung_cg_height: f.sprung_cg_height, roll_axis_height: f.roll_axis_height, unsprung_cg_height: f.unsprung_cg_height, track_width: f.track_width, front_cornering_stiffness: f.front_cornering_stiffness, rear_cornering_stiffness: f.rear_cornering_stiffness }
+        $to {
+            sprung_mass: f.sprung_mass,
+            unsprung_mass: f.unsprung_mass,
+            front_axle_distance: f.front_axle_distance,
+            rear_axle_distance: f.rear_axle_distance,
+            roll_inertia: f.roll_inertia,
+            roll_yaw_inertia: f.roll_yaw_inertia,
+            yaw_inertia: f.yaw_inertia,
+            roll_stiffness: f.roll_stiffness,
+            roll_damping: f.roll_damping,
+            sprung_cg_height: f.sprung_cg_height,
+            roll_axis_height: f.roll_axis_height,
+            unsprung_cg_height: f.unsprung_cg_height,
+            track_width: f.track_width,
+            front_cornering_stiffness: f.front_cornering_stiffness,
+            rear_cornering_stiffness: f.rear_cornering_stiffness,
+        }
     }};
 }
 
@@ -393,11 +409,7 @@ pub extern "C" fn tanker_inputs_default(out: *mut TankerInputs) -> TankerStatus 
 /// On success `*out` holds a handle to free with tanker_model_free(); on error `*out` is NULL and
 /// tanker_last_error() says why.
 #[no_mangle]
-pub extern "C" fn tanker_model_new(
-    params: *const TankerParams,
-    inputs: *const TankerInputs,
-    out: *mut *mut TankerModel,
-) -> TankerStatus {
+pub extern "C" fn tanker_model_new(params: *const TankerParams, inputs: *const TankerInputs, out: *mut *mut TankerModel) -> TankerStatus {
     guard(|| {
         if out.is_null() {
             return null("out");
@@ -461,12 +473,7 @@ fn with_model(model: *mut TankerModel, f: impl FnOnce(&mut TankerModel) -> Resul
 /// Sets `inputs`, advances the model by `dt` [s] and writes the outputs at the new time to `out`
 /// (may be NULL). On error the model keeps its last good state.
 #[no_mangle]
-pub extern "C" fn tanker_model_step(
-    model: *mut TankerModel,
-    dt: f64,
-    inputs: *const TankerInputs,
-    out: *mut TankerOutputs,
-) -> TankerStatus {
+pub extern "C" fn tanker_model_step(model: *mut TankerModel, dt: f64, inputs: *const TankerInputs, out: *mut TankerOutputs) -> TankerStatus {
     if inputs.is_null() {
         return guard(|| null("inputs"));
     }
@@ -547,15 +554,7 @@ pub extern "C" fn tanker_last_error() -> *const c_char {
 /// Trammel-pendulum parameters for a tank of semi-axes `a`, `b` [m], `length` [m], liquid `density`
 /// [kg/m^3] at volume fraction `fill`, from `source` (a TankerPendulumSource value).
 #[no_mangle]
-pub extern "C" fn tanker_pendulum(
-    a: f64,
-    b: f64,
-    length: f64,
-    density: f64,
-    fill: f64,
-    source: i32,
-    out: *mut TankerPendulum,
-) -> TankerStatus {
+pub extern "C" fn tanker_pendulum(a: f64, b: f64, length: f64, density: f64, fill: f64, source: i32, out: *mut TankerPendulum) -> TankerStatus {
     guard(|| {
         if out.is_null() {
             return null("out");
@@ -674,7 +673,43 @@ pub struct TankerSemitrailerParams {
 macro_rules! semitrailer_fields {
     ($from:expr => $to:ident) => {{
         let f = $from;
-        $to { k_f1: f.k_f1, k_f2: f.k_f2, k_f3: f.k_f3, k_t1: f.k_t1, k_t2: f.k_t2, k_t3: f.k_t3, k_tr: f.k_tr, k_c: f.k_c, z_u1: f.z_u1, z_u2: f.z_u2, z_u3: f.z_u3, z_r1: f.z_r1, z_r2: f.z_r2, z_r3: f.z_r3, r_t1: f.r_t1, r_t2: f.r_t2, r_t3: f.r_t3, h_5: f.h_5, t_1: f.t_1, t_2: f.t_2, t_3: f.t_3, tank_bottom: f.tank_bottom, m_f: f.m_f, m_r: f.m_r, m_u1: f.m_u1, m_u2: f.m_u2, m_u3: f.m_u3, m_t: f.m_t, kappa_t: f.kappa_t, kappa_fr: f.kappa_fr, tank_length: f.tank_length, compartment_volumes: f.compartment_volumes, compartment_centres: f.compartment_centres, axle_group_distance: f.axle_group_distance, liquid_density: f.liquid_density }
+        $to {
+            k_f1: f.k_f1,
+            k_f2: f.k_f2,
+            k_f3: f.k_f3,
+            k_t1: f.k_t1,
+            k_t2: f.k_t2,
+            k_t3: f.k_t3,
+            k_tr: f.k_tr,
+            k_c: f.k_c,
+            z_u1: f.z_u1,
+            z_u2: f.z_u2,
+            z_u3: f.z_u3,
+            z_r1: f.z_r1,
+            z_r2: f.z_r2,
+            z_r3: f.z_r3,
+            r_t1: f.r_t1,
+            r_t2: f.r_t2,
+            r_t3: f.r_t3,
+            h_5: f.h_5,
+            t_1: f.t_1,
+            t_2: f.t_2,
+            t_3: f.t_3,
+            tank_bottom: f.tank_bottom,
+            m_f: f.m_f,
+            m_r: f.m_r,
+            m_u1: f.m_u1,
+            m_u2: f.m_u2,
+            m_u3: f.m_u3,
+            m_t: f.m_t,
+            kappa_t: f.kappa_t,
+            kappa_fr: f.kappa_fr,
+            tank_length: f.tank_length,
+            compartment_volumes: f.compartment_volumes,
+            compartment_centres: f.compartment_centres,
+            axle_group_distance: f.axle_group_distance,
+            liquid_density: f.liquid_density,
+        }
     }};
 }
 

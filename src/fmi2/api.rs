@@ -60,10 +60,7 @@ unsafe fn call(c: Fmi2Component, which: Call, body: impl FnOnce(&mut Instance) -
         let inst = &mut *inst;
         let rule = rule(which);
         if rule.model_exchange_only {
-            return inst.error(format_args!(
-                "{}: not supported: this FMU implements Co-Simulation only (no ModelExchange element)",
-                rule.name
-            ));
+            return inst.error(format_args!("{}: not supported: this FMU implements Co-Simulation only (no ModelExchange element)", rule.name));
         }
         if !allowed(which, inst.state) {
             return inst.error(format_args!("{}: illegal call sequence (state {})", rule.name, inst.state.name()));
@@ -74,11 +71,7 @@ unsafe fn call(c: Fmi2Component, which: Call, body: impl FnOnce(&mut Instance) -
     let status = match r {
         Ok(s) => s,
         Err(p) => {
-            inst.log(
-                Fmi2Status::Fatal,
-                &[CAT_ERROR],
-                format_args!("{}: internal error: {}", rule(which).name, panic_text(&*p)),
-            );
+            inst.log(Fmi2Status::Fatal, &[CAT_ERROR], format_args!("{}: internal error: {}", rule(which).name, panic_text(&*p)));
             Fmi2Status::Fatal
         }
     };
@@ -124,41 +117,48 @@ pub unsafe extern "C" fn fmi2Instantiate(
         const F: &str = "fmi2Instantiate";
         let anon = c"?";
         if instance_name.is_null() || *instance_name == 0 {
-            emit(&cb, anon.as_ptr(), Fmi2Status::Error, CAT_ERROR, format_args!(
-                "{F}: instanceName = NULL or empty is invalid: must be a non-empty string"
-            ));
+            emit(&cb, anon.as_ptr(), Fmi2Status::Error, CAT_ERROR, format_args!("{F}: instanceName = NULL or empty is invalid: must be a non-empty string"));
             return ptr::null_mut();
         }
         let name = CStr::from_ptr(instance_name);
         if fmu_type != FMI2_CO_SIMULATION {
-            emit(&cb, instance_name, Fmi2Status::Error, CAT_ERROR, format_args!(
-                "{F}: fmuType = {fmu_type} is invalid: must be fmi2CoSimulation ({FMI2_CO_SIMULATION}); this FMU implements Co-Simulation only"
-            ));
+            emit(
+                &cb,
+                instance_name,
+                Fmi2Status::Error,
+                CAT_ERROR,
+                format_args!("{F}: fmuType = {fmu_type} is invalid: must be fmi2CoSimulation ({FMI2_CO_SIMULATION}); this FMU implements Co-Simulation only"),
+            );
             return ptr::null_mut();
         }
         let guid = super::xml::guid_str();
         let given = if fmu_guid.is_null() { None } else { Some(CStr::from_ptr(fmu_guid)) };
         if given.map(|g| g.to_bytes()) != Some(guid.as_bytes()) {
             let shown = given.map_or("NULL".into(), |g| g.to_string_lossy());
-            emit(&cb, instance_name, Fmi2Status::Error, CAT_ERROR, format_args!(
-                "{F}: fmuGUID = {shown} is invalid: must be {guid} (the GUID of this FMU's modelDescription.xml)"
-            ));
+            emit(
+                &cb,
+                instance_name,
+                Fmi2Status::Error,
+                CAT_ERROR,
+                format_args!("{F}: fmuGUID = {shown} is invalid: must be {guid} (the GUID of this FMU's modelDescription.xml)"),
+            );
             return ptr::null_mut();
         }
         // The location must be given and be a URI (the FMU reads no resources from it).
         if fmu_resource_location.is_null() {
-            emit(&cb, instance_name, Fmi2Status::Error, CAT_ERROR, format_args!(
-                "{F}: fmuResourceLocation = NULL is invalid: {RESOURCE_URI}"
-            ));
+            emit(&cb, instance_name, Fmi2Status::Error, CAT_ERROR, format_args!("{F}: fmuResourceLocation = NULL is invalid: {RESOURCE_URI}"));
             return ptr::null_mut();
         }
         {
             let loc = CStr::from_ptr(fmu_resource_location);
             if let Err(limit) = check_uri(loc.to_bytes()) {
-                emit(&cb, instance_name, Fmi2Status::Error, CAT_ERROR, format_args!(
-                    "{F}: fmuResourceLocation = \"{}\" is invalid: {limit}",
-                    loc.to_string_lossy()
-                ));
+                emit(
+                    &cb,
+                    instance_name,
+                    Fmi2Status::Error,
+                    CAT_ERROR,
+                    format_args!("{F}: fmuResourceLocation = \"{}\" is invalid: {limit}", loc.to_string_lossy()),
+                );
                 return ptr::null_mut();
             }
         }
@@ -177,8 +177,7 @@ fn check_uri(s: &[u8]) -> Result<(), &'static str> {
     const WANT: &str = RESOURCE_URI;
     let Some(colon) = s.iter().position(|&b| b == b':') else { return Err(WANT) };
     let (scheme, rest) = (&s[..colon], &s[colon + 1..]);
-    let scheme_ok = scheme.first().is_some_and(|b| b.is_ascii_alphabetic())
-        && scheme.iter().all(|b| b.is_ascii_alphanumeric() || b"+-.".contains(b));
+    let scheme_ok = scheme.first().is_some_and(|b| b.is_ascii_alphabetic()) && scheme.iter().all(|b| b.is_ascii_alphanumeric() || b"+-.".contains(b));
     if !scheme_ok || s.iter().any(|b| b.is_ascii_control()) {
         return Err(WANT);
     }
@@ -207,12 +206,7 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
 // ---- logging, life cycle ------------------------------------------------------------------------
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetDebugLogging(
-    c: Fmi2Component,
-    logging_on: Fmi2Boolean,
-    n_categories: usize,
-    categories: *const Fmi2String,
-) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2SetDebugLogging(c: Fmi2Component, logging_on: Fmi2Boolean, n_categories: usize, categories: *const Fmi2String) -> Fmi2Status {
     call(c, Call::SetDebugLogging, |inst| {
         const F: &str = "fmi2SetDebugLogging";
         let Some(cats) = slice(categories, n_categories) else { return null_arg(inst, F, "categories") };
@@ -240,11 +234,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     stop_time: Fmi2Real,
 ) -> Fmi2Status {
     call(c, Call::SetupExperiment, |inst| {
-        inst.setup_experiment(
-            (tolerance_defined != FMI2_FALSE).then_some(tolerance),
-            start_time,
-            (stop_time_defined != FMI2_FALSE).then_some(stop_time),
-        )
+        inst.setup_experiment((tolerance_defined != FMI2_FALSE).then_some(tolerance), start_time, (stop_time_defined != FMI2_FALSE).then_some(stop_time))
     })
 }
 
@@ -298,12 +288,7 @@ access!(fmi2SetInteger, SetInteger, Fmi2Integer, set_integer, const, slice);
 access!(fmi2SetBoolean, SetBoolean, Fmi2Boolean, set_boolean, const, slice);
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetString(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    nvr: usize,
-    value: *mut Fmi2String,
-) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetString(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *mut Fmi2String) -> Fmi2Status {
     call(c, Call::GetString, |inst| {
         let Some(vr) = slice(vr, nvr) else { return null_arg(inst, "fmi2GetString", "vr[]") };
         if slice_mut(value, nvr).is_none() {
@@ -314,12 +299,7 @@ pub unsafe extern "C" fn fmi2GetString(
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetString(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    nvr: usize,
-    value: *const Fmi2String,
-) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2SetString(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *const Fmi2String) -> Fmi2Status {
     call(c, Call::SetString, |inst| {
         let Some(vr) = slice(vr, nvr) else { return null_arg(inst, "fmi2SetString", "vr[]") };
         if slice(value, nvr).is_none() {
@@ -357,10 +337,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuSt
                 b.saved = saved;
                 Fmi2Status::Ok
             }
-            None => inst.error(format_args!(
-                "{F}: *FMUstate = {:p} is invalid: must be NULL or a state made by this FMU",
-                *state
-            )),
+            None => inst.error(format_args!("{F}: *FMUstate = {:p} is invalid: must be NULL or a state made by this FMU", *state)),
         }
     })
 }
@@ -374,9 +351,7 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) 
                 let saved = b.saved;
                 inst.restore(F, &saved)
             }
-            None => inst.error(format_args!(
-                "{F}: FMUstate = {state:p} is invalid: must be a state made by fmi2GetFMUstate or fmi2DeSerializeFMUstate"
-            )),
+            None => inst.error(format_args!("{F}: FMUstate = {state:p} is invalid: must be a state made by fmi2GetFMUstate or fmi2DeSerializeFMUstate")),
         }
     })
 }
@@ -416,12 +391,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: Fmi2Component, state: Fmi
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(
-    c: Fmi2Component,
-    state: Fmi2FmuState,
-    bytes: *mut Fmi2Byte,
-    size: usize,
-) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2SerializeFMUstate(c: Fmi2Component, state: Fmi2FmuState, bytes: *mut Fmi2Byte, size: usize) -> Fmi2Status {
     call(c, Call::SerializeFmuState, |inst| {
         const F: &str = "fmi2SerializeFMUstate";
         let Some(b) = boxed(state) else {
@@ -441,12 +411,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
-    c: Fmi2Component,
-    bytes: *const Fmi2Byte,
-    size: usize,
-    state: *mut Fmi2FmuState,
-) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: Fmi2Component, bytes: *const Fmi2Byte, size: usize, state: *mut Fmi2FmuState) -> Fmi2Status {
     call(c, Call::DeSerializeFmuState, |inst| {
         const F: &str = "fmi2DeSerializeFMUstate";
         if state.is_null() {
@@ -482,9 +447,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dv_unknown: *mut Fmi2Real,
 ) -> Fmi2Status {
     call(c, Call::GetDirectionalDerivative, |inst| {
-        inst.error(format_args!(
-            "fmi2GetDirectionalDerivative: not supported: providesDirectionalDerivative = false"
-        ))
+        inst.error(format_args!("fmi2GetDirectionalDerivative: not supported: providesDirectionalDerivative = false"))
     })
 }
 
@@ -499,9 +462,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     _value: *const Fmi2Real,
 ) -> Fmi2Status {
     call(c, Call::SetRealInputDerivatives, |inst| {
-        inst.error(format_args!(
-            "fmi2SetRealInputDerivatives: not supported: canInterpolateInputs = false (inputs are held constant over a step)"
-        ))
+        inst.error(format_args!("fmi2SetRealInputDerivatives: not supported: canInterpolateInputs = false (inputs are held constant over a step)"))
     })
 }
 
@@ -513,9 +474,7 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     _order: *const Fmi2Integer,
     _value: *mut Fmi2Real,
 ) -> Fmi2Status {
-    call(c, Call::GetRealOutputDerivatives, |inst| {
-        inst.error(format_args!("fmi2GetRealOutputDerivatives: not supported: maxOutputDerivativeOrder = 0"))
-    })
+    call(c, Call::GetRealOutputDerivatives, |inst| inst.error(format_args!("fmi2GetRealOutputDerivatives: not supported: maxOutputDerivativeOrder = 0")))
 }
 
 #[no_mangle]
@@ -536,14 +495,7 @@ pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
 
 /// The fmi2Get*Status functions: `value` checked, then the one status kind each one serves
 /// (`known`), every other kind refused by `Instance::status_unavailable`.
-unsafe fn status<T>(
-    c: Fmi2Component,
-    which: Call,
-    fname: &str,
-    kind: c_int,
-    value: *mut T,
-    known: impl FnOnce(&Instance, c_int) -> Option<T>,
-) -> Fmi2Status {
+unsafe fn status<T>(c: Fmi2Component, which: Call, fname: &str, kind: c_int, value: *mut T, known: impl FnOnce(&Instance, c_int) -> Option<T>) -> Fmi2Status {
     call(c, which, |inst| {
         if value.is_null() {
             return null_arg(inst, fname, "value");
@@ -565,9 +517,7 @@ pub unsafe extern "C" fn fmi2GetStatus(c: Fmi2Component, kind: c_int, value: *mu
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetRealStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2Real) -> Fmi2Status {
-    status(c, Call::GetRealStatus, "fmi2GetRealStatus", kind, value, |inst, kind| {
-        (kind == FMI2_LAST_SUCCESSFUL_TIME).then(|| inst.last_successful_time())
-    })
+    status(c, Call::GetRealStatus, "fmi2GetRealStatus", kind, value, |inst, kind| (kind == FMI2_LAST_SUCCESSFUL_TIME).then(|| inst.last_successful_time()))
 }
 
 #[no_mangle]

@@ -3,9 +3,7 @@
 use std::fmt::Write;
 
 use super::variables::{mode_description, mode_ignores, Causality, EnumType, Type, LOG_CATEGORIES, VARIABLES};
-use super::xml::{
-    escape, value_text, CO_SIMULATION_FLAGS, DEFAULT_START_TIME, DEFAULT_STEP_SIZE, DEFAULT_STOP_TIME, MODEL_NAME,
-};
+use super::xml::{escape, value_text, CO_SIMULATION_FLAGS, DEFAULT_START_TIME, DEFAULT_STEP_SIZE, DEFAULT_STOP_TIME, MODEL_NAME};
 use crate::params::Mode;
 
 /// The documentation page.
@@ -129,10 +127,7 @@ pub fn index_html() -> String {
     for (k, v) in CO_SIMULATION_FLAGS {
         let _ = writeln!(h, "<li><code>{k}</code> = {v}</li>");
     }
-    let _ = writeln!(
-        h,
-        "</ul>\n<p>Default experiment: start {DEFAULT_START_TIME} s, stop {DEFAULT_STOP_TIME} s, step {DEFAULT_STEP_SIZE} s.</p>"
-    );
+    let _ = writeln!(h, "</ul>\n<p>Default experiment: start {DEFAULT_START_TIME} s, stop {DEFAULT_STOP_TIME} s, step {DEFAULT_STEP_SIZE} s.</p>");
     let _ = writeln!(h, "</body>\n</html>");
     h
 }

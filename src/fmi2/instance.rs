@@ -8,9 +8,7 @@ use std::fmt::{self, Write};
 use super::serialize::{self, Saved};
 use super::states::State;
 use super::types::{worst, Fmi2CallbackFunctions, Fmi2Status};
-use super::variables::{
-    variable, Causality, EnumType, Slot, Variability, Variable, VARIABLES,
-};
+use super::variables::{variable, Causality, EnumType, Slot, Variability, Variable, VARIABLES};
 use crate::params::{ModelConfig, ParamError};
 use crate::pendulum::{FIT_ASPECT_RANGE, FIT_FILL_RANGE};
 use crate::vehicle::{Inputs, Model, Outputs};
@@ -214,16 +212,12 @@ impl Instance {
         }
         if let Some(tol) = tol {
             if !(tol.is_finite() && tol > 0.0) {
-                return self.error(format_args!(
-                    "fmi2SetupExperiment: tolerance = {tol} is invalid: must be finite and > 0 (or toleranceDefined = fmi2False)"
-                ));
+                return self.error(format_args!("fmi2SetupExperiment: tolerance = {tol} is invalid: must be finite and > 0 (or toleranceDefined = fmi2False)"));
             }
         }
         if let Some(stop) = stop {
             if !(stop.is_finite() && stop >= start) {
-                return self.error(format_args!(
-                    "fmi2SetupExperiment: stopTime = {stop} is invalid: must be finite and >= startTime = {start}"
-                ));
+                return self.error(format_args!("fmi2SetupExperiment: stopTime = {stop} is invalid: must be finite and >= startTime = {start}"));
             }
         }
         let mut s = self.model.snapshot();
@@ -279,10 +273,7 @@ impl Instance {
     /// The row of `vr` if it exists and is served by `family` ("Real", "Integer", "Boolean", "String").
     fn row(&self, fname: &str, family: &str, vr: u32) -> Result<&'static Variable, Fmi2Status> {
         let Some(v) = variable(vr) else {
-            return Err(self.error(format_args!(
-                "{fname}: value reference = {vr} is invalid: must be < {} (unknown variable)",
-                VARIABLES.len()
-            )));
+            return Err(self.error(format_args!("{fname}: value reference = {vr} is invalid: must be < {} (unknown variable)", VARIABLES.len())));
         };
         let f = v.ty.family();
         // Same literal first (no memcmp on the per-step path), then by content.
@@ -301,12 +292,8 @@ impl Instance {
     /// initialization; tunable parameters also in step mode; outputs never).
     fn settable(&self, fname: &str, v: &Variable) -> Result<(), Fmi2Status> {
         match (v.causality, v.variability) {
-            (Causality::Output, _) => {
-                Err(self.error(format_args!("{fname}: {} is invalid to set: it is an output", v.name)))
-            }
-            (Causality::Parameter, Variability::Fixed)
-                if !matches!(self.state, State::Instantiated | State::InitializationMode) =>
-            {
+            (Causality::Output, _) => Err(self.error(format_args!("{fname}: {} is invalid to set: it is an output", v.name))),
+            (Causality::Parameter, Variability::Fixed) if !matches!(self.state, State::Instantiated | State::InitializationMode) => {
                 Err(self.error(format_args!(
                     "{fname}: {} is invalid to set in state {}: it is a fixed parameter, settable only before fmi2ExitInitializationMode",
                     v.name,
@@ -563,11 +550,7 @@ impl Instance {
             self.log(
                 Fmi2Status::Warning,
                 &[CAT_EVENTS, CAT_WARNING],
-                format_args!(
-                    "{F}: wheel lift at t = {} s: load_transfer_ratio = {} (abs >= 1)",
-                    self.model.time(),
-                    self.outputs.load_transfer_ratio
-                ),
+                format_args!("{F}: wheel lift at t = {} s: load_transfer_ratio = {} (abs >= 1)", self.model.time(), self.outputs.load_transfer_ratio),
             );
             status = worst(status, Fmi2Status::Warning);
         }
@@ -578,10 +561,7 @@ impl Instance {
             self.log(
                 Fmi2Status::Discard,
                 &[CAT_EVENTS, CAT_WARNING],
-                format_args!(
-                    "{F}: stop_on_wheel_lift: stopping at t = {} s (fmi2Terminated is true)",
-                    self.model.time()
-                ),
+                format_args!("{F}: stop_on_wheel_lift: stopping at t = {} s (fmi2Terminated is true)", self.model.time()),
             );
             status = worst(status, Fmi2Status::Discard);
         }
@@ -659,9 +639,7 @@ impl Instance {
         // would leave an instance that can never step again.
         let (h, floor) = (s.model.h_next, 1e-14 * s.model.time.abs().max(1.0));
         if h != 0.0 && h.is_finite() && h <= floor {
-            return Err(self.error(format_args!(
-                "{F}: serialized state solver.h_next = {h:e} is invalid: must be 0 or > {floor:e} s (1e-14 max(1, |time|))"
-            )));
+            return Err(self.error(format_args!("{F}: serialized state solver.h_next = {h:e} is invalid: must be 0 or > {floor:e} s (1e-14 max(1, |time|))")));
         }
         match Self::model_of(&s) {
             Ok(_) => Ok(s),

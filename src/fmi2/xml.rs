@@ -84,10 +84,7 @@ fn render(guid: &str) -> String {
     let _ = writeln!(x, "  fmiVersion=\"2.0\"");
     let _ = writeln!(x, "  modelName=\"{MODEL_NAME}\"");
     let _ = writeln!(x, "  guid=\"{guid}\"");
-    let _ = writeln!(
-        x,
-        "  description=\"Rollover physics of a partially filled tank truck: yaw-roll-slosh vehicle with a trammel-pendulum liquid\""
-    );
+    let _ = writeln!(x, "  description=\"Rollover physics of a partially filled tank truck: yaw-roll-slosh vehicle with a trammel-pendulum liquid\"");
     let _ = writeln!(x, "  generationTool=\"tanker-slosh {}\"", env!("CARGO_PKG_VERSION"));
     let _ = writeln!(x, "  variableNamingConvention=\"structured\"");
     let _ = writeln!(x, "  numberOfEventIndicators=\"0\">");
@@ -131,11 +128,7 @@ fn render(guid: &str) -> String {
     }
     let _ = writeln!(x, "  </LogCategories>");
 
-    let _ = writeln!(
-        x,
-        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" stepSize=\"{}\"/>",
-        DEFAULT_START_TIME, DEFAULT_STOP_TIME, DEFAULT_STEP_SIZE
-    );
+    let _ = writeln!(x, "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" stepSize=\"{}\"/>", DEFAULT_START_TIME, DEFAULT_STOP_TIME, DEFAULT_STEP_SIZE);
 
     let _ = writeln!(x, "  <ModelVariables>");
     for v in VARIABLES {

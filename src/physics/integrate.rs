@@ -33,10 +33,9 @@ impl std::fmt::Display for IntegrationError {
             Self::StepTooSmall { t, h } => {
                 write!(f, "the integrator step fell to h = {h:e} s at t = {t} s (stiff or singular)")
             }
-            Self::TooManySteps { t, t_end } => write!(
-                f,
-                "reaching t = {t_end} s from t = {t} s needs more than {MAX_STEPS} internal steps: use a shorter step"
-            ),
+            Self::TooManySteps { t, t_end } => {
+                write!(f, "reaching t = {t_end} s from t = {t} s needs more than {MAX_STEPS} internal steps: use a shorter step")
+            }
         }
     }
 }
@@ -123,15 +122,7 @@ const DOPRI5: Tableau<7> = Tableau {
         [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0, 0.0],
     ],
     b: [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0, 0.0],
-    e: [
-        71.0 / 57600.0,
-        0.0,
-        -71.0 / 16695.0,
-        71.0 / 1920.0,
-        -17253.0 / 339200.0,
-        22.0 / 525.0,
-        -1.0 / 40.0,
-    ],
+    e: [71.0 / 57600.0, 0.0, -71.0 / 16695.0, 71.0 / 1920.0, -17253.0 / 339200.0, 22.0 / 525.0, -1.0 / 40.0],
     q: 5.0,
 };
 
@@ -153,12 +144,7 @@ const RK4: Tableau<5> = Tableau {
 
 const BS3: Tableau<4> = Tableau {
     c: [0.0, 1.0 / 2.0, 3.0 / 4.0, 1.0],
-    a: [
-        [0.0; 4],
-        [1.0 / 2.0, 0.0, 0.0, 0.0],
-        [0.0, 3.0 / 4.0, 0.0, 0.0],
-        [2.0 / 9.0, 1.0 / 3.0, 4.0 / 9.0, 0.0],
-    ],
+    a: [[0.0; 4], [1.0 / 2.0, 0.0, 0.0, 0.0], [0.0, 3.0 / 4.0, 0.0, 0.0], [2.0 / 9.0, 1.0 / 3.0, 4.0 / 9.0, 0.0]],
     b: [2.0 / 9.0, 1.0 / 3.0, 4.0 / 9.0, 0.0],
     e: [2.0 / 9.0 - 7.0 / 24.0, 1.0 / 3.0 - 1.0 / 4.0, 4.0 / 9.0 - 1.0 / 3.0, -1.0 / 8.0],
     q: 3.0,

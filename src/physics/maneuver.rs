@@ -72,11 +72,7 @@ impl Maneuver {
     pub fn check_mode(&self, mode: Mode) -> Result<(), ParamError> {
         check_finite("amplitude", self.amplitude)?;
         if self.kind == ManeuverKind::Forced && mode == Mode::Vehicle {
-            return Err(ParamError::new(
-                "mode",
-                0.0,
-                "the forced maneuver prescribes a_y: use mode tank or roll_plane",
-            ));
+            return Err(ParamError::new("mode", 0.0, "the forced maneuver prescribes a_y: use mode tank or roll_plane"));
         }
         Ok(())
     }
@@ -85,13 +81,7 @@ impl Maneuver {
 /// Runs `model` from its current state for `duration` [s] with output interval `dt` [s], holding the
 /// maneuver's input constant over each interval (sampled at its start). `sink` receives the time and
 /// outputs at every output point, the initial one included.
-pub fn run(
-    model: &mut Model,
-    maneuver: &Maneuver,
-    duration: f64,
-    dt: f64,
-    mut sink: impl FnMut(f64, &Outputs),
-) -> Result<(), Error> {
+pub fn run(model: &mut Model, maneuver: &Maneuver, duration: f64, dt: f64, mut sink: impl FnMut(f64, &Outputs)) -> Result<(), Error> {
     check_positive("dt", dt)?;
     check_positive("duration", duration)?;
     maneuver.check_mode(model.config().mode)?;

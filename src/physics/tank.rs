@@ -98,11 +98,7 @@ pub fn height_fraction(d_v: f64) -> f64 {
     let target = 2.0 * PI * d_v;
     let (mut lo, mut hi) = (0.0_f64, PI);
     // Start from the cube-root asymptote near the ends, midpoint-ish in between.
-    let mut al = if d_v < 0.5 {
-        (1.5 * PI * d_v).cbrt().min(PI / 2.0)
-    } else {
-        PI - (1.5 * PI * (1.0 - d_v)).cbrt().min(PI / 2.0)
-    };
+    let mut al = if d_v < 0.5 { (1.5 * PI * d_v).cbrt().min(PI / 2.0) } else { PI - (1.5 * PI * (1.0 - d_v)).cbrt().min(PI / 2.0) };
     for _ in 0..100 {
         let f = 2.0 * al - (2.0 * al).sin() - target;
         if f < 0.0 {
@@ -187,20 +183,13 @@ impl TankSection {
             // Empty tank: the centroid limit is the bottom point.
             self.b
         };
-        Level {
-            volume_fraction: seg / PI,
-            height_fraction: d_h,
-            alpha,
-            b_cg,
-            h_cg0: self.b - b_cg,
-        }
+        Level { volume_fraction: seg / PI, height_fraction: d_h, alpha, b_cg, h_cg0: self.b - b_cg }
     }
 
     /// Height of the tilted free surface where it crosses the tank's vertical axis (centre origin),
     /// for slope S = tan(theta_s): h(S) = b (2 D_h - 1) sqrt(1 + a^2 S^2 / b^2).
     pub fn surface_height(&self, level: &Level, slope: f64) -> f64 {
-        self.b * (2.0 * level.height_fraction - 1.0)
-            * (1.0 + (self.a * slope / self.b).powi(2)).sqrt()
+        self.b * (2.0 * level.height_fraction - 1.0) * (1.0 + (self.a * slope / self.b).powi(2)).sqrt()
     }
 
     /// Lateral coordinates y1 <= y2 where the free surface z = S y + h meets the wall (eq 6).
@@ -228,10 +217,7 @@ impl TankSection {
             CentroidMethod::Exact => (self.aspect_ratio() * theta_s.sin()).atan2(theta_s.cos()),
             CentroidMethod::PaperEq8 => theta_s,
         };
-        (
-            self.aspect_ratio() * level.b_cg * th.sin(),
-            self.b - level.b_cg * th.cos(),
-        )
+        (self.aspect_ratio() * level.b_cg * th.sin(), self.b - level.b_cg * th.cos())
     }
 }
 

@@ -11,11 +11,11 @@
 use nalgebra::{SVector, Vector4};
 
 use crate::integrate::{Integrator, StepStats};
-use crate::params::{check_finite, check_fraction, check_positive, LiquidModel, Mode, ModelConfig, ParamError};
 use crate::params::PendulumSource;
+use crate::params::{check_finite, check_fraction, check_positive, LiquidModel, Mode, ModelConfig, ParamError};
 use crate::pendulum::{ModalTable, PendulumParams};
-use std::sync::Arc;
 use crate::{trig, Error, G};
+use std::sync::Arc;
 
 /// The general (reference) assembly of the equations, the linearised check and the structured
 /// solve: what the tests compare the fast right-hand side with; not part of the documented API.
@@ -191,7 +191,6 @@ struct Bodies {
     inv_speed: f64,
 }
 
-
 /// What the outputs need from one evaluation of [`Model::accelerations`] besides the accelerations:
 /// sin and cos of the roll and pendulum angles, and the lateral acceleration of the roll axis
 /// without its V beta' part.
@@ -235,7 +234,6 @@ impl Ball {
         k.base - (self.py + bc * k.s) * (thd * thd) - 2.0 * self.pzt * thd * phid - self.py * w2
     }
 }
-
 
 /// Everything one evaluation yields: the state derivative and what the outputs need.
 #[derive(Debug, Clone, Copy)]
@@ -521,13 +519,7 @@ impl Model {
         let paz0 = (bd.bc * k.c - b.pz) * thd2 + 2.0 * b.pyt * thd * phid - b.pz * phid2;
         let acc_p = (v * betad + b.pyt * thdd - b.pz * phidd + pay0, b.pzt * thdd + b.py * phidd + paz0);
         let a_y = if self.config.mode == Mode::Vehicle { v * (betad + r) } else { self.inputs.a_y };
-        Evaluation {
-            xdot: xdot_of(x, acc),
-            acc: *acc,
-            body_acc: [acc_s, acc_f, acc_p],
-            body_pos: [pos_s, pos_f, (b.py, b.pz)],
-            a_y,
-        }
+        Evaluation { xdot: xdot_of(x, acc), acc: *acc, body_acc: [acc_s, acc_f, acc_p], body_pos: [pos_s, pos_f, (b.py, b.pz)], a_y }
     }
 
     /// The accelerations [beta', r', phi'', theta''] at `x` with the current inputs: the equations
@@ -587,10 +579,7 @@ impl Model {
         let (ff, fr) = if vehicle {
             let delta = self.inputs.steer / cfg.steering_ratio;
             let r_v = r * bd.inv_speed;
-            (
-                tr.front_cornering_stiffness * (delta - beta - tr.front_axle_distance * r_v),
-                tr.rear_cornering_stiffness * (-beta + tr.rear_axle_distance * r_v),
-            )
+            (tr.front_cornering_stiffness * (delta - beta - tr.front_axle_distance * r_v), tr.rear_cornering_stiffness * (-beta + tr.rear_axle_distance * r_v))
         } else {
             (0.0, 0.0)
         };
@@ -618,10 +607,7 @@ impl Model {
         // r' through the yaw row (m11 times the roll row minus m21 times the yaw row: no division
         // on the way to the 3x3 solve), then the 3x3 system in (beta', phi'', theta'').
         let inv11 = 1.0 / m11;
-        let y3 = solve3(
-            [[m00, m02, m03], [m11 * m20, m11 * m22 - m21 * m12, m11 * m23], [m30, m32, m33]],
-            [f0, m11 * f2 - m21 * f1, f3],
-        );
+        let y3 = solve3([[m00, m02, m03], [m11 * m20, m11 * m22 - m21 * m12, m11 * m23], [m30, m32, m33]], [f0, m11 * f2 - m21 * f1, f3]);
         (Vector4::new(y3[0], (f1 - m12 * y3[1]) * inv11, y3[1], y3[2]), kin)
     }
 
@@ -664,8 +650,7 @@ impl Model {
             fz += fzi;
             mom += (ev.body_pos[i].0 - y_bot) * fzi - (ev.body_pos[i].1 - z_bot) * fyi;
         }
-        let mut dfz = tr.unsprung_mass * tr.unsprung_cg_height * ev.a_y
-            - (tr.roll_inertia * ev.acc[2] - tr.roll_yaw_inertia * ev.acc[1]);
+        let mut dfz = tr.unsprung_mass * tr.unsprung_cg_height * ev.a_y - (tr.roll_inertia * ev.acc[2] - tr.roll_yaw_inertia * ev.acc[1]);
         let mut sum_fz = tr.unsprung_mass * G;
         for i in 0..3 {
             let (ay, az) = ev.body_acc[i];
@@ -762,25 +747,14 @@ fn pendulum_for(config: &ModelConfig, modal: Option<&ModalTable>, fill: f64) -> 
     if let Some(table) = modal {
         return PendulumParams::from_table(table, config.tank_length, config.liquid_density, fill, config.liquid);
     }
-    PendulumParams::new(
-        config.tank,
-        config.tank_length,
-        config.liquid_density,
-        fill,
-        config.pendulum_source,
-        config.liquid,
-    )
+    PendulumParams::new(config.tank, config.tank_length, config.liquid_density, fill, config.pendulum_source, config.liquid)
 }
 
 impl Bodies {
     fn new(config: &ModelConfig, p: &PendulumParams) -> Self {
         let tr = &config.truck;
         let h_s = tr.sprung_cg_height;
-        let (m_p, a_p, b_p) = if config.liquid == LiquidModel::Rigid {
-            (0.0, 0.0, 0.0)
-        } else {
-            (p.pendulum_mass, p.a_p, p.b_p)
-        };
+        let (m_p, a_p, b_p) = if config.liquid == LiquidModel::Rigid { (0.0, 0.0, 0.0) } else { (p.pendulum_mass, p.a_p, p.b_p) };
         let liquid = p.fixed_mass + m_p;
         Self {
             m_s: tr.sprung_mass,

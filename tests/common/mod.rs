@@ -29,22 +29,14 @@ pub struct Log {
 /// Six-argument stand-in for the variadic logger: the FMU always passes format "%s" and its text
 /// as the one variadic argument; on x86_64 System V (linux64, the only platform of this FMU) a
 /// variadic call passes these in the same registers, so the cast in [`callbacks`] is sound there.
-unsafe extern "C" fn logger(
-    env: *mut c_void,
-    instance: *const c_char,
-    status: Fmi2Status,
-    category: *const c_char,
-    format: *const c_char,
-    arg: *const c_char,
-) {
+unsafe extern "C" fn logger(env: *mut c_void, instance: *const c_char, status: Fmi2Status, category: *const c_char, format: *const c_char, arg: *const c_char) {
     let log = &*(env as *const Log);
     assert_eq!(CStr::from_ptr(format).to_bytes(), b"%s", "the FMU must pass its text as an argument");
     let s = |p: *const c_char| if p.is_null() { "<NULL>".to_string() } else { CStr::from_ptr(p).to_string_lossy().into_owned() };
     log.msgs.lock().unwrap().push(Msg { status, category: s(category), instance: s(instance), text: s(arg) });
 }
 
-type SixArgLogger =
-    unsafe extern "C" fn(*mut c_void, *const c_char, Fmi2Status, *const c_char, *const c_char, *const c_char);
+type SixArgLogger = unsafe extern "C" fn(*mut c_void, *const c_char, Fmi2Status, *const c_char, *const c_char, *const c_char);
 
 pub fn callbacks(log: &Log) -> Fmi2CallbackFunctions {
     let f: SixArgLogger = logger;

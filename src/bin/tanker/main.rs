@@ -3,9 +3,9 @@
 use clap::{Parser, Subcommand};
 
 mod pendulum;
-mod studies;
 mod report;
 mod simulate;
+mod studies;
 mod threshold;
 
 #[derive(Parser)]

@@ -5,8 +5,8 @@ use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::time::Instant;
 
-use indicatif::{ProgressBar, ProgressStyle};
 use crate::studies;
+use indicatif::{ProgressBar, ProgressStyle};
 
 mod figures;
 mod page;
@@ -29,11 +29,7 @@ pub fn run(args: &ReportArgs) -> Result<(), String> {
     std::fs::create_dir_all(&args.out).map_err(|e| format!("cannot create {}: {e}", args.out.display()))?;
     let bar = if std::io::stderr().is_terminal() {
         let b = ProgressBar::new(studies::total_cases() + FILES.len() as u64 + 1);
-        b.set_style(
-            ProgressStyle::with_template("{spinner} {msg:12} [{bar:40}] {pos}/{len} {elapsed}")
-                .map_err(|e| e.to_string())?
-                .progress_chars("=> "),
-        );
+        b.set_style(ProgressStyle::with_template("{spinner} {msg:12} [{bar:40}] {pos}/{len} {elapsed}").map_err(|e| e.to_string())?.progress_chars("=> "));
         b.set_message("studies");
         b
     } else {

@@ -81,9 +81,7 @@ impl TankArgs {
     pub fn section(&self) -> Result<TankSection, String> {
         match (self.a, self.b) {
             (Some(a), Some(b)) => TankSection::new(a, b).map_err(|e| e.to_string()),
-            _ => TankPreset::parse(&self.tank)
-                .map(TankPreset::section)
-                .ok_or_else(|| format!("unknown tank '{}' (expected T1, T2, T3, T4 or T5)", self.tank)),
+            _ => TankPreset::parse(&self.tank).map(TankPreset::section).ok_or_else(|| format!("unknown tank '{}' (expected T1, T2, T3, T4 or T5)", self.tank)),
         }
     }
 }
@@ -95,16 +93,12 @@ pub fn parse_source(s: &str) -> Result<PendulumSource, String> {
 
 /// Parses a mode name as the interfaces spell it.
 pub fn parse_mode(s: &str) -> Result<Mode, String> {
-    Mode::ALL
-        .into_iter()
-        .find(|m| m.name() == s)
-        .ok_or_else(|| format!("unknown mode '{s}' (expected vehicle, roll_plane or tank)"))
+    Mode::ALL.into_iter().find(|m| m.name() == s).ok_or_else(|| format!("unknown mode '{s}' (expected vehicle, roll_plane or tank)"))
 }
 
 pub fn run(args: &SimulateArgs) -> Result<(), String> {
-    let kind = ManeuverKind::parse(&args.maneuver).ok_or_else(|| {
-        format!("unknown maneuver '{}' (expected circle, serpentine, step or forced)", args.maneuver)
-    })?;
+    let kind =
+        ManeuverKind::parse(&args.maneuver).ok_or_else(|| format!("unknown maneuver '{}' (expected circle, serpentine, step or forced)", args.maneuver))?;
     let mode = match &args.mode {
         Some(m) => parse_mode(m)?,
         None if kind == ManeuverKind::Forced => Mode::Tank,

@@ -28,9 +28,9 @@ use serde::Serialize;
 use tanker_slosh::maneuver::{self, Maneuver, ManeuverKind};
 use tanker_slosh::modal::{ellipse_modes, ModalOptions};
 use tanker_slosh::pendulum::PendulumParams;
+use tanker_slosh::quasi_static::{amplification, threshold_table, Method, SemitrailerParams};
 use tanker_slosh::tank::volume_fraction;
 use tanker_slosh::vehicle::idx;
-use tanker_slosh::quasi_static::{amplification, threshold_table, Method, SemitrailerParams};
 use tanker_slosh::{Error, Inputs, LiquidModel, Mode, Model, ModelConfig, PendulumSource, TankPreset, G};
 
 /// Progress callback: called once per finished case.
@@ -82,12 +82,12 @@ pub const FIGURE_TANKS: [TankPreset; 3] = [TankPreset::T1, TankPreset::T3, TankP
 pub fn case_counts() -> [u64; 6] {
     let np = pendulum_fills().len() as u64;
     [
-        5 * np,                                 // 3+4: one case per tank and fill (both sources)
-        0,                                      // 4 shares the cases of 3
-        FREE_ANGLES_DEG.len() as u64,           // 5
-        2,                                      // 6: sloshing and rigid
-        2 * (FIGURE_TANKS.len() as u64 + 1),    // 7: circle + serpentine, 3 tanks + ordinary
-        5 * dynamic_fills().len() as u64,       // 8
+        5 * np,                              // 3+4: one case per tank and fill (both sources)
+        0,                                   // 4 shares the cases of 3
+        FREE_ANGLES_DEG.len() as u64,        // 5
+        2,                                   // 6: sloshing and rigid
+        2 * (FIGURE_TANKS.len() as u64 + 1), // 7: circle + serpentine, 3 tanks + ordinary
+        5 * dynamic_fills().len() as u64,    // 8
     ]
 }
 
@@ -151,10 +151,7 @@ pub struct PendulumStudy {
 
 impl PendulumStudy {
     pub fn curve(&self, tank: TankPreset, source: PendulumSource) -> &PendulumCurve {
-        self.curves
-            .iter()
-            .find(|c| c.tank == tank.name() && c.source == source.name())
-            .expect("every tank and source is computed")
+        self.curves.iter().find(|c| c.tank == tank.name() && c.source == source.name()).expect("every tank and source is computed")
     }
 }
 
@@ -180,16 +177,15 @@ fn pendulum_point(tank: TankPreset, d_h: f64, source: PendulumSource) -> Result<
 /// Studies 3 and 4.
 pub fn pendulum_study(tick: Tick) -> Result<PendulumStudy, Error> {
     let fills = pendulum_fills();
-    let cases: Vec<(TankPreset, f64)> =
-        TankPreset::ALL.iter().flat_map(|&t| fills.iter().map(move |&d| (t, d))).collect();
+    let cases: Vec<(TankPreset, f64)> = TankPreset::ALL.iter().flat_map(|&t| fills.iter().map(move |&d| (t, d))).collect();
     let rows: Vec<Result<([PendulumPoint; 2], ModeShare), Error>> = cases
         .par_iter()
         .map(|&(tank, d)| {
             let paper = pendulum_point(tank, d, PendulumSource::Paper)?;
             let modal = pendulum_point(tank, d, PendulumSource::Modal)?;
             let sec = tank.section();
-            let modes = ellipse_modes(sec.a, sec.b, d, &ModalOptions::default())
-                .map_err(|e| Error::Param(tanker_slosh::ParamError::new("fill", d, e.message)))?;
+            let modes =
+                ellipse_modes(sec.a, sec.b, d, &ModalOptions::default()).map_err(|e| Error::Param(tanker_slosh::ParamError::new("fill", d, e.message)))?;
             let total: f64 = modes.mass_fraction.iter().sum();
             let share = ModeShare {
                 tank: tank.name(),
@@ -392,12 +388,7 @@ fn simulate(config: ModelConfig, fill_volume: f64, man: Maneuver, duration: f64,
     tr.steady_sideslip = mean(&full_beta);
     tr.max_roll = full_roll.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
     let band = SETTLE_BAND * tr.steady_roll.abs();
-    tr.settling_time = full_t
-        .iter()
-        .zip(&full_roll)
-        .filter(|(_, r)| (**r - tr.steady_roll).abs() > band)
-        .map(|(t, _)| *t)
-        .fold(0.0, f64::max);
+    tr.settling_time = full_t.iter().zip(&full_roll).filter(|(_, r)| (**r - tr.steady_roll).abs() > band).map(|(t, _)| *t).fold(0.0, f64::max);
     Ok(tr)
 }
 
@@ -475,11 +466,7 @@ pub fn free_pendulum_study(tick: Tick) -> Result<FreePendulumStudy, Error> {
                 }
                 prev = Some((time, o.pendulum_angle));
             })?;
-            let period = if crossings.len() >= 2 {
-                (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64
-            } else {
-                f64::NAN
-            };
+            let period = if crossings.len() >= 2 { (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64 } else { f64::NAN };
             tick();
             Ok(FreeRun {
                 release_deg: deg,
@@ -591,16 +578,8 @@ pub fn vehicle_study(tick: Tick) -> Result<VehicleStudy, Error> {
         .collect();
     let traces = traces?;
     let n = cases.len() / 2;
-    let runs = (0..n)
-        .map(|i| VehicleRun { label: cases[i].0.clone(), circle: traces[i].clone(), serpentine: traces[n + i].clone() })
-        .collect();
-    Ok(VehicleStudy {
-        height_fill: DYNAMIC_FIGURE_FILL,
-        speed: PAPER_SPEED,
-        steer: PAPER_STEER,
-        steering_ratio: PAPER_STEERING_RATIO,
-        runs,
-    })
+    let runs = (0..n).map(|i| VehicleRun { label: cases[i].0.clone(), circle: traces[i].clone(), serpentine: traces[n + i].clone() }).collect();
+    Ok(VehicleStudy { height_fill: DYNAMIC_FIGURE_FILL, speed: PAPER_SPEED, steer: PAPER_STEER, steering_ratio: PAPER_STEERING_RATIO, runs })
 }
 
 // ------------------------------------------------------------------------------------- study 8
@@ -639,15 +618,12 @@ impl DeclineStudy {
 /// Study 8.
 pub fn decline_study(tick: Tick) -> Result<DeclineStudy, Error> {
     let fills = dynamic_fills();
-    let cases: Vec<(TankPreset, f64)> =
-        TankPreset::ALL.iter().flat_map(|&t| fills.iter().map(move |&d| (t, d))).collect();
+    let cases: Vec<(TankPreset, f64)> = TankPreset::ALL.iter().flat_map(|&t| fills.iter().map(move |&d| (t, d))).collect();
     let pts: Result<Vec<DeclinePoint>, Error> = cases
         .par_iter()
         .map(|&(tank, d)| {
             let vol = volume_fraction(d);
-            let run = |liq, kind| {
-                simulate(paper_vehicle(tank, liq), vol, Maneuver::new(kind, PAPER_STEER), VEHICLE_DURATION, 0.0)
-            };
+            let run = |liq, kind| simulate(paper_vehicle(tank, liq), vol, Maneuver::new(kind, PAPER_STEER), VEHICLE_DURATION, 0.0);
             let ct = run(LiquidModel::Sloshing, ManeuverKind::Circle)?;
             let co = run(LiquidModel::Rigid, ManeuverKind::Circle)?;
             let st = run(LiquidModel::Sloshing, ManeuverKind::Serpentine)?;
@@ -707,10 +683,7 @@ impl ThresholdStudy {
 /// Study 1.
 pub fn threshold_study() -> Result<ThresholdStudy, Error> {
     let table = threshold_table(&SemitrailerParams::default(), tanker_slosh::CentroidMethod::Exact)?;
-    let methods = Method::ALL
-        .iter()
-        .map(|&m| (m.name(), TankPreset::ALL.iter().map(|&t| (t.name(), table.thresholds(m, t).to_vec())).collect()))
-        .collect();
+    let methods = Method::ALL.iter().map(|&m| (m.name(), TankPreset::ALL.iter().map(|&t| (t.name(), table.thresholds(m, t).to_vec())).collect())).collect();
     Ok(ThresholdStudy {
         fills: table.fills.to_vec(),
         height_fills: table.fills.iter().map(|&v| tanker_slosh::tank::height_fraction(v)).collect(),
@@ -805,17 +778,7 @@ pub fn run_all(tick: Tick) -> Result<Report, Error> {
     let forced_slosh = forced_slosh_study(tick)?;
     let vehicle = vehicle_study(tick)?;
     let decline = decline_study(tick)?;
-    let mut r = Report {
-        thresholds,
-        amplification,
-        pendulum,
-        centroid_paths,
-        free_pendulum,
-        forced_slosh,
-        vehicle,
-        decline,
-        claims: Vec::new(),
-    };
+    let mut r = Report { thresholds, amplification, pendulum, centroid_paths, free_pendulum, forced_slosh, vehicle, decline, claims: Vec::new() };
     r.claims = claims(&r);
     Ok(r)
 }

@@ -4,9 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use serde_json::{json, Map, Value};
-use tanker_slosh::quasi_static::{
-    threshold_table, Method, PathEnd, Scenario, SemitrailerParams, Threshold, ThresholdTable, TABLE_FILLS,
-};
+use tanker_slosh::quasi_static::{threshold_table, Method, PathEnd, Scenario, SemitrailerParams, Threshold, ThresholdTable, TABLE_FILLS};
 use tanker_slosh::{CentroidMethod, TankPreset};
 
 #[derive(clap::Args, Debug)]
@@ -91,8 +89,7 @@ pub fn run(args: &ThresholdArgs) -> Result<(), String> {
         None => TankPreset::ALL.to_vec(),
     };
     let methods: Vec<Method> = match &args.method {
-        Some(m) => vec![Method::parse(m)
-            .ok_or_else(|| format!("unknown method '{m}' (expected ordinary, quasi-static or improved)"))?],
+        Some(m) => vec![Method::parse(m).ok_or_else(|| format!("unknown method '{m}' (expected ordinary, quasi-static or improved)"))?],
         None => Method::ALL.to_vec(),
     };
     let centroid = parse_centroid(&args.centroid)?;

@@ -14,11 +14,7 @@ pub(super) struct Band {
 
 impl Band {
     pub fn new(n: usize, bw: usize) -> Self {
-        Band {
-            n,
-            bw,
-            a: vec![0.0; n * (bw + 1)],
-        }
+        Band { n, bw, a: vec![0.0; n * (bw + 1)] }
     }
     #[inline]
     pub fn idx(&self, i: usize, j: usize) -> usize {
@@ -46,9 +42,7 @@ impl Band {
                 }
                 if i == j {
                     if sum.is_nan() || sum <= 0.0 {
-                        return Err(ModalError::new(format!(
-                            "interior stiffness matrix is not positive definite (pivot {i} = {sum:e})"
-                        )));
+                        return Err(ModalError::new(format!("interior stiffness matrix is not positive definite (pivot {i} = {sum:e})")));
                     }
                     let d = sum.sqrt();
                     let id = self.idx(i, i);

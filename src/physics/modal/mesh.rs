@@ -54,9 +54,7 @@ impl Mesh {
         let (ni, nj) = (imax + 1, jmax + 1);
 
         // Parameter values on the (half-)grid.
-        let s_cell: Vec<f64> = (0..=ns)
-            .map(|i| 1.0 - (1.0 - i as f64 / ns as f64).powf(opts.grading))
-            .collect();
+        let s_cell: Vec<f64> = (0..=ns).map(|i| 1.0 - (1.0 - i as f64 / ns as f64).powf(opts.grading)).collect();
         let c = depth_stretch(l / depth);
         let t_cell: Vec<f64> = (0..=nd)
             .map(|j| {

@@ -10,7 +10,6 @@ use super::semitrailer::{compute_loads, N_COMPARTMENTS};
 use crate::tank::{height_fraction, CentroidMethod};
 use crate::G;
 
-
 /// Liquid with one fill (compartments of equal fill are merged).
 #[derive(Clone, Copy)]
 struct Group {
@@ -147,12 +146,7 @@ impl RollPlane {
             [lifted(2), -(self.bu[2] + self.cu[2]), -kf[2]],
         ];
         solve5(&mut k, &mut rhs);
-        Branch {
-            set,
-            r0: std::array::from_fn(|j| rhs[j][0]),
-            ra: std::array::from_fn(|j| rhs[j][1]),
-            rp: std::array::from_fn(|j| rhs[j][2]),
-        }
+        Branch { set, r0: std::array::from_fn(|j| rhs[j][0]), ra: std::array::from_fn(|j| rhs[j][1]), rp: std::array::from_fn(|j| rhs[j][2]) }
     }
 
     /// Liquid roll moment M_L and its partials in a and p.
@@ -392,10 +386,7 @@ impl RollPlane {
         let tr = self.trace(None);
         let best_br = self.branch(tr.best_set);
         let at = self.equilibrium(&best_br, &tr.best);
-        let mut warnings = Warnings {
-            large_roll: at.roll.iter().any(|r| r.abs() > ROLL_WARNING),
-            ..Warnings::default()
-        };
+        let mut warnings = Warnings { large_roll: at.roll.iter().any(|r| r.abs() > ROLL_WARNING), ..Warnings::default() };
         if self.method == Method::Improved {
             let (sp, cp) = tr.best.p.sin_cos();
             let (_, _, _, flags) = self.liquid(tr.best.a, tr.best.p, sp, cp);
@@ -606,4 +597,3 @@ fn solve5(k: &mut [[f64; 5]; 5], rhs: &mut [[f64; 3]; 5]) {
         }
     }
 }
-

@@ -33,11 +33,11 @@ use crate::params::{check_fraction, check_non_negative, ParamError};
 use crate::tank::{height_fraction, CentroidMethod, Level, TankPreset};
 use crate::G;
 
-pub use super::amplification::{amplification, Amplification, AMPLIFICATION_FITS, FIT_ACCEL, FIT_FILL};
-pub use super::semitrailer::{Loads, SemitrailerParams, N_COMPARTMENTS};
 use super::amplification::tank_index;
+pub use super::amplification::{amplification, Amplification, AMPLIFICATION_FITS, FIT_ACCEL, FIT_FILL};
 use super::path::RollPlane;
 use super::semitrailer::compute_loads;
+pub use super::semitrailer::{Loads, SemitrailerParams, N_COMPARTMENTS};
 
 /// Volume fills of the default table: 0, 0.1, ..., 1.
 pub const TABLE_FILLS: [f64; 11] = [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0];
@@ -190,9 +190,7 @@ pub struct Residual {
 impl Residual {
     /// max_j |values_j| / largest_term_j.
     pub fn relative(&self) -> f64 {
-        (0..6)
-            .map(|j| if self.largest_term[j] > 0.0 { self.values[j].abs() / self.largest_term[j] } else { self.values[j].abs() })
-            .fold(0.0, f64::max)
+        (0..6).map(|j| if self.largest_term[j] > 0.0 { self.values[j].abs() / self.largest_term[j] } else { self.values[j].abs() }).fold(0.0, f64::max)
     }
 }
 
@@ -317,19 +315,8 @@ impl Scenario {
                 }
             }
         }
-        let e1 = [
-            w_f * v.z_r1 * (a + s1),
-            wfr * z_fr * (a + s1),
-            -v.k_f1 * (s1 - u1),
-            v.k_tr * (s2 - s1),
-        ];
-        let e2 = [
-            w_r * v.z_r2 * (a + s2),
-            (w5 - wfr) * z_52 * (a + s2),
-            -v.k_f2 * (s2 - u2),
-            -v.k_tr * (s2 - s1),
-            v.k_c * (s3 - s2),
-        ];
+        let e1 = [w_f * v.z_r1 * (a + s1), wfr * z_fr * (a + s1), -v.k_f1 * (s1 - u1), v.k_tr * (s2 - s1)];
+        let e2 = [w_r * v.z_r2 * (a + s2), (w5 - wfr) * z_52 * (a + s2), -v.k_f2 * (s2 - u2), -v.k_tr * (s2 - s1), v.k_c * (s3 - s2)];
         let mut e3 = vec![w_t * v.z_r3 * (a + s3), -w5 * z_53 * (a + s3), -v.k_f3 * (s3 - u3), -v.k_c * (s3 - s2)];
         e3.extend_from_slice(&liquid_terms);
         let kf = v.k_f();
@@ -356,7 +343,6 @@ impl Scenario {
         Ok(Residual { values, largest_term: largest })
     }
 }
-
 
 /// The full default table: every method x tank x volume fill of [`TABLE_FILLS`].
 #[derive(Debug, Clone, PartialEq)]
@@ -401,7 +387,6 @@ pub fn threshold_table(vehicle: &SemitrailerParams, centroid: CentroidMethod) ->
     Ok(ThresholdTable { fills: TABLE_FILLS, results })
 }
 
-
 coded_enum!(Method);
 
 #[cfg(test)]
@@ -415,4 +400,3 @@ mod tests {
         assert!((ld.kappa_l - 0.3).abs() < 1e-12);
     }
 }
-

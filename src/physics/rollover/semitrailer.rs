@@ -12,7 +12,6 @@ use crate::G;
 /// Number of tank compartments (volumes 2:1:1:2 by default).
 pub const N_COMPARTMENTS: usize = 4;
 
-
 /// The default tractor tank-semitrailer (MODEL.md section 3, Table 2; values marked * there are
 /// assumptions). Every field can be overridden from a TOML or JSON file (unknown keys are rejected).
 #[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
@@ -185,16 +184,7 @@ impl SemitrailerParams {
 
     /// A copy with every roll stiffness (k_f*, k_t*, k_tr, k_c) multiplied by `factor`.
     pub fn with_stiffness_scaled(mut self, factor: f64) -> Self {
-        for k in [
-            &mut self.k_f1,
-            &mut self.k_f2,
-            &mut self.k_f3,
-            &mut self.k_t1,
-            &mut self.k_t2,
-            &mut self.k_t3,
-            &mut self.k_tr,
-            &mut self.k_c,
-        ] {
+        for k in [&mut self.k_f1, &mut self.k_f2, &mut self.k_f3, &mut self.k_t1, &mut self.k_t2, &mut self.k_t3, &mut self.k_tr, &mut self.k_c] {
             *k *= factor;
         }
         self

@@ -75,17 +75,7 @@ impl Model {
         let bodies = [
             (bd.m_s, kin(0.0, bd.h_s, 0.0, 0.0, 0.0, 0.0)),
             (bd.m_f, kin(0.0, bd.h1, 0.0, 0.0, 0.0, 0.0)),
-            (
-                bd.m_p,
-                kin(
-                    bd.a_p * sth,
-                    bd.bc - bd.b_p * cth,
-                    bd.a_p * cth,
-                    bd.b_p * sth,
-                    -bd.a_p * sth,
-                    bd.b_p * cth,
-                ),
-            ),
+            (bd.m_p, kin(bd.a_p * sth, bd.bc - bd.b_p * cth, bd.a_p * cth, bd.b_p * sth, -bd.a_p * sth, bd.b_p * cth)),
         ];
         (bodies, v)
     }
@@ -193,17 +183,26 @@ impl Model {
         let tr = &self.config.truck;
         let v = self.config.speed;
         let sm = bd.m_s * bd.h_s + bd.m_f * bd.h1 + bd.m_p * (bd.bc - bd.b_p);
-        let j = tr.roll_inertia
-            + bd.m_s * bd.h_s * bd.h_s
-            + bd.m_f * bd.h1 * bd.h1
-            + bd.m_p * (bd.bc - bd.b_p).powi(2);
+        let j = tr.roll_inertia + bd.m_s * bd.h_s * bd.h_s + bd.m_f * bd.h1 * bd.h1 + bd.m_p * (bd.bc - bd.b_p).powi(2);
         let (mp, ap, bp) = (bd.m_p, bd.a_p, bd.b_p);
         let lever = bd.bc - bd.b_p;
         let m = Matrix4::new(
-            bd.m_total * v, 0.0, -sm, mp * ap,
-            0.0, bd.iz, -tr.roll_yaw_inertia, 0.0,
-            -sm * v, -tr.roll_yaw_inertia, j, -mp * ap * lever,
-            mp * ap * v, 0.0, -mp * ap * lever, mp * ap * ap,
+            bd.m_total * v,
+            0.0,
+            -sm,
+            mp * ap,
+            0.0,
+            bd.iz,
+            -tr.roll_yaw_inertia,
+            0.0,
+            -sm * v,
+            -tr.roll_yaw_inertia,
+            j,
+            -mp * ap * lever,
+            mp * ap * v,
+            0.0,
+            -mp * ap * lever,
+            mp * ap * ap,
         );
         let (beta, r, phi, phid, th, thd) = (x[0], x[1], x[2], x[3], x[4], x[5]);
         let delta = self.road_wheel_angle();
@@ -217,7 +216,6 @@ impl Model {
         );
         (m, f)
     }
-
 }
 
 /// Solves M a = f using the known zeros of M (no r' in the lateral and slosh rows, only r' and
@@ -227,12 +225,7 @@ impl Model {
 pub fn solve_structured(m: &Matrix4<f64>, f: &Vector4<f64>) -> Vector4<f64> {
     let inv11 = 1.0 / m[(1, 1)];
     let c = m[(2, 1)] * inv11;
-    let a = [
-        [m[(0, 0)], m[(0, 2)], m[(0, 3)]],
-        [m[(2, 0)], m[(2, 2)] - c * m[(1, 2)], m[(2, 3)]],
-        [m[(3, 0)], m[(3, 2)], m[(3, 3)]],
-    ];
+    let a = [[m[(0, 0)], m[(0, 2)], m[(0, 3)]], [m[(2, 0)], m[(2, 2)] - c * m[(1, 2)], m[(2, 3)]], [m[(3, 0)], m[(3, 2)], m[(3, 3)]]];
     let y = solve3(a, [f[0], f[2] - c * f[1], f[3]]);
     Vector4::new(y[0], (f[1] - m[(1, 2)] * y[1]) * inv11, y[1], y[2])
 }
-

@@ -2,9 +2,9 @@
 
 use std::path::Path;
 
+use crate::studies::{Report, Trace, COEFFICIENTS, FIGURE_TANKS};
 use plotters::prelude::SeriesLabelPosition as Pos;
 use tanker_slosh::quasi_static::Method;
-use crate::studies::{Report, Trace, COEFFICIENTS, FIGURE_TANKS};
 use tanker_slosh::{PendulumSource, TankPreset};
 
 use super::plot::{figure, Line, Panel, EXTRA_COLORS, ORDINARY_COLOR, TANK_COLORS};
@@ -79,10 +79,9 @@ fn pendulum(r: &Report, path: &Path) -> Result<(), String> {
         fills.push(r.pendulum.curve(t, PendulumSource::Paper).points.iter().map(|p| p.height_fill).collect::<Vec<f64>>());
     }
     let mut panels = Vec::new();
-    for (title, ylabel, get) in [
-        ("b_p / b (Fig 23)", "b_p / b", (|p: &crate::studies::PendulumPoint| p.bp_b) as fn(&_) -> f64),
-        ("m_p / m (Fig 24)", "m_p / m", |p| p.mp_m),
-    ] {
+    for (title, ylabel, get) in
+        [("b_p / b (Fig 23)", "b_p / b", (|p: &crate::studies::PendulumPoint| p.bp_b) as fn(&_) -> f64), ("m_p / m (Fig 24)", "m_p / m", |p| p.mp_m)]
+    {
         let mut panel = Panel::new(format!("{title}; paper eq 39 solid, modal FE dashed"), "fill height fraction D", ylabel);
         for (i, t) in TankPreset::ALL.iter().enumerate() {
             for src in PendulumSource::ALL {
@@ -98,8 +97,8 @@ fn pendulum(r: &Report, path: &Path) -> Result<(), String> {
 
 fn frequency(r: &Report, path: &Path) -> Result<(), String> {
     let fills: Vec<f64> = r.pendulum.curve(TankPreset::T1, PendulumSource::Paper).points.iter().map(|p| p.height_fill).collect();
-    let mut panel = Panel::new("slosh natural frequency (Fig 21); paper solid, modal dashed", "fill height fraction D", "frequency [Hz]")
-        .legend(Pos::UpperLeft);
+    let mut panel =
+        Panel::new("slosh natural frequency (Fig 21); paper solid, modal dashed", "fill height fraction D", "frequency [Hz]").legend(Pos::UpperLeft);
     for (i, t) in TankPreset::ALL.iter().enumerate() {
         for src in PendulumSource::ALL {
             let c = r.pendulum.curve(*t, src);
@@ -125,13 +124,7 @@ fn free_pendulum(r: &Report, path: &Path) -> Result<(), String> {
             .line(Line::new("", &run.theta_deg.x, run.theta_deg.y.clone(), EXTRA_COLORS[i]))
         })
         .collect();
-    figure(
-        path,
-        &format!("5. Free trammel pendulum, {} at fill height {:.1}, no damping (Figs 18-20)", f.tank, f.height_fill),
-        (3, 1),
-        (900, 230),
-        &panels,
-    )
+    figure(path, &format!("5. Free trammel pendulum, {} at fill height {:.1}, no damping (Figs 18-20)", f.tank, f.height_fill), (3, 1), (900, 230), &panels)
 }
 
 fn forced(r: &Report, path: &Path) -> Result<(), String> {
@@ -198,10 +191,7 @@ fn vehicle(r: &Report, path: &Path, circle: bool) -> Result<(), String> {
             v.speed, v.steer, v.steering_ratio, v.height_fill
         )
     } else {
-        format!(
-            "7. Serpentine {} sin(0.4 t) rad / ratio {:.0} at {:.0} m/s, fill height {:.1} (Fig 32)",
-            v.steer, v.steering_ratio, v.speed, v.height_fill
-        )
+        format!("7. Serpentine {} sin(0.4 t) rad / ratio {:.0} at {:.0} m/s, fill height {:.1} (Fig 32)", v.steer, v.steering_ratio, v.speed, v.height_fill)
     };
     figure(path, &title, (3, 2), (560, 300), &panels)
 }
@@ -209,12 +199,9 @@ fn vehicle(r: &Report, path: &Path, circle: bool) -> Result<(), String> {
 fn decline(r: &Report, path: &Path) -> Result<(), String> {
     let d = &r.decline;
     let fills: Vec<f64> = d.points(TankPreset::T1).iter().map(|p| p.height_fill).collect();
-    let mut circ = Panel::new("from the steady circle (mean roll, last 20 s)", "fill height fraction D", "(phi_o - phi_t) / phi_o")
-        .reference(0.0)
-        .legend(Pos::LowerRight);
-    let mut serp = Panel::new("from the serpentine peak roll", "fill height fraction D", "(phi_o - phi_t) / phi_o")
-        .reference(0.0)
-        .legend(Pos::LowerRight);
+    let mut circ =
+        Panel::new("from the steady circle (mean roll, last 20 s)", "fill height fraction D", "(phi_o - phi_t) / phi_o").reference(0.0).legend(Pos::LowerRight);
+    let mut serp = Panel::new("from the serpentine peak roll", "fill height fraction D", "(phi_o - phi_t) / phi_o").reference(0.0).legend(Pos::LowerRight);
     for (i, t) in TankPreset::ALL.iter().enumerate() {
         let pts = d.points(*t);
         circ = circ.line(Line::new(t.name(), &fills, pts.iter().map(|p| p.circle_rate).collect(), TANK_COLORS[i]));

@@ -4,8 +4,8 @@
 
 use std::fmt::Write;
 
-use tanker_slosh::quasi_static::Method;
 use crate::studies::{Report, FIGURE_TANKS, SETTLE_BAND, STEADY_WINDOW};
+use tanker_slosh::quasi_static::Method;
 use tanker_slosh::{PendulumSource, TankPreset};
 
 use super::figures::FILES;
@@ -90,12 +90,7 @@ fn anchor(file: &str) -> String {
 }
 
 fn img(w: &mut String, file: &str, alt: &str) {
-    let _ = writeln!(
-        w,
-        "<p id=\"{}\"><a href=\"{file}\"><img src=\"{file}\" alt=\"{}\"/></a></p>",
-        anchor(file),
-        esc(alt)
-    );
+    let _ = writeln!(w, "<p id=\"{}\"><a href=\"{file}\"><img src=\"{file}\" alt=\"{}\"/></a></p>", anchor(file), esc(alt));
 }
 
 fn claims(w: &mut String, r: &Report) {
@@ -158,12 +153,7 @@ fn study2(w: &mut String, r: &Report) {
     let a = &r.amplification;
     let _ = writeln!(w, "<h2>2. Amplification coefficients (Fig 8)</h2>");
     img(w, FILES[1], "amplification coefficients vs fill for T1 and T5");
-    let below: Vec<String> = a
-        .minima
-        .iter()
-        .filter(|m| m.2 < 1.0)
-        .map(|(t, c, v, d, ay)| format!("{t} {c} {v:.3} (D {d:.2}, a_y {ay:.2} g)"))
-        .collect();
+    let below: Vec<String> = a.minima.iter().filter(|m| m.2 < 1.0).map(|(t, c, v, d, ay)| format!("{t} {c} {v:.3} (D {d:.2}, a_y {ay:.2} g)")).collect();
     let _ = writeln!(
         w,
         "<p>The poly22 fits of MODEL.md section 3 (reconstructed digits), evaluated with fill and a_y clamped to the \
@@ -175,11 +165,8 @@ fn study2(w: &mut String, r: &Report) {
     );
     let _ = writeln!(w, "<table id=\"amplification-minima\">\n<tr><th>tank</th><th>coefficient</th><th>min in box</th><th>at D</th><th>at a_y [g]</th></tr>");
     for (t, c, v, d, ay) in &a.minima {
-        let _ = writeln!(
-            w,
-            "<tr><td class=\"t\">{t}</td><td class=\"t\">{c}</td><td id=\"amp-min-{t}-{c}\">{}</td><td>{d:.2}</td><td>{ay:.2}</td></tr>",
-            f3(*v)
-        );
+        let _ =
+            writeln!(w, "<tr><td class=\"t\">{t}</td><td class=\"t\">{c}</td><td id=\"amp-min-{t}-{c}\">{}</td><td>{d:.2}</td><td>{ay:.2}</td></tr>", f3(*v));
     }
     let _ = writeln!(w, "</table>");
 }
@@ -284,13 +271,12 @@ fn study5(w: &mut String, r: &Report) {
         f.tank,
         f.height_fill,
         f.runs.iter().map(|r| format!("{:.3} at {:.0} deg", r.period / r.linear_period, r.release_deg)).collect::<Vec<_>>().join(", "),
-        f.runs
-            .windows(2)
-            .map(|p| if p[1].period > p[0].period { "grows" } else { "falls" })
-            .collect::<Vec<_>>()
-            .join(", then ")
+        f.runs.windows(2).map(|p| if p[1].period > p[0].period { "grows" } else { "falls" }).collect::<Vec<_>>().join(", then ")
     );
-    let _ = writeln!(w, "<table id=\"free-pendulum\">\n<tr><th>release [deg]</th><th>period [s]</th><th>linear period [s]</th><th>ratio</th><th>max energy error</th></tr>");
+    let _ = writeln!(
+        w,
+        "<table id=\"free-pendulum\">\n<tr><th>release [deg]</th><th>period [s]</th><th>linear period [s]</th><th>ratio</th><th>max energy error</th></tr>"
+    );
     for run in &f.runs {
         let _ = writeln!(
             w,
@@ -315,11 +301,7 @@ fn study6(w: &mut String, r: &Report) {
         "<p>{} at fill height {:.1}, tank not rolling, a_y = 0.2 g sin(0.4 t), {:.0} s from rest. The forcing (0.064 \
          Hz) is far below the slosh frequency ({:.3} Hz), so the liquid follows quasi-statically with the free \
          oscillation started at t = 0 superposed (no damping). F_Z is shown as F_Z + m g (m g = {:.0} N). Peaks:</p>",
-        f.tank,
-        f.height_fill,
-        f.sloshing.duration,
-        f.slosh_frequency_hz,
-        f.weight
+        f.tank, f.height_fill, f.sloshing.duration, f.slosh_frequency_hz, f.weight
     );
     let _ = writeln!(
         w,

@@ -7,8 +7,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 /// Colours of T1..T5 (and a sixth for the ordinary truck).
-pub const TANK_COLORS: [RGBColor; 5] =
-    [RGBColor(31, 119, 180), RGBColor(44, 160, 44), RGBColor(214, 39, 40), RGBColor(148, 103, 189), RGBColor(255, 127, 14)];
+pub const TANK_COLORS: [RGBColor; 5] = [RGBColor(31, 119, 180), RGBColor(44, 160, 44), RGBColor(214, 39, 40), RGBColor(148, 103, 189), RGBColor(255, 127, 14)];
 /// Colour of the ordinary (rigid-cargo) truck.
 pub const ORDINARY_COLOR: RGBColor = RGBColor(60, 60, 60);
 /// Three further colours (e.g. for accelerations or release angles).
@@ -114,14 +113,11 @@ fn draw_panel(area: &DrawingArea<SVGBackend, Shift>, p: &Panel) -> Result<(), St
         .draw()
         .map_err(err)?;
     if let Some(r) = p.reference {
-        chart
-            .draw_series(LineSeries::new([(x0, r), (x1, r)], BLACK.mix(0.5).stroke_width(1)))
-            .map_err(err)?;
+        chart.draw_series(LineSeries::new([(x0, r), (x1, r)], BLACK.mix(0.5).stroke_width(1))).map_err(err)?;
     }
     for l in &p.lines {
         let style = l.color.stroke_width(2);
-        let pts: Vec<(f64, f64)> =
-            l.x.iter().zip(&l.y).filter(|(x, y)| x.is_finite() && y.is_finite()).map(|(&x, &y)| (x, y)).collect();
+        let pts: Vec<(f64, f64)> = l.x.iter().zip(&l.y).filter(|(x, y)| x.is_finite() && y.is_finite()).map(|(&x, &y)| (x, y)).collect();
         let anno = if l.dashed {
             // Own dashing in pixel space (plotters' dashed element drops dashes on dense data).
             let area = chart.plotting_area();

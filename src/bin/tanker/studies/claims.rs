@@ -76,18 +76,7 @@ fn ranking_text(study: &ThresholdStudy, m: Method) -> String {
 
 /// The claims (a)-(j) of docs/model.md section 7, each checked against this run's numbers.
 pub fn claims(r: &Report) -> Vec<Claim> {
-    vec![
-        claim_a(r),
-        claim_b(r),
-        claim_c(r),
-        claim_d(r),
-        claim_e(r),
-        claim_f(r),
-        claim_g(r),
-        claim_h(r),
-        claim_i(r),
-        claim_j(r),
-    ]
+    vec![claim_a(r), claim_b(r), claim_c(r), claim_d(r), claim_e(r), claim_f(r), claim_g(r), claim_h(r), claim_i(r), claim_j(r)]
 }
 
 /// Indices of the partial fills (0.1 ... 0.9) of the threshold table.
@@ -117,7 +106,9 @@ fn claim_a(r: &Report) -> Claim {
         we_get: format!(
             "Quasi-static / ordinary threshold between {:.3} and {:.3} over volume fills 0.1-0.9 for T1-T5; \
              below the ordinary truck at every partial fill: {}.",
-            ratio_lo, ratio_hi, if all_below { "yes" } else { "no" }
+            ratio_lo,
+            ratio_hi,
+            if all_below { "yes" } else { "no" }
         ),
         verdict: if all_below && ratio_lo < 0.9 { Verdict::Reproduced } else { Verdict::Partly },
     }
@@ -148,7 +139,13 @@ fn claim_b(r: &Report) -> Claim {
             abs_at.iter().map(|(t, f, d)| format!("{t} {f:.1} ({:.2}) {d:.3} g", h(*f))).collect::<Vec<_>>().join(", "),
             rel_at.iter().map(|(t, f, d)| format!("{t} {f:.1} ({:.2}) {:.0}%", h(*f), 100.0 * d)).collect::<Vec<_>>().join(", ")
         ),
-        verdict: if b_ok && b_rel_ok { Verdict::Reproduced } else if b_ok || b_rel_ok { Verdict::Partly } else { Verdict::NotReproduced },
+        verdict: if b_ok && b_rel_ok {
+            Verdict::Reproduced
+        } else if b_ok || b_rel_ok {
+            Verdict::Partly
+        } else {
+            Verdict::NotReproduced
+        },
     }
 }
 
@@ -165,7 +162,10 @@ fn claim_c(r: &Report) -> Claim {
         we_get: format!(
             "Quasi-static best/worst tank per volume fill: {}. T1 and T5 cross at volume fill {}.",
             ranking_text(th, Method::QuasiStatic),
-            match cross { Some(c) => format!("{c:.2} (height {:.2})", h(c)), None => "never".into() }
+            match cross {
+                Some(c) => format!("{c:.2} (height {:.2})", h(c)),
+                None => "never".into(),
+            }
         ),
         verdict: match (lo_ok && hi_ok, cross) {
             (true, Some(c)) if (0.4..=0.6).contains(&h(c)) => Verdict::Reproduced,
@@ -200,7 +200,10 @@ fn claim_d(r: &Report) -> Claim {
         we_get: format!(
             "Improved is {:.0}% below quasi-static on average over volume fills 0.1-0.9 (range {:.0}% to {:.0}%); \
              {:.0}% on average inside the fitted box (height fill 0.4-0.8).",
-            100.0 * mean(&red), 100.0 * rlo, 100.0 * rhi, 100.0 * mean(&red_box)
+            100.0 * mean(&red),
+            100.0 * rlo,
+            100.0 * rhi,
+            100.0 * mean(&red_box)
         ),
         verdict: if (0.12..=0.28).contains(&mean(&red_box)) { Verdict::Reproduced } else { Verdict::Partly },
     }
@@ -240,13 +243,7 @@ fn claim_e(r: &Report) -> Claim {
 
 /// Claim (f) of docs/model.md section 7 against this run's numbers.
 fn claim_f(r: &Report) -> Claim {
-    let spread = |t: &str| {
-        r.centroid_paths
-            .iter()
-            .filter(|c| c.tank == t)
-            .map(|c| (c.max_distance - c.min_distance) / c.max_distance)
-            .fold(0.0f64, f64::max)
-    };
+    let spread = |t: &str| r.centroid_paths.iter().filter(|c| c.tank == t).map(|c| (c.max_distance - c.min_distance) / c.max_distance).fold(0.0f64, f64::max);
     let sim = r.centroid_paths.iter().map(|c| c.similarity_error).fold(0.0f64, f64::max);
     Claim {
         id: "f",
@@ -256,7 +253,9 @@ fn claim_f(r: &Report) -> Claim {
             "The exact centroid locus is an ellipse similar to the wall (same a/b, same centre; largest \
              deviation {sim:.1e}). Its distance to the wall over tilts of +-80 deg varies by {:.1e} (T1), \
              {:.0}% (T3) and {:.0}% (T5) of its largest value at height fills 0.3/0.6/0.9: parallel only for the circle.",
-            spread("T1"), 100.0 * spread("T3"), 100.0 * spread("T5")
+            spread("T1"),
+            100.0 * spread("T3"),
+            100.0 * spread("T5")
         ),
         verdict: Verdict::Partly,
     }
@@ -275,7 +274,8 @@ fn claim_g(r: &Report) -> Claim {
         we_get: format!(
             "FE modes, T1-T5, height fills 0.2-0.9: the first antisymmetric mode carries at least {:.1}% of the \
              participating (sloshing) mass; the second mode's mass is at most {:.1}% of the first's.",
-            100.0 * min_share, 100.0 * max_second
+            100.0 * min_share,
+            100.0 * max_second
         ),
         verdict: if min_share > 0.8 { Verdict::Reproduced } else { Verdict::Partly },
     }
@@ -286,17 +286,10 @@ fn claim_h(r: &Report) -> Claim {
     let v = &r.vehicle;
     let tank_runs: Vec<&VehicleRun> = FIGURE_TANKS.iter().map(|t| v.run(t.name())).collect();
     let o = &v.run("ordinary").circle;
-    let dr = tank_runs
-        .iter()
-        .map(|t| ((t.circle.steady_yaw_rate - o.steady_yaw_rate) / o.steady_yaw_rate).abs())
-        .fold(0.0f64, f64::max);
-    let db = tank_runs
-        .iter()
-        .map(|t| ((t.circle.steady_sideslip - o.steady_sideslip) / o.steady_sideslip).abs())
-        .fold(0.0f64, f64::max);
+    let dr = tank_runs.iter().map(|t| ((t.circle.steady_yaw_rate - o.steady_yaw_rate) / o.steady_yaw_rate).abs()).fold(0.0f64, f64::max);
+    let db = tank_runs.iter().map(|t| ((t.circle.steady_sideslip - o.steady_sideslip) / o.steady_sideslip).abs()).fold(0.0f64, f64::max);
     let long_settle = tank_runs.iter().all(|t| t.circle.settling_time > 10.0);
-    let large_overshoot =
-        tank_runs.iter().all(|t| (t.circle.max_roll - t.circle.steady_roll) / t.circle.steady_roll > 0.2);
+    let large_overshoot = tank_runs.iter().all(|t| (t.circle.max_roll - t.circle.steady_roll) / t.circle.steady_roll > 0.2);
     let (p_o, p_t) = (0.05, [0.25, 0.10, 0.15]);
     Claim {
         id: "h",
@@ -326,11 +319,7 @@ fn claim_h(r: &Report) -> Claim {
         ),
         // At best partly: the magnitudes differ (errata 7). Partly when yaw rate and sideslip are
         // unchanged and the roll overshoots strongly or settles slowly.
-        verdict: if (large_overshoot || long_settle) && dr < 0.01 && db < 0.01 {
-            Verdict::Partly
-        } else {
-            Verdict::NotReproduced
-        },
+        verdict: if (large_overshoot || long_settle) && dr < 0.01 && db < 0.01 { Verdict::Partly } else { Verdict::NotReproduced },
     }
 }
 
@@ -374,8 +363,7 @@ fn claim_j(r: &Report) -> Claim {
     let worst = mags.iter().fold(mags[0], |b, x| if x.1 > b.1 { *x } else { b });
     let best = mags.iter().fold(mags[0], |b, x| if x.1 < b.1 { *x } else { b });
     let all_neg = d.tanks.iter().all(|(_, p)| p.iter().all(|x| x.circle_rate < 0.0));
-    let small_fill: Vec<String> =
-        TankPreset::ALL.iter().map(|&t| format!("{:.2} ({})", d.points(t)[0].circle_rate, t.name())).collect();
+    let small_fill: Vec<String> = TankPreset::ALL.iter().map(|&t| format!("{:.2} ({})", d.points(t)[0].circle_rate, t.name())).collect();
     Claim {
         id: "j",
         figures: "Fig 33",
@@ -386,10 +374,15 @@ fn claim_j(r: &Report) -> Claim {
              magnitude: {} ({:.2}), smallest: {} ({:.2}). Magnitude peaks at height fill {}. At fill 0.2: {}. Largest \
              magnitude T3 {:.2}, T4 {:.2}, T5 {:.2}.",
             if all_neg { "negative" } else { "of mixed sign" },
-            worst.0.name(), worst.1, best.0.name(), best.1,
+            worst.0.name(),
+            worst.1,
+            best.0.name(),
+            best.1,
             TankPreset::ALL.iter().map(|&t| format!("{:.1} ({})", peak_fill(t), t.name())).collect::<Vec<_>>().join(", "),
             small_fill.join(", "),
-            worst_mag(TankPreset::T3), worst_mag(TankPreset::T4), worst_mag(TankPreset::T5),
+            worst_mag(TankPreset::T3),
+            worst_mag(TankPreset::T4),
+            worst_mag(TankPreset::T5),
         ),
         verdict: if worst.0 == TankPreset::T1 && best.0 == TankPreset::T5 { Verdict::Partly } else { Verdict::NotReproduced },
     }

@@ -17,6 +17,7 @@ fn main() {
         .expect("cbindgen could not generate the header")
         .write_to_file(&out);
     if std::env::var_os("TANKER_UPDATE_HEADER").is_some() {
-        std::fs::copy(&out, dir.join("include/tanker_slosh.h")).expect("write include/tanker_slosh.h");
+        std::fs::copy(&out, dir.join("include/tanker_slosh.h"))
+            .expect("write include/tanker_slosh.h");
     }
 }

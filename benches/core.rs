@@ -17,9 +17,19 @@ mod serpentine;
 use serpentine::{config, Reads, SECONDS, STEP};
 
 fn rhs(c: &mut Criterion) {
-    let m = Model::with_inputs(ModelConfig::default(), Inputs { steer: 0.05, fill: 0.6, ..Inputs::default() }).unwrap();
+    let m = Model::with_inputs(
+        ModelConfig::default(),
+        Inputs {
+            steer: 0.05,
+            fill: 0.6,
+            ..Inputs::default()
+        },
+    )
+    .unwrap();
     let x = State::from([0.01, 0.1, 0.05, 0.01, -0.2, 0.1]);
-    c.bench_function("rhs_vehicle", |b| b.iter(|| black_box(m.rhs(black_box(&x)))));
+    c.bench_function("rhs_vehicle", |b| {
+        b.iter(|| black_box(m.rhs(black_box(&x))))
+    });
 }
 
 /// The 600 s serpentine at `step` through the core.
@@ -29,7 +39,12 @@ fn serpentine_600s(cfg: ModelConfig, reads: Reads, step: f64) -> (f64, u64, u64)
 
 fn serpentine_core(c: &mut Criterion) {
     let d = ModelConfig::default().solver;
-    eprintln!("default solver: {} tolerance {:e} max_step {} s", d.method.name(), d.tolerance, d.max_step);
+    eprintln!(
+        "default solver: {} tolerance {:e} max_step {} s",
+        d.method.name(),
+        d.tolerance,
+        d.max_step
+    );
     for step in [1e-3, 2e-3, 5e-3, 1e-2, 1e-1] {
         for method in Method::ALL {
             let (roll, evals, steps) = serpentine_600s(config(Some(method)), Reads::Nothing, step);
@@ -43,10 +58,16 @@ fn serpentine_core(c: &mut Criterion) {
     }
     let mut g = c.benchmark_group("serpentine_600s_1ms");
     g.sample_size(10);
-    g.bench_function("core", |b| b.iter(|| black_box(serpentine_600s(config(None), Reads::Outputs, STEP))));
-    g.bench_function("core_checked", |b| b.iter(|| black_box(serpentine_600s(config(None), Reads::CheckedOutputs, STEP))));
+    g.bench_function("core", |b| {
+        b.iter(|| black_box(serpentine_600s(config(None), Reads::Outputs, STEP)))
+    });
+    g.bench_function("core_checked", |b| {
+        b.iter(|| black_box(serpentine_600s(config(None), Reads::CheckedOutputs, STEP)))
+    });
     for method in Method::ALL {
-        g.bench_function(format!("state_only_{}", method.name()), |b| b.iter(|| black_box(serpentine_600s(config(Some(method)), Reads::Nothing, STEP))));
+        g.bench_function(format!("state_only_{}", method.name()), |b| {
+            b.iter(|| black_box(serpentine_600s(config(Some(method)), Reads::Nothing, STEP)))
+        });
     }
     g.finish();
 }

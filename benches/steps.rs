@@ -23,12 +23,25 @@ use serpentine::{Fmu, Host, Reads, STEP};
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     // `cargo bench` passes --bench; ignore flags.
-    let args: Vec<&str> = args.iter().skip(1).filter(|a| !a.starts_with("--")).map(|s| s.as_str()).collect();
+    let args: Vec<&str> = args
+        .iter()
+        .skip(1)
+        .filter(|a| !a.starts_with("--"))
+        .map(|s| s.as_str())
+        .collect();
     let what = args.first().copied().unwrap_or("fmi");
     let n: usize = args.get(1).map(|s| s.parse().expect("n")).unwrap_or(10_000);
     match what {
         "rhs" => {
-            let m = Model::with_inputs(ModelConfig::default(), Inputs { steer: 0.05, fill: 0.6, ..Inputs::default() }).unwrap();
+            let m = Model::with_inputs(
+                ModelConfig::default(),
+                Inputs {
+                    steer: 0.05,
+                    fill: 0.6,
+                    ..Inputs::default()
+                },
+            )
+            .unwrap();
             let mut x = State::from([0.01, 0.1, 0.05, 0.01, -0.2, 0.1]);
             let mut acc = 0.0;
             for i in 0..n {
@@ -38,8 +51,14 @@ fn main() {
             println!("rhs x{n}: {acc}");
         }
         "core" => {
-            let method = args.get(2).map(|name| *Method::ALL.iter().find(|m| m.name() == *name).expect("method: auto | dopri5 | rk4 | bs3"));
-            let (roll, evals, _) = serpentine::core(serpentine::config(method), Reads::Outputs, STEP, n);
+            let method = args.get(2).map(|name| {
+                *Method::ALL
+                    .iter()
+                    .find(|m| m.name() == *name)
+                    .expect("method: auto | dopri5 | rk4 | bs3")
+            });
+            let (roll, evals, _) =
+                serpentine::core(serpentine::config(method), Reads::Outputs, STEP, n);
             println!("core x{n}: {evals} evaluations, roll {roll}");
         }
         "instantiate" => {
@@ -52,7 +71,10 @@ fn main() {
                     fmi2FreeInstance(black_box(c));
                 }
             }
-            println!("instantiate x{n}: {:.2} us per fmi2Instantiate + fmi2FreeInstance", t.elapsed().as_secs_f64() * 1e6 / n.max(1) as f64);
+            println!(
+                "instantiate x{n}: {:.2} us per fmi2Instantiate + fmi2FreeInstance",
+                t.elapsed().as_secs_f64() * 1e6 / n.max(1) as f64
+            );
         }
         "fmi" | "fmi_held" => {
             let roll = Fmu::ready().serpentine(n, what == "fmi_held");

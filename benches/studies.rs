@@ -11,7 +11,9 @@ fn qs_table(c: &mut Criterion) {
     let v = SemitrailerParams::default();
     let mut g = c.benchmark_group("quasi_static");
     g.sample_size(20);
-    g.bench_function("threshold_table", |b| b.iter(|| black_box(threshold_table(black_box(&v), CentroidMethod::Exact).unwrap())));
+    g.bench_function("threshold_table", |b| {
+        b.iter(|| black_box(threshold_table(black_box(&v), CentroidMethod::Exact).unwrap()))
+    });
     g.finish();
 }
 
@@ -21,7 +23,9 @@ fn modal(c: &mut Criterion) {
     let mut g = c.benchmark_group("modal");
     g.sample_size(20);
     // Fill height fraction 0.6 of the T3 ellipse.
-    g.bench_function("ellipse_default_mesh", |b| b.iter(|| black_box(ellipse_modes(s.a, s.b, black_box(0.6), &o).unwrap().omega[0])));
+    g.bench_function("ellipse_default_mesh", |b| {
+        b.iter(|| black_box(ellipse_modes(s.a, s.b, black_box(0.6), &o).unwrap().omega[0]))
+    });
     g.finish();
 }
 

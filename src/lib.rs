@@ -26,10 +26,14 @@ pub mod physics;
 
 // The core's modules under their short names: the public API of the physics.
 pub use physics::rollover::quasi_static;
-pub use physics::{error, integrate, maneuver, modal, params, pendulum, rollover, tank, trig, vehicle};
+pub use physics::{
+    error, integrate, maneuver, modal, params, pendulum, rollover, tank, trig, vehicle,
+};
 
 pub use error::Error;
-pub use params::{LiquidModel, Mode, ModelConfig, ParamError, PendulumSource, SolverSettings, TruckParams};
+pub use params::{
+    LiquidModel, Mode, ModelConfig, ParamError, PendulumSource, SolverSettings, TruckParams,
+};
 pub use pendulum::PendulumParams;
 pub use tank::{CentroidMethod, TankPreset, TankSection};
 pub use vehicle::{Inputs, Model, ModelState, Outputs};

@@ -24,7 +24,12 @@ fn wild_f64() -> impl Strategy<Value = f64> {
 
 #[derive(Debug, Clone)]
 enum Call {
-    Step { dt: f64, steer: f64, a_y: f64, fill: f64 },
+    Step {
+        dt: f64,
+        steer: f64,
+        a_y: f64,
+        fill: f64,
+    },
     Reset,
     Outputs,
 }
@@ -40,7 +45,10 @@ fn call() -> impl Strategy<Value = Call> {
 
 fn outputs(m: *mut TankerModel) -> TankerOutputs {
     let mut o = std::mem::MaybeUninit::<TankerOutputs>::uninit();
-    assert_eq!(tanker_model_outputs(m, o.as_mut_ptr()), TankerStatus::TankerOk);
+    assert_eq!(
+        tanker_model_outputs(m, o.as_mut_ptr()),
+        TankerStatus::TankerOk
+    );
     unsafe { o.assume_init() }
 }
 

@@ -3,7 +3,10 @@
 use approx::assert_relative_eq;
 use tanker_slosh::tank::{height_fraction, volume_fraction};
 use tanker_slosh::vehicle::{idx, State};
-use tanker_slosh::{CentroidMethod, Inputs, LiquidModel, Mode, Model, ModelConfig, ModelState, PendulumParams, PendulumSource, TankPreset, TankSection, G};
+use tanker_slosh::{
+    CentroidMethod, Inputs, LiquidModel, Mode, Model, ModelConfig, ModelState, PendulumParams,
+    PendulumSource, TankPreset, TankSection, G,
+};
 
 // ---------------------------------------------------------------- geometry
 
@@ -56,10 +59,21 @@ fn exact_centroid_matches_polygon_clipping() {
                 let slope = f64::tan(theta_s);
                 let h = sec.surface_height(&level, slope);
                 let (py, pz, area) = clipped_centroid(&poly, slope, h);
-                assert!((area / sec.area() - fill).abs() < 1e-6, "area fraction {}", area / sec.area());
+                assert!(
+                    (area / sec.area() - fill).abs() < 1e-6,
+                    "area fraction {}",
+                    area / sec.area()
+                );
                 let (y1, z1) = sec.centroid(&level, theta_s, CentroidMethod::Exact);
-                assert!((y1 - py).abs() < 1e-6, "{tank:?} fill {fill} tilt {theta_s}: Y1 {y1} vs {py}");
-                assert!((z1 - (pz + sec.b)).abs() < 1e-6, "{tank:?} fill {fill} tilt {theta_s}: Z1 {z1} vs {}", pz + sec.b);
+                assert!(
+                    (y1 - py).abs() < 1e-6,
+                    "{tank:?} fill {fill} tilt {theta_s}: Y1 {y1} vs {py}"
+                );
+                assert!(
+                    (z1 - (pz + sec.b)).abs() < 1e-6,
+                    "{tank:?} fill {fill} tilt {theta_s}: Z1 {z1} vs {}",
+                    pz + sec.b
+                );
             }
         }
     }
@@ -81,7 +95,11 @@ fn wall_intersections_lie_on_both_curves() {
 #[test]
 fn volume_fraction_of_height_fraction() {
     for (d_h, d_v) in [(0.2, 0.1424), (0.6, 0.6265), (0.8, 0.8576), (0.9, 0.9480)] {
-        assert!((volume_fraction(d_h) - d_v).abs() < 5e-5, "D_v({d_h}) = {}", volume_fraction(d_h));
+        assert!(
+            (volume_fraction(d_h) - d_v).abs() < 5e-5,
+            "D_v({d_h}) = {}",
+            volume_fraction(d_h)
+        );
         assert!((height_fraction(volume_fraction(d_h)) - d_h).abs() < 1e-12);
     }
     assert_eq!(volume_fraction(0.0), 0.0);
@@ -116,17 +134,35 @@ fn paper_eq8_exact_for_circle_and_understates_for_a_over_b_2() {
 fn invalid_sections_and_fills_are_rejected_by_name() {
     let e = TankSection::new(-1.0, 0.5).unwrap_err();
     assert_eq!(e.name, "tank_half_width");
-    assert!(e.to_string().contains("-1") && e.to_string().contains("> 0"), "{e}");
+    assert!(
+        e.to_string().contains("-1") && e.to_string().contains("> 0"),
+        "{e}"
+    );
     let e = TankPreset::T3.section().level(1.5).unwrap_err();
-    assert!(e.to_string().contains("fill = 1.5") && e.to_string().contains("[0, 1]"), "{e}");
+    assert!(
+        e.to_string().contains("fill = 1.5") && e.to_string().contains("[0, 1]"),
+        "{e}"
+    );
 }
 
 // ---------------------------------------------------------------- pendulum
 
 fn tank_model(tank: TankPreset, fill: f64, damping: f64, tol: f64) -> Model {
-    let mut cfg = ModelConfig { mode: Mode::Tank, tank: tank.section(), slosh_damping_ratio: damping, ..ModelConfig::default() };
+    let mut cfg = ModelConfig {
+        mode: Mode::Tank,
+        tank: tank.section(),
+        slosh_damping_ratio: damping,
+        ..ModelConfig::default()
+    };
     cfg.solver.tolerance = tol;
-    Model::with_inputs(cfg, Inputs { fill, ..Inputs::default() }).unwrap()
+    Model::with_inputs(
+        cfg,
+        Inputs {
+            fill,
+            ..Inputs::default()
+        },
+    )
+    .unwrap()
 }
 
 fn set_theta(model: &mut Model, theta: f64) {
@@ -137,7 +173,11 @@ fn set_theta(model: &mut Model, theta: f64) {
 
 #[test]
 fn small_amplitude_period_matches_linear_frequency() {
-    for (tank, fill) in [(TankPreset::T1, 0.5), (TankPreset::T3, 0.6), (TankPreset::T5, 0.8)] {
+    for (tank, fill) in [
+        (TankPreset::T1, 0.5),
+        (TankPreset::T3, 0.6),
+        (TankPreset::T5, 0.8),
+    ] {
         let mut m = tank_model(tank, fill, 0.0, 1e-12);
         let p = *m.pendulum();
         let expected = 2.0 * std::f64::consts::PI * p.a_p / (G * p.b_p).sqrt();
@@ -183,29 +223,67 @@ fn free_pendulum_conserves_energy_at_large_amplitude() {
 fn pendulum_at_empty_and_full_tank_has_no_slosh_dof() {
     let sec = TankPreset::T2.section();
     for fill in [0.0, 1.0] {
-        let p = PendulumParams::new(sec, 5.3, 1000.0, fill, PendulumSource::Paper, LiquidModel::Sloshing).unwrap();
+        let p = PendulumParams::new(
+            sec,
+            5.3,
+            1000.0,
+            fill,
+            PendulumSource::Paper,
+            LiquidModel::Sloshing,
+        )
+        .unwrap();
         assert_eq!(p.pendulum_mass, 0.0);
         assert!(!p.has_slosh());
-        assert_relative_eq!(p.fixed_mass, 1000.0 * 5.3 * sec.area() * fill, max_relative = 1e-12);
+        assert_relative_eq!(
+            p.fixed_mass,
+            1000.0 * 5.3 * sec.area() * fill,
+            max_relative = 1e-12
+        );
         let mut m = tank_model(TankPreset::T2, fill, 0.0, 1e-8);
-        m.set_inputs(Inputs { a_y: 2.0, fill, ..Inputs::default() }).unwrap();
+        m.set_inputs(Inputs {
+            a_y: 2.0,
+            fill,
+            ..Inputs::default()
+        })
+        .unwrap();
         m.step(1.0).unwrap();
         let out = m.outputs();
         assert_eq!(out.pendulum_angle, 0.0);
-        assert_relative_eq!(out.slosh_force, -p.fixed_mass * 2.0, max_relative = 1e-12, epsilon = 1e-9);
+        assert_relative_eq!(
+            out.slosh_force,
+            -p.fixed_mass * 2.0,
+            max_relative = 1e-12,
+            epsilon = 1e-9
+        );
     }
 }
 
 #[test]
 fn pendulum_moment_balance_and_extrapolation_flag() {
     let sec = TankPreset::T3.section();
-    let p = PendulumParams::new(sec, 5.3, 1000.0, 0.6, PendulumSource::Paper, LiquidModel::Sloshing).unwrap();
+    let p = PendulumParams::new(
+        sec,
+        5.3,
+        1000.0,
+        0.6,
+        PendulumSource::Paper,
+        LiquidModel::Sloshing,
+    )
+    .unwrap();
     // eq 36: the static centroid is preserved.
     let h = (p.pendulum_mass * (sec.b - p.b_p) + p.fixed_mass * p.h_f) / p.mass;
     assert_relative_eq!(h, p.level.h_cg0, max_relative = 1e-12);
     assert_relative_eq!(p.a_p / p.b_p, sec.aspect_ratio(), max_relative = 1e-12);
     assert!(!p.extrapolated);
-    let low = PendulumParams::new(sec, 5.3, 1000.0, 0.15, PendulumSource::Paper, LiquidModel::Sloshing).unwrap();
+    let low = PendulumParams::new(
+        sec,
+        5.3,
+        1000.0,
+        0.15,
+        PendulumSource::Paper,
+        LiquidModel::Sloshing,
+    )
+    .unwrap();
     assert!(low.extrapolated);
     assert!(low.pendulum_mass >= 0.0 && low.pendulum_mass <= low.mass);
 }
@@ -213,8 +291,19 @@ fn pendulum_moment_balance_and_extrapolation_flag() {
 // ---------------------------------------------------------------- vehicle
 
 fn vehicle(fill: f64, liquid: LiquidModel) -> Model {
-    let cfg = ModelConfig { liquid, ..ModelConfig::default() };
-    Model::with_inputs(cfg, Inputs { fill, steer: 0.01, ..Inputs::default() }).unwrap()
+    let cfg = ModelConfig {
+        liquid,
+        ..ModelConfig::default()
+    };
+    Model::with_inputs(
+        cfg,
+        Inputs {
+            fill,
+            steer: 0.01,
+            ..Inputs::default()
+        },
+    )
+    .unwrap()
 }
 
 #[test]
@@ -224,7 +313,10 @@ fn linearised_equations_equal_numerical_jacobian_at_rest() {
     let (mn, fn0) = m.equations(&x0);
     let (ml, fl0) = m.linearised(&x0);
     let scale = ml.abs().max();
-    assert!((mn - ml).abs().max() <= 1e-12 * scale, "M at rest:\n{mn}\nvs\n{ml}");
+    assert!(
+        (mn - ml).abs().max() <= 1e-12 * scale,
+        "M at rest:\n{mn}\nvs\n{ml}"
+    );
     assert!((fn0 - fl0).abs().max() <= 1e-9 * fl0.abs().max());
     let h = 1e-6;
     for j in 0..6 {
@@ -235,7 +327,10 @@ fn linearised_equations_equal_numerical_jacobian_at_rest() {
         let jn = (m.equations(&xp).1 - m.equations(&xm).1) / (2.0 * h);
         let jl = (m.linearised(&xp).1 - m.linearised(&xm).1) / (2.0 * h);
         let s = jl.abs().max().max(1.0);
-        assert!((jn - jl).abs().max() <= 1e-7 * s, "column {j}: {jn} vs {jl}");
+        assert!(
+            (jn - jl).abs().max() <= 1e-7 * s,
+            "column {j}: {jn} vs {jl}"
+        );
     }
 }
 
@@ -244,7 +339,15 @@ fn steady_yaw_rate_equals_bicycle_model() {
     let mut cfg = ModelConfig::default();
     cfg.slosh_damping_ratio = 0.05;
     let delta = 1e-4;
-    let mut m = Model::with_inputs(cfg, Inputs { steer: delta, fill: 0.6, ..Inputs::default() }).unwrap();
+    let mut m = Model::with_inputs(
+        cfg,
+        Inputs {
+            steer: delta,
+            fill: 0.6,
+            ..Inputs::default()
+        },
+    )
+    .unwrap();
     for _ in 0..120 {
         m.step(1.0).unwrap();
     }
@@ -262,11 +365,18 @@ fn read_last_row(csv: &str) -> std::collections::HashMap<String, f64> {
     let mut lines = csv.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
     let last = lines.last().unwrap();
-    header.iter().map(|h| h.to_string()).zip(last.split(',').map(|v| v.parse::<f64>().unwrap())).collect()
+    header
+        .iter()
+        .map(|h| h.to_string())
+        .zip(last.split(',').map(|v| v.parse::<f64>().unwrap()))
+        .collect()
 }
 
 fn tanker(args: &[&str]) -> std::process::Output {
-    std::process::Command::new(env!("CARGO_BIN_EXE_tanker")).args(args).output().unwrap()
+    std::process::Command::new(env!("CARGO_BIN_EXE_tanker"))
+        .args(args)
+        .output()
+        .unwrap()
 }
 
 #[test]
@@ -291,11 +401,26 @@ fn simulate_circle_reaches_linear_steady_state() {
         "--damping",
         "0.05",
     ]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let row = read_last_row(&String::from_utf8(out.stdout).unwrap());
     assert_relative_eq!(row["time"], 60.0, max_relative = 1e-9);
-    let cfg = ModelConfig { slosh_damping_ratio: 0.05, ..ModelConfig::default() };
-    let m = Model::with_inputs(cfg, Inputs { steer: 0.0005, fill: 0.6, ..Inputs::default() }).unwrap();
+    let cfg = ModelConfig {
+        slosh_damping_ratio: 0.05,
+        ..ModelConfig::default()
+    };
+    let m = Model::with_inputs(
+        cfg,
+        Inputs {
+            steer: 0.0005,
+            fill: 0.6,
+            ..Inputs::default()
+        },
+    )
+    .unwrap();
     let [_, r, phi, theta] = m.linear_steady_state();
     assert_relative_eq!(row["yaw_rate"], r, max_relative = 1e-4);
     assert_relative_eq!(row["roll_angle"], phi, max_relative = 1e-4);
@@ -304,7 +429,17 @@ fn simulate_circle_reaches_linear_steady_state() {
 
 #[test]
 fn ordinary_truck_pendulum_angle_stays_zero() {
-    let out = tanker(&["simulate", "--maneuver", "serpentine", "--liquid", "rigid", "--duration", "20", "--steering-ratio", "20"]);
+    let out = tanker(&[
+        "simulate",
+        "--maneuver",
+        "serpentine",
+        "--liquid",
+        "rigid",
+        "--duration",
+        "20",
+        "--steering-ratio",
+        "20",
+    ]);
     assert!(out.status.success());
     let text = String::from_utf8(out.stdout).unwrap();
     let mut lines = text.lines();
@@ -326,7 +461,10 @@ fn simulate_rejects_bad_arguments_with_one_line() {
         (vec!["simulate", "--fill", "1.5"], "fill = 1.5"),
         (vec!["simulate", "--speed", "-3"], "speed = -3"),
         (vec!["simulate", "--tank", "T9"], "unknown tank 'T9'"),
-        (vec!["simulate", "--maneuver", "forced", "--mode", "vehicle"], "forced"),
+        (
+            vec!["simulate", "--maneuver", "forced", "--mode", "vehicle"],
+            "forced",
+        ),
     ] {
         let out = tanker(&args);
         assert!(!out.status.success(), "{args:?}");
@@ -342,22 +480,47 @@ fn simulate_rejects_bad_arguments_with_one_line() {
 fn tank_mode_settles_at_static_tilt_and_force() {
     let mut m = tank_model(TankPreset::T3, 0.6, 0.2, 1e-10);
     let a_y = 1.5;
-    m.set_inputs(Inputs { a_y, fill: 0.6, ..Inputs::default() }).unwrap();
+    m.set_inputs(Inputs {
+        a_y,
+        fill: 0.6,
+        ..Inputs::default()
+    })
+    .unwrap();
     for _ in 0..200 {
         m.step(0.5).unwrap();
     }
     let p = *m.pendulum();
     let out = m.outputs();
-    assert_relative_eq!(out.pendulum_angle.tan(), -p.a_p * a_y / (G * p.b_p), max_relative = 1e-6);
-    assert_relative_eq!(out.slosh_force, -(p.fixed_mass + p.pendulum_mass) * a_y, max_relative = 1e-6);
+    assert_relative_eq!(
+        out.pendulum_angle.tan(),
+        -p.a_p * a_y / (G * p.b_p),
+        max_relative = 1e-6
+    );
+    assert_relative_eq!(
+        out.slosh_force,
+        -(p.fixed_mass + p.pendulum_mass) * a_y,
+        max_relative = 1e-6
+    );
     assert_eq!(out.roll_angle, 0.0);
 }
 
 #[test]
 fn roll_plane_settles_at_linear_static_roll() {
-    let cfg = ModelConfig { mode: Mode::RollPlane, slosh_damping_ratio: 0.05, ..ModelConfig::default() };
+    let cfg = ModelConfig {
+        mode: Mode::RollPlane,
+        slosh_damping_ratio: 0.05,
+        ..ModelConfig::default()
+    };
     let a_y = 0.05;
-    let mut m = Model::with_inputs(cfg, Inputs { a_y, fill: 0.6, ..Inputs::default() }).unwrap();
+    let mut m = Model::with_inputs(
+        cfg,
+        Inputs {
+            a_y,
+            fill: 0.6,
+            ..Inputs::default()
+        },
+    )
+    .unwrap();
     for _ in 0..120 {
         m.step(1.0).unwrap();
     }
@@ -388,7 +551,10 @@ fn step_results_do_not_depend_on_output_interval() {
     let a = run(0.1);
     for dt in [0.001, 0.0125, 0.05, 0.4] {
         let b = run(dt);
-        assert!((a - b).abs().max() < 1e-6 * a.abs().max(), "dt {dt}: {a} vs {b}");
+        assert!(
+            (a - b).abs().max() < 1e-6 * a.abs().max(),
+            "dt {dt}: {a} vs {b}"
+        );
     }
 }
 
@@ -397,8 +563,18 @@ fn bad_inputs_keep_the_last_good_state() {
     let mut m = vehicle(0.6, LiquidModel::Sloshing);
     m.step(1.0).unwrap();
     let before: ModelState = m.snapshot();
-    assert!(m.set_inputs(Inputs { fill: f64::NAN, ..m.inputs() }).is_err());
-    assert!(m.set_inputs(Inputs { steer: f64::INFINITY, ..m.inputs() }).is_err());
+    assert!(m
+        .set_inputs(Inputs {
+            fill: f64::NAN,
+            ..m.inputs()
+        })
+        .is_err());
+    assert!(m
+        .set_inputs(Inputs {
+            steer: f64::INFINITY,
+            ..m.inputs()
+        })
+        .is_err());
     assert!(m.step(-1.0).is_err());
     assert!(m.step(0.0).is_err());
     let mut cfg = *m.config();
@@ -424,15 +600,31 @@ fn structured_solve_equals_general_lu() {
     let mut rnd = uniform(12345);
     for mode in Mode::ALL {
         for liquid in [LiquidModel::Sloshing, LiquidModel::Rigid] {
-            let cfg = ModelConfig { mode, liquid, slosh_damping_ratio: 0.1, ..ModelConfig::default() };
-            let m = Model::with_inputs(cfg, Inputs { steer: 0.05, a_y: 2.0, fill: 0.7 }).unwrap();
+            let cfg = ModelConfig {
+                mode,
+                liquid,
+                slosh_damping_ratio: 0.1,
+                ..ModelConfig::default()
+            };
+            let m = Model::with_inputs(
+                cfg,
+                Inputs {
+                    steer: 0.05,
+                    a_y: 2.0,
+                    fill: 0.7,
+                },
+            )
+            .unwrap();
             for _ in 0..200 {
                 let x = State::from_fn(|i, _| rnd() * if i == 4 { 3.0 } else { 0.5 });
                 let (mm, f) = m.equations(&x);
                 let general = mm.lu().solve(&f).unwrap();
                 let fast = solve_structured(&mm, &f);
                 let scale = general.abs().max().max(1e-300);
-                assert!((general - fast).abs().max() <= 1e-12 * scale, "{mode:?} {liquid:?}: {general} vs {fast}");
+                assert!(
+                    (general - fast).abs().max() <= 1e-12 * scale,
+                    "{mode:?} {liquid:?}: {general} vs {fast}"
+                );
             }
         }
     }
@@ -447,15 +639,31 @@ fn lean_accelerations_equal_general_lu() {
     for mode in Mode::ALL {
         for liquid in [LiquidModel::Sloshing, LiquidModel::Rigid] {
             for fill in [0.0, 0.3, 0.7, 1.0] {
-                let cfg = ModelConfig { mode, liquid, slosh_damping_ratio: 0.1, ..ModelConfig::default() };
-                let m = Model::with_inputs(cfg, Inputs { steer: 0.05, a_y: 2.0, fill }).unwrap();
+                let cfg = ModelConfig {
+                    mode,
+                    liquid,
+                    slosh_damping_ratio: 0.1,
+                    ..ModelConfig::default()
+                };
+                let m = Model::with_inputs(
+                    cfg,
+                    Inputs {
+                        steer: 0.05,
+                        a_y: 2.0,
+                        fill,
+                    },
+                )
+                .unwrap();
                 for _ in 0..200 {
                     let x = State::from_fn(|i, _| rnd() * if i == 4 { 3.0 } else { 0.5 });
                     let (mm, f) = m.equations(&x);
                     let general = mm.lu().solve(&f).unwrap();
                     let lean = m.accelerations(&x);
                     let scale = general.abs().max().max(1e-300);
-                    assert!((general - lean).abs().max() <= 1e-12 * scale, "{mode:?} {liquid:?} fill {fill}: {general} vs {lean}");
+                    assert!(
+                        (general - lean).abs().max() <= 1e-12 * scale,
+                        "{mode:?} {liquid:?} fill {fill}: {general} vs {lean}"
+                    );
                     let ev = m.evaluate(&x);
                     assert_eq!(m.rhs(&x), ev.xdot);
                     assert_eq!(ev.acc, lean);
@@ -470,8 +678,20 @@ fn lean_accelerations_equal_general_lu() {
 #[test]
 fn outputs_after_step_equal_fresh_evaluation() {
     for mode in Mode::ALL {
-        let cfg = ModelConfig { mode, steering_ratio: 20.0, ..ModelConfig::default() };
-        let mut m = Model::with_inputs(cfg, Inputs { steer: 0.1, a_y: 2.0, fill: 0.6 }).unwrap();
+        let cfg = ModelConfig {
+            mode,
+            steering_ratio: 20.0,
+            ..ModelConfig::default()
+        };
+        let mut m = Model::with_inputs(
+            cfg,
+            Inputs {
+                steer: 0.1,
+                a_y: 2.0,
+                fill: 0.6,
+            },
+        )
+        .unwrap();
         for k in 0..300 {
             if k % 7 == 0 {
                 let mut u = m.inputs();
@@ -490,11 +710,23 @@ fn outputs_after_step_equal_fresh_evaluation() {
 /// `Outputs::value(i)` is `Outputs::values()[i]`.
 #[test]
 fn output_value_by_index_equals_values() {
-    let mut m = Model::with_inputs(ModelConfig::default(), Inputs { steer: 0.05, ..Inputs::default() }).unwrap();
+    let mut m = Model::with_inputs(
+        ModelConfig::default(),
+        Inputs {
+            steer: 0.05,
+            ..Inputs::default()
+        },
+    )
+    .unwrap();
     m.step(0.5).unwrap();
     let o = m.outputs();
     for (i, v) in o.values().iter().enumerate() {
-        assert_eq!(o.value(i).to_bits(), v.to_bits(), "{}", tanker_slosh::Outputs::NAMES[i]);
+        assert_eq!(
+            o.value(i).to_bits(),
+            v.to_bits(),
+            "{}",
+            tanker_slosh::Outputs::NAMES[i]
+        );
     }
     assert!(o.value(13).is_nan());
 }

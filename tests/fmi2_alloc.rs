@@ -40,7 +40,14 @@ static GLOBAL: Counting = Counting;
 static LOGGED: AtomicUsize = AtomicUsize::new(0);
 
 /// Six-argument stand-in for the variadic logger (format "%s" + one char*; see tests/fmi2_api.rs).
-unsafe extern "C" fn logger(_: *mut c_void, _: *const c_char, _: Fmi2Status, _: *const c_char, _: *const c_char, _: *const c_char) {
+unsafe extern "C" fn logger(
+    _: *mut c_void,
+    _: *const c_char,
+    _: Fmi2Status,
+    _: *const c_char,
+    _: *const c_char,
+    _: *const c_char,
+) {
     LOGGED.fetch_add(1, Ordering::SeqCst);
 }
 
@@ -52,7 +59,14 @@ fn do_step_does_not_allocate() {
     COUNTING.store(false, Ordering::SeqCst);
     drop(probe);
     assert_eq!(ALLOCATIONS.swap(0, Ordering::SeqCst), 1);
-    type Six = unsafe extern "C" fn(*mut c_void, *const c_char, Fmi2Status, *const c_char, *const c_char, *const c_char);
+    type Six = unsafe extern "C" fn(
+        *mut c_void,
+        *const c_char,
+        Fmi2Status,
+        *const c_char,
+        *const c_char,
+        *const c_char,
+    );
     let f: Six = logger;
     let cb = Fmi2CallbackFunctions {
         logger: Some(unsafe { std::mem::transmute::<Six, Fmi2CallbackLogger>(f) }),
@@ -64,7 +78,15 @@ fn do_step_does_not_allocate() {
     let name = CString::new("alloc").unwrap();
     let guid = CString::new(tanker_slosh::fmi2::guid()).unwrap();
     unsafe {
-        let c = fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), c"file:///tmp/TankerSlosh/resources".as_ptr(), &cb, 0, 1);
+        let c = fmi2Instantiate(
+            name.as_ptr(),
+            FMI2_CO_SIMULATION,
+            guid.as_ptr(),
+            c"file:///tmp/TankerSlosh/resources".as_ptr(),
+            &cb,
+            0,
+            1,
+        );
         assert!(!c.is_null());
         assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::Ok);
         let steer = by_name("steer").unwrap().vr;
@@ -82,23 +104,40 @@ fn do_step_does_not_allocate() {
             t += 0.01;
         }
         COUNTING.store(false, Ordering::SeqCst);
-        assert_eq!(ALLOCATIONS.load(Ordering::SeqCst), 0, "fmi2DoStep allocated");
+        assert_eq!(
+            ALLOCATIONS.load(Ordering::SeqCst),
+            0,
+            "fmi2DoStep allocated"
+        );
         assert_eq!(warnings, 1, "the wheel lift happened and was reported");
         assert_eq!(LOGGED.load(Ordering::SeqCst) - before, 1);
 
         // A master's loop: the steer changes every step.
-        let outs = [by_name("roll_angle").unwrap().vr, by_name("load_transfer_ratio").unwrap().vr];
+        let outs = [
+            by_name("roll_angle").unwrap().vr,
+            by_name("load_transfer_ratio").unwrap().vr,
+        ];
         let mut y = [0.0; 2];
         COUNTING.store(true, Ordering::SeqCst);
         for k in 0..2000 {
             let u = 0.05 * (k as f64 * 1e-3).sin();
             assert_eq!(fmi2SetReal(c, &steer, 1, &u), Fmi2Status::Ok);
-            assert!(matches!(fmi2DoStep(c, t, 1e-3, 1), Fmi2Status::Ok | Fmi2Status::Warning));
-            assert_eq!(fmi2GetReal(c, outs.as_ptr(), 2, y.as_mut_ptr()), Fmi2Status::Ok);
+            assert!(matches!(
+                fmi2DoStep(c, t, 1e-3, 1),
+                Fmi2Status::Ok | Fmi2Status::Warning
+            ));
+            assert_eq!(
+                fmi2GetReal(c, outs.as_ptr(), 2, y.as_mut_ptr()),
+                Fmi2Status::Ok
+            );
             t += 1e-3;
         }
         COUNTING.store(false, Ordering::SeqCst);
-        assert_eq!(ALLOCATIONS.load(Ordering::SeqCst), 0, "the SetReal/DoStep/GetReal loop allocated");
+        assert_eq!(
+            ALLOCATIONS.load(Ordering::SeqCst),
+            0,
+            "the SetReal/DoStep/GetReal loop allocated"
+        );
         assert!(y.iter().all(|v| v.is_finite()));
         fmi2FreeInstance(c);
     }

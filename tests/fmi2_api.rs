@@ -26,12 +26,30 @@ struct Fmu {
 const GUID_OK: bool = true;
 
 impl Fmu {
-    fn try_new(name: &str, ty: i32, guid: Option<&str>) -> (Fmi2Component, Box<Log>, Box<Fmi2CallbackFunctions>) {
+    fn try_new(
+        name: &str,
+        ty: i32,
+        guid: Option<&str>,
+    ) -> (Fmi2Component, Box<Log>, Box<Fmi2CallbackFunctions>) {
         let log = Box::new(Log::default());
         let cb = Box::new(callbacks(&log));
         let n = CString::new(name).unwrap();
-        let g = CString::new(guid.map(String::from).unwrap_or_else(tanker_slosh::fmi2::guid)).unwrap();
-        let c = unsafe { fmi2Instantiate(n.as_ptr(), ty, g.as_ptr(), c"file:///tmp/TankerSlosh/resources".as_ptr(), &*cb, 0, 1) };
+        let g = CString::new(
+            guid.map(String::from)
+                .unwrap_or_else(tanker_slosh::fmi2::guid),
+        )
+        .unwrap();
+        let c = unsafe {
+            fmi2Instantiate(
+                n.as_ptr(),
+                ty,
+                g.as_ptr(),
+                c"file:///tmp/TankerSlosh/resources".as_ptr(),
+                &*cb,
+                0,
+                1,
+            )
+        };
         (c, log, cb)
     }
     fn new() -> Self {
@@ -42,9 +60,17 @@ impl Fmu {
     /// Instantiated, then `setup` (parameters, inputs), then initialized: step mode at t = 0.
     fn ready(setup: &[(&str, f64)]) -> Self {
         let f = Self::new();
-        assert_eq!(unsafe { fmi2SetupExperiment(f.c, 0, 0.0, 0.0, 0, 0.0) }, Fmi2Status::Ok);
+        assert_eq!(
+            unsafe { fmi2SetupExperiment(f.c, 0, 0.0, 0.0, 0, 0.0) },
+            Fmi2Status::Ok
+        );
         for (n, v) in setup {
-            assert_eq!(f.set(n, *v), Fmi2Status::Ok, "{n} = {v}: {:?}", f.messages());
+            assert_eq!(
+                f.set(n, *v),
+                Fmi2Status::Ok,
+                "{n} = {v}: {:?}",
+                f.messages()
+            );
         }
         assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, Fmi2Status::Ok);
         assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, Fmi2Status::Ok);
@@ -55,25 +81,42 @@ impl Fmu {
         let r = v_.vr;
         match v_.ty {
             Type::Real => unsafe { fmi2SetReal(self.c, &r, 1, &v) },
-            Type::Integer | Type::Enumeration(_) => unsafe { fmi2SetInteger(self.c, &r, 1, &(v as i32)) },
+            Type::Integer | Type::Enumeration(_) => unsafe {
+                fmi2SetInteger(self.c, &r, 1, &(v as i32))
+            },
             Type::Boolean => unsafe { fmi2SetBoolean(self.c, &r, 1, &(v as i32)) },
         }
     }
     fn get(&self, name: &str) -> f64 {
         let mut x = 0.0;
-        assert_eq!(unsafe { fmi2GetReal(self.c, &vr(name), 1, &mut x) }, Fmi2Status::Ok, "{:?}", self.messages());
+        assert_eq!(
+            unsafe { fmi2GetReal(self.c, &vr(name), 1, &mut x) },
+            Fmi2Status::Ok,
+            "{:?}",
+            self.messages()
+        );
         x
     }
     fn get_bool(&self, name: &str) -> bool {
         let mut x = 0;
-        assert_eq!(unsafe { fmi2GetBoolean(self.c, &vr(name), 1, &mut x) }, Fmi2Status::Ok);
+        assert_eq!(
+            unsafe { fmi2GetBoolean(self.c, &vr(name), 1, &mut x) },
+            Fmi2Status::Ok
+        );
         x != 0
     }
     /// All Real outputs and parameters, as bits (exact comparisons).
     fn reals(&self) -> Vec<u64> {
-        let vrs: Vec<u32> = VARIABLES.iter().filter(|v| v.ty == Type::Real).map(|v| v.vr).collect();
+        let vrs: Vec<u32> = VARIABLES
+            .iter()
+            .filter(|v| v.ty == Type::Real)
+            .map(|v| v.vr)
+            .collect();
         let mut out = vec![0.0; vrs.len()];
-        assert_eq!(unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) }, Fmi2Status::Ok);
+        assert_eq!(
+            unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) },
+            Fmi2Status::Ok
+        );
         out.iter().map(|x| x.to_bits()).collect()
     }
     fn step(&self, t: f64, h: f64) -> Fmi2Status {
@@ -83,7 +126,12 @@ impl Fmu {
         self.log.msgs.lock().unwrap().clone()
     }
     fn last_error(&self) -> String {
-        self.messages().iter().rev().find(|m| m.status == Fmi2Status::Error).map(|m| m.text.clone()).unwrap_or_default()
+        self.messages()
+            .iter()
+            .rev()
+            .find(|m| m.status == Fmi2Status::Error)
+            .map(|m| m.text.clone())
+            .unwrap_or_default()
     }
     fn clear(&self) {
         self.log.msgs.lock().unwrap().clear();
@@ -102,14 +150,22 @@ impl Fmu {
     }
     fn serialize(&self, s: Fmi2FmuState) -> Vec<u8> {
         let mut n = 0usize;
-        assert_eq!(unsafe { fmi2SerializedFMUstateSize(self.c, s, &mut n) }, Fmi2Status::Ok);
+        assert_eq!(
+            unsafe { fmi2SerializedFMUstateSize(self.c, s, &mut n) },
+            Fmi2Status::Ok
+        );
         let mut buf = vec![0u8; n];
-        assert_eq!(unsafe { fmi2SerializeFMUstate(self.c, s, buf.as_mut_ptr() as *mut c_char, n) }, Fmi2Status::Ok);
+        assert_eq!(
+            unsafe { fmi2SerializeFMUstate(self.c, s, buf.as_mut_ptr() as *mut c_char, n) },
+            Fmi2Status::Ok
+        );
         buf
     }
     fn deserialize(&self, b: &[u8]) -> (Fmi2Status, Fmi2FmuState) {
         let mut s: Fmi2FmuState = ptr::null_mut();
-        let st = unsafe { fmi2DeSerializeFMUstate(self.c, b.as_ptr() as *const c_char, b.len(), &mut s) };
+        let st = unsafe {
+            fmi2DeSerializeFMUstate(self.c, b.as_ptr() as *const c_char, b.len(), &mut s)
+        };
         (st, s)
     }
 }
@@ -140,16 +196,28 @@ const CIRCLE: [(&str, f64); 3] = [("steer", 0.05), ("steering_ratio", 20.0), ("f
 fn version_and_platform() {
     unsafe {
         assert_eq!(CStr::from_ptr(fmi2GetVersion()).to_str().unwrap(), "2.0");
-        assert_eq!(CStr::from_ptr(fmi2GetTypesPlatform()).to_str().unwrap(), "default");
+        assert_eq!(
+            CStr::from_ptr(fmi2GetTypesPlatform()).to_str().unwrap(),
+            "default"
+        );
     }
 }
 
 #[test]
 fn instantiate_checks_guid_type_and_arguments() {
-    let (c, log, _cb) = Fmu::try_new("x", FMI2_CO_SIMULATION, Some("{00000000-0000-0000-0000-000000000000}"));
+    let (c, log, _cb) = Fmu::try_new(
+        "x",
+        FMI2_CO_SIMULATION,
+        Some("{00000000-0000-0000-0000-000000000000}"),
+    );
     assert!(c.is_null());
     let m = log.msgs.lock().unwrap().clone();
-    assert!(m.iter().any(|m| m.status == Fmi2Status::Error && m.text.contains("fmuGUID") && m.text.contains(&tanker_slosh::fmi2::guid())), "{m:?}");
+    assert!(
+        m.iter().any(|m| m.status == Fmi2Status::Error
+            && m.text.contains("fmuGUID")
+            && m.text.contains(&tanker_slosh::fmi2::guid())),
+        "{m:?}"
+    );
 
     let (c, log, _cb) = Fmu::try_new("x", FMI2_MODEL_EXCHANGE, None);
     assert!(c.is_null());
@@ -158,14 +226,40 @@ fn instantiate_checks_guid_type_and_arguments() {
     let g = CString::new(tanker_slosh::fmi2::guid()).unwrap();
     let n = CString::new("x").unwrap();
     unsafe {
-        assert!(fmi2Instantiate(n.as_ptr(), 1, g.as_ptr(), c"file:///tmp/TankerSlosh/resources".as_ptr(), ptr::null(), 0, 0).is_null());
+        assert!(fmi2Instantiate(
+            n.as_ptr(),
+            1,
+            g.as_ptr(),
+            c"file:///tmp/TankerSlosh/resources".as_ptr(),
+            ptr::null(),
+            0,
+            0
+        )
+        .is_null());
         let log = Log::default();
         let cb = callbacks(&log);
-        assert!(fmi2Instantiate(ptr::null(), 1, g.as_ptr(), c"file:///tmp/TankerSlosh/resources".as_ptr(), &cb, 0, 0).is_null());
+        assert!(fmi2Instantiate(
+            ptr::null(),
+            1,
+            g.as_ptr(),
+            c"file:///tmp/TankerSlosh/resources".as_ptr(),
+            &cb,
+            0,
+            0
+        )
+        .is_null());
         assert!(fmi2Instantiate(n.as_ptr(), 1, ptr::null(), ptr::null(), &cb, 0, 0).is_null());
         // A host without a logger is fine.
         let quiet = Fmi2CallbackFunctions { logger: None, ..cb };
-        let c = fmi2Instantiate(n.as_ptr(), 1, g.as_ptr(), c"file:///tmp/TankerSlosh/resources".as_ptr(), &quiet, 0, 0);
+        let c = fmi2Instantiate(
+            n.as_ptr(),
+            1,
+            g.as_ptr(),
+            c"file:///tmp/TankerSlosh/resources".as_ptr(),
+            &quiet,
+            0,
+            0,
+        );
         assert!(!c.is_null());
         assert_eq!(fmi2DoStep(c, 0.0, 0.1, 1), Fmi2Status::Error);
         fmi2FreeInstance(c);
@@ -179,41 +273,73 @@ fn life_cycle_and_illegal_calls() {
     let f = Fmu::new();
     // Step mode calls before initialization are illegal.
     assert_eq!(f.step(0.0, 0.01), Fmi2Status::Error);
-    assert!(f.last_error().contains("fmi2DoStep: illegal call sequence"), "{}", f.last_error());
+    assert!(
+        f.last_error().contains("fmi2DoStep: illegal call sequence"),
+        "{}",
+        f.last_error()
+    );
     // An error puts the instance in the error state: only inquiry, SetFMUstate, Reset, Free help.
-    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, Fmi2Status::Error);
-    assert!(f.last_error().contains("fmi2EnterInitializationMode: illegal call sequence (state error)"));
+    assert_eq!(
+        unsafe { fmi2EnterInitializationMode(f.c) },
+        Fmi2Status::Error
+    );
+    assert!(f
+        .last_error()
+        .contains("fmi2EnterInitializationMode: illegal call sequence (state error)"));
     assert_eq!(unsafe { fmi2Terminate(f.c) }, Fmi2Status::Error);
     assert_eq!(unsafe { fmi2Reset(f.c) }, Fmi2Status::Ok);
 
-    assert_eq!(unsafe { fmi2SetupExperiment(f.c, 1, 1e-6, 0.0, 1, 10.0) }, Fmi2Status::Ok);
+    assert_eq!(
+        unsafe { fmi2SetupExperiment(f.c, 1, 1e-6, 0.0, 1, 10.0) },
+        Fmi2Status::Ok
+    );
     let mut x = 0.0;
     // Values are not readable before initialization mode.
-    assert_eq!(unsafe { fmi2GetReal(f.c, &vr("roll_angle"), 1, &mut x) }, Fmi2Status::Error);
-    assert!(f.last_error().contains("fmi2GetReal: illegal call sequence"));
+    assert_eq!(
+        unsafe { fmi2GetReal(f.c, &vr("roll_angle"), 1, &mut x) },
+        Fmi2Status::Error
+    );
+    assert!(f
+        .last_error()
+        .contains("fmi2GetReal: illegal call sequence"));
     assert_eq!(unsafe { fmi2Reset(f.c) }, Fmi2Status::Ok);
     assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, Fmi2Status::Ok);
-    assert_eq!(unsafe { fmi2SetupExperiment(f.c, 0, 0.0, 0.0, 0, 0.0) }, Fmi2Status::Error);
-    assert!(f.last_error().contains("fmi2SetupExperiment: illegal call sequence"));
+    assert_eq!(
+        unsafe { fmi2SetupExperiment(f.c, 0, 0.0, 0.0, 0, 0.0) },
+        Fmi2Status::Error
+    );
+    assert!(f
+        .last_error()
+        .contains("fmi2SetupExperiment: illegal call sequence"));
     assert_eq!(unsafe { fmi2Reset(f.c) }, Fmi2Status::Ok);
     assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, Fmi2Status::Ok);
     assert_eq!(f.get("fill"), 0.6);
     assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, Fmi2Status::Ok);
-    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, Fmi2Status::Error);
+    assert_eq!(
+        unsafe { fmi2ExitInitializationMode(f.c) },
+        Fmi2Status::Error
+    );
     assert_eq!(unsafe { fmi2Reset(f.c) }, Fmi2Status::Ok);
     let f = Fmu::ready(&[]);
     assert_eq!(f.step(0.0, 0.01), Fmi2Status::Ok);
     assert_eq!(unsafe { fmi2CancelStep(f.c) }, Fmi2Status::Error);
-    assert!(f.last_error().contains("fmi2CancelStep: illegal call sequence"));
+    assert!(f
+        .last_error()
+        .contains("fmi2CancelStep: illegal call sequence"));
     let f = Fmu::ready(&[]);
     assert_eq!(unsafe { fmi2Terminate(f.c) }, Fmi2Status::Ok);
     assert_eq!(f.step(0.0, 0.01), Fmi2Status::Error);
-    assert!(f.last_error().contains("fmi2DoStep: illegal call sequence (state terminated)"));
+    assert!(f
+        .last_error()
+        .contains("fmi2DoStep: illegal call sequence (state terminated)"));
     // Terminate after errors and with NULL is safe; FreeInstance with NULL is a no-op.
     assert_eq!(unsafe { fmi2Terminate(f.c) }, Fmi2Status::Error);
     assert_eq!(unsafe { fmi2Terminate(ptr::null_mut()) }, Fmi2Status::Error);
     unsafe { fmi2FreeInstance(ptr::null_mut()) };
-    assert_eq!(unsafe { fmi2DoStep(ptr::null_mut(), 0.0, 0.1, 0) }, Fmi2Status::Error);
+    assert_eq!(
+        unsafe { fmi2DoStep(ptr::null_mut(), 0.0, 0.1, 0) },
+        Fmi2Status::Error
+    );
 }
 
 #[test]
@@ -229,35 +355,90 @@ fn model_exchange_and_unsupported_functions_are_refused_with_a_message() {
         next_event_time_defined: 0,
         next_event_time: 0.0,
     };
-    let (xp, bp, evp) = (x.as_mut_ptr(), &mut b as *mut Fmi2Boolean, &mut ev as *mut Fmi2EventInfo);
+    let (xp, bp, evp) = (
+        x.as_mut_ptr(),
+        &mut b as *mut Fmi2Boolean,
+        &mut ev as *mut Fmi2EventInfo,
+    );
     type Calls<'a> = Vec<(&'static str, Box<dyn Fn() -> Fmi2Status + 'a>)>;
     let calls: Calls = vec![
-        ("fmi2EnterEventMode", Box::new(|| unsafe { fmi2EnterEventMode(f.c) })),
-        ("fmi2NewDiscreteStates", Box::new(|| unsafe { fmi2NewDiscreteStates(f.c, evp) })),
-        ("fmi2EnterContinuousTimeMode", Box::new(|| unsafe { fmi2EnterContinuousTimeMode(f.c) })),
-        ("fmi2CompletedIntegratorStep", Box::new(|| unsafe { fmi2CompletedIntegratorStep(f.c, 1, bp, bp) })),
+        (
+            "fmi2EnterEventMode",
+            Box::new(|| unsafe { fmi2EnterEventMode(f.c) }),
+        ),
+        (
+            "fmi2NewDiscreteStates",
+            Box::new(|| unsafe { fmi2NewDiscreteStates(f.c, evp) }),
+        ),
+        (
+            "fmi2EnterContinuousTimeMode",
+            Box::new(|| unsafe { fmi2EnterContinuousTimeMode(f.c) }),
+        ),
+        (
+            "fmi2CompletedIntegratorStep",
+            Box::new(|| unsafe { fmi2CompletedIntegratorStep(f.c, 1, bp, bp) }),
+        ),
         ("fmi2SetTime", Box::new(|| unsafe { fmi2SetTime(f.c, 1.0) })),
-        ("fmi2SetContinuousStates", Box::new(|| unsafe { fmi2SetContinuousStates(f.c, xp, 6) })),
-        ("fmi2GetDerivatives", Box::new(|| unsafe { fmi2GetDerivatives(f.c, xp, 6) })),
-        ("fmi2GetEventIndicators", Box::new(|| unsafe { fmi2GetEventIndicators(f.c, xp, 0) })),
-        ("fmi2GetContinuousStates", Box::new(|| unsafe { fmi2GetContinuousStates(f.c, xp, 6) })),
-        ("fmi2GetNominalsOfContinuousStates", Box::new(|| unsafe { fmi2GetNominalsOfContinuousStates(f.c, xp, 6) })),
+        (
+            "fmi2SetContinuousStates",
+            Box::new(|| unsafe { fmi2SetContinuousStates(f.c, xp, 6) }),
+        ),
+        (
+            "fmi2GetDerivatives",
+            Box::new(|| unsafe { fmi2GetDerivatives(f.c, xp, 6) }),
+        ),
+        (
+            "fmi2GetEventIndicators",
+            Box::new(|| unsafe { fmi2GetEventIndicators(f.c, xp, 0) }),
+        ),
+        (
+            "fmi2GetContinuousStates",
+            Box::new(|| unsafe { fmi2GetContinuousStates(f.c, xp, 6) }),
+        ),
+        (
+            "fmi2GetNominalsOfContinuousStates",
+            Box::new(|| unsafe { fmi2GetNominalsOfContinuousStates(f.c, xp, 6) }),
+        ),
     ];
     for (name, c) in &calls {
         let s = f.get_state();
         assert_eq!(c(), Fmi2Status::Error, "{name}");
-        assert!(f.last_error().starts_with(&format!("{name}: not supported")), "{name}: {}", f.last_error());
+        assert!(
+            f.last_error()
+                .starts_with(&format!("{name}: not supported")),
+            "{name}: {}",
+            f.last_error()
+        );
         assert_eq!(f.set_state(s), Fmi2Status::Ok);
         f.free_state(s);
     }
     let s = f.get_state();
-    assert_eq!(unsafe { fmi2GetDirectionalDerivative(f.c, ptr::null(), 0, ptr::null(), 0, ptr::null(), ptr::null_mut()) }, Fmi2Status::Error);
+    assert_eq!(
+        unsafe {
+            fmi2GetDirectionalDerivative(
+                f.c,
+                ptr::null(),
+                0,
+                ptr::null(),
+                0,
+                ptr::null(),
+                ptr::null_mut(),
+            )
+        },
+        Fmi2Status::Error
+    );
     assert!(f.last_error().contains("providesDirectionalDerivative"));
     assert_eq!(f.set_state(s), Fmi2Status::Ok);
-    assert_eq!(unsafe { fmi2SetRealInputDerivatives(f.c, ptr::null(), 0, ptr::null(), ptr::null()) }, Fmi2Status::Error);
+    assert_eq!(
+        unsafe { fmi2SetRealInputDerivatives(f.c, ptr::null(), 0, ptr::null(), ptr::null()) },
+        Fmi2Status::Error
+    );
     assert!(f.last_error().contains("canInterpolateInputs"));
     assert_eq!(f.set_state(s), Fmi2Status::Ok);
-    assert_eq!(unsafe { fmi2GetRealOutputDerivatives(f.c, ptr::null(), 0, ptr::null(), ptr::null_mut()) }, Fmi2Status::Error);
+    assert_eq!(
+        unsafe { fmi2GetRealOutputDerivatives(f.c, ptr::null(), 0, ptr::null(), ptr::null_mut()) },
+        Fmi2Status::Error
+    );
     assert!(f.last_error().contains("maxOutputDerivativeOrder"));
     f.free_state(s);
 }
@@ -267,15 +448,27 @@ fn status_inquiry() {
     let f = Fmu::ready(&[]);
     assert_eq!(f.step(0.0, 0.25), Fmi2Status::Ok);
     let mut t = 0.0;
-    assert_eq!(unsafe { fmi2GetRealStatus(f.c, FMI2_LAST_SUCCESSFUL_TIME, &mut t) }, Fmi2Status::Ok);
+    assert_eq!(
+        unsafe { fmi2GetRealStatus(f.c, FMI2_LAST_SUCCESSFUL_TIME, &mut t) },
+        Fmi2Status::Ok
+    );
     assert_eq!(t, 0.25);
     let mut b = 7;
-    assert_eq!(unsafe { fmi2GetBooleanStatus(f.c, FMI2_TERMINATED, &mut b) }, Fmi2Status::Ok);
+    assert_eq!(
+        unsafe { fmi2GetBooleanStatus(f.c, FMI2_TERMINATED, &mut b) },
+        Fmi2Status::Ok
+    );
     assert_eq!(b, 0);
     let mut st = Fmi2Status::Ok;
-    assert_eq!(unsafe { fmi2GetStatus(f.c, FMI2_DO_STEP_STATUS, &mut st) }, Fmi2Status::Discard);
+    assert_eq!(
+        unsafe { fmi2GetStatus(f.c, FMI2_DO_STEP_STATUS, &mut st) },
+        Fmi2Status::Discard
+    );
     let mut s: Fmi2String = ptr::null();
-    assert_eq!(unsafe { fmi2GetStringStatus(f.c, FMI2_PENDING_STATUS, &mut s) }, Fmi2Status::Discard);
+    assert_eq!(
+        unsafe { fmi2GetStringStatus(f.c, FMI2_PENDING_STATUS, &mut s) },
+        Fmi2Status::Discard
+    );
     // Discard is not an error: stepping goes on.
     assert_eq!(f.step(0.25, 0.25), Fmi2Status::Ok);
 }
@@ -284,18 +477,36 @@ fn status_inquiry() {
 fn debug_logging_categories() {
     let f = Fmu::ready(&[]);
     let cat = |s: &str| CString::new(s).unwrap();
-    let (e, w, ev) = (cat("logStatusError"), cat("logStatusWarning"), cat("logEvents"));
+    let (e, w, ev) = (
+        cat("logStatusError"),
+        cat("logStatusWarning"),
+        cat("logEvents"),
+    );
     let all = [e.as_ptr(), w.as_ptr(), ev.as_ptr()];
-    assert_eq!(unsafe { fmi2SetDebugLogging(f.c, 1, 3, all.as_ptr()) }, Fmi2Status::Ok);
-    assert_eq!(unsafe { fmi2SetDebugLogging(f.c, 0, 0, ptr::null()) }, Fmi2Status::Ok);
+    assert_eq!(
+        unsafe { fmi2SetDebugLogging(f.c, 1, 3, all.as_ptr()) },
+        Fmi2Status::Ok
+    );
+    assert_eq!(
+        unsafe { fmi2SetDebugLogging(f.c, 0, 0, ptr::null()) },
+        Fmi2Status::Ok
+    );
     // With logging off a warning (extrapolated fit at fill 0.2) is not reported, but the status is.
     f.clear();
     assert_eq!(f.set("fill", 0.2), Fmi2Status::Warning);
     assert!(f.messages().is_empty(), "{:?}", f.messages());
     let bad = cat("logEverything");
     let s = f.get_state();
-    assert_eq!(unsafe { fmi2SetDebugLogging(f.c, 1, 1, &bad.as_ptr()) }, Fmi2Status::Error);
-    assert!(f.last_error().contains("category = \"logEverything\" is invalid"), "{}", f.last_error());
+    assert_eq!(
+        unsafe { fmi2SetDebugLogging(f.c, 1, 1, &bad.as_ptr()) },
+        Fmi2Status::Error
+    );
+    assert!(
+        f.last_error()
+            .contains("category = \"logEverything\" is invalid"),
+        "{}",
+        f.last_error()
+    );
     assert_eq!(f.set_state(s), Fmi2Status::Ok);
     f.free_state(s);
     // Errors are always reported.
@@ -311,10 +522,18 @@ fn extrapolated_fit_warns_once() {
     f.clear();
     assert_eq!(f.set("fill", 0.2), Fmi2Status::Warning);
     assert_eq!(f.set("fill", 0.25), Fmi2Status::Ok);
-    let w: Vec<_> = f.messages().into_iter().filter(|m| m.status == Fmi2Status::Warning).collect();
+    let w: Vec<_> = f
+        .messages()
+        .into_iter()
+        .filter(|m| m.status == Fmi2Status::Warning)
+        .collect();
     assert_eq!(w.len(), 1, "{w:?}");
     assert_eq!(w[0].category, "logStatusWarning");
-    assert!(w[0].text.contains("fill = 0.2") && w[0].text.contains("extrapolated"), "{}", w[0].text);
+    assert!(
+        w[0].text.contains("fill = 0.2") && w[0].text.contains("extrapolated"),
+        "{}",
+        w[0].text
+    );
 }
 
 // ---- bad inputs ---------------------------------------------------------------------------------
@@ -324,20 +543,72 @@ fn extrapolated_fit_warns_once() {
 /// exactly as if the error had not happened.
 #[test]
 fn bad_inputs_fail_with_a_message_and_keep_the_last_good_state() {
-    type Case = (&'static str, Box<dyn Fn(&Fmu) -> Fmi2Status>, &'static [&'static str]);
+    type Case = (
+        &'static str,
+        Box<dyn Fn(&Fmu) -> Fmi2Status>,
+        &'static [&'static str],
+    );
     let unknown = 999u32;
     let cases: Vec<Case> = vec![
-        ("NaN input", Box::new(|f: &Fmu| f.set("steer", f64::NAN)), &["steer", "NaN", "must be finite"]),
-        ("infinite input", Box::new(|f: &Fmu| f.set("a_y", f64::INFINITY)), &["a_y", "inf", "must be finite"]),
-        ("fill above 1", Box::new(|f: &Fmu| f.set("fill", 1.5)), &["fill", "1.5", "[0, 1]"]),
-        ("fill below 0", Box::new(|f: &Fmu| f.set("fill", -0.1)), &["fill", "-0.1", "[0, 1]"]),
-        ("tunable speed 0 in vehicle mode", Box::new(|f: &Fmu| f.set("speed", 0.0)), &["speed", "0", "> 0"]),
-        ("negative damping", Box::new(|f: &Fmu| f.set("slosh_damping_ratio", -1.0)), &["slosh_damping_ratio", "-1", ">= 0"]),
-        ("step h = 0", Box::new(|f: &Fmu| f.step(1.0, 0.0)), &["communicationStepSize", "0", "> 0"]),
-        ("step h < 0", Box::new(|f: &Fmu| f.step(1.0, -0.1)), &["communicationStepSize", "-0.1", "> 0"]),
-        ("step h NaN", Box::new(|f: &Fmu| f.step(1.0, f64::NAN)), &["communicationStepSize", "NaN"]),
-        ("communication point not the time", Box::new(|f: &Fmu| f.step(0.5, 0.1)), &["currentCommunicationPoint", "0.5", "must equal the current time"]),
-        ("unknown value reference", Box::new(move |f: &Fmu| unsafe { fmi2SetReal(f.c, &unknown, 1, &1.0) }), &["value reference = 999", "must be <"]),
+        (
+            "NaN input",
+            Box::new(|f: &Fmu| f.set("steer", f64::NAN)),
+            &["steer", "NaN", "must be finite"],
+        ),
+        (
+            "infinite input",
+            Box::new(|f: &Fmu| f.set("a_y", f64::INFINITY)),
+            &["a_y", "inf", "must be finite"],
+        ),
+        (
+            "fill above 1",
+            Box::new(|f: &Fmu| f.set("fill", 1.5)),
+            &["fill", "1.5", "[0, 1]"],
+        ),
+        (
+            "fill below 0",
+            Box::new(|f: &Fmu| f.set("fill", -0.1)),
+            &["fill", "-0.1", "[0, 1]"],
+        ),
+        (
+            "tunable speed 0 in vehicle mode",
+            Box::new(|f: &Fmu| f.set("speed", 0.0)),
+            &["speed", "0", "> 0"],
+        ),
+        (
+            "negative damping",
+            Box::new(|f: &Fmu| f.set("slosh_damping_ratio", -1.0)),
+            &["slosh_damping_ratio", "-1", ">= 0"],
+        ),
+        (
+            "step h = 0",
+            Box::new(|f: &Fmu| f.step(1.0, 0.0)),
+            &["communicationStepSize", "0", "> 0"],
+        ),
+        (
+            "step h < 0",
+            Box::new(|f: &Fmu| f.step(1.0, -0.1)),
+            &["communicationStepSize", "-0.1", "> 0"],
+        ),
+        (
+            "step h NaN",
+            Box::new(|f: &Fmu| f.step(1.0, f64::NAN)),
+            &["communicationStepSize", "NaN"],
+        ),
+        (
+            "communication point not the time",
+            Box::new(|f: &Fmu| f.step(0.5, 0.1)),
+            &[
+                "currentCommunicationPoint",
+                "0.5",
+                "must equal the current time",
+            ],
+        ),
+        (
+            "unknown value reference",
+            Box::new(move |f: &Fmu| unsafe { fmi2SetReal(f.c, &unknown, 1, &1.0) }),
+            &["value reference = 999", "must be <"],
+        ),
         (
             "unknown value reference (get)",
             Box::new(move |f: &Fmu| {
@@ -346,11 +617,31 @@ fn bad_inputs_fail_with_a_message_and_keep_the_last_good_state() {
             }),
             &["value reference = 999"],
         ),
-        ("wrong type", Box::new(|f: &Fmu| unsafe { fmi2SetReal(f.c, &vr("mode"), 1, &2.0) }), &["mode", "Enumeration", "fmi2Get/SetInteger"]),
-        ("output set", Box::new(|f: &Fmu| f.set("roll_angle", 0.1)), &["roll_angle", "output"]),
-        ("fixed parameter after initialization", Box::new(|f: &Fmu| f.set("tank_length", 6.0)), &["tank_length", "fixed parameter", "stepComplete"]),
-        ("call in the wrong state", Box::new(|f: &Fmu| unsafe { fmi2EnterInitializationMode(f.c) }), &["fmi2EnterInitializationMode: illegal call sequence"]),
-        ("NULL value array", Box::new(|f: &Fmu| unsafe { fmi2SetReal(f.c, &vr("steer"), 1, ptr::null()) }), &["value[]", "NULL"]),
+        (
+            "wrong type",
+            Box::new(|f: &Fmu| unsafe { fmi2SetReal(f.c, &vr("mode"), 1, &2.0) }),
+            &["mode", "Enumeration", "fmi2Get/SetInteger"],
+        ),
+        (
+            "output set",
+            Box::new(|f: &Fmu| f.set("roll_angle", 0.1)),
+            &["roll_angle", "output"],
+        ),
+        (
+            "fixed parameter after initialization",
+            Box::new(|f: &Fmu| f.set("tank_length", 6.0)),
+            &["tank_length", "fixed parameter", "stepComplete"],
+        ),
+        (
+            "call in the wrong state",
+            Box::new(|f: &Fmu| unsafe { fmi2EnterInitializationMode(f.c) }),
+            &["fmi2EnterInitializationMode: illegal call sequence"],
+        ),
+        (
+            "NULL value array",
+            Box::new(|f: &Fmu| unsafe { fmi2SetReal(f.c, &vr("steer"), 1, ptr::null()) }),
+            &["value[]", "NULL"],
+        ),
         (
             "corrupt serialized state",
             Box::new(|f: &Fmu| {
@@ -372,7 +663,11 @@ fn bad_inputs_fail_with_a_message_and_keep_the_last_good_state() {
             }),
             &["length", "must be"],
         ),
-        ("foreign serialized state", Box::new(|f: &Fmu| f.deserialize(&[7u8; LEN]).0), &["magic", "not a TankerSlosh FMU state"]),
+        (
+            "foreign serialized state",
+            Box::new(|f: &Fmu| f.deserialize(&[7u8; LEN]).0),
+            &["magic", "not a TankerSlosh FMU state"],
+        ),
         (
             "foreign FMU state pointer",
             Box::new(|f: &Fmu| {
@@ -400,8 +695,14 @@ fn bad_inputs_fail_with_a_message_and_keep_the_last_good_state() {
         }
         // The values are the last good ones; the instance is in the error state.
         assert_eq!(f.reals(), before, "{what}: values changed");
-        assert_eq!(f.step(t, 0.1), Fmi2Status::Error, "{what}: stepping must need a restore");
-        assert!(f.last_error().contains("illegal call sequence (state error)"));
+        assert_eq!(
+            f.step(t, 0.1),
+            Fmi2Status::Error,
+            "{what}: stepping must need a restore"
+        );
+        assert!(f
+            .last_error()
+            .contains("illegal call sequence (state error)"));
         // Restore and step on: same as never failing.
         assert_eq!(f.set_state(saved), Fmi2Status::Ok, "{what}");
         let (_, got) = run(&f, t, 0.1, 5);
@@ -417,14 +718,38 @@ fn bad_parameters_before_initialization() {
         ("tank_half_height", -1.0, ["tank_half_height", "-1", "> 0"]),
         ("tank_length", f64::NAN, ["tank_length", "NaN", "finite"]),
         ("liquid_density", 0.0, ["liquid_density", "0", "> 0"]),
-        ("vehicle.sprung_mass", -5.0, ["vehicle.sprung_mass", "-5", "> 0"]),
-        ("vehicle.unsprung_mass", -1.0, ["vehicle.unsprung_mass", "-1", ">= 0"]),
-        ("vehicle.track_width", 0.0, ["vehicle.track_width", "0", "> 0"]),
-        ("solver.tolerance", 1.0, ["solver.tolerance", "1", "[1e-14, 1e-2]"]),
+        (
+            "vehicle.sprung_mass",
+            -5.0,
+            ["vehicle.sprung_mass", "-5", "> 0"],
+        ),
+        (
+            "vehicle.unsprung_mass",
+            -1.0,
+            ["vehicle.unsprung_mass", "-1", ">= 0"],
+        ),
+        (
+            "vehicle.track_width",
+            0.0,
+            ["vehicle.track_width", "0", "> 0"],
+        ),
+        (
+            "solver.tolerance",
+            1.0,
+            ["solver.tolerance", "1", "[1e-14, 1e-2]"],
+        ),
         ("solver.max_step", 0.0, ["solver.max_step", "0", "> 0"]),
         ("steering_ratio", 0.0, ["steering_ratio", "0", "> 0"]),
-        ("mode", 4.0, ["mode", "4", "1 (vehicle), 2 (roll_plane), 3 (tank)"]),
-        ("pendulum_source", 0.0, ["pendulum_source", "0", "1 (paper)"]),
+        (
+            "mode",
+            4.0,
+            ["mode", "4", "1 (vehicle), 2 (roll_plane), 3 (tank)"],
+        ),
+        (
+            "pendulum_source",
+            0.0,
+            ["pendulum_source", "0", "1 (paper)"],
+        ),
     ] {
         let f = Fmu::new();
         let saved = f.get_state();
@@ -435,7 +760,9 @@ fn bad_parameters_before_initialization() {
         }
         assert_eq!(f.set_state(saved), Fmi2Status::Ok);
         assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, Fmi2Status::Ok);
-        if let Some(tanker_slosh::fmi2::variables::Value::Real(start)) = by_name(name).unwrap().start() {
+        if let Some(tanker_slosh::fmi2::variables::Value::Real(start)) =
+            by_name(name).unwrap().start()
+        {
             assert_eq!(f.get(name), start, "{name} kept its value");
         }
         f.free_state(saved);
@@ -446,7 +773,10 @@ fn bad_parameters_before_initialization() {
 fn batch_set_is_all_or_nothing() {
     let f = Fmu::ready(&[]);
     let vrs = [vr("steer"), vr("fill")];
-    assert_eq!(unsafe { fmi2SetReal(f.c, vrs.as_ptr(), 2, [0.3, 7.0].as_ptr()) }, Fmi2Status::Error);
+    assert_eq!(
+        unsafe { fmi2SetReal(f.c, vrs.as_ptr(), 2, [0.3, 7.0].as_ptr()) },
+        Fmi2Status::Error
+    );
     assert_eq!(f.get("steer"), 0.0);
     assert_eq!(f.get("fill"), 0.6);
 }
@@ -473,7 +803,12 @@ fn get_set_state_continues_bit_for_bit() {
 
 #[test]
 fn serialized_state_restores_bit_for_bit_in_another_instance() {
-    let a = Fmu::ready(&[("steer", 0.08), ("steering_ratio", 20.0), ("fill", 0.7), ("slosh_damping_ratio", 0.05)]);
+    let a = Fmu::ready(&[
+        ("steer", 0.08),
+        ("steering_ratio", 20.0),
+        ("fill", 0.7),
+        ("slosh_damping_ratio", 0.05),
+    ]);
     let (t, _) = run(&a, 0.0, 0.02, 75);
     let s = a.get_state();
     let bytes = a.serialize(s);
@@ -512,7 +847,10 @@ fn serialized_state_carries_fmi_state_and_flags() {
     assert!(unsafe { fmi2EnterInitializationMode(g.c) } == Fmi2Status::Ok);
     assert!(g.get_bool("stop_on_wheel_lift"));
     let mut m = 0;
-    assert_eq!(unsafe { fmi2GetInteger(g.c, &vr("mode"), 1, &mut m) }, Fmi2Status::Ok);
+    assert_eq!(
+        unsafe { fmi2GetInteger(g.c, &vr("mode"), 1, &mut m) },
+        Fmi2Status::Ok
+    );
     assert_eq!(m, 3);
 }
 
@@ -529,7 +867,10 @@ fn reset_returns_to_start_values() {
     assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, Fmi2Status::Ok);
     assert_eq!(f.reals(), start);
     let mut t = 1.0;
-    assert_eq!(unsafe { fmi2GetRealStatus(f.c, FMI2_LAST_SUCCESSFUL_TIME, &mut t) }, Fmi2Status::Ok);
+    assert_eq!(
+        unsafe { fmi2GetRealStatus(f.c, FMI2_LAST_SUCCESSFUL_TIME, &mut t) },
+        Fmi2Status::Ok
+    );
     assert_eq!(t, 0.0);
     assert_eq!(f.step(0.0, 0.1), Fmi2Status::Ok);
 }
@@ -539,7 +880,10 @@ fn stop_on_wheel_lift_discards_and_asks_to_terminate() {
     // 0.1 rad road-wheel angle at 20 m/s: far beyond rollover.
     let f = Fmu::ready(&[("steer", 0.1), ("stop_on_wheel_lift", 1.0)]);
     let cats = [c"logEvents".as_ptr()];
-    assert_eq!(unsafe { fmi2SetDebugLogging(f.c, 1, 1, cats.as_ptr()) }, Fmi2Status::Ok);
+    assert_eq!(
+        unsafe { fmi2SetDebugLogging(f.c, 1, 1, cats.as_ptr()) },
+        Fmi2Status::Ok
+    );
     let mut t = 0.0;
     let mut status = Fmi2Status::Ok;
     for _ in 0..1000 {
@@ -553,21 +897,37 @@ fn stop_on_wheel_lift_discards_and_asks_to_terminate() {
     assert!(f.get_bool("wheel_lift"));
     assert!(f.get("load_transfer_ratio").abs() >= 1.0);
     let mut term = 0;
-    assert_eq!(unsafe { fmi2GetBooleanStatus(f.c, FMI2_TERMINATED, &mut term) }, Fmi2Status::Ok);
+    assert_eq!(
+        unsafe { fmi2GetBooleanStatus(f.c, FMI2_TERMINATED, &mut term) },
+        Fmi2Status::Ok
+    );
     assert_eq!(term, 1);
     let mut last = 0.0;
-    assert_eq!(unsafe { fmi2GetRealStatus(f.c, FMI2_LAST_SUCCESSFUL_TIME, &mut last) }, Fmi2Status::Ok);
+    assert_eq!(
+        unsafe { fmi2GetRealStatus(f.c, FMI2_LAST_SUCCESSFUL_TIME, &mut last) },
+        Fmi2Status::Ok
+    );
     assert!((last - (t + 0.01)).abs() < 1e-12);
-    let lifts: Vec<_> = f.messages().into_iter().filter(|m| m.text.contains("wheel lift at")).collect();
+    let lifts: Vec<_> = f
+        .messages()
+        .into_iter()
+        .filter(|m| m.text.contains("wheel lift at"))
+        .collect();
     assert_eq!(lifts.len(), 1);
-    assert_eq!((lifts[0].status, lifts[0].category.as_str()), (Fmi2Status::Warning, "logEvents"));
+    assert_eq!(
+        (lifts[0].status, lifts[0].category.as_str()),
+        (Fmi2Status::Warning, "logEvents")
+    );
     // Step failed: no more steps, but terminate works.
     assert_eq!(f.step(last, 0.01), Fmi2Status::Error);
     assert_eq!(unsafe { fmi2Reset(f.c) }, Fmi2Status::Ok);
 
     // Without the flag the run goes on and the event is logged once.
     let g = Fmu::ready(&[("steer", 0.1)]);
-    assert_eq!(unsafe { fmi2SetDebugLogging(g.c, 1, 0, ptr::null()) }, Fmi2Status::Ok);
+    assert_eq!(
+        unsafe { fmi2SetDebugLogging(g.c, 1, 0, ptr::null()) },
+        Fmi2Status::Ok
+    );
     let mut t = 0.0;
     let mut warned = 0;
     for _ in 0..300 {
@@ -578,7 +938,13 @@ fn stop_on_wheel_lift_discards_and_asks_to_terminate() {
     }
     assert!(g.get_bool("wheel_lift"));
     assert_eq!(warned, 1);
-    assert_eq!(g.messages().iter().filter(|m| m.text.contains("wheel lift at")).count(), 1);
+    assert_eq!(
+        g.messages()
+            .iter()
+            .filter(|m| m.text.contains("wheel lift at"))
+            .count(),
+        1
+    );
 }
 
 // ---- several instances, threads ------------------------------------------------------------------
@@ -611,7 +977,10 @@ fn four_threads_equal_sequential() {
     let fills = [0.45, 0.6, 0.75, 0.85];
     let seq: Vec<_> = fills.iter().map(|f| scenario(*f)).collect();
     let par: Vec<_> = std::thread::scope(|s| {
-        let hs: Vec<_> = fills.iter().map(|f| s.spawn(move || scenario(*f))).collect();
+        let hs: Vec<_> = fills
+            .iter()
+            .map(|f| s.spawn(move || scenario(*f)))
+            .collect();
         hs.into_iter().map(|h| h.join().unwrap()).collect()
     });
     assert_eq!(par, seq);
@@ -631,15 +1000,37 @@ fn fmu_equals_the_core_driver() {
     ] {
         let dt = 0.01;
         let duration = 5.0;
-        let config = ModelConfig { mode, steering_ratio: 20.0, ..ModelConfig::default() };
-        let mut model = Model::with_inputs(config, Inputs { fill, ..Inputs::default() }).unwrap();
+        let config = ModelConfig {
+            mode,
+            steering_ratio: 20.0,
+            ..ModelConfig::default()
+        };
+        let mut model = Model::with_inputs(
+            config,
+            Inputs {
+                fill,
+                ..Inputs::default()
+            },
+        )
+        .unwrap();
         let man = Maneuver::new(kind, amplitude);
         let mut want: Vec<(f64, [f64; 13])> = Vec::new();
-        maneuver::run(&mut model, &man, duration, dt, |t, o| want.push((t, o.values()))).unwrap();
+        maneuver::run(&mut model, &man, duration, dt, |t, o| {
+            want.push((t, o.values()))
+        })
+        .unwrap();
 
         let mode_value = (Mode::ALL.iter().position(|m| *m == mode).unwrap() + 1) as f64;
-        let f = Fmu::ready(&[("mode", mode_value), ("steering_ratio", 20.0), ("fill", fill)]);
-        let input = if mode == Mode::Vehicle { "steer" } else { "a_y" };
+        let f = Fmu::ready(&[
+            ("mode", mode_value),
+            ("steering_ratio", 20.0),
+            ("fill", fill),
+        ]);
+        let input = if mode == Mode::Vehicle {
+            "steer"
+        } else {
+            "a_y"
+        };
         let n = (duration / dt).round() as usize;
         let mut t = 0.0;
         let mut got = Vec::new();
@@ -647,7 +1038,11 @@ fn fmu_equals_the_core_driver() {
             assert_eq!(f.set(input, man.value(t)), Fmi2Status::Ok);
             let mut row = [0.0; 13];
             for (i, name) in Outputs::NAMES.iter().enumerate() {
-                row[i] = if *name == "wheel_lift" { f.get_bool(name) as i32 as f64 } else { f.get(name) };
+                row[i] = if *name == "wheel_lift" {
+                    f.get_bool(name) as i32 as f64
+                } else {
+                    f.get(name)
+                };
             }
             got.push((t, row));
             if k < n {
@@ -659,7 +1054,14 @@ fn fmu_equals_the_core_driver() {
         for ((tg, g), (tw, w)) in got.iter().zip(want.iter()) {
             assert_eq!(tg.to_bits(), tw.to_bits(), "{mode:?}");
             for i in 0..13 {
-                assert_eq!(g[i].to_bits(), w[i].to_bits(), "{mode:?} {kind:?} t = {tg}: {} {} vs {}", Outputs::NAMES[i], g[i], w[i]);
+                assert_eq!(
+                    g[i].to_bits(),
+                    w[i].to_bits(),
+                    "{mode:?} {kind:?} t = {tg}: {} {} vs {}",
+                    Outputs::NAMES[i],
+                    g[i],
+                    w[i]
+                );
             }
         }
     }
@@ -673,7 +1075,11 @@ fn ignored_inputs_have_no_effect() {
     let ra = run(&a, 0.0, 0.1, 20).1;
     let rb = run(&b, 0.0, 0.1, 20).1;
     // Rows differ only in the steer input itself.
-    let steer_idx = VARIABLES.iter().filter(|v| v.ty == Type::Real).position(|v| v.name == "steer").unwrap();
+    let steer_idx = VARIABLES
+        .iter()
+        .filter(|v| v.ty == Type::Real)
+        .position(|v| v.name == "steer")
+        .unwrap();
     for (x, y) in ra.iter().zip(rb.iter()) {
         for i in 0..x.len() {
             if i != steer_idx {

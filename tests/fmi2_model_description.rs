@@ -2,14 +2,20 @@
 //! generates (regenerate with `cargo run --bin package_fmu -- --write-model-description`), and the
 //! table must agree with the core and INTERFACES.md.
 
-use tanker_slosh::fmi2::variables::{by_name, Causality, EnumType, Type, Value, Variability, UNITS, VARIABLES};
+use tanker_slosh::fmi2::variables::{
+    by_name, Causality, EnumType, Type, Value, Variability, UNITS, VARIABLES,
+};
 use tanker_slosh::fmi2::{doc, guid, model_description};
 use tanker_slosh::{Inputs, Mode, ModelConfig, Outputs, PendulumSource};
 
 #[test]
 fn checked_in_model_description_is_current() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription/modelDescription.xml");
-    let checked_in = std::fs::read_to_string(path).expect("modelDescription/modelDescription.xml is checked in");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/modelDescription/modelDescription.xml"
+    );
+    let checked_in =
+        std::fs::read_to_string(path).expect("modelDescription/modelDescription.xml is checked in");
     let generated = model_description();
     assert!(checked_in == generated, "modelDescription/modelDescription.xml is stale: run `cargo run --bin package_fmu -- --write-model-description`");
 }
@@ -49,17 +55,32 @@ fn capability_flags_and_default_experiment_as_interfaces_md() {
 fn value_references_are_unique_and_names_unique() {
     for (i, v) in VARIABLES.iter().enumerate() {
         assert_eq!(v.vr as usize, i);
-        assert_eq!(VARIABLES.iter().filter(|w| w.name == v.name).count(), 1, "{}", v.name);
+        assert_eq!(
+            VARIABLES.iter().filter(|w| w.name == v.name).count(),
+            1,
+            "{}",
+            v.name
+        );
     }
 }
 
 #[test]
 fn outputs_are_the_cores_outputs_in_order() {
-    let outs: Vec<_> = VARIABLES.iter().filter(|v| v.causality == Causality::Output).map(|v| v.name).collect();
+    let outs: Vec<_> = VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .map(|v| v.name)
+        .collect();
     assert_eq!(outs, Outputs::NAMES.to_vec());
     assert_eq!(by_name("wheel_lift").unwrap().ty, Type::Boolean);
-    assert_eq!(by_name("wheel_lift").unwrap().variability, Variability::Discrete);
-    for v in VARIABLES.iter().filter(|v| v.causality == Causality::Output) {
+    assert_eq!(
+        by_name("wheel_lift").unwrap().variability,
+        Variability::Discrete
+    );
+    for v in VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+    {
         assert!(v.start().is_none(), "{} has a start", v.name);
     }
 }
@@ -75,7 +96,12 @@ fn interface_rows_have_the_documented_units_and_starts() {
         ("slosh_force", Causality::Output, Some("N"), None),
         ("slosh_force_vertical", Causality::Output, Some("N"), None),
         ("slosh_moment", Causality::Output, Some("N.m"), None),
-        ("lateral_acceleration", Causality::Output, Some("m/s2"), None),
+        (
+            "lateral_acceleration",
+            Causality::Output,
+            Some("m/s2"),
+            None,
+        ),
         ("yaw_rate", Causality::Output, Some("rad/s"), None),
         ("sideslip", Causality::Output, Some("rad"), None),
         ("roll_rate", Causality::Output, Some("rad/s"), None),
@@ -83,7 +109,12 @@ fn interface_rows_have_the_documented_units_and_starts() {
         ("load_transfer_ratio", Causality::Output, Some("1"), None),
         ("slosh_frequency", Causality::Output, Some("Hz"), None),
         ("tank_length", Causality::Parameter, Some("m"), Some(5.3)),
-        ("liquid_density", Causality::Parameter, Some("kg/m3"), Some(1000.0)),
+        (
+            "liquid_density",
+            Causality::Parameter,
+            Some("kg/m3"),
+            Some(1000.0),
+        ),
     ];
     for (name, c, unit, start) in rows {
         let v = by_name(name).unwrap_or_else(|| panic!("{name} missing"));
@@ -96,14 +127,35 @@ fn interface_rows_have_the_documented_units_and_starts() {
     }
     assert_eq!(by_name("speed").unwrap().start(), Some(Value::Real(20.0)));
     assert_eq!(by_name("speed").unwrap().variability, Variability::Tunable);
-    assert_eq!(by_name("slosh_damping_ratio").unwrap().start(), Some(Value::Real(0.0)));
-    assert_eq!(by_name("slosh_damping_ratio").unwrap().variability, Variability::Tunable);
-    assert_eq!(by_name("steering_ratio").unwrap().start(), Some(Value::Real(1.0)));
-    assert_eq!(by_name("stop_on_wheel_lift").unwrap().start(), Some(Value::Boolean(false)));
+    assert_eq!(
+        by_name("slosh_damping_ratio").unwrap().start(),
+        Some(Value::Real(0.0))
+    );
+    assert_eq!(
+        by_name("slosh_damping_ratio").unwrap().variability,
+        Variability::Tunable
+    );
+    assert_eq!(
+        by_name("steering_ratio").unwrap().start(),
+        Some(Value::Real(1.0))
+    );
+    assert_eq!(
+        by_name("stop_on_wheel_lift").unwrap().start(),
+        Some(Value::Boolean(false))
+    );
     let t3 = ModelConfig::default().tank;
-    assert_eq!(by_name("tank_half_width").unwrap().start(), Some(Value::Real(t3.a)));
-    assert_eq!(by_name("tank_half_height").unwrap().start(), Some(Value::Real(t3.b)));
-    assert_eq!(by_name("fill").unwrap().start(), Some(Value::Real(Inputs::default().fill)));
+    assert_eq!(
+        by_name("tank_half_width").unwrap().start(),
+        Some(Value::Real(t3.a))
+    );
+    assert_eq!(
+        by_name("tank_half_height").unwrap().start(),
+        Some(Value::Real(t3.b))
+    );
+    assert_eq!(
+        by_name("fill").unwrap().start(),
+        Some(Value::Real(Inputs::default().fill))
+    );
     for f in [
         "sprung_mass",
         "unsprung_mass",
@@ -129,7 +181,11 @@ fn interface_rows_have_the_documented_units_and_starts() {
     // Every unit a variable uses is defined.
     for v in VARIABLES {
         if let Some(u) = v.unit {
-            assert!(UNITS.iter().any(|d| d.name == u), "unit {u} of {} undefined", v.name);
+            assert!(
+                UNITS.iter().any(|d| d.name == u),
+                "unit {u} of {} undefined",
+                v.name
+            );
         }
     }
 }
@@ -137,11 +193,21 @@ fn interface_rows_have_the_documented_units_and_starts() {
 #[test]
 fn enumerations_come_from_the_cores_lists() {
     let modes: Vec<_> = EnumType::Mode.items().map(|i| (i.value, i.name)).collect();
-    let want: Vec<_> = Mode::ALL.iter().enumerate().map(|(i, m)| (i as i32 + 1, m.name())).collect();
+    let want: Vec<_> = Mode::ALL
+        .iter()
+        .enumerate()
+        .map(|(i, m)| (i as i32 + 1, m.name()))
+        .collect();
     assert_eq!(modes, want);
     assert_eq!(modes, vec![(1, "vehicle"), (2, "roll_plane"), (3, "tank")]);
     let sources: Vec<_> = EnumType::PendulumSource.items().map(|i| i.name).collect();
-    assert_eq!(sources, PendulumSource::ALL.iter().map(|s| s.name()).collect::<Vec<_>>());
+    assert_eq!(
+        sources,
+        PendulumSource::ALL
+            .iter()
+            .map(|s| s.name())
+            .collect::<Vec<_>>()
+    );
     assert_eq!(by_name("mode").unwrap().start(), Some(Value::Integer(1)));
     let x = model_description();
     for s in PendulumSource::ALL {
@@ -153,7 +219,11 @@ fn enumerations_come_from_the_cores_lists() {
 fn documentation_lists_every_variable_unit_mode_and_default() {
     let h = doc::index_html();
     for v in VARIABLES {
-        assert!(h.contains(&format!("<code>{}</code>", v.name)), "{} not documented", v.name);
+        assert!(
+            h.contains(&format!("<code>{}</code>", v.name)),
+            "{} not documented",
+            v.name
+        );
         if let Some(u) = v.unit {
             assert!(h.contains(u), "unit {u} not documented");
         }

@@ -21,7 +21,9 @@ use tanker_slosh::fmi2::instance::Instance;
 use tanker_slosh::fmi2::serialize::{crc32, LEN};
 use tanker_slosh::fmi2::states::State;
 use tanker_slosh::fmi2::types::*;
-use tanker_slosh::fmi2::variables::{Causality, Slot, Type, Value, Variability, Variable, VARIABLES};
+use tanker_slosh::fmi2::variables::{
+    Causality, Slot, Type, Value, Variability, Variable, VARIABLES,
+};
 use tanker_slosh::ModelState;
 
 mod common;
@@ -33,7 +35,13 @@ use common::Fmu;
 fn fingerprint(i: &Instance) -> Vec<u64> {
     let m = i.model();
     let s: ModelState = m.snapshot();
-    let mut v: Vec<u64> = vec![s.time.to_bits(), s.h_next.to_bits(), s.inputs.steer.to_bits(), s.inputs.a_y.to_bits(), s.inputs.fill.to_bits()];
+    let mut v: Vec<u64> = vec![
+        s.time.to_bits(),
+        s.h_next.to_bits(),
+        s.inputs.steer.to_bits(),
+        s.inputs.a_y.to_bits(),
+        s.inputs.fill.to_bits(),
+    ];
     v.extend(s.x.iter().map(|x| x.to_bits()));
     v.extend(i.model().outputs().values().iter().map(|x| x.to_bits()));
     for var in VARIABLES {
@@ -48,7 +56,9 @@ fn fingerprint(i: &Instance) -> Vec<u64> {
 
 fn all_finite(i: &Instance) -> bool {
     let s = i.model().snapshot();
-    s.time.is_finite() && s.x.iter().all(|x| x.is_finite()) && i.model().outputs().values().iter().all(|x| x.is_finite())
+    s.time.is_finite()
+        && s.x.iter().all(|x| x.is_finite())
+        && i.model().outputs().values().iter().all(|x| x.is_finite())
 }
 
 /// Parameters near their start values and moderate inputs: a valid step must then succeed.
@@ -93,13 +103,32 @@ enum Kind {
 fn legal(k: Kind, s: State) -> bool {
     use State::*;
     let ok: &[State] = match k {
-        Kind::SetDebugLogging | Kind::Reset | Kind::OtherFmuState => &[Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error],
+        Kind::SetDebugLogging | Kind::Reset | Kind::OtherFmuState => &[
+            Instantiated,
+            InitializationMode,
+            StepComplete,
+            StepFailed,
+            Terminated,
+            Error,
+        ],
         Kind::Setup | Kind::EnterInit => &[Instantiated],
         Kind::ExitInit => &[InitializationMode],
         Kind::Terminate => &[StepComplete, StepFailed],
-        Kind::Get => &[InitializationMode, StepComplete, StepFailed, Terminated, Error],
+        Kind::Get => &[
+            InitializationMode,
+            StepComplete,
+            StepFailed,
+            Terminated,
+            Error,
+        ],
         Kind::Set => &[Instantiated, InitializationMode, StepComplete],
-        Kind::GetFmuState => &[Instantiated, InitializationMode, StepComplete, StepFailed, Terminated],
+        Kind::GetFmuState => &[
+            Instantiated,
+            InitializationMode,
+            StepComplete,
+            StepFailed,
+            Terminated,
+        ],
         Kind::DoStep => &[StepComplete],
         Kind::Status => &[StepComplete, StepFailed, Terminated],
     };
@@ -110,28 +139,75 @@ fn legal(k: Kind, s: State) -> bool {
 
 #[derive(Debug, Clone)]
 enum Op {
-    Setup { tol: Option<u8>, start: u8, stop: Option<u8> },
+    Setup {
+        tol: Option<u8>,
+        start: u8,
+        stop: Option<u8>,
+    },
     EnterInit,
     ExitInit,
     Terminate,
     Reset,
-    SetReal { v: u32, kind: u8, u: f64 },
-    SetInteger { v: u32, value: i32 },
-    SetBoolean { v: u32, value: i32 },
-    GetReal { v: u32 },
-    GetInteger { v: u32 },
-    GetBoolean { v: u32 },
-    Step { t: u8, h: u8 },
-    GetState { slot: usize },
-    SetState { slot: usize },
-    FreeState { slot: usize },
-    Roundtrip { slot: usize },
-    Junk { bytes: Vec<u8> },
-    Mutate { at: usize, xor: u32, len: u8, fix_crc: bool },
-    BoolStatus { kind: i32 },
-    RealStatus { kind: i32 },
-    Logging { on: bool, cats: Vec<u8> },
-    Unsupported { which: u8 },
+    SetReal {
+        v: u32,
+        kind: u8,
+        u: f64,
+    },
+    SetInteger {
+        v: u32,
+        value: i32,
+    },
+    SetBoolean {
+        v: u32,
+        value: i32,
+    },
+    GetReal {
+        v: u32,
+    },
+    GetInteger {
+        v: u32,
+    },
+    GetBoolean {
+        v: u32,
+    },
+    Step {
+        t: u8,
+        h: u8,
+    },
+    GetState {
+        slot: usize,
+    },
+    SetState {
+        slot: usize,
+    },
+    FreeState {
+        slot: usize,
+    },
+    Roundtrip {
+        slot: usize,
+    },
+    Junk {
+        bytes: Vec<u8>,
+    },
+    Mutate {
+        at: usize,
+        xor: u32,
+        len: u8,
+        fix_crc: bool,
+    },
+    BoolStatus {
+        kind: i32,
+    },
+    RealStatus {
+        kind: i32,
+    },
+    Logging {
+        on: bool,
+        cats: Vec<u8>,
+    },
+    Unsupported {
+        which: u8,
+    },
 }
 
 const SLOTS: usize = 3;
@@ -234,15 +310,36 @@ fn check(st: Fmi2Status, want: Want, what: &dyn std::fmt::Debug) -> Result<(), T
     match want {
         Want::Fail => prop_assert_eq!(st, Fmi2Status::Error, "{:?} must fail", what),
         // fmi2Discard only from fmi2DoStep, whose branch in `apply` checks when it is right.
-        Want::Succeed => prop_assert!(matches!(st, Fmi2Status::Ok | Fmi2Status::Warning | Fmi2Status::Discard), "{:?} must succeed: {:?}", what, st),
-        Want::Either => prop_assert!(matches!(st, Fmi2Status::Ok | Fmi2Status::Warning | Fmi2Status::Discard | Fmi2Status::Error), "{:?}: {:?}", what, st),
+        Want::Succeed => prop_assert!(
+            matches!(
+                st,
+                Fmi2Status::Ok | Fmi2Status::Warning | Fmi2Status::Discard
+            ),
+            "{:?} must succeed: {:?}",
+            what,
+            st
+        ),
+        Want::Either => prop_assert!(
+            matches!(
+                st,
+                Fmi2Status::Ok | Fmi2Status::Warning | Fmi2Status::Discard | Fmi2Status::Error
+            ),
+            "{:?}: {:?}",
+            what,
+            st
+        ),
     }
     Ok(())
 }
 
 impl Run {
     fn new() -> Self {
-        Run { f: Fmu::new(), slots: [ptr::null_mut(); SLOTS], saved: [None, None, None], state: State::Instantiated }
+        Run {
+            f: Fmu::new(),
+            slots: [ptr::null_mut(); SLOTS],
+            saved: [None, None, None],
+            state: State::Instantiated,
+        }
     }
 
     /// The current state as an FMU state (serialized bytes), if it can be taken.
@@ -268,18 +365,39 @@ impl Run {
             Op::Setup { tol, start, stop } => {
                 let start = [0.0, 1.5, -3.0, f64::NAN, f64::INFINITY, 1e300][*start as usize];
                 let tol = tol.map(|k| [1e-6, f64::NAN, 0.0, -1e-3, f64::INFINITY, SUB][k as usize]);
-                let stop = stop.map(|k| [10.0, f64::NAN, f64::NEG_INFINITY, start - 1.0, start][k as usize]);
-                let valid = start.is_finite() && stop.is_none_or(|x| x.is_finite() && x >= start) && tol.is_none_or(|x| x.is_finite() && x > 0.0);
-                let st = unsafe { fmi2SetupExperiment(c, tol.is_some() as i32, tol.unwrap_or(0.0), start, stop.is_some() as i32, stop.unwrap_or(0.0)) };
+                let stop = stop
+                    .map(|k| [10.0, f64::NAN, f64::NEG_INFINITY, start - 1.0, start][k as usize]);
+                let valid = start.is_finite()
+                    && stop.is_none_or(|x| x.is_finite() && x >= start)
+                    && tol.is_none_or(|x| x.is_finite() && x > 0.0);
+                let st = unsafe {
+                    fmi2SetupExperiment(
+                        c,
+                        tol.is_some() as i32,
+                        tol.unwrap_or(0.0),
+                        start,
+                        stop.is_some() as i32,
+                        stop.unwrap_or(0.0),
+                    )
+                };
                 let want = want_if(Kind::Setup, if valid { Want::Succeed } else { Want::Fail });
                 if want == Want::Succeed && st == Fmi2Status::Ok {
                     prop_assert_eq!(f.inst().model().time(), start);
                 }
                 (st, want)
             }
-            Op::EnterInit => (unsafe { fmi2EnterInitializationMode(c) }, want_if(Kind::EnterInit, Want::Succeed)),
-            Op::ExitInit => (unsafe { fmi2ExitInitializationMode(c) }, want_if(Kind::ExitInit, Want::Succeed)),
-            Op::Terminate => (unsafe { fmi2Terminate(c) }, want_if(Kind::Terminate, Want::Succeed)),
+            Op::EnterInit => (
+                unsafe { fmi2EnterInitializationMode(c) },
+                want_if(Kind::EnterInit, Want::Succeed),
+            ),
+            Op::ExitInit => (
+                unsafe { fmi2ExitInitializationMode(c) },
+                want_if(Kind::ExitInit, Want::Succeed),
+            ),
+            Op::Terminate => (
+                unsafe { fmi2Terminate(c) },
+                want_if(Kind::Terminate, Want::Succeed),
+            ),
             Op::Reset => (unsafe { fmi2Reset(c) }, want_if(Kind::Reset, Want::Succeed)),
             Op::SetReal { v, kind, u } => {
                 let x = real_value(row(*v), *kind, *u);
@@ -287,14 +405,20 @@ impl Run {
                 let want = match row(*v) {
                     None => Want::Fail,
                     Some(r) if r.ty != Type::Real || r.causality == Causality::Output => Want::Fail,
-                    Some(r) if r.variability == Variability::Fixed && s == State::StepComplete => Want::Fail,
+                    Some(r) if r.variability == Variability::Fixed && s == State::StepComplete => {
+                        Want::Fail
+                    }
                     Some(_) if !x.is_finite() => Want::Fail,
                     Some(r) if r.name == "fill" && !(0.0..=1.0).contains(&x) => Want::Fail,
                     // A valid input succeeds unless earlier wild parameters (a subnormal density)
                     // make the model overflow with it, or it is itself huge (|x| > 1e6, e.g. a steer
                     // of 1e300 overflows the tyre forces): then it is refused like them, with the
                     // model unchanged (checked below for every refused call).
-                    Some(r) if r.causality == Causality::Input && tame(f.inst()) && x.abs() <= 1e6 => Want::Succeed,
+                    Some(r)
+                        if r.causality == Causality::Input && tame(f.inst()) && x.abs() <= 1e6 =>
+                    {
+                        Want::Succeed
+                    }
                     Some(_) => Want::Either,
                 };
                 let want = want_if(Kind::Set, want);
@@ -343,7 +467,10 @@ impl Run {
                     let mut b = -1;
                     let rv = vr_of(*v);
                     if legal(Kind::Get, s) {
-                        prop_assert_eq!(unsafe { fmi2GetBoolean(c, &rv, 1, &mut b) }, Fmi2Status::Ok);
+                        prop_assert_eq!(
+                            unsafe { fmi2GetBoolean(c, &rv, 1, &mut b) },
+                            Fmi2Status::Ok
+                        );
                         prop_assert_eq!(b, (*value != 0) as i32);
                     }
                 }
@@ -356,7 +483,10 @@ impl Run {
                 if st == Fmi2Status::Ok {
                     prop_assert!(x.is_finite(), "{} = {}", row(*v).unwrap().name, x);
                 }
-                (st, want_if(Kind::Get, if ok { Want::Succeed } else { Want::Fail }))
+                (
+                    st,
+                    want_if(Kind::Get, if ok { Want::Succeed } else { Want::Fail }),
+                )
             }
             Op::GetInteger { v } => {
                 let mut x = i32::MIN;
@@ -366,7 +496,10 @@ impl Run {
                     prop_assert!((1..=e.count() as i32).contains(&x));
                 }
                 let ok = ty.is_some_and(|t| t.family() == "Integer");
-                (st, want_if(Kind::Get, if ok { Want::Succeed } else { Want::Fail }))
+                (
+                    st,
+                    want_if(Kind::Get, if ok { Want::Succeed } else { Want::Fail }),
+                )
             }
             Op::GetBoolean { v } => {
                 let mut x = -1;
@@ -375,14 +508,43 @@ impl Run {
                     prop_assert!(x == 0 || x == 1);
                 }
                 let ok = row(*v).is_some_and(|r| r.ty == Type::Boolean);
-                (st, want_if(Kind::Get, if ok { Want::Succeed } else { Want::Fail }))
+                (
+                    st,
+                    want_if(Kind::Get, if ok { Want::Succeed } else { Want::Fail }),
+                )
             }
             Op::Step { t, h } => {
                 let m = f.inst().model();
                 let now = m.time();
                 let limit = 1e6 * m.config().solver.max_step;
-                let h = [1e-3, 0.01, 0.01, 0.05, 0.1, 0.37, 1.0, 0.0, -0.1, f64::NAN, f64::INFINITY, SUB, 1e300, 2.0 * limit][*h as usize];
-                let t = [now, now, now, now, now, now + 1e-12, now + 1e-3, now - 0.5, f64::NAN, f64::INFINITY][*t as usize];
+                let h = [
+                    1e-3,
+                    0.01,
+                    0.01,
+                    0.05,
+                    0.1,
+                    0.37,
+                    1.0,
+                    0.0,
+                    -0.1,
+                    f64::NAN,
+                    f64::INFINITY,
+                    SUB,
+                    1e300,
+                    2.0 * limit,
+                ][*h as usize];
+                let t = [
+                    now,
+                    now,
+                    now,
+                    now,
+                    now,
+                    now + 1e-12,
+                    now + 1e-3,
+                    now - 0.5,
+                    f64::NAN,
+                    f64::INFINITY,
+                ][*t as usize];
                 let t_ok = t.is_finite() && (t - now).abs() <= 1e-9 * now.abs().max(1.0);
                 let h_ok = h.is_finite() && h > 0.0 && h <= limit && now + h > now;
                 let tame_before = tame(f.inst());
@@ -399,17 +561,27 @@ impl Run {
                 if st == Fmi2Status::Discard {
                     // Only with stop_on_wheel_lift and a lifted wheel; then fmi2Terminated is true.
                     prop_assert!(legal(Kind::DoStep, s) && t_ok && h_ok);
-                    prop_assert!(i.model().outputs().wheel_lift && i.terminate_requested(), "fmi2Discard without a wheel lift");
+                    prop_assert!(
+                        i.model().outputs().wheel_lift && i.terminate_requested(),
+                        "fmi2Discard without a wheel lift"
+                    );
                     let mut b = 0;
-                    prop_assert_eq!(unsafe { fmi2GetBooleanStatus(c, FMI2_TERMINATED, &mut b) }, Fmi2Status::Ok);
+                    prop_assert_eq!(
+                        unsafe { fmi2GetBooleanStatus(c, FMI2_TERMINATED, &mut b) },
+                        Fmi2Status::Ok
+                    );
                     prop_assert_eq!(b, 1);
                     self.state = State::StepFailed;
                     return Ok((st, Want::Succeed));
                 }
-                if i.model().outputs().wheel_lift && matches!(st, Fmi2Status::Ok | Fmi2Status::Warning) {
+                if i.model().outputs().wheel_lift
+                    && matches!(st, Fmi2Status::Ok | Fmi2Status::Warning)
+                {
                     // stop_on_wheel_lift would have discarded the step.
                     let mut b = 0;
-                    let rv = tanker_slosh::fmi2::variables::by_name("stop_on_wheel_lift").unwrap().vr;
+                    let rv = tanker_slosh::fmi2::variables::by_name("stop_on_wheel_lift")
+                        .unwrap()
+                        .vr;
                     prop_assert_eq!(unsafe { fmi2GetBoolean(c, &rv, 1, &mut b) }, Fmi2Status::Ok);
                     prop_assert_eq!(b, 0, "a lifted wheel with stop_on_wheel_lift must discard");
                 }
@@ -427,7 +599,11 @@ impl Run {
             }
             Op::SetState { slot } => {
                 let st = unsafe { fmi2SetFMUstate(c, self.slots[*slot]) };
-                let want = if self.slots[*slot].is_null() { Want::Fail } else { Want::Succeed };
+                let want = if self.slots[*slot].is_null() {
+                    Want::Fail
+                } else {
+                    Want::Succeed
+                };
                 if st == Fmi2Status::Ok {
                     let (state, fp) = self.saved[*slot].clone().unwrap();
                     prop_assert_eq!(fingerprint(f.inst()), fp, "restored exactly");
@@ -446,7 +622,14 @@ impl Run {
             Op::Roundtrip { slot } => {
                 let mut n = 0usize;
                 let st = unsafe { fmi2SerializedFMUstateSize(c, self.slots[*slot], &mut n) };
-                let want = want_if(Kind::OtherFmuState, if self.slots[*slot].is_null() { Want::Fail } else { Want::Succeed });
+                let want = want_if(
+                    Kind::OtherFmuState,
+                    if self.slots[*slot].is_null() {
+                        Want::Fail
+                    } else {
+                        Want::Succeed
+                    },
+                );
                 if st != Fmi2Status::Ok {
                     return Ok((st, want));
                 }
@@ -454,7 +637,12 @@ impl Run {
                 let bytes = f.serialize(self.slots[*slot]);
                 // Into the next slot, in place if one is there.
                 let to = (*slot + 1) % SLOTS;
-                prop_assert_eq!(f.deserialize(&bytes, &mut self.slots[to]), Fmi2Status::Ok, "{}", f.last_error());
+                prop_assert_eq!(
+                    f.deserialize(&bytes, &mut self.slots[to]),
+                    Fmi2Status::Ok,
+                    "{}",
+                    f.last_error()
+                );
                 prop_assert_eq!(f.serialize(self.slots[to]), bytes.clone());
                 self.saved[to] = self.saved[*slot].clone();
                 (st, want)
@@ -465,13 +653,24 @@ impl Run {
                 prop_assert!(out.is_null());
                 (st, Want::Fail)
             }
-            Op::Mutate { at, xor, len, fix_crc } => {
-                let Some(mut b) = self.blob() else { return Ok((Fmi2Status::Ok, Want::Succeed)) };
+            Op::Mutate {
+                at,
+                xor,
+                len,
+                fix_crc,
+            } => {
+                let Some(mut b) = self.blob() else {
+                    return Ok((Fmi2Status::Ok, Want::Succeed));
+                };
                 let at = (*at).min(LEN - *len as usize);
                 for (k, x) in xor.to_le_bytes().iter().take(*len as usize).enumerate() {
                     b[at + k] ^= x;
                 }
-                let changed = xor.to_le_bytes().iter().take(*len as usize).any(|x| *x != 0);
+                let changed = xor
+                    .to_le_bytes()
+                    .iter()
+                    .take(*len as usize)
+                    .any(|x| *x != 0);
                 if *fix_crc {
                     let crc = crc32(&b[..LEN - 4]);
                     b[LEN - 4..].copy_from_slice(&crc.to_le_bytes());
@@ -479,10 +678,19 @@ impl Run {
                 let mut out: Fmi2FmuState = ptr::null_mut();
                 let st = f.deserialize(&b, &mut out);
                 // A burst of <= 32 bits is always caught by the CRC-32.
-                let want = if changed && !*fix_crc { Want::Fail } else { Want::Either };
+                let want = if changed && !*fix_crc {
+                    Want::Fail
+                } else {
+                    Want::Either
+                };
                 if st == Fmi2Status::Ok {
                     // A valid one restores: the instance adopts it (time, values, FMI state).
-                    prop_assert_eq!(unsafe { fmi2SetFMUstate(c, out) }, Fmi2Status::Ok, "{}", f.last_error());
+                    prop_assert_eq!(
+                        unsafe { fmi2SetFMUstate(c, out) },
+                        Fmi2Status::Ok,
+                        "{}",
+                        f.last_error()
+                    );
                     prop_assert!(all_finite(f.inst()), "restored a non-finite state");
                     self.state = f.inst().state;
                     prop_assert_eq!(f.free_state(&mut out), Fmi2Status::Ok);
@@ -524,10 +732,20 @@ impl Run {
                 }
             }
             Op::Logging { on, cats } => {
-                let names = [c"logStatusError", c"logStatusWarning", c"logEvents", c"logBogus"];
-                let ptrs: Vec<*const c_char> = cats.iter().map(|k| names[*k as usize].as_ptr()).collect();
+                let names = [
+                    c"logStatusError",
+                    c"logStatusWarning",
+                    c"logEvents",
+                    c"logBogus",
+                ];
+                let ptrs: Vec<*const c_char> =
+                    cats.iter().map(|k| names[*k as usize].as_ptr()).collect();
                 let st = unsafe { fmi2SetDebugLogging(c, *on as i32, ptrs.len(), ptrs.as_ptr()) };
-                let want = if cats.contains(&3) { Want::Fail } else { Want::Succeed };
+                let want = if cats.contains(&3) {
+                    Want::Fail
+                } else {
+                    Want::Succeed
+                };
                 (st, want_if(Kind::SetDebugLogging, want))
             }
             Op::Unsupported { which } => {
@@ -546,9 +764,25 @@ impl Run {
                         7 => fmi2GetContinuousStates(c, xp, 6),
                         8 => fmi2GetNominalsOfContinuousStates(c, xp, 6),
                         9 => fmi2CancelStep(c),
-                        10 => fmi2GetDirectionalDerivative(c, ptr::null(), 0, ptr::null(), 0, ptr::null(), ptr::null_mut()),
-                        11 => fmi2SetRealInputDerivatives(c, ptr::null(), 0, ptr::null(), ptr::null()),
-                        12 => fmi2GetRealOutputDerivatives(c, ptr::null(), 0, ptr::null(), ptr::null_mut()),
+                        10 => fmi2GetDirectionalDerivative(
+                            c,
+                            ptr::null(),
+                            0,
+                            ptr::null(),
+                            0,
+                            ptr::null(),
+                            ptr::null_mut(),
+                        ),
+                        11 => {
+                            fmi2SetRealInputDerivatives(c, ptr::null(), 0, ptr::null(), ptr::null())
+                        }
+                        12 => fmi2GetRealOutputDerivatives(
+                            c,
+                            ptr::null(),
+                            0,
+                            ptr::null(),
+                            ptr::null_mut(),
+                        ),
                         _ => fmi2NewDiscreteStates(c, ptr::null_mut()),
                     }
                 };
@@ -579,18 +813,38 @@ impl Run {
         }
         let (st, want) = self.apply(op)?;
         check(st, want, &(op, before_state))?;
-        prop_assert!(st != Fmi2Status::Discard || matches!(op, Op::Step { .. }), "{:?}: fmi2Discard", op);
+        prop_assert!(
+            st != Fmi2Status::Discard || matches!(op, Op::Step { .. }),
+            "{:?}: fmi2Discard",
+            op
+        );
         if st == Fmi2Status::Error {
-            prop_assert!(self.f.errors() > errors, "{:?}: fmi2Error without a logged message", op);
+            prop_assert!(
+                self.f.errors() > errors,
+                "{:?}: fmi2Error without a logged message",
+                op
+            );
             prop_assert_eq!(self.f.inst().state, State::Error);
-            prop_assert_eq!(fingerprint(self.f.inst()), before.clone(), "{:?}: an error changed the model ({})", op, self.f.last_error());
+            prop_assert_eq!(
+                fingerprint(self.f.inst()),
+                before.clone(),
+                "{:?}: an error changed the model ({})",
+                op,
+                self.f.last_error()
+            );
             self.state = State::Error;
             if recover {
                 if pre.is_null() {
                     // No state to go back to: fmi2Reset, then on to step mode again.
                     prop_assert_eq!(unsafe { fmi2Reset(self.f.c) }, Fmi2Status::Ok);
-                    prop_assert_eq!(unsafe { fmi2EnterInitializationMode(self.f.c) }, Fmi2Status::Ok);
-                    prop_assert_eq!(unsafe { fmi2ExitInitializationMode(self.f.c) }, Fmi2Status::Ok);
+                    prop_assert_eq!(
+                        unsafe { fmi2EnterInitializationMode(self.f.c) },
+                        Fmi2Status::Ok
+                    );
+                    prop_assert_eq!(
+                        unsafe { fmi2ExitInitializationMode(self.f.c) },
+                        Fmi2Status::Ok
+                    );
                     self.state = State::StepComplete;
                 } else {
                     // The state saved before the error restores and steps on.
@@ -600,7 +854,15 @@ impl Run {
                     if before_state == State::StepComplete && tame(self.f.inst()) {
                         let t = self.f.inst().model().time();
                         let s = self.f.step(t, 0.01);
-                        prop_assert!(matches!(s, Fmi2Status::Ok | Fmi2Status::Warning | Fmi2Status::Discard), "{:?}: {}", s, self.f.last_error());
+                        prop_assert!(
+                            matches!(
+                                s,
+                                Fmi2Status::Ok | Fmi2Status::Warning | Fmi2Status::Discard
+                            ),
+                            "{:?}: {}",
+                            s,
+                            self.f.last_error()
+                        );
                         prop_assert!(all_finite(self.f.inst()));
                         prop_assert_eq!(unsafe { fmi2SetFMUstate(self.f.c, pre) }, Fmi2Status::Ok);
                     }
@@ -614,7 +876,11 @@ impl Run {
             prop_assert_eq!(self.f.free_state(&mut pre), Fmi2Status::Ok);
         }
         prop_assert_eq!(self.f.inst().state, self.state, "after {:?}", op);
-        prop_assert!(all_finite(self.f.inst()), "non-finite values after {:?}", op);
+        prop_assert!(
+            all_finite(self.f.inst()),
+            "non-finite values after {:?}",
+            op
+        );
         Ok(())
     }
 }

@@ -24,7 +24,12 @@ struct Args {
 }
 
 fn good() -> Args {
-    Args { name: Some("inst"), ty: FMI2_CO_SIMULATION, guid: Some(tanker_slosh::fmi2::guid()), resources: Some("file:///tmp/TankerSlosh/resources") }
+    Args {
+        name: Some("inst"),
+        ty: FMI2_CO_SIMULATION,
+        guid: Some(tanker_slosh::fmi2::guid()),
+        resources: Some("file:///tmp/TankerSlosh/resources"),
+    }
 }
 
 fn cstr(s: &Option<impl AsRef<str>>) -> Option<CString> {
@@ -50,28 +55,115 @@ fn every_instantiate_failure_returns_null_and_logs_why() {
     let guid = tanker_slosh::fmi2::guid();
     type Case = (&'static str, Args, &'static [&'static str]);
     let cases: Vec<Case> = vec![
-        ("NULL instanceName", Args { name: None, ..good() }, &["instanceName = NULL", "non-empty"]),
-        ("empty instanceName", Args { name: Some(""), ..good() }, &["instanceName", "non-empty"]),
-        ("fmuType ModelExchange", Args { ty: FMI2_MODEL_EXCHANGE, ..good() }, &["fmuType = 0", "fmi2CoSimulation"]),
-        ("fmuType out of range", Args { ty: 7, ..good() }, &["fmuType = 7", "fmi2CoSimulation"]),
-        ("fmuType negative", Args { ty: -1, ..good() }, &["fmuType = -1"]),
-        ("NULL fmuGUID", Args { guid: None, ..good() }, &["fmuGUID = NULL", "must be {"]),
-        ("wrong fmuGUID", Args { guid: Some("{00000000-0000-0000-0000-000000000000}".into()), ..good() }, &["fmuGUID = {00000000", "must be {"]),
-        ("fmuGUID in other case", Args { guid: Some(guid.to_uppercase()), ..good() }, &["fmuGUID", "must be"]),
-        ("fmuGUID with a trailing blank", Args { guid: Some(format!("{guid} ")), ..good() }, &["fmuGUID", "must be"]),
-        ("empty fmuResourceLocation", Args { resources: Some(""), ..good() }, &["fmuResourceLocation = \"\"", "must be a URI"]),
+        (
+            "NULL instanceName",
+            Args {
+                name: None,
+                ..good()
+            },
+            &["instanceName = NULL", "non-empty"],
+        ),
+        (
+            "empty instanceName",
+            Args {
+                name: Some(""),
+                ..good()
+            },
+            &["instanceName", "non-empty"],
+        ),
+        (
+            "fmuType ModelExchange",
+            Args {
+                ty: FMI2_MODEL_EXCHANGE,
+                ..good()
+            },
+            &["fmuType = 0", "fmi2CoSimulation"],
+        ),
+        (
+            "fmuType out of range",
+            Args { ty: 7, ..good() },
+            &["fmuType = 7", "fmi2CoSimulation"],
+        ),
+        (
+            "fmuType negative",
+            Args { ty: -1, ..good() },
+            &["fmuType = -1"],
+        ),
+        (
+            "NULL fmuGUID",
+            Args {
+                guid: None,
+                ..good()
+            },
+            &["fmuGUID = NULL", "must be {"],
+        ),
+        (
+            "wrong fmuGUID",
+            Args {
+                guid: Some("{00000000-0000-0000-0000-000000000000}".into()),
+                ..good()
+            },
+            &["fmuGUID = {00000000", "must be {"],
+        ),
+        (
+            "fmuGUID in other case",
+            Args {
+                guid: Some(guid.to_uppercase()),
+                ..good()
+            },
+            &["fmuGUID", "must be"],
+        ),
+        (
+            "fmuGUID with a trailing blank",
+            Args {
+                guid: Some(format!("{guid} ")),
+                ..good()
+            },
+            &["fmuGUID", "must be"],
+        ),
+        (
+            "empty fmuResourceLocation",
+            Args {
+                resources: Some(""),
+                ..good()
+            },
+            &["fmuResourceLocation = \"\"", "must be a URI"],
+        ),
         (
             "fmuResourceLocation a bare path",
-            Args { resources: Some("/tmp/TankerSlosh/resources"), ..good() },
-            &["fmuResourceLocation = \"/tmp/TankerSlosh/resources\"", "must be a URI"],
+            Args {
+                resources: Some("/tmp/TankerSlosh/resources"),
+                ..good()
+            },
+            &[
+                "fmuResourceLocation = \"/tmp/TankerSlosh/resources\"",
+                "must be a URI",
+            ],
         ),
-        ("fmuResourceLocation with a bad scheme", Args { resources: Some("1file:///tmp"), ..good() }, &["fmuResourceLocation", "must be a URI"]),
+        (
+            "fmuResourceLocation with a bad scheme",
+            Args {
+                resources: Some("1file:///tmp"),
+                ..good()
+            },
+            &["fmuResourceLocation", "must be a URI"],
+        ),
         (
             "fmuResourceLocation a relative file URI",
-            Args { resources: Some("file:resources"), ..good() },
+            Args {
+                resources: Some("file:resources"),
+                ..good()
+            },
             &["fmuResourceLocation = \"file:resources\"", "absolute path"],
         ),
-        ("fmuResourceLocation with a control character", Args { resources: Some("file:///tmp/\nx"), ..good() }, &["fmuResourceLocation", "must be a URI"]),
+        (
+            "fmuResourceLocation with a control character",
+            Args {
+                resources: Some("file:///tmp/\nx"),
+                ..good()
+            },
+            &["fmuResourceLocation", "must be a URI"],
+        ),
     ];
     for (what, args, words) in &cases {
         let log = Log::default();
@@ -79,10 +171,22 @@ fn every_instantiate_failure_returns_null_and_logs_why() {
         assert!(!instantiate(args, &cb), "{what}: must return NULL");
         let m = log.msgs.lock().unwrap().clone();
         assert_eq!(m.len(), 1, "{what}: one message, got {m:?}");
-        assert_eq!((m[0].status, m[0].category.as_str()), (Fmi2Status::Error, "logStatusError"), "{what}");
-        assert!(m[0].text.starts_with("fmi2Instantiate: "), "{what}: {}", m[0].text);
+        assert_eq!(
+            (m[0].status, m[0].category.as_str()),
+            (Fmi2Status::Error, "logStatusError"),
+            "{what}"
+        );
+        assert!(
+            m[0].text.starts_with("fmi2Instantiate: "),
+            "{what}: {}",
+            m[0].text
+        );
         for w in *words {
-            assert!(m[0].text.contains(w), "{what}: message {:?} lacks {w:?}", m[0].text);
+            assert!(
+                m[0].text.contains(w),
+                "{what}: message {:?} lacks {w:?}",
+                m[0].text
+            );
         }
         // The logger gets the instance name, or "?" when there is none.
         let want_name = args.name.filter(|n| !n.is_empty()).unwrap_or("?");
@@ -90,7 +194,10 @@ fn every_instantiate_failure_returns_null_and_logs_why() {
 
         // Without a logger: still NULL, and nothing crashes.
         let quiet = Fmi2CallbackFunctions { logger: None, ..cb };
-        assert!(!instantiate(args, &quiet), "{what} (no logger): must return NULL");
+        assert!(
+            !instantiate(args, &quiet),
+            "{what} (no logger): must return NULL"
+        );
     }
     // NULL callbacks: NULL (there is no logger to tell).
     assert!(!instantiate(&good(), ptr::null()));
@@ -98,16 +205,42 @@ fn every_instantiate_failure_returns_null_and_logs_why() {
     {
         let log = Log::default();
         let cb = callbacks(&log);
-        assert!(!instantiate(&Args { resources: None, ..good() }, &cb));
+        assert!(!instantiate(
+            &Args {
+                resources: None,
+                ..good()
+            },
+            &cb
+        ));
         let msgs = log.msgs.lock().unwrap();
         assert_eq!(msgs.len(), 1, "{msgs:?}");
-        assert!(msgs[0].text.contains("fmuResourceLocation = NULL is invalid"), "{msgs:?}");
+        assert!(
+            msgs[0]
+                .text
+                .contains("fmuResourceLocation = NULL is invalid"),
+            "{msgs:?}"
+        );
     }
     // Valid locations.
-    for loc in [Some("file:///tmp/TankerSlosh/resources/"), Some("file://localhost/tmp/r"), Some("FILE:/tmp/r"), Some("http://example.com/fmu/resources")] {
+    for loc in [
+        Some("file:///tmp/TankerSlosh/resources/"),
+        Some("file://localhost/tmp/r"),
+        Some("FILE:/tmp/r"),
+        Some("http://example.com/fmu/resources"),
+    ] {
         let log = Log::default();
         let cb = callbacks(&log);
-        assert!(instantiate(&Args { resources: loc, ..good() }, &cb), "{loc:?}: {:?}", log.msgs.lock().unwrap());
+        assert!(
+            instantiate(
+                &Args {
+                    resources: loc,
+                    ..good()
+                },
+                &cb
+            ),
+            "{loc:?}: {:?}",
+            log.msgs.lock().unwrap()
+        );
         assert!(log.msgs.lock().unwrap().is_empty());
     }
 }
@@ -117,9 +250,22 @@ fn every_instantiate_failure_returns_null_and_logs_why() {
 #[test]
 fn no_logger_is_accepted_and_errors_stay_safe() {
     let log = Log::default();
-    let cb = Fmi2CallbackFunctions { logger: None, ..callbacks(&log) };
+    let cb = Fmi2CallbackFunctions {
+        logger: None,
+        ..callbacks(&log)
+    };
     let g = CString::new(tanker_slosh::fmi2::guid()).unwrap();
-    let c = unsafe { fmi2Instantiate(c"quiet".as_ptr(), FMI2_CO_SIMULATION, g.as_ptr(), c"file:///tmp/TankerSlosh/resources".as_ptr(), &cb, 0, 1) };
+    let c = unsafe {
+        fmi2Instantiate(
+            c"quiet".as_ptr(),
+            FMI2_CO_SIMULATION,
+            g.as_ptr(),
+            c"file:///tmp/TankerSlosh/resources".as_ptr(),
+            &cb,
+            0,
+            1,
+        )
+    };
     assert!(!c.is_null());
     unsafe {
         let cats = [c"logEvents".as_ptr()];
@@ -153,7 +299,10 @@ fn no_logger_is_accepted_and_errors_stay_safe() {
 
 fn set_on(f: &Fmu, cats: &[&std::ffi::CStr]) {
     let ptrs: Vec<*const c_char> = cats.iter().map(|c| c.as_ptr()).collect();
-    assert_eq!(unsafe { fmi2SetDebugLogging(f.c, 1, ptrs.len(), ptrs.as_ptr()) }, Fmi2Status::Ok);
+    assert_eq!(
+        unsafe { fmi2SetDebugLogging(f.c, 1, ptrs.len(), ptrs.as_ptr()) },
+        Fmi2Status::Ok
+    );
 }
 
 /// A serpentine steer that lifts the wheels on alternate sides: each lift is one event with one
@@ -177,31 +326,53 @@ fn wheel_lift_warns_once_per_event() {
             let lift = f.get_bool("wheel_lift");
             let ltr = f.get("load_transfer_ratio");
             assert!(ltr.is_finite());
-            assert_eq!(lift, ltr.abs() >= 1.0, "t = {t}: wheel_lift {lift} with LTR {ltr}");
+            assert_eq!(
+                lift,
+                ltr.abs() >= 1.0,
+                "t = {t}: wheel_lift {lift} with LTR {ltr}"
+            );
             if lift && !was {
                 events += 1;
                 sides[(ltr > 0.0) as usize] += 1;
             }
             warnings += (s == Fmi2Status::Warning) as usize;
-            assert_eq!(s == Fmi2Status::Warning, lift && !was, "t = {t}: status {s:?}");
+            assert_eq!(
+                s == Fmi2Status::Warning,
+                lift && !was,
+                "t = {t}: status {s:?}"
+            );
             assert!(matches!(s, Fmi2Status::Ok | Fmi2Status::Warning));
             was = lift;
         }
-        let msgs: Vec<_> = f.messages().into_iter().filter(|m| m.text.contains("wheel lift at")).collect();
-        assert!(events >= 4 && sides[0] >= 2 && sides[1] >= 2, "events {events}, sides {sides:?}");
+        let msgs: Vec<_> = f
+            .messages()
+            .into_iter()
+            .filter(|m| m.text.contains("wheel lift at"))
+            .collect();
+        assert!(
+            events >= 4 && sides[0] >= 2 && sides[1] >= 2,
+            "events {events}, sides {sides:?}"
+        );
         assert_eq!(warnings, events);
         assert_eq!(msgs.len(), events, "{msgs:?}");
         for m in &msgs {
             assert_eq!(m.status, Fmi2Status::Warning);
             assert_eq!(m.category, cats[0].to_str().unwrap());
-            assert!(m.text.contains("load_transfer_ratio = ") && m.text.contains("abs >= 1"), "{}", m.text);
+            assert!(
+                m.text.contains("load_transfer_ratio = ") && m.text.contains("abs >= 1"),
+                "{}",
+                m.text
+            );
         }
     }
 }
 
 #[test]
 fn stop_on_wheel_lift_discards_in_vehicle_and_roll_plane_mode() {
-    for setup in [&[("steer", 0.1), ("stop_on_wheel_lift", 1.0)][..], &[("mode", 2.0), ("a_y", 6.0), ("stop_on_wheel_lift", 1.0)][..]] {
+    for setup in [
+        &[("steer", 0.1), ("stop_on_wheel_lift", 1.0)][..],
+        &[("mode", 2.0), ("a_y", 6.0), ("stop_on_wheel_lift", 1.0)][..],
+    ] {
         let f = Fmu::ready(setup);
         set_on(&f, &[c"logEvents"]);
         let mut t = 0.0;
@@ -220,11 +391,23 @@ fn stop_on_wheel_lift_discards_in_vehicle_and_roll_plane_mode() {
         assert!(f.get_bool("wheel_lift"));
         assert!(f.get("load_transfer_ratio").abs() >= 1.0);
         let mut term = 0;
-        assert_eq!(unsafe { fmi2GetBooleanStatus(f.c, FMI2_TERMINATED, &mut term) }, Fmi2Status::Ok);
+        assert_eq!(
+            unsafe { fmi2GetBooleanStatus(f.c, FMI2_TERMINATED, &mut term) },
+            Fmi2Status::Ok
+        );
         assert_eq!(term, FMI2_TRUE);
         let m = f.messages();
-        assert_eq!(m.iter().filter(|m| m.text.contains("wheel lift at")).count(), 1);
-        assert!(m.iter().any(|m| m.status == Fmi2Status::Discard && m.text.contains("stop_on_wheel_lift")), "{m:?}");
+        assert_eq!(
+            m.iter()
+                .filter(|m| m.text.contains("wheel lift at"))
+                .count(),
+            1
+        );
+        assert!(
+            m.iter()
+                .any(|m| m.status == Fmi2Status::Discard && m.text.contains("stop_on_wheel_lift")),
+            "{m:?}"
+        );
         // The FMU state taken now carries the request to terminate, also through serialization.
         let mut s: Fmi2FmuState = ptr::null_mut();
         assert_eq!(f.get_state(&mut s), Fmi2Status::Ok);
@@ -237,7 +420,10 @@ fn stop_on_wheel_lift_discards_in_vehicle_and_roll_plane_mode() {
         assert_eq!(g.deserialize(&bytes, &mut sg), Fmi2Status::Ok);
         assert_eq!(unsafe { fmi2SetFMUstate(g.c, sg) }, Fmi2Status::Ok);
         let mut term = 0;
-        assert_eq!(unsafe { fmi2GetBooleanStatus(g.c, FMI2_TERMINATED, &mut term) }, Fmi2Status::Ok);
+        assert_eq!(
+            unsafe { fmi2GetBooleanStatus(g.c, FMI2_TERMINATED, &mut term) },
+            Fmi2Status::Ok
+        );
         assert_eq!(term, FMI2_TRUE);
         assert_eq!(unsafe { fmi2Terminate(g.c) }, Fmi2Status::Ok);
         assert!(g.get("roll_angle").is_finite());
@@ -252,7 +438,13 @@ fn stop_on_wheel_lift_discards_in_vehicle_and_roll_plane_mode() {
 // ---- pendulum past +-90 degrees ---------------------------------------------------------------------
 
 fn finite_outputs(f: &Fmu) -> bool {
-    f.inst().model().outputs().values().iter().all(|v| v.is_finite()) && f.inst().model().snapshot().x.iter().all(|v| v.is_finite())
+    f.inst()
+        .model()
+        .outputs()
+        .values()
+        .iter()
+        .all(|v| v.is_finite())
+        && f.inst().model().snapshot().x.iter().all(|v| v.is_finite())
 }
 
 /// A pulse of `a_y` (tank and roll_plane modes) or steer (vehicle mode), then free motion: the
@@ -263,10 +455,18 @@ fn pendulum_past_ninety_degrees_stays_finite() {
     for (setup, input, pulse) in [
         (&[("mode", 3.0), ("fill", 0.6)][..], "a_y", 60.0),
         (&[("mode", 3.0), ("fill", 0.9)][..], "a_y", 1e4),
-        (&[("mode", 3.0), ("fill", 0.5), ("slosh_damping_ratio", 0.05)][..], "a_y", -200.0),
+        (
+            &[("mode", 3.0), ("fill", 0.5), ("slosh_damping_ratio", 0.05)][..],
+            "a_y",
+            -200.0,
+        ),
         (&[("mode", 2.0), ("fill", 0.6)][..], "a_y", 60.0),
         (&[("mode", 1.0), ("fill", 0.6)][..], "steer", 1.0),
-        (&[("mode", 1.0), ("fill", 0.8), ("speed", 40.0)][..], "steer", -3.0),
+        (
+            &[("mode", 1.0), ("fill", 0.8), ("speed", 40.0)][..],
+            "steer",
+            -3.0,
+        ),
     ] {
         let f = Fmu::ready(setup);
         let dt = 0.01;
@@ -276,12 +476,23 @@ fn pendulum_past_ninety_degrees_stays_finite() {
             let u = if k < 100 { pulse } else { 0.0 };
             assert_eq!(f.set(input, u), Fmi2Status::Ok);
             let s = f.step(t, dt);
-            assert!(matches!(s, Fmi2Status::Ok | Fmi2Status::Warning), "{setup:?} {input} = {pulse}, t = {t}: {s:?} {}", f.last_error());
+            assert!(
+                matches!(s, Fmi2Status::Ok | Fmi2Status::Warning),
+                "{setup:?} {input} = {pulse}, t = {t}: {s:?} {}",
+                f.last_error()
+            );
             t += dt;
-            assert!(finite_outputs(&f), "{setup:?} {input} = {pulse}, t = {t}: {:?}", f.inst().model().outputs());
+            assert!(
+                finite_outputs(&f),
+                "{setup:?} {input} = {pulse}, t = {t}: {:?}",
+                f.inst().model().outputs()
+            );
             max_theta = max_theta.max(f.get("pendulum_angle").abs());
         }
-        assert!(max_theta > half_pi, "{setup:?} {input} = {pulse}: the pendulum only reached {max_theta} rad");
+        assert!(
+            max_theta > half_pi,
+            "{setup:?} {input} = {pulse}: the pendulum only reached {max_theta} rad"
+        );
     }
 }
 
@@ -295,7 +506,10 @@ fn free_pendulum_energy_past_ninety_degrees() {
     assert_eq!(f.set("a_y", 60.0), Fmi2Status::Ok);
     // (6 g lift the wheels, in this mode too: the step warns once.)
     for _ in 0..50 {
-        assert!(matches!(f.step(t, dt), Fmi2Status::Ok | Fmi2Status::Warning));
+        assert!(matches!(
+            f.step(t, dt),
+            Fmi2Status::Ok | Fmi2Status::Warning
+        ));
         t += dt;
     }
     assert_eq!(f.set("a_y", 0.0), Fmi2Status::Ok);
@@ -304,7 +518,10 @@ fn free_pendulum_energy_past_ninety_degrees() {
     let mut max_theta: f64 = 0.0;
     let mut worst: f64 = 0.0;
     for _ in 0..2000 {
-        assert!(matches!(f.step(t, dt), Fmi2Status::Ok | Fmi2Status::Warning));
+        assert!(matches!(
+            f.step(t, dt),
+            Fmi2Status::Ok | Fmi2Status::Warning
+        ));
         t += dt;
         let th = f.get("pendulum_angle");
         max_theta = max_theta.max(th.abs());

@@ -29,14 +29,31 @@ struct Log {
     msgs: Mutex<Vec<Msg>>,
 }
 
-unsafe extern "C" fn logger(env: *mut c_void, status: Fmi3Status, category: *const c_char, message: *const c_char) {
+unsafe extern "C" fn logger(
+    env: *mut c_void,
+    status: Fmi3Status,
+    category: *const c_char,
+    message: *const c_char,
+) {
     let log = &*(env as *const Log);
-    let s = |p: *const c_char| if p.is_null() { "<NULL>".to_string() } else { CStr::from_ptr(p).to_string_lossy().into_owned() };
-    log.msgs.lock().unwrap().push(Msg { status, category: s(category), text: s(message) });
+    let s = |p: *const c_char| {
+        if p.is_null() {
+            "<NULL>".to_string()
+        } else {
+            CStr::from_ptr(p).to_string_lossy().into_owned()
+        }
+    };
+    log.msgs.lock().unwrap().push(Msg {
+        status,
+        category: s(category),
+        text: s(message),
+    });
 }
 
 fn vr(name: &str) -> u32 {
-    by_name(name).unwrap_or_else(|| panic!("no variable {name}")).vr
+    by_name(name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
+        .vr
 }
 
 struct Fmu {
@@ -44,7 +61,12 @@ struct Fmu {
     log: Box<Log>,
 }
 
-unsafe fn instantiate(log: &Log, token: Option<&str>, resource: *const c_char, event_mode: bool) -> Fmi3Instance {
+unsafe fn instantiate(
+    log: &Log,
+    token: Option<&str>,
+    resource: *const c_char,
+    event_mode: bool,
+) -> Fmi3Instance {
     let t = CString::new(token.unwrap_or(tanker_slosh::fmi3::instantiation_token())).unwrap();
     fmi3InstantiateCoSimulation(
         c"test".as_ptr(),
@@ -73,9 +95,17 @@ impl Fmu {
     fn ready(setup: &[(&str, f64)]) -> Self {
         let f = Self::new();
         for (n, v) in setup {
-            assert_eq!(f.set(n, *v), Fmi3Status::Ok, "{n} = {v}: {:?}", f.messages());
+            assert_eq!(
+                f.set(n, *v),
+                Fmi3Status::Ok,
+                "{n} = {v}: {:?}",
+                f.messages()
+            );
         }
-        assert_eq!(unsafe { fmi3EnterInitializationMode(f.c, 0, 0.0, 0.0, 0, 0.0) }, Fmi3Status::Ok);
+        assert_eq!(
+            unsafe { fmi3EnterInitializationMode(f.c, 0, 0.0, 0.0, 0, 0.0) },
+            Fmi3Status::Ok
+        );
         assert_eq!(unsafe { fmi3ExitInitializationMode(f.c) }, Fmi3Status::Ok);
         f
     }
@@ -91,20 +121,35 @@ impl Fmu {
     }
     fn get(&self, name: &str) -> f64 {
         let mut x = 0.0;
-        assert_eq!(unsafe { fmi3GetFloat64(self.c, &vr(name), 1, &mut x, 1) }, Fmi3Status::Ok, "{:?}", self.messages());
+        assert_eq!(
+            unsafe { fmi3GetFloat64(self.c, &vr(name), 1, &mut x, 1) },
+            Fmi3Status::Ok,
+            "{:?}",
+            self.messages()
+        );
         x
     }
     fn get_bool(&self, name: &str) -> bool {
         let mut x = 7u8;
-        assert_eq!(unsafe { fmi3GetBoolean(self.c, &vr(name), 1, &mut x, 1) }, Fmi3Status::Ok);
+        assert_eq!(
+            unsafe { fmi3GetBoolean(self.c, &vr(name), 1, &mut x, 1) },
+            Fmi3Status::Ok
+        );
         assert!(x <= 1, "an fmi3Boolean is 0 or 1");
         x != 0
     }
     /// All Float64 variables, as bits (exact comparisons).
     fn reals(&self) -> Vec<u64> {
-        let vrs: Vec<u32> = VARIABLES.iter().filter(|v| v.ty == Type::Real).map(|v| v.vr).collect();
+        let vrs: Vec<u32> = VARIABLES
+            .iter()
+            .filter(|v| v.ty == Type::Real)
+            .map(|v| v.vr)
+            .collect();
         let mut out = vec![0.0; vrs.len()];
-        assert_eq!(unsafe { fmi3GetFloat64(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), out.len()) }, Fmi3Status::Ok);
+        assert_eq!(
+            unsafe { fmi3GetFloat64(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), out.len()) },
+            Fmi3Status::Ok
+        );
         out.iter().map(|x| x.to_bits()).collect()
     }
     /// fmi3DoStep; returns the status and terminateSimulation, and checks the other outputs.
@@ -113,7 +158,11 @@ impl Fmu {
         let s = unsafe { fmi3DoStep(self.c, t, h, 1, &mut ev, &mut term, &mut early, &mut last) };
         if s <= Fmi3Status::Discard {
             assert_eq!((ev, early), (0, 0), "no events, no early return");
-            assert_eq!(last, t + h, "lastSuccessfulTime is the next communication point");
+            assert_eq!(
+                last,
+                t + h,
+                "lastSuccessfulTime is the next communication point"
+            );
         }
         (s, term != 0)
     }
@@ -124,7 +173,12 @@ impl Fmu {
         self.log.msgs.lock().unwrap().clone()
     }
     fn last_error(&self) -> String {
-        self.messages().iter().rev().find(|m| m.status == Fmi3Status::Error).map(|m| m.text.clone()).unwrap_or_default()
+        self.messages()
+            .iter()
+            .rev()
+            .find(|m| m.status == Fmi3Status::Error)
+            .map(|m| m.text.clone())
+            .unwrap_or_default()
     }
     fn get_state(&self) -> Fmi3FmuState {
         let mut s: Fmi3FmuState = ptr::null_mut();
@@ -140,9 +194,15 @@ impl Fmu {
     }
     fn serialize(&self, s: Fmi3FmuState) -> Vec<u8> {
         let mut n = 0usize;
-        assert_eq!(unsafe { fmi3SerializedFMUStateSize(self.c, s, &mut n) }, Fmi3Status::Ok);
+        assert_eq!(
+            unsafe { fmi3SerializedFMUStateSize(self.c, s, &mut n) },
+            Fmi3Status::Ok
+        );
         let mut buf = vec![0u8; n];
-        assert_eq!(unsafe { fmi3SerializeFMUState(self.c, s, buf.as_mut_ptr(), n) }, Fmi3Status::Ok);
+        assert_eq!(
+            unsafe { fmi3SerializeFMUState(self.c, s, buf.as_mut_ptr(), n) },
+            Fmi3Status::Ok
+        );
         buf
     }
     fn deserialize(&self, b: &[u8]) -> (Fmi3Status, Fmi3FmuState) {
@@ -182,15 +242,27 @@ fn instantiate_checks_token_and_arguments() {
     unsafe {
         assert_eq!(CStr::from_ptr(fmi3GetVersion()).to_str().unwrap(), "3.0");
         let log = Log::default();
-        let c = instantiate(&log, Some("{00000000-0000-0000-0000-000000000000}"), ptr::null(), false);
+        let c = instantiate(
+            &log,
+            Some("{00000000-0000-0000-0000-000000000000}"),
+            ptr::null(),
+            false,
+        );
         assert!(c.is_null());
         let m = log.msgs.lock().unwrap().clone();
         assert!(
-            m[0].status == Fmi3Status::Error && m[0].text.contains("instantiationToken") && m[0].text.contains(tanker_slosh::fmi3::instantiation_token()),
+            m[0].status == Fmi3Status::Error
+                && m[0].text.contains("instantiationToken")
+                && m[0]
+                    .text
+                    .contains(tanker_slosh::fmi3::instantiation_token()),
             "{m:?}"
         );
         // The FMI 2.0 GUID is not the FMI 3.0 token.
-        assert_ne!(tanker_slosh::fmi2::guid(), tanker_slosh::fmi3::instantiation_token());
+        assert_ne!(
+            tanker_slosh::fmi2::guid(),
+            tanker_slosh::fmi3::instantiation_token()
+        );
         assert!(instantiate(&log, Some(&tanker_slosh::fmi2::guid()), ptr::null(), false).is_null());
 
         let log = Log::default();
@@ -205,14 +277,80 @@ fn instantiate_checks_token_and_arguments() {
         }
         let token = CString::new(tanker_slosh::fmi3::instantiation_token()).unwrap();
         let env = &log as *const Log as *mut c_void;
-        assert!(fmi3InstantiateModelExchange(c"me".as_ptr(), token.as_ptr(), ptr::null(), 0, 0, env, Some(logger)).is_null());
-        assert!(fmi3InstantiateScheduledExecution(c"se".as_ptr(), token.as_ptr(), ptr::null(), 0, 0, env, Some(logger), None, None, None).is_null());
-        let args = (ptr::null(), 0, env, Some(logger as Fmi3LogMessageCallback), None);
-        assert!(fmi3InstantiateCoSimulation(ptr::null(), token.as_ptr(), ptr::null(), 0, 0, 0, 0, args.0, args.1, args.2, args.3, args.4).is_null());
+        assert!(fmi3InstantiateModelExchange(
+            c"me".as_ptr(),
+            token.as_ptr(),
+            ptr::null(),
+            0,
+            0,
+            env,
+            Some(logger)
+        )
+        .is_null());
+        assert!(fmi3InstantiateScheduledExecution(
+            c"se".as_ptr(),
+            token.as_ptr(),
+            ptr::null(),
+            0,
+            0,
+            env,
+            Some(logger),
+            None,
+            None,
+            None
+        )
+        .is_null());
+        let args = (
+            ptr::null(),
+            0,
+            env,
+            Some(logger as Fmi3LogMessageCallback),
+            None,
+        );
+        assert!(fmi3InstantiateCoSimulation(
+            ptr::null(),
+            token.as_ptr(),
+            ptr::null(),
+            0,
+            0,
+            0,
+            0,
+            args.0,
+            args.1,
+            args.2,
+            args.3,
+            args.4
+        )
+        .is_null());
         // A host without a logger is fine.
-        let c = fmi3InstantiateCoSimulation(c"q".as_ptr(), token.as_ptr(), ptr::null(), 0, 0, 0, 0, ptr::null(), 0, ptr::null_mut(), None, None);
+        let c = fmi3InstantiateCoSimulation(
+            c"q".as_ptr(),
+            token.as_ptr(),
+            ptr::null(),
+            0,
+            0,
+            0,
+            0,
+            ptr::null(),
+            0,
+            ptr::null_mut(),
+            None,
+            None,
+        );
         assert!(!c.is_null());
-        assert_eq!(fmi3DoStep(c, 0.0, 0.1, 1, ptr::null_mut(), ptr::null_mut(), ptr::null_mut(), ptr::null_mut()), Fmi3Status::Error);
+        assert_eq!(
+            fmi3DoStep(
+                c,
+                0.0,
+                0.1,
+                1,
+                ptr::null_mut(),
+                ptr::null_mut(),
+                ptr::null_mut(),
+                ptr::null_mut()
+            ),
+            Fmi3Status::Error
+        );
         fmi3FreeInstance(c);
         fmi3FreeInstance(ptr::null_mut());
         assert_eq!(fmi3Terminate(ptr::null_mut()), Fmi3Status::Error);
@@ -228,49 +366,108 @@ fn instantiate_checks_token_and_arguments() {
 fn life_cycle_and_illegal_calls() {
     let f = Fmu::new();
     assert_eq!(f.step(0.0, 0.01), Fmi3Status::Error);
-    assert!(f.last_error().contains("fmi3DoStep: illegal call sequence (state Instantiated)"), "{}", f.last_error());
-    assert_eq!(unsafe { fmi3EnterInitializationMode(f.c, 0, 0.0, 0.0, 0, 0.0) }, Fmi3Status::Error);
-    assert!(f.last_error().contains("illegal call sequence (state error)"));
+    assert!(
+        f.last_error()
+            .contains("fmi3DoStep: illegal call sequence (state Instantiated)"),
+        "{}",
+        f.last_error()
+    );
+    assert_eq!(
+        unsafe { fmi3EnterInitializationMode(f.c, 0, 0.0, 0.0, 0, 0.0) },
+        Fmi3Status::Error
+    );
+    assert!(f
+        .last_error()
+        .contains("illegal call sequence (state error)"));
     assert_eq!(unsafe { fmi3Reset(f.c) }, Fmi3Status::Ok);
     // Values are readable in Instantiated (FMI 3.0) and give the start values.
     assert_eq!(f.get("fill"), 0.6);
-    assert_eq!(unsafe { fmi3ExitInitializationMode(f.c) }, Fmi3Status::Error);
+    assert_eq!(
+        unsafe { fmi3ExitInitializationMode(f.c) },
+        Fmi3Status::Error
+    );
     assert_eq!(unsafe { fmi3Reset(f.c) }, Fmi3Status::Ok);
     // The experiment is checked on entering initialization.
-    assert_eq!(unsafe { fmi3EnterInitializationMode(f.c, 1, -1.0, 0.0, 0, 0.0) }, Fmi3Status::Error);
-    assert!(f.last_error().contains("tolerance = -1 is invalid"), "{}", f.last_error());
+    assert_eq!(
+        unsafe { fmi3EnterInitializationMode(f.c, 1, -1.0, 0.0, 0, 0.0) },
+        Fmi3Status::Error
+    );
+    assert!(
+        f.last_error().contains("tolerance = -1 is invalid"),
+        "{}",
+        f.last_error()
+    );
     assert_eq!(unsafe { fmi3Reset(f.c) }, Fmi3Status::Ok);
-    assert_eq!(unsafe { fmi3EnterInitializationMode(f.c, 1, 1e-6, 2.0, 1, 1.0) }, Fmi3Status::Error);
-    assert!(f.last_error().contains("stopTime = 1 is invalid: must be finite and >= startTime = 2"), "{}", f.last_error());
+    assert_eq!(
+        unsafe { fmi3EnterInitializationMode(f.c, 1, 1e-6, 2.0, 1, 1.0) },
+        Fmi3Status::Error
+    );
+    assert!(
+        f.last_error()
+            .contains("stopTime = 1 is invalid: must be finite and >= startTime = 2"),
+        "{}",
+        f.last_error()
+    );
     assert_eq!(unsafe { fmi3Reset(f.c) }, Fmi3Status::Ok);
-    assert_eq!(unsafe { fmi3EnterInitializationMode(f.c, 0, 0.0, 2.0, 0, 0.0) }, Fmi3Status::Ok);
+    assert_eq!(
+        unsafe { fmi3EnterInitializationMode(f.c, 0, 0.0, 2.0, 0, 0.0) },
+        Fmi3Status::Ok
+    );
     assert_eq!(unsafe { fmi3ExitInitializationMode(f.c) }, Fmi3Status::Ok);
     let mut t = 0.0;
-    assert_eq!(unsafe { fmi3GetFloat64(f.c, &TIME_VR, 1, &mut t, 1) }, Fmi3Status::Ok);
+    assert_eq!(
+        unsafe { fmi3GetFloat64(f.c, &TIME_VR, 1, &mut t, 1) },
+        Fmi3Status::Ok
+    );
     assert_eq!(t, 2.0, "time starts at startTime");
-    assert_eq!(f.step(0.0, 0.01), Fmi3Status::Error, "currentCommunicationPoint must be the FMU's time");
-    assert!(f.last_error().contains("currentCommunicationPoint = 0 is invalid"));
+    assert_eq!(
+        f.step(0.0, 0.01),
+        Fmi3Status::Error,
+        "currentCommunicationPoint must be the FMU's time"
+    );
+    assert!(f
+        .last_error()
+        .contains("currentCommunicationPoint = 0 is invalid"));
     assert_eq!(unsafe { fmi3Reset(f.c) }, Fmi3Status::Ok);
 
     let f = Fmu::ready(&[]);
     assert_eq!(f.step(0.0, 0.01), Fmi3Status::Ok);
     type Calls = Vec<(&'static str, Box<dyn Fn(Fmi3Instance) -> Fmi3Status>)>;
     let calls: Calls = vec![
-        ("fmi3EnterEventMode", Box::new(|c| unsafe { fmi3EnterEventMode(c) })),
-        ("fmi3EnterStepMode", Box::new(|c| unsafe { fmi3EnterStepMode(c) })),
-        ("fmi3EnterInitializationMode", Box::new(|c| unsafe { fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 0, 0.0) })),
-        ("fmi3EnterContinuousTimeMode", Box::new(|c| unsafe { fmi3EnterContinuousTimeMode(c) })),
+        (
+            "fmi3EnterEventMode",
+            Box::new(|c| unsafe { fmi3EnterEventMode(c) }),
+        ),
+        (
+            "fmi3EnterStepMode",
+            Box::new(|c| unsafe { fmi3EnterStepMode(c) }),
+        ),
+        (
+            "fmi3EnterInitializationMode",
+            Box::new(|c| unsafe { fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 0, 0.0) }),
+        ),
+        (
+            "fmi3EnterContinuousTimeMode",
+            Box::new(|c| unsafe { fmi3EnterContinuousTimeMode(c) }),
+        ),
     ];
     for (name, call) in calls {
         let s = f.get_state();
         assert_eq!(call(f.c), Fmi3Status::Error, "{name}");
-        assert!(f.last_error().starts_with(&format!("{name}: illegal call sequence (state Step Mode)")), "{}", f.last_error());
+        assert!(
+            f.last_error()
+                .starts_with(&format!("{name}: illegal call sequence (state Step Mode)")),
+            "{}",
+            f.last_error()
+        );
         assert_eq!(f.set_state(s), Fmi3Status::Ok);
         f.free_state(s);
     }
     assert_eq!(unsafe { fmi3Terminate(f.c) }, Fmi3Status::Ok);
     assert_eq!(f.step(0.01, 0.01), Fmi3Status::Error);
-    assert!(f.last_error().contains("fmi3DoStep: illegal call sequence (state Terminated)"));
+    assert!(f
+        .last_error()
+        .contains("fmi3DoStep: illegal call sequence (state Terminated)"));
 }
 
 /// Functions of features the description does not declare are refused with the reason.
@@ -285,18 +482,51 @@ fn unsupported_functions_are_refused_with_a_message() {
         (
             "fmi3GetDirectionalDerivative",
             "providesDirectionalDerivatives",
-            Box::new(|| unsafe { fmi3GetDirectionalDerivative(f.c, ptr::null(), 0, ptr::null(), 0, ptr::null(), 0, xp, 0) }),
+            Box::new(|| unsafe {
+                fmi3GetDirectionalDerivative(
+                    f.c,
+                    ptr::null(),
+                    0,
+                    ptr::null(),
+                    0,
+                    ptr::null(),
+                    0,
+                    xp,
+                    0,
+                )
+            }),
         ),
-        ("fmi3GetOutputDerivatives", "maxOutputDerivativeOrder", Box::new(|| unsafe { fmi3GetOutputDerivatives(f.c, ptr::null(), 0, ptr::null(), xp, 0) })),
-        ("fmi3GetNumberOfVariableDependencies", "dependencies", Box::new(|| unsafe { fmi3GetNumberOfVariableDependencies(f.c, 3, np) })),
-        ("fmi3EnterConfigurationMode", "structural parameters", Box::new(|| unsafe { fmi3EnterConfigurationMode(f.c) })),
-        ("fmi3GetClock", "clocks", Box::new(|| unsafe { fmi3GetClock(f.c, ptr::null(), 0, ptr::null_mut()) })),
+        (
+            "fmi3GetOutputDerivatives",
+            "maxOutputDerivativeOrder",
+            Box::new(|| unsafe {
+                fmi3GetOutputDerivatives(f.c, ptr::null(), 0, ptr::null(), xp, 0)
+            }),
+        ),
+        (
+            "fmi3GetNumberOfVariableDependencies",
+            "dependencies",
+            Box::new(|| unsafe { fmi3GetNumberOfVariableDependencies(f.c, 3, np) }),
+        ),
+        (
+            "fmi3EnterConfigurationMode",
+            "structural parameters",
+            Box::new(|| unsafe { fmi3EnterConfigurationMode(f.c) }),
+        ),
+        (
+            "fmi3GetClock",
+            "clocks",
+            Box::new(|| unsafe { fmi3GetClock(f.c, ptr::null(), 0, ptr::null_mut()) }),
+        ),
     ];
     for (name, why, call) in &calls {
         let s = f.get_state();
         assert_eq!(call(), Fmi3Status::Error, "{name}");
         let m = f.last_error();
-        assert!(m.starts_with(&format!("{name}: not supported")) && m.contains(why), "{name}: {m}");
+        assert!(
+            m.starts_with(&format!("{name}: not supported")) && m.contains(why),
+            "{name}: {m}"
+        );
         assert_eq!(f.set_state(s), Fmi3Status::Ok);
         f.free_state(s);
     }
@@ -315,19 +545,53 @@ fn bad_inputs_fail_with_a_message_and_keep_the_last_good_state() {
     let (t, _) = run(&reference, 0.0, 0.05, 10);
     let (_, want) = run(&reference, t, 0.05, 10);
     for (what, words, bad) in [
-        ("fill 1.5", ["fill", "1.5", "[0, 1]"], Box::new(|f: &Fmu| f.set("fill", 1.5)) as Box<dyn Fn(&Fmu) -> Fmi3Status>),
-        ("steer NaN", ["steer", "NaN", "finite"], Box::new(|f: &Fmu| f.set("steer", f64::NAN))),
-        ("fixed after init", ["tank_length", "fixed parameter", "Step Mode"], Box::new(|f: &Fmu| f.set("tank_length", 9.0))),
-        ("output", ["roll_angle", "output", "set"], Box::new(|f: &Fmu| f.set("roll_angle", 0.1))),
-        ("unknown vr", ["value reference = 77", "< 43", "unknown"], Box::new(|f: &Fmu| unsafe { fmi3SetFloat64(f.c, &77, 1, &1.0, 1) })),
-        ("mode via Int32", ["mode", "Enumeration", "fmi3Get/SetInt64"], Box::new(|f: &Fmu| unsafe { fmi3SetInt32(f.c, &vr("mode"), 1, &1, 1) })),
+        (
+            "fill 1.5",
+            ["fill", "1.5", "[0, 1]"],
+            Box::new(|f: &Fmu| f.set("fill", 1.5)) as Box<dyn Fn(&Fmu) -> Fmi3Status>,
+        ),
+        (
+            "steer NaN",
+            ["steer", "NaN", "finite"],
+            Box::new(|f: &Fmu| f.set("steer", f64::NAN)),
+        ),
+        (
+            "fixed after init",
+            ["tank_length", "fixed parameter", "Step Mode"],
+            Box::new(|f: &Fmu| f.set("tank_length", 9.0)),
+        ),
+        (
+            "output",
+            ["roll_angle", "output", "set"],
+            Box::new(|f: &Fmu| f.set("roll_angle", 0.1)),
+        ),
+        (
+            "unknown vr",
+            ["value reference = 77", "< 43", "unknown"],
+            Box::new(|f: &Fmu| unsafe { fmi3SetFloat64(f.c, &77, 1, &1.0, 1) }),
+        ),
+        (
+            "mode via Int32",
+            ["mode", "Enumeration", "fmi3Get/SetInt64"],
+            Box::new(|f: &Fmu| unsafe { fmi3SetInt32(f.c, &vr("mode"), 1, &1, 1) }),
+        ),
         (
             "nValues",
             ["nValues = 2", "nValueReferences = 1", "scalar"],
-            Box::new(|f: &Fmu| unsafe { fmi3SetFloat64(f.c, &vr("fill"), 1, [0.5, 0.5].as_ptr(), 2) }),
+            Box::new(|f: &Fmu| unsafe {
+                fmi3SetFloat64(f.c, &vr("fill"), 1, [0.5, 0.5].as_ptr(), 2)
+            }),
         ),
-        ("negative h", ["communicationStepSize = -0.1", "> 0", "finite"], Box::new(|f: &Fmu| f.step(f.get("fill") * 0.0 + 0.5, -0.1))),
-        ("time", ["time", "independent", "fmi3DoStep"], Box::new(|f: &Fmu| unsafe { fmi3SetFloat64(f.c, &TIME_VR, 1, &1.0, 1) })),
+        (
+            "negative h",
+            ["communicationStepSize = -0.1", "> 0", "finite"],
+            Box::new(|f: &Fmu| f.step(f.get("fill") * 0.0 + 0.5, -0.1)),
+        ),
+        (
+            "time",
+            ["time", "independent", "fmi3DoStep"],
+            Box::new(|f: &Fmu| unsafe { fmi3SetFloat64(f.c, &TIME_VR, 1, &1.0, 1) }),
+        ),
     ] {
         let f = Fmu::ready(&CIRCLE);
         let (t, _) = run(&f, 0.0, 0.05, 10);
@@ -352,14 +616,27 @@ fn bad_inputs_fail_with_a_message_and_keep_the_last_good_state() {
 fn enumerations_through_int64() {
     let f = Fmu::new();
     for bad in [0i64, 4, 1 << 40, i64::MIN] {
-        assert_eq!(unsafe { fmi3SetInt64(f.c, &vr("mode"), 1, &bad, 1) }, Fmi3Status::Error);
+        assert_eq!(
+            unsafe { fmi3SetInt64(f.c, &vr("mode"), 1, &bad, 1) },
+            Fmi3Status::Error
+        );
         let m = f.last_error();
-        assert!(m.contains(&format!("mode = {bad} is invalid")) && m.contains("1 (vehicle), 2 (roll_plane), 3 (tank)"), "{m}");
+        assert!(
+            m.contains(&format!("mode = {bad} is invalid"))
+                && m.contains("1 (vehicle), 2 (roll_plane), 3 (tank)"),
+            "{m}"
+        );
         assert_eq!(unsafe { fmi3Reset(f.c) }, Fmi3Status::Ok);
     }
-    assert_eq!(unsafe { fmi3SetInt64(f.c, &vr("mode"), 1, &2, 1) }, Fmi3Status::Ok);
+    assert_eq!(
+        unsafe { fmi3SetInt64(f.c, &vr("mode"), 1, &2, 1) },
+        Fmi3Status::Ok
+    );
     let mut m = 0i64;
-    assert_eq!(unsafe { fmi3GetInt64(f.c, &vr("mode"), 1, &mut m, 1) }, Fmi3Status::Ok);
+    assert_eq!(
+        unsafe { fmi3GetInt64(f.c, &vr("mode"), 1, &mut m, 1) },
+        Fmi3Status::Ok
+    );
     assert_eq!(m, 2);
 }
 
@@ -427,8 +704,14 @@ fn serialized_state_restores_in_another_instance_and_is_checked() {
     let mut s2: *mut c_void = ptr::null_mut();
     let mut buf = vec![0i8; LEN];
     unsafe {
-        assert_eq!(tanker_slosh::fmi2::api::fmi2GetFMUstate(c2, &mut s2) as i32, 0);
-        assert_eq!(tanker_slosh::fmi2::api::fmi2SerializeFMUstate(c2, s2, buf.as_mut_ptr(), LEN) as i32, 0);
+        assert_eq!(
+            tanker_slosh::fmi2::api::fmi2GetFMUstate(c2, &mut s2) as i32,
+            0
+        );
+        assert_eq!(
+            tanker_slosh::fmi2::api::fmi2SerializeFMUstate(c2, s2, buf.as_mut_ptr(), LEN) as i32,
+            0
+        );
         tanker_slosh::fmi2::api::fmi2FreeFMUstate(c2, &mut s2);
         tanker_slosh::fmi2::api::fmi2FreeInstance(c2);
     }
@@ -443,7 +726,11 @@ fn serialized_state_restores_in_another_instance_and_is_checked() {
 /// of 0.6 g lifts the default truck's wheels (its static threshold is below 0.5 g).
 #[test]
 fn stop_on_wheel_lift_discards_and_asks_to_terminate() {
-    let f = Fmu::ready(&[("mode", 2.0), ("a_y", 0.6 * tanker_slosh::G), ("stop_on_wheel_lift", 1.0)]);
+    let f = Fmu::ready(&[
+        ("mode", 2.0),
+        ("a_y", 0.6 * tanker_slosh::G),
+        ("stop_on_wheel_lift", 1.0),
+    ]);
     let mut t = 0.0;
     let h = 0.01;
     loop {
@@ -459,8 +746,17 @@ fn stop_on_wheel_lift_discards_and_asks_to_terminate() {
     assert!(f.get_bool("wheel_lift"));
     assert!(f.get("load_transfer_ratio").abs() >= 1.0);
     assert_eq!(f.step(t, h), Fmi3Status::Error);
-    assert!(f.last_error().contains("illegal call sequence (state Step Discarded)"), "{}", f.last_error());
-    let f = Fmu::ready(&[("mode", 2.0), ("a_y", 0.6 * tanker_slosh::G), ("stop_on_wheel_lift", 1.0)]);
+    assert!(
+        f.last_error()
+            .contains("illegal call sequence (state Step Discarded)"),
+        "{}",
+        f.last_error()
+    );
+    let f = Fmu::ready(&[
+        ("mode", 2.0),
+        ("a_y", 0.6 * tanker_slosh::G),
+        ("stop_on_wheel_lift", 1.0),
+    ]);
     let mut t = 0.0;
     while f.step(t, h) != Fmi3Status::Discard {
         t += h;
@@ -479,10 +775,19 @@ fn model_description_is_the_table() {
     let doc = roxmltree::Document::parse(&xml).unwrap();
     let root = doc.root_element();
     assert_eq!(root.attribute("fmiVersion"), Some("3.0"));
-    assert_eq!(root.attribute("instantiationToken"), Some(tanker_slosh::fmi3::instantiation_token()));
-    let cs = root.children().find(|n| n.has_tag_name("CoSimulation")).unwrap();
+    assert_eq!(
+        root.attribute("instantiationToken"),
+        Some(tanker_slosh::fmi3::instantiation_token())
+    );
+    let cs = root
+        .children()
+        .find(|n| n.has_tag_name("CoSimulation"))
+        .unwrap();
     assert_eq!(cs.attribute("modelIdentifier"), Some("TankerSlosh"));
-    let mv = root.children().find(|n| n.has_tag_name("ModelVariables")).unwrap();
+    let mv = root
+        .children()
+        .find(|n| n.has_tag_name("ModelVariables"))
+        .unwrap();
     let vars: Vec<_> = mv.children().filter(|n| n.is_element()).collect();
     assert_eq!(vars.len(), VARIABLES.len() + 1);
     assert_eq!(vars[0].attribute("causality"), Some("independent"));
@@ -495,24 +800,46 @@ fn model_description_is_the_table() {
         };
         assert_eq!(el.tag_name().name(), tag, "{}", row.name);
         assert_eq!(el.attribute("name"), Some(row.name));
-        assert_eq!(el.attribute("valueReference"), Some(row.vr.to_string().as_str()));
+        assert_eq!(
+            el.attribute("valueReference"),
+            Some(row.vr.to_string().as_str())
+        );
         assert_eq!(el.attribute("causality"), Some(row.causality.name()));
         assert_eq!(el.attribute("variability"), Some(row.variability.name()));
         assert_eq!(el.attribute("unit"), row.unit);
         if let Type::Enumeration(t) = row.ty {
             assert_eq!(el.attribute("declaredType"), Some(t.name()));
         }
-        assert_eq!(el.attribute("start").is_some(), row.start().is_some(), "{}", row.name);
+        assert_eq!(
+            el.attribute("start").is_some(),
+            row.start().is_some(),
+            "{}",
+            row.name
+        );
     }
-    let ms = root.children().find(|n| n.has_tag_name("ModelStructure")).unwrap();
-    let outs: Vec<u32> = VARIABLES.iter().filter(|v| v.causality == Causality::Output).map(|v| v.vr).collect();
+    let ms = root
+        .children()
+        .find(|n| n.has_tag_name("ModelStructure"))
+        .unwrap();
+    let outs: Vec<u32> = VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .map(|v| v.vr)
+        .collect();
     for tag in ["Output", "InitialUnknown"] {
-        let got: Vec<u32> = ms.children().filter(|n| n.has_tag_name(tag)).map(|n| n.attribute("valueReference").unwrap().parse().unwrap()).collect();
+        let got: Vec<u32> = ms
+            .children()
+            .filter(|n| n.has_tag_name(tag))
+            .map(|n| n.attribute("valueReference").unwrap().parse().unwrap())
+            .collect();
         assert_eq!(got, outs, "{tag}");
     }
     let blank = xml.replace(tanker_slosh::fmi3::instantiation_token(), "");
     let h = tanker_slosh::fmu::xml::fnv1a_128(blank.as_bytes());
-    assert_eq!(std::str::from_utf8(&tanker_slosh::fmu::xml::guid_text(h)).unwrap(), tanker_slosh::fmi3::instantiation_token());
+    assert_eq!(
+        std::str::from_utf8(&tanker_slosh::fmu::xml::guid_text(h)).unwrap(),
+        tanker_slosh::fmi3::instantiation_token()
+    );
 }
 
 // ---- equality with the core and with the FMI 2.0 face --------------------------------------------
@@ -530,15 +857,37 @@ fn fmu_equals_the_core_driver() {
     ] {
         let dt = 0.01;
         let duration = 5.0;
-        let config = ModelConfig { mode, steering_ratio: 20.0, ..ModelConfig::default() };
-        let mut model = Model::with_inputs(config, Inputs { fill, ..Inputs::default() }).unwrap();
+        let config = ModelConfig {
+            mode,
+            steering_ratio: 20.0,
+            ..ModelConfig::default()
+        };
+        let mut model = Model::with_inputs(
+            config,
+            Inputs {
+                fill,
+                ..Inputs::default()
+            },
+        )
+        .unwrap();
         let man = Maneuver::new(kind, amplitude);
         let mut want: Vec<(f64, [f64; 13])> = Vec::new();
-        maneuver::run(&mut model, &man, duration, dt, |t, o| want.push((t, o.values()))).unwrap();
+        maneuver::run(&mut model, &man, duration, dt, |t, o| {
+            want.push((t, o.values()))
+        })
+        .unwrap();
 
         let mode_value = (Mode::ALL.iter().position(|m| *m == mode).unwrap() + 1) as f64;
-        let f = Fmu::ready(&[("mode", mode_value), ("steering_ratio", 20.0), ("fill", fill)]);
-        let input = if mode == Mode::Vehicle { "steer" } else { "a_y" };
+        let f = Fmu::ready(&[
+            ("mode", mode_value),
+            ("steering_ratio", 20.0),
+            ("fill", fill),
+        ]);
+        let input = if mode == Mode::Vehicle {
+            "steer"
+        } else {
+            "a_y"
+        };
         let n = (duration / dt).round() as usize;
         let mut t = 0.0;
         let mut got = Vec::new();
@@ -546,7 +895,11 @@ fn fmu_equals_the_core_driver() {
             assert_eq!(f.set(input, man.value(t)), Fmi3Status::Ok);
             let mut row = [0.0; 13];
             for (i, name) in Outputs::NAMES.iter().enumerate() {
-                row[i] = if *name == "wheel_lift" { f.get_bool(name) as i32 as f64 } else { f.get(name) };
+                row[i] = if *name == "wheel_lift" {
+                    f.get_bool(name) as i32 as f64
+                } else {
+                    f.get(name)
+                };
             }
             got.push((t, row));
             if k < n {
@@ -558,7 +911,14 @@ fn fmu_equals_the_core_driver() {
         for ((tg, g), (tw, w)) in got.iter().zip(want.iter()) {
             assert_eq!(tg.to_bits(), tw.to_bits(), "{mode:?}");
             for i in 0..13 {
-                assert_eq!(g[i].to_bits(), w[i].to_bits(), "{mode:?} {kind:?} t = {tg}: {} {} vs {}", Outputs::NAMES[i], g[i], w[i]);
+                assert_eq!(
+                    g[i].to_bits(),
+                    w[i].to_bits(),
+                    "{mode:?} {kind:?} t = {tg}: {} {} vs {}",
+                    Outputs::NAMES[i],
+                    g[i],
+                    w[i]
+                );
             }
         }
     }
@@ -569,9 +929,16 @@ fn fmu_equals_the_core_driver() {
 fn logging_categories() {
     let f = Fmu::ready(&[]);
     let off = [c"logStatusWarning".as_ptr()];
-    assert_eq!(unsafe { fmi3SetDebugLogging(f.c, 0, 1, off.as_ptr()) }, Fmi3Status::Ok);
+    assert_eq!(
+        unsafe { fmi3SetDebugLogging(f.c, 0, 1, off.as_ptr()) },
+        Fmi3Status::Ok
+    );
     f.log.msgs.lock().unwrap().clear();
-    assert_eq!(f.set("fill", 0.2), Fmi3Status::Warning, "the pendulum fit is extrapolated at fill 0.2");
+    assert_eq!(
+        f.set("fill", 0.2),
+        Fmi3Status::Warning,
+        "the pendulum fit is extrapolated at fill 0.2"
+    );
     assert!(f.messages().is_empty(), "{:?}", f.messages());
     assert_eq!(f.set("fill", 2.0), Fmi3Status::Error);
     assert_eq!(f.messages().len(), 1);

@@ -78,15 +78,27 @@ fn may_succeed(op: &Op, s: State) -> bool {
         Op::Terminate => matches!(s, StepMode | StepDiscarded),
         Op::DoStep(..) => s == StepMode,
         // Values are set before initialization, during it and in Step Mode; never after Terminate.
-        Op::SetFloat64(..) | Op::SetInt64(..) | Op::SetBoolean(..) => matches!(s, Instantiated | InitializationMode | StepMode),
+        Op::SetFloat64(..) | Op::SetInt64(..) | Op::SetBoolean(..) => {
+            matches!(s, Instantiated | InitializationMode | StepMode)
+        }
         // Only an FMU with Event Mode enters it from Step Mode; this one has none.
         Op::EnterEventMode => false,
         Op::GetState(_) => s != Error,
-        Op::Reset | Op::GetFloat64(_) | Op::SetState(_) | Op::FreeState(_) | Op::SerializeRoundTrip(..) => true,
+        Op::Reset
+        | Op::GetFloat64(_)
+        | Op::SetState(_)
+        | Op::FreeState(_)
+        | Op::SerializeRoundTrip(..) => true,
     }
 }
 
-unsafe extern "C" fn quiet(_: *mut c_void, _: Fmi3Status, _: *const std::ffi::c_char, _: *const std::ffi::c_char) {}
+unsafe extern "C" fn quiet(
+    _: *mut c_void,
+    _: Fmi3Status,
+    _: *const std::ffi::c_char,
+    _: *const std::ffi::c_char,
+) {
+}
 
 struct Host {
     c: Fmi3Instance,
@@ -97,10 +109,28 @@ struct Host {
 impl Host {
     fn new() -> Self {
         let token = std::ffi::CString::new(tanker_slosh::fmi3::instantiation_token()).unwrap();
-        let c =
-            unsafe { fmi3InstantiateCoSimulation(c"p".as_ptr(), token.as_ptr(), ptr::null(), 0, 1, 0, 0, ptr::null(), 0, ptr::null_mut(), Some(quiet), None) };
+        let c = unsafe {
+            fmi3InstantiateCoSimulation(
+                c"p".as_ptr(),
+                token.as_ptr(),
+                ptr::null(),
+                0,
+                1,
+                0,
+                0,
+                ptr::null(),
+                0,
+                ptr::null_mut(),
+                Some(quiet),
+                None,
+            )
+        };
         assert!(!c.is_null());
-        Host { c, slots: [ptr::null_mut(); 3], saved: [None, None, None] }
+        Host {
+            c,
+            slots: [ptr::null_mut(); 3],
+            saved: [None, None, None],
+        }
     }
     fn inst(&self) -> &mut Instance {
         unsafe { &mut *(self.c as *mut Instance) }
@@ -109,7 +139,13 @@ impl Host {
     fn fingerprint(&self) -> Vec<u64> {
         let i = self.inst();
         let s = i.model().snapshot();
-        let mut v = vec![s.time.to_bits(), s.h_next.to_bits(), s.inputs.steer.to_bits(), s.inputs.a_y.to_bits(), s.inputs.fill.to_bits()];
+        let mut v = vec![
+            s.time.to_bits(),
+            s.h_next.to_bits(),
+            s.inputs.steer.to_bits(),
+            s.inputs.a_y.to_bits(),
+            s.inputs.fill.to_bits(),
+        ];
         v.extend(s.x.iter().map(|x| x.to_bits()));
         v.extend(i.outputs().values().iter().map(|x| x.to_bits()));
         v
@@ -117,7 +153,9 @@ impl Host {
     fn finite(&self) -> bool {
         let i = self.inst();
         let s = i.model().snapshot();
-        s.time.is_finite() && s.x.iter().all(|x| x.is_finite()) && i.outputs().values().iter().all(|x| x.is_finite())
+        s.time.is_finite()
+            && s.x.iter().all(|x| x.is_finite())
+            && i.outputs().values().iter().all(|x| x.is_finite())
     }
     unsafe fn apply(&mut self, op: &Op) -> Fmi3Status {
         let c = self.c;
@@ -153,7 +191,11 @@ impl Host {
             Op::SetState(k) => {
                 let s = fmi3SetFMUState(c, self.slots[k]);
                 if s == Fmi3Status::Ok {
-                    assert_eq!(Some(self.fingerprint()), self.saved[k], "fmi3SetFMUState restores the saved model");
+                    assert_eq!(
+                        Some(self.fingerprint()),
+                        self.saved[k],
+                        "fmi3SetFMUState restores the saved model"
+                    );
                 }
                 s
             }
@@ -175,7 +217,11 @@ impl Host {
                 }
                 let s = fmi3DeserializeFMUState(c, buf.as_ptr(), LEN, &mut self.slots[k]);
                 // Any changed byte breaks the CRC-32 (it detects every single-byte error).
-                assert_eq!(s == Fmi3Status::Ok, mutation.is_none(), "deserialize of a mutated blob: {s:?}");
+                assert_eq!(
+                    s == Fmi3Status::Ok,
+                    mutation.is_none(),
+                    "deserialize of a mutated blob: {s:?}"
+                );
                 s
             }
             Op::EnterEventMode => fmi3EnterEventMode(c),

@@ -9,7 +9,12 @@ use tanker_slosh::modal::*;
 use tanker_slosh::G;
 
 fn mesh(n_surface: usize, n_depth: usize, order: u8, grading: f64) -> ModalOptions {
-    ModalOptions { n_surface, n_depth, order, grading }
+    ModalOptions {
+        n_surface,
+        n_depth,
+        order,
+        grading,
+    }
 }
 
 /// `omega_1^2 R / g` of a circle of radius `r` at fill-height fraction `d`.
@@ -28,7 +33,10 @@ const HALF_FULL_KAPPA: f64 = 1.355_726_947_5;
 fn rectangle_exact(w: f64, h: f64, n: usize) -> (f64, f64) {
     let j = (2 * n - 1) as f64;
     let k = j * PI / w;
-    (k * G * (k * h).tanh(), 8.0 * (k * h).tanh() / (j.powi(3) * PI.powi(3) * h / w))
+    (
+        k * G * (k * h).tanh(),
+        8.0 * (k * h).tanh() / (j.powi(3) * PI.powi(3) * h / w),
+    )
 }
 
 #[test]
@@ -67,7 +75,10 @@ fn rectangle_default_mesh_first_mode() {
 fn half_full_circle_matches_mciver() {
     for o in [ModalOptions::default(), mesh(32, 16, 2, 2.0)] {
         let k = kappa(0.874, 0.5, &o);
-        eprintln!("half-full circle {}x{}: omega^2 R/g = {k:.8}", o.n_surface, o.n_depth);
+        eprintln!(
+            "half-full circle {}x{}: omega^2 R/g = {k:.8}",
+            o.n_surface, o.n_depth
+        );
         assert!((k - 1.3557).abs() < 1e-3, "omega^2 R/g = {k}");
         // The default-mesh error claimed in the module documentation (measured 4.1e-6).
         assert_relative_eq!(k, HALF_FULL_KAPPA, max_relative = 1e-5);
@@ -92,7 +103,10 @@ fn circle_low_fill_tends_to_simple_pendulum() {
         let k = kappa(1.0, d, &o);
         let slope = (k - 1.0) / (2.0 * d);
         eprintln!("fill height {d}: omega^2 R/g = {k:.9}, (k - 1)/(h/R) = {slope:.5}");
-        assert!(k > 1.0 && k < prev, "not decreasing toward 1: {k} after {prev}");
+        assert!(
+            k > 1.0 && k < prev,
+            "not decreasing toward 1: {k} after {prev}"
+        );
         assert!((slope - 0.2).abs() < 0.006, "slope {slope}");
         prev = k;
     }
@@ -109,16 +123,36 @@ fn sum_rule_holds_for_the_discrete_modes() {
     // the surface finite-element space and the M_f-orthonormal eigenvectors are complete, so
     // only round-off remains (measured <= 2e-15); 1e-11 leaves room for ill-conditioned M_f.
     let cases: Vec<(SloshModes, &str)> = vec![
-        (ellipse_modes(1.0, 1.0, 0.5, &ModalOptions::default()).unwrap(), "circle 0.5"),
-        (ellipse_modes(1.2361, 0.618, 0.05, &ModalOptions::default()).unwrap(), "a/b 2 0.05"),
-        (ellipse_modes(1.0705, 0.7137, 0.93, &mesh(10, 7, 1, 1.3)).unwrap(), "a/b 1.5 0.93 P1"),
-        (rectangle_modes(2.0, 0.5, &mesh(12, 5, 2, 1.0)).unwrap(), "rectangle"),
+        (
+            ellipse_modes(1.0, 1.0, 0.5, &ModalOptions::default()).unwrap(),
+            "circle 0.5",
+        ),
+        (
+            ellipse_modes(1.2361, 0.618, 0.05, &ModalOptions::default()).unwrap(),
+            "a/b 2 0.05",
+        ),
+        (
+            ellipse_modes(1.0705, 0.7137, 0.93, &mesh(10, 7, 1, 1.3)).unwrap(),
+            "a/b 1.5 0.93 P1",
+        ),
+        (
+            rectangle_modes(2.0, 0.5, &mesh(12, 5, 2, 1.0)).unwrap(),
+            "rectangle",
+        ),
     ];
     for (m, name) in &cases {
-        let sum: f64 = m.omega.iter().zip(&m.mass_fraction).map(|(w, f)| f * G / (w * w)).sum();
+        let sum: f64 = m
+            .omega
+            .iter()
+            .zip(&m.mass_fraction)
+            .map(|(w, f)| f * G / (w * w))
+            .sum();
         let l = m.surface_half_width;
         let exact = 2.0 * l.powi(3) / 3.0 / m.area;
-        eprintln!("sum rule {name}: {sum:.15} vs {exact:.15} ({} modes)", m.omega.len());
+        eprintln!(
+            "sum rule {name}: {sum:.15} vs {exact:.15} ({} modes)",
+            m.omega.len()
+        );
         assert_relative_eq!(sum, exact, max_relative = 1e-11);
         assert_eq!(m.omega.len(), m.mesh.surface_nodes);
         assert!(m.omega.windows(2).all(|p| p[0] <= p[1]), "not ascending");
@@ -160,13 +194,29 @@ fn frequencies_scale_with_size_and_ellipse_reduces_to_circle_shape() {
     // Geometric similarity: omega^2 scales as 1 / length, mass fractions are invariant.
     let m1 = ellipse_modes(1.0705, 0.7137, 0.7, &o).unwrap();
     let m2 = ellipse_modes(2.0 * 1.0705, 2.0 * 0.7137, 0.7, &o).unwrap();
-    assert_relative_eq!(m1.omega[0].powi(2), 2.0 * m2.omega[0].powi(2), max_relative = 1e-12);
-    assert_relative_eq!(m1.mass_fraction[0], m2.mass_fraction[0], max_relative = 1e-12);
+    assert_relative_eq!(
+        m1.omega[0].powi(2),
+        2.0 * m2.omega[0].powi(2),
+        max_relative = 1e-12
+    );
+    assert_relative_eq!(
+        m1.mass_fraction[0],
+        m2.mass_fraction[0],
+        max_relative = 1e-12
+    );
     assert_relative_eq!(m2.area, 4.0 * m1.area, max_relative = 1e-12);
     // Exact segment geometry.
     let alpha = (1.0f64 - 1.4).acos();
-    assert_relative_eq!(m1.surface_half_width, 1.0705 * alpha.sin(), max_relative = 1e-14);
-    assert_relative_eq!(m1.area, 1.0705 * 0.7137 * (alpha - alpha.sin() * alpha.cos()), max_relative = 1e-14);
+    assert_relative_eq!(
+        m1.surface_half_width,
+        1.0705 * alpha.sin(),
+        max_relative = 1e-14
+    );
+    assert_relative_eq!(
+        m1.area,
+        1.0705 * 0.7137 * (alpha - alpha.sin() * alpha.cos()),
+        max_relative = 1e-14
+    );
     // A wider tank at the same fill height sloshes more slowly.
     let wide = ellipse_modes(1.4274, 0.7137, 0.7, &o).unwrap();
     assert!(wide.omega[0] < m1.omega[0]);
@@ -204,12 +254,24 @@ fn invalid_inputs_give_errors_not_panics() {
     ];
     for &(a, b, d, msg) in bad_ellipse {
         let e = ellipse_modes(a, b, d, &o).unwrap_err();
-        assert!(e.message.contains(msg), "{:?} does not contain {msg:?}", e.message);
+        assert!(
+            e.message.contains(msg),
+            "{:?} does not contain {msg:?}",
+            e.message
+        );
         assert_eq!(e.to_string(), e.message);
     }
-    for &(w, h, msg) in &[(0.0, 1.0, "width = 0"), (1.0, -2.0, "depth = -2"), (f64::NAN, 1.0, "width = NaN")] {
+    for &(w, h, msg) in &[
+        (0.0, 1.0, "width = 0"),
+        (1.0, -2.0, "depth = -2"),
+        (f64::NAN, 1.0, "width = NaN"),
+    ] {
         let e = rectangle_modes(w, h, &o).unwrap_err();
-        assert!(e.message.contains(msg), "{:?} does not contain {msg:?}", e.message);
+        assert!(
+            e.message.contains(msg),
+            "{:?} does not contain {msg:?}",
+            e.message
+        );
     }
     let bad_opts = [
         (mesh(0, 8, 2, 2.0), "n_surface = 0"),
@@ -221,12 +283,25 @@ fn invalid_inputs_give_errors_not_panics() {
     ];
     for (opts, msg) in &bad_opts {
         let e = ellipse_modes(1.0, 1.0, 0.5, opts).unwrap_err();
-        assert!(e.message.contains(msg), "{:?} does not contain {msg:?}", e.message);
+        assert!(
+            e.message.contains(msg),
+            "{:?} does not contain {msg:?}",
+            e.message
+        );
         let e = rectangle_modes(1.0, 1.0, opts).unwrap_err();
-        assert!(e.message.contains(msg), "{:?} does not contain {msg:?}", e.message);
+        assert!(
+            e.message.contains(msg),
+            "{:?} does not contain {msg:?}",
+            e.message
+        );
     }
     // Extreme but valid inputs must not panic either (result or error both acceptable).
-    for &(a, b, d) in &[(1e-6, 1e6, 0.5), (1e6, 1e-6, 0.5), (1.0, 1.0, 1.0 - 1e-15), (1.0, 1.0, 1e-15)] {
+    for &(a, b, d) in &[
+        (1e-6, 1e6, 0.5),
+        (1e6, 1e-6, 0.5),
+        (1.0, 1.0, 1.0 - 1e-15),
+        (1.0, 1.0, 1e-15),
+    ] {
         if let Ok(m) = ellipse_modes(a, b, d, &o) {
             assert!(m.omega.iter().all(|w| w.is_finite() && *w > 0.0));
         }

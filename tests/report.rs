@@ -28,8 +28,15 @@ struct Run {
 }
 
 fn tanker(args: &[&str]) -> String {
-    let out = Command::new(env!("CARGO_BIN_EXE_tanker")).args(args).output().expect("run tanker");
-    assert!(out.status.success(), "tanker {args:?} failed: {}", String::from_utf8_lossy(&out.stderr));
+    let out = Command::new(env!("CARGO_BIN_EXE_tanker"))
+        .args(args)
+        .output()
+        .expect("run tanker");
+    assert!(
+        out.status.success(),
+        "tanker {args:?} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     String::from_utf8(out.stdout).expect("utf-8")
 }
 
@@ -37,20 +44,43 @@ fn tanker(args: &[&str]) -> String {
 fn run() -> &'static Run {
     static RUN: OnceLock<Run> = OnceLock::new();
     RUN.get_or_init(|| {
-        let dir = std::env::temp_dir().join(format!("tanker-report-test-{}-{}", std::process::id(), nanos()));
+        let dir = std::env::temp_dir().join(format!(
+            "tanker-report-test-{}-{}",
+            std::process::id(),
+            nanos()
+        ));
         let t = std::time::Instant::now();
-        let out = Command::new(env!("CARGO_BIN_EXE_tanker")).args(["report", "--json", "--out"]).arg(&dir).output().expect("run tanker report");
+        let out = Command::new(env!("CARGO_BIN_EXE_tanker"))
+            .args(["report", "--json", "--out"])
+            .arg(&dir)
+            .output()
+            .expect("run tanker report");
         let seconds = t.elapsed().as_secs_f64();
-        assert!(out.status.success(), "tanker report failed: {}", String::from_utf8_lossy(&out.stderr));
+        assert!(
+            out.status.success(),
+            "tanker report failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         // stderr is not a terminal here: no progress bar output.
-        assert!(out.stderr.is_empty(), "unexpected stderr: {}", String::from_utf8_lossy(&out.stderr));
+        assert!(
+            out.stderr.is_empty(),
+            "unexpected stderr: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         let stdout_json = serde_json::from_slice(&out.stdout).expect("--json prints JSON");
-        Run { dir, stdout_json, seconds }
+        Run {
+            dir,
+            stdout_json,
+            seconds,
+        }
     })
 }
 
 fn nanos() -> u128 {
-    std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map(|d| d.as_nanos()).unwrap_or(0)
+    std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map(|d| d.as_nanos())
+        .unwrap_or(0)
 }
 
 fn read(p: &Path) -> String {
@@ -62,13 +92,26 @@ fn page_ids() -> &'static HashMap<String, String> {
     static IDS: OnceLock<HashMap<String, String>> = OnceLock::new();
     IDS.get_or_init(|| {
         let html = read(&run().dir.join("index.html"));
-        let doc = roxmltree::Document::parse_with_options(&html, roxmltree::ParsingOptions { allow_dtd: true, ..Default::default() })
-            .expect("index.html is well-formed XHTML");
+        let doc = roxmltree::Document::parse_with_options(
+            &html,
+            roxmltree::ParsingOptions {
+                allow_dtd: true,
+                ..Default::default()
+            },
+        )
+        .expect("index.html is well-formed XHTML");
         let mut ids = HashMap::new();
         for n in doc.descendants().filter(|n| n.is_element()) {
             if let Some(id) = n.attribute("id") {
-                let text: String = n.descendants().filter(|d| d.is_text()).filter_map(|d| d.text()).collect();
-                assert!(ids.insert(id.to_string(), text).is_none(), "duplicate id {id}");
+                let text: String = n
+                    .descendants()
+                    .filter(|d| d.is_text())
+                    .filter_map(|d| d.text())
+                    .collect();
+                assert!(
+                    ids.insert(id.to_string(), text).is_none(),
+                    "duplicate id {id}"
+                );
             }
         }
         ids
@@ -76,7 +119,9 @@ fn page_ids() -> &'static HashMap<String, String> {
 }
 
 fn page(id: &str) -> &'static str {
-    page_ids().get(id).unwrap_or_else(|| panic!("no element #{id} on the page"))
+    page_ids()
+        .get(id)
+        .unwrap_or_else(|| panic!("no element #{id} on the page"))
 }
 
 fn report_json() -> Value {
@@ -88,7 +133,10 @@ fn writes_every_file_and_runs_fast() {
     let r = run();
     for f in FIGURES.iter().chain(&["index.html", "report.json"]) {
         let p = r.dir.join(f);
-        assert!(p.is_file() && std::fs::metadata(&p).unwrap().len() > 1000, "{f} missing or empty");
+        assert!(
+            p.is_file() && std::fs::metadata(&p).unwrap().len() > 1000,
+            "{f} missing or empty"
+        );
     }
     // The issue's budget is 60 s on 2 cores in release; a debug test build is slower, so only
     // guard against a gross regression here (the release timing is measured by scripts/run.sh).
@@ -100,7 +148,17 @@ fn stdout_json_is_report_json() {
     let a = report_json();
     let b = &run().stdout_json;
     assert_eq!(&a, b);
-    for key in ["thresholds", "amplification", "pendulum", "free_pendulum", "forced_slosh", "vehicle", "decline", "claims", "meta"] {
+    for key in [
+        "thresholds",
+        "amplification",
+        "pendulum",
+        "free_pendulum",
+        "forced_slosh",
+        "vehicle",
+        "decline",
+        "claims",
+        "meta",
+    ] {
         assert!(a.get(key).is_some(), "report.json lacks {key}");
     }
 }
@@ -109,7 +167,10 @@ fn stdout_json_is_report_json() {
 fn page_links_every_plot_and_the_errata() {
     let html = read(&run().dir.join("index.html"));
     for f in FIGURES {
-        assert!(html.contains(&format!("<img src=\"{f}\"")), "page does not embed {f}");
+        assert!(
+            html.contains(&format!("<img src=\"{f}\"")),
+            "page does not embed {f}"
+        );
     }
     assert!(html.contains("href=\"#errata\""));
     assert!(page("errata").contains("Errata"));
@@ -122,16 +183,31 @@ fn page_links_every_plot_and_the_errata() {
 fn every_svg_is_xml_with_data_paths() {
     for f in FIGURES {
         let text = read(&run().dir.join(f));
-        let doc = roxmltree::Document::parse(&text).unwrap_or_else(|e| panic!("{f} is not XML: {e}"));
+        let doc =
+            roxmltree::Document::parse(&text).unwrap_or_else(|e| panic!("{f} is not XML: {e}"));
         assert_eq!(doc.root_element().tag_name().name(), "svg", "{f}");
         let long_lines = doc
             .descendants()
             .filter(|n| n.tag_name().name() == "polyline")
-            .filter(|n| n.attribute("points").map(|p| p.split_whitespace().count()).unwrap_or(0) >= 8)
+            .filter(|n| {
+                n.attribute("points")
+                    .map(|p| p.split_whitespace().count())
+                    .unwrap_or(0)
+                    >= 8
+            })
             .count();
-        assert!(long_lines >= 2, "{f}: only {long_lines} data polylines with >= 8 points");
-        let texts = doc.descendants().filter(|n| n.tag_name().name() == "text").count();
-        assert!(texts >= 10, "{f}: {texts} text elements (axis labels missing?)");
+        assert!(
+            long_lines >= 2,
+            "{f}: only {long_lines} data polylines with >= 8 points"
+        );
+        let texts = doc
+            .descendants()
+            .filter(|n| n.tag_name().name() == "text")
+            .count();
+        assert!(
+            texts >= 10,
+            "{f}: {texts} text elements (axis labels missing?)"
+        );
     }
 }
 
@@ -146,7 +222,11 @@ fn threshold_table_equals_tanker_threshold_json() {
             let vals = cli["methods"][method][tank].as_array().unwrap();
             for (k, v) in vals.iter().enumerate() {
                 let v = v.as_f64().unwrap();
-                assert_eq!(page(&format!("thr-{method}-{tank}-{k}")), format!("{v:.3}"), "{method} {tank} fill {k}");
+                assert_eq!(
+                    page(&format!("thr-{method}-{tank}-{k}")),
+                    format!("{v:.3}"),
+                    "{method} {tank} fill {k}"
+                );
                 checked += 1;
             }
         }
@@ -158,7 +238,11 @@ fn threshold_table_equals_tanker_threshold_json() {
     for entry in m {
         let name = entry[0].as_str().unwrap();
         for t in entry[1].as_array().unwrap() {
-            assert_eq!(&t[1], &cli["methods"][name][t[0].as_str().unwrap()], "{name}");
+            assert_eq!(
+                &t[1],
+                &cli["methods"][name][t[0].as_str().unwrap()],
+                "{name}"
+            );
         }
     }
 }
@@ -173,15 +257,46 @@ fn pendulum_table_equals_tanker_pendulum_json() {
             let key = format!("<tr id=\"{id}\" data-volume-fill=\"");
             let start = html.find(&key).unwrap_or_else(|| panic!("no row {id}")) + key.len();
             let fill = &html[start..start + html[start..].find('"').unwrap()];
-            let cli: Value = serde_json::from_str(&tanker(&["pendulum", "--tank", tank, "--fill", fill, "--source", source, "--json"])).unwrap();
+            let cli: Value = serde_json::from_str(&tanker(&[
+                "pendulum", "--tank", tank, "--fill", fill, "--source", source, "--json",
+            ]))
+            .unwrap();
             let f = |k: &str| cli[k].as_f64().unwrap();
-            assert_eq!(page(&format!("{id}-bp_b")), format!("{:.4}", f("b_p") / f("b")), "{id} b_p/b");
-            assert_eq!(page(&format!("{id}-mp_m")), format!("{:.4}", f("pendulum_mass") / f("mass")), "{id} m_p/m");
-            assert_eq!(page(&format!("{id}-b_p")), format!("{:.4}", f("b_p")), "{id} b_p");
-            assert_eq!(page(&format!("{id}-a_p")), format!("{:.4}", f("a_p")), "{id} a_p");
-            assert_eq!(page(&format!("{id}-m_p")), format!("{:.1}", f("pendulum_mass")), "{id} m_p");
-            assert_eq!(page(&format!("{id}-h_f")), format!("{:.4}", f("h_f")), "{id} h_f");
-            assert_eq!(page(&format!("{id}-f")), format!("{:.4}", f("frequency_hz")), "{id} frequency");
+            assert_eq!(
+                page(&format!("{id}-bp_b")),
+                format!("{:.4}", f("b_p") / f("b")),
+                "{id} b_p/b"
+            );
+            assert_eq!(
+                page(&format!("{id}-mp_m")),
+                format!("{:.4}", f("pendulum_mass") / f("mass")),
+                "{id} m_p/m"
+            );
+            assert_eq!(
+                page(&format!("{id}-b_p")),
+                format!("{:.4}", f("b_p")),
+                "{id} b_p"
+            );
+            assert_eq!(
+                page(&format!("{id}-a_p")),
+                format!("{:.4}", f("a_p")),
+                "{id} a_p"
+            );
+            assert_eq!(
+                page(&format!("{id}-m_p")),
+                format!("{:.1}", f("pendulum_mass")),
+                "{id} m_p"
+            );
+            assert_eq!(
+                page(&format!("{id}-h_f")),
+                format!("{:.4}", f("h_f")),
+                "{id} h_f"
+            );
+            assert_eq!(
+                page(&format!("{id}-f")),
+                format!("{:.4}", f("frequency_hz")),
+                "{id} frequency"
+            );
         }
     }
 }
@@ -189,7 +304,11 @@ fn pendulum_table_equals_tanker_pendulum_json() {
 #[test]
 fn serpentine_peak_roll_equals_tanker_simulate() {
     let fill = tanker_slosh::tank::volume_fraction(0.8).to_string();
-    for (label, tank, liquid) in [("T3", "T3", "sloshing"), ("T5", "T5", "sloshing"), ("ordinary", "T3", "rigid")] {
+    for (label, tank, liquid) in [
+        ("T3", "T3", "sloshing"),
+        ("T5", "T5", "sloshing"),
+        ("ordinary", "T3", "rigid"),
+    ] {
         let csv = tanker(&[
             "simulate",
             "--tank",
@@ -214,8 +333,14 @@ fn serpentine_peak_roll_equals_tanker_simulate() {
         let mut lines = csv.lines();
         let header: Vec<&str> = lines.next().unwrap().split(',').collect();
         let col = header.iter().position(|h| *h == "roll_angle").unwrap();
-        let peak = lines.map(|l| l.split(',').nth(col).unwrap().parse::<f64>().unwrap().abs()).fold(0.0, f64::max);
-        assert_eq!(page(&format!("veh-{label}-serp")), format!("{peak:.4}"), "{label}");
+        let peak = lines
+            .map(|l| l.split(',').nth(col).unwrap().parse::<f64>().unwrap().abs())
+            .fold(0.0, f64::max);
+        assert_eq!(
+            page(&format!("veh-{label}-serp")),
+            format!("{peak:.4}"),
+            "{label}"
+        );
     }
 }
 
@@ -247,12 +372,22 @@ fn decline_table_equals_report_json() {
         for (k, p) in t[1].as_array().unwrap().iter().enumerate() {
             for (name, key) in [("circle", "circle_rate"), ("serpentine", "serpentine_rate")] {
                 let v = p[key].as_f64().unwrap();
-                assert_eq!(page(&format!("dec-{name}-{tank}-{k}")), format!("{v:.3}"), "{tank} {name} {k}");
+                assert_eq!(
+                    page(&format!("dec-{name}-{tank}-{k}")),
+                    format!("{v:.3}"),
+                    "{tank} {name} {k}"
+                );
                 // (phi_o - phi_t) / phi_o recomputed from the printed roll angles.
                 let (o, tk) = if name == "circle" {
-                    (p["circle_ordinary"].as_f64().unwrap(), p["circle_tank"].as_f64().unwrap())
+                    (
+                        p["circle_ordinary"].as_f64().unwrap(),
+                        p["circle_tank"].as_f64().unwrap(),
+                    )
                 } else {
-                    (p["serpentine_ordinary"].as_f64().unwrap(), p["serpentine_tank"].as_f64().unwrap())
+                    (
+                        p["serpentine_ordinary"].as_f64().unwrap(),
+                        p["serpentine_tank"].as_f64().unwrap(),
+                    )
                 };
                 assert!(((o - tk) / o - v).abs() < 1e-12);
             }

@@ -41,8 +41,16 @@ fn vehicle_random_walk_million_steps() {
     const WARM: usize = 20_000;
     let dt = 1e-3;
     // Steering-wheel angle, ratio 20: road-wheel angles up to 0.1 rad lift wheels now and then.
-    let f = Fmu::ready(&[("steering_ratio", 20.0), ("fill", 0.6), ("slosh_damping_ratio", 0.02)]);
-    let outs: Vec<u32> = VARIABLES.iter().filter(|v| v.causality == Causality::Output && v.ty == Type::Real).map(|v| v.vr).collect();
+    let f = Fmu::ready(&[
+        ("steering_ratio", 20.0),
+        ("fill", 0.6),
+        ("slosh_damping_ratio", 0.02),
+    ]);
+    let outs: Vec<u32> = VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output && v.ty == Type::Real)
+        .map(|v| v.vr)
+        .collect();
     let mut y = vec![0.0; outs.len()];
     let (steer_vr, fill_vr) = (vr("steer"), vr("fill"));
     let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
@@ -60,20 +68,40 @@ fn vehicle_random_walk_million_steps() {
         if steer.abs() > 2.0 {
             steer = steer.signum() * 4.0 - steer;
         }
-        assert_eq!(unsafe { fmi2SetReal(f.c, &steer_vr, 1, &steer) }, Fmi2Status::Ok);
+        assert_eq!(
+            unsafe { fmi2SetReal(f.c, &steer_vr, 1, &steer) },
+            Fmi2Status::Ok
+        );
         if k % 1000 == 999 {
             let fill = 0.3 + 0.65 * rng.next();
             let s = unsafe { fmi2SetReal(f.c, &fill_vr, 1, &fill) };
-            assert!(matches!(s, Fmi2Status::Ok | Fmi2Status::Warning), "fill {fill}: {}", f.last_error());
+            assert!(
+                matches!(s, Fmi2Status::Ok | Fmi2Status::Warning),
+                "fill {fill}: {}",
+                f.last_error()
+            );
         }
         let s = unsafe { fmi2DoStep(f.c, t, dt, 1) };
-        assert!(matches!(s, Fmi2Status::Ok | Fmi2Status::Warning), "step {k} at t = {t}: {s:?} {}", f.last_error());
+        assert!(
+            matches!(s, Fmi2Status::Ok | Fmi2Status::Warning),
+            "step {k} at t = {t}: {s:?} {}",
+            f.last_error()
+        );
         warnings += (s == Fmi2Status::Warning) as usize;
         t += dt;
-        assert_eq!(unsafe { fmi2GetReal(f.c, outs.as_ptr(), outs.len(), y.as_mut_ptr()) }, Fmi2Status::Ok);
-        assert!(y.iter().all(|v| v.is_finite()), "step {k} at t = {t}: non-finite outputs {y:?}");
+        assert_eq!(
+            unsafe { fmi2GetReal(f.c, outs.as_ptr(), outs.len(), y.as_mut_ptr()) },
+            Fmi2Status::Ok
+        );
+        assert!(
+            y.iter().all(|v| v.is_finite()),
+            "step {k} at t = {t}: non-finite outputs {y:?}"
+        );
         let mut lift = 0;
-        assert_eq!(unsafe { fmi2GetBoolean(f.c, &vr("wheel_lift"), 1, &mut lift) }, Fmi2Status::Ok);
+        assert_eq!(
+            unsafe { fmi2GetBoolean(f.c, &vr("wheel_lift"), 1, &mut lift) },
+            Fmi2Status::Ok
+        );
         lifts += lift as usize;
         max_roll = max_roll.max(f.inst().model().outputs().roll_angle.abs());
     }
@@ -85,9 +113,15 @@ fn vehicle_random_walk_million_steps() {
     );
     assert!((f.inst().model().time() - t).abs() < 1e-6);
     // Exercised the lift path and the fill changes.
-    assert!(lifts > 0 && warnings > 0, "the random walk never lifted a wheel");
+    assert!(
+        lifts > 0 && warnings > 0,
+        "the random walk never lifted a wheel"
+    );
     // 10 pages over 10^6 steps: a leak of even one byte per step would be 1 MB.
-    assert!(rss_end <= rss_warm + 10 * 4096, "RSS grew from {rss_warm} to {rss_end} bytes");
+    assert!(
+        rss_end <= rss_warm + 10 * 4096,
+        "RSS grew from {rss_warm} to {rss_end} bytes"
+    );
 }
 
 #[test]
@@ -108,7 +142,10 @@ fn free_pendulum_energy_million_steps() {
     let th_vr = [vr("pendulum_angle"), vr("pendulum_rate")];
     let mut x = [0.0; 2];
     let mut energy = |f: &Fmu| {
-        assert_eq!(unsafe { fmi2GetReal(f.c, th_vr.as_ptr(), 2, x.as_mut_ptr()) }, Fmi2Status::Ok);
+        assert_eq!(
+            unsafe { fmi2GetReal(f.c, th_vr.as_ptr(), 2, x.as_mut_ptr()) },
+            Fmi2Status::Ok
+        );
         (p.energy(x[0], x[1]), x[0])
     };
     let (e0, _) = energy(&f);

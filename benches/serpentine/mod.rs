@@ -25,7 +25,10 @@ pub fn steer_at(t: f64) -> f64 {
 
 /// The serpentine's configuration, with the default integrator or `method`.
 pub fn config(method: Option<Method>) -> ModelConfig {
-    let mut cfg = ModelConfig { steering_ratio: 20.0, ..ModelConfig::default() };
+    let mut cfg = ModelConfig {
+        steering_ratio: 20.0,
+        ..ModelConfig::default()
+    };
     if let Some(m) = method {
         cfg.solver.method = m;
     }
@@ -46,7 +49,14 @@ pub enum Reads {
 
 /// `n` steps of `step` seconds through the core: (final roll angle, right-hand sides, internal steps).
 pub fn core(cfg: ModelConfig, reads: Reads, step: f64, n: usize) -> (f64, u64, u64) {
-    let mut m = Model::with_inputs(cfg, Inputs { fill: 0.6, ..Inputs::default() }).unwrap();
+    let mut m = Model::with_inputs(
+        cfg,
+        Inputs {
+            fill: 0.6,
+            ..Inputs::default()
+        },
+    )
+    .unwrap();
     let mut u = m.inputs();
     let (mut evals, mut steps) = (0u64, 0u64);
     for k in 0..n {
@@ -83,7 +93,11 @@ impl Host {
             step_finished: None,
             component_environment: ptr::null_mut(),
         });
-        Host { cb, name: CString::new("bench").unwrap(), guid: CString::new(tanker_slosh::fmi2::guid()).unwrap() }
+        Host {
+            cb,
+            name: CString::new("bench").unwrap(),
+            guid: CString::new(tanker_slosh::fmi2::guid()).unwrap(),
+        }
     }
 
     /// A Co-Simulation instance (NULL on failure); it must be freed before the host is dropped.
@@ -92,7 +106,15 @@ impl Host {
     /// Call fmi2FreeInstance on the result while `self` lives.
     pub unsafe fn instantiate(&self) -> Fmi2Component {
         let resources = c"file:///tmp/TankerSlosh/resources";
-        fmi2Instantiate(self.name.as_ptr(), FMI2_CO_SIMULATION, self.guid.as_ptr(), resources.as_ptr(), &*self.cb, 0, 0)
+        fmi2Instantiate(
+            self.name.as_ptr(),
+            FMI2_CO_SIMULATION,
+            self.guid.as_ptr(),
+            resources.as_ptr(),
+            &*self.cb,
+            0,
+            0,
+        )
     }
 }
 
@@ -117,7 +139,12 @@ impl Fmu {
             }
             assert_eq!(fmi2EnterInitializationMode(c), Fmi2Status::Ok);
             assert_eq!(fmi2ExitInitializationMode(c), Fmi2Status::Ok);
-            Fmu { c, _host: host, steer: vr("steer"), outs: [vr("roll_angle"), vr("load_transfer_ratio")] }
+            Fmu {
+                c,
+                _host: host,
+                steer: vr("steer"),
+                outs: [vr("roll_angle"), vr("load_transfer_ratio")],
+            }
         }
     }
 
@@ -131,7 +158,11 @@ impl Fmu {
             }
             for k in 0..n {
                 let t = k as f64 * STEP;
-                let st = if held { Fmi2Status::Ok } else { fmi2SetReal(self.c, &self.steer, 1, &steer_at(t)) };
+                let st = if held {
+                    Fmi2Status::Ok
+                } else {
+                    fmi2SetReal(self.c, &self.steer, 1, &steer_at(t))
+                };
                 let sd = fmi2DoStep(self.c, t, STEP, 1);
                 let sg = fmi2GetReal(self.c, self.outs.as_ptr(), 2, y.as_mut_ptr());
                 assert!(st == Fmi2Status::Ok && sd == Fmi2Status::Ok && sg == Fmi2Status::Ok);

@@ -23,19 +23,31 @@ const USAGE: &str = "usage: package_fmu --lib PATH/libtanker_slosh.so --out PATH
 fn package(lib: &PathBuf, out: &PathBuf) -> Result<(), String> {
     let so = std::fs::read(lib).map_err(|e| format!("cannot read {}: {e}", lib.display()))?;
     if let Some(dir) = out.parent() {
-        std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     }
-    let file = std::fs::File::create(out).map_err(|e| format!("cannot write {}: {e}", out.display()))?;
+    let file =
+        std::fs::File::create(out).map_err(|e| format!("cannot write {}: {e}", out.display()))?;
     let mut zip = ZipWriter::new(file);
-    let opts = SimpleFileOptions::default().compression_method(CompressionMethod::Deflated).unix_permissions(0o644);
+    let opts = SimpleFileOptions::default()
+        .compression_method(CompressionMethod::Deflated)
+        .unix_permissions(0o644);
     let entries: [(String, Vec<u8>); 3] = [
-        ("modelDescription.xml".into(), model_description().into_bytes()),
+        (
+            "modelDescription.xml".into(),
+            model_description().into_bytes(),
+        ),
         (format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), so),
-        ("documentation/index.html".into(), doc::index_html().into_bytes()),
+        (
+            "documentation/index.html".into(),
+            doc::index_html().into_bytes(),
+        ),
     ];
     for (name, data) in entries {
-        zip.start_file(name.as_str(), opts).map_err(|e| format!("zip {name}: {e}"))?;
-        zip.write_all(&data).map_err(|e| format!("zip {name}: {e}"))?;
+        zip.start_file(name.as_str(), opts)
+            .map_err(|e| format!("zip {name}: {e}"))?;
+        zip.write_all(&data)
+            .map_err(|e| format!("zip {name}: {e}"))?;
     }
     zip.finish().map_err(|e| format!("zip: {e}"))?;
     Ok(())
@@ -47,19 +59,34 @@ fn package_fmi3(lib: &PathBuf, out: &PathBuf) -> Result<(), String> {
     use tanker_slosh::fmi3;
     let so = std::fs::read(lib).map_err(|e| format!("cannot read {}: {e}", lib.display()))?;
     if let Some(dir) = out.parent() {
-        std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     }
-    let file = std::fs::File::create(out).map_err(|e| format!("cannot write {}: {e}", out.display()))?;
+    let file =
+        std::fs::File::create(out).map_err(|e| format!("cannot write {}: {e}", out.display()))?;
     let mut zip = ZipWriter::new(file);
-    let opts = SimpleFileOptions::default().compression_method(CompressionMethod::Deflated).unix_permissions(0o644);
+    let opts = SimpleFileOptions::default()
+        .compression_method(CompressionMethod::Deflated)
+        .unix_permissions(0o644);
     let entries: [(String, Vec<u8>); 3] = [
-        ("modelDescription.xml".into(), fmi3::model_description().into_bytes()),
-        (format!("binaries/x86_64-linux/{}.so", fmi3::MODEL_IDENTIFIER), so),
-        ("documentation/index.html".into(), fmi3::doc::index_html().into_bytes()),
+        (
+            "modelDescription.xml".into(),
+            fmi3::model_description().into_bytes(),
+        ),
+        (
+            format!("binaries/x86_64-linux/{}.so", fmi3::MODEL_IDENTIFIER),
+            so,
+        ),
+        (
+            "documentation/index.html".into(),
+            fmi3::doc::index_html().into_bytes(),
+        ),
     ];
     for (name, data) in entries {
-        zip.start_file(name.as_str(), opts).map_err(|e| format!("zip {name}: {e}"))?;
-        zip.write_all(&data).map_err(|e| format!("zip {name}: {e}"))?;
+        zip.start_file(name.as_str(), opts)
+            .map_err(|e| format!("zip {name}: {e}"))?;
+        zip.write_all(&data)
+            .map_err(|e| format!("zip {name}: {e}"))?;
     }
     zip.finish().map_err(|e| format!("zip: {e}"))?;
     Ok(())
@@ -86,7 +113,8 @@ fn run() -> Result<(), String> {
     if write_md {
         let path = root.join("modelDescription").join("modelDescription.xml");
         std::fs::create_dir_all(path.parent().expect("has a parent")).map_err(|e| e.to_string())?;
-        std::fs::write(&path, model_description()).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+        std::fs::write(&path, model_description())
+            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
         println!("wrote {}", path.display());
     }
     match (lib, out) {

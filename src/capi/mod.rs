@@ -59,7 +59,8 @@ pub enum TankerPendulumSource {
 }
 
 fn source_of(raw: i32) -> Result<PendulumSource, crate::Error> {
-    PendulumSource::from_code(raw).ok_or_else(|| code_error("pendulum_source", raw, &PendulumSource::codes_text()))
+    PendulumSource::from_code(raw)
+        .ok_or_else(|| code_error("pendulum_source", raw, &PendulumSource::codes_text()))
 }
 
 /// The error for an enumeration code that names no item.
@@ -233,7 +234,9 @@ fn set_thread_error(msg: &str) {
 
 fn status_of(e: &crate::Error) -> TankerStatus {
     match e {
-        crate::Error::Param(_) | crate::Error::NonFiniteOutput { .. } => TankerStatus::TankerInvalidArgument,
+        crate::Error::Param(_) | crate::Error::NonFiniteOutput { .. } => {
+            TankerStatus::TankerInvalidArgument
+        }
         crate::Error::Integration(_) => TankerStatus::TankerIntegrationFailed,
         crate::Error::Modal(_) => TankerStatus::TankerModalFailed,
     }
@@ -311,25 +314,41 @@ impl TankerParams {
     fn to_config(p: *const TankerParams) -> Result<ModelConfig, crate::Error> {
         // SAFETY: the caller checked `p` for NULL; read the mode as its underlying int.
         let raw_mode = unsafe { std::ptr::addr_of!((*p).mode).cast::<i32>().read_unaligned() };
-        let mode = Mode::from_code(raw_mode).ok_or_else(|| code_error("mode", raw_mode, &Mode::codes_text()))?;
+        let mode = Mode::from_code(raw_mode)
+            .ok_or_else(|| code_error("mode", raw_mode, &Mode::codes_text()))?;
         // SAFETY: as above.
-        let raw_source = unsafe { std::ptr::addr_of!((*p).pendulum_source).cast::<i32>().read_unaligned() };
+        let raw_source = unsafe {
+            std::ptr::addr_of!((*p).pendulum_source)
+                .cast::<i32>()
+                .read_unaligned()
+        };
         let pendulum_source = source_of(raw_source)?;
         // SAFETY: non-NULL, and every other field is plain data valid for any bit pattern.
         let p = unsafe { &*p };
         let t = &p.truck;
         let config = ModelConfig {
             mode,
-            tank: TankSection { a: p.tank_half_width, b: p.tank_half_height },
+            tank: TankSection {
+                a: p.tank_half_width,
+                b: p.tank_half_height,
+            },
             tank_length: p.tank_length,
             liquid_density: p.liquid_density,
-            liquid: if p.rigid_liquid != 0 { LiquidModel::Rigid } else { LiquidModel::Sloshing },
+            liquid: if p.rigid_liquid != 0 {
+                LiquidModel::Rigid
+            } else {
+                LiquidModel::Sloshing
+            },
             pendulum_source,
             slosh_damping_ratio: p.slosh_damping_ratio,
             speed: p.speed,
             steering_ratio: p.steering_ratio,
             truck: truck_fields!(t => TruckParams),
-            solver: SolverSettings { tolerance: p.solver_tolerance, max_step: p.solver_max_step, ..SolverSettings::default() },
+            solver: SolverSettings {
+                tolerance: p.solver_tolerance,
+                max_step: p.solver_max_step,
+                ..SolverSettings::default()
+            },
         };
         config.validate()?;
         Ok(config)
@@ -337,7 +356,11 @@ impl TankerParams {
 }
 
 fn inputs_of(u: &TankerInputs) -> Inputs {
-    Inputs { steer: u.steer, a_y: u.a_y, fill: u.fill }
+    Inputs {
+        steer: u.steer,
+        a_y: u.a_y,
+        fill: u.fill,
+    }
 }
 
 fn outputs_of(time: f64, o: &crate::Outputs) -> TankerOutputs {
@@ -384,7 +407,10 @@ pub extern "C" fn tanker_params_tank(tank: i32, out: *mut TankerParams) -> Tanke
             set_thread_error(&e.to_string());
             return status_of(&e);
         };
-        let config = ModelConfig { tank: preset.section(), ..ModelConfig::default() };
+        let config = ModelConfig {
+            tank: preset.section(),
+            ..ModelConfig::default()
+        };
         // SAFETY: checked non-NULL.
         unsafe { out.write(TankerParams::from_config(&config)) };
         TankerStatus::TankerOk
@@ -400,7 +426,13 @@ pub extern "C" fn tanker_inputs_default(out: *mut TankerInputs) -> TankerStatus 
         }
         let d = Inputs::default();
         // SAFETY: checked non-NULL.
-        unsafe { out.write(TankerInputs { steer: d.steer, a_y: d.a_y, fill: d.fill }) };
+        unsafe {
+            out.write(TankerInputs {
+                steer: d.steer,
+                a_y: d.a_y,
+                fill: d.fill,
+            })
+        };
         TankerStatus::TankerOk
     })
 }
@@ -409,7 +441,11 @@ pub extern "C" fn tanker_inputs_default(out: *mut TankerInputs) -> TankerStatus 
 /// On success `*out` holds a handle to free with tanker_model_free(); on error `*out` is NULL and
 /// tanker_last_error() says why.
 #[no_mangle]
-pub extern "C" fn tanker_model_new(params: *const TankerParams, inputs: *const TankerInputs, out: *mut *mut TankerModel) -> TankerStatus {
+pub extern "C" fn tanker_model_new(
+    params: *const TankerParams,
+    inputs: *const TankerInputs,
+    out: *mut *mut TankerModel,
+) -> TankerStatus {
     guard(|| {
         if out.is_null() {
             return null("out");
@@ -434,7 +470,10 @@ pub extern "C" fn tanker_model_new(params: *const TankerParams, inputs: *const T
         };
         match Model::with_inputs(config, u) {
             Ok(model) => {
-                let h = Box::new(TankerModel { model, error: CString::default() });
+                let h = Box::new(TankerModel {
+                    model,
+                    error: CString::default(),
+                });
                 // SAFETY: checked non-NULL.
                 unsafe { out.write(Box::into_raw(h)) };
                 TankerStatus::TankerOk
@@ -451,7 +490,10 @@ pub extern "C" fn tanker_model_new(params: *const TankerParams, inputs: *const T
     })
 }
 
-fn with_model(model: *mut TankerModel, f: impl FnOnce(&mut TankerModel) -> Result<(), crate::Error>) -> TankerStatus {
+fn with_model(
+    model: *mut TankerModel,
+    f: impl FnOnce(&mut TankerModel) -> Result<(), crate::Error>,
+) -> TankerStatus {
     guard(|| {
         if model.is_null() {
             return null("model");
@@ -473,7 +515,12 @@ fn with_model(model: *mut TankerModel, f: impl FnOnce(&mut TankerModel) -> Resul
 /// Sets `inputs`, advances the model by `dt` [s] and writes the outputs at the new time to `out`
 /// (may be NULL). On error the model keeps its last good state.
 #[no_mangle]
-pub extern "C" fn tanker_model_step(model: *mut TankerModel, dt: f64, inputs: *const TankerInputs, out: *mut TankerOutputs) -> TankerStatus {
+pub extern "C" fn tanker_model_step(
+    model: *mut TankerModel,
+    dt: f64,
+    inputs: *const TankerInputs,
+    out: *mut TankerOutputs,
+) -> TankerStatus {
     if inputs.is_null() {
         return guard(|| null("inputs"));
     }
@@ -484,7 +531,9 @@ pub extern "C" fn tanker_model_step(model: *mut TankerModel, dt: f64, inputs: *c
         h.model.set_inputs(u)?;
         if let Err(e) = h.model.step(dt) {
             // Restore the inputs too: nothing of a failed call remains.
-            h.model.set_state(&before).expect("a snapshot of a valid model is valid");
+            h.model
+                .set_state(&before)
+                .expect("a snapshot of a valid model is valid");
             return Err(e);
         }
         let o = h.model.outputs();
@@ -498,7 +547,10 @@ pub extern "C" fn tanker_model_step(model: *mut TankerModel, dt: f64, inputs: *c
 
 /// Writes the outputs at the current time to `out`.
 #[no_mangle]
-pub extern "C" fn tanker_model_outputs(model: *const TankerModel, out: *mut TankerOutputs) -> TankerStatus {
+pub extern "C" fn tanker_model_outputs(
+    model: *const TankerModel,
+    out: *mut TankerOutputs,
+) -> TankerStatus {
     guard(|| {
         if model.is_null() {
             return null("model");
@@ -554,7 +606,15 @@ pub extern "C" fn tanker_last_error() -> *const c_char {
 /// Trammel-pendulum parameters for a tank of semi-axes `a`, `b` [m], `length` [m], liquid `density`
 /// [kg/m^3] at volume fraction `fill`, from `source` (a TankerPendulumSource value).
 #[no_mangle]
-pub extern "C" fn tanker_pendulum(a: f64, b: f64, length: f64, density: f64, fill: f64, source: i32, out: *mut TankerPendulum) -> TankerStatus {
+pub extern "C" fn tanker_pendulum(
+    a: f64,
+    b: f64,
+    length: f64,
+    density: f64,
+    fill: f64,
+    source: i32,
+    out: *mut TankerPendulum,
+) -> TankerStatus {
     guard(|| {
         if out.is_null() {
             return null("out");
@@ -564,7 +624,14 @@ pub extern "C" fn tanker_pendulum(a: f64, b: f64, length: f64, density: f64, fil
             let sec = TankSection::new(a, b)?;
             crate::params::check_positive("tank_length", length)?;
             crate::params::check_positive("liquid_density", density)?;
-            Ok(PendulumParams::new(sec, length, density, fill, source, LiquidModel::Sloshing)?)
+            Ok(PendulumParams::new(
+                sec,
+                length,
+                density,
+                fill,
+                source,
+                LiquidModel::Sloshing,
+            )?)
         })();
         match r {
             Ok(p) => {
@@ -791,8 +858,10 @@ pub extern "C" fn tanker_threshold(
             return null("out");
         }
         let result = (|| -> Result<TankerThreshold, crate::Error> {
-            let tank = TankPreset::from_code(tank).ok_or_else(|| code_error("tank", tank, &TankPreset::codes_text()))?;
-            let method = Method::from_code(method).ok_or_else(|| code_error("method", method, &Method::codes_text()))?;
+            let tank = TankPreset::from_code(tank)
+                .ok_or_else(|| code_error("tank", tank, &TankPreset::codes_text()))?;
+            let method = Method::from_code(method)
+                .ok_or_else(|| code_error("method", method, &Method::codes_text()))?;
             // SAFETY: non-NULL; plain data.
             let p = unsafe { &*params };
             let vehicle = semitrailer_fields!(p => SemitrailerParams);
@@ -804,8 +873,17 @@ pub extern "C" fn tanker_threshold(
             let rigid = scenario.rigid_threshold()?;
             let mut lift_axle = [0i32; TANKER_MAX_LIFT_EVENTS];
             let mut lift_a_y = [0.0; TANKER_MAX_LIFT_EVENTS];
-            for (i, ev) in th.lift_sequence.iter().take(TANKER_MAX_LIFT_EVENTS).enumerate() {
-                lift_axle[i] = if ev.lift { ev.axle as i32 } else { -(ev.axle as i32) };
+            for (i, ev) in th
+                .lift_sequence
+                .iter()
+                .take(TANKER_MAX_LIFT_EVENTS)
+                .enumerate()
+            {
+                lift_axle[i] = if ev.lift {
+                    ev.axle as i32
+                } else {
+                    -(ev.axle as i32)
+                };
                 lift_a_y[i] = ev.a_y;
             }
             Ok(TankerThreshold {

@@ -48,7 +48,11 @@ fn panic_text(p: &(dyn std::any::Any + Send)) -> &str {
 
 /// Runs an instance function: NULL and tag check, state table, body in `catch_unwind`, then the
 /// one rule: the worst status decides the state (Error -> error state, Fatal -> fatal state).
-unsafe fn call(c: Fmi2Component, which: Call, body: impl FnOnce(&mut Instance) -> Fmi2Status) -> Fmi2Status {
+unsafe fn call(
+    c: Fmi2Component,
+    which: Call,
+    body: impl FnOnce(&mut Instance) -> Fmi2Status,
+) -> Fmi2Status {
     if c.is_null() {
         return Fmi2Status::Error;
     }
@@ -63,7 +67,11 @@ unsafe fn call(c: Fmi2Component, which: Call, body: impl FnOnce(&mut Instance) -
             return inst.error(format_args!("{}: not supported: this FMU implements Co-Simulation only (no ModelExchange element)", rule.name));
         }
         if !allowed(which, inst.state) {
-            return inst.error(format_args!("{}: illegal call sequence (state {})", rule.name, inst.state.name()));
+            return inst.error(format_args!(
+                "{}: illegal call sequence (state {})",
+                rule.name,
+                inst.state.name()
+            ));
         }
         body(inst)
     }));
@@ -71,7 +79,11 @@ unsafe fn call(c: Fmi2Component, which: Call, body: impl FnOnce(&mut Instance) -
     let status = match r {
         Ok(s) => s,
         Err(p) => {
-            inst.log(Fmi2Status::Fatal, &[CAT_ERROR], format_args!("{}: internal error: {}", rule(which).name, panic_text(&*p)));
+            inst.log(
+                Fmi2Status::Fatal,
+                &[CAT_ERROR],
+                format_args!("{}: internal error: {}", rule(which).name, panic_text(&*p)),
+            );
             Fmi2Status::Fatal
         }
     };
@@ -84,7 +96,9 @@ unsafe fn call(c: Fmi2Component, which: Call, body: impl FnOnce(&mut Instance) -
 }
 
 fn null_arg(inst: &Instance, fname: &str, arg: &str) -> Fmi2Status {
-    inst.error(format_args!("{fname}: {arg} = NULL is invalid: must point to the values"))
+    inst.error(format_args!(
+        "{fname}: {arg} = NULL is invalid: must point to the values"
+    ))
 }
 
 // ---- without an instance ------------------------------------------------------------------------
@@ -117,7 +131,15 @@ pub unsafe extern "C" fn fmi2Instantiate(
         const F: &str = "fmi2Instantiate";
         let anon = c"?";
         if instance_name.is_null() || *instance_name == 0 {
-            emit(&cb, anon.as_ptr(), Fmi2Status::Error, CAT_ERROR, format_args!("{F}: instanceName = NULL or empty is invalid: must be a non-empty string"));
+            emit(
+                &cb,
+                anon.as_ptr(),
+                Fmi2Status::Error,
+                CAT_ERROR,
+                format_args!(
+                    "{F}: instanceName = NULL or empty is invalid: must be a non-empty string"
+                ),
+            );
             return ptr::null_mut();
         }
         let name = CStr::from_ptr(instance_name);
@@ -132,7 +154,11 @@ pub unsafe extern "C" fn fmi2Instantiate(
             return ptr::null_mut();
         }
         let guid = super::xml::guid_str();
-        let given = if fmu_guid.is_null() { None } else { Some(CStr::from_ptr(fmu_guid)) };
+        let given = if fmu_guid.is_null() {
+            None
+        } else {
+            Some(CStr::from_ptr(fmu_guid))
+        };
         if given.map(|g| g.to_bytes()) != Some(guid.as_bytes()) {
             let shown = given.map_or("NULL".into(), |g| g.to_string_lossy());
             emit(
@@ -146,7 +172,13 @@ pub unsafe extern "C" fn fmi2Instantiate(
         }
         // The location must be given and be a URI (the FMU reads no resources from it).
         if fmu_resource_location.is_null() {
-            emit(&cb, instance_name, Fmi2Status::Error, CAT_ERROR, format_args!("{F}: fmuResourceLocation = NULL is invalid: {RESOURCE_URI}"));
+            emit(
+                &cb,
+                instance_name,
+                Fmi2Status::Error,
+                CAT_ERROR,
+                format_args!("{F}: fmuResourceLocation = NULL is invalid: {RESOURCE_URI}"),
+            );
             return ptr::null_mut();
         }
         {
@@ -157,7 +189,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
                     instance_name,
                     Fmi2Status::Error,
                     CAT_ERROR,
-                    format_args!("{F}: fmuResourceLocation = \"{}\" is invalid: {limit}", loc.to_string_lossy()),
+                    format_args!(
+                        "{F}: fmuResourceLocation = \"{}\" is invalid: {limit}",
+                        loc.to_string_lossy()
+                    ),
                 );
                 return ptr::null_mut();
             }
@@ -171,13 +206,19 @@ pub unsafe extern "C" fn fmi2Instantiate(
 /// Checks that `s` is a URI (RFC 3986): a scheme (ALPHA *( ALPHA / DIGIT / "+" / "-" / "." )), ":",
 /// then no control characters; a `file:` URI must carry an absolute path. `Err` holds the limit.
 /// What fmuResourceLocation must be.
-const RESOURCE_URI: &str = "must be a URI (RFC 3986) of the resources directory, such as file:///path/to/resources";
+const RESOURCE_URI: &str =
+    "must be a URI (RFC 3986) of the resources directory, such as file:///path/to/resources";
 
 fn check_uri(s: &[u8]) -> Result<(), &'static str> {
     const WANT: &str = RESOURCE_URI;
-    let Some(colon) = s.iter().position(|&b| b == b':') else { return Err(WANT) };
+    let Some(colon) = s.iter().position(|&b| b == b':') else {
+        return Err(WANT);
+    };
     let (scheme, rest) = (&s[..colon], &s[colon + 1..]);
-    let scheme_ok = scheme.first().is_some_and(|b| b.is_ascii_alphabetic()) && scheme.iter().all(|b| b.is_ascii_alphanumeric() || b"+-.".contains(b));
+    let scheme_ok = scheme.first().is_some_and(|b| b.is_ascii_alphabetic())
+        && scheme
+            .iter()
+            .all(|b| b.is_ascii_alphanumeric() || b"+-.".contains(b));
     if !scheme_ok || s.iter().any(|b| b.is_ascii_control()) {
         return Err(WANT);
     }
@@ -206,10 +247,17 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
 // ---- logging, life cycle ------------------------------------------------------------------------
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetDebugLogging(c: Fmi2Component, logging_on: Fmi2Boolean, n_categories: usize, categories: *const Fmi2String) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: Fmi2Component,
+    logging_on: Fmi2Boolean,
+    n_categories: usize,
+    categories: *const Fmi2String,
+) -> Fmi2Status {
     call(c, Call::SetDebugLogging, |inst| {
         const F: &str = "fmi2SetDebugLogging";
-        let Some(cats) = slice(categories, n_categories) else { return null_arg(inst, F, "categories") };
+        let Some(cats) = slice(categories, n_categories) else {
+            return null_arg(inst, F, "categories");
+        };
         let mut wanted = [false; 3];
         for p in cats {
             if p.is_null() {
@@ -220,7 +268,10 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(c: Fmi2Component, logging_on: Fmi2B
                 Err(s) => return s,
             }
         }
-        inst.set_debug_logging(logging_on != FMI2_FALSE, (!cats.is_empty()).then_some(wanted))
+        inst.set_debug_logging(
+            logging_on != FMI2_FALSE,
+            (!cats.is_empty()).then_some(wanted),
+        )
     })
 }
 
@@ -234,18 +285,26 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     stop_time: Fmi2Real,
 ) -> Fmi2Status {
     call(c, Call::SetupExperiment, |inst| {
-        inst.setup_experiment((tolerance_defined != FMI2_FALSE).then_some(tolerance), start_time, (stop_time_defined != FMI2_FALSE).then_some(stop_time))
+        inst.setup_experiment(
+            (tolerance_defined != FMI2_FALSE).then_some(tolerance),
+            start_time,
+            (stop_time_defined != FMI2_FALSE).then_some(stop_time),
+        )
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2Status {
-    call(c, Call::EnterInitializationMode, |inst| inst.enter_initialization_mode())
+    call(c, Call::EnterInitializationMode, |inst| {
+        inst.enter_initialization_mode()
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Status {
-    call(c, Call::ExitInitializationMode, |inst| inst.exit_initialization_mode())
+    call(c, Call::ExitInitializationMode, |inst| {
+        inst.exit_initialization_mode()
+    })
 }
 
 #[no_mangle]
@@ -281,16 +340,51 @@ macro_rules! access {
 }
 
 access!(fmi2GetReal, GetReal, Fmi2Real, get_real, mut, slice_mut);
-access!(fmi2GetInteger, GetInteger, Fmi2Integer, get_integer, mut, slice_mut);
-access!(fmi2GetBoolean, GetBoolean, Fmi2Boolean, get_boolean, mut, slice_mut);
+access!(
+    fmi2GetInteger,
+    GetInteger,
+    Fmi2Integer,
+    get_integer,
+    mut,
+    slice_mut
+);
+access!(
+    fmi2GetBoolean,
+    GetBoolean,
+    Fmi2Boolean,
+    get_boolean,
+    mut,
+    slice_mut
+);
 access!(fmi2SetReal, SetReal, Fmi2Real, set_real, const, slice);
-access!(fmi2SetInteger, SetInteger, Fmi2Integer, set_integer, const, slice);
-access!(fmi2SetBoolean, SetBoolean, Fmi2Boolean, set_boolean, const, slice);
+access!(
+    fmi2SetInteger,
+    SetInteger,
+    Fmi2Integer,
+    set_integer,
+    const,
+    slice
+);
+access!(
+    fmi2SetBoolean,
+    SetBoolean,
+    Fmi2Boolean,
+    set_boolean,
+    const,
+    slice
+);
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetString(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *mut Fmi2String) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetString(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut Fmi2String,
+) -> Fmi2Status {
     call(c, Call::GetString, |inst| {
-        let Some(vr) = slice(vr, nvr) else { return null_arg(inst, "fmi2GetString", "vr[]") };
+        let Some(vr) = slice(vr, nvr) else {
+            return null_arg(inst, "fmi2GetString", "vr[]");
+        };
         if slice_mut(value, nvr).is_none() {
             return null_arg(inst, "fmi2GetString", "value[]");
         }
@@ -299,9 +393,16 @@ pub unsafe extern "C" fn fmi2GetString(c: Fmi2Component, vr: *const Fmi2ValueRef
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetString(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *const Fmi2String) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2SetString(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const Fmi2String,
+) -> Fmi2Status {
     call(c, Call::SetString, |inst| {
-        let Some(vr) = slice(vr, nvr) else { return null_arg(inst, "fmi2SetString", "vr[]") };
+        let Some(vr) = slice(vr, nvr) else {
+            return null_arg(inst, "fmi2SetString", "vr[]");
+        };
         if slice(value, nvr).is_none() {
             return null_arg(inst, "fmi2SetString", "value[]");
         }
@@ -329,7 +430,10 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuSt
         }
         let saved = inst.save();
         if (*state).is_null() {
-            *state = Box::into_raw(Box::new(BoxedState { tag: STATE_TAG, saved })) as Fmi2FmuState;
+            *state = Box::into_raw(Box::new(BoxedState {
+                tag: STATE_TAG,
+                saved,
+            })) as Fmi2FmuState;
             return Fmi2Status::Ok;
         }
         match boxed(*state) {
@@ -337,7 +441,10 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuSt
                 b.saved = saved;
                 Fmi2Status::Ok
             }
-            None => inst.error(format_args!("{F}: *FMUstate = {:p} is invalid: must be NULL or a state made by this FMU", *state)),
+            None => inst.error(format_args!(
+                "{F}: *FMUstate = {:p} is invalid: must be NULL or a state made by this FMU",
+                *state
+            )),
         }
     })
 }
@@ -357,7 +464,10 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) 
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: Fmi2Component,
+    state: *mut Fmi2FmuState,
+) -> Fmi2Status {
     call(c, Call::FreeFmuState, |inst| {
         const F: &str = "fmi2FreeFMUstate";
         if state.is_null() || (*state).is_null() {
@@ -370,20 +480,29 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: Fmi2Component, state: *mut Fmi2FmuS
                 *state = ptr::null_mut();
                 Fmi2Status::Ok
             }
-            None => inst.error(format_args!("{F}: *FMUstate = {:p} is invalid: must be a state made by this FMU", *state)),
+            None => inst.error(format_args!(
+                "{F}: *FMUstate = {:p} is invalid: must be a state made by this FMU",
+                *state
+            )),
         }
     })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: Fmi2Component, state: Fmi2FmuState, size: *mut usize) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    size: *mut usize,
+) -> Fmi2Status {
     call(c, Call::SerializedFmuStateSize, |inst| {
         const F: &str = "fmi2SerializedFMUstateSize";
         if size.is_null() {
             return null_arg(inst, F, "size");
         }
         if boxed(state).is_none() {
-            return inst.error(format_args!("{F}: FMUstate = {state:p} is invalid: must be a state made by this FMU"));
+            return inst.error(format_args!(
+                "{F}: FMUstate = {state:p} is invalid: must be a state made by this FMU"
+            ));
         }
         *size = LEN;
         Fmi2Status::Ok
@@ -391,14 +510,23 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: Fmi2Component, state: Fmi
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(c: Fmi2Component, state: Fmi2FmuState, bytes: *mut Fmi2Byte, size: usize) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    bytes: *mut Fmi2Byte,
+    size: usize,
+) -> Fmi2Status {
     call(c, Call::SerializeFmuState, |inst| {
         const F: &str = "fmi2SerializeFMUstate";
         let Some(b) = boxed(state) else {
-            return inst.error(format_args!("{F}: FMUstate = {state:p} is invalid: must be a state made by this FMU"));
+            return inst.error(format_args!(
+                "{F}: FMUstate = {state:p} is invalid: must be a state made by this FMU"
+            ));
         };
         if size < LEN {
-            return inst.error(format_args!("{F}: size = {size} is invalid: must be >= {LEN} (fmi2SerializedFMUstateSize)"));
+            return inst.error(format_args!(
+                "{F}: size = {size} is invalid: must be >= {LEN} (fmi2SerializedFMUstateSize)"
+            ));
         }
         if bytes.is_null() {
             return null_arg(inst, F, "serializedState");
@@ -411,19 +539,29 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(c: Fmi2Component, state: Fmi2FmuS
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: Fmi2Component, bytes: *const Fmi2Byte, size: usize, state: *mut Fmi2FmuState) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: Fmi2Component,
+    bytes: *const Fmi2Byte,
+    size: usize,
+    state: *mut Fmi2FmuState,
+) -> Fmi2Status {
     call(c, Call::DeSerializeFmuState, |inst| {
         const F: &str = "fmi2DeSerializeFMUstate";
         if state.is_null() {
             return null_arg(inst, F, "FMUstate");
         }
-        let Some(data) = slice(bytes as *const u8, size) else { return null_arg(inst, F, "serializedState") };
+        let Some(data) = slice(bytes as *const u8, size) else {
+            return null_arg(inst, F, "serializedState");
+        };
         let saved = match inst.deserialize(data) {
             Ok(s) => s,
             Err(s) => return s,
         };
         if (*state).is_null() {
-            *state = Box::into_raw(Box::new(BoxedState { tag: STATE_TAG, saved })) as Fmi2FmuState;
+            *state = Box::into_raw(Box::new(BoxedState {
+                tag: STATE_TAG,
+                saved,
+            })) as Fmi2FmuState;
             return Fmi2Status::Ok;
         }
         match boxed(*state) {
@@ -431,7 +569,10 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: Fmi2Component, bytes: *const
                 b.saved = saved;
                 Fmi2Status::Ok
             }
-            None => inst.error(format_args!("{F}: *FMUstate = {:p} is invalid: must be NULL or a state made by this FMU", *state)),
+            None => inst.error(format_args!(
+                "{F}: *FMUstate = {:p} is invalid: must be NULL or a state made by this FMU",
+                *state
+            )),
         }
     })
 }
@@ -447,7 +588,9 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dv_unknown: *mut Fmi2Real,
 ) -> Fmi2Status {
     call(c, Call::GetDirectionalDerivative, |inst| {
-        inst.error(format_args!("fmi2GetDirectionalDerivative: not supported: providesDirectionalDerivative = false"))
+        inst.error(format_args!(
+            "fmi2GetDirectionalDerivative: not supported: providesDirectionalDerivative = false"
+        ))
     })
 }
 
@@ -474,7 +617,11 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     _order: *const Fmi2Integer,
     _value: *mut Fmi2Real,
 ) -> Fmi2Status {
-    call(c, Call::GetRealOutputDerivatives, |inst| inst.error(format_args!("fmi2GetRealOutputDerivatives: not supported: maxOutputDerivativeOrder = 0")))
+    call(c, Call::GetRealOutputDerivatives, |inst| {
+        inst.error(format_args!(
+            "fmi2GetRealOutputDerivatives: not supported: maxOutputDerivativeOrder = 0"
+        ))
+    })
 }
 
 #[no_mangle]
@@ -484,7 +631,9 @@ pub unsafe extern "C" fn fmi2DoStep(
     communication_step_size: Fmi2Real,
     _no_set_fmu_state_prior_to_current_point: Fmi2Boolean,
 ) -> Fmi2Status {
-    call(c, Call::DoStep, |inst| inst.do_step(current_communication_point, communication_step_size))
+    call(c, Call::DoStep, |inst| {
+        inst.do_step(current_communication_point, communication_step_size)
+    })
 }
 
 #[no_mangle]
@@ -495,7 +644,14 @@ pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
 
 /// The fmi2Get*Status functions: `value` checked, then the one status kind each one serves
 /// (`known`), every other kind refused by `Instance::status_unavailable`.
-unsafe fn status<T>(c: Fmi2Component, which: Call, fname: &str, kind: c_int, value: *mut T, known: impl FnOnce(&Instance, c_int) -> Option<T>) -> Fmi2Status {
+unsafe fn status<T>(
+    c: Fmi2Component,
+    which: Call,
+    fname: &str,
+    kind: c_int,
+    value: *mut T,
+    known: impl FnOnce(&Instance, c_int) -> Option<T>,
+) -> Fmi2Status {
     call(c, which, |inst| {
         if value.is_null() {
             return null_arg(inst, fname, "value");
@@ -511,30 +667,78 @@ unsafe fn status<T>(c: Fmi2Component, which: Call, fname: &str, kind: c_int, val
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2Status) -> Fmi2Status {
-    status(c, Call::GetStatus, "fmi2GetStatus", kind, value, |_, _| None)
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2Real) -> Fmi2Status {
-    status(c, Call::GetRealStatus, "fmi2GetRealStatus", kind, value, |inst, kind| (kind == FMI2_LAST_SUCCESSFUL_TIME).then(|| inst.last_successful_time()))
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2Integer) -> Fmi2Status {
-    status(c, Call::GetIntegerStatus, "fmi2GetIntegerStatus", kind, value, |_, _| None)
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2Boolean) -> Fmi2Status {
-    status(c, Call::GetBooleanStatus, "fmi2GetBooleanStatus", kind, value, |inst, kind| {
-        (kind == FMI2_TERMINATED).then(|| inst.terminate_requested() as Fmi2Boolean)
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: Fmi2Component,
+    kind: c_int,
+    value: *mut Fmi2Status,
+) -> Fmi2Status {
+    status(c, Call::GetStatus, "fmi2GetStatus", kind, value, |_, _| {
+        None
     })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetStringStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2String) -> Fmi2Status {
-    status(c, Call::GetStringStatus, "fmi2GetStringStatus", kind, value, |_, _| None)
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: Fmi2Component,
+    kind: c_int,
+    value: *mut Fmi2Real,
+) -> Fmi2Status {
+    status(
+        c,
+        Call::GetRealStatus,
+        "fmi2GetRealStatus",
+        kind,
+        value,
+        |inst, kind| (kind == FMI2_LAST_SUCCESSFUL_TIME).then(|| inst.last_successful_time()),
+    )
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: Fmi2Component,
+    kind: c_int,
+    value: *mut Fmi2Integer,
+) -> Fmi2Status {
+    status(
+        c,
+        Call::GetIntegerStatus,
+        "fmi2GetIntegerStatus",
+        kind,
+        value,
+        |_, _| None,
+    )
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: Fmi2Component,
+    kind: c_int,
+    value: *mut Fmi2Boolean,
+) -> Fmi2Status {
+    status(
+        c,
+        Call::GetBooleanStatus,
+        "fmi2GetBooleanStatus",
+        kind,
+        value,
+        |inst, kind| (kind == FMI2_TERMINATED).then(|| inst.terminate_requested() as Fmi2Boolean),
+    )
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: Fmi2Component,
+    kind: c_int,
+    value: *mut Fmi2String,
+) -> Fmi2Status {
+    status(
+        c,
+        Call::GetStringStatus,
+        "fmi2GetStringStatus",
+        kind,
+        value,
+        |_, _| None,
+    )
 }
 
 // ---- Model Exchange only: refused (the state table marks them) ----------------------------------

@@ -2,15 +2,23 @@
 
 use std::fmt::Write;
 
-use super::variables::{mode_description, mode_ignores, Causality, EnumType, Type, LOG_CATEGORIES, VARIABLES};
-use super::xml::{escape, value_text, CO_SIMULATION_FLAGS, DEFAULT_START_TIME, DEFAULT_STEP_SIZE, DEFAULT_STOP_TIME, MODEL_NAME};
+use super::variables::{
+    mode_description, mode_ignores, Causality, EnumType, Type, LOG_CATEGORIES, VARIABLES,
+};
+use super::xml::{
+    escape, value_text, CO_SIMULATION_FLAGS, DEFAULT_START_TIME, DEFAULT_STEP_SIZE,
+    DEFAULT_STOP_TIME, MODEL_NAME,
+};
 use crate::params::Mode;
 
 /// The documentation page.
 pub fn index_html() -> String {
     let mut h = String::with_capacity(32 * 1024);
     let guid = super::xml::guid_str();
-    let _ = writeln!(h, "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">");
+    let _ = writeln!(
+        h,
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">"
+    );
     let _ = writeln!(h, "<title>{MODEL_NAME} FMU</title>");
     let _ = writeln!(
         h,
@@ -27,25 +35,42 @@ pub fn index_html() -> String {
     );
 
     let _ = writeln!(h, "<h2>Modes</h2>\n<p>Parameter <code>mode</code> (fixed, Enumeration <code>Mode</code>).</p>");
-    let _ = writeln!(h, "<table>\n<tr><th>value</th><th>mode</th><th>meaning</th><th>ignored inputs</th></tr>");
+    let _ = writeln!(
+        h,
+        "<table>\n<tr><th>value</th><th>mode</th><th>meaning</th><th>ignored inputs</th></tr>"
+    );
     for (i, m) in Mode::ALL.iter().enumerate() {
-        let ign = mode_ignores(*m).iter().map(|s| format!("<code>{s}</code>")).collect::<Vec<_>>().join(", ");
+        let ign = mode_ignores(*m)
+            .iter()
+            .map(|s| format!("<code>{s}</code>"))
+            .collect::<Vec<_>>()
+            .join(", ");
         let _ = writeln!(
             h,
             "<tr><td>{}</td><td><code>{}</code>{}</td><td>{}</td><td>{}</td></tr>",
             i + 1,
             m.name(),
-            if *m == Mode::default() { " (default)" } else { "" },
+            if *m == Mode::default() {
+                " (default)"
+            } else {
+                ""
+            },
             escape(mode_description(*m)),
             ign
         );
     }
     let _ = writeln!(h, "</table>");
-    let _ = writeln!(h, "<p>An input that the mode does not use is accepted (and validated) but has no effect.</p>");
+    let _ = writeln!(
+        h,
+        "<p>An input that the mode does not use is accepted (and validated) but has no effect.</p>"
+    );
 
     let _ = writeln!(h, "<h2>Enumerations</h2>");
     for t in EnumType::ALL {
-        let items = t.items().map(|it| format!("{} = <code>{}</code>", it.value, escape(it.name))).collect::<Vec<_>>();
+        let items = t
+            .items()
+            .map(|it| format!("{} = <code>{}</code>", it.value, escape(it.name)))
+            .collect::<Vec<_>>();
         let _ = writeln!(h, "<p><code>{}</code>: {}</p>", t.name(), items.join(", "));
     }
 
@@ -86,7 +111,10 @@ pub fn index_html() -> String {
     let _ = writeln!(h, "</table>");
     let tunable: Vec<_> = VARIABLES
         .iter()
-        .filter(|v| v.causality == Causality::Parameter && v.variability == super::variables::Variability::Tunable)
+        .filter(|v| {
+            v.causality == Causality::Parameter
+                && v.variability == super::variables::Variability::Tunable
+        })
         .map(|v| format!("<code>{}</code>", v.name))
         .collect();
     let _ = writeln!(

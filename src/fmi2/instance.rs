@@ -33,7 +33,10 @@ pub struct MsgBuf {
 
 impl MsgBuf {
     pub fn new() -> Self {
-        Self { buf: [0; 1024], len: 0 }
+        Self {
+            buf: [0; 1024],
+            len: 0,
+        }
     }
     /// The text as a NUL-terminated C string.
     pub fn as_ptr(&mut self) -> *const c_char {
@@ -87,14 +90,29 @@ impl<T: fmt::Display> fmt::Display for Assignments<'_, T> {
 ///
 /// # Safety
 /// `name` must be a NUL-terminated string valid for the call, `cb` the host's callbacks.
-pub unsafe fn emit(cb: &Fmi2CallbackFunctions, name: *const c_char, status: Fmi2Status, cat: usize, args: fmt::Arguments) {
+pub unsafe fn emit(
+    cb: &Fmi2CallbackFunctions,
+    name: *const c_char,
+    status: Fmi2Status,
+    cat: usize,
+    args: fmt::Arguments,
+) {
     let Some(logger) = cb.logger else { return };
     let mut m = MsgBuf::new();
     let _ = m.write_fmt(args);
     let cat = CATEGORY_CSTR[cat].as_ptr() as *const c_char;
     // SAFETY: the host gave this logger in fmi2Instantiate; all strings are NUL-terminated and live
     // for the call (the caller vouches for `name`); "%s" consumes exactly the one variadic char*.
-    unsafe { logger(cb.component_environment, name, status, cat, c"%s".as_ptr(), m.as_ptr()) }
+    unsafe {
+        logger(
+            cb.component_environment,
+            name,
+            status,
+            cat,
+            c"%s".as_ptr(),
+            m.as_ptr(),
+        )
+    }
 }
 
 /// An instance of the FMU.
@@ -119,11 +137,17 @@ pub struct Instance {
 }
 
 fn default_model() -> Model {
-    Model::with_inputs(ModelConfig::default(), Inputs::default()).expect("the core's defaults are valid")
+    Model::with_inputs(ModelConfig::default(), Inputs::default())
+        .expect("the core's defaults are valid")
 }
 
 impl Instance {
-    pub fn new(name: CString, callbacks: Fmi2CallbackFunctions, logging_on: bool, guid: &str) -> Self {
+    pub fn new(
+        name: CString,
+        callbacks: Fmi2CallbackFunctions,
+        logging_on: bool,
+        guid: &str,
+    ) -> Self {
         let model = default_model();
         let outputs = model.outputs();
         let mut inst = Self {
@@ -159,7 +183,11 @@ impl Instance {
     pub fn log(&self, status: Fmi2Status, cats: &[usize], args: fmt::Arguments) {
         let always = status.severity() >= Fmi2Status::Error.severity();
         // The message goes out under the first of `cats` the host enabled (errors: the first).
-        let cat = if always { cats.first() } else { cats.iter().find(|c| self.enabled(**c)) };
+        let cat = if always {
+            cats.first()
+        } else {
+            cats.iter().find(|c| self.enabled(**c))
+        };
         if let Some(&cat) = cat {
             // SAFETY: `name` is the instance's own CString.
             unsafe { emit(&self.callbacks, self.name.as_ptr(), status, cat, args) };
@@ -206,9 +234,16 @@ impl Instance {
 
     // ---- life cycle -----------------------------------------------------------------------------
 
-    pub fn setup_experiment(&mut self, tol: Option<f64>, start: f64, stop: Option<f64>) -> Fmi2Status {
+    pub fn setup_experiment(
+        &mut self,
+        tol: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Fmi2Status {
         if !start.is_finite() {
-            return self.error(format_args!("fmi2SetupExperiment: startTime = {start} is invalid: must be finite"));
+            return self.error(format_args!(
+                "fmi2SetupExperiment: startTime = {start} is invalid: must be finite"
+            ));
         }
         if let Some(tol) = tol {
             if !(tol.is_finite() && tol > 0.0) {
@@ -273,7 +308,10 @@ impl Instance {
     /// The row of `vr` if it exists and is served by `family` ("Real", "Integer", "Boolean", "String").
     fn row(&self, fname: &str, family: &str, vr: u32) -> Result<&'static Variable, Fmi2Status> {
         let Some(v) = variable(vr) else {
-            return Err(self.error(format_args!("{fname}: value reference = {vr} is invalid: must be < {} (unknown variable)", VARIABLES.len())));
+            return Err(self.error(format_args!(
+                "{fname}: value reference = {vr} is invalid: must be < {} (unknown variable)",
+                VARIABLES.len()
+            )));
         };
         let f = v.ty.family();
         // Same literal first (no memcmp on the per-step path), then by content.
@@ -326,7 +364,11 @@ impl Instance {
         self.refresh_outputs();
         for (r, o) in vrs.iter().zip(out.iter_mut()) {
             // Outputs first: what a master reads every step (an output row is always a Real).
-            if let Some(Variable { slot: Slot::Output(i), .. }) = variable(*r) {
+            if let Some(Variable {
+                slot: Slot::Output(i),
+                ..
+            }) = variable(*r)
+            {
                 *o = self.outputs.value(*i);
                 continue;
             }
@@ -394,7 +436,10 @@ impl Instance {
                 return s;
             }
             if !x.is_finite() {
-                return self.error(format_args!("{F}: {}", ParamError::new(v.name, *x, "must be finite")));
+                return self.error(format_args!(
+                    "{F}: {}",
+                    ParamError::new(v.name, *x, "must be finite")
+                ));
             }
             match v.slot {
                 Slot::Param(_, set) => set(cfg.get_or_insert_with(|| *self.model.config()), *x),
@@ -419,9 +464,19 @@ impl Instance {
             let bad = |t: EnumType, this: &Self| {
                 let mut allowed = MsgBuf::new();
                 for (i, it) in t.items().enumerate() {
-                    let _ = write!(allowed, "{}{} ({})", if i > 0 { ", " } else { "" }, it.value, it.name);
+                    let _ = write!(
+                        allowed,
+                        "{}{} ({})",
+                        if i > 0 { ", " } else { "" },
+                        it.value,
+                        it.name
+                    );
                 }
-                this.error(format_args!("{F}: {} = {x} is invalid: must be one of {}", v.name, allowed.as_str()))
+                this.error(format_args!(
+                    "{F}: {} = {x} is invalid: must be one of {}",
+                    v.name,
+                    allowed.as_str()
+                ))
             };
             match v.slot {
                 Slot::Mode => match crate::Mode::from_code(*x) {
@@ -460,7 +515,13 @@ impl Instance {
     }
 
     /// Validates and applies a new configuration and inputs at once; nothing changes on error.
-    fn commit(&mut self, fname: &str, cfg: Option<ModelConfig>, inp: Inputs, what: &dyn fmt::Display) -> Fmi2Status {
+    fn commit(
+        &mut self,
+        fname: &str,
+        cfg: Option<ModelConfig>,
+        inp: Inputs,
+        what: &dyn fmt::Display,
+    ) -> Fmi2Status {
         if let Some(cfg) = &cfg {
             if let Err(e) = cfg.validate() {
                 return self.error(format_args!("{fname}: {e}"));
@@ -486,7 +547,9 @@ impl Instance {
         };
         match result {
             Ok(()) => self.after_change(fname),
-            Err(e @ crate::Error::NonFiniteOutput { .. }) => self.error(format_args!("{fname}: {what}: {e}")),
+            Err(e @ crate::Error::NonFiniteOutput { .. }) => {
+                self.error(format_args!("{fname}: {what}: {e}"))
+            }
             Err(e) => self.error(format_args!("{fname}: {e}")),
         }
     }
@@ -528,7 +591,9 @@ impl Instance {
         const F: &str = "fmi2DoStep";
         let now = self.model.time();
         if !(h.is_finite() && h > 0.0) {
-            return self.error(format_args!("{F}: communicationStepSize = {h} is invalid: must be finite and > 0"));
+            return self.error(format_args!(
+                "{F}: communicationStepSize = {h} is invalid: must be finite and > 0"
+            ));
         }
         if !(t.is_finite() && (t - now).abs() <= TIME_TOLERANCE * now.abs().max(1.0)) {
             return self.error(format_args!(
@@ -538,9 +603,15 @@ impl Instance {
         match self.model.step(h) {
             Ok(_) => {}
             Err(e @ crate::Error::NonFiniteOutput { .. }) => {
-                return self.error(format_args!("{F}: step from t = {now} s with h = {h} s failed (the state overflows): {e}"));
+                return self.error(format_args!(
+                    "{F}: step from t = {now} s with h = {h} s failed (the state overflows): {e}"
+                ));
             }
-            Err(e) => return self.error(format_args!("{F}: step from t = {now} s with h = {h} s failed: {e}")),
+            Err(e) => {
+                return self.error(format_args!(
+                    "{F}: step from t = {now} s with h = {h} s failed: {e}"
+                ))
+            }
         }
         self.outputs = self.model.outputs();
         self.outputs_stale = false;
@@ -550,7 +621,11 @@ impl Instance {
             self.log(
                 Fmi2Status::Warning,
                 &[CAT_EVENTS, CAT_WARNING],
-                format_args!("{F}: wheel lift at t = {} s: load_transfer_ratio = {} (abs >= 1)", self.model.time(), self.outputs.load_transfer_ratio),
+                format_args!(
+                    "{F}: wheel lift at t = {} s: load_transfer_ratio = {} (abs >= 1)",
+                    self.model.time(),
+                    self.outputs.load_transfer_ratio
+                ),
             );
             status = worst(status, Fmi2Status::Warning);
         }
@@ -561,7 +636,10 @@ impl Instance {
             self.log(
                 Fmi2Status::Discard,
                 &[CAT_EVENTS, CAT_WARNING],
-                format_args!("{F}: stop_on_wheel_lift: stopping at t = {} s (fmi2Terminated is true)", self.model.time()),
+                format_args!(
+                    "{F}: stop_on_wheel_lift: stopping at t = {} s (fmi2Terminated is true)",
+                    self.model.time()
+                ),
             );
             status = worst(status, Fmi2Status::Discard);
         }
@@ -634,7 +712,8 @@ impl Instance {
 
     pub fn deserialize(&self, bytes: &[u8]) -> Result<Saved, Fmi2Status> {
         const F: &str = "fmi2DeSerializeFMUstate";
-        let s = serialize::decode(bytes, self.fingerprint).map_err(|e| self.error(format_args!("{F}: {e}")))?;
+        let s = serialize::decode(bytes, self.fingerprint)
+            .map_err(|e| self.error(format_args!("{F}: {e}")))?;
         // A step-size proposal the integrator would refuse at once (it needs h > 1e-14 max(1, |t|))
         // would leave an instance that can never step again.
         let (h, floor) = (s.model.h_next, 1e-14 * s.model.time.abs().max(1.0));
@@ -643,8 +722,12 @@ impl Instance {
         }
         match Self::model_of(&s) {
             Ok(_) => Ok(s),
-            Err(e @ crate::Error::NonFiniteOutput { .. }) => Err(self.error(format_args!("{F}: serialized state: {e}"))),
-            Err(e) => Err(self.error(format_args!("{F}: serialized state holds an invalid value: {e}"))),
+            Err(e @ crate::Error::NonFiniteOutput { .. }) => {
+                Err(self.error(format_args!("{F}: serialized state: {e}")))
+            }
+            Err(e) => Err(self.error(format_args!(
+                "{F}: serialized state holds an invalid value: {e}"
+            ))),
         }
     }
 

@@ -110,10 +110,18 @@ pub struct Rule {
 }
 
 const fn cs(name: &'static str, allowed: u8) -> Rule {
-    Rule { name, allowed, model_exchange_only: false }
+    Rule {
+        name,
+        allowed,
+        model_exchange_only: false,
+    }
 }
 const fn me(name: &'static str) -> Rule {
-    Rule { name, allowed: NONE, model_exchange_only: true }
+    Rule {
+        name,
+        allowed: NONE,
+        model_exchange_only: true,
+    }
 }
 
 /// THE table: which call is allowed in which state.

@@ -89,9 +89,11 @@ pub type Fmi2CallbackLogger = unsafe extern "C" fn(
     message: Fmi2String,
     ...
 );
-pub type Fmi2CallbackAllocateMemory = unsafe extern "C" fn(n_obj: usize, size: usize) -> *mut c_void;
+pub type Fmi2CallbackAllocateMemory =
+    unsafe extern "C" fn(n_obj: usize, size: usize) -> *mut c_void;
 pub type Fmi2CallbackFreeMemory = unsafe extern "C" fn(obj: *mut c_void);
-pub type Fmi2StepFinished = unsafe extern "C" fn(component_environment: Fmi2ComponentEnvironment, status: Fmi2Status);
+pub type Fmi2StepFinished =
+    unsafe extern "C" fn(component_environment: Fmi2ComponentEnvironment, status: Fmi2Status);
 
 /// `fmi2CallbackFunctions`. Every pointer may be NULL (canNotUseMemoryManagementFunctions = true:
 /// the memory functions are never called).

@@ -2,7 +2,9 @@
 
 use std::fmt::Write;
 
-use super::variables::{Causality, EnumType, Type, Value, Variable, LOG_CATEGORIES, UNITS, VARIABLES};
+use super::variables::{
+    Causality, EnumType, Type, Value, Variable, LOG_CATEGORIES, UNITS, VARIABLES,
+};
 
 pub const MODEL_NAME: &str = "TankerSlosh";
 pub const MODEL_IDENTIFIER: &str = "TankerSlosh";
@@ -85,10 +87,17 @@ fn render(guid: &str) -> String {
     let _ = writeln!(x, "  modelName=\"{MODEL_NAME}\"");
     let _ = writeln!(x, "  guid=\"{guid}\"");
     let _ = writeln!(x, "  description=\"Rollover physics of a partially filled tank truck: yaw-roll-slosh vehicle with a trammel-pendulum liquid\"");
-    let _ = writeln!(x, "  generationTool=\"tanker-slosh {}\"", env!("CARGO_PKG_VERSION"));
+    let _ = writeln!(
+        x,
+        "  generationTool=\"tanker-slosh {}\"",
+        env!("CARGO_PKG_VERSION")
+    );
     let _ = writeln!(x, "  variableNamingConvention=\"structured\"");
     let _ = writeln!(x, "  numberOfEventIndicators=\"0\">");
-    let _ = write!(x, "  <CoSimulation\n    modelIdentifier=\"{MODEL_IDENTIFIER}\"");
+    let _ = write!(
+        x,
+        "  <CoSimulation\n    modelIdentifier=\"{MODEL_IDENTIFIER}\""
+    );
     for (k, v) in CO_SIMULATION_FLAGS {
         let _ = write!(x, "\n    {k}=\"{v}\"");
     }
@@ -111,7 +120,12 @@ fn render(guid: &str) -> String {
         let _ = writeln!(x, "    <SimpleType name=\"{}\">", t.name());
         let _ = writeln!(x, "      <Enumeration>");
         for it in t.items() {
-            let _ = write!(x, "        <Item name=\"{}\" value=\"{}\"", escape(it.name), it.value);
+            let _ = write!(
+                x,
+                "        <Item name=\"{}\" value=\"{}\"",
+                escape(it.name),
+                it.value
+            );
             if let Some(d) = it.description {
                 let _ = write!(x, " description=\"{}\"", escape(d));
             }
@@ -124,11 +138,19 @@ fn render(guid: &str) -> String {
 
     let _ = writeln!(x, "  <LogCategories>");
     for (name, d) in LOG_CATEGORIES {
-        let _ = writeln!(x, "    <Category name=\"{name}\" description=\"{}\"/>", escape(d));
+        let _ = writeln!(
+            x,
+            "    <Category name=\"{name}\" description=\"{}\"/>",
+            escape(d)
+        );
     }
     let _ = writeln!(x, "  </LogCategories>");
 
-    let _ = writeln!(x, "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" stepSize=\"{}\"/>", DEFAULT_START_TIME, DEFAULT_STOP_TIME, DEFAULT_STEP_SIZE);
+    let _ = writeln!(
+        x,
+        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" stepSize=\"{}\"/>",
+        DEFAULT_START_TIME, DEFAULT_STOP_TIME, DEFAULT_STEP_SIZE
+    );
 
     let _ = writeln!(x, "  <ModelVariables>");
     for v in VARIABLES {
@@ -153,12 +175,18 @@ fn render(guid: &str) -> String {
 
     let _ = writeln!(x, "  <ModelStructure>");
     let _ = writeln!(x, "    <Outputs>");
-    for v in VARIABLES.iter().filter(|v| v.causality == Causality::Output) {
+    for v in VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+    {
         let _ = writeln!(x, "      <Unknown index=\"{}\"/>", v.vr + 1);
     }
     let _ = writeln!(x, "    </Outputs>");
     let _ = writeln!(x, "    <InitialUnknowns>");
-    for v in VARIABLES.iter().filter(|v| v.causality == Causality::Output) {
+    for v in VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+    {
         let _ = writeln!(x, "      <Unknown index=\"{}\"/>", v.vr + 1);
     }
     let _ = writeln!(x, "    </InitialUnknowns>");
@@ -192,7 +220,14 @@ pub fn guid_str() -> &'static str {
     let bytes = GUID.get_or_init(|| {
         let h = fnv1a_128(render("").as_bytes());
         let hex = format!("{h:032x}");
-        let text = format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32]);
+        let text = format!(
+            "{{{}-{}-{}-{}-{}}}",
+            &hex[0..8],
+            &hex[8..12],
+            &hex[12..16],
+            &hex[16..20],
+            &hex[20..32]
+        );
         let mut b = [0u8; 38];
         b.copy_from_slice(text.as_bytes());
         b

@@ -25,7 +25,12 @@ const FATAL_TAG: u64 = 0x544b_534c_4641_5441;
 
 /// Runs an instance function: NULL and tag check, state table, body in `catch_unwind`, then the
 /// one rule: the worst status decides the state (Error -> error state, Fatal -> fatal).
-unsafe fn call(c: Fmi3Instance, which: Call, fname: &str, body: impl FnOnce(&mut Instance) -> Fmi3Status) -> Fmi3Status {
+unsafe fn call(
+    c: Fmi3Instance,
+    which: Call,
+    fname: &str,
+    body: impl FnOnce(&mut Instance) -> Fmi3Status,
+) -> Fmi3Status {
     if c.is_null() {
         return Fmi3Status::Error;
     }
@@ -38,7 +43,10 @@ unsafe fn call(c: Fmi3Instance, which: Call, fname: &str, body: impl FnOnce(&mut
     let r = catch_unwind(AssertUnwindSafe(|| {
         let inst = &mut *inst;
         if !allowed(which, inst.state) {
-            return inst.error(format_args!("{fname}: illegal call sequence (state {})", inst.state.name()));
+            return inst.error(format_args!(
+                "{fname}: illegal call sequence (state {})",
+                inst.state.name()
+            ));
         }
         body(inst)
     }));
@@ -46,7 +54,11 @@ unsafe fn call(c: Fmi3Instance, which: Call, fname: &str, body: impl FnOnce(&mut
     let status = match r {
         Ok(s) => s,
         Err(p) => {
-            inst.log(Fmi3Status::Fatal, &[CAT_ERROR], format_args!("{fname}: internal error: {}", panic_text(&*p)));
+            inst.log(
+                Fmi3Status::Fatal,
+                &[CAT_ERROR],
+                format_args!("{fname}: internal error: {}", panic_text(&*p)),
+            );
             Fmi3Status::Fatal
         }
     };
@@ -59,7 +71,9 @@ unsafe fn call(c: Fmi3Instance, which: Call, fname: &str, body: impl FnOnce(&mut
 }
 
 fn null_arg(inst: &Instance, fname: &str, arg: &str) -> Fmi3Status {
-    inst.error(format_args!("{fname}: {arg} = NULL is invalid: must point to the values"))
+    inst.error(format_args!(
+        "{fname}: {arg} = NULL is invalid: must point to the values"
+    ))
 }
 
 /// Writes `v` through `p` if the host gave a pointer (FMI 3.0 output arguments).
@@ -88,7 +102,13 @@ unsafe fn instantiate(
 ) -> Fmi3Instance {
     let r = catch_unwind(AssertUnwindSafe(|| {
         if instance_name.is_null() || *instance_name == 0 {
-            logger.emit(Fmi3Status::Error, CAT_ERROR, format_args!("{fname}: instanceName = NULL or empty is invalid: must be a non-empty string"));
+            logger.emit(
+                Fmi3Status::Error,
+                CAT_ERROR,
+                format_args!(
+                    "{fname}: instanceName = NULL or empty is invalid: must be a non-empty string"
+                ),
+            );
             return ptr::null_mut();
         }
         if let Some(why) = refuse {
@@ -96,7 +116,11 @@ unsafe fn instantiate(
             return ptr::null_mut();
         }
         let expected = super::xml::instantiation_token();
-        let given = if token.is_null() { None } else { Some(CStr::from_ptr(token)) };
+        let given = if token.is_null() {
+            None
+        } else {
+            Some(CStr::from_ptr(token))
+        };
         if given.map(|g| g.to_bytes()) != Some(expected.as_bytes()) {
             let shown = given.map_or("NULL".into(), |g| g.to_string_lossy());
             logger.emit(
@@ -132,10 +156,20 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
     log_message: Option<Fmi3LogMessageCallback>,
     _intermediate_update: Option<Fmi3IntermediateUpdateCallback>,
 ) -> Fmi3Instance {
-    let logger = Logger { callback: log_message, environment: instance_environment };
+    let logger = Logger {
+        callback: log_message,
+        environment: instance_environment,
+    };
     let refuse = (event_mode_used != FMI3_FALSE)
         .then_some("eventModeUsed = true is invalid: must be false (hasEventMode = false: this FMU has no events in Co-Simulation)");
-    instantiate("fmi3InstantiateCoSimulation", instance_name, instantiation_token, logging_on, logger, refuse)
+    instantiate(
+        "fmi3InstantiateCoSimulation",
+        instance_name,
+        instantiation_token,
+        logging_on,
+        logger,
+        refuse,
+    )
 }
 
 #[no_mangle]
@@ -148,9 +182,19 @@ pub unsafe extern "C" fn fmi3InstantiateModelExchange(
     instance_environment: Fmi3InstanceEnvironment,
     log_message: Option<Fmi3LogMessageCallback>,
 ) -> Fmi3Instance {
-    let logger = Logger { callback: log_message, environment: instance_environment };
+    let logger = Logger {
+        callback: log_message,
+        environment: instance_environment,
+    };
     let why = "not supported: this FMU implements Co-Simulation only (no ModelExchange element)";
-    instantiate("fmi3InstantiateModelExchange", instance_name, instantiation_token, logging_on, logger, Some(why))
+    instantiate(
+        "fmi3InstantiateModelExchange",
+        instance_name,
+        instantiation_token,
+        logging_on,
+        logger,
+        Some(why),
+    )
 }
 
 #[no_mangle]
@@ -166,9 +210,20 @@ pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
     _lock_preemption: Option<Fmi3LockPreemptionCallback>,
     _unlock_preemption: Option<Fmi3UnlockPreemptionCallback>,
 ) -> Fmi3Instance {
-    let logger = Logger { callback: log_message, environment: instance_environment };
-    let why = "not supported: this FMU implements Co-Simulation only (no ScheduledExecution element)";
-    instantiate("fmi3InstantiateScheduledExecution", instance_name, instantiation_token, logging_on, logger, Some(why))
+    let logger = Logger {
+        callback: log_message,
+        environment: instance_environment,
+    };
+    let why =
+        "not supported: this FMU implements Co-Simulation only (no ScheduledExecution element)";
+    instantiate(
+        "fmi3InstantiateScheduledExecution",
+        instance_name,
+        instantiation_token,
+        logging_on,
+        logger,
+        Some(why),
+    )
 }
 
 /// Safe with NULL and after errors; frees the instance.
@@ -190,10 +245,17 @@ pub unsafe extern "C" fn fmi3FreeInstance(c: Fmi3Instance) {
 // ---- logging, life cycle ------------------------------------------------------------------------
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi3SetDebugLogging(c: Fmi3Instance, logging_on: Fmi3Boolean, n_categories: usize, categories: *const Fmi3String) -> Fmi3Status {
+pub unsafe extern "C" fn fmi3SetDebugLogging(
+    c: Fmi3Instance,
+    logging_on: Fmi3Boolean,
+    n_categories: usize,
+    categories: *const Fmi3String,
+) -> Fmi3Status {
     const F: &str = "fmi3SetDebugLogging";
     call(c, Call::SetDebugLogging, F, |inst| {
-        let Some(cats) = slice(categories, n_categories) else { return null_arg(inst, F, "categories") };
+        let Some(cats) = slice(categories, n_categories) else {
+            return null_arg(inst, F, "categories");
+        };
         let mut wanted = [false; 3];
         for p in cats {
             if p.is_null() {
@@ -204,7 +266,10 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(c: Fmi3Instance, logging_on: Fmi3Bo
                 Err(s) => return s,
             }
         }
-        inst.set_debug_logging(logging_on != FMI3_FALSE, (!cats.is_empty()).then_some(wanted))
+        inst.set_debug_logging(
+            logging_on != FMI3_FALSE,
+            (!cats.is_empty()).then_some(wanted),
+        )
     })
 }
 
@@ -217,23 +282,37 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
     stop_time_defined: Fmi3Boolean,
     stop_time: Fmi3Float64,
 ) -> Fmi3Status {
-    call(c, Call::EnterInitializationMode, "fmi3EnterInitializationMode", |inst| {
-        inst.enter_initialization_mode(
-            (tolerance_defined != FMI3_FALSE).then_some(tolerance),
-            start_time,
-            (stop_time_defined != FMI3_FALSE).then_some(stop_time),
-        )
-    })
+    call(
+        c,
+        Call::EnterInitializationMode,
+        "fmi3EnterInitializationMode",
+        |inst| {
+            inst.enter_initialization_mode(
+                (tolerance_defined != FMI3_FALSE).then_some(tolerance),
+                start_time,
+                (stop_time_defined != FMI3_FALSE).then_some(stop_time),
+            )
+        },
+    )
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3ExitInitializationMode(c: Fmi3Instance) -> Fmi3Status {
-    call(c, Call::ExitInitializationMode, "fmi3ExitInitializationMode", |inst| inst.exit_initialization_mode())
+    call(
+        c,
+        Call::ExitInitializationMode,
+        "fmi3ExitInitializationMode",
+        |inst| inst.exit_initialization_mode(),
+    )
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3EnterEventMode(c: Fmi3Instance) -> Fmi3Status {
-    call(c, Call::EnterEventMode, "fmi3EnterEventMode", |inst| inst.error(format_args!("fmi3EnterEventMode: not supported: hasEventMode = false")))
+    call(c, Call::EnterEventMode, "fmi3EnterEventMode", |inst| {
+        inst.error(format_args!(
+            "fmi3EnterEventMode: not supported: hasEventMode = false"
+        ))
+    })
 }
 
 #[no_mangle]
@@ -273,10 +352,31 @@ macro_rules! access {
     };
 }
 
-access!(fmi3GetFloat64, Get, Fmi3Float64, get_float64, mut, slice_mut);
+access!(
+    fmi3GetFloat64,
+    Get,
+    Fmi3Float64,
+    get_float64,
+    mut,
+    slice_mut
+);
 access!(fmi3GetInt64, Get, Fmi3Int64, get_int64, mut, slice_mut);
-access!(fmi3GetBoolean, Get, Fmi3Boolean, get_boolean, mut, slice_mut);
-access!(fmi3SetFloat64, SetFloat64, Fmi3Float64, set_float64, const, slice);
+access!(
+    fmi3GetBoolean,
+    Get,
+    Fmi3Boolean,
+    get_boolean,
+    mut,
+    slice_mut
+);
+access!(
+    fmi3SetFloat64,
+    SetFloat64,
+    Fmi3Float64,
+    set_float64,
+    const,
+    slice
+);
 access!(fmi3SetInt64, Set, Fmi3Int64, set_int64, const, slice);
 access!(fmi3SetBoolean, Set, Fmi3Boolean, set_boolean, const, slice);
 
@@ -334,7 +434,9 @@ pub unsafe extern "C" fn fmi3GetBinary(
 ) -> Fmi3Status {
     const F: &str = "fmi3GetBinary";
     call(c, Call::Get, F, |inst| {
-        let Some(vr) = slice(vr, nvr) else { return null_arg(inst, F, "valueReferences[]") };
+        let Some(vr) = slice(vr, nvr) else {
+            return null_arg(inst, F, "valueReferences[]");
+        };
         inst.no_variables(F, "Binary", vr)
     })
 }
@@ -350,7 +452,9 @@ pub unsafe extern "C" fn fmi3SetBinary(
 ) -> Fmi3Status {
     const F: &str = "fmi3SetBinary";
     call(c, Call::Set, F, |inst| {
-        let Some(vr) = slice(vr, nvr) else { return null_arg(inst, F, "valueReferences[]") };
+        let Some(vr) = slice(vr, nvr) else {
+            return null_arg(inst, F, "valueReferences[]");
+        };
         inst.no_variables(F, "Binary", vr)
     })
 }
@@ -389,9 +493,21 @@ unsupported!(fmi3SetShiftFraction, Clocks, "the FMU has no clocks",
     vr: *const Fmi3ValueReference, nvr: usize, counters: *const Fmi3UInt64, resolutions: *const Fmi3UInt64);
 unsupported!(fmi3ActivateModelPartition, Clocks, "the FMU implements no Scheduled Execution",
     clock_reference: Fmi3ValueReference, activation_time: Fmi3Float64);
-unsupported!(fmi3EnterConfigurationMode, EnterConfigurationMode, "the FMU has no structural parameters");
-unsupported!(fmi3ExitConfigurationMode, ExitConfigurationMode, "the FMU has no structural parameters");
-unsupported!(fmi3EvaluateDiscreteStates, EvaluateDiscreteStates, "providesEvaluateDiscreteStates = false");
+unsupported!(
+    fmi3EnterConfigurationMode,
+    EnterConfigurationMode,
+    "the FMU has no structural parameters"
+);
+unsupported!(
+    fmi3ExitConfigurationMode,
+    ExitConfigurationMode,
+    "the FMU has no structural parameters"
+);
+unsupported!(
+    fmi3EvaluateDiscreteStates,
+    EvaluateDiscreteStates,
+    "providesEvaluateDiscreteStates = false"
+);
 unsupported!(fmi3GetNumberOfVariableDependencies, GetNumberOfVariableDependencies,
     "the ModelStructure lists no dependencies (every output may depend on every input and parameter)",
     vr: Fmi3ValueReference, n: *mut usize);
@@ -416,7 +532,11 @@ unsupported!(fmi3UpdateDiscreteStates, UpdateDiscreteStates, "Model Exchange is 
     discrete_states_need_update: *mut Fmi3Boolean, terminate_simulation: *mut Fmi3Boolean,
     nominals_changed: *mut Fmi3Boolean, values_changed: *mut Fmi3Boolean, next_event_time_defined: *mut Fmi3Boolean,
     next_event_time: *mut Fmi3Float64);
-unsupported!(fmi3EnterContinuousTimeMode, EnterContinuousTimeMode, "Model Exchange is not implemented");
+unsupported!(
+    fmi3EnterContinuousTimeMode,
+    EnterContinuousTimeMode,
+    "Model Exchange is not implemented"
+);
 unsupported!(fmi3CompletedIntegratorStep, CompletedIntegratorStep, "Model Exchange is not implemented",
     no_set_fmu_state_prior: Fmi3Boolean, enter_event_mode: *mut Fmi3Boolean, terminate_simulation: *mut Fmi3Boolean);
 unsupported!(fmi3SetTime, SetTime, "Model Exchange is not implemented", time: Fmi3Float64);
@@ -442,9 +562,17 @@ unsafe fn boxed<'a>(p: Fmi3FmuState) -> Option<&'a mut BoxedState> {
 }
 
 /// Stores `saved` in `*state`: a new box when it is NULL, else the given state of ours.
-unsafe fn store(inst: &Instance, fname: &str, state: *mut Fmi3FmuState, saved: super::instance::Saved) -> Fmi3Status {
+unsafe fn store(
+    inst: &Instance,
+    fname: &str,
+    state: *mut Fmi3FmuState,
+    saved: super::instance::Saved,
+) -> Fmi3Status {
     if (*state).is_null() {
-        *state = Box::into_raw(Box::new(BoxedState { tag: STATE_TAG, saved })) as Fmi3FmuState;
+        *state = Box::into_raw(Box::new(BoxedState {
+            tag: STATE_TAG,
+            saved,
+        })) as Fmi3FmuState;
         return Fmi3Status::Ok;
     }
     match boxed(*state) {
@@ -452,7 +580,10 @@ unsafe fn store(inst: &Instance, fname: &str, state: *mut Fmi3FmuState, saved: s
             b.saved = saved;
             Fmi3Status::Ok
         }
-        None => inst.error(format_args!("{fname}: *FMUState = {:p} is invalid: must be NULL or a state made by this FMU", *state)),
+        None => inst.error(format_args!(
+            "{fname}: *FMUState = {:p} is invalid: must be NULL or a state made by this FMU",
+            *state
+        )),
     }
 }
 
@@ -470,12 +601,14 @@ pub unsafe extern "C" fn fmi3GetFMUState(c: Fmi3Instance, state: *mut Fmi3FmuSta
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SetFMUState(c: Fmi3Instance, state: Fmi3FmuState) -> Fmi3Status {
     const F: &str = "fmi3SetFMUState";
-    call(c, Call::SetFmuState, F, |inst| match boxed(state) {
+    call(c, Call::SetFmuState, F, |inst| {
+        match boxed(state) {
         Some(b) => {
             let saved = b.saved;
             inst.restore(F, &saved)
         }
         None => inst.error(format_args!("{F}: FMUState = {state:p} is invalid: must be a state made by fmi3GetFMUState or fmi3DeserializeFMUState")),
+    }
     })
 }
 
@@ -493,20 +626,29 @@ pub unsafe extern "C" fn fmi3FreeFMUState(c: Fmi3Instance, state: *mut Fmi3FmuSt
                 *state = ptr::null_mut();
                 Fmi3Status::Ok
             }
-            None => inst.error(format_args!("{F}: *FMUState = {:p} is invalid: must be a state made by this FMU", *state)),
+            None => inst.error(format_args!(
+                "{F}: *FMUState = {:p} is invalid: must be a state made by this FMU",
+                *state
+            )),
         }
     })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi3SerializedFMUStateSize(c: Fmi3Instance, state: Fmi3FmuState, size: *mut usize) -> Fmi3Status {
+pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
+    c: Fmi3Instance,
+    state: Fmi3FmuState,
+    size: *mut usize,
+) -> Fmi3Status {
     const F: &str = "fmi3SerializedFMUStateSize";
     call(c, Call::SerializedFmuStateSize, F, |inst| {
         if size.is_null() {
             return null_arg(inst, F, "size");
         }
         if boxed(state).is_none() {
-            return inst.error(format_args!("{F}: FMUState = {state:p} is invalid: must be a state made by this FMU"));
+            return inst.error(format_args!(
+                "{F}: FMUState = {state:p} is invalid: must be a state made by this FMU"
+            ));
         }
         *size = LEN;
         Fmi3Status::Ok
@@ -514,14 +656,23 @@ pub unsafe extern "C" fn fmi3SerializedFMUStateSize(c: Fmi3Instance, state: Fmi3
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi3SerializeFMUState(c: Fmi3Instance, state: Fmi3FmuState, bytes: *mut Fmi3Byte, size: usize) -> Fmi3Status {
+pub unsafe extern "C" fn fmi3SerializeFMUState(
+    c: Fmi3Instance,
+    state: Fmi3FmuState,
+    bytes: *mut Fmi3Byte,
+    size: usize,
+) -> Fmi3Status {
     const F: &str = "fmi3SerializeFMUState";
     call(c, Call::SerializeFmuState, F, |inst| {
         let Some(b) = boxed(state) else {
-            return inst.error(format_args!("{F}: FMUState = {state:p} is invalid: must be a state made by this FMU"));
+            return inst.error(format_args!(
+                "{F}: FMUState = {state:p} is invalid: must be a state made by this FMU"
+            ));
         };
         if size < LEN {
-            return inst.error(format_args!("{F}: size = {size} is invalid: must be >= {LEN} (fmi3SerializedFMUStateSize)"));
+            return inst.error(format_args!(
+                "{F}: size = {size} is invalid: must be >= {LEN} (fmi3SerializedFMUStateSize)"
+            ));
         }
         if bytes.is_null() {
             return null_arg(inst, F, "serializedState");
@@ -534,13 +685,20 @@ pub unsafe extern "C" fn fmi3SerializeFMUState(c: Fmi3Instance, state: Fmi3FmuSt
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi3DeserializeFMUState(c: Fmi3Instance, bytes: *const Fmi3Byte, size: usize, state: *mut Fmi3FmuState) -> Fmi3Status {
+pub unsafe extern "C" fn fmi3DeserializeFMUState(
+    c: Fmi3Instance,
+    bytes: *const Fmi3Byte,
+    size: usize,
+    state: *mut Fmi3FmuState,
+) -> Fmi3Status {
     const F: &str = "fmi3DeserializeFMUState";
     call(c, Call::DeserializeFmuState, F, |inst| {
         if state.is_null() {
             return null_arg(inst, F, "FMUState");
         }
-        let Some(data) = slice(bytes, size) else { return null_arg(inst, F, "serializedState") };
+        let Some(data) = slice(bytes, size) else {
+            return null_arg(inst, F, "serializedState");
+        };
         match inst.deserialize(data) {
             Ok(saved) => store(inst, F, state, saved),
             Err(s) => s,
@@ -564,7 +722,8 @@ pub unsafe extern "C" fn fmi3DoStep(
     last_successful_time: *mut Fmi3Float64,
 ) -> Fmi3Status {
     call(c, Call::DoStep, "fmi3DoStep", |inst| {
-        let (status, terminate) = inst.do_step(current_communication_point, communication_step_size);
+        let (status, terminate) =
+            inst.do_step(current_communication_point, communication_step_size);
         put(event_handling_needed, FMI3_FALSE);
         put(terminate_simulation, terminate as Fmi3Boolean);
         put(early_return, FMI3_FALSE);

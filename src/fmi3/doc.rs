@@ -2,15 +2,23 @@
 
 use std::fmt::Write;
 
-use super::xml::{description, element, instantiation_token, CO_SIMULATION_FLAGS, DEFAULT_START_TIME, DEFAULT_STEP_SIZE, DEFAULT_STOP_TIME, MODEL_NAME};
-use crate::fmu::variables::{mode_description, mode_ignores, EnumType, Type, Value, LOG_CATEGORIES, VARIABLES};
+use super::xml::{
+    description, element, instantiation_token, CO_SIMULATION_FLAGS, DEFAULT_START_TIME,
+    DEFAULT_STEP_SIZE, DEFAULT_STOP_TIME, MODEL_NAME,
+};
+use crate::fmu::variables::{
+    mode_description, mode_ignores, EnumType, Type, Value, LOG_CATEGORIES, VARIABLES,
+};
 use crate::fmu::xml::{escape, real, value_text};
 use crate::params::Mode;
 
 /// The documentation page.
 pub fn index_html() -> String {
     let mut h = String::with_capacity(32 * 1024);
-    let _ = writeln!(h, "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">");
+    let _ = writeln!(
+        h,
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">"
+    );
     let _ = writeln!(h, "<title>{MODEL_NAME} FMU (FMI 3.0)</title>");
     let _ = writeln!(
         h,
@@ -28,10 +36,24 @@ pub fn index_html() -> String {
     );
 
     let _ = writeln!(h, "<h2>Modes</h2>\n<p>Parameter <code>mode</code> (fixed, Enumeration <code>Mode</code>, accessed with fmi3GetInt64/fmi3SetInt64).</p>");
-    let _ = writeln!(h, "<table>\n<tr><th>value</th><th>mode</th><th>meaning</th><th>ignored inputs</th></tr>");
+    let _ = writeln!(
+        h,
+        "<table>\n<tr><th>value</th><th>mode</th><th>meaning</th><th>ignored inputs</th></tr>"
+    );
     for (i, m) in Mode::ALL.iter().enumerate() {
-        let ign = mode_ignores(*m).iter().map(|s| format!("<code>{s}</code>")).collect::<Vec<_>>().join(", ");
-        let _ = writeln!(h, "<tr><td>{}</td><td><code>{}</code></td><td>{}</td><td>{}</td></tr>", i + 1, m.name(), escape(mode_description(*m)), ign);
+        let ign = mode_ignores(*m)
+            .iter()
+            .map(|s| format!("<code>{s}</code>"))
+            .collect::<Vec<_>>()
+            .join(", ");
+        let _ = writeln!(
+            h,
+            "<tr><td>{}</td><td><code>{}</code></td><td>{}</td><td>{}</td></tr>",
+            i + 1,
+            m.name(),
+            escape(mode_description(*m)),
+            ign
+        );
     }
     let _ = writeln!(h, "</table>");
 
@@ -72,7 +94,10 @@ pub fn index_html() -> String {
     let _ = writeln!(h, "</table>");
     let _ = writeln!(h, "<h2>Enumerations</h2>");
     for t in EnumType::ALL {
-        let items = t.items().map(|it| format!("{} = <code>{}</code>", it.value, escape(it.name))).collect::<Vec<_>>();
+        let items = t
+            .items()
+            .map(|it| format!("{} = <code>{}</code>", it.value, escape(it.name)))
+            .collect::<Vec<_>>();
         let _ = writeln!(h, "<p><code>{}</code>: {}</p>", t.name(), items.join(", "));
     }
 

@@ -11,7 +11,9 @@ use super::states::State;
 use super::types::{worst, Fmi3InstanceEnvironment, Fmi3LogMessageCallback, Fmi3Status};
 use super::xml::TIME_VR;
 use crate::fmu::serialize::{self, Saved as SavedOf};
-use crate::fmu::variables::{variable, Causality, EnumType, Slot, Type, Variability, Variable, LOG_CATEGORIES, VARIABLES};
+use crate::fmu::variables::{
+    variable, Causality, EnumType, Slot, Type, Variability, Variable, LOG_CATEGORIES, VARIABLES,
+};
 use crate::params::{ModelConfig, ParamError};
 use crate::pendulum::{FIT_ASPECT_RANGE, FIT_FILL_RANGE};
 use crate::vehicle::{Inputs, Model, Outputs};
@@ -39,7 +41,10 @@ pub struct MsgBuf {
 
 impl MsgBuf {
     pub fn new() -> Self {
-        Self { buf: [0; 1024], len: 0 }
+        Self {
+            buf: [0; 1024],
+            len: 0,
+        }
     }
     /// The text as a NUL-terminated C string.
     pub fn as_ptr(&mut self) -> *const c_char {
@@ -143,7 +148,8 @@ pub struct Instance {
 }
 
 fn default_model() -> Model {
-    Model::with_inputs(ModelConfig::default(), Inputs::default()).expect("the core's defaults are valid")
+    Model::with_inputs(ModelConfig::default(), Inputs::default())
+        .expect("the core's defaults are valid")
 }
 
 impl Instance {
@@ -181,7 +187,11 @@ impl Instance {
     /// on for one of `cats`.
     pub fn log(&self, status: Fmi3Status, cats: &[usize], args: fmt::Arguments) {
         let always = status >= Fmi3Status::Error;
-        let cat = if always { cats.first() } else { cats.iter().find(|c| self.enabled(**c)) };
+        let cat = if always {
+            cats.first()
+        } else {
+            cats.iter().find(|c| self.enabled(**c))
+        };
         if let Some(&cat) = cat {
             self.logger.emit(status, cat, args);
         }
@@ -226,10 +236,17 @@ impl Instance {
     // ---- life cycle -----------------------------------------------------------------------------
 
     /// fmi3EnterInitializationMode: the experiment's settings (FMI 2.0's fmi2SetupExperiment).
-    pub fn enter_initialization_mode(&mut self, tol: Option<f64>, start: f64, stop: Option<f64>) -> Fmi3Status {
+    pub fn enter_initialization_mode(
+        &mut self,
+        tol: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Fmi3Status {
         const F: &str = "fmi3EnterInitializationMode";
         if !start.is_finite() {
-            return self.error(format_args!("{F}: startTime = {start} is invalid: must be finite"));
+            return self.error(format_args!(
+                "{F}: startTime = {start} is invalid: must be finite"
+            ));
         }
         if let Some(tol) = tol {
             if !(tol.is_finite() && tol > 0.0) {
@@ -238,7 +255,9 @@ impl Instance {
         }
         if let Some(stop) = stop {
             if !(stop.is_finite() && stop >= start) {
-                return self.error(format_args!("{F}: stopTime = {stop} is invalid: must be finite and >= startTime = {start}"));
+                return self.error(format_args!(
+                    "{F}: stopTime = {stop} is invalid: must be finite and >= startTime = {start}"
+                ));
             }
         }
         let mut s = self.model.snapshot();
@@ -252,7 +271,10 @@ impl Instance {
             self.log(
                 Fmi3Status::Ok,
                 &[CAT_EVENTS],
-                format_args!("{F}: tolerance = {t} ignored: the internal solver uses solver.tolerance = {}", self.model.config().solver.tolerance),
+                format_args!(
+                    "{F}: tolerance = {t} ignored: the internal solver uses solver.tolerance = {}",
+                    self.model.config().solver.tolerance
+                ),
             );
         }
         self.state = State::InitializationMode;
@@ -361,7 +383,11 @@ impl Instance {
         self.refresh_outputs();
         for (r, o) in vrs.iter().zip(out.iter_mut()) {
             // Outputs first: what a master reads every step (an output row is always a Real).
-            if let Some(Variable { slot: Slot::Output(i), .. }) = variable(*r) {
+            if let Some(Variable {
+                slot: Slot::Output(i),
+                ..
+            }) = variable(*r)
+            {
                 *o = self.outputs.value(*i);
                 continue;
             }
@@ -437,7 +463,10 @@ impl Instance {
                 return s;
             }
             if !x.is_finite() {
-                return self.error(format_args!("{F}: {}", ParamError::new(v.name, *x, "must be finite")));
+                return self.error(format_args!(
+                    "{F}: {}",
+                    ParamError::new(v.name, *x, "must be finite")
+                ));
             }
             match v.slot {
                 Slot::Param(_, set) => set(cfg.get_or_insert_with(|| *self.model.config()), *x),
@@ -462,9 +491,19 @@ impl Instance {
             let bad = |t: EnumType, this: &Self| {
                 let mut allowed = MsgBuf::new();
                 for (i, it) in t.items().enumerate() {
-                    let _ = write!(allowed, "{}{} ({})", if i > 0 { ", " } else { "" }, it.value, it.name);
+                    let _ = write!(
+                        allowed,
+                        "{}{} ({})",
+                        if i > 0 { ", " } else { "" },
+                        it.value,
+                        it.name
+                    );
                 }
-                this.error(format_args!("{F}: {} = {x} is invalid: must be one of {}", v.name, allowed.as_str()))
+                this.error(format_args!(
+                    "{F}: {} = {x} is invalid: must be one of {}",
+                    v.name,
+                    allowed.as_str()
+                ))
             };
             // A code outside i32 is no item either.
             let code = i32::try_from(*x).unwrap_or(i32::MIN);
@@ -505,7 +544,13 @@ impl Instance {
     }
 
     /// Validates and applies a new configuration and inputs at once; nothing changes on error.
-    fn commit(&mut self, fname: &str, cfg: Option<ModelConfig>, inp: Inputs, what: &dyn fmt::Display) -> Fmi3Status {
+    fn commit(
+        &mut self,
+        fname: &str,
+        cfg: Option<ModelConfig>,
+        inp: Inputs,
+        what: &dyn fmt::Display,
+    ) -> Fmi3Status {
         if let Some(cfg) = &cfg {
             if let Err(e) = cfg.validate() {
                 return self.error(format_args!("{fname}: {e}"));
@@ -531,7 +576,9 @@ impl Instance {
                 self.outputs_stale = true;
                 self.warn_extrapolated(fname)
             }
-            Err(e @ crate::Error::NonFiniteOutput { .. }) => self.error(format_args!("{fname}: {what}: {e}")),
+            Err(e @ crate::Error::NonFiniteOutput { .. }) => {
+                self.error(format_args!("{fname}: {what}: {e}"))
+            }
             Err(e) => self.error(format_args!("{fname}: {e}")),
         }
     }
@@ -569,7 +616,12 @@ impl Instance {
         const F: &str = "fmi3DoStep";
         let now = self.model.time();
         if !(h.is_finite() && h > 0.0) {
-            return (self.error(format_args!("{F}: communicationStepSize = {h} is invalid: must be finite and > 0")), false);
+            return (
+                self.error(format_args!(
+                    "{F}: communicationStepSize = {h} is invalid: must be finite and > 0"
+                )),
+                false,
+            );
         }
         if !(t.is_finite() && (t - now).abs() <= TIME_TOLERANCE * now.abs().max(1.0)) {
             return (
@@ -584,7 +636,14 @@ impl Instance {
             Err(e @ crate::Error::NonFiniteOutput { .. }) => {
                 return (self.error(format_args!("{F}: step from t = {now} s with h = {h} s failed (the state overflows): {e}")), false);
             }
-            Err(e) => return (self.error(format_args!("{F}: step from t = {now} s with h = {h} s failed: {e}")), false),
+            Err(e) => {
+                return (
+                    self.error(format_args!(
+                        "{F}: step from t = {now} s with h = {h} s failed: {e}"
+                    )),
+                    false,
+                )
+            }
         }
         self.outputs = self.model.outputs();
         self.outputs_stale = false;
@@ -594,7 +653,11 @@ impl Instance {
             self.log(
                 Fmi3Status::Warning,
                 &[CAT_EVENTS, CAT_WARNING],
-                format_args!("{F}: wheel lift at t = {} s: load_transfer_ratio = {} (abs >= 1)", self.model.time(), self.outputs.load_transfer_ratio),
+                format_args!(
+                    "{F}: wheel lift at t = {} s: load_transfer_ratio = {} (abs >= 1)",
+                    self.model.time(),
+                    self.outputs.load_transfer_ratio
+                ),
             );
             status = worst(status, Fmi3Status::Warning);
         }
@@ -605,7 +668,10 @@ impl Instance {
             self.log(
                 Fmi3Status::Discard,
                 &[CAT_EVENTS, CAT_WARNING],
-                format_args!("{F}: stop_on_wheel_lift: stopping at t = {} s (terminateSimulation = true)", self.model.time()),
+                format_args!(
+                    "{F}: stop_on_wheel_lift: stopping at t = {} s (terminateSimulation = true)",
+                    self.model.time()
+                ),
             );
             status = worst(status, Fmi3Status::Discard);
         }
@@ -664,7 +730,8 @@ impl Instance {
 
     pub fn deserialize(&self, bytes: &[u8]) -> Result<Saved, Fmi3Status> {
         const F: &str = "fmi3DeserializeFMUState";
-        let s: Saved = serialize::decode(bytes, self.fingerprint).map_err(|e| self.error(format_args!("{F}: {e}")))?;
+        let s: Saved = serialize::decode(bytes, self.fingerprint)
+            .map_err(|e| self.error(format_args!("{F}: {e}")))?;
         // A step-size proposal the integrator would refuse at once would leave an instance that can
         // never step again.
         let (h, floor) = (s.model.h_next, 1e-14 * s.model.time.abs().max(1.0));
@@ -673,8 +740,12 @@ impl Instance {
         }
         match Self::model_of(&s) {
             Ok(_) => Ok(s),
-            Err(e @ crate::Error::NonFiniteOutput { .. }) => Err(self.error(format_args!("{F}: serialized state: {e}"))),
-            Err(e) => Err(self.error(format_args!("{F}: serialized state holds an invalid value: {e}"))),
+            Err(e @ crate::Error::NonFiniteOutput { .. }) => {
+                Err(self.error(format_args!("{F}: serialized state: {e}")))
+            }
+            Err(e) => Err(self.error(format_args!(
+                "{F}: serialized state holds an invalid value: {e}"
+            ))),
         }
     }
 

@@ -62,8 +62,12 @@ pub fn worst(a: Fmi3Status, b: Fmi3Status) -> Fmi3Status {
 }
 
 /// `fmi3LogMessageCallback` (not variadic in FMI 3.0: the message is the text itself).
-pub type Fmi3LogMessageCallback =
-    unsafe extern "C" fn(instance_environment: Fmi3InstanceEnvironment, status: Fmi3Status, category: Fmi3String, message: Fmi3String);
+pub type Fmi3LogMessageCallback = unsafe extern "C" fn(
+    instance_environment: Fmi3InstanceEnvironment,
+    status: Fmi3Status,
+    category: Fmi3String,
+    message: Fmi3String,
+);
 
 /// `fmi3IntermediateUpdateCallback` (never called: no intermediate update, no early return).
 pub type Fmi3IntermediateUpdateCallback = unsafe extern "C" fn(
@@ -79,7 +83,8 @@ pub type Fmi3IntermediateUpdateCallback = unsafe extern "C" fn(
 
 /// `fmi3ClockUpdateCallback`, `fmi3LockPreemptionCallback`, `fmi3UnlockPreemptionCallback`
 /// (Scheduled Execution, which this FMU does not provide).
-pub type Fmi3ClockUpdateCallback = unsafe extern "C" fn(instance_environment: Fmi3InstanceEnvironment);
+pub type Fmi3ClockUpdateCallback =
+    unsafe extern "C" fn(instance_environment: Fmi3InstanceEnvironment);
 pub type Fmi3LockPreemptionCallback = unsafe extern "C" fn();
 pub type Fmi3UnlockPreemptionCallback = unsafe extern "C" fn();
 

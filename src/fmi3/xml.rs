@@ -3,7 +3,9 @@
 
 use std::fmt::Write;
 
-use crate::fmu::variables::{Causality, EnumType, Type, Variable, LOG_CATEGORIES, UNITS, VARIABLES};
+use crate::fmu::variables::{
+    Causality, EnumType, Type, Variable, LOG_CATEGORIES, UNITS, VARIABLES,
+};
 use crate::fmu::xml::{escape, fnv1a_128, guid_text, real, value_text};
 
 pub const MODEL_NAME: &str = "TankerSlosh";
@@ -90,9 +92,16 @@ fn render(token: &str) -> String {
     let _ = writeln!(x, "  modelName=\"{MODEL_NAME}\"");
     let _ = writeln!(x, "  instantiationToken=\"{token}\"");
     let _ = writeln!(x, "  description=\"Rollover physics of a partially filled tank truck: yaw-roll-slosh vehicle with a trammel-pendulum liquid\"");
-    let _ = writeln!(x, "  generationTool=\"tanker-slosh {}\"", env!("CARGO_PKG_VERSION"));
+    let _ = writeln!(
+        x,
+        "  generationTool=\"tanker-slosh {}\"",
+        env!("CARGO_PKG_VERSION")
+    );
     let _ = writeln!(x, "  variableNamingConvention=\"structured\">");
-    let _ = write!(x, "  <CoSimulation\n    modelIdentifier=\"{MODEL_IDENTIFIER}\"");
+    let _ = write!(
+        x,
+        "  <CoSimulation\n    modelIdentifier=\"{MODEL_IDENTIFIER}\""
+    );
     for (k, v) in CO_SIMULATION_FLAGS {
         let _ = write!(x, "\n    {k}=\"{v}\"");
     }
@@ -114,7 +123,12 @@ fn render(token: &str) -> String {
     for t in EnumType::ALL {
         let _ = writeln!(x, "    <EnumerationType name=\"{}\">", t.name());
         for it in t.items() {
-            let _ = write!(x, "      <Item name=\"{}\" value=\"{}\"", escape(it.name), it.value);
+            let _ = write!(
+                x,
+                "      <Item name=\"{}\" value=\"{}\"",
+                escape(it.name),
+                it.value
+            );
             if let Some(d) = it.description {
                 let _ = write!(x, " description=\"{}\"", escape(d));
             }
@@ -126,11 +140,19 @@ fn render(token: &str) -> String {
 
     let _ = writeln!(x, "  <LogCategories>");
     for (name, d) in LOG_CATEGORIES {
-        let _ = writeln!(x, "    <Category name=\"{name}\" description=\"{}\"/>", escape(d));
+        let _ = writeln!(
+            x,
+            "    <Category name=\"{name}\" description=\"{}\"/>",
+            escape(d)
+        );
     }
     let _ = writeln!(x, "  </LogCategories>");
 
-    let _ = writeln!(x, "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" stepSize=\"{}\"/>", DEFAULT_START_TIME, DEFAULT_STOP_TIME, DEFAULT_STEP_SIZE);
+    let _ = writeln!(
+        x,
+        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" stepSize=\"{}\"/>",
+        DEFAULT_START_TIME, DEFAULT_STOP_TIME, DEFAULT_STEP_SIZE
+    );
 
     let _ = writeln!(x, "  <ModelVariables>");
     let _ = writeln!(
@@ -145,10 +167,16 @@ fn render(token: &str) -> String {
     // Every output is calculated from the state, the inputs and the parameters: each is an Output
     // and an InitialUnknown (no dependencies listed: each may depend on everything).
     let _ = writeln!(x, "  <ModelStructure>");
-    for v in VARIABLES.iter().filter(|v| v.causality == Causality::Output) {
+    for v in VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+    {
         let _ = writeln!(x, "    <Output valueReference=\"{}\"/>", v.vr);
     }
-    for v in VARIABLES.iter().filter(|v| v.causality == Causality::Output) {
+    for v in VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+    {
         let _ = writeln!(x, "    <InitialUnknown valueReference=\"{}\"/>", v.vr);
     }
     let _ = writeln!(x, "  </ModelStructure>");

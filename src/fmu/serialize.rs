@@ -73,7 +73,11 @@ pub fn crc32(bytes: &[u8]) -> u32 {
     for b in bytes {
         c ^= *b as u32;
         for _ in 0..8 {
-            c = if c & 1 != 0 { (c >> 1) ^ 0xEDB8_8320 } else { c >> 1 };
+            c = if c & 1 != 0 {
+                (c >> 1) ^ 0xEDB8_8320
+            } else {
+                c >> 1
+            };
         }
     }
     !c
@@ -207,12 +211,20 @@ pub struct DecodeError {
 
 impl std::fmt::Display for DecodeError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "serialized state {} = {} is invalid: {}", self.field, self.value, self.limit)
+        write!(
+            f,
+            "serialized state {} = {} is invalid: {}",
+            self.field, self.value, self.limit
+        )
     }
 }
 
 fn refuse(field: &'static str, value: impl ToString, limit: impl Into<String>) -> DecodeError {
-    DecodeError { field, value: value.to_string(), limit: limit.into() }
+    DecodeError {
+        field,
+        value: value.to_string(),
+        limit: limit.into(),
+    }
 }
 
 fn u32_at(b: &[u8], at: usize) -> u32 {
@@ -226,7 +238,11 @@ pub fn decode<S: FmiState>(b: &[u8], fingerprint: u128) -> Result<Saved<S>, Deco
         return Err(refuse("size", b.len(), format!("must be {LEN} bytes")));
     }
     if b[0..8] != MAGIC {
-        return Err(refuse("magic", format!("{:02x?}", &b[0..8]), "must be \"TKSLFMU2\" (not a TankerSlosh FMU state)"));
+        return Err(refuse(
+            "magic",
+            format!("{:02x?}", &b[0..8]),
+            "must be \"TKSLFMU2\" (not a TankerSlosh FMU state)",
+        ));
     }
     let version = u32_at(b, 8);
     if version != VERSION {
@@ -234,39 +250,70 @@ pub fn decode<S: FmiState>(b: &[u8], fingerprint: u128) -> Result<Saved<S>, Deco
     }
     let len = u32_at(b, 12) as usize;
     if len != LEN || b.len() != LEN {
-        return Err(refuse("length", format!("{len} (buffer {} bytes)", b.len()), format!("must be {LEN}")));
+        return Err(refuse(
+            "length",
+            format!("{len} (buffer {} bytes)", b.len()),
+            format!("must be {LEN}"),
+        ));
     }
     let crc = u32_at(b, CRC_AT);
     let want = crc32(&b[..CRC_AT]);
     if crc != want {
-        return Err(refuse("checksum", format!("{crc:#010x}"), format!("must be {want:#010x} (corrupt data)")));
+        return Err(refuse(
+            "checksum",
+            format!("{crc:#010x}"),
+            format!("must be {want:#010x} (corrupt data)"),
+        ));
     }
     let fp = u128::from_le_bytes(b[16..32].try_into().expect("16 bytes"));
     if fp != fingerprint {
-        return Err(refuse("fingerprint", format!("{fp:032x}"), "must match this FMU's GUID (state of another FMU)"));
+        return Err(refuse(
+            "fingerprint",
+            format!("{fp:032x}"),
+            "must match this FMU's GUID (state of another FMU)",
+        ));
     }
-    let state = S::from_bit(b[32]).ok_or_else(|| refuse("FMI state", b[32], format!("must be one of {}", S::BITS)))?;
+    let state = S::from_bit(b[32])
+        .ok_or_else(|| refuse("FMI state", b[32], format!("must be one of {}", S::BITS)))?;
     let flags = b[33];
     if flags & !(FLAG_STOP | FLAG_LIFTED | FLAG_WARNED | FLAG_TERMINATE) != 0 {
         return Err(refuse("flags", flags, "must use bits 1, 2, 4, 8 only"));
     }
-    let mode = Mode::from_code(b[34] as i32).ok_or_else(|| refuse("mode", b[34], "must be a Mode value"))?;
-    let source = PendulumSource::from_code(b[35] as i32).ok_or_else(|| refuse("pendulum_source", b[35], "must be a PendulumSource value"))?;
+    let mode = Mode::from_code(b[34] as i32)
+        .ok_or_else(|| refuse("mode", b[34], "must be a Mode value"))?;
+    let source = PendulumSource::from_code(b[35] as i32)
+        .ok_or_else(|| refuse("pendulum_source", b[35], "must be a PendulumSource value"))?;
     let liquid = match b[36] {
         0 => LiquidModel::Sloshing,
         1 => LiquidModel::Rigid,
         v => return Err(refuse("liquid", v, "must be 0 or 1")),
     };
     if b[37..40] != [0, 0, 0] {
-        return Err(refuse("padding", format!("{:02x?}", &b[37..40]), "must be zero"));
+        return Err(refuse(
+            "padding",
+            format!("{:02x?}", &b[37..40]),
+            "must be zero",
+        ));
     }
     let mut r = [0.0; N_REALS];
     for (i, v) in r.iter_mut().enumerate() {
         let at = REALS_AT + 8 * i;
-        *v = f64::from_bits(u64::from_le_bytes(b[at..at + 8].try_into().expect("8 bytes")));
+        *v = f64::from_bits(u64::from_le_bytes(
+            b[at..at + 8].try_into().expect("8 bytes"),
+        ));
     }
-    let mut config = ModelConfig { mode, pendulum_source: source, liquid, ..ModelConfig::default() };
-    let mut model = ModelState { time: 0.0, x: [0.0; 6], h_next: 0.0, inputs: Inputs::default() };
+    let mut config = ModelConfig {
+        mode,
+        pendulum_source: source,
+        liquid,
+        ..ModelConfig::default()
+    };
+    let mut model = ModelState {
+        time: 0.0,
+        x: [0.0; 6],
+        h_next: 0.0,
+        inputs: Inputs::default(),
+    };
     set_reals(&r, &mut config, &mut model);
     Ok(Saved {
         state,

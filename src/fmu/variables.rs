@@ -97,11 +97,19 @@ impl EnumType {
         match self {
             EnumType::Mode => {
                 let m = Mode::ALL[i];
-                Item { value: i as i32 + 1, name: m.name(), description: Some(mode_description(m)) }
+                Item {
+                    value: i as i32 + 1,
+                    name: m.name(),
+                    description: Some(mode_description(m)),
+                }
             }
             EnumType::PendulumSource => {
                 let p = PendulumSource::ALL[i];
-                Item { value: i as i32 + 1, name: p.name(), description: Some(p.description()) }
+                Item {
+                    value: i as i32 + 1,
+                    name: p.name(),
+                    description: Some(p.description()),
+                }
             }
         }
     }
@@ -114,8 +122,12 @@ impl EnumType {
 /// What each mode drives, for the enumeration items and the documentation.
 pub fn mode_description(mode: Mode) -> &'static str {
     match mode {
-        Mode::Vehicle => "yaw-roll-slosh truck driven by steer (road-wheel angle = steer / steering_ratio)",
-        Mode::RollPlane => "roll and slosh of the sprung body driven by the input a_y; no yaw or sideslip",
+        Mode::Vehicle => {
+            "yaw-roll-slosh truck driven by steer (road-wheel angle = steer / steering_ratio)"
+        }
+        Mode::RollPlane => {
+            "roll and slosh of the sprung body driven by the input a_y; no yaw or sideslip"
+        }
         Mode::Tank => "slosh in a tank that does not roll, driven by the input a_y",
     }
 }
@@ -383,27 +395,132 @@ pub struct Unit {
 }
 
 pub const UNITS: &[Unit] = &[
-    Unit { name: "1", kg: 0, m: 0, s: 0, rad: 0 },
-    Unit { name: "Hz", kg: 0, m: 0, s: -1, rad: 0 },
-    Unit { name: "N", kg: 1, m: 1, s: -2, rad: 0 },
-    Unit { name: "N.m", kg: 1, m: 2, s: -2, rad: 0 },
-    Unit { name: "N.m.s/rad", kg: 1, m: 2, s: -1, rad: -1 },
-    Unit { name: "N.m/rad", kg: 1, m: 2, s: -2, rad: -1 },
-    Unit { name: "N/rad", kg: 1, m: 1, s: -2, rad: -1 },
-    Unit { name: "kg", kg: 1, m: 0, s: 0, rad: 0 },
-    Unit { name: "kg.m2", kg: 1, m: 2, s: 0, rad: 0 },
-    Unit { name: "kg/m3", kg: 1, m: -3, s: 0, rad: 0 },
-    Unit { name: "m", kg: 0, m: 1, s: 0, rad: 0 },
-    Unit { name: "m/s", kg: 0, m: 1, s: -1, rad: 0 },
-    Unit { name: "m/s2", kg: 0, m: 1, s: -2, rad: 0 },
-    Unit { name: "rad", kg: 0, m: 0, s: 0, rad: 1 },
-    Unit { name: "rad/s", kg: 0, m: 0, s: -1, rad: 1 },
-    Unit { name: "s", kg: 0, m: 0, s: 1, rad: 0 },
+    Unit {
+        name: "1",
+        kg: 0,
+        m: 0,
+        s: 0,
+        rad: 0,
+    },
+    Unit {
+        name: "Hz",
+        kg: 0,
+        m: 0,
+        s: -1,
+        rad: 0,
+    },
+    Unit {
+        name: "N",
+        kg: 1,
+        m: 1,
+        s: -2,
+        rad: 0,
+    },
+    Unit {
+        name: "N.m",
+        kg: 1,
+        m: 2,
+        s: -2,
+        rad: 0,
+    },
+    Unit {
+        name: "N.m.s/rad",
+        kg: 1,
+        m: 2,
+        s: -1,
+        rad: -1,
+    },
+    Unit {
+        name: "N.m/rad",
+        kg: 1,
+        m: 2,
+        s: -2,
+        rad: -1,
+    },
+    Unit {
+        name: "N/rad",
+        kg: 1,
+        m: 1,
+        s: -2,
+        rad: -1,
+    },
+    Unit {
+        name: "kg",
+        kg: 1,
+        m: 0,
+        s: 0,
+        rad: 0,
+    },
+    Unit {
+        name: "kg.m2",
+        kg: 1,
+        m: 2,
+        s: 0,
+        rad: 0,
+    },
+    Unit {
+        name: "kg/m3",
+        kg: 1,
+        m: -3,
+        s: 0,
+        rad: 0,
+    },
+    Unit {
+        name: "m",
+        kg: 0,
+        m: 1,
+        s: 0,
+        rad: 0,
+    },
+    Unit {
+        name: "m/s",
+        kg: 0,
+        m: 1,
+        s: -1,
+        rad: 0,
+    },
+    Unit {
+        name: "m/s2",
+        kg: 0,
+        m: 1,
+        s: -2,
+        rad: 0,
+    },
+    Unit {
+        name: "rad",
+        kg: 0,
+        m: 0,
+        s: 0,
+        rad: 1,
+    },
+    Unit {
+        name: "rad/s",
+        kg: 0,
+        m: 0,
+        s: -1,
+        rad: 1,
+    },
+    Unit {
+        name: "s",
+        kg: 0,
+        m: 0,
+        s: 1,
+        rad: 0,
+    },
 ];
 
 /// Log categories of the FMU (`LogCategories`), in the order of the instance's enable flags.
 pub const LOG_CATEGORIES: [(&str, &str); 3] = [
-    ("logStatusError", "Errors: rejected calls and values, integration failures"),
-    ("logStatusWarning", "Warnings: extrapolated pendulum fit, wheel lift"),
-    ("logEvents", "Events: wheel lift, ignored experiment settings"),
+    (
+        "logStatusError",
+        "Errors: rejected calls and values, integration failures",
+    ),
+    (
+        "logStatusWarning",
+        "Warnings: extrapolated pendulum fit, wheel lift",
+    ),
+    (
+        "logEvents",
+        "Events: wheel lift, ignored experiment settings",
+    ),
 ];

@@ -48,7 +48,14 @@ pub fn fnv1a_128(bytes: &[u8]) -> u128 {
 /// A 128-bit hash as a GUID text, `{8-4-4-4-12}` (38 ASCII bytes).
 pub fn guid_text(h: u128) -> [u8; 38] {
     let hex = format!("{h:032x}");
-    let text = format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32]);
+    let text = format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &hex[0..8],
+        &hex[8..12],
+        &hex[12..16],
+        &hex[16..20],
+        &hex[20..32]
+    );
     let mut b = [0u8; 38];
     b.copy_from_slice(text.as_bytes());
     b

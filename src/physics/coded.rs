@@ -10,11 +10,17 @@ macro_rules! coded_enum {
         impl $t {
             /// The interface code: 1-based position in `ALL`.
             pub fn code(self) -> i32 {
-                Self::ALL.iter().position(|x| *x == self).map_or(0, |i| i as i32 + 1)
+                Self::ALL
+                    .iter()
+                    .position(|x| *x == self)
+                    .map_or(0, |i| i as i32 + 1)
             }
             /// The item of an interface code, if it is one.
             pub fn from_code(code: i32) -> Option<Self> {
-                usize::try_from(code).ok().and_then(|c| c.checked_sub(1)).and_then(|i| Self::ALL.get(i).copied())
+                usize::try_from(code)
+                    .ok()
+                    .and_then(|c| c.checked_sub(1))
+                    .and_then(|i| Self::ALL.get(i).copied())
             }
             /// The item named `s` (case-insensitive; `-` and `_` are the same).
             pub fn from_name(s: &str) -> Option<Self> {
@@ -23,11 +29,19 @@ macro_rules! coded_enum {
             }
             /// Every name with its code, for messages: `1 (paper), 2 (modal)`.
             pub fn codes_text() -> String {
-                Self::ALL.iter().map(|x| format!("{} ({})", x.code(), x.name())).collect::<Vec<_>>().join(", ")
+                Self::ALL
+                    .iter()
+                    .map(|x| format!("{} ({})", x.code(), x.name()))
+                    .collect::<Vec<_>>()
+                    .join(", ")
             }
             /// Every name, for messages: `paper | modal`.
             pub fn names_text() -> String {
-                Self::ALL.iter().map(|x| x.name()).collect::<Vec<_>>().join(" | ")
+                Self::ALL
+                    .iter()
+                    .map(|x| x.name())
+                    .collect::<Vec<_>>()
+                    .join(" | ")
             }
         }
     };

@@ -29,9 +29,14 @@ pub const MAX_STEPS: u32 = 1_000_000;
 impl std::fmt::Display for IntegrationError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Self::NonFinite { t } => write!(f, "the equations of motion became non-finite at t = {t} s"),
+            Self::NonFinite { t } => {
+                write!(f, "the equations of motion became non-finite at t = {t} s")
+            }
             Self::StepTooSmall { t, h } => {
-                write!(f, "the integrator step fell to h = {h:e} s at t = {t} s (stiff or singular)")
+                write!(
+                    f,
+                    "the integrator step fell to h = {h:e} s at t = {t} s (stiff or singular)"
+                )
             }
             Self::TooManySteps { t, t_end } => {
                 write!(f, "reaching t = {t_end} s from t = {t} s needs more than {MAX_STEPS} internal steps: use a shorter step")
@@ -117,12 +122,52 @@ const DOPRI5: Tableau<7> = Tableau {
         [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
         [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0, 0.0],
         [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0, 0.0],
-        [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0, 0.0, 0.0, 0.0],
-        [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0, 0.0, 0.0],
-        [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0, 0.0],
+        [
+            19372.0 / 6561.0,
+            -25360.0 / 2187.0,
+            64448.0 / 6561.0,
+            -212.0 / 729.0,
+            0.0,
+            0.0,
+            0.0,
+        ],
+        [
+            9017.0 / 3168.0,
+            -355.0 / 33.0,
+            46732.0 / 5247.0,
+            49.0 / 176.0,
+            -5103.0 / 18656.0,
+            0.0,
+            0.0,
+        ],
+        [
+            35.0 / 384.0,
+            0.0,
+            500.0 / 1113.0,
+            125.0 / 192.0,
+            -2187.0 / 6784.0,
+            11.0 / 84.0,
+            0.0,
+        ],
     ],
-    b: [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0, 0.0],
-    e: [71.0 / 57600.0, 0.0, -71.0 / 16695.0, 71.0 / 1920.0, -17253.0 / 339200.0, 22.0 / 525.0, -1.0 / 40.0],
+    b: [
+        35.0 / 384.0,
+        0.0,
+        500.0 / 1113.0,
+        125.0 / 192.0,
+        -2187.0 / 6784.0,
+        11.0 / 84.0,
+        0.0,
+    ],
+    e: [
+        71.0 / 57600.0,
+        0.0,
+        -71.0 / 16695.0,
+        71.0 / 1920.0,
+        -17253.0 / 339200.0,
+        22.0 / 525.0,
+        -1.0 / 40.0,
+    ],
     q: 5.0,
 };
 
@@ -144,9 +189,19 @@ const RK4: Tableau<5> = Tableau {
 
 const BS3: Tableau<4> = Tableau {
     c: [0.0, 1.0 / 2.0, 3.0 / 4.0, 1.0],
-    a: [[0.0; 4], [1.0 / 2.0, 0.0, 0.0, 0.0], [0.0, 3.0 / 4.0, 0.0, 0.0], [2.0 / 9.0, 1.0 / 3.0, 4.0 / 9.0, 0.0]],
+    a: [
+        [0.0; 4],
+        [1.0 / 2.0, 0.0, 0.0, 0.0],
+        [0.0, 3.0 / 4.0, 0.0, 0.0],
+        [2.0 / 9.0, 1.0 / 3.0, 4.0 / 9.0, 0.0],
+    ],
     b: [2.0 / 9.0, 1.0 / 3.0, 4.0 / 9.0, 0.0],
-    e: [2.0 / 9.0 - 7.0 / 24.0, 1.0 / 3.0 - 1.0 / 4.0, 4.0 / 9.0 - 1.0 / 3.0, -1.0 / 8.0],
+    e: [
+        2.0 / 9.0 - 7.0 / 24.0,
+        1.0 / 3.0 - 1.0 / 4.0,
+        4.0 / 9.0 - 1.0 / 3.0,
+        -1.0 / 8.0,
+    ],
     q: 3.0,
 };
 
@@ -167,7 +222,13 @@ pub struct Integrator {
 impl Integrator {
     /// A fresh integrator.
     pub fn new(method: Method, rtol: f64, atol: f64, max_step: f64) -> Self {
-        Self { method, rtol, atol, max_step, h_next: 0.0 }
+        Self {
+            method,
+            rtol,
+            atol,
+            max_step,
+            h_next: 0.0,
+        }
     }
 
     /// Forgets the step-size history (as after a reset).
@@ -196,7 +257,12 @@ impl Integrator {
         }
     }
 
-    fn error_norm<const N: usize>(&self, x0: &SVector<f64, N>, x1: &SVector<f64, N>, e: &SVector<f64, N>) -> f64 {
+    fn error_norm<const N: usize>(
+        &self,
+        x0: &SVector<f64, N>,
+        x1: &SVector<f64, N>,
+        e: &SVector<f64, N>,
+    ) -> f64 {
         let mut s = 0.0;
         for i in 0..N {
             let sc = self.atol + self.rtol * x0[i].abs().max(x1[i].abs());
@@ -233,7 +299,11 @@ impl Integrator {
         if !k[0].iter().all(|v| v.is_finite()) {
             return Err(IntegrationError::NonFinite { t: tc });
         }
-        let mut h = if self.h_next > 0.0 { self.h_next } else { self.initial_step(&xc, &k[0], tab.q) };
+        let mut h = if self.h_next > 0.0 {
+            self.h_next
+        } else {
+            self.initial_step(&xc, &k[0], tab.q)
+        };
         h = h.min(self.max_step);
         let mut last_rejected = false;
         let exponent = -1.0 / tab.q;
@@ -287,7 +357,11 @@ impl Integrator {
             } else {
                 err.powf(exponent)
             };
-            let fac = if err == 0.0 { 5.0 } else { (0.9 * scale).clamp(0.2, 5.0) };
+            let fac = if err == 0.0 {
+                5.0
+            } else {
+                (0.9 * scale).clamp(0.2, 5.0)
+            };
             if err <= 1.0 {
                 stats.accepted += 1;
                 tc = if hs == remaining { t_end } else { tc + hs };
@@ -314,7 +388,12 @@ impl Integrator {
         Ok(stats)
     }
 
-    fn initial_step<const N: usize>(&self, x: &SVector<f64, N>, k1: &SVector<f64, N>, q: f64) -> f64 {
+    fn initial_step<const N: usize>(
+        &self,
+        x: &SVector<f64, N>,
+        k1: &SVector<f64, N>,
+        q: f64,
+    ) -> f64 {
         // Hairer-Norsett-Wanner style estimate.
         let mut d0 = 0.0;
         let mut d1 = 0.0;
@@ -324,8 +403,16 @@ impl Integrator {
             d1 += (k1[i] / sc).powi(2);
         }
         let (d0, d1) = ((d0 / N as f64).sqrt(), (d1 / N as f64).sqrt());
-        let h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-4 } else { 0.01 * d0 / d1 };
-        let h1 = if d1 <= 1e-15 { 1e-3 } else { (0.01 / d1).powf(1.0 / q) };
+        let h0 = if d0 < 1e-5 || d1 < 1e-5 {
+            1e-4
+        } else {
+            0.01 * d0 / d1
+        };
+        let h1 = if d1 <= 1e-15 {
+            1e-3
+        } else {
+            (0.01 / d1).powf(1.0 / q)
+        };
         h0.max(1e-6).min(h1.max(1e-6)).min(self.max_step)
     }
 }
@@ -341,9 +428,15 @@ mod tests {
     /// weights b - e: order 5, 4 and 3 for DOPRI5, RK4(3) and BS3, and one less for the estimates.
     fn orders<const S: usize>(tab: &Tableau<S>) -> (usize, usize) {
         let (a, c) = (&tab.a, &tab.c);
-        let ac: Vec<f64> = (0..S).map(|i| (0..S).map(|j| a[i][j] * c[j]).sum()).collect();
-        let ac2: Vec<f64> = (0..S).map(|i| (0..S).map(|j| a[i][j] * c[j] * c[j]).sum()).collect();
-        let aac: Vec<f64> = (0..S).map(|i| (0..S).map(|j| a[i][j] * ac[j]).sum()).collect();
+        let ac: Vec<f64> = (0..S)
+            .map(|i| (0..S).map(|j| a[i][j] * c[j]).sum())
+            .collect();
+        let ac2: Vec<f64> = (0..S)
+            .map(|i| (0..S).map(|j| a[i][j] * c[j] * c[j]).sum())
+            .collect();
+        let aac: Vec<f64> = (0..S)
+            .map(|i| (0..S).map(|j| a[i][j] * ac[j]).sum())
+            .collect();
         let order = |b: &[f64]| {
             let dot = |v: &dyn Fn(usize) -> f64| (0..S).map(|i| b[i] * v(i)).sum::<f64>();
             let conditions: [(usize, f64, f64); 8] = [
@@ -356,7 +449,9 @@ mod tests {
                 (4, dot(&|i| ac2[i]), 1.0 / 12.0),
                 (4, dot(&|i| aac[i]), 1.0 / 24.0),
             ];
-            let first_failed = conditions.iter().find(|(_, got, want)| (got - want).abs() > 1e-14);
+            let first_failed = conditions
+                .iter()
+                .find(|(_, got, want)| (got - want).abs() > 1e-14);
             first_failed.map_or(4, |(p, _, _)| p - 1)
         };
         let b_hat: Vec<f64> = (0..S).map(|i| tab.b[i] - tab.e[i]).collect();
@@ -369,7 +464,11 @@ mod tests {
 
     #[test]
     fn order_conditions() {
-        assert_eq!(orders(&DOPRI5), (4, 4), "DOPRI5 (5 and 4: at least 4 checked here)");
+        assert_eq!(
+            orders(&DOPRI5),
+            (4, 4),
+            "DOPRI5 (5 and 4: at least 4 checked here)"
+        );
         assert_eq!(orders(&RK4), (4, 3));
         assert_eq!(orders(&BS3), (3, 2));
         assert_eq!((DOPRI5.q, RK4.q, BS3.q), (5.0, 4.0, 3.0));
@@ -388,9 +487,20 @@ mod tests {
             let mut k = None;
             for _ in 0..100 {
                 let t_end = t + 0.1;
-                integ.advance(|_, x| Vector2::new(x[1], -x[0]), &mut t, &mut x, t_end, &mut k).unwrap();
+                integ
+                    .advance(
+                        |_, x| Vector2::new(x[1], -x[0]),
+                        &mut t,
+                        &mut x,
+                        t_end,
+                        &mut k,
+                    )
+                    .unwrap();
             }
-            assert!((x[0] - 10f64.cos()).abs() < 1e-7 && (x[1] + 10f64.sin()).abs() < 1e-7, "{method:?}: {x}");
+            assert!(
+                (x[0] - 10f64.cos()).abs() < 1e-7 && (x[1] + 10f64.sin()).abs() < 1e-7,
+                "{method:?}: {x}"
+            );
         }
     }
 }

@@ -49,15 +49,26 @@ pub struct Maneuver {
 
 impl Maneuver {
     pub fn new(kind: ManeuverKind, amplitude: f64) -> Self {
-        let amplitude = if kind == ManeuverKind::Forced { FORCED_AMPLITUDE } else { amplitude };
-        Self { kind, amplitude, omega: PAPER_OMEGA, step_time: 1.0 }
+        let amplitude = if kind == ManeuverKind::Forced {
+            FORCED_AMPLITUDE
+        } else {
+            amplitude
+        };
+        Self {
+            kind,
+            amplitude,
+            omega: PAPER_OMEGA,
+            step_time: 1.0,
+        }
     }
 
     /// The signal at time `t` [s].
     pub fn value(&self, t: f64) -> f64 {
         match self.kind {
             ManeuverKind::Circle => self.amplitude,
-            ManeuverKind::Serpentine | ManeuverKind::Forced => self.amplitude * (self.omega * t).sin(),
+            ManeuverKind::Serpentine | ManeuverKind::Forced => {
+                self.amplitude * (self.omega * t).sin()
+            }
             ManeuverKind::Step => {
                 if t >= self.step_time {
                     self.amplitude
@@ -72,7 +83,11 @@ impl Maneuver {
     pub fn check_mode(&self, mode: Mode) -> Result<(), ParamError> {
         check_finite("amplitude", self.amplitude)?;
         if self.kind == ManeuverKind::Forced && mode == Mode::Vehicle {
-            return Err(ParamError::new("mode", 0.0, "the forced maneuver prescribes a_y: use mode tank or roll_plane"));
+            return Err(ParamError::new(
+                "mode",
+                0.0,
+                "the forced maneuver prescribes a_y: use mode tank or roll_plane",
+            ));
         }
         Ok(())
     }
@@ -81,7 +96,13 @@ impl Maneuver {
 /// Runs `model` from its current state for `duration` [s] with output interval `dt` [s], holding the
 /// maneuver's input constant over each interval (sampled at its start). `sink` receives the time and
 /// outputs at every output point, the initial one included.
-pub fn run(model: &mut Model, maneuver: &Maneuver, duration: f64, dt: f64, mut sink: impl FnMut(f64, &Outputs)) -> Result<(), Error> {
+pub fn run(
+    model: &mut Model,
+    maneuver: &Maneuver,
+    duration: f64,
+    dt: f64,
+    mut sink: impl FnMut(f64, &Outputs),
+) -> Result<(), Error> {
     check_positive("dt", dt)?;
     check_positive("duration", duration)?;
     maneuver.check_mode(model.config().mode)?;

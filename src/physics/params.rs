@@ -19,7 +19,11 @@ pub struct ParamError {
 
 impl fmt::Display for ParamError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{} = {} is invalid: {}", self.name, self.value, self.limit)
+        write!(
+            f,
+            "{} = {} is invalid: {}",
+            self.name, self.value, self.limit
+        )
     }
 }
 
@@ -27,7 +31,11 @@ impl std::error::Error for ParamError {}
 
 impl ParamError {
     pub fn new(name: &str, value: f64, limit: impl Into<String>) -> Self {
-        Self { name: name.to_string(), value, limit: limit.into() }
+        Self {
+            name: name.to_string(),
+            value,
+            limit: limit.into(),
+        }
     }
 }
 
@@ -138,8 +146,12 @@ impl PendulumSource {
     /// One line on what the source is.
     pub fn description(self) -> &'static str {
         match self {
-            PendulumSource::Paper => "the paper's eq (39) fit, valid for height fill 0.4-0.9 and a/b 1-2",
-            PendulumSource::Modal => "first antisymmetric mode of linear potential sloshing (finite elements), any fill",
+            PendulumSource::Paper => {
+                "the paper's eq (39) fit, valid for height fill 0.4-0.9 and a/b 1-2"
+            }
+            PendulumSource::Modal => {
+                "first antisymmetric mode of linear potential sloshing (finite elements), any fill"
+            }
         }
     }
 
@@ -224,8 +236,14 @@ impl TruckParams {
         check_non_negative("vehicle.roll_axis_height", self.roll_axis_height)?;
         check_non_negative("vehicle.unsprung_cg_height", self.unsprung_cg_height)?;
         check_positive("vehicle.track_width", self.track_width)?;
-        check_positive("vehicle.front_cornering_stiffness", self.front_cornering_stiffness)?;
-        check_positive("vehicle.rear_cornering_stiffness", self.rear_cornering_stiffness)?;
+        check_positive(
+            "vehicle.front_cornering_stiffness",
+            self.front_cornering_stiffness,
+        )?;
+        check_positive(
+            "vehicle.rear_cornering_stiffness",
+            self.rear_cornering_stiffness,
+        )?;
         Ok(())
     }
 }
@@ -244,14 +262,22 @@ pub struct SolverSettings {
 
 impl Default for SolverSettings {
     fn default() -> Self {
-        Self { method: crate::integrate::Method::Auto, tolerance: 1e-8, max_step: 0.05 }
+        Self {
+            method: crate::integrate::Method::Auto,
+            tolerance: 1e-8,
+            max_step: 0.05,
+        }
     }
 }
 
 impl SolverSettings {
     pub fn validate(&self) -> Result<(), ParamError> {
         if !(self.tolerance.is_finite() && self.tolerance >= 1e-14 && self.tolerance <= 1e-2) {
-            return Err(ParamError::new("solver.tolerance", self.tolerance, "must lie in [1e-14, 1e-2]"));
+            return Err(ParamError::new(
+                "solver.tolerance",
+                self.tolerance,
+                "must lie in [1e-14, 1e-2]",
+            ));
         }
         check_positive("solver.max_step", self.max_step)?;
         Ok(())

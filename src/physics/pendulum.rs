@@ -23,16 +23,25 @@ pub const FIT_ASPECT_RANGE: (f64, f64) = (1.0, 2.0);
 /// The paper's eq (39) with the repaired digits: (b_p / b, m_p / m) as polynomials in the fill-height
 /// fraction `d` and the aspect ratio `z` = a/b. Evaluated as it stands (no clamping here).
 pub fn paper_fit(d: f64, z: f64) -> (f64, f64) {
-    let bp_b = 1.07 + 0.6999 * d - 0.1407 * z - 0.9291 * d * d - 1.17 * z * d + 0.05495 * z * z - 0.03353 * d.powi(3) + 0.5404 * z * d * d + 0.151 * z * z * d;
-    let mp_m =
-        0.7844 - 1.729 * d + 0.3351 * z + 1.156 * d * d + 0.7256 * z * d - 0.1254 * z * z - 0.3219 * d.powi(3) - 0.9152 * z * d * d + 0.08043 * z * z * d;
+    let bp_b = 1.07 + 0.6999 * d - 0.1407 * z - 0.9291 * d * d - 1.17 * z * d + 0.05495 * z * z
+        - 0.03353 * d.powi(3)
+        + 0.5404 * z * d * d
+        + 0.151 * z * z * d;
+    let mp_m = 0.7844 - 1.729 * d + 0.3351 * z + 1.156 * d * d + 0.7256 * z * d
+        - 0.1254 * z * z
+        - 0.3219 * d.powi(3)
+        - 0.9152 * z * d * d
+        + 0.08043 * z * z * d;
     (bp_b, mp_m)
 }
 
 /// Whether (`d`, `z`) lies inside the fitted box of eq (39).
 pub fn inside_fit_box(d: f64, z: f64) -> bool {
     let eps = 1e-12;
-    d >= FIT_FILL_RANGE.0 - eps && d <= FIT_FILL_RANGE.1 + eps && z >= FIT_ASPECT_RANGE.0 - eps && z <= FIT_ASPECT_RANGE.1 + eps
+    d >= FIT_FILL_RANGE.0 - eps
+        && d <= FIT_FILL_RANGE.1 + eps
+        && z >= FIT_ASPECT_RANGE.0 - eps
+        && z <= FIT_ASPECT_RANGE.1 + eps
 }
 
 /// (b_p / b, m_p / m) from the first antisymmetric slosh mode at fill height `d` (default mesh):
@@ -64,7 +73,10 @@ impl ModalTable {
     const D_HI: f64 = 0.99;
 
     fn alpha_range() -> (f64, f64) {
-        (alpha_from_height_fraction(Self::D_LO), alpha_from_height_fraction(Self::D_HI))
+        (
+            alpha_from_height_fraction(Self::D_LO),
+            alpha_from_height_fraction(Self::D_HI),
+        )
     }
 
     /// Solves the modal problem at every grid point (99 default-mesh solves, about 0.2 s).
@@ -134,12 +146,30 @@ impl PendulumParams {
     ///
     /// An empty (fill 0) or full (fill 1) tank, or `LiquidModel::Rigid`, has m_p = 0: all liquid is the
     /// fixed mass at the static centroid and there is no theta DOF.
-    pub fn new(section: TankSection, length: f64, density: f64, volume_fraction: f64, source: PendulumSource, liquid: LiquidModel) -> Result<Self, ParamError> {
+    pub fn new(
+        section: TankSection,
+        length: f64,
+        density: f64,
+        volume_fraction: f64,
+        source: PendulumSource,
+        liquid: LiquidModel,
+    ) -> Result<Self, ParamError> {
         let level = section.level(volume_fraction)?;
         let mass = section.liquid_mass(length, density, volume_fraction);
         let z = section.aspect_ratio();
         let d = level.height_fraction;
-        let rigid = Self { section, level, mass, pendulum_mass: 0.0, fixed_mass: mass, a_p: 0.0, b_p: 0.0, h_f: level.h_cg0, omega: 0.0, extrapolated: false };
+        let rigid = Self {
+            section,
+            level,
+            mass,
+            pendulum_mass: 0.0,
+            fixed_mass: mass,
+            a_p: 0.0,
+            b_p: 0.0,
+            h_f: level.h_cg0,
+            omega: 0.0,
+            extrapolated: false,
+        };
         if liquid == LiquidModel::Rigid || volume_fraction <= 0.0 || volume_fraction >= 1.0 {
             return Ok(rigid);
         }
@@ -158,8 +188,21 @@ impl PendulumParams {
 
     /// Parameters like [`PendulumParams::new`] with the `modal` source, with b_p/b and m_p/m
     /// interpolated from a precomputed table (what the dynamic model uses when the fill varies).
-    pub fn from_table(table: &ModalTable, length: f64, density: f64, volume_fraction: f64, liquid: LiquidModel) -> Result<Self, ParamError> {
-        let rigid = Self::new(table.section, length, density, volume_fraction, PendulumSource::Paper, LiquidModel::Rigid)?;
+    pub fn from_table(
+        table: &ModalTable,
+        length: f64,
+        density: f64,
+        volume_fraction: f64,
+        liquid: LiquidModel,
+    ) -> Result<Self, ParamError> {
+        let rigid = Self::new(
+            table.section,
+            length,
+            density,
+            volume_fraction,
+            PendulumSource::Paper,
+            LiquidModel::Rigid,
+        )?;
         if liquid == LiquidModel::Rigid || volume_fraction <= 0.0 || volume_fraction >= 1.0 {
             return Ok(rigid);
         }
@@ -170,20 +213,48 @@ impl PendulumParams {
     }
 
     /// Completes the parameters from b_p/b and m_p/m (eqs 23, 30, 36, 37).
-    fn from_ratios(rigid: Self, bp_b: f64, mp_m: f64, extrapolated: bool) -> Result<Self, ParamError> {
-        let Self { section, level, mass, .. } = rigid;
+    fn from_ratios(
+        rigid: Self,
+        bp_b: f64,
+        mp_m: f64,
+        extrapolated: bool,
+    ) -> Result<Self, ParamError> {
+        let Self {
+            section,
+            level,
+            mass,
+            ..
+        } = rigid;
         let z = section.aspect_ratio();
         let mp_m = mp_m.clamp(0.0, 1.0);
         let b_p = bp_b * section.b;
         if !(b_p > 0.0) || mp_m == 0.0 {
-            return Ok(Self { extrapolated, ..rigid });
+            return Ok(Self {
+                extrapolated,
+                ..rigid
+            });
         }
         let a_p = z * b_p;
         let m_p = mp_m * mass;
         let m_f = mass - m_p;
         // Moment balance (eq 36): m h_cg0 = m_p (b - b_p) + m_f h_f (heights above the tank bottom).
-        let h_f = if m_f > 0.0 { (mass * level.h_cg0 - m_p * (section.b - b_p)) / m_f } else { level.h_cg0 };
-        Ok(Self { section, level, mass, pendulum_mass: m_p, fixed_mass: m_f, a_p, b_p, h_f, omega: (G * b_p).sqrt() / a_p, extrapolated })
+        let h_f = if m_f > 0.0 {
+            (mass * level.h_cg0 - m_p * (section.b - b_p)) / m_f
+        } else {
+            level.h_cg0
+        };
+        Ok(Self {
+            section,
+            level,
+            mass,
+            pendulum_mass: m_p,
+            fixed_mass: m_f,
+            a_p,
+            b_p,
+            h_f,
+            omega: (G * b_p).sqrt() / a_p,
+            extrapolated,
+        })
     }
 
     /// Whether the liquid has a slosh degree of freedom.
@@ -202,7 +273,11 @@ impl PendulumParams {
         let (s, co) = theta.sin_cos();
         let (a, b, m) = (self.a_p, self.b_p, self.pendulum_mass);
         let inertia = a * a * co * co + b * b * s * s;
-        -(0.5 * (b * b - a * a) * (2.0 * theta).sin() * theta_dot * theta_dot + G * b * s + a * y0dd * co + c * theta_dot / m) / inertia
+        -(0.5 * (b * b - a * a) * (2.0 * theta).sin() * theta_dot * theta_dot
+            + G * b * s
+            + a * y0dd * co
+            + c * theta_dot / m)
+            / inertia
     }
 
     /// Mechanical energy of the free pendulum [J]: kinetic plus potential, zero at rest.

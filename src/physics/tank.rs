@@ -63,7 +63,9 @@ impl TankPreset {
 
     /// Parses "T1" ... "T5" (case-insensitive).
     pub fn parse(s: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|t| t.name().eq_ignore_ascii_case(s))
+        Self::ALL
+            .into_iter()
+            .find(|t| t.name().eq_ignore_ascii_case(s))
     }
 
     /// The preset's cross-section: a = sqrt(A z_r / pi), b = a / z_r.
@@ -98,7 +100,11 @@ pub fn height_fraction(d_v: f64) -> f64 {
     let target = 2.0 * PI * d_v;
     let (mut lo, mut hi) = (0.0_f64, PI);
     // Start from the cube-root asymptote near the ends, midpoint-ish in between.
-    let mut al = if d_v < 0.5 { (1.5 * PI * d_v).cbrt().min(PI / 2.0) } else { PI - (1.5 * PI * (1.0 - d_v)).cbrt().min(PI / 2.0) };
+    let mut al = if d_v < 0.5 {
+        (1.5 * PI * d_v).cbrt().min(PI / 2.0)
+    } else {
+        PI - (1.5 * PI * (1.0 - d_v)).cbrt().min(PI / 2.0)
+    };
     for _ in 0..100 {
         let f = 2.0 * al - (2.0 * al).sin() - target;
         if f < 0.0 {
@@ -183,13 +189,21 @@ impl TankSection {
             // Empty tank: the centroid limit is the bottom point.
             self.b
         };
-        Level { volume_fraction: seg / PI, height_fraction: d_h, alpha, b_cg, h_cg0: self.b - b_cg }
+        Level {
+            volume_fraction: seg / PI,
+            height_fraction: d_h,
+            alpha,
+            b_cg,
+            h_cg0: self.b - b_cg,
+        }
     }
 
     /// Height of the tilted free surface where it crosses the tank's vertical axis (centre origin),
     /// for slope S = tan(theta_s): h(S) = b (2 D_h - 1) sqrt(1 + a^2 S^2 / b^2).
     pub fn surface_height(&self, level: &Level, slope: f64) -> f64 {
-        self.b * (2.0 * level.height_fraction - 1.0) * (1.0 + (self.a * slope / self.b).powi(2)).sqrt()
+        self.b
+            * (2.0 * level.height_fraction - 1.0)
+            * (1.0 + (self.a * slope / self.b).powi(2)).sqrt()
     }
 
     /// Lateral coordinates y1 <= y2 where the free surface z = S y + h meets the wall (eq 6).
@@ -217,7 +231,10 @@ impl TankSection {
             CentroidMethod::Exact => (self.aspect_ratio() * theta_s.sin()).atan2(theta_s.cos()),
             CentroidMethod::PaperEq8 => theta_s,
         };
-        (self.aspect_ratio() * level.b_cg * th.sin(), self.b - level.b_cg * th.cos())
+        (
+            self.aspect_ratio() * level.b_cg * th.sin(),
+            self.b - level.b_cg * th.cos(),
+        )
     }
 }
 
@@ -232,13 +249,26 @@ mod tests {
     fn presets_have_equal_area() {
         for t in TankPreset::ALL {
             assert_relative_eq!(t.section().area(), 2.4, max_relative = 1e-12);
-            assert_relative_eq!(t.section().aspect_ratio(), t.aspect_ratio(), max_relative = 1e-12);
+            assert_relative_eq!(
+                t.section().aspect_ratio(),
+                t.aspect_ratio(),
+                max_relative = 1e-12
+            );
         }
         // MODEL.md's table, given to 4 decimals (some rounded, some truncated).
-        let table = [(0.8740, 0.8740), (0.9772, 0.7817), (1.0705, 0.7137), (1.1562, 0.6607), (1.2361, 0.6180)];
+        let table = [
+            (0.8740, 0.8740),
+            (0.9772, 0.7817),
+            (1.0705, 0.7137),
+            (1.1562, 0.6607),
+            (1.2361, 0.6180),
+        ];
         for (t, (a, b)) in TankPreset::ALL.into_iter().zip(table) {
             let s = t.section();
-            assert!((s.a - a).abs() < 1e-4 && (s.b - b).abs() < 1e-4, "{t:?}: {s:?}");
+            assert!(
+                (s.a - a).abs() < 1e-4 && (s.b - b).abs() < 1e-4,
+                "{t:?}: {s:?}"
+            );
         }
     }
 

@@ -84,16 +84,40 @@ mod tests {
         let mut worst = (0u64, 0u64);
         let n = 200_001;
         let q = std::f64::consts::FRAC_PI_4;
-        let mut xs: Vec<f64> = (0..n).map(|i| -q + 2.0 * q * i as f64 / (n - 1) as f64).collect();
-        xs.extend([0.0, -0.0, 1e-300, -1e-20, 1e-9, 7.45e-9, q, -q, q.next_down(), 1.0, -2.5, 3.0, 100.0, 1e6]);
+        let mut xs: Vec<f64> = (0..n)
+            .map(|i| -q + 2.0 * q * i as f64 / (n - 1) as f64)
+            .collect();
+        xs.extend([
+            0.0,
+            -0.0,
+            1e-300,
+            -1e-20,
+            1e-9,
+            7.45e-9,
+            q,
+            -q,
+            q.next_down(),
+            1.0,
+            -2.5,
+            3.0,
+            100.0,
+            1e6,
+        ]);
         for &x in &xs {
             let (s, c) = sin_cos(x);
             let (s0, c0) = x.sin_cos();
             // sin near 0 changes sign with x; compare as values there.
-            let ds = if s0 == 0.0 { (s == 0.0) as u64 ^ 1 } else { ulps(s, s0) };
+            let ds = if s0 == 0.0 {
+                (s == 0.0) as u64 ^ 1
+            } else {
+                ulps(s, s0)
+            };
             worst = (worst.0.max(ds), worst.1.max(ulps(c, c0)));
         }
-        assert!(worst.0 <= 1 && worst.1 <= 1, "worst (sin, cos) error in ulps: {worst:?}");
+        assert!(
+            worst.0 <= 1 && worst.1 <= 1,
+            "worst (sin, cos) error in ulps: {worst:?}"
+        );
         assert!(sin_cos(f64::NAN).0.is_nan() && sin_cos(f64::INFINITY).1.is_nan());
     }
 }

@@ -12,7 +12,9 @@ use nalgebra::{SVector, Vector4};
 
 use crate::integrate::{Integrator, StepStats};
 use crate::params::PendulumSource;
-use crate::params::{check_finite, check_fraction, check_positive, LiquidModel, Mode, ModelConfig, ParamError};
+use crate::params::{
+    check_finite, check_fraction, check_positive, LiquidModel, Mode, ModelConfig, ParamError,
+};
 use crate::pendulum::{ModalTable, PendulumParams};
 use crate::{trig, Error, G};
 use std::sync::Arc;
@@ -50,7 +52,11 @@ pub struct Inputs {
 
 impl Default for Inputs {
     fn default() -> Self {
-        Self { steer: 0.0, a_y: 0.0, fill: 0.6 }
+        Self {
+            steer: 0.0,
+            a_y: 0.0,
+            fill: 0.6,
+        }
     }
 }
 
@@ -144,7 +150,11 @@ impl Outputs {
     /// pass their own checks can still overflow the model (a tank half-width of 1e100, a yaw rate
     /// of 1e154), so the faces check the outputs too.
     pub fn first_non_finite(&self) -> Option<(&'static str, f64)> {
-        Self::NAMES.iter().zip(self.values()).find(|(_, x)| !x.is_finite()).map(|(n, x)| (*n, x))
+        Self::NAMES
+            .iter()
+            .zip(self.values())
+            .find(|(_, x)| !x.is_finite())
+            .map(|(n, x)| (*n, x))
     }
 
     /// Output values in the order of [`Outputs::NAMES`] (`wheel_lift` as 0 or 1).
@@ -222,7 +232,16 @@ impl StageKinematics {
         let (s, c) = (self.s, self.c);
         let (y, z) = (bd.a_p * self.st, bd.bc - bd.b_p * self.ct);
         let (yth, zth) = (bd.a_p * self.ct, bd.b_p * self.st);
-        Ball { y, z, yth, zth, py: y * c - z * s, pz: y * s + z * c, pyt: yth * c - zth * s, pzt: yth * s + zth * c }
+        Ball {
+            y,
+            z,
+            yth,
+            zth,
+            py: y * c - z * s,
+            pz: y * s + z * c,
+            pyt: yth * c - zth * s,
+            pzt: yth * s + zth * c,
+        }
     }
 }
 
@@ -382,7 +401,14 @@ impl Model {
             return Ok(());
         }
         // What this call may change, to put back on error (cheap copies, no allocation).
-        let saved = (self.inputs, self.x, self.pendulum, self.bodies, self.k_first, self.k_first_kin);
+        let saved = (
+            self.inputs,
+            self.x,
+            self.pendulum,
+            self.bodies,
+            self.k_first,
+            self.k_first_kin,
+        );
         if inputs.fill != self.inputs.fill {
             let pendulum = pendulum_for(&self.config, self.modal.as_deref(), inputs.fill)?;
             self.bodies = Bodies::new(&self.config, &pendulum);
@@ -392,7 +418,14 @@ impl Model {
         self.inputs = inputs;
         self.enforce_mode();
         self.refresh_outputs().inspect_err(|_| {
-            (self.inputs, self.x, self.pendulum, self.bodies, self.k_first, self.k_first_kin) = saved;
+            (
+                self.inputs,
+                self.x,
+                self.pendulum,
+                self.bodies,
+                self.k_first,
+                self.k_first_kin,
+            ) = saved;
         })
     }
 
@@ -404,7 +437,9 @@ impl Model {
             check_finite(STATE_NAMES[i], *v)?;
         }
         if !(s.h_next.is_finite() && s.h_next >= 0.0) {
-            return Err(ParamError::new("solver.h_next", s.h_next, "must be finite and >= 0").into());
+            return Err(
+                ParamError::new("solver.h_next", s.h_next, "must be finite and >= 0").into(),
+            );
         }
         let before = self.clone();
         self.set_inputs(s.inputs)?;
@@ -420,7 +455,12 @@ impl Model {
     pub fn snapshot(&self) -> ModelState {
         let mut x = [0.0; 6];
         x.copy_from_slice(self.x.as_slice());
-        ModelState { time: self.time, x, h_next: self.solver.h_next, inputs: self.inputs }
+        ModelState {
+            time: self.time,
+            x,
+            h_next: self.solver.h_next,
+            inputs: self.inputs,
+        }
     }
 
     /// Zeroes the states a mode or a missing slosh DOF does not have.
@@ -449,7 +489,10 @@ impl Model {
             return Err(ParamError::new(
                 "step size",
                 dt,
-                format!("must be <= {longest} s ({} internal steps of solver.max_step)", crate::integrate::MAX_STEPS),
+                format!(
+                    "must be <= {longest} s ({} internal steps of solver.max_step)",
+                    crate::integrate::MAX_STEPS
+                ),
             )
             .into());
         }
@@ -468,7 +511,13 @@ impl Model {
             xdot
         };
         let stats = solver.advance(rhs, &mut t, &mut x, t_end, &mut k)?;
-        let before = (self.solver, self.time, self.x, self.k_first, self.k_first_kin);
+        let before = (
+            self.solver,
+            self.time,
+            self.x,
+            self.k_first,
+            self.k_first_kin,
+        );
         self.solver = solver;
         self.time = t;
         self.x = x;
@@ -476,7 +525,13 @@ impl Model {
         self.k_first_kin = kin;
         // A state that overflows an output (huge inputs) is a failed step: nothing changes.
         if let Err(e) = self.refresh_outputs() {
-            (self.solver, self.time, self.x, self.k_first, self.k_first_kin) = before;
+            (
+                self.solver,
+                self.time,
+                self.x,
+                self.k_first,
+                self.k_first_kin,
+            ) = before;
             return Err(e);
         }
         Ok(stats)
@@ -501,14 +556,24 @@ impl Model {
     fn stage_evaluation(&self, acc: &Vector4<f64>, k: &StageKinematics) -> Evaluation {
         let bd = &self.bodies;
         let x = &self.x;
-        let v = if self.config.mode == Mode::Vehicle { self.config.speed } else { 0.0 };
+        let v = if self.config.mode == Mode::Vehicle {
+            self.config.speed
+        } else {
+            0.0
+        };
         let (r, phid) = (x[idx::R], x[idx::PHI_DOT]);
         let (betad, phidd, thdd) = (acc[0], acc[2], acc[3]);
         let w2 = phid * phid + r * r;
         // s and f sit on the tank axis: rotated (0, h), no theta dependence.
         let axis = |h: f64| {
             let (y, z) = (-h * k.s, h * k.c);
-            ((v * betad - z * phidd + k.base - y * w2, y * phidd - z * phid * phid), (y, z))
+            (
+                (
+                    v * betad - z * phidd + k.base - y * w2,
+                    y * phidd - z * phid * phid,
+                ),
+                (y, z),
+            )
         };
         let (acc_s, pos_s) = axis(bd.h_s);
         let (acc_f, pos_f) = axis(bd.h1);
@@ -517,9 +582,22 @@ impl Model {
         let thd2 = thd * thd;
         let pay0 = b.a_y0(k, bd.bc, phid, thd, w2);
         let paz0 = (bd.bc * k.c - b.pz) * thd2 + 2.0 * b.pyt * thd * phid - b.pz * phid2;
-        let acc_p = (v * betad + b.pyt * thdd - b.pz * phidd + pay0, b.pzt * thdd + b.py * phidd + paz0);
-        let a_y = if self.config.mode == Mode::Vehicle { v * (betad + r) } else { self.inputs.a_y };
-        Evaluation { xdot: xdot_of(x, acc), acc: *acc, body_acc: [acc_s, acc_f, acc_p], body_pos: [pos_s, pos_f, (b.py, b.pz)], a_y }
+        let acc_p = (
+            v * betad + b.pyt * thdd - b.pz * phidd + pay0,
+            b.pzt * thdd + b.py * phidd + paz0,
+        );
+        let a_y = if self.config.mode == Mode::Vehicle {
+            v * (betad + r)
+        } else {
+            self.inputs.a_y
+        };
+        Evaluation {
+            xdot: xdot_of(x, acc),
+            acc: *acc,
+            body_acc: [acc_s, acc_f, acc_p],
+            body_pos: [pos_s, pos_f, (b.py, b.pz)],
+            a_y,
+        }
     }
 
     /// The accelerations [beta', r', phi'', theta''] at `x` with the current inputs: the equations
@@ -571,7 +649,8 @@ impl Model {
         let sum_mr2 = mh2 + mp * (y * y + z * z);
         let sum_may0 = bd.m_sf * base + mh * s * w2 + mp * pay0;
         let pyd = pyt * thd - pz * phid;
-        let yaw_extra = r * (2.0 * phid * mh2 * s * c - v * beta * mh * s) + mp * py * r * (2.0 * pyd + v * beta);
+        let yaw_extra = r * (2.0 * phid * mh2 * s * c - v * beta * mh * s)
+            + mp * py * r * (2.0 * pyd + v * beta);
         // pz a_Y0 - py (a_Z0 + G) of the ball, and p_theta . (a_0 + G) in closed form.
         let p_moment = base * pz - thd2 * y * bd.bc - 2.0 * thd * phid * q - r2 * py * pz - py * G;
         let p_slosh = base * pyt + thd2 * (bd.bc * zth - q) - phid2 * q - r2 * py * pyt + pzt * G;
@@ -579,7 +658,10 @@ impl Model {
         let (ff, fr) = if vehicle {
             let delta = self.inputs.steer / cfg.steering_ratio;
             let r_v = r * bd.inv_speed;
-            (tr.front_cornering_stiffness * (delta - beta - tr.front_axle_distance * r_v), tr.rear_cornering_stiffness * (-beta + tr.rear_axle_distance * r_v))
+            (
+                tr.front_cornering_stiffness * (delta - beta - tr.front_axle_distance * r_v),
+                tr.rear_cornering_stiffness * (-beta + tr.rear_axle_distance * r_v),
+            )
         } else {
             (0.0, 0.0)
         };
@@ -589,7 +671,12 @@ impl Model {
         let mut f0 = ff + fr - tr.unsprung_mass * base - sum_may0;
         let (mut m11, mut m12) = (bd.iz + sum_my2, -tr.roll_yaw_inertia);
         let mut f1 = tr.front_axle_distance * ff - tr.rear_axle_distance * fr - yaw_extra;
-        let (mut m20, mut m21, mut m22, mut m23) = (-v * sum_mz, -tr.roll_yaw_inertia, tr.roll_inertia + sum_mr2, coupling);
+        let (mut m20, mut m21, mut m22, mut m23) = (
+            -v * sum_mz,
+            -tr.roll_yaw_inertia,
+            tr.roll_inertia + sum_mr2,
+            coupling,
+        );
         let mut f2 = -tr.roll_stiffness * phi - tr.roll_damping * phid + roll_f;
         let (mut m30, mut m32, mut m33) = (mp * v * pyt, coupling, mp * (yth * yth + zth * zth));
         let mut f3 = -bd.c_th * thd - mp * p_slosh;
@@ -607,8 +694,18 @@ impl Model {
         // r' through the yaw row (m11 times the roll row minus m21 times the yaw row: no division
         // on the way to the 3x3 solve), then the 3x3 system in (beta', phi'', theta'').
         let inv11 = 1.0 / m11;
-        let y3 = solve3([[m00, m02, m03], [m11 * m20, m11 * m22 - m21 * m12, m11 * m23], [m30, m32, m33]], [f0, m11 * f2 - m21 * f1, f3]);
-        (Vector4::new(y3[0], (f1 - m12 * y3[1]) * inv11, y3[1], y3[2]), kin)
+        let y3 = solve3(
+            [
+                [m00, m02, m03],
+                [m11 * m20, m11 * m22 - m21 * m12, m11 * m23],
+                [m30, m32, m33],
+            ],
+            [f0, m11 * f2 - m21 * f1, f3],
+        );
+        (
+            Vector4::new(y3[0], (f1 - m12 * y3[1]) * inv11, y3[1], y3[2]),
+            kin,
+        )
     }
 
     /// Computes the integrator's first stage f(time, x) for the current inputs now, if it is not
@@ -650,7 +747,8 @@ impl Model {
             fz += fzi;
             mom += (ev.body_pos[i].0 - y_bot) * fzi - (ev.body_pos[i].1 - z_bot) * fyi;
         }
-        let mut dfz = tr.unsprung_mass * tr.unsprung_cg_height * ev.a_y - (tr.roll_inertia * ev.acc[2] - tr.roll_yaw_inertia * ev.acc[1]);
+        let mut dfz = tr.unsprung_mass * tr.unsprung_cg_height * ev.a_y
+            - (tr.roll_inertia * ev.acc[2] - tr.roll_yaw_inertia * ev.acc[1]);
         let mut sum_fz = tr.unsprung_mass * G;
         for i in 0..3 {
             let (ay, az) = ev.body_acc[i];
@@ -695,7 +793,8 @@ impl Model {
         let ay = v * r;
         let (mp, ap, bp) = (bd.m_p, bd.a_p, bd.b_p);
         let (phi, theta) = if mp > 0.0 {
-            let phi = (sm * ay + mp * ap * ap * ay / bp) / (tr.roll_stiffness - G * sm - mp * G * ap * ap / bp);
+            let phi = (sm * ay + mp * ap * ap * ay / bp)
+                / (tr.roll_stiffness - G * sm - mp * G * ap * ap / bp);
             (phi, -ap * (ay + G * phi) / (G * bp))
         } else {
             (sm * ay / (tr.roll_stiffness - G * sm), 0.0)
@@ -726,11 +825,25 @@ pub(crate) fn solve3(a: [[f64; 3]; 3], g: [f64; 3]) -> [f64; 3] {
 /// dx/dt from the state and the accelerations [beta', r', phi'', theta''].
 #[inline(always)]
 pub(crate) fn xdot_of(x: &State, acc: &Vector4<f64>) -> State {
-    State::from([acc[0], acc[1], x[idx::PHI_DOT], acc[2], x[idx::THETA_DOT], acc[3]])
+    State::from([
+        acc[0],
+        acc[1],
+        x[idx::PHI_DOT],
+        acc[2],
+        x[idx::THETA_DOT],
+        acc[3],
+    ])
 }
 
 /// Names of the state components, as the interfaces spell them.
-pub const STATE_NAMES: [&str; 6] = ["sideslip", "yaw_rate", "roll_angle", "roll_rate", "pendulum_angle", "pendulum_rate"];
+pub const STATE_NAMES: [&str; 6] = [
+    "sideslip",
+    "yaw_rate",
+    "roll_angle",
+    "roll_rate",
+    "pendulum_angle",
+    "pendulum_rate",
+];
 
 /// The modal table for `config` (None for the paper source); reuses `old` for the same tank section.
 fn modal_table_for(config: &ModelConfig, old: Option<&Arc<ModalTable>>) -> Option<Arc<ModalTable>> {
@@ -743,18 +856,39 @@ fn modal_table_for(config: &ModelConfig, old: Option<&Arc<ModalTable>>) -> Optio
     }
 }
 
-fn pendulum_for(config: &ModelConfig, modal: Option<&ModalTable>, fill: f64) -> Result<PendulumParams, ParamError> {
+fn pendulum_for(
+    config: &ModelConfig,
+    modal: Option<&ModalTable>,
+    fill: f64,
+) -> Result<PendulumParams, ParamError> {
     if let Some(table) = modal {
-        return PendulumParams::from_table(table, config.tank_length, config.liquid_density, fill, config.liquid);
+        return PendulumParams::from_table(
+            table,
+            config.tank_length,
+            config.liquid_density,
+            fill,
+            config.liquid,
+        );
     }
-    PendulumParams::new(config.tank, config.tank_length, config.liquid_density, fill, config.pendulum_source, config.liquid)
+    PendulumParams::new(
+        config.tank,
+        config.tank_length,
+        config.liquid_density,
+        fill,
+        config.pendulum_source,
+        config.liquid,
+    )
 }
 
 impl Bodies {
     fn new(config: &ModelConfig, p: &PendulumParams) -> Self {
         let tr = &config.truck;
         let h_s = tr.sprung_cg_height;
-        let (m_p, a_p, b_p) = if config.liquid == LiquidModel::Rigid { (0.0, 0.0, 0.0) } else { (p.pendulum_mass, p.a_p, p.b_p) };
+        let (m_p, a_p, b_p) = if config.liquid == LiquidModel::Rigid {
+            (0.0, 0.0, 0.0)
+        } else {
+            (p.pendulum_mass, p.a_p, p.b_p)
+        };
         let liquid = p.fixed_mass + m_p;
         Self {
             m_s: tr.sprung_mass,
@@ -771,7 +905,11 @@ impl Bodies {
             m_sf: tr.sprung_mass + p.fixed_mass,
             mh_sf: tr.sprung_mass * h_s + p.fixed_mass * (h_s + p.h_f),
             mh2_sf: tr.sprung_mass * h_s * h_s + p.fixed_mass * (h_s + p.h_f) * (h_s + p.h_f),
-            inv_speed: if config.mode == Mode::Vehicle { 1.0 / config.speed } else { 0.0 },
+            inv_speed: if config.mode == Mode::Vehicle {
+                1.0 / config.speed
+            } else {
+                0.0
+            },
         }
     }
 }
@@ -793,11 +931,28 @@ mod tests {
         };
         for mode in Mode::ALL {
             for fill in [0.0, 0.3, 0.7, 1.0] {
-                let cfg = ModelConfig { mode, ..ModelConfig::default() };
-                let mut m = Model::with_inputs(cfg, Inputs { steer: 0.05, a_y: 2.0, fill }).unwrap();
+                let cfg = ModelConfig {
+                    mode,
+                    ..ModelConfig::default()
+                };
+                let mut m = Model::with_inputs(
+                    cfg,
+                    Inputs {
+                        steer: 0.05,
+                        a_y: 2.0,
+                        fill,
+                    },
+                )
+                .unwrap();
                 for _ in 0..200 {
-                    let x: [f64; 6] = std::array::from_fn(|i| rnd() * if i == 4 { 3.0 } else { 0.5 });
-                    let s = ModelState { time: 0.0, x, h_next: 0.0, inputs: m.inputs() };
+                    let x: [f64; 6] =
+                        std::array::from_fn(|i| rnd() * if i == 4 { 3.0 } else { 0.5 });
+                    let s = ModelState {
+                        time: 0.0,
+                        x,
+                        h_next: 0.0,
+                        inputs: m.inputs(),
+                    };
                     m.set_state(&s).unwrap();
                     let x = *m.state();
                     let general = m.evaluate(&x);
@@ -809,9 +964,16 @@ mod tests {
                     for i in 0..3 {
                         let (a, b) = (lean.body_acc[i], general.body_acc[i]);
                         let scale = 1.0 + b.0.abs().max(b.1.abs());
-                        assert!((a.0 - b.0).abs() <= 1e-13 * scale && (a.1 - b.1).abs() <= 1e-13 * scale, "{mode:?} {i}: {a:?} {b:?}");
+                        assert!(
+                            (a.0 - b.0).abs() <= 1e-13 * scale
+                                && (a.1 - b.1).abs() <= 1e-13 * scale,
+                            "{mode:?} {i}: {a:?} {b:?}"
+                        );
                         let (p, q) = (lean.body_pos[i], general.body_pos[i]);
-                        assert!((p.0 - q.0).abs() <= 1e-15 && (p.1 - q.1).abs() <= 1e-15, "{mode:?} {i}: {p:?} {q:?}");
+                        assert!(
+                            (p.0 - q.0).abs() <= 1e-15 && (p.1 - q.1).abs() <= 1e-15,
+                            "{mode:?} {i}: {p:?} {q:?}"
+                        );
                     }
                 }
             }

@@ -29,14 +29,43 @@ pub struct Log {
 /// Six-argument stand-in for the variadic logger: the FMU always passes format "%s" and its text
 /// as the one variadic argument; on x86_64 System V (linux64, the only platform of this FMU) a
 /// variadic call passes these in the same registers, so the cast in [`callbacks`] is sound there.
-unsafe extern "C" fn logger(env: *mut c_void, instance: *const c_char, status: Fmi2Status, category: *const c_char, format: *const c_char, arg: *const c_char) {
+unsafe extern "C" fn logger(
+    env: *mut c_void,
+    instance: *const c_char,
+    status: Fmi2Status,
+    category: *const c_char,
+    format: *const c_char,
+    arg: *const c_char,
+) {
     let log = &*(env as *const Log);
-    assert_eq!(CStr::from_ptr(format).to_bytes(), b"%s", "the FMU must pass its text as an argument");
-    let s = |p: *const c_char| if p.is_null() { "<NULL>".to_string() } else { CStr::from_ptr(p).to_string_lossy().into_owned() };
-    log.msgs.lock().unwrap().push(Msg { status, category: s(category), instance: s(instance), text: s(arg) });
+    assert_eq!(
+        CStr::from_ptr(format).to_bytes(),
+        b"%s",
+        "the FMU must pass its text as an argument"
+    );
+    let s = |p: *const c_char| {
+        if p.is_null() {
+            "<NULL>".to_string()
+        } else {
+            CStr::from_ptr(p).to_string_lossy().into_owned()
+        }
+    };
+    log.msgs.lock().unwrap().push(Msg {
+        status,
+        category: s(category),
+        instance: s(instance),
+        text: s(arg),
+    });
 }
 
-type SixArgLogger = unsafe extern "C" fn(*mut c_void, *const c_char, Fmi2Status, *const c_char, *const c_char, *const c_char);
+type SixArgLogger = unsafe extern "C" fn(
+    *mut c_void,
+    *const c_char,
+    Fmi2Status,
+    *const c_char,
+    *const c_char,
+    *const c_char,
+);
 
 pub fn callbacks(log: &Log) -> Fmi2CallbackFunctions {
     let f: SixArgLogger = logger;
@@ -51,7 +80,9 @@ pub fn callbacks(log: &Log) -> Fmi2CallbackFunctions {
 }
 
 pub fn vr(name: &str) -> u32 {
-    by_name(name).unwrap_or_else(|| panic!("no variable {name}")).vr
+    by_name(name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
+        .vr
 }
 
 pub struct Fmu {
@@ -65,17 +96,34 @@ impl Fmu {
         let log = Box::new(Log::default());
         let cb = Box::new(callbacks(&log));
         let guid = CString::new(tanker_slosh::fmi2::guid()).unwrap();
-        let c = unsafe { fmi2Instantiate(c"test".as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), c"file:///tmp/TankerSlosh/resources".as_ptr(), &*cb, 0, 0) };
+        let c = unsafe {
+            fmi2Instantiate(
+                c"test".as_ptr(),
+                FMI2_CO_SIMULATION,
+                guid.as_ptr(),
+                c"file:///tmp/TankerSlosh/resources".as_ptr(),
+                &*cb,
+                0,
+                0,
+            )
+        };
         assert!(!c.is_null());
         Fmu { c, log, _cb: cb }
     }
     /// Instantiated, `setup` set, initialized: step mode at t = 0.
     pub fn ready(setup: &[(&str, f64)]) -> Self {
         let f = Self::new();
-        assert_eq!(unsafe { fmi2SetupExperiment(f.c, 0, 0.0, 0.0, 0, 0.0) }, Fmi2Status::Ok);
+        assert_eq!(
+            unsafe { fmi2SetupExperiment(f.c, 0, 0.0, 0.0, 0, 0.0) },
+            Fmi2Status::Ok
+        );
         for (n, v) in setup {
             let s = f.set(n, *v);
-            assert!(matches!(s, Fmi2Status::Ok | Fmi2Status::Warning), "{n} = {v}: {:?}", f.messages());
+            assert!(
+                matches!(s, Fmi2Status::Ok | Fmi2Status::Warning),
+                "{n} = {v}: {:?}",
+                f.messages()
+            );
         }
         assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, Fmi2Status::Ok);
         assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, Fmi2Status::Ok);
@@ -90,18 +138,28 @@ impl Fmu {
         let r = row.vr;
         match row.ty {
             Type::Real => unsafe { fmi2SetReal(self.c, &r, 1, &v) },
-            Type::Integer | Type::Enumeration(_) => unsafe { fmi2SetInteger(self.c, &r, 1, &(v as i32)) },
+            Type::Integer | Type::Enumeration(_) => unsafe {
+                fmi2SetInteger(self.c, &r, 1, &(v as i32))
+            },
             Type::Boolean => unsafe { fmi2SetBoolean(self.c, &r, 1, &(v as i32)) },
         }
     }
     pub fn get(&self, name: &str) -> f64 {
         let mut x = 0.0;
-        assert_eq!(unsafe { fmi2GetReal(self.c, &vr(name), 1, &mut x) }, Fmi2Status::Ok, "{:?}", self.messages());
+        assert_eq!(
+            unsafe { fmi2GetReal(self.c, &vr(name), 1, &mut x) },
+            Fmi2Status::Ok,
+            "{:?}",
+            self.messages()
+        );
         x
     }
     pub fn get_bool(&self, name: &str) -> bool {
         let mut x = 0;
-        assert_eq!(unsafe { fmi2GetBoolean(self.c, &vr(name), 1, &mut x) }, Fmi2Status::Ok);
+        assert_eq!(
+            unsafe { fmi2GetBoolean(self.c, &vr(name), 1, &mut x) },
+            Fmi2Status::Ok
+        );
         x != 0
     }
     pub fn step(&self, t: f64, h: f64) -> Fmi2Status {
@@ -111,11 +169,21 @@ impl Fmu {
         self.log.msgs.lock().unwrap().clone()
     }
     pub fn errors(&self) -> usize {
-        self.log.msgs.lock().unwrap().iter().filter(|m| m.status == Fmi2Status::Error).count()
+        self.log
+            .msgs
+            .lock()
+            .unwrap()
+            .iter()
+            .filter(|m| m.status == Fmi2Status::Error)
+            .count()
     }
     pub fn last_error(&self) -> String {
         let m = self.log.msgs.lock().unwrap();
-        m.iter().rev().find(|m| m.status == Fmi2Status::Error).map(|m| m.text.clone()).unwrap_or_default()
+        m.iter()
+            .rev()
+            .find(|m| m.status == Fmi2Status::Error)
+            .map(|m| m.text.clone())
+            .unwrap_or_default()
     }
     pub fn clear(&self) {
         self.log.msgs.lock().unwrap().clear();
@@ -128,10 +196,16 @@ impl Fmu {
     }
     pub fn serialize(&self, s: Fmi2FmuState) -> Vec<u8> {
         let mut n = 0usize;
-        assert_eq!(unsafe { fmi2SerializedFMUstateSize(self.c, s, &mut n) }, Fmi2Status::Ok);
+        assert_eq!(
+            unsafe { fmi2SerializedFMUstateSize(self.c, s, &mut n) },
+            Fmi2Status::Ok
+        );
         assert_eq!(n, LEN);
         let mut buf = vec![0u8; n];
-        assert_eq!(unsafe { fmi2SerializeFMUstate(self.c, s, buf.as_mut_ptr() as *mut c_char, n) }, Fmi2Status::Ok);
+        assert_eq!(
+            unsafe { fmi2SerializeFMUstate(self.c, s, buf.as_mut_ptr() as *mut c_char, n) },
+            Fmi2Status::Ok
+        );
         buf
     }
     pub fn deserialize(&self, b: &[u8], s: &mut Fmi2FmuState) -> Fmi2Status {

@@ -9,7 +9,11 @@ mod studies;
 mod threshold;
 
 #[derive(Parser)]
-#[command(name = "tanker", version, about = "Rollover physics of partially filled tank vehicles")]
+#[command(
+    name = "tanker",
+    version,
+    about = "Rollover physics of partially filled tank vehicles"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,

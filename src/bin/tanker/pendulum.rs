@@ -33,9 +33,24 @@ pub fn run(args: &PendulumArgs) -> Result<(), String> {
     }
     let source = parse_source(&args.source)?;
     let section = args.tank.section()?;
-    let p = PendulumParams::new(section, args.tank_length, args.density, args.tank.fill, source, LiquidModel::Sloshing).map_err(|e| e.to_string())?;
+    let p = PendulumParams::new(
+        section,
+        args.tank_length,
+        args.density,
+        args.tank.fill,
+        source,
+        LiquidModel::Sloshing,
+    )
+    .map_err(|e| e.to_string())?;
     let mesh = if source == PendulumSource::Modal && p.has_slosh() {
-        let m = ellipse_modes(section.a, section.b, p.level.height_fraction, &ModalOptions::default()).map_err(|e| e.to_string())?.mesh;
+        let m = ellipse_modes(
+            section.a,
+            section.b,
+            p.level.height_fraction,
+            &ModalOptions::default(),
+        )
+        .map_err(|e| e.to_string())?
+        .mesh;
         serde_json::json!({"nodes": m.nodes, "elements": m.elements, "surface_nodes": m.surface_nodes, "order": m.order})
     } else {
         serde_json::Value::Null
@@ -60,7 +75,11 @@ pub fn run(args: &PendulumArgs) -> Result<(), String> {
     );
     println!("source            {}", source.name());
     println!("liquid mass m     {:.2} kg", p.mass);
-    println!("pendulum mass m_p {:.2} kg ({:.4} m)", p.pendulum_mass, p.pendulum_mass / p.mass.max(f64::MIN_POSITIVE));
+    println!(
+        "pendulum mass m_p {:.2} kg ({:.4} m)",
+        p.pendulum_mass,
+        p.pendulum_mass / p.mass.max(f64::MIN_POSITIVE)
+    );
     println!("fixed mass m_f    {:.2} kg", p.fixed_mass);
     println!("a_p               {:.5} m", p.a_p);
     println!("b_p               {:.5} m", p.b_p);
@@ -83,7 +102,8 @@ fn table(json: bool) -> Result<(), String> {
         for &fill in &fills {
             let mut r = serde_json::json!({"tank": tank.name(), "fill": fill, "height_fraction": height_fraction(fill)});
             for source in PendulumSource::ALL {
-                let p = PendulumParams::new(sec, 5.3, 1000.0, fill, source, LiquidModel::Sloshing).map_err(|e| e.to_string())?;
+                let p = PendulumParams::new(sec, 5.3, 1000.0, fill, source, LiquidModel::Sloshing)
+                    .map_err(|e| e.to_string())?;
                 r[format!("{}_bp_b", source.name())] = (p.b_p / sec.b).into();
                 r[format!("{}_mp_m", source.name())] = (p.pendulum_mass / p.mass).into();
             }

@@ -26,10 +26,15 @@ pub struct ReportArgs {
 
 pub fn run(args: &ReportArgs) -> Result<(), String> {
     let start = Instant::now();
-    std::fs::create_dir_all(&args.out).map_err(|e| format!("cannot create {}: {e}", args.out.display()))?;
+    std::fs::create_dir_all(&args.out)
+        .map_err(|e| format!("cannot create {}: {e}", args.out.display()))?;
     let bar = if std::io::stderr().is_terminal() {
         let b = ProgressBar::new(studies::total_cases() + FILES.len() as u64 + 1);
-        b.set_style(ProgressStyle::with_template("{spinner} {msg:12} [{bar:40}] {pos}/{len} {elapsed}").map_err(|e| e.to_string())?.progress_chars("=> "));
+        b.set_style(
+            ProgressStyle::with_template("{spinner} {msg:12} [{bar:40}] {pos}/{len} {elapsed}")
+                .map_err(|e| e.to_string())?
+                .progress_chars("=> "),
+        );
         b.set_message("studies");
         b
     } else {
@@ -61,7 +66,11 @@ pub fn run(args: &ReportArgs) -> Result<(), String> {
     if args.json {
         println!("{text}");
     } else {
-        println!("report written to {} ({:.1} s)", args.out.join("index.html").display(), elapsed);
+        println!(
+            "report written to {} ({:.1} s)",
+            args.out.join("index.html").display(),
+            elapsed
+        );
     }
     Ok(())
 }

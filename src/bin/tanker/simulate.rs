@@ -3,7 +3,9 @@
 use std::io::Write;
 
 use tanker_slosh::maneuver::{self, Maneuver, ManeuverKind};
-use tanker_slosh::{Inputs, LiquidModel, Mode, Model, ModelConfig, Outputs, PendulumSource, TankPreset, TankSection};
+use tanker_slosh::{
+    Inputs, LiquidModel, Mode, Model, ModelConfig, Outputs, PendulumSource, TankPreset, TankSection,
+};
 
 #[derive(clap::Args, Debug)]
 pub struct SimulateArgs {
@@ -81,24 +83,39 @@ impl TankArgs {
     pub fn section(&self) -> Result<TankSection, String> {
         match (self.a, self.b) {
             (Some(a), Some(b)) => TankSection::new(a, b).map_err(|e| e.to_string()),
-            _ => TankPreset::parse(&self.tank).map(TankPreset::section).ok_or_else(|| format!("unknown tank '{}' (expected T1, T2, T3, T4 or T5)", self.tank)),
+            _ => TankPreset::parse(&self.tank)
+                .map(TankPreset::section)
+                .ok_or_else(|| {
+                    format!(
+                        "unknown tank '{}' (expected T1, T2, T3, T4 or T5)",
+                        self.tank
+                    )
+                }),
         }
     }
 }
 
 /// Parses a pendulum source name: `paper` or `modal`.
 pub fn parse_source(s: &str) -> Result<PendulumSource, String> {
-    PendulumSource::parse(s).ok_or_else(|| format!("unknown source '{s}' (expected paper or modal)"))
+    PendulumSource::parse(s)
+        .ok_or_else(|| format!("unknown source '{s}' (expected paper or modal)"))
 }
 
 /// Parses a mode name as the interfaces spell it.
 pub fn parse_mode(s: &str) -> Result<Mode, String> {
-    Mode::ALL.into_iter().find(|m| m.name() == s).ok_or_else(|| format!("unknown mode '{s}' (expected vehicle, roll_plane or tank)"))
+    Mode::ALL
+        .into_iter()
+        .find(|m| m.name() == s)
+        .ok_or_else(|| format!("unknown mode '{s}' (expected vehicle, roll_plane or tank)"))
 }
 
 pub fn run(args: &SimulateArgs) -> Result<(), String> {
-    let kind =
-        ManeuverKind::parse(&args.maneuver).ok_or_else(|| format!("unknown maneuver '{}' (expected circle, serpentine, step or forced)", args.maneuver))?;
+    let kind = ManeuverKind::parse(&args.maneuver).ok_or_else(|| {
+        format!(
+            "unknown maneuver '{}' (expected circle, serpentine, step or forced)",
+            args.maneuver
+        )
+    })?;
     let mode = match &args.mode {
         Some(m) => parse_mode(m)?,
         None if kind == ManeuverKind::Forced => Mode::Tank,
@@ -107,7 +124,11 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
     let liquid = match args.liquid.as_str() {
         "sloshing" => LiquidModel::Sloshing,
         "rigid" => LiquidModel::Rigid,
-        other => return Err(format!("unknown liquid model '{other}' (expected sloshing or rigid)")),
+        other => {
+            return Err(format!(
+                "unknown liquid model '{other}' (expected sloshing or rigid)"
+            ))
+        }
     };
     let pendulum_source = parse_source(&args.source)?;
     let mut config = ModelConfig {
@@ -128,9 +149,16 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
     if let Some(h) = args.max_step {
         config.solver.max_step = h;
     }
-    let inputs = Inputs { fill: args.tank.fill, ..Inputs::default() };
+    let inputs = Inputs {
+        fill: args.tank.fill,
+        ..Inputs::default()
+    };
     let mut model = Model::with_inputs(config, inputs).map_err(|e| e.to_string())?;
-    let amplitude = if mode == Mode::Vehicle { args.steer } else { args.accel };
+    let amplitude = if mode == Mode::Vehicle {
+        args.steer
+    } else {
+        args.accel
+    };
     let man = Maneuver::new(kind, amplitude);
     man.check_mode(mode).map_err(|e| e.to_string())?;
     if model.pendulum().extrapolated {
@@ -143,7 +171,9 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
     }
 
     let sink: Box<dyn Write> = match &args.out {
-        Some(p) => Box::new(std::fs::File::create(p).map_err(|e| format!("cannot write {}: {e}", p.display()))?),
+        Some(p) => Box::new(
+            std::fs::File::create(p).map_err(|e| format!("cannot write {}: {e}", p.display()))?,
+        ),
         None => Box::new(std::io::stdout().lock()),
     };
     let mut w = std::io::BufWriter::new(sink);

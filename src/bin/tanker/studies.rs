@@ -31,7 +31,9 @@ use tanker_slosh::pendulum::PendulumParams;
 use tanker_slosh::quasi_static::{amplification, threshold_table, Method, SemitrailerParams};
 use tanker_slosh::tank::volume_fraction;
 use tanker_slosh::vehicle::idx;
-use tanker_slosh::{Error, Inputs, LiquidModel, Mode, Model, ModelConfig, PendulumSource, TankPreset, G};
+use tanker_slosh::{
+    Error, Inputs, LiquidModel, Mode, Model, ModelConfig, PendulumSource, TankPreset, G,
+};
 
 /// Progress callback: called once per finished case.
 pub type Tick<'a> = &'a (dyn Fn() + Sync);
@@ -151,14 +153,28 @@ pub struct PendulumStudy {
 
 impl PendulumStudy {
     pub fn curve(&self, tank: TankPreset, source: PendulumSource) -> &PendulumCurve {
-        self.curves.iter().find(|c| c.tank == tank.name() && c.source == source.name()).expect("every tank and source is computed")
+        self.curves
+            .iter()
+            .find(|c| c.tank == tank.name() && c.source == source.name())
+            .expect("every tank and source is computed")
     }
 }
 
-fn pendulum_point(tank: TankPreset, d_h: f64, source: PendulumSource) -> Result<PendulumPoint, Error> {
+fn pendulum_point(
+    tank: TankPreset,
+    d_h: f64,
+    source: PendulumSource,
+) -> Result<PendulumPoint, Error> {
     let sec = tank.section();
     let volume_fill = volume_fraction(d_h);
-    let p = PendulumParams::new(sec, TRUCK_TANK_LENGTH, tanker_slosh::WATER_DENSITY, volume_fill, source, LiquidModel::Sloshing)?;
+    let p = PendulumParams::new(
+        sec,
+        TRUCK_TANK_LENGTH,
+        tanker_slosh::WATER_DENSITY,
+        volume_fill,
+        source,
+        LiquidModel::Sloshing,
+    )?;
     Ok(PendulumPoint {
         height_fill: d_h,
         volume_fill,
@@ -177,15 +193,18 @@ fn pendulum_point(tank: TankPreset, d_h: f64, source: PendulumSource) -> Result<
 /// Studies 3 and 4.
 pub fn pendulum_study(tick: Tick) -> Result<PendulumStudy, Error> {
     let fills = pendulum_fills();
-    let cases: Vec<(TankPreset, f64)> = TankPreset::ALL.iter().flat_map(|&t| fills.iter().map(move |&d| (t, d))).collect();
+    let cases: Vec<(TankPreset, f64)> = TankPreset::ALL
+        .iter()
+        .flat_map(|&t| fills.iter().map(move |&d| (t, d)))
+        .collect();
     let rows: Vec<Result<([PendulumPoint; 2], ModeShare), Error>> = cases
         .par_iter()
         .map(|&(tank, d)| {
             let paper = pendulum_point(tank, d, PendulumSource::Paper)?;
             let modal = pendulum_point(tank, d, PendulumSource::Modal)?;
             let sec = tank.section();
-            let modes =
-                ellipse_modes(sec.a, sec.b, d, &ModalOptions::default()).map_err(|e| Error::Param(tanker_slosh::ParamError::new("fill", d, e.message)))?;
+            let modes = ellipse_modes(sec.a, sec.b, d, &ModalOptions::default())
+                .map_err(|e| Error::Param(tanker_slosh::ParamError::new("fill", d, e.message)))?;
             let total: f64 = modes.mass_fraction.iter().sum();
             let share = ModeShare {
                 tank: tank.name(),
@@ -210,10 +229,21 @@ pub fn pendulum_study(tick: Tick) -> Result<PendulumStudy, Error> {
             modal.push(m);
             mode_shares.push(s);
         }
-        curves.push(PendulumCurve { tank: tank.name(), source: "paper", points: paper });
-        curves.push(PendulumCurve { tank: tank.name(), source: "modal", points: modal });
+        curves.push(PendulumCurve {
+            tank: tank.name(),
+            source: "paper",
+            points: paper,
+        });
+        curves.push(PendulumCurve {
+            tank: tank.name(),
+            source: "modal",
+            points: modal,
+        });
     }
-    Ok(PendulumStudy { curves, mode_shares })
+    Ok(PendulumStudy {
+        curves,
+        mode_shares,
+    })
 }
 
 // ------------------------------------------------------------------------ claim (f): centroid path
@@ -278,10 +308,18 @@ pub fn centroid_paths(fills: &[f64]) -> Vec<CentroidPath> {
                 lo = lo.min(dist);
                 hi = hi.max(dist);
                 // Similar ellipse through the rest point: y^2/(z_r b_cg)^2 + z^2/b_cg^2 = 1.
-                let r = ((y / (sec.aspect_ratio() * level.b_cg)).powi(2) + (z / level.b_cg).powi(2)).sqrt();
+                let r = ((y / (sec.aspect_ratio() * level.b_cg)).powi(2)
+                    + (z / level.b_cg).powi(2))
+                .sqrt();
                 sim = sim.max((r - 1.0).abs());
             }
-            out.push(CentroidPath { tank: tank.name(), height_fill: d, min_distance: lo, max_distance: hi, similarity_error: sim });
+            out.push(CentroidPath {
+                tank: tank.name(),
+                height_fill: d,
+                min_distance: lo,
+                max_distance: hi,
+                similarity_error: sim,
+            });
         }
     }
     out
@@ -333,14 +371,29 @@ impl Trace {
 
     /// The thinned series of one channel.
     pub fn channel(&self, name: &str) -> &[f64] {
-        let i = Self::CHANNELS.iter().position(|c| *c == name).expect("known channel");
+        let i = Self::CHANNELS
+            .iter()
+            .position(|c| *c == name)
+            .expect("known channel");
         &self.channels[i]
     }
 }
 
 /// Runs one maneuver from rest (or from `theta0` for the pendulum) and collects a [`Trace`].
-fn simulate(config: ModelConfig, fill_volume: f64, man: Maneuver, duration: f64, theta0: f64) -> Result<Trace, Error> {
-    let mut model = Model::with_inputs(config, Inputs { fill: fill_volume, ..Inputs::default() })?;
+fn simulate(
+    config: ModelConfig,
+    fill_volume: f64,
+    man: Maneuver,
+    duration: f64,
+    theta0: f64,
+) -> Result<Trace, Error> {
+    let mut model = Model::with_inputs(
+        config,
+        Inputs {
+            fill: fill_volume,
+            ..Inputs::default()
+        },
+    )?;
     if theta0 != 0.0 {
         let mut s = model.snapshot();
         s.x[idx::THETA] = theta0;
@@ -350,7 +403,11 @@ fn simulate(config: ModelConfig, fill_volume: f64, man: Maneuver, duration: f64,
     let mut full_roll = Vec::new();
     let mut full_r = Vec::new();
     let mut full_beta = Vec::new();
-    let mut tr = Trace { channels: vec![Vec::new(); Trace::CHANNELS.len()], duration, ..Trace::default() };
+    let mut tr = Trace {
+        channels: vec![Vec::new(); Trace::CHANNELS.len()],
+        duration,
+        ..Trace::default()
+    };
     let mut k = 0usize;
     maneuver::run(&mut model, &man, duration, SIM_DT, |t, o| {
         full_t.push(t);
@@ -381,14 +438,21 @@ fn simulate(config: ModelConfig, fill_volume: f64, man: Maneuver, duration: f64,
         k += 1;
     })?;
     let t_end = *full_t.last().unwrap_or(&0.0);
-    let window: Vec<usize> = (0..full_t.len()).filter(|&i| full_t[i] >= t_end - STEADY_WINDOW).collect();
+    let window: Vec<usize> = (0..full_t.len())
+        .filter(|&i| full_t[i] >= t_end - STEADY_WINDOW)
+        .collect();
     let mean = |v: &[f64]| window.iter().map(|&i| v[i]).sum::<f64>() / window.len().max(1) as f64;
     tr.steady_roll = mean(&full_roll);
     tr.steady_yaw_rate = mean(&full_r);
     tr.steady_sideslip = mean(&full_beta);
     tr.max_roll = full_roll.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
     let band = SETTLE_BAND * tr.steady_roll.abs();
-    tr.settling_time = full_t.iter().zip(&full_roll).filter(|(_, r)| (**r - tr.steady_roll).abs() > band).map(|(t, _)| *t).fold(0.0, f64::max);
+    tr.settling_time = full_t
+        .iter()
+        .zip(&full_roll)
+        .filter(|(_, r)| (**r - tr.steady_roll).abs() > band)
+        .map(|(t, _)| *t)
+        .fold(0.0, f64::max);
     Ok(tr)
 }
 
@@ -408,7 +472,12 @@ pub fn paper_vehicle(tank: TankPreset, liquid: LiquidModel) -> ModelConfig {
 }
 
 fn tank_config(tank: TankPreset, liquid: LiquidModel) -> ModelConfig {
-    ModelConfig { mode: Mode::Tank, tank: tank.section(), liquid, ..paper_vehicle(tank, liquid) }
+    ModelConfig {
+        mode: Mode::Tank,
+        tank: tank.section(),
+        liquid,
+        ..paper_vehicle(tank, liquid)
+    }
 }
 
 // ------------------------------------------------------------------------------------- study 5
@@ -446,7 +515,13 @@ pub fn free_pendulum_study(tick: Tick) -> Result<FreePendulumStudy, Error> {
             let mut cfg = tank_config(tank, LiquidModel::Sloshing);
             cfg.solver.tolerance = 1e-10;
             let th0 = deg.to_radians();
-            let mut model = Model::with_inputs(cfg, Inputs { fill: vol, ..Inputs::default() })?;
+            let mut model = Model::with_inputs(
+                cfg,
+                Inputs {
+                    fill: vol,
+                    ..Inputs::default()
+                },
+            )?;
             let p = *model.pendulum();
             let mut s = model.snapshot();
             s.x[idx::THETA] = th0;
@@ -455,29 +530,48 @@ pub fn free_pendulum_study(tick: Tick) -> Result<FreePendulumStudy, Error> {
             let (mut t, mut th, mut drift) = (Vec::new(), Vec::new(), 0.0f64);
             let mut crossings = Vec::new();
             let mut prev: Option<(f64, f64)> = None;
-            maneuver::run(&mut model, &Maneuver::new(ManeuverKind::Circle, 0.0), FREE_DURATION, SIM_DT, |time, o| {
-                t.push(time);
-                th.push(o.pendulum_angle.to_degrees());
-                drift = drift.max(((p.energy(o.pendulum_angle, o.pendulum_rate) - e0) / e0).abs());
-                if let Some((t0, x0)) = prev {
-                    if x0 > 0.0 && o.pendulum_angle <= 0.0 {
-                        crossings.push(t0 + (time - t0) * x0 / (x0 - o.pendulum_angle));
+            maneuver::run(
+                &mut model,
+                &Maneuver::new(ManeuverKind::Circle, 0.0),
+                FREE_DURATION,
+                SIM_DT,
+                |time, o| {
+                    t.push(time);
+                    th.push(o.pendulum_angle.to_degrees());
+                    drift =
+                        drift.max(((p.energy(o.pendulum_angle, o.pendulum_rate) - e0) / e0).abs());
+                    if let Some((t0, x0)) = prev {
+                        if x0 > 0.0 && o.pendulum_angle <= 0.0 {
+                            crossings.push(t0 + (time - t0) * x0 / (x0 - o.pendulum_angle));
+                        }
                     }
-                }
-                prev = Some((time, o.pendulum_angle));
-            })?;
-            let period = if crossings.len() >= 2 { (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64 } else { f64::NAN };
+                    prev = Some((time, o.pendulum_angle));
+                },
+            )?;
+            let period = if crossings.len() >= 2 {
+                (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64
+            } else {
+                f64::NAN
+            };
             tick();
             Ok(FreeRun {
                 release_deg: deg,
                 period,
                 linear_period: 2.0 * std::f64::consts::PI / p.omega,
                 energy_drift: drift,
-                theta_deg: Series { label: format!("{deg:.0} deg"), x: t, y: th },
+                theta_deg: Series {
+                    label: format!("{deg:.0} deg"),
+                    x: t,
+                    y: th,
+                },
             })
         })
         .collect();
-    Ok(FreePendulumStudy { tank: tank.name(), height_fill: SLOSH_TEST_FILL, runs: runs? })
+    Ok(FreePendulumStudy {
+        tank: tank.name(),
+        height_fill: SLOSH_TEST_FILL,
+        runs: runs?,
+    })
 }
 
 // ------------------------------------------------------------------------------------- study 6
@@ -506,7 +600,13 @@ pub fn forced_slosh_study(tick: Tick) -> Result<ForcedSloshStudy, Error> {
     let traces: Result<Vec<Trace>, Error> = [LiquidModel::Sloshing, LiquidModel::Rigid]
         .par_iter()
         .map(|&liq| {
-            let tr = simulate(tank_config(tank, liq), vol, Maneuver::new(ManeuverKind::Forced, 0.0), FORCED_DURATION, 0.0);
+            let tr = simulate(
+                tank_config(tank, liq),
+                vol,
+                Maneuver::new(ManeuverKind::Forced, 0.0),
+                FORCED_DURATION,
+                0.0,
+            );
             tick();
             tr
         })
@@ -514,16 +614,37 @@ pub fn forced_slosh_study(tick: Tick) -> Result<ForcedSloshStudy, Error> {
     let mut traces = traces?;
     let rigid = traces.pop().expect("two runs");
     let sloshing = traces.pop().expect("two runs");
-    let p = PendulumParams::new(tank.section(), TRUCK_TANK_LENGTH, tanker_slosh::WATER_DENSITY, vol, PendulumSource::Paper, LiquidModel::Sloshing)?;
+    let p = PendulumParams::new(
+        tank.section(),
+        TRUCK_TANK_LENGTH,
+        tanker_slosh::WATER_DENSITY,
+        vol,
+        PendulumSource::Paper,
+        LiquidModel::Sloshing,
+    )?;
     let weight = p.mass * G;
-    let peak = |tr: &Trace, ch: &str, off: f64| tr.channel(ch).iter().map(|v| (v + off).abs()).fold(0.0, f64::max);
+    let peak = |tr: &Trace, ch: &str, off: f64| {
+        tr.channel(ch)
+            .iter()
+            .map(|v| (v + off).abs())
+            .fold(0.0, f64::max)
+    };
     Ok(ForcedSloshStudy {
         tank: tank.name(),
         height_fill: SLOSH_TEST_FILL,
         weight,
-        peak_lateral: [peak(&sloshing, "slosh_force", 0.0), peak(&rigid, "slosh_force", 0.0)],
-        peak_vertical: [peak(&sloshing, "slosh_force_vertical", weight), peak(&rigid, "slosh_force_vertical", weight)],
-        peak_moment: [peak(&sloshing, "slosh_moment", 0.0), peak(&rigid, "slosh_moment", 0.0)],
+        peak_lateral: [
+            peak(&sloshing, "slosh_force", 0.0),
+            peak(&rigid, "slosh_force", 0.0),
+        ],
+        peak_vertical: [
+            peak(&sloshing, "slosh_force_vertical", weight),
+            peak(&rigid, "slosh_force_vertical", weight),
+        ],
+        peak_moment: [
+            peak(&sloshing, "slosh_moment", 0.0),
+            peak(&rigid, "slosh_moment", 0.0),
+        ],
         slosh_frequency_hz: p.frequency_hz(),
         sloshing,
         rigid,
@@ -554,7 +675,10 @@ pub struct VehicleStudy {
 
 impl VehicleStudy {
     pub fn run(&self, label: &str) -> &VehicleRun {
-        self.runs.iter().find(|r| r.label == label).expect("known vehicle")
+        self.runs
+            .iter()
+            .find(|r| r.label == label)
+            .expect("known vehicle")
     }
 }
 
@@ -571,15 +695,33 @@ pub fn vehicle_study(tick: Tick) -> Result<VehicleStudy, Error> {
     let traces: Result<Vec<Trace>, Error> = cases
         .par_iter()
         .map(|(_, tank, liq, kind)| {
-            let tr = simulate(paper_vehicle(*tank, *liq), vol, Maneuver::new(*kind, PAPER_STEER), VEHICLE_DURATION, 0.0);
+            let tr = simulate(
+                paper_vehicle(*tank, *liq),
+                vol,
+                Maneuver::new(*kind, PAPER_STEER),
+                VEHICLE_DURATION,
+                0.0,
+            );
             tick();
             tr
         })
         .collect();
     let traces = traces?;
     let n = cases.len() / 2;
-    let runs = (0..n).map(|i| VehicleRun { label: cases[i].0.clone(), circle: traces[i].clone(), serpentine: traces[n + i].clone() }).collect();
-    Ok(VehicleStudy { height_fill: DYNAMIC_FIGURE_FILL, speed: PAPER_SPEED, steer: PAPER_STEER, steering_ratio: PAPER_STEERING_RATIO, runs })
+    let runs = (0..n)
+        .map(|i| VehicleRun {
+            label: cases[i].0.clone(),
+            circle: traces[i].clone(),
+            serpentine: traces[n + i].clone(),
+        })
+        .collect();
+    Ok(VehicleStudy {
+        height_fill: DYNAMIC_FIGURE_FILL,
+        speed: PAPER_SPEED,
+        steer: PAPER_STEER,
+        steering_ratio: PAPER_STEERING_RATIO,
+        runs,
+    })
 }
 
 // ------------------------------------------------------------------------------------- study 8
@@ -611,26 +753,52 @@ pub struct DeclineStudy {
 
 impl DeclineStudy {
     pub fn points(&self, tank: TankPreset) -> &[DeclinePoint] {
-        &self.tanks.iter().find(|(t, _)| *t == tank.name()).expect("every tank").1
+        &self
+            .tanks
+            .iter()
+            .find(|(t, _)| *t == tank.name())
+            .expect("every tank")
+            .1
     }
 }
 
 /// Study 8.
 pub fn decline_study(tick: Tick) -> Result<DeclineStudy, Error> {
     let fills = dynamic_fills();
-    let cases: Vec<(TankPreset, f64)> = TankPreset::ALL.iter().flat_map(|&t| fills.iter().map(move |&d| (t, d))).collect();
+    let cases: Vec<(TankPreset, f64)> = TankPreset::ALL
+        .iter()
+        .flat_map(|&t| fills.iter().map(move |&d| (t, d)))
+        .collect();
     let pts: Result<Vec<DeclinePoint>, Error> = cases
         .par_iter()
         .map(|&(tank, d)| {
             let vol = volume_fraction(d);
-            let run = |liq, kind| simulate(paper_vehicle(tank, liq), vol, Maneuver::new(kind, PAPER_STEER), VEHICLE_DURATION, 0.0);
+            let run = |liq, kind| {
+                simulate(
+                    paper_vehicle(tank, liq),
+                    vol,
+                    Maneuver::new(kind, PAPER_STEER),
+                    VEHICLE_DURATION,
+                    0.0,
+                )
+            };
             let ct = run(LiquidModel::Sloshing, ManeuverKind::Circle)?;
             let co = run(LiquidModel::Rigid, ManeuverKind::Circle)?;
             let st = run(LiquidModel::Sloshing, ManeuverKind::Serpentine)?;
             let so = run(LiquidModel::Rigid, ManeuverKind::Serpentine)?;
             let linear = |liq| -> Result<f64, Error> {
-                let mut m = Model::with_inputs(paper_vehicle(tank, liq), Inputs { fill: vol, ..Inputs::default() })?;
-                m.set_inputs(Inputs { steer: PAPER_STEER, fill: vol, ..Inputs::default() })?;
+                let mut m = Model::with_inputs(
+                    paper_vehicle(tank, liq),
+                    Inputs {
+                        fill: vol,
+                        ..Inputs::default()
+                    },
+                )?;
+                m.set_inputs(Inputs {
+                    steer: PAPER_STEER,
+                    fill: vol,
+                    ..Inputs::default()
+                })?;
                 Ok(m.linear_steady_state()[2])
             };
             tick();
@@ -649,7 +817,11 @@ pub fn decline_study(tick: Tick) -> Result<DeclineStudy, Error> {
         .collect();
     let pts = pts?;
     let n = fills.len();
-    let tanks = TankPreset::ALL.iter().enumerate().map(|(i, t)| (t.name(), pts[i * n..(i + 1) * n].to_vec())).collect();
+    let tanks = TankPreset::ALL
+        .iter()
+        .enumerate()
+        .map(|(i, t)| (t.name(), pts[i * n..(i + 1) * n].to_vec()))
+        .collect();
     Ok(DeclineStudy { tanks })
 }
 
@@ -675,21 +847,55 @@ pub struct ThresholdStudy {
 impl ThresholdStudy {
     /// The 11 thresholds of one method and tank.
     pub fn get(&self, method: Method, tank: TankPreset) -> &[f64] {
-        let m = &self.methods.iter().find(|(n, _)| *n == method.name()).expect("every method").1;
-        &m.iter().find(|(t, _)| *t == tank.name()).expect("every tank").1
+        let m = &self
+            .methods
+            .iter()
+            .find(|(n, _)| *n == method.name())
+            .expect("every method")
+            .1;
+        &m.iter()
+            .find(|(t, _)| *t == tank.name())
+            .expect("every tank")
+            .1
     }
 }
 
 /// Study 1.
 pub fn threshold_study() -> Result<ThresholdStudy, Error> {
-    let table = threshold_table(&SemitrailerParams::default(), tanker_slosh::CentroidMethod::Exact)?;
-    let methods = Method::ALL.iter().map(|&m| (m.name(), TankPreset::ALL.iter().map(|&t| (t.name(), table.thresholds(m, t).to_vec())).collect())).collect();
+    let table = threshold_table(
+        &SemitrailerParams::default(),
+        tanker_slosh::CentroidMethod::Exact,
+    )?;
+    let methods = Method::ALL
+        .iter()
+        .map(|&m| {
+            (
+                m.name(),
+                TankPreset::ALL
+                    .iter()
+                    .map(|&t| (t.name(), table.thresholds(m, t).to_vec()))
+                    .collect(),
+            )
+        })
+        .collect();
     Ok(ThresholdStudy {
         fills: table.fills.to_vec(),
-        height_fills: table.fills.iter().map(|&v| tanker_slosh::tank::height_fraction(v)).collect(),
+        height_fills: table
+            .fills
+            .iter()
+            .map(|&v| tanker_slosh::tank::height_fraction(v))
+            .collect(),
         methods,
-        large_roll_entries: table.results.iter().filter(|r| r.warnings.large_roll).count(),
-        capped_entries: table.results.iter().filter(|r| r.warnings.y_cap_active).count(),
+        large_roll_entries: table
+            .results
+            .iter()
+            .filter(|r| r.warnings.large_roll)
+            .count(),
+        capped_entries: table
+            .results
+            .iter()
+            .filter(|r| r.warnings.y_cap_active)
+            .count(),
         entries: table.results.len(),
     })
 }
@@ -722,7 +928,10 @@ pub fn amplification_study() -> AmplificationStudy {
     for tank in [TankPreset::T1, TankPreset::T5] {
         for (k, name) in COEFFICIENTS.iter().enumerate() {
             for (j, &a) in accelerations.iter().enumerate() {
-                let v = height_fills.iter().map(|&d| coeffs(&amplification(tank, d, a))[k]).collect();
+                let v = height_fills
+                    .iter()
+                    .map(|&d| coeffs(&amplification(tank, d, a))[k])
+                    .collect();
                 curves.push((tank.name(), *name, j, v));
             }
         }
@@ -744,7 +953,12 @@ pub fn amplification_study() -> AmplificationStudy {
             minima.push((tank.name(), *name, best.0, best.1, best.2));
         }
     }
-    AmplificationStudy { height_fills, accelerations, curves, minima }
+    AmplificationStudy {
+        height_fills,
+        accelerations,
+        curves,
+        minima,
+    }
 }
 
 pub use claims::{claims, Claim};
@@ -778,7 +992,17 @@ pub fn run_all(tick: Tick) -> Result<Report, Error> {
     let forced_slosh = forced_slosh_study(tick)?;
     let vehicle = vehicle_study(tick)?;
     let decline = decline_study(tick)?;
-    let mut r = Report { thresholds, amplification, pendulum, centroid_paths, free_pendulum, forced_slosh, vehicle, decline, claims: Vec::new() };
+    let mut r = Report {
+        thresholds,
+        amplification,
+        pendulum,
+        centroid_paths,
+        free_pendulum,
+        forced_slosh,
+        vehicle,
+        decline,
+        claims: Vec::new(),
+    };
     r.claims = claims(&r);
     Ok(r)
 }

@@ -4,7 +4,10 @@
 use std::path::{Path, PathBuf};
 
 use serde_json::{json, Map, Value};
-use tanker_slosh::quasi_static::{threshold_table, Method, PathEnd, Scenario, SemitrailerParams, Threshold, ThresholdTable, TABLE_FILLS};
+use tanker_slosh::quasi_static::{
+    threshold_table, Method, PathEnd, Scenario, SemitrailerParams, Threshold, ThresholdTable,
+    TABLE_FILLS,
+};
 use tanker_slosh::{CentroidMethod, TankPreset};
 
 #[derive(clap::Args, Debug)]
@@ -28,20 +31,34 @@ pub struct ThresholdArgs {
 
 /// Reads a vehicle file; unknown keys and bad values are rejected by name.
 pub fn load_vehicle(path: &Path) -> Result<SemitrailerParams, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-    let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .unwrap_or("")
+        .to_ascii_lowercase();
     let params: SemitrailerParams = match ext.as_str() {
         "toml" => toml::from_str(&text).map_err(|e| {
-            let line = e.span().map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1);
+            let line = e
+                .span()
+                .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1);
             match line {
                 Some(l) => format!("{}: line {l}: {}", path.display(), e.message()),
                 None => format!("{}: {}", path.display(), e.message()),
             }
         })?,
         "json" => serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?,
-        _ => return Err(format!("{}: unsupported vehicle file type (expected .toml or .json)", path.display())),
+        _ => {
+            return Err(format!(
+                "{}: unsupported vehicle file type (expected .toml or .json)",
+                path.display()
+            ))
+        }
     };
-    params.validate().map_err(|e| format!("{}: {e}", path.display()))?;
+    params
+        .validate()
+        .map_err(|e| format!("{}: {e}", path.display()))?;
     Ok(params)
 }
 
@@ -85,11 +102,14 @@ fn end_name(e: PathEnd) -> &'static str {
 
 pub fn run(args: &ThresholdArgs) -> Result<(), String> {
     let tanks: Vec<TankPreset> = match &args.tank {
-        Some(t) => vec![TankPreset::parse(t).ok_or_else(|| format!("unknown tank '{t}' (expected T1, T2, T3, T4 or T5)"))?],
+        Some(t) => vec![TankPreset::parse(t)
+            .ok_or_else(|| format!("unknown tank '{t}' (expected T1, T2, T3, T4 or T5)"))?],
         None => TankPreset::ALL.to_vec(),
     };
     let methods: Vec<Method> = match &args.method {
-        Some(m) => vec![Method::parse(m).ok_or_else(|| format!("unknown method '{m}' (expected ordinary, quasi-static or improved)"))?],
+        Some(m) => vec![Method::parse(m).ok_or_else(|| {
+            format!("unknown method '{m}' (expected ordinary, quasi-static or improved)")
+        })?],
         None => Method::ALL.to_vec(),
     };
     let centroid = parse_centroid(&args.centroid)?;
@@ -103,7 +123,11 @@ pub fn run(args: &ThresholdArgs) -> Result<(), String> {
         .map(|&t| {
             TABLE_FILLS
                 .iter()
-                .map(|&f| Scenario::new(vehicle, t, f, Method::Ordinary).rigid_threshold().map_err(|e| e.to_string()))
+                .map(|&f| {
+                    Scenario::new(vehicle, t, f, Method::Ordinary)
+                        .rigid_threshold()
+                        .map_err(|e| e.to_string())
+                })
                 .collect::<Result<Vec<_>, _>>()
         })
         .collect::<Result<_, _>>()?;
@@ -123,12 +147,21 @@ fn per_tank(tanks: &[TankPreset], f: impl Fn(TankPreset) -> Value) -> Value {
     Value::Object(m)
 }
 
-fn print_json(table: &ThresholdTable, tanks: &[TankPreset], methods: &[Method], rigid: &[Vec<f64>], c: CentroidMethod) {
+fn print_json(
+    table: &ThresholdTable,
+    tanks: &[TankPreset],
+    methods: &[Method],
+    rigid: &[Vec<f64>],
+    c: CentroidMethod,
+) {
     let mut thresholds = Map::new();
     let mut sequences = Map::new();
     let mut details = Map::new();
     for &m in methods {
-        thresholds.insert(m.name().into(), per_tank(tanks, |t| json!(table.thresholds(m, t).to_vec())));
+        thresholds.insert(
+            m.name().into(),
+            per_tank(tanks, |t| json!(table.thresholds(m, t).to_vec())),
+        );
         sequences.insert(
             m.name().into(),
             per_tank(tanks, |t| {
@@ -188,7 +221,13 @@ fn print_json(table: &ThresholdTable, tanks: &[TankPreset], methods: &[Method], 
     println!("{}", serde_json::to_string_pretty(&out).expect("json"));
 }
 
-fn print_text(table: &ThresholdTable, tanks: &[TankPreset], methods: &[Method], rigid: &[Vec<f64>], c: CentroidMethod) {
+fn print_text(
+    table: &ThresholdTable,
+    tanks: &[TankPreset],
+    methods: &[Method],
+    rigid: &[Vec<f64>],
+    c: CentroidMethod,
+) {
     println!(
         "Rollover thresholds [g] of the tractor tank-semitrailer (MODEL.md section 3), centroid {}",
         match c {
@@ -226,6 +265,10 @@ fn print_text(table: &ThresholdTable, tanks: &[TankPreset], methods: &[Method], 
     println!();
     println!("flags: ^ a_y peaked before axles 2 and 3 had both lifted (threshold = the peak);");
     println!("       ~ axles 2 and 3 never both lifted (threshold = largest a_y on the path);");
-    println!("       r roll angle > 0.2 rad at the threshold; c lateral shift capped at (a/b) b_cg;");
-    println!("       b amplification coefficients clamped to their fitted box / tapered above D = 0.8.");
+    println!(
+        "       r roll angle > 0.2 rad at the threshold; c lateral shift capped at (a/b) b_cg;"
+    );
+    println!(
+        "       b amplification coefficients clamped to their fitted box / tapered above D = 0.8."
+    );
 }

@@ -20,10 +20,19 @@ pub(super) struct System {
 }
 
 /// Assembles the blocks of `mesh` (whose coordinates `map` gives); refuses a folded mesh.
-pub(super) fn assemble(mesh: &Mesh, map: &dyn Fn(f64, f64) -> (f64, f64), opts: &ModalOptions) -> Result<System, ModalError> {
+pub(super) fn assemble(
+    mesh: &Mesh,
+    map: &dyn Fn(f64, f64) -> (f64, f64),
+    opts: &ModalOptions,
+) -> Result<System, ModalError> {
     let (p, nloc, ns) = (mesh.p, mesh.nloc, mesh.n_surface_cells);
     let (kind, id) = (&mesh.kind, &mesh.id);
-    let (n_int, n_surf, bw, elems) = (mesh.n_interior, mesh.n_surface, mesh.band_width, &mesh.elems);
+    let (n_int, n_surf, bw, elems) = (
+        mesh.n_interior,
+        mesh.n_surface,
+        mesh.band_width,
+        &mesh.elems,
+    );
     let mut kii = Band::new(n_int, bw);
     let mut kff = DMatrix::<f64>::zeros(n_surf, n_surf);
     // Coupling K_if stored per surface column: (interior row, value).
@@ -76,7 +85,9 @@ pub(super) fn assemble(mesh: &Mesh, map: &dyn Fn(f64, f64) -> (f64, f64), opts: 
                 let kb = e[b];
                 let v = ke[a][b];
                 match (kind[ka], kind[kb]) {
-                    (Kind::Interior, Kind::Interior) if id[kb] <= id[ka] => kii.add(id[ka], id[kb], v),
+                    (Kind::Interior, Kind::Interior) if id[kb] <= id[ka] => {
+                        kii.add(id[ka], id[kb], v)
+                    }
                     (Kind::Surface, Kind::Surface) => kff[(id[ka], id[kb])] += v,
                     (Kind::Interior, Kind::Surface) => kif[id[kb]].push((id[ka], v)),
                     _ => {}
@@ -93,7 +104,11 @@ pub(super) fn assemble(mesh: &Mesh, map: &dyn Fn(f64, f64) -> (f64, f64), opts: 
         let local: &[&[f64]] = if p == 1 {
             &[&[2.0 / 6.0, 1.0 / 6.0], &[1.0 / 6.0, 2.0 / 6.0]]
         } else {
-            &[&[4.0 / 30.0, 2.0 / 30.0, -1.0 / 30.0], &[2.0 / 30.0, 16.0 / 30.0, 2.0 / 30.0], &[-1.0 / 30.0, 2.0 / 30.0, 4.0 / 30.0]]
+            &[
+                &[4.0 / 30.0, 2.0 / 30.0, -1.0 / 30.0],
+                &[2.0 / 30.0, 16.0 / 30.0, 2.0 / 30.0],
+                &[-1.0 / 30.0, 2.0 / 30.0, 4.0 / 30.0],
+            ]
         };
         for a in 0..=p {
             for b in 0..=p {
@@ -104,14 +119,28 @@ pub(super) fn assemble(mesh: &Mesh, map: &dyn Fn(f64, f64) -> (f64, f64), opts: 
         }
     }
 
-    Ok(System { k_interior: kii, k_surface: kff, k_coupling: kif, m_surface: mf, half_mesh_area: mesh_area })
+    Ok(System {
+        k_interior: kii,
+        k_surface: kff,
+        k_coupling: kif,
+        m_surface: mf,
+        half_mesh_area: mesh_area,
+    })
 }
 
 /// 7-point, degree-5 rule on the reference triangle (Dunavant): (xi, eta, weight), weights sum to
 /// the reference area 1/2.
 pub(super) fn quadrature() -> [(f64, f64, f64); 7] {
-    let (a1, b1, w1) = (0.059_715_871_789_770, 0.470_142_064_105_115, 0.132_394_152_788_506);
-    let (a2, b2, w2) = (0.797_426_985_353_087, 0.101_286_507_323_456, 0.125_939_180_544_827);
+    let (a1, b1, w1) = (
+        0.059_715_871_789_770,
+        0.470_142_064_105_115,
+        0.132_394_152_788_506,
+    );
+    let (a2, b2, w2) = (
+        0.797_426_985_353_087,
+        0.101_286_507_323_456,
+        0.125_939_180_544_827,
+    );
     [
         (1.0 / 3.0, 1.0 / 3.0, 0.5 * 0.225),
         (b1, b1, 0.5 * w1),

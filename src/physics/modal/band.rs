@@ -14,7 +14,11 @@ pub(super) struct Band {
 
 impl Band {
     pub fn new(n: usize, bw: usize) -> Self {
-        Band { n, bw, a: vec![0.0; n * (bw + 1)] }
+        Band {
+            n,
+            bw,
+            a: vec![0.0; n * (bw + 1)],
+        }
     }
     #[inline]
     pub fn idx(&self, i: usize, j: usize) -> usize {

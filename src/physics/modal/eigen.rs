@@ -10,9 +10,19 @@ use super::ModalError;
 
 /// Circular frequencies [rad/s] (ascending) and mass fractions of the antisymmetric modes, for a
 /// liquid segment of `area` whose surface unknowns lie at `surface_y`.
-pub(super) fn modes(system: System, surface_y: &[f64], area: f64) -> Result<(Vec<f64>, Vec<f64>), ModalError> {
+pub(super) fn modes(
+    system: System,
+    surface_y: &[f64],
+    area: f64,
+) -> Result<(Vec<f64>, Vec<f64>), ModalError> {
     // Static condensation S = K_ff - K_fi K_ii^-1 K_if, one column at a time.
-    let System { k_interior: mut kii, k_surface: kff, k_coupling: kif, m_surface: mf, .. } = system;
+    let System {
+        k_interior: mut kii,
+        k_surface: kff,
+        k_coupling: kif,
+        m_surface: mf,
+        ..
+    } = system;
     let n_int = kii.n;
     let n_surf = kff.nrows();
     kii.factor()?;
@@ -32,11 +42,17 @@ pub(super) fn modes(system: System, surface_y: &[f64], area: f64) -> Result<(Vec
     let s_mat = 0.5 * (&s_mat + s_mat.transpose());
 
     // Generalised eigenproblem S x = lambda M_f x via M_f = L L^T.
-    let chol = mf.clone().cholesky().ok_or_else(|| ModalError::new("free-surface mass matrix is not positive definite".to_string()))?;
+    let chol = mf.clone().cholesky().ok_or_else(|| {
+        ModalError::new("free-surface mass matrix is not positive definite".to_string())
+    })?;
     let lmat = chol.l();
     // C = L^-1 S L^-T.
-    let y1 = lmat.solve_lower_triangular(&s_mat).ok_or_else(|| ModalError::new("singular free-surface mass factor".to_string()))?;
-    let c = lmat.solve_lower_triangular(&y1.transpose()).ok_or_else(|| ModalError::new("singular free-surface mass factor".to_string()))?;
+    let y1 = lmat
+        .solve_lower_triangular(&s_mat)
+        .ok_or_else(|| ModalError::new("singular free-surface mass factor".to_string()))?;
+    let c = lmat
+        .solve_lower_triangular(&y1.transpose())
+        .ok_or_else(|| ModalError::new("singular free-surface mass factor".to_string()))?;
     let c = 0.5 * (&c + c.transpose());
     let eig = SymmetricEigen::new(c);
     let mut order: Vec<usize> = (0..n_surf).collect();
@@ -50,11 +66,15 @@ pub(super) fn modes(system: System, surface_y: &[f64], area: f64) -> Result<(Vec
     for &k in &order {
         let lam = eig.eigenvalues[k];
         if !lam.is_finite() || lam <= 0.0 {
-            return Err(ModalError::new(format!("non-positive sloshing eigenvalue omega^2/g = {lam:e}")));
+            return Err(ModalError::new(format!(
+                "non-positive sloshing eigenvalue omega^2/g = {lam:e}"
+            )));
         }
         // phi = L^-T v, normalised so that int_0^l phi^2 dy = phi^T M_f phi = 1.
         let v = eig.eigenvectors.column(k).into_owned();
-        let phi = lt.solve_upper_triangular(&v).ok_or_else(|| ModalError::new("singular free-surface mass factor".to_string()))?;
+        let phi = lt
+            .solve_upper_triangular(&v)
+            .ok_or_else(|| ModalError::new("singular free-surface mass factor".to_string()))?;
         let cy = phi.dot(&my); // int_0^l phi y dy
                                // Full surface (odd phi): (int phi y)^2 / int phi^2 = (2 cy)^2 / 2.
         omega.push((lam * crate::G).sqrt());

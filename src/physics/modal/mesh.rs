@@ -47,14 +47,22 @@ pub(super) struct Mesh {
 impl Mesh {
     /// Builds the mesh of the map `(s, t) -> (y, z)` for a free surface of half-width `l` over a
     /// liquid of `depth`; `collapse`: the side `s = 1` is a single point (the corner).
-    pub fn build(map: &dyn Fn(f64, f64) -> (f64, f64), collapse: bool, l: f64, depth: f64, opts: &ModalOptions) -> Mesh {
+    pub fn build(
+        map: &dyn Fn(f64, f64) -> (f64, f64),
+        collapse: bool,
+        l: f64,
+        depth: f64,
+        opts: &ModalOptions,
+    ) -> Mesh {
         let p = opts.order as usize;
         let (ns, nd) = (opts.n_surface, opts.n_depth);
         let (imax, jmax) = (p * ns, p * nd);
         let (ni, nj) = (imax + 1, jmax + 1);
 
         // Parameter values on the (half-)grid.
-        let s_cell: Vec<f64> = (0..=ns).map(|i| 1.0 - (1.0 - i as f64 / ns as f64).powf(opts.grading)).collect();
+        let s_cell: Vec<f64> = (0..=ns)
+            .map(|i| 1.0 - (1.0 - i as f64 / ns as f64).powf(opts.grading))
+            .collect();
         let c = depth_stretch(l / depth);
         let t_cell: Vec<f64> = (0..=nd)
             .map(|j| {

@@ -87,7 +87,12 @@ impl Default for ModalOptions {
     /// The default mesh: P2, 16 x 8 cells, grading 2 (accuracy and cost in the module
     /// documentation).
     fn default() -> Self {
-        ModalOptions { n_surface: 16, n_depth: 8, order: 2, grading: 2.0 }
+        ModalOptions {
+            n_surface: 16,
+            n_depth: 8,
+            order: 2,
+            grading: 2.0,
+        }
     }
 }
 
@@ -148,18 +153,30 @@ impl std::error::Error for ModalError {}
 /// * `b` — vertical semi-axis [m], finite and > 0;
 /// * `height_fraction` — fill-height fraction `D_h = h / (2 b)` in (0, 1); the free surface is at
 ///   `z = b (2 D_h - 1)` from the centre.
-pub fn ellipse_modes(a: f64, b: f64, height_fraction: f64, opts: &ModalOptions) -> Result<SloshModes, ModalError> {
+pub fn ellipse_modes(
+    a: f64,
+    b: f64,
+    height_fraction: f64,
+    opts: &ModalOptions,
+) -> Result<SloshModes, ModalError> {
     check_length("a", a)?;
     check_length("b", b)?;
     if !height_fraction.is_finite() || height_fraction <= 0.0 || height_fraction >= 1.0 {
-        return Err(ModalError::new(format!("height_fraction = {height_fraction} is outside (0, 1)")));
+        return Err(ModalError::new(format!(
+            "height_fraction = {height_fraction} is outside (0, 1)"
+        )));
     }
     check_options(opts)?;
     ellipse_solve(a, b, height_fraction, opts).map(|r| r.0)
 }
 
 /// Ellipse solve after validation; also returns the mesh area.
-fn ellipse_solve(a: f64, b: f64, height_fraction: f64, opts: &ModalOptions) -> Result<(SloshModes, f64), ModalError> {
+fn ellipse_solve(
+    a: f64,
+    b: f64,
+    height_fraction: f64,
+    opts: &ModalOptions,
+) -> Result<(SloshModes, f64), ModalError> {
     let cos_alpha = 1.0 - 2.0 * height_fraction;
     let alpha = cos_alpha.acos();
     let zs = -b * cos_alpha;
@@ -186,7 +203,11 @@ fn ellipse_solve(a: f64, b: f64, height_fraction: f64, opts: &ModalOptions) -> R
 /// * `depth` — liquid depth `h` [m], finite and > 0.
 ///
 /// Analytic reference: `omega_n^2 = k_n g tanh(k_n h)`, `k_n = (2n - 1) pi / w`.
-pub fn rectangle_modes(width: f64, depth: f64, opts: &ModalOptions) -> Result<SloshModes, ModalError> {
+pub fn rectangle_modes(
+    width: f64,
+    depth: f64,
+    opts: &ModalOptions,
+) -> Result<SloshModes, ModalError> {
     check_length("width", width)?;
     check_length("depth", depth)?;
     check_options(opts)?;
@@ -197,7 +218,9 @@ pub fn rectangle_modes(width: f64, depth: f64, opts: &ModalOptions) -> Result<Sl
 
 fn check_length(name: &str, v: f64) -> Result<(), ModalError> {
     if !v.is_finite() || v <= 0.0 {
-        Err(ModalError::new(format!("{name} = {v} must be finite and > 0")))
+        Err(ModalError::new(format!(
+            "{name} = {v} must be finite and > 0"
+        )))
     } else {
         Ok(())
     }
@@ -208,16 +231,28 @@ const MAX_BAND_ENTRIES: usize = 50_000_000;
 
 fn check_options(o: &ModalOptions) -> Result<(), ModalError> {
     if o.n_surface < 1 {
-        return Err(ModalError::new(format!("n_surface = {} must be >= 1", o.n_surface)));
+        return Err(ModalError::new(format!(
+            "n_surface = {} must be >= 1",
+            o.n_surface
+        )));
     }
     if o.n_depth < 1 {
-        return Err(ModalError::new(format!("n_depth = {} must be >= 1", o.n_depth)));
+        return Err(ModalError::new(format!(
+            "n_depth = {} must be >= 1",
+            o.n_depth
+        )));
     }
     if o.order != 1 && o.order != 2 {
-        return Err(ModalError::new(format!("order = {} must be 1 or 2", o.order)));
+        return Err(ModalError::new(format!(
+            "order = {} must be 1 or 2",
+            o.order
+        )));
     }
     if !o.grading.is_finite() || !(1.0..=4.0).contains(&o.grading) {
-        return Err(ModalError::new(format!("grading = {} is outside [1, 4]", o.grading)));
+        return Err(ModalError::new(format!(
+            "grading = {} is outside [1, 4]",
+            o.grading
+        )));
     }
     // Rough size guard (before allocating anything): interior nodes times band width.
     let p = o.order as usize;
@@ -236,7 +271,14 @@ fn check_options(o: &ModalOptions) -> Result<(), ModalError> {
 /// Builds the mesh of the map `(s, t) -> (y, z)`, assembles, condenses and solves.
 /// `collapse`: the side `s = 1` is a single point (the surface-wall corner).
 /// Also returns the (full-domain) area of the mesh, a check of the geometry.
-fn solve(map: &dyn Fn(f64, f64) -> (f64, f64), collapse: bool, l: f64, depth: f64, area: f64, opts: &ModalOptions) -> Result<(SloshModes, f64), ModalError> {
+fn solve(
+    map: &dyn Fn(f64, f64) -> (f64, f64),
+    collapse: bool,
+    l: f64,
+    depth: f64,
+    area: f64,
+    opts: &ModalOptions,
+) -> Result<(SloshModes, f64), ModalError> {
     let mesh = Mesh::build(map, collapse, l, depth, opts);
     let system = assembly::assemble(&mesh, map, opts)?;
     let mesh_area = 2.0 * system.half_mesh_area;
@@ -247,7 +289,12 @@ fn solve(map: &dyn Fn(f64, f64) -> (f64, f64), collapse: bool, l: f64, depth: f6
             mass_fraction,
             surface_half_width: l,
             area,
-            mesh: MeshInfo { nodes: mesh.n_nodes, elements: mesh.elems.len(), surface_nodes: mesh.n_surface, order: opts.order },
+            mesh: MeshInfo {
+                nodes: mesh.n_nodes,
+                elements: mesh.elems.len(),
+                surface_nodes: mesh.n_surface,
+                order: opts.order,
+            },
         },
         mesh_area,
     ))
@@ -272,16 +319,27 @@ mod unit {
 
     #[test]
     fn mesh_area_converges_to_exact_segment_area() {
-        for &(a, b, d) in &[(1.0, 1.0, 0.5), (1.2361, 0.618, 0.05), (1.0705, 0.7137, 0.95)] {
+        for &(a, b, d) in &[
+            (1.0, 1.0, 0.5),
+            (1.2361, 0.618, 0.05),
+            (1.0705, 0.7137, 0.95),
+        ] {
             let o = ModalOptions::default();
             let (m, area2) = ellipse_solve(a, b, d, &o).unwrap();
             let rel = (area2 - m.area).abs() / m.area;
             // Isoparametric P2: geometry error O(h^4) on the curved wall.
-            assert!(rel < 1e-5, "a={a} b={b} D={d}: mesh area {area2} vs {} (rel {rel:e})", m.area);
+            assert!(
+                rel < 1e-5,
+                "a={a} b={b} D={d}: mesh area {area2} vs {} (rel {rel:e})",
+                m.area
+            );
             let p1 = ModalOptions { order: 1, ..o };
             let (m1, area1) = ellipse_solve(a, b, d, &p1).unwrap();
             let rel1 = (area1 - m1.area).abs() / m1.area;
-            assert!(rel1 < 1e-2 && rel1 > rel, "P1 chord area rel error {rel1:e}");
+            assert!(
+                rel1 < 1e-2 && rel1 > rel,
+                "P1 chord area rel error {rel1:e}"
+            );
         }
     }
 
@@ -292,7 +350,11 @@ mod unit {
         let mut b = Band::new(n, bw);
         for i in 0..n {
             for j in i.saturating_sub(bw)..=i {
-                let v = if i == j { 4.0 + i as f64 } else { -1.0 / (1 + i - j) as f64 };
+                let v = if i == j {
+                    4.0 + i as f64
+                } else {
+                    -1.0 / (1 + i - j) as f64
+                };
                 b.add(i, j, v);
             }
         }

@@ -59,23 +59,38 @@ pub struct Amplification {
 }
 
 pub(super) fn tank_index(tank: TankPreset) -> usize {
-    TankPreset::ALL.iter().position(|t| *t == tank).expect("preset in ALL")
+    TankPreset::ALL
+        .iter()
+        .position(|t| *t == tank)
+        .expect("preset in ALL")
 }
 
 /// Values and a_y-derivatives of [C_H, C_V, F_H, F_V] for one tank's fits.
-pub(super) fn amplification_raw(fits: &[[f64; 6]; 4], d_h: f64, a: f64) -> ([f64; 4], [f64; 4], bool) {
+pub(super) fn amplification_raw(
+    fits: &[[f64; 6]; 4],
+    d_h: f64,
+    a: f64,
+) -> ([f64; 4], [f64; 4], bool) {
     let d = d_h.clamp(FIT_FILL.0, FIT_FILL.1);
     let ac = a.clamp(FIT_ACCEL.0, FIT_ACCEL.1);
     let a_inside = a > FIT_ACCEL.0 && a < FIT_ACCEL.1;
     let clamped = d != d_h || ac != a;
     // Taper weight toward 1 for D in [0.8, 1].
-    let w = if d_h > FIT_FILL.1 { ((d_h - FIT_FILL.1) / (1.0 - FIT_FILL.1)).min(1.0) } else { 0.0 };
+    let w = if d_h > FIT_FILL.1 {
+        ((d_h - FIT_FILL.1) / (1.0 - FIT_FILL.1)).min(1.0)
+    } else {
+        0.0
+    };
     let mut val = [0.0; 4];
     let mut der = [0.0; 4];
     for k in 0..4 {
         let c = &fits[k];
         let v = c[0] + c[1] * d + c[2] * ac + c[3] * d * d + c[4] * d * ac + c[5] * ac * ac;
-        let dv = if a_inside { c[2] + c[4] * d + 2.0 * c[5] * ac } else { 0.0 };
+        let dv = if a_inside {
+            c[2] + c[4] * d + 2.0 * c[5] * ac
+        } else {
+            0.0
+        };
         val[k] = v + (1.0 - v) * w;
         der[k] = dv * (1.0 - w);
     }
@@ -87,5 +102,11 @@ pub(super) fn amplification_raw(fits: &[[f64; 6]; 4], d_h: f64, a: f64) -> ([f64
 /// (D in [0.4, 0.8], a_y in [0.1, 0.4]), then tapered linearly to 1 as D goes from 0.8 to 1.
 pub fn amplification(tank: TankPreset, d_h: f64, a_y: f64) -> Amplification {
     let (v, _, clamped) = amplification_raw(&AMPLIFICATION_FITS[tank_index(tank)], d_h, a_y);
-    Amplification { c_h: v[0], c_v: v[1], f_h: v[2], f_v: v[3], clamped }
+    Amplification {
+        c_h: v[0],
+        c_v: v[1],
+        f_h: v[2],
+        f_v: v[3],
+        clamped,
+    }
 }

@@ -86,18 +86,31 @@ impl RollPlane {
         let ld = compute_loads(v, &sec, &sc.fills);
         let hrc = v.roll_centre_heights();
         let (z_fr, z_52, z_53) = (v.h_5 - hrc[0], v.h_5 - hrc[1], v.h_5 - hrc[2]);
-        let mut groups = [Group { w: 0.0, bcg: 0.0, hcg0: 0.0, d_h: 0.0 }; N_COMPARTMENTS];
+        let mut groups = [Group {
+            w: 0.0,
+            bcg: 0.0,
+            hcg0: 0.0,
+            d_h: 0.0,
+        }; N_COMPARTMENTS];
         let mut n_groups = 0;
         for c in 0..N_COMPARTMENTS {
             if ld.w_liquid[c] == 0.0 {
                 continue;
             }
-            if let Some(g) = groups[..n_groups].iter_mut().find(|g| g.d_h == height_fraction(sc.fills[c])) {
+            if let Some(g) = groups[..n_groups]
+                .iter_mut()
+                .find(|g| g.d_h == height_fraction(sc.fills[c]))
+            {
                 g.w += ld.w_liquid[c];
                 continue;
             }
             let lv = sec.level_at_height(height_fraction(sc.fills[c]));
-            groups[n_groups] = Group { w: ld.w_liquid[c], bcg: lv.b_cg, hcg0: lv.h_cg0, d_h: lv.height_fraction };
+            groups[n_groups] = Group {
+                w: ld.w_liquid[c],
+                bcg: lv.b_cg,
+                hcg0: lv.h_cg0,
+                d_h: lv.height_fraction,
+            };
             n_groups += 1;
         }
         let zu = v.z_u();
@@ -146,7 +159,12 @@ impl RollPlane {
             [lifted(2), -(self.bu[2] + self.cu[2]), -kf[2]],
         ];
         solve5(&mut k, &mut rhs);
-        Branch { set, r0: std::array::from_fn(|j| rhs[j][0]), ra: std::array::from_fn(|j| rhs[j][1]), rp: std::array::from_fn(|j| rhs[j][2]) }
+        Branch {
+            set,
+            r0: std::array::from_fn(|j| rhs[j][0]),
+            ra: std::array::from_fn(|j| rhs[j][1]),
+            rp: std::array::from_fn(|j| rhs[j][2]),
+        }
     }
 
     /// Liquid roll moment M_L and its partials in a and p.
@@ -261,7 +279,11 @@ impl RollPlane {
             if step.abs() <= NEWTON_TOL * a.abs() || step == 0.0 {
                 // Tangent at the converged point.
                 let e = self.eval(br, a, p, sp, cp);
-                return Some(PathPoint { p, a, da: -e.fp / e.fa });
+                return Some(PathPoint {
+                    p,
+                    a,
+                    da: -e.fp / e.fa,
+                });
             }
         }
         None
@@ -275,7 +297,10 @@ impl RollPlane {
     fn g(&self, br: &Branch, i: usize, pt: &PathPoint) -> (f64, f64) {
         let j = 2 + i;
         let u = br.r0[j] + br.ra[j] * pt.a + br.rp[j] * pt.p;
-        (self.kt[i] * u - self.lim[i], self.kt[i] * (br.ra[j] * pt.da + br.rp[j]))
+        (
+            self.kt[i] * u - self.lim[i],
+            self.kt[i] * (br.ra[j] * pt.da + br.rp[j]),
+        )
     }
 
     /// True when axle i's lift state changes between on branch `br` at `pt`.
@@ -295,13 +320,25 @@ impl RollPlane {
             a_y: pt.a,
             roll: [r[0], r[1], pt.p, r[2], r[3], r[4]],
             lifted: br.set,
-            tyre_moments: std::array::from_fn(|i| if br.set[i] { self.lim[i] } else { self.kt[i] * u[i] }),
+            tyre_moments: std::array::from_fn(|i| {
+                if br.set[i] {
+                    self.lim[i]
+                } else {
+                    self.kt[i] * u[i]
+                }
+            }),
         }
     }
 
     /// Root of g_i on branch `br` between `ok` (state unchanged) and `bad` (state changed); the two
     /// may lie in either order of p.
-    fn locate_event(&self, br: &Branch, i: usize, mut ok: PathPoint, mut bad: PathPoint) -> PathPoint {
+    fn locate_event(
+        &self,
+        br: &Branch,
+        i: usize,
+        mut ok: PathPoint,
+        mut bad: PathPoint,
+    ) -> PathPoint {
         let crossed = |g: f64| if br.set[i] { g < 0.0 } else { g > 0.0 };
         let (mut g_ok, _) = self.g(br, i, &ok);
         let (mut g_bad, _) = self.g(br, i, &bad);
@@ -316,13 +353,19 @@ impl RollPlane {
             let a0 = ok.a + (bad.a - ok.a) * (p - ok.p) / (bad.p - ok.p);
             // Stay on this stretch of the branch (not another root of the same th_s3).
             let span = (ok.a - bad.a).abs() + 1e-9 * ok.a.abs();
-            let inside = |q: &PathPoint| q.a >= ok.a.min(bad.a) - span && q.a <= ok.a.max(bad.a) + span;
-            let Some(mut pt) = self.solve(br, p, a0).filter(inside) else { break };
+            let inside =
+                |q: &PathPoint| q.a >= ok.a.min(bad.a) - span && q.a <= ok.a.max(bad.a) + span;
+            let Some(mut pt) = self.solve(br, p, a0).filter(inside) else {
+                break;
+            };
             let (mut gv, dg) = self.g(br, i, &pt);
             if dg != 0.0 {
                 let pn = pt.p - gv / dg;
                 if pn > lo && pn < hi {
-                    if let Some(q) = self.solve(br, pn, pt.a + pt.da * (pn - pt.p)).filter(inside) {
+                    if let Some(q) = self
+                        .solve(br, pn, pt.a + pt.da * (pn - pt.p))
+                        .filter(inside)
+                    {
                         pt = q;
                         gv = self.g(br, i, &pt).0;
                     }
@@ -356,7 +399,9 @@ impl RollPlane {
                 p = 0.5 * (lo.p + hi.p);
             }
             let a0 = lo.a + (hi.a - lo.a) * (p - lo.p) / (hi.p - lo.p);
-            let Some(pt) = self.solve(br, p, a0) else { break };
+            let Some(pt) = self.solve(br, p, a0) else {
+                break;
+            };
             if pt.a > best.a {
                 best = pt;
             }
@@ -386,7 +431,10 @@ impl RollPlane {
         let tr = self.trace(None);
         let best_br = self.branch(tr.best_set);
         let at = self.equilibrium(&best_br, &tr.best);
-        let mut warnings = Warnings { large_roll: at.roll.iter().any(|r| r.abs() > ROLL_WARNING), ..Warnings::default() };
+        let mut warnings = Warnings {
+            large_roll: at.roll.iter().any(|r| r.abs() > ROLL_WARNING),
+            ..Warnings::default()
+        };
         if self.method == Method::Improved {
             let (sp, cp) = tr.best.p.sin_cos();
             let (_, _, _, flags) = self.liquid(tr.best.a, tr.best.p, sp, cp);
@@ -420,7 +468,11 @@ impl RollPlane {
     fn trace(&self, stop_at: Option<f64>) -> Trace {
         let mut br = self.branch([false; 3]);
         let e0 = self.eval(&br, 0.0, 0.0, 0.0, 1.0);
-        let mut pt = PathPoint { p: 0.0, a: 0.0, da: -e0.fp / e0.fa };
+        let mut pt = PathPoint {
+            p: 0.0,
+            a: 0.0,
+            da: -e0.fp / e0.fa,
+        };
         let mut tr = Trace {
             events: Vec::new(),
             reversals: 0,
@@ -451,7 +503,11 @@ impl RollPlane {
             p_scale = 0.05;
         }
         let p_end = stop_at.unwrap_or(MAX_TRAILER_ROLL).min(MAX_TRAILER_ROLL);
-        let h_max = if ordinary { f64::INFINITY } else { 0.5 * p_scale };
+        let h_max = if ordinary {
+            f64::INFINITY
+        } else {
+            0.5 * p_scale
+        };
         let h_min = 1e-6 * p_scale;
         let mut h_fail = f64::INFINITY;
         // Direction of travel in th_s3: +1, or -1 after a fold at a lift-off or landing.
@@ -472,11 +528,17 @@ impl RollPlane {
             if !h.is_finite() {
                 h = p_scale;
             }
-            let p1 = if dir > 0.0 { (pt.p + h).min(p_end) } else { (pt.p - h).max(0.0) };
+            let p1 = if dir > 0.0 {
+                (pt.p + h).min(p_end)
+            } else {
+                (pt.p - h).max(0.0)
+            };
             let a_pred = pt.a + pt.da * (p1 - pt.p);
             // A converged a_y far from the tangent prediction is another root (near a fold): refuse it
             // and shorten the step.
-            let near = |q: &PathPoint| (q.a - a_pred).abs() <= 0.05 * pt.a.abs().max(0.01) + 0.5 * (a_pred - pt.a).abs();
+            let near = |q: &PathPoint| {
+                (q.a - a_pred).abs() <= 0.05 * pt.a.abs().max(0.01) + 0.5 * (a_pred - pt.a).abs()
+            };
             let Some(next) = self.solve(&br, p1, a_pred).filter(near) else {
                 h_fail = 0.5 * (p1 - pt.p).abs();
                 if h_fail < 1e-12 * p_scale {
@@ -515,7 +577,12 @@ impl RollPlane {
             if let Some((i, _)) = event {
                 let mut set = br.set;
                 set[i] = !set[i];
-                tr.events.push(LiftEvent { axle: i + 1, a_y: pt.a, th_s3: pt.p, lift: set[i] });
+                tr.events.push(LiftEvent {
+                    axle: i + 1,
+                    a_y: pt.a,
+                    th_s3: pt.p,
+                    lift: set[i],
+                });
                 br = self.branch(set);
                 let (sp, cp) = pt.p.sin_cos();
                 let e = self.eval(&br, pt.a, pt.p, sp, cp);
@@ -570,7 +637,9 @@ struct Trace {
 /// Gaussian elimination with partial pivoting, 5x5 with three right-hand sides (in place).
 fn solve5(k: &mut [[f64; 5]; 5], rhs: &mut [[f64; 3]; 5]) {
     for col in 0..5 {
-        let piv = (col..5).max_by(|&i, &j| k[i][col].abs().total_cmp(&k[j][col].abs())).unwrap_or(col);
+        let piv = (col..5)
+            .max_by(|&i, &j| k[i][col].abs().total_cmp(&k[j][col].abs()))
+            .unwrap_or(col);
         k.swap(col, piv);
         rhs.swap(col, piv);
         let d = k[col][col];

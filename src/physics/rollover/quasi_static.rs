@@ -34,7 +34,9 @@ use crate::tank::{height_fraction, CentroidMethod, Level, TankPreset};
 use crate::G;
 
 use super::amplification::tank_index;
-pub use super::amplification::{amplification, Amplification, AMPLIFICATION_FITS, FIT_ACCEL, FIT_FILL};
+pub use super::amplification::{
+    amplification, Amplification, AMPLIFICATION_FITS, FIT_ACCEL, FIT_FILL,
+};
 use super::path::RollPlane;
 use super::semitrailer::compute_loads;
 pub use super::semitrailer::{Loads, SemitrailerParams, N_COMPARTMENTS};
@@ -146,7 +148,9 @@ impl Warnings {
             m.push("lateral centroid shift capped at (a/b) b_cg (C_H non-physical here)");
         }
         if self.amplification_clamped {
-            m.push("amplification coefficients clamped to their fitted box (D 0.4-0.8, a_y 0.1-0.4 g)");
+            m.push(
+                "amplification coefficients clamped to their fitted box (D 0.4-0.8, a_y 0.1-0.4 g)",
+            );
         }
         m
     }
@@ -190,7 +194,15 @@ pub struct Residual {
 impl Residual {
     /// max_j |values_j| / largest_term_j.
     pub fn relative(&self) -> f64 {
-        (0..6).map(|j| if self.largest_term[j] > 0.0 { self.values[j].abs() / self.largest_term[j] } else { self.values[j].abs() }).fold(0.0, f64::max)
+        (0..6)
+            .map(|j| {
+                if self.largest_term[j] > 0.0 {
+                    self.values[j].abs() / self.largest_term[j]
+                } else {
+                    self.values[j].abs()
+                }
+            })
+            .fold(0.0, f64::max)
     }
 }
 
@@ -210,7 +222,13 @@ pub struct Scenario {
 impl Scenario {
     /// All compartments at the same volume fill, exact centroid.
     pub fn new(vehicle: SemitrailerParams, tank: TankPreset, fill: f64, method: Method) -> Self {
-        Self { vehicle, tank, fills: [fill; N_COMPARTMENTS], method, centroid: CentroidMethod::Exact }
+        Self {
+            vehicle,
+            tank,
+            fills: [fill; N_COMPARTMENTS],
+            method,
+            centroid: CentroidMethod::Exact,
+        }
     }
 
     fn validate(&self) -> Result<(), ParamError> {
@@ -224,7 +242,11 @@ impl Scenario {
     /// The weights of (9).
     pub fn loads(&self) -> Result<Loads, ParamError> {
         self.validate()?;
-        Ok(compute_loads(&self.vehicle, &self.tank.section(), &self.fills))
+        Ok(compute_loads(
+            &self.vehicle,
+            &self.tank.section(),
+            &self.fills,
+        ))
     }
 
     /// The rollover threshold (traces the equilibrium path; see [`Threshold`]).
@@ -240,7 +262,11 @@ impl Scenario {
         self.validate()?;
         check_non_negative("th_s3", th_s3)?;
         if th_s3 > MAX_TRAILER_ROLL {
-            return Err(ParamError::new("th_s3", th_s3, format!("must be <= {MAX_TRAILER_ROLL}")));
+            return Err(ParamError::new(
+                "th_s3",
+                th_s3,
+                format!("must be <= {MAX_TRAILER_ROLL}"),
+            ));
         }
         Ok(RollPlane::new(self).equilibrium_at(th_s3))
     }
@@ -262,7 +288,8 @@ impl Scenario {
         for i in 0..3 {
             moment += ld.w_u[i] * rt[i];
         }
-        moment += G * (v.m_f * (hrc[0] + v.z_r1) + v.m_r * (hrc[1] + v.z_r2) + v.m_t * (hrc[2] + v.z_r3));
+        moment +=
+            G * (v.m_f * (hrc[0] + v.z_r1) + v.m_r * (hrc[1] + v.z_r2) + v.m_t * (hrc[2] + v.z_r3));
         for c in 0..N_COMPARTMENTS {
             let lv = sec.level_at_height(height_fraction(self.fills[c]));
             moment += ld.w_liquid[c] * (v.tank_bottom + lv.h_cg0);
@@ -315,9 +342,25 @@ impl Scenario {
                 }
             }
         }
-        let e1 = [w_f * v.z_r1 * (a + s1), wfr * z_fr * (a + s1), -v.k_f1 * (s1 - u1), v.k_tr * (s2 - s1)];
-        let e2 = [w_r * v.z_r2 * (a + s2), (w5 - wfr) * z_52 * (a + s2), -v.k_f2 * (s2 - u2), -v.k_tr * (s2 - s1), v.k_c * (s3 - s2)];
-        let mut e3 = vec![w_t * v.z_r3 * (a + s3), -w5 * z_53 * (a + s3), -v.k_f3 * (s3 - u3), -v.k_c * (s3 - s2)];
+        let e1 = [
+            w_f * v.z_r1 * (a + s1),
+            wfr * z_fr * (a + s1),
+            -v.k_f1 * (s1 - u1),
+            v.k_tr * (s2 - s1),
+        ];
+        let e2 = [
+            w_r * v.z_r2 * (a + s2),
+            (w5 - wfr) * z_52 * (a + s2),
+            -v.k_f2 * (s2 - u2),
+            -v.k_tr * (s2 - s1),
+            v.k_c * (s3 - s2),
+        ];
+        let mut e3 = vec![
+            w_t * v.z_r3 * (a + s3),
+            -w5 * z_53 * (a + s3),
+            -v.k_f3 * (s3 - u3),
+            -v.k_c * (s3 - s2),
+        ];
         e3.extend_from_slice(&liquid_terms);
         let kf = v.k_f();
         let kt = v.k_t();
@@ -337,10 +380,18 @@ impl Scenario {
         put(2, &e3);
         for i in 0..3 {
             let tyre = (kt[i] * u[i]).min(ld.w[i] * tr[i] / 2.0);
-            let terms = [kf[i] * (s[i] - u[i]), ld.w_s[i] * zu[i] * (a + u[i]), -tyre, ld.w[i] * a * rt[i]];
+            let terms = [
+                kf[i] * (s[i] - u[i]),
+                ld.w_s[i] * zu[i] * (a + u[i]),
+                -tyre,
+                ld.w[i] * a * rt[i],
+            ];
             put(3 + i, &terms);
         }
-        Ok(Residual { values, largest_term: largest })
+        Ok(Residual {
+            values,
+            largest_term: largest,
+        })
     }
 }
 
@@ -356,7 +407,10 @@ pub struct ThresholdTable {
 impl ThresholdTable {
     /// Position of (method, tank, fill index) in `results`.
     pub fn index(method: Method, tank: TankPreset, fill: usize) -> usize {
-        let m = Method::ALL.iter().position(|x| *x == method).expect("method in ALL");
+        let m = Method::ALL
+            .iter()
+            .position(|x| *x == method)
+            .expect("method in ALL");
         (m * 5 + tank_index(tank)) * TABLE_FILLS.len() + fill
     }
 
@@ -373,18 +427,27 @@ impl ThresholdTable {
 
 /// Computes the whole table (3 methods x 5 tanks x 11 volume fills, all compartments equally filled)
 /// for `vehicle` with the given centroid formula.
-pub fn threshold_table(vehicle: &SemitrailerParams, centroid: CentroidMethod) -> Result<ThresholdTable, ParamError> {
+pub fn threshold_table(
+    vehicle: &SemitrailerParams,
+    centroid: CentroidMethod,
+) -> Result<ThresholdTable, ParamError> {
     vehicle.validate()?;
     let mut results = Vec::with_capacity(3 * 5 * TABLE_FILLS.len());
     for method in Method::ALL {
         for tank in TankPreset::ALL {
             for fill in TABLE_FILLS {
-                let sc = Scenario { centroid, ..Scenario::new(*vehicle, tank, fill, method) };
+                let sc = Scenario {
+                    centroid,
+                    ..Scenario::new(*vehicle, tank, fill, method)
+                };
                 results.push(RollPlane::new(&sc).threshold());
             }
         }
     }
-    Ok(ThresholdTable { fills: TABLE_FILLS, results })
+    Ok(ThresholdTable {
+        fills: TABLE_FILLS,
+        results,
+    })
 }
 
 coded_enum!(Method);
@@ -395,7 +458,12 @@ mod tests {
 
     #[test]
     fn default_kappa_l_is_0_3() {
-        let sc = Scenario::new(SemitrailerParams::default(), TankPreset::T3, 0.5, Method::QuasiStatic);
+        let sc = Scenario::new(
+            SemitrailerParams::default(),
+            TankPreset::T3,
+            0.5,
+            Method::QuasiStatic,
+        );
         let ld = sc.loads().unwrap();
         assert!((ld.kappa_l - 0.3).abs() < 1e-12);
     }

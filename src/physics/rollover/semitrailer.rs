@@ -176,15 +176,30 @@ impl SemitrailerParams {
         check_fraction("vehicle.kappa_t", self.kappa_t)?;
         check_fraction("vehicle.kappa_fr", self.kappa_fr)?;
         for i in 0..N_COMPARTMENTS {
-            check_positive(&format!("vehicle.compartment_volumes[{i}]"), self.compartment_volumes[i])?;
-            check_finite(&format!("vehicle.compartment_centres[{i}]"), self.compartment_centres[i])?;
+            check_positive(
+                &format!("vehicle.compartment_volumes[{i}]"),
+                self.compartment_volumes[i],
+            )?;
+            check_finite(
+                &format!("vehicle.compartment_centres[{i}]"),
+                self.compartment_centres[i],
+            )?;
         }
         Ok(())
     }
 
     /// A copy with every roll stiffness (k_f*, k_t*, k_tr, k_c) multiplied by `factor`.
     pub fn with_stiffness_scaled(mut self, factor: f64) -> Self {
-        for k in [&mut self.k_f1, &mut self.k_f2, &mut self.k_f3, &mut self.k_t1, &mut self.k_t2, &mut self.k_t3, &mut self.k_tr, &mut self.k_c] {
+        for k in [
+            &mut self.k_f1,
+            &mut self.k_f2,
+            &mut self.k_f3,
+            &mut self.k_t1,
+            &mut self.k_t2,
+            &mut self.k_t3,
+            &mut self.k_tr,
+            &mut self.k_c,
+        ] {
             *k *= factor;
         }
         self
@@ -192,7 +207,11 @@ impl SemitrailerParams {
 
     /// Roll-centre heights h_rci = R_ti + z_ui [m].
     pub fn roll_centre_heights(&self) -> [f64; 3] {
-        [self.r_t1 + self.z_u1, self.r_t2 + self.z_u2, self.r_t3 + self.z_u3]
+        [
+            self.r_t1 + self.z_u1,
+            self.r_t2 + self.z_u2,
+            self.r_t3 + self.z_u3,
+        ]
     }
 
     /// Lengths of the compartments [m] (tank length split in the ratio of `compartment_volumes`).
@@ -243,7 +262,11 @@ pub struct Loads {
 
 /// One point of the equilibrium path.
 
-pub(super) fn compute_loads(v: &SemitrailerParams, sec: &TankSection, fills: &[f64; N_COMPARTMENTS]) -> Loads {
+pub(super) fn compute_loads(
+    v: &SemitrailerParams,
+    sec: &TankSection,
+    fills: &[f64; N_COMPARTMENTS],
+) -> Loads {
     let lengths = v.compartment_lengths();
     let mut w_liquid = [0.0; N_COMPARTMENTS];
     let mut w_l = 0.0;
@@ -257,7 +280,10 @@ pub(super) fn compute_loads(v: &SemitrailerParams, sec: &TankSection, fills: &[f
         moment / w_l
     } else {
         // No liquid: the centroid of the tank volume (kappa_L does not matter).
-        (0..N_COMPARTMENTS).map(|c| lengths[c] * v.compartment_centres[c]).sum::<f64>() / v.tank_length
+        (0..N_COMPARTMENTS)
+            .map(|c| lengths[c] * v.compartment_centres[c])
+            .sum::<f64>()
+            / v.tank_length
     };
     let kappa_l = 1.0 - x_l / v.axle_group_distance;
     let w_t = v.m_t * G;
@@ -266,5 +292,14 @@ pub(super) fn compute_loads(v: &SemitrailerParams, sec: &TankSection, fills: &[f
     let w_s = [v.m_f * G + w_fr, v.m_r * G + w_5 - w_fr, w_t + w_l - w_5];
     let w_u = [v.m_u1 * G, v.m_u2 * G, v.m_u3 * G];
     let w = [w_s[0] + w_u[0], w_s[1] + w_u[1], w_s[2] + w_u[2]];
-    Loads { w_liquid, w_l, kappa_l, w_5, w_fr, w_s, w_u, w }
+    Loads {
+        w_liquid,
+        w_l,
+        kappa_l,
+        w_5,
+        w_fr,
+        w_s,
+        w_u,
+        w,
+    }
 }

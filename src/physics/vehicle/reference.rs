@@ -46,13 +46,21 @@ impl Model {
         let bd = &self.bodies;
         let cfg = &self.config;
         let mode = cfg.mode;
-        let v = if mode == Mode::Vehicle { cfg.speed } else { 0.0 };
+        let v = if mode == Mode::Vehicle {
+            cfg.speed
+        } else {
+            0.0
+        };
         let r = x[idx::R];
         let (phi, phid) = (x[idx::PHI], x[idx::PHI_DOT]);
         let (th, thd) = (x[idx::THETA], x[idx::THETA_DOT]);
         let (s, c) = trig::sin_cos(phi);
         // Lateral acceleration of the roll axis without the unknown V beta' part.
-        let base = if mode == Mode::Vehicle { v * r } else { self.inputs.a_y };
+        let base = if mode == Mode::Vehicle {
+            v * r
+        } else {
+            self.inputs.a_y
+        };
 
         let kin = |y: f64, z: f64, yth: f64, zth: f64, ytt: f64, ztt: f64| -> BodyKin {
             let yy = y * c - z * s;
@@ -67,7 +75,10 @@ impl Model {
                 yt,
                 zt,
                 yd: yt * thd - zz * phid,
-                ay0: base + yttr * thd * thd - 2.0 * zt * thd * phid - yy * phid * phid - r * r * yy,
+                ay0: base + yttr * thd * thd
+                    - 2.0 * zt * thd * phid
+                    - yy * phid * phid
+                    - r * r * yy,
                 az0: zttr * thd * thd + 2.0 * yt * thd * phid - zz * phid * phid,
             }
         };
@@ -75,7 +86,17 @@ impl Model {
         let bodies = [
             (bd.m_s, kin(0.0, bd.h_s, 0.0, 0.0, 0.0, 0.0)),
             (bd.m_f, kin(0.0, bd.h1, 0.0, 0.0, 0.0, 0.0)),
-            (bd.m_p, kin(bd.a_p * sth, bd.bc - bd.b_p * cth, bd.a_p * cth, bd.b_p * sth, -bd.a_p * sth, bd.b_p * cth)),
+            (
+                bd.m_p,
+                kin(
+                    bd.a_p * sth,
+                    bd.bc - bd.b_p * cth,
+                    bd.a_p * cth,
+                    bd.b_p * sth,
+                    -bd.a_p * sth,
+                    bd.b_p * cth,
+                ),
+            ),
         ];
         (bodies, v)
     }
@@ -90,7 +111,11 @@ impl Model {
         let (beta, r) = (x[idx::BETA], x[idx::R]);
         let (phi, phid) = (x[idx::PHI], x[idx::PHI_DOT]);
         let thd = x[idx::THETA_DOT];
-        let base = if mode == Mode::Vehicle { v * r } else { self.inputs.a_y };
+        let base = if mode == Mode::Vehicle {
+            v * r
+        } else {
+            self.inputs.a_y
+        };
         let p = bodies[2].1;
 
         let mut m = Matrix4::<f64>::zeros();
@@ -139,7 +164,12 @@ impl Model {
         m[(3, 3)] = bd.m_p * (p.yt * p.yt + p.zt * p.zt);
         f[3] = -bd.c_th * thd - bd.m_p * (p.yt * p.ay0 + p.zt * (p.az0 + G));
 
-        let active = [mode == Mode::Vehicle, mode == Mode::Vehicle, mode != Mode::Tank, slosh];
+        let active = [
+            mode == Mode::Vehicle,
+            mode == Mode::Vehicle,
+            mode != Mode::Tank,
+            slosh,
+        ];
         for i in 0..4 {
             if !active[i] {
                 for j in 0..4 {
@@ -168,12 +198,25 @@ impl Model {
         let mut body_acc = [(0.0, 0.0); 3];
         let mut body_pos = [(0.0, 0.0); 3];
         for (i, k) in kin.iter().enumerate() {
-            body_acc[i] = (v * betad + k.yt * thdd - k.z * phidd + k.ay0, k.zt * thdd + k.y * phidd + k.az0);
+            body_acc[i] = (
+                v * betad + k.yt * thdd - k.z * phidd + k.ay0,
+                k.zt * thdd + k.y * phidd + k.az0,
+            );
             body_pos[i] = (k.y, k.z);
         }
         let xdot = xdot_of(x, &acc);
-        let a_y = if self.config.mode == Mode::Vehicle { v * (betad + r) } else { self.inputs.a_y };
-        Evaluation { xdot, acc, body_acc, body_pos, a_y }
+        let a_y = if self.config.mode == Mode::Vehicle {
+            v * (betad + r)
+        } else {
+            self.inputs.a_y
+        };
+        Evaluation {
+            xdot,
+            acc,
+            body_acc,
+            body_pos,
+            a_y,
+        }
     }
 
     /// Linearised mass matrix and right-hand side of MODEL.md section 5 ("Check") at x_i = 0, for
@@ -183,7 +226,10 @@ impl Model {
         let tr = &self.config.truck;
         let v = self.config.speed;
         let sm = bd.m_s * bd.h_s + bd.m_f * bd.h1 + bd.m_p * (bd.bc - bd.b_p);
-        let j = tr.roll_inertia + bd.m_s * bd.h_s * bd.h_s + bd.m_f * bd.h1 * bd.h1 + bd.m_p * (bd.bc - bd.b_p).powi(2);
+        let j = tr.roll_inertia
+            + bd.m_s * bd.h_s * bd.h_s
+            + bd.m_f * bd.h1 * bd.h1
+            + bd.m_p * (bd.bc - bd.b_p).powi(2);
         let (mp, ap, bp) = (bd.m_p, bd.a_p, bd.b_p);
         let lever = bd.bc - bd.b_p;
         let m = Matrix4::new(
@@ -211,7 +257,10 @@ impl Model {
         let f = Vector4::new(
             ff + fr - bd.m_total * v * r,
             tr.front_axle_distance * ff - tr.rear_axle_distance * fr,
-            sm * v * r - tr.roll_damping * phid - (tr.roll_stiffness - G * sm) * phi - mp * G * ap * th,
+            sm * v * r
+                - tr.roll_damping * phid
+                - (tr.roll_stiffness - G * sm) * phi
+                - mp * G * ap * th,
             -mp * ap * (v * r + G * phi) - mp * G * bp * th - bd.c_th * thd,
         );
         (m, f)
@@ -225,7 +274,11 @@ impl Model {
 pub fn solve_structured(m: &Matrix4<f64>, f: &Vector4<f64>) -> Vector4<f64> {
     let inv11 = 1.0 / m[(1, 1)];
     let c = m[(2, 1)] * inv11;
-    let a = [[m[(0, 0)], m[(0, 2)], m[(0, 3)]], [m[(2, 0)], m[(2, 2)] - c * m[(1, 2)], m[(2, 3)]], [m[(3, 0)], m[(3, 2)], m[(3, 3)]]];
+    let a = [
+        [m[(0, 0)], m[(0, 2)], m[(0, 3)]],
+        [m[(2, 0)], m[(2, 2)] - c * m[(1, 2)], m[(2, 3)]],
+        [m[(3, 0)], m[(3, 2)], m[(3, 3)]],
+    ];
     let y = solve3(a, [f[0], f[2] - c * f[1], f[3]]);
     Vector4::new(y[0], (f[1] - m[(1, 2)] * y[1]) * inv11, y[1], y[2])
 }

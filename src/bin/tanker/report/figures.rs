@@ -23,7 +23,11 @@ pub const FILES: [&str; 9] = [
 ];
 
 fn tank_color(name: &str) -> plotters::style::RGBColor {
-    TankPreset::ALL.iter().position(|t| t.name() == name).map(|i| TANK_COLORS[i]).unwrap_or(ORDINARY_COLOR)
+    TankPreset::ALL
+        .iter()
+        .position(|t| t.name() == name)
+        .map(|i| TANK_COLORS[i])
+        .unwrap_or(ORDINARY_COLOR)
 }
 
 /// Draws every figure into `dir`.
@@ -44,14 +48,29 @@ fn thresholds(r: &Report, path: &Path) -> Result<(), String> {
     let panels: Vec<Panel> = Method::ALL
         .iter()
         .map(|&m| {
-            let mut p = Panel::new(format!("{} (Figs 6, 9)", m.name()), "fill (volume fraction)", "rollover threshold [g]");
+            let mut p = Panel::new(
+                format!("{} (Figs 6, 9)", m.name()),
+                "fill (volume fraction)",
+                "rollover threshold [g]",
+            );
             for t in TankPreset::ALL {
-                p = p.line(Line::new(t.name(), &th.fills, th.get(m, t).to_vec(), tank_color(t.name())));
+                p = p.line(Line::new(
+                    t.name(),
+                    &th.fills,
+                    th.get(m, t).to_vec(),
+                    tank_color(t.name()),
+                ));
             }
             p
         })
         .collect();
-    figure(path, "1. Rollover threshold of the tractor tank-semitrailer vs fill", (1, 3), (460, 400), &panels)
+    figure(
+        path,
+        "1. Rollover threshold of the tractor tank-semitrailer vs fill",
+        (1, 3),
+        (460, 400),
+        &panels,
+    )
 }
 
 fn amplification(r: &Report, path: &Path) -> Result<(), String> {
@@ -59,12 +78,22 @@ fn amplification(r: &Report, path: &Path) -> Result<(), String> {
     let panels: Vec<Panel> = COEFFICIENTS
         .iter()
         .map(|&c| {
-            let mut p = Panel::new(format!("{c} (Fig 8; T1 solid, T5 dashed)"), "fill height fraction D", c).reference(1.0);
+            let mut p = Panel::new(
+                format!("{c} (Fig 8; T1 solid, T5 dashed)"),
+                "fill height fraction D",
+                c,
+            )
+            .reference(1.0);
             for (tank, name, j, v) in &a.curves {
                 if *name != c {
                     continue;
                 }
-                let l = Line::new(format!("{tank}, a_y {:.2} g", a.accelerations[*j]), &a.height_fills, v.clone(), EXTRA_COLORS[*j]);
+                let l = Line::new(
+                    format!("{tank}, a_y {:.2} g", a.accelerations[*j]),
+                    &a.height_fills,
+                    v.clone(),
+                    EXTRA_COLORS[*j],
+                );
                 p = p.line(if *tank == "T5" { l.dashed() } else { l });
             }
             p
@@ -76,37 +105,93 @@ fn amplification(r: &Report, path: &Path) -> Result<(), String> {
 fn pendulum(r: &Report, path: &Path) -> Result<(), String> {
     let mut fills = Vec::new();
     for t in TankPreset::ALL {
-        fills.push(r.pendulum.curve(t, PendulumSource::Paper).points.iter().map(|p| p.height_fill).collect::<Vec<f64>>());
+        fills.push(
+            r.pendulum
+                .curve(t, PendulumSource::Paper)
+                .points
+                .iter()
+                .map(|p| p.height_fill)
+                .collect::<Vec<f64>>(),
+        );
     }
     let mut panels = Vec::new();
-    for (title, ylabel, get) in
-        [("b_p / b (Fig 23)", "b_p / b", (|p: &crate::studies::PendulumPoint| p.bp_b) as fn(&_) -> f64), ("m_p / m (Fig 24)", "m_p / m", |p| p.mp_m)]
-    {
-        let mut panel = Panel::new(format!("{title}; paper eq 39 solid, modal FE dashed"), "fill height fraction D", ylabel);
+    for (title, ylabel, get) in [
+        (
+            "b_p / b (Fig 23)",
+            "b_p / b",
+            (|p: &crate::studies::PendulumPoint| p.bp_b) as fn(&_) -> f64,
+        ),
+        ("m_p / m (Fig 24)", "m_p / m", |p| p.mp_m),
+    ] {
+        let mut panel = Panel::new(
+            format!("{title}; paper eq 39 solid, modal FE dashed"),
+            "fill height fraction D",
+            ylabel,
+        );
         for (i, t) in TankPreset::ALL.iter().enumerate() {
             for src in PendulumSource::ALL {
                 let c = r.pendulum.curve(*t, src);
-                let l = Line::new(format!("{} {}", t.name(), src.name()), &fills[i], c.points.iter().map(get).collect(), TANK_COLORS[i]);
-                panel = panel.line(if src == PendulumSource::Modal { l.dashed() } else { l });
+                let l = Line::new(
+                    format!("{} {}", t.name(), src.name()),
+                    &fills[i],
+                    c.points.iter().map(get).collect(),
+                    TANK_COLORS[i],
+                );
+                panel = panel.line(if src == PendulumSource::Modal {
+                    l.dashed()
+                } else {
+                    l
+                });
             }
         }
         panels.push(panel);
     }
-    figure(path, "3. Trammel-pendulum parameters vs fill (eq 39 fitted on D 0.4-0.9)", (1, 2), (560, 440), &panels)
+    figure(
+        path,
+        "3. Trammel-pendulum parameters vs fill (eq 39 fitted on D 0.4-0.9)",
+        (1, 2),
+        (560, 440),
+        &panels,
+    )
 }
 
 fn frequency(r: &Report, path: &Path) -> Result<(), String> {
-    let fills: Vec<f64> = r.pendulum.curve(TankPreset::T1, PendulumSource::Paper).points.iter().map(|p| p.height_fill).collect();
-    let mut panel =
-        Panel::new("slosh natural frequency (Fig 21); paper solid, modal dashed", "fill height fraction D", "frequency [Hz]").legend(Pos::UpperLeft);
+    let fills: Vec<f64> = r
+        .pendulum
+        .curve(TankPreset::T1, PendulumSource::Paper)
+        .points
+        .iter()
+        .map(|p| p.height_fill)
+        .collect();
+    let mut panel = Panel::new(
+        "slosh natural frequency (Fig 21); paper solid, modal dashed",
+        "fill height fraction D",
+        "frequency [Hz]",
+    )
+    .legend(Pos::UpperLeft);
     for (i, t) in TankPreset::ALL.iter().enumerate() {
         for src in PendulumSource::ALL {
             let c = r.pendulum.curve(*t, src);
-            let l = Line::new(format!("{} {}", t.name(), src.name()), &fills, c.points.iter().map(|p| p.frequency_hz).collect(), TANK_COLORS[i]);
-            panel = panel.line(if src == PendulumSource::Modal { l.dashed() } else { l });
+            let l = Line::new(
+                format!("{} {}", t.name(), src.name()),
+                &fills,
+                c.points.iter().map(|p| p.frequency_hz).collect(),
+                TANK_COLORS[i],
+            );
+            panel = panel.line(if src == PendulumSource::Modal {
+                l.dashed()
+            } else {
+                l
+            });
         }
     }
-    figure(path, "4. Linear slosh frequency vs fill", (1, 1), (700, 460), &[panel])
+    figure(
+        path,
+        "4. Linear slosh frequency vs fill",
+        (1, 1),
+        (700, 460),
+        &[panel],
+    )
 }
 
 fn free_pendulum(r: &Report, path: &Path) -> Result<(), String> {
@@ -117,31 +202,81 @@ fn free_pendulum(r: &Report, path: &Path) -> Result<(), String> {
         .enumerate()
         .map(|(i, run)| {
             Panel::new(
-                format!("released at {:.0} deg: period {:.3} s (linear {:.3} s)", run.release_deg, run.period, run.linear_period),
+                format!(
+                    "released at {:.0} deg: period {:.3} s (linear {:.3} s)",
+                    run.release_deg, run.period, run.linear_period
+                ),
                 "time [s]",
                 "theta [deg]",
             )
-            .line(Line::new("", &run.theta_deg.x, run.theta_deg.y.clone(), EXTRA_COLORS[i]))
+            .line(Line::new(
+                "",
+                &run.theta_deg.x,
+                run.theta_deg.y.clone(),
+                EXTRA_COLORS[i],
+            ))
         })
         .collect();
-    figure(path, &format!("5. Free trammel pendulum, {} at fill height {:.1}, no damping (Figs 18-20)", f.tank, f.height_fill), (3, 1), (900, 230), &panels)
+    figure(
+        path,
+        &format!(
+            "5. Free trammel pendulum, {} at fill height {:.1}, no damping (Figs 18-20)",
+            f.tank, f.height_fill
+        ),
+        (3, 1),
+        (900, 230),
+        &panels,
+    )
 }
 
 fn forced(r: &Report, path: &Path) -> Result<(), String> {
     let f = &r.forced_slosh;
     let w = f.weight;
     let chans: [(&str, &str, f64, &str); 3] = [
-        ("slosh_force", "lateral slosh force F_Y (Fig 25)", 0.0, "F_Y [kN]"),
-        ("slosh_force_vertical", "vertical slosh force F_Z + m g (Fig 26)", w, "F_Z + m g [kN]"),
-        ("slosh_moment", "slosh torque about the tank's lowest point (Fig 27)", 0.0, "M [kN m]"),
+        (
+            "slosh_force",
+            "lateral slosh force F_Y (Fig 25)",
+            0.0,
+            "F_Y [kN]",
+        ),
+        (
+            "slosh_force_vertical",
+            "vertical slosh force F_Z + m g (Fig 26)",
+            w,
+            "F_Z + m g [kN]",
+        ),
+        (
+            "slosh_moment",
+            "slosh torque about the tank's lowest point (Fig 27)",
+            0.0,
+            "M [kN m]",
+        ),
     ];
     let panels: Vec<Panel> = chans
         .iter()
         .map(|&(ch, title, off, ylabel)| {
-            let conv = |t: &Trace| t.channel(ch).iter().map(|v| (v + off) / 1000.0).collect::<Vec<f64>>();
+            let conv = |t: &Trace| {
+                t.channel(ch)
+                    .iter()
+                    .map(|v| (v + off) / 1000.0)
+                    .collect::<Vec<f64>>()
+            };
             Panel::new(title, "time [s]", ylabel)
-                .line(Line::new("sloshing (pendulum)", &f.sloshing.time, conv(&f.sloshing), TANK_COLORS[2]))
-                .line(Line::new("rigid liquid", &f.rigid.time, conv(&f.rigid), ORDINARY_COLOR).dashed())
+                .line(Line::new(
+                    "sloshing (pendulum)",
+                    &f.sloshing.time,
+                    conv(&f.sloshing),
+                    TANK_COLORS[2],
+                ))
+                .line(
+                    Line::new(
+                        "rigid liquid",
+                        &f.rigid.time,
+                        conv(&f.rigid),
+                        ORDINARY_COLOR,
+                    )
+                    .dashed(),
+                )
         })
         .collect();
     figure(
@@ -175,9 +310,17 @@ fn vehicle(r: &Report, path: &Path, circle: bool) -> Result<(), String> {
                 if *l == "ordinary" && ch.starts_with("pendulum") {
                     continue;
                 }
-                let name = if *l == "ordinary" { "ordinary (rigid cargo)".to_string() } else { l.to_string() };
+                let name = if *l == "ordinary" {
+                    "ordinary (rigid cargo)".to_string()
+                } else {
+                    l.to_string()
+                };
                 let line = Line::new(name, &tr.time, tr.channel(ch).to_vec(), tank_color(l));
-                p = p.line(if *l == "ordinary" { line.dashed() } else { line });
+                p = p.line(if *l == "ordinary" {
+                    line.dashed()
+                } else {
+                    line
+                });
             }
             if circle && ch != "sideslip" {
                 p = p.legend(Pos::LowerRight);
@@ -198,14 +341,45 @@ fn vehicle(r: &Report, path: &Path, circle: bool) -> Result<(), String> {
 
 fn decline(r: &Report, path: &Path) -> Result<(), String> {
     let d = &r.decline;
-    let fills: Vec<f64> = d.points(TankPreset::T1).iter().map(|p| p.height_fill).collect();
-    let mut circ =
-        Panel::new("from the steady circle (mean roll, last 20 s)", "fill height fraction D", "(phi_o - phi_t) / phi_o").reference(0.0).legend(Pos::LowerRight);
-    let mut serp = Panel::new("from the serpentine peak roll", "fill height fraction D", "(phi_o - phi_t) / phi_o").reference(0.0).legend(Pos::LowerRight);
+    let fills: Vec<f64> = d
+        .points(TankPreset::T1)
+        .iter()
+        .map(|p| p.height_fill)
+        .collect();
+    let mut circ = Panel::new(
+        "from the steady circle (mean roll, last 20 s)",
+        "fill height fraction D",
+        "(phi_o - phi_t) / phi_o",
+    )
+    .reference(0.0)
+    .legend(Pos::LowerRight);
+    let mut serp = Panel::new(
+        "from the serpentine peak roll",
+        "fill height fraction D",
+        "(phi_o - phi_t) / phi_o",
+    )
+    .reference(0.0)
+    .legend(Pos::LowerRight);
     for (i, t) in TankPreset::ALL.iter().enumerate() {
         let pts = d.points(*t);
-        circ = circ.line(Line::new(t.name(), &fills, pts.iter().map(|p| p.circle_rate).collect(), TANK_COLORS[i]));
-        serp = serp.line(Line::new(t.name(), &fills, pts.iter().map(|p| p.serpentine_rate).collect(), TANK_COLORS[i]));
+        circ = circ.line(Line::new(
+            t.name(),
+            &fills,
+            pts.iter().map(|p| p.circle_rate).collect(),
+            TANK_COLORS[i],
+        ));
+        serp = serp.line(Line::new(
+            t.name(),
+            &fills,
+            pts.iter().map(|p| p.serpentine_rate).collect(),
+            TANK_COLORS[i],
+        ));
     }
-    figure(path, "8. Rate of decline (eq 47) vs fill, 20 m/s, steer 0.1 rad / ratio 20 (Fig 33)", (1, 2), (560, 420), &[circ, serp])
+    figure(
+        path,
+        "8. Rate of decline (eq 47) vs fill, 20 m/s, steer 0.1 rad / ratio 20 (Fig 33)",
+        (1, 2),
+        (560, 420),
+        &[circ, serp],
+    )
 }

@@ -30,7 +30,10 @@ pub const ERRATA: [&str; 8] = [
 
 /// Escapes text for HTML/XML.
 pub fn esc(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
 }
 
 /// Number formats used on the page (the tests format the CLI's JSON the same way).
@@ -64,7 +67,10 @@ pub fn render(r: &Report, elapsed_s: f64) -> String {
         env!("CARGO_PKG_VERSION"),
         elapsed_s
     );
-    let _ = writeln!(w, "<p>Contents: <a href=\"#claims\">paper says / we get</a>");
+    let _ = writeln!(
+        w,
+        "<p>Contents: <a href=\"#claims\">paper says / we get</a>"
+    );
     for (i, f) in FILES.iter().enumerate() {
         let _ = write!(w, " &#183; <a href=\"#{}\">{}</a>", anchor(f), esc(f));
         let _ = i;
@@ -90,7 +96,12 @@ fn anchor(file: &str) -> String {
 }
 
 fn img(w: &mut String, file: &str, alt: &str) {
-    let _ = writeln!(w, "<p id=\"{}\"><a href=\"{file}\"><img src=\"{file}\" alt=\"{}\"/></a></p>", anchor(file), esc(alt));
+    let _ = writeln!(
+        w,
+        "<p id=\"{}\"><a href=\"{file}\"><img src=\"{file}\" alt=\"{}\"/></a></p>",
+        anchor(file),
+        esc(alt)
+    );
 }
 
 fn claims(w: &mut String, r: &Report) {
@@ -102,7 +113,10 @@ fn claims(w: &mut String, r: &Report) {
          <th>paper says</th><th>we get</th><th>verdict</th></tr>"
     );
     for c in &r.claims {
-        let v = serde_json::to_value(c.verdict).ok().and_then(|v| v.as_str().map(String::from)).unwrap_or_default();
+        let v = serde_json::to_value(c.verdict)
+            .ok()
+            .and_then(|v| v.as_str().map(String::from))
+            .unwrap_or_default();
         let _ = writeln!(
             w,
             "<tr id=\"claim-{id}\" class=\"{v}\"><td class=\"t\">({id})</td><td class=\"t\">{}</td><td class=\"t\">{}</td>\
@@ -120,7 +134,11 @@ fn claims(w: &mut String, r: &Report) {
 fn study1(w: &mut String, r: &Report) {
     let th = &r.thresholds;
     let _ = writeln!(w, "<h2>1. Rollover threshold vs fill (Figs 6 and 9)</h2>");
-    img(w, FILES[0], "rollover threshold vs fill for T1-T5, three methods");
+    img(
+        w,
+        FILES[0],
+        "rollover threshold vs fill for T1-T5, three methods",
+    );
     let _ = writeln!(
         w,
         "<p>Quasi-static roll-plane model of the tractor tank-semitrailer (MODEL.md section 3, Newton solve traced with \
@@ -132,28 +150,54 @@ fn study1(w: &mut String, r: &Report) {
          the improved method's lateral-shift cap (a/b) b_cg is active in {} entries.</p>",
         th.large_roll_entries, th.entries, th.capped_entries
     );
-    let _ = write!(w, "<table id=\"thresholds\">\n<tr><th>method</th><th>tank</th>");
+    let _ = write!(
+        w,
+        "<table id=\"thresholds\">\n<tr><th>method</th><th>tank</th>"
+    );
     for (k, f) in th.fills.iter().enumerate() {
         let _ = write!(w, "<th>{f:.1} ({:.2})</th>", th.height_fills[k]);
     }
     let _ = writeln!(w, "</tr>");
     for m in Method::ALL {
         for t in TankPreset::ALL {
-            let _ = write!(w, "<tr><td class=\"t\">{}</td><td class=\"t\">{}</td>", m.name(), t.name());
+            let _ = write!(
+                w,
+                "<tr><td class=\"t\">{}</td><td class=\"t\">{}</td>",
+                m.name(),
+                t.name()
+            );
             for (k, v) in th.get(m, t).iter().enumerate() {
-                let _ = write!(w, "<td id=\"thr-{}-{}-{k}\">{}</td>", m.name(), t.name(), f3(*v));
+                let _ = write!(
+                    w,
+                    "<td id=\"thr-{}-{}-{k}\">{}</td>",
+                    m.name(),
+                    t.name(),
+                    f3(*v)
+                );
             }
             let _ = writeln!(w, "</tr>");
         }
     }
-    let _ = writeln!(w, "</table>\n<p>Columns: volume fill (height fill); thresholds in g.</p>");
+    let _ = writeln!(
+        w,
+        "</table>\n<p>Columns: volume fill (height fill); thresholds in g.</p>"
+    );
 }
 
 fn study2(w: &mut String, r: &Report) {
     let a = &r.amplification;
     let _ = writeln!(w, "<h2>2. Amplification coefficients (Fig 8)</h2>");
-    img(w, FILES[1], "amplification coefficients vs fill for T1 and T5");
-    let below: Vec<String> = a.minima.iter().filter(|m| m.2 < 1.0).map(|(t, c, v, d, ay)| format!("{t} {c} {v:.3} (D {d:.2}, a_y {ay:.2} g)")).collect();
+    img(
+        w,
+        FILES[1],
+        "amplification coefficients vs fill for T1 and T5",
+    );
+    let below: Vec<String> = a
+        .minima
+        .iter()
+        .filter(|m| m.2 < 1.0)
+        .map(|(t, c, v, d, ay)| format!("{t} {c} {v:.3} (D {d:.2}, a_y {ay:.2} g)"))
+        .collect();
     let _ = writeln!(
         w,
         "<p>The poly22 fits of MODEL.md section 3 (reconstructed digits), evaluated with fill and a_y clamped to the \
@@ -173,15 +217,32 @@ fn study2(w: &mut String, r: &Report) {
 
 /// Index of the pendulum-sweep point at height fill 0.6 (the table's fill).
 fn table_point(r: &Report) -> usize {
-    let pts = &r.pendulum.curve(TankPreset::T1, PendulumSource::Paper).points;
-    (0..pts.len()).min_by(|&i, &j| (pts[i].height_fill - 0.6).abs().total_cmp(&(pts[j].height_fill - 0.6).abs())).unwrap_or(0)
+    let pts = &r
+        .pendulum
+        .curve(TankPreset::T1, PendulumSource::Paper)
+        .points;
+    (0..pts.len())
+        .min_by(|&i, &j| {
+            (pts[i].height_fill - 0.6)
+                .abs()
+                .total_cmp(&(pts[j].height_fill - 0.6).abs())
+        })
+        .unwrap_or(0)
 }
 
 fn study3(w: &mut String, r: &Report) {
     let _ = writeln!(w, "<h2>3. Trammel-pendulum parameters (Figs 23-24)</h2>");
-    img(w, FILES[2], "b_p/b and m_p/m vs fill for T1-T5, paper and modal");
+    img(
+        w,
+        FILES[2],
+        "b_p/b and m_p/m vs fill for T1-T5, paper and modal",
+    );
     let k = table_point(r);
-    let d = r.pendulum.curve(TankPreset::T1, PendulumSource::Paper).points[k].height_fill;
+    let d = r
+        .pendulum
+        .curve(TankPreset::T1, PendulumSource::Paper)
+        .points[k]
+        .height_fill;
     let _ = writeln!(
         w,
         "<p>b_p/b and m_p/m of the equivalent trammel pendulum: <em>paper</em> = eq (39) with the repaired digits \
@@ -222,7 +283,10 @@ fn study3(w: &mut String, r: &Report) {
     let dev = |f: fn(&crate::studies::PendulumPoint) -> f64| {
         let mut m = 0.0f64;
         for t in TankPreset::ALL {
-            let (a, b) = (&r.pendulum.curve(t, PendulumSource::Paper).points, &r.pendulum.curve(t, PendulumSource::Modal).points);
+            let (a, b) = (
+                &r.pendulum.curve(t, PendulumSource::Paper).points,
+                &r.pendulum.curve(t, PendulumSource::Modal).points,
+            );
             for (x, y) in a.iter().zip(b) {
                 if (0.4..=0.9 + 1e-9).contains(&x.height_fill) {
                     m = m.max((f(x) - f(y)).abs());
@@ -246,7 +310,10 @@ fn study4(w: &mut String, r: &Report) {
     let mut parts = Vec::new();
     for t in TankPreset::ALL {
         let pts = &r.pendulum.curve(t, PendulumSource::Modal).points;
-        let (lo, hi) = (pts.first().map(|p| p.frequency_hz).unwrap_or(f64::NAN), pts.last().map(|p| p.frequency_hz).unwrap_or(f64::NAN));
+        let (lo, hi) = (
+            pts.first().map(|p| p.frequency_hz).unwrap_or(f64::NAN),
+            pts.last().map(|p| p.frequency_hz).unwrap_or(f64::NAN),
+        );
         parts.push(format!("{} {lo:.3}-{hi:.3} Hz", t.name()));
     }
     let _ = writeln!(
@@ -262,7 +329,11 @@ fn study4(w: &mut String, r: &Report) {
 fn study5(w: &mut String, r: &Report) {
     let f = &r.free_pendulum;
     let _ = writeln!(w, "<h2>5. Free trammel pendulum (Figs 18-20)</h2>");
-    img(w, FILES[4], "free pendulum angle vs time for three release angles");
+    img(
+        w,
+        FILES[4],
+        "free pendulum angle vs time for three release angles",
+    );
     let _ = writeln!(
         w,
         "<p>Tank mode, {} at fill height {:.1}, a_y = 0, no damping, released from rest (eq 24). Period / linear \
@@ -295,7 +366,11 @@ fn study5(w: &mut String, r: &Report) {
 fn study6(w: &mut String, r: &Report) {
     let f = &r.forced_slosh;
     let _ = writeln!(w, "<h2>6. Forced slosh (Figs 25-27, eq 40)</h2>");
-    img(w, FILES[5], "lateral and vertical slosh force and torque vs time");
+    img(
+        w,
+        FILES[5],
+        "lateral and vertical slosh force and torque vs time",
+    );
     let _ = writeln!(
         w,
         "<p>{} at fill height {:.1}, tank not rolling, a_y = 0.2 g sin(0.4 t), {:.0} s from rest. The forcing (0.064 \
@@ -323,8 +398,16 @@ fn study6(w: &mut String, r: &Report) {
 fn study7(w: &mut String, r: &Report) {
     let v = &r.vehicle;
     let _ = writeln!(w, "<h2>7. Circular test and serpentine (Figs 31-32)</h2>");
-    img(w, FILES[6], "circular test: slip angle, yaw rate, roll rate, roll angle, pendulum angle and rate");
-    img(w, FILES[7], "serpentine: slip angle, yaw rate, roll rate, roll angle, pendulum angle and rate");
+    img(
+        w,
+        FILES[6],
+        "circular test: slip angle, yaw rate, roll rate, roll angle, pendulum angle and rate",
+    );
+    img(
+        w,
+        FILES[7],
+        "serpentine: slip angle, yaw rate, roll rate, roll angle, pendulum angle and rate",
+    );
     let _ = writeln!(
         w,
         "<p>Single-unit tank truck (Table 3), {:.0} m/s, steer input {} rad with steering ratio {:.0} (road-wheel angle \
@@ -385,7 +468,11 @@ fn study8(w: &mut String, r: &Report) {
             .map(|p| ((p.linear_ordinary - p.linear_tank) / p.linear_ordinary - p.circle_rate).abs())
             .fold(0.0f64, f64::max)
     );
-    let fills: Vec<f64> = d.points(TankPreset::T1).iter().map(|p| p.height_fill).collect();
+    let fills: Vec<f64> = d
+        .points(TankPreset::T1)
+        .iter()
+        .map(|p| p.height_fill)
+        .collect();
     let _ = write!(w, "<table id=\"decline\">\n<tr><th>tank</th><th>from</th>");
     for f in &fills {
         let _ = write!(w, "<th>{f:.1}</th>");
@@ -393,9 +480,17 @@ fn study8(w: &mut String, r: &Report) {
     let _ = writeln!(w, "</tr>");
     for t in TankPreset::ALL {
         for (name, circle) in [("circle", true), ("serpentine", false)] {
-            let _ = write!(w, "<tr><td class=\"t\">{}</td><td class=\"t\">{name}</td>", t.name());
+            let _ = write!(
+                w,
+                "<tr><td class=\"t\">{}</td><td class=\"t\">{name}</td>",
+                t.name()
+            );
             for (k, p) in d.points(t).iter().enumerate() {
-                let v = if circle { p.circle_rate } else { p.serpentine_rate };
+                let v = if circle {
+                    p.circle_rate
+                } else {
+                    p.serpentine_rate
+                };
                 let _ = write!(w, "<td id=\"dec-{name}-{}-{k}\">{}</td>", t.name(), f3(v));
             }
             let _ = writeln!(w, "</tr>");

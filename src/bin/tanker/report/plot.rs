@@ -7,11 +7,21 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 /// Colours of T1..T5 (and a sixth for the ordinary truck).
-pub const TANK_COLORS: [RGBColor; 5] = [RGBColor(31, 119, 180), RGBColor(44, 160, 44), RGBColor(214, 39, 40), RGBColor(148, 103, 189), RGBColor(255, 127, 14)];
+pub const TANK_COLORS: [RGBColor; 5] = [
+    RGBColor(31, 119, 180),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(255, 127, 14),
+];
 /// Colour of the ordinary (rigid-cargo) truck.
 pub const ORDINARY_COLOR: RGBColor = RGBColor(60, 60, 60);
 /// Three further colours (e.g. for accelerations or release angles).
-pub const EXTRA_COLORS: [RGBColor; 3] = [RGBColor(31, 119, 180), RGBColor(214, 39, 40), RGBColor(44, 160, 44)];
+pub const EXTRA_COLORS: [RGBColor; 3] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+];
 
 /// One curve of a panel.
 pub struct Line<'a> {
@@ -24,7 +34,13 @@ pub struct Line<'a> {
 
 impl<'a> Line<'a> {
     pub fn new(label: impl Into<String>, x: &'a [f64], y: Vec<f64>, color: RGBColor) -> Self {
-        Self { label: label.into(), x, y, color, dashed: false }
+        Self {
+            label: label.into(),
+            x,
+            y,
+            color,
+            dashed: false,
+        }
     }
     pub fn dashed(mut self) -> Self {
         self.dashed = true;
@@ -43,7 +59,11 @@ pub struct Panel<'a> {
 }
 
 impl<'a> Panel<'a> {
-    pub fn new(title: impl Into<String>, x_label: impl Into<String>, y_label: impl Into<String>) -> Self {
+    pub fn new(
+        title: impl Into<String>,
+        x_label: impl Into<String>,
+        y_label: impl Into<String>,
+    ) -> Self {
         Self {
             title: title.into(),
             x_label: x_label.into(),
@@ -72,7 +92,12 @@ fn err<E: std::fmt::Display>(e: E) -> String {
 }
 
 fn bounds(p: &Panel) -> (f64, f64, f64, f64) {
-    let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+    let (mut x0, mut x1, mut y0, mut y1) = (
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    );
     for l in &p.lines {
         for (&x, &y) in l.x.iter().zip(&l.y) {
             if x.is_finite() && y.is_finite() {
@@ -113,18 +138,32 @@ fn draw_panel(area: &DrawingArea<SVGBackend, Shift>, p: &Panel) -> Result<(), St
         .draw()
         .map_err(err)?;
     if let Some(r) = p.reference {
-        chart.draw_series(LineSeries::new([(x0, r), (x1, r)], BLACK.mix(0.5).stroke_width(1))).map_err(err)?;
+        chart
+            .draw_series(LineSeries::new(
+                [(x0, r), (x1, r)],
+                BLACK.mix(0.5).stroke_width(1),
+            ))
+            .map_err(err)?;
     }
     for l in &p.lines {
         let style = l.color.stroke_width(2);
-        let pts: Vec<(f64, f64)> = l.x.iter().zip(&l.y).filter(|(x, y)| x.is_finite() && y.is_finite()).map(|(&x, &y)| (x, y)).collect();
+        let pts: Vec<(f64, f64)> =
+            l.x.iter()
+                .zip(&l.y)
+                .filter(|(x, y)| x.is_finite() && y.is_finite())
+                .map(|(&x, &y)| (x, y))
+                .collect();
         let anno = if l.dashed {
             // Own dashing in pixel space (plotters' dashed element drops dashes on dense data).
             let area = chart.plotting_area();
             let dashes = dash(&pts, |p| area.map_coordinate(p), 8.0, 5.0);
-            chart.draw_series(dashes.into_iter().map(|d| PathElement::new(d, style))).map_err(err)?
+            chart
+                .draw_series(dashes.into_iter().map(|d| PathElement::new(d, style)))
+                .map_err(err)?
         } else {
-            chart.draw_series(LineSeries::new(pts, style)).map_err(err)?
+            chart
+                .draw_series(LineSeries::new(pts, style))
+                .map_err(err)?
         };
         if !l.label.is_empty() {
             let dashed = l.dashed;
@@ -149,7 +188,12 @@ fn draw_panel(area: &DrawingArea<SVGBackend, Shift>, p: &Panel) -> Result<(), St
 
 /// Splits a polyline into dashes of `on` pixels separated by gaps of `off` pixels (lengths measured
 /// after mapping to pixels with `px`); returns the dashes in data coordinates.
-fn dash(pts: &[(f64, f64)], px: impl Fn(&(f64, f64)) -> (i32, i32), on: f64, off: f64) -> Vec<Vec<(f64, f64)>> {
+fn dash(
+    pts: &[(f64, f64)],
+    px: impl Fn(&(f64, f64)) -> (i32, i32),
+    on: f64,
+    off: f64,
+) -> Vec<Vec<(f64, f64)>> {
     let mut out = Vec::new();
     let mut cur: Vec<(f64, f64)> = Vec::new();
     let (mut drawing, mut left) = (true, on);
@@ -187,7 +231,13 @@ fn dash(pts: &[(f64, f64)], px: impl Fn(&(f64, f64)) -> (i32, i32), on: f64, off
 }
 
 /// Writes a figure of `panels` on a `rows` x `cols` grid to `path`.
-pub fn figure(path: &Path, title: &str, (rows, cols): (usize, usize), panel_size: (u32, u32), panels: &[Panel]) -> Result<(), String> {
+pub fn figure(
+    path: &Path,
+    title: &str,
+    (rows, cols): (usize, usize),
+    panel_size: (u32, u32),
+    panels: &[Panel],
+) -> Result<(), String> {
     let size = (panel_size.0 * cols as u32, panel_size.1 * rows as u32 + 40);
     let root = SVGBackend::new(path, size).into_drawing_area();
     root.fill(&WHITE).map_err(err)?;
@@ -196,5 +246,6 @@ pub fn figure(path: &Path, title: &str, (rows, cols): (usize, usize), panel_size
     for (area, p) in areas.iter().zip(panels) {
         draw_panel(area, p)?;
     }
-    root.present().map_err(|e| format!("cannot write {}: {e}", path.display()))
+    root.present()
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))
 }

@@ -50,9 +50,18 @@ fn argmax(v: &[f64]) -> usize {
 
 /// The tank with the highest and the lowest value at fill index k.
 fn best_worst(study: &ThresholdStudy, m: Method, k: usize) -> (&'static str, &'static str) {
-    let vals: Vec<(f64, &'static str)> = TankPreset::ALL.iter().map(|&t| (study.get(m, t)[k], t.name())).collect();
-    let best = vals.iter().cloned().fold((f64::NEG_INFINITY, ""), |b, x| if x.0 > b.0 { x } else { b });
-    let worst = vals.iter().cloned().fold((f64::INFINITY, ""), |b, x| if x.0 < b.0 { x } else { b });
+    let vals: Vec<(f64, &'static str)> = TankPreset::ALL
+        .iter()
+        .map(|&t| (study.get(m, t)[k], t.name()))
+        .collect();
+    let best = vals.iter().cloned().fold(
+        (f64::NEG_INFINITY, ""),
+        |b, x| if x.0 > b.0 { x } else { b },
+    );
+    let worst = vals
+        .iter()
+        .cloned()
+        .fold((f64::INFINITY, ""), |b, x| if x.0 < b.0 { x } else { b });
     (best.1, worst.1)
 }
 
@@ -61,7 +70,8 @@ fn t1_t5_crossover(study: &ThresholdStudy, m: Method) -> Option<f64> {
     let (a, b) = (study.get(m, TankPreset::T1), study.get(m, TankPreset::T5));
     (1..study.fills.len() - 2).find_map(|k| {
         let (d0, d1) = (a[k] - b[k], a[k + 1] - b[k + 1]);
-        (d0 > 0.0 && d1 <= 0.0).then(|| study.fills[k] + (study.fills[k + 1] - study.fills[k]) * d0 / (d0 - d1))
+        (d0 > 0.0 && d1 <= 0.0)
+            .then(|| study.fills[k] + (study.fills[k + 1] - study.fills[k]) * d0 / (d0 - d1))
     })
 }
 
@@ -76,7 +86,18 @@ fn ranking_text(study: &ThresholdStudy, m: Method) -> String {
 
 /// The claims (a)-(j) of docs/model.md section 7, each checked against this run's numbers.
 pub fn claims(r: &Report) -> Vec<Claim> {
-    vec![claim_a(r), claim_b(r), claim_c(r), claim_d(r), claim_e(r), claim_f(r), claim_g(r), claim_h(r), claim_i(r), claim_j(r)]
+    vec![
+        claim_a(r),
+        claim_b(r),
+        claim_c(r),
+        claim_d(r),
+        claim_e(r),
+        claim_f(r),
+        claim_g(r),
+        claim_h(r),
+        claim_i(r),
+        claim_j(r),
+    ]
 }
 
 /// Indices of the partial fills (0.1 ... 0.9) of the threshold table.
@@ -125,7 +146,11 @@ fn claim_b(r: &Report) -> Claim {
         let (o, q) = (th.get(Method::Ordinary, t), th.get(Method::QuasiStatic, t));
         let drop: Vec<f64> = partial.iter().map(|&k| o[k] - q[k]).collect();
         let rel: Vec<f64> = partial.iter().map(|&k| 1.0 - q[k] / o[k]).collect();
-        abs_at.push((t.name(), th.fills[partial[argmax(&drop)]], drop[argmax(&drop)]));
+        abs_at.push((
+            t.name(),
+            th.fills[partial[argmax(&drop)]],
+            drop[argmax(&drop)],
+        ));
         rel_at.push((t.name(), th.fills[partial[argmax(&rel)]], rel[argmax(&rel)]));
     }
     let b_ok = abs_at.iter().all(|x| near(x.1));
@@ -192,7 +217,11 @@ fn claim_d(r: &Report) -> Claim {
         }
     }
     let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
-    let (rlo, rhi) = red.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
+    let (rlo, rhi) = red
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+            (a.min(x), b.max(x))
+        });
     Claim {
         id: "d",
         figures: "Fig 9",
@@ -220,9 +249,17 @@ fn claim_e(r: &Report) -> Claim {
         let rel: Vec<f64> = partial.iter().map(|&k| 1.0 - i[k] / o[k]).collect();
         worst_at.push((t.name(), th.fills[partial[argmax(&rel)]]));
     }
-    let above: Vec<usize> = partial.iter().copied().filter(|&k| th.height_fills[k] > 0.45).collect();
-    let t5_best = above.iter().all(|&k| best_worst(th, Method::Improved, k).0 == "T5");
-    let t1_worst = above.iter().all(|&k| best_worst(th, Method::Improved, k).1 == "T1");
+    let above: Vec<usize> = partial
+        .iter()
+        .copied()
+        .filter(|&k| th.height_fills[k] > 0.45)
+        .collect();
+    let t5_best = above
+        .iter()
+        .all(|&k| best_worst(th, Method::Improved, k).0 == "T5");
+    let t1_worst = above
+        .iter()
+        .all(|&k| best_worst(th, Method::Improved, k).1 == "T1");
     Claim {
         id: "e",
         figures: "Fig 9",
@@ -243,8 +280,18 @@ fn claim_e(r: &Report) -> Claim {
 
 /// Claim (f) of docs/model.md section 7 against this run's numbers.
 fn claim_f(r: &Report) -> Claim {
-    let spread = |t: &str| r.centroid_paths.iter().filter(|c| c.tank == t).map(|c| (c.max_distance - c.min_distance) / c.max_distance).fold(0.0f64, f64::max);
-    let sim = r.centroid_paths.iter().map(|c| c.similarity_error).fold(0.0f64, f64::max);
+    let spread = |t: &str| {
+        r.centroid_paths
+            .iter()
+            .filter(|c| c.tank == t)
+            .map(|c| (c.max_distance - c.min_distance) / c.max_distance)
+            .fold(0.0f64, f64::max)
+    };
+    let sim = r
+        .centroid_paths
+        .iter()
+        .map(|c| c.similarity_error)
+        .fold(0.0f64, f64::max);
     Claim {
         id: "f",
         figures: "Figs 10-17",
@@ -264,9 +311,18 @@ fn claim_f(r: &Report) -> Claim {
 /// Claim (g) of docs/model.md section 7 against this run's numbers.
 fn claim_g(r: &Report) -> Claim {
     let ms = &r.pendulum.mode_shares;
-    let inside: Vec<&ModeShare> = ms.iter().filter(|m| (0.2..=0.9 + 1e-9).contains(&m.height_fill)).collect();
-    let min_share = inside.iter().map(|m| m.first_share).fold(f64::INFINITY, f64::min);
-    let max_second = inside.iter().map(|m| m.second / m.first).fold(0.0f64, f64::max);
+    let inside: Vec<&ModeShare> = ms
+        .iter()
+        .filter(|m| (0.2..=0.9 + 1e-9).contains(&m.height_fill))
+        .collect();
+    let min_share = inside
+        .iter()
+        .map(|m| m.first_share)
+        .fold(f64::INFINITY, f64::min);
+    let max_second = inside
+        .iter()
+        .map(|m| m.second / m.first)
+        .fold(0.0f64, f64::max);
     Claim {
         id: "g",
         figures: "Figs 21-24",
@@ -286,10 +342,18 @@ fn claim_h(r: &Report) -> Claim {
     let v = &r.vehicle;
     let tank_runs: Vec<&VehicleRun> = FIGURE_TANKS.iter().map(|t| v.run(t.name())).collect();
     let o = &v.run("ordinary").circle;
-    let dr = tank_runs.iter().map(|t| ((t.circle.steady_yaw_rate - o.steady_yaw_rate) / o.steady_yaw_rate).abs()).fold(0.0f64, f64::max);
-    let db = tank_runs.iter().map(|t| ((t.circle.steady_sideslip - o.steady_sideslip) / o.steady_sideslip).abs()).fold(0.0f64, f64::max);
+    let dr = tank_runs
+        .iter()
+        .map(|t| ((t.circle.steady_yaw_rate - o.steady_yaw_rate) / o.steady_yaw_rate).abs())
+        .fold(0.0f64, f64::max);
+    let db = tank_runs
+        .iter()
+        .map(|t| ((t.circle.steady_sideslip - o.steady_sideslip) / o.steady_sideslip).abs())
+        .fold(0.0f64, f64::max);
     let long_settle = tank_runs.iter().all(|t| t.circle.settling_time > 10.0);
-    let large_overshoot = tank_runs.iter().all(|t| (t.circle.max_roll - t.circle.steady_roll) / t.circle.steady_roll > 0.2);
+    let large_overshoot = tank_runs
+        .iter()
+        .all(|t| (t.circle.max_roll - t.circle.steady_roll) / t.circle.steady_roll > 0.2);
     let (p_o, p_t) = (0.05, [0.25, 0.10, 0.15]);
     Claim {
         id: "h",
@@ -354,16 +418,31 @@ fn claim_i(r: &Report) -> Claim {
 /// Claim (j) of docs/model.md section 7 against this run's numbers.
 fn claim_j(r: &Report) -> Claim {
     let d = &r.decline;
-    let worst_mag = |t: TankPreset| d.points(t).iter().map(|p| p.circle_rate.abs()).fold(0.0f64, f64::max);
+    let worst_mag = |t: TankPreset| {
+        d.points(t)
+            .iter()
+            .map(|p| p.circle_rate.abs())
+            .fold(0.0f64, f64::max)
+    };
     let peak_fill = |t: TankPreset| {
         let p = d.points(t);
         p[argmax(&p.iter().map(|x| x.circle_rate.abs()).collect::<Vec<_>>())].height_fill
     };
     let mags: Vec<(TankPreset, f64)> = TankPreset::ALL.iter().map(|&t| (t, worst_mag(t))).collect();
-    let worst = mags.iter().fold(mags[0], |b, x| if x.1 > b.1 { *x } else { b });
-    let best = mags.iter().fold(mags[0], |b, x| if x.1 < b.1 { *x } else { b });
-    let all_neg = d.tanks.iter().all(|(_, p)| p.iter().all(|x| x.circle_rate < 0.0));
-    let small_fill: Vec<String> = TankPreset::ALL.iter().map(|&t| format!("{:.2} ({})", d.points(t)[0].circle_rate, t.name())).collect();
+    let worst = mags
+        .iter()
+        .fold(mags[0], |b, x| if x.1 > b.1 { *x } else { b });
+    let best = mags
+        .iter()
+        .fold(mags[0], |b, x| if x.1 < b.1 { *x } else { b });
+    let all_neg = d
+        .tanks
+        .iter()
+        .all(|(_, p)| p.iter().all(|x| x.circle_rate < 0.0));
+    let small_fill: Vec<String> = TankPreset::ALL
+        .iter()
+        .map(|&t| format!("{:.2} ({})", d.points(t)[0].circle_rate, t.name()))
+        .collect();
     Claim {
         id: "j",
         figures: "Fig 33",

@@ -4,7 +4,8 @@
 # binaries/linux64/TankerSlosh.so, binaries/win64/TankerSlosh.dll, documentation/index.html.
 # The archive's binaries are stripped (no debug information, no static symbol table); the unstripped
 # libraries stay in the target dir for debugging. Honours CARGO_TARGET_DIR for the build; the FMU
-# always lands in <repo>/target/fmu/.
+# always lands in <repo>/target/fmu/. The same step writes target/fmu/TankerSlosh3.fmu (FMI 3.0 CS) from the
+# same library: binaries/x86_64-linux/TankerSlosh.so.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --release --quiet --lib --bin package_fmu
@@ -20,5 +21,6 @@ for b in "$stage/TankerSlosh.so" "$stage/TankerSlosh.dll"; do
     exit 1
   fi
 done
-"$tdir/release/package_fmu" --lib "$stage/TankerSlosh.so" --win-lib "$stage/TankerSlosh.dll" --out target/fmu/TankerSlosh.fmu
+"$tdir/release/package_fmu" --lib "$stage/TankerSlosh.so" --win-lib "$stage/TankerSlosh.dll" --out target/fmu/TankerSlosh.fmu \
+  --fmi3-out target/fmu/TankerSlosh3.fmu
 ls -l target/fmu/TankerSlosh.fmu "$stage"/TankerSlosh.* | awk '{print "  " $5 " bytes  " $NF}'

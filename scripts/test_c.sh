@@ -40,4 +40,7 @@ fi
 rm -rf "$out/fmu" && mkdir -p "$out/fmu" && unzip -q -o target/fmu/TankerSlosh.fmu -d "$out/fmu"
 cc "${CFLAGS[@]}" -D_POSIX_C_SOURCE=200809L tests/c/fmi2_host.c -ldl -lm -o "$out/fmi2_host"
 "${VG[@]}" "$out/fmi2_host" "$out/fmu"
+rm -rf "$out/fmu3" && mkdir -p "$out/fmu3" && unzip -q -o target/fmu/TankerSlosh3.fmu -d "$out/fmu3"
+cc "${CFLAGS[@]}" -D_POSIX_C_SOURCE=200809L tests/c/fmi3_host.c -ldl -lm -o "$out/fmi3_host"
+"${VG[@]}" "$out/fmi3_host" "$out/fmu3"
 echo "C hosts passed"

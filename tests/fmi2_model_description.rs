@@ -21,6 +21,10 @@ fn checked_in_model_description_is_current() {
         checked_in == generated,
         "modelDescription/modelDescription.xml is stale: run `cargo run --bin package_fmu -- --write-model-description`"
     );
+    let checked_in =
+        std::fs::read_to_string(path).expect("modelDescription/modelDescription.xml is checked in");
+    let generated = model_description();
+    assert!(checked_in == generated, "modelDescription/modelDescription.xml is stale: run `cargo run --bin package_fmu -- --write-model-description`");
 }
 
 #[test]

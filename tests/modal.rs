@@ -175,7 +175,12 @@ fn half_full_circle_mesh_convergence() {
             let ratio = w[0].1 / w[1].1;
             eprintln!(
                 "P{order} grading {grading}: {}x{} err {:.3e} -> {}x{} err {:.3e}, ratio {ratio:.2}",
-                w[0].0, w[0].0 / 2, w[0].1, w[1].0, w[1].0 / 2, w[1].1
+                w[0].0,
+                w[0].0 / 2,
+                w[0].1,
+                w[1].0,
+                w[1].0 / 2,
+                w[1].1
             );
             assert!(w[1].1 > 0.0, "conforming FE should approach from above");
             assert!(ratio > min_ratio, "ratio {ratio} <= {min_ratio}");

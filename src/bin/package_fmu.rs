@@ -1,4 +1,6 @@
-//! Packages `TankerSlosh.fmu` (FMI 2.0) from the built shared libraries, with
+//! Packages `TankerSlosh.fmu` (FMI 2.0) and, with `--fmi3-out`, `TankerSlosh3.fmu` (FMI 3.0: the
+//! same libraries, which export both `fmi2*` and `fmi3*`, under the FMI 3.0 platform tuples
+//! `x86_64-linux` and `x86_64-windows`) from the built shared libraries, with
 //! `modelDescription.xml` and `documentation/index.html` generated from the variable table: the
 //! Linux library as `binaries/linux64/TankerSlosh.so`, the Windows one as
 //! `binaries/win64/TankerSlosh.dll` (each optional, at least one). The libraries go in as given
@@ -17,7 +19,7 @@ use tanker_slosh::fmi2::{doc, model_description, MODEL_IDENTIFIER};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, ZipWriter};
 
-const USAGE: &str = "usage: package_fmu [--lib PATH/libtanker_slosh.so] [--win-lib PATH/tanker_slosh.dll] --out PATH/TankerSlosh.fmu\n       \
+const USAGE: &str = "usage: package_fmu [--lib PATH/libtanker_slosh.so] [--win-lib PATH/tanker_slosh.dll] --out PATH/TankerSlosh.fmu [--fmi3-out PATH/TankerSlosh3.fmu]\n       \
                      package_fmu --write-model-description [--root DIR]";
 
 /// The binaries of the archive: (path in the archive, library to read).
@@ -32,10 +34,44 @@ fn binaries(lib: Option<PathBuf>, win_lib: Option<PathBuf>) -> Vec<(String, Path
     b
 }
 
+/// The FMI 3.0 path in the archive of an FMI 2.0 binary path (`binaries/linux64/...` ->
+/// `binaries/x86_64-linux/...`, `binaries/win64/...` -> `binaries/x86_64-windows/...`).
+fn fmi3_binary_path(fmi2_path: &str) -> String {
+    fmi2_path
+        .replace("binaries/linux64/", "binaries/x86_64-linux/")
+        .replace("binaries/win64/", "binaries/x86_64-windows/")
+}
+
+/// Writes one archive: `model_description`, the libraries and `index_html`.
 fn package(libs: &[(String, PathBuf)], out: &PathBuf) -> Result<(), String> {
+    write_archive(&model_description(), libs, &doc::index_html(), out)
+}
+
+/// `TankerSlosh3.fmu`: the FMI 3.0 model description, the libraries under the FMI 3.0 platform
+/// tuples, the FMI 3.0 documentation (no terminalsAndIcons: the FMU has no terminals).
+fn package_fmi3(libs: &[(String, PathBuf)], out: &PathBuf) -> Result<(), String> {
+    use tanker_slosh::fmi3;
+    let libs: Vec<(String, PathBuf)> = libs
+        .iter()
+        .map(|(name, lib)| (fmi3_binary_path(name), lib.clone()))
+        .collect();
+    write_archive(
+        &fmi3::model_description(),
+        &libs,
+        &fmi3::doc::index_html(),
+        out,
+    )
+}
+
+fn write_archive(
+    model_description: &str,
+    libs: &[(String, PathBuf)],
+    index_html: &str,
+    out: &PathBuf,
+) -> Result<(), String> {
     let mut entries: Vec<(String, Vec<u8>)> = vec![(
         "modelDescription.xml".into(),
-        model_description().into_bytes(),
+        model_description.as_bytes().to_vec(),
     )];
     for (name, lib) in libs {
         entries.push((
@@ -45,7 +81,7 @@ fn package(libs: &[(String, PathBuf)], out: &PathBuf) -> Result<(), String> {
     }
     entries.push((
         "documentation/index.html".into(),
-        doc::index_html().into_bytes(),
+        index_html.as_bytes().to_vec(),
     ));
     if let Some(dir) = out.parent() {
         std::fs::create_dir_all(dir)
@@ -71,11 +107,13 @@ fn run() -> Result<(), String> {
     let mut args = std::env::args().skip(1);
     let (mut lib, mut win_lib, mut out, mut root, mut write_md) =
         (None, None, None, PathBuf::from("."), false);
+    let mut fmi3_out: Option<PathBuf> = None;
     while let Some(a) = args.next() {
         match a.as_str() {
             "--lib" => lib = Some(PathBuf::from(args.next().ok_or(USAGE)?)),
             "--win-lib" => win_lib = Some(PathBuf::from(args.next().ok_or(USAGE)?)),
             "--out" => out = Some(PathBuf::from(args.next().ok_or(USAGE)?)),
+            "--fmi3-out" => fmi3_out = Some(PathBuf::from(args.next().ok_or(USAGE)?)),
             "--root" => root = PathBuf::from(args.next().ok_or(USAGE)?),
             "--write-model-description" => write_md = true,
             "-h" | "--help" => {
@@ -97,6 +135,10 @@ fn run() -> Result<(), String> {
         (false, Some(out)) => {
             package(&libs, &out)?;
             println!("wrote {}", out.display());
+            if let Some(out3) = fmi3_out {
+                package_fmi3(&libs, &out3)?;
+                println!("wrote {}", out3.display());
+            }
             Ok(())
         }
         (true, None) if write_md => Ok(()),

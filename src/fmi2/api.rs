@@ -166,9 +166,13 @@ pub unsafe extern "C" fn fmi2Instantiate(
         };
         if given.map(|g| g.to_bytes()) != Some(guid.as_bytes()) {
             let shown = given.map_or("NULL".into(), |g| g.to_string_lossy());
-            emit(&cb, instance_name, Fmi2Status::Error, CAT_ERROR, format_args!(
-                "{F}: fmuGUID = {shown} is invalid: must be {guid} (the GUID of this FMU's modelDescription.xml)"
-            ));
+            emit(
+                &cb,
+                instance_name,
+                Fmi2Status::Error,
+                CAT_ERROR,
+                format_args!("{F}: fmuGUID = {shown} is invalid: must be {guid} (the GUID of this FMU's modelDescription.xml)"),
+            );
             return ptr::null_mut();
         }
         // Any location is accepted: the FMU reads no resources. An unusual one (NULL, "", not a
@@ -450,9 +454,7 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) 
                 let saved = b.saved;
                 inst.restore(F, &saved)
             }
-            None => inst.error(format_args!(
-                "{F}: FMUstate = {state:p} is invalid: must be a state made by fmi2GetFMUstate or fmi2DeSerializeFMUstate"
-            )),
+            None => inst.error(format_args!("{F}: FMUstate = {state:p} is invalid: must be a state made by fmi2GetFMUstate or fmi2DeSerializeFMUstate")),
         }
     })
 }
@@ -610,9 +612,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     _value: *const Fmi2Real,
 ) -> Fmi2Status {
     call(c, Call::SetRealInputDerivatives, |inst| {
-        inst.error(format_args!(
-            "fmi2SetRealInputDerivatives: not supported: canInterpolateInputs = false (inputs are held constant over a step)"
-        ))
+        inst.error(format_args!("fmi2SetRealInputDerivatives: not supported: canInterpolateInputs = false (inputs are held constant over a step)"))
     })
 }
 

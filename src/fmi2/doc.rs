@@ -190,10 +190,7 @@ pub fn index_html() -> String {
     for (k, v) in CO_SIMULATION_FLAGS {
         let _ = writeln!(h, "<li><code>{k}</code> = {v}</li>");
     }
-    let _ = writeln!(
-        h,
-        "</ul>\n<p>Default experiment: start {DEFAULT_START_TIME} s, stop {DEFAULT_STOP_TIME} s, step {DEFAULT_STEP_SIZE} s.</p>"
-    );
+    let _ = writeln!(h, "</ul>\n<p>Default experiment: start {DEFAULT_START_TIME} s, stop {DEFAULT_STOP_TIME} s, step {DEFAULT_STEP_SIZE} s.</p>");
     let _ = writeln!(h, "</body>\n</html>");
     h
 }

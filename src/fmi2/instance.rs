@@ -272,16 +272,12 @@ impl Instance {
         }
         if let Some(tol) = tol {
             if !(tol.is_finite() && tol > 0.0) {
-                return self.error(format_args!(
-                    "fmi2SetupExperiment: tolerance = {tol} is invalid: must be finite and > 0 (or toleranceDefined = fmi2False)"
-                ));
+                return self.error(format_args!("fmi2SetupExperiment: tolerance = {tol} is invalid: must be finite and > 0 (or toleranceDefined = fmi2False)"));
             }
         }
         if let Some(stop) = stop {
             if !(stop.is_finite() && stop >= start) {
-                return self.error(format_args!(
-                    "fmi2SetupExperiment: stopTime = {stop} is invalid: must be finite and >= startTime = {start}"
-                ));
+                return self.error(format_args!("fmi2SetupExperiment: stopTime = {stop} is invalid: must be finite and >= startTime = {start}"));
             }
         }
         let mut s = self.model.snapshot();
@@ -883,9 +879,7 @@ impl Instance {
         // would leave an instance that can never step again.
         let (h, floor) = (s.model.h_next, 1e-14 * s.model.time.abs().max(1.0));
         if h != 0.0 && h.is_finite() && h <= floor {
-            return Err(self.error(format_args!(
-                "{F}: serialized state solver.h_next = {h:e} is invalid: must be 0 or > {floor:e} s (1e-14 max(1, |time|))"
-            )));
+            return Err(self.error(format_args!("{F}: serialized state solver.h_next = {h:e} is invalid: must be 0 or > {floor:e} s (1e-14 max(1, |time|))")));
         }
         match Self::model_of(&s) {
             Ok(_) => Ok(s),

@@ -4,7 +4,7 @@
 //!
 //! - [`types`]: hand-written `#[repr(C)]` FMI 2.0 types and the status escalation rule.
 //! - [`variables`]: THE variable table (value references, names, units, causality, variability,
-//!   initial, start, min/max, descriptions).
+//!   initial, start, min/max, descriptions), in `crate::fmu` and shared with the FMI 3.0 face.
 //! - [`states`]: THE table of which call is allowed in which state (both interfaces).
 //! - [`structure`]: the continuous states, event indicators and `ModelStructure` dependencies.
 //! - [`directional`]: fmi2GetDirectionalDerivative (automatic differentiation of the core).
@@ -19,11 +19,32 @@ pub mod directional;
 pub mod doc;
 pub mod instance;
 pub mod model_exchange;
-pub mod serialize;
 pub mod states;
 pub mod structure;
 pub mod types;
-pub mod variables;
 pub mod xml;
+
+/// THE variable table, shared with the FMI 3.0 face (`crate::fmu::variables`).
+pub use crate::fmu::variables;
+/// FMU states in the serialized form shared with the FMI 3.0 face (`crate::fmu::serialize`), with
+/// this face's state machine.
+pub mod serialize {
+    pub use crate::fmu::serialize::*;
+
+    use super::states::State;
+
+    pub type Saved = crate::fmu::serialize::Saved<State>;
+    pub type BoxedState = crate::fmu::serialize::BoxedState<State>;
+
+    impl FmiState for State {
+        fn bit(self) -> u8 {
+            State::code(self)
+        }
+        fn from_bit(b: u8) -> Option<Self> {
+            State::from_code(b)
+        }
+        const BITS: &'static str = "1, 2, 4, 8, 16, 32, 64";
+    }
+}
 
 pub use xml::{guid, model_description, MODEL_IDENTIFIER};

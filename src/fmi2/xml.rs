@@ -102,10 +102,7 @@ fn render(guid: &str) -> String {
     let _ = writeln!(x, "  fmiVersion=\"2.0\"");
     let _ = writeln!(x, "  modelName=\"{MODEL_NAME}\"");
     let _ = writeln!(x, "  guid=\"{guid}\"");
-    let _ = writeln!(
-        x,
-        "  description=\"Rollover physics of a partially filled tank truck: yaw-roll-slosh vehicle with a trammel-pendulum liquid\""
-    );
+    let _ = writeln!(x, "  description=\"Rollover physics of a partially filled tank truck: yaw-roll-slosh vehicle with a trammel-pendulum liquid\"");
     let _ = writeln!(
         x,
         "  generationTool=\"tanker-slosh {}\"",

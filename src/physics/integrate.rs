@@ -29,14 +29,18 @@ pub const MAX_STEPS: u32 = 1_000_000;
 impl std::fmt::Display for IntegrationError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Self::NonFinite { t } => write!(f, "the equations of motion became non-finite at t = {t} s"),
-            Self::StepTooSmall { t, h } => {
-                write!(f, "the integrator step fell to h = {h:e} s at t = {t} s (stiff or singular)")
+            Self::NonFinite { t } => {
+                write!(f, "the equations of motion became non-finite at t = {t} s")
             }
-            Self::TooManySteps { t, t_end } => write!(
-                f,
-                "reaching t = {t_end} s from t = {t} s needs more than {MAX_STEPS} internal steps: use a shorter step"
-            ),
+            Self::StepTooSmall { t, h } => {
+                write!(
+                    f,
+                    "the integrator step fell to h = {h:e} s at t = {t} s (stiff or singular)"
+                )
+            }
+            Self::TooManySteps { t, t_end } => {
+                write!(f, "reaching t = {t_end} s from t = {t} s needs more than {MAX_STEPS} internal steps: use a shorter step")
+            }
         }
     }
 }

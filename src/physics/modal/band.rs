@@ -46,9 +46,7 @@ impl Band {
                 }
                 if i == j {
                     if sum.is_nan() || sum <= 0.0 {
-                        return Err(ModalError::new(format!(
-                            "interior stiffness matrix is not positive definite (pivot {i} = {sum:e})"
-                        )));
+                        return Err(ModalError::new(format!("interior stiffness matrix is not positive definite (pivot {i} = {sum:e})")));
                     }
                     let d = sum.sqrt();
                     let id = self.idx(i, i);

@@ -337,10 +337,7 @@ fn vehicle(r: &Report, path: &Path, circle: bool) -> Result<(), String> {
             v.speed, v.steer, v.steering_ratio, v.height_fill
         )
     } else {
-        format!(
-            "7. Serpentine {} sin(0.4 t) rad / ratio {:.0} at {:.0} m/s, fill height {:.1} (Fig 32)",
-            v.steer, v.steering_ratio, v.speed, v.height_fill
-        )
+        format!("7. Serpentine {} sin(0.4 t) rad / ratio {:.0} at {:.0} m/s, fill height {:.1} (Fig 32)", v.steer, v.steering_ratio, v.speed, v.height_fill)
     };
     figure(path, &title, (3, 2), (560, 300), &panels)
 }

@@ -127,7 +127,9 @@ fn claim_a(r: &Report) -> Claim {
         we_get: format!(
             "Quasi-static / ordinary threshold between {:.3} and {:.3} over volume fills 0.1-0.9 for T1-T5; \
              below the ordinary truck at every partial fill: {}.",
-            ratio_lo, ratio_hi, if all_below { "yes" } else { "no" }
+            ratio_lo,
+            ratio_hi,
+            if all_below { "yes" } else { "no" }
         ),
         verdict: if all_below && ratio_lo < 0.9 { Verdict::Reproduced } else { Verdict::Partly },
     }
@@ -162,7 +164,13 @@ fn claim_b(r: &Report) -> Claim {
             abs_at.iter().map(|(t, f, d)| format!("{t} {f:.1} ({:.2}) {d:.3} g", h(*f))).collect::<Vec<_>>().join(", "),
             rel_at.iter().map(|(t, f, d)| format!("{t} {f:.1} ({:.2}) {:.0}%", h(*f), 100.0 * d)).collect::<Vec<_>>().join(", ")
         ),
-        verdict: if b_ok && b_rel_ok { Verdict::Reproduced } else if b_ok || b_rel_ok { Verdict::Partly } else { Verdict::NotReproduced },
+        verdict: if b_ok && b_rel_ok {
+            Verdict::Reproduced
+        } else if b_ok || b_rel_ok {
+            Verdict::Partly
+        } else {
+            Verdict::NotReproduced
+        },
     }
 }
 
@@ -221,7 +229,10 @@ fn claim_d(r: &Report) -> Claim {
         we_get: format!(
             "Improved is {:.0}% below quasi-static on average over volume fills 0.1-0.9 (range {:.0}% to {:.0}%); \
              {:.0}% on average inside the fitted box (height fill 0.4-0.8).",
-            100.0 * mean(&red), 100.0 * rlo, 100.0 * rhi, 100.0 * mean(&red_box)
+            100.0 * mean(&red),
+            100.0 * rlo,
+            100.0 * rhi,
+            100.0 * mean(&red_box)
         ),
         verdict: if (0.12..=0.28).contains(&mean(&red_box)) { Verdict::Reproduced } else { Verdict::Partly },
     }
@@ -289,7 +300,9 @@ fn claim_f(r: &Report) -> Claim {
             "The exact centroid locus is an ellipse similar to the wall (same a/b, same centre; largest \
              deviation {sim:.1e}). Its distance to the wall over tilts of +-80 deg varies by {:.1e} (T1), \
              {:.0}% (T3) and {:.0}% (T5) of its largest value at height fills 0.3/0.6/0.9: parallel only for the circle.",
-            spread("T1"), 100.0 * spread("T3"), 100.0 * spread("T5")
+            spread("T1"),
+            100.0 * spread("T3"),
+            100.0 * spread("T5")
         ),
         verdict: Verdict::Partly,
     }
@@ -317,7 +330,8 @@ fn claim_g(r: &Report) -> Claim {
         we_get: format!(
             "FE modes, T1-T5, height fills 0.2-0.9: the first antisymmetric mode carries at least {:.1}% of the \
              participating (sloshing) mass; the second mode's mass is at most {:.1}% of the first's.",
-            100.0 * min_share, 100.0 * max_second
+            100.0 * min_share,
+            100.0 * max_second
         ),
         verdict: if min_share > 0.8 { Verdict::Reproduced } else { Verdict::Partly },
     }
@@ -369,11 +383,7 @@ fn claim_h(r: &Report) -> Claim {
         ),
         // At best partly: the magnitudes differ (errata 7). Partly when yaw rate and sideslip are
         // unchanged and the roll overshoots strongly or settles slowly.
-        verdict: if (large_overshoot || long_settle) && dr < 0.01 && db < 0.01 {
-            Verdict::Partly
-        } else {
-            Verdict::NotReproduced
-        },
+        verdict: if (large_overshoot || long_settle) && dr < 0.01 && db < 0.01 { Verdict::Partly } else { Verdict::NotReproduced },
     }
 }
 
@@ -443,10 +453,15 @@ fn claim_j(r: &Report) -> Claim {
              magnitude: {} ({:.2}), smallest: {} ({:.2}). Magnitude peaks at height fill {}. At fill 0.2: {}. Largest \
              magnitude T3 {:.2}, T4 {:.2}, T5 {:.2}.",
             if all_neg { "negative" } else { "of mixed sign" },
-            worst.0.name(), worst.1, best.0.name(), best.1,
+            worst.0.name(),
+            worst.1,
+            best.0.name(),
+            best.1,
             TankPreset::ALL.iter().map(|&t| format!("{:.1} ({})", peak_fill(t), t.name())).collect::<Vec<_>>().join(", "),
             small_fill.join(", "),
-            worst_mag(TankPreset::T3), worst_mag(TankPreset::T4), worst_mag(TankPreset::T5),
+            worst_mag(TankPreset::T3),
+            worst_mag(TankPreset::T4),
+            worst_mag(TankPreset::T5),
         ),
         verdict: if worst.0 == TankPreset::T1 && best.0 == TankPreset::T5 { Verdict::Partly } else { Verdict::NotReproduced },
     }

@@ -5,27 +5,26 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-echo "== Rust tests"
 bash scripts/install_libclang.sh   # the fmi importer crate (a dev-dependency) needs libclang
+echo "== Format and lints (cargo fmt, clippy with warnings as errors)"
+cargo fmt --check
+cargo clippy --release --all-targets -- -D warnings
+echo "== Rust tests"
 cargo test --release --all-targets
 echo "== Soak (10^6 FMI steps; free-pendulum energy)"
 cargo test --release --test soak -- --ignored --test-threads 1
 echo "== Modal solver: the default mesh's accuracy as docs quote it (16 fine-mesh solves)"
 cargo test --release --test modal -- --ignored sweep_default_mesh_accuracy
 
-if ls tests/python/test_*.py >/dev/null 2>&1; then
-  echo "== FMU build"
-  bash scripts/build_fmu.sh
-  echo "== Python tests (fmpy)"
-  bash scripts/setup_venv.sh
-  .venv/bin/python -m pytest -q tests/python
-fi
+echo "== FMU build"
+bash scripts/build_fmu.sh
+echo "== Python tests (fmpy)"
+bash scripts/setup_venv.sh
+.venv/bin/python -m pytest -q tests/python
 
 echo "== Windows (wine)"
 bash scripts/test_windows.sh
 
-if [ -f scripts/test_c.sh ]; then
-  echo "== C hosts"
-  bash scripts/test_c.sh
-fi
+echo "== C hosts"
+bash scripts/test_c.sh
 echo "== all tests passed"

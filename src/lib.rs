@@ -13,6 +13,10 @@
 //! The command line (`src/bin/tanker/`) is one more face; only it uses clap, plotters, indicatif,
 //! rayon and csv (behind the default `cli` feature), so none of them reaches the FMU's binary.
 
+// Numerical kernels index several arrays with one index, and tests such as `!(x > 0.0)` refuse
+// NaN in the same comparison: both are deliberate.
+#![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
+
 /// Gravitational acceleration [m/s^2].
 pub const G: f64 = 9.81;
 /// Density of water [kg/m^3].

@@ -355,8 +355,10 @@ fn linearised_eigenvalues_are_stable_at_default_speeds() {
 /// inputs: nothing else carries over), in vehicle mode with sloshing cargo and uneven fills.
 #[test]
 fn snapshot_restores_bit_for_bit() {
-    let mut cfg = ArticulatedConfig::default();
-    cfg.slosh_damping_ratio = 0.05;
+    let cfg = ArticulatedConfig {
+        slosh_damping_ratio: 0.05,
+        ..ArticulatedConfig::default()
+    };
     let inputs = Inputs {
         steer: 0.02,
         fills: [0.8, 0.0, 0.8, 0.5],
@@ -429,8 +431,10 @@ fn bad_inputs_name_variable_value_and_limit() {
         .unwrap_err()
         .to_string()
         .contains("vehicle.tractor_yaw_inertia"));
-    let mut cfg = ArticulatedConfig::default();
-    cfg.speed = 0.0;
+    let cfg = ArticulatedConfig {
+        speed: 0.0,
+        ..ArticulatedConfig::default()
+    };
     assert!(Model::new(cfg).unwrap_err().to_string().contains("speed"));
     assert!(m.step(-1.0).is_err());
     let mut s = before;
@@ -465,8 +469,8 @@ fn tank_mode_pendulums_settle_at_static_deflection() {
         2000.0,
     );
     let o = m.outputs();
-    for c in 0..4 {
-        let p = &m.bodies().compartments[c].pendulum;
+    for (c, comp) in m.bodies().compartments.iter().enumerate() {
+        let p = &comp.pendulum;
         let expected = if p.pendulum_mass > 0.0 {
             (-(p.a_p / p.b_p) * a / G).atan()
         } else {

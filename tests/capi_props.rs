@@ -87,7 +87,7 @@ fn bits(o: &TankerOutputs) -> Vec<u64> {
         o.roll_rate,
         o.pendulum_rate,
         o.load_transfer_ratio,
-        o.wheel_lift as i32 as f64,
+        o.wheel_lift as f64,
         o.slosh_frequency,
     ]
     .iter()

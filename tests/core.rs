@@ -336,8 +336,10 @@ fn linearised_equations_equal_numerical_jacobian_at_rest() {
 
 #[test]
 fn steady_yaw_rate_equals_bicycle_model() {
-    let mut cfg = ModelConfig::default();
-    cfg.slosh_damping_ratio = 0.05;
+    let cfg = ModelConfig {
+        slosh_damping_ratio: 0.05,
+        ..ModelConfig::default()
+    };
     let delta = 1e-4;
     let mut m = Model::with_inputs(
         cfg,

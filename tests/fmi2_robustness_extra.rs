@@ -164,7 +164,8 @@ fn null_arrays_for_every_get_and_set_function() {
 /// unchanged; with a valid pointer the two kinds the FMU serves answer fmi2OK.
 #[test]
 fn null_status_pointers() {
-    let cases: [(&str, unsafe fn(&Fmu) -> Fmi2Status); 5] = [
+    type Case = (&'static str, unsafe fn(&Fmu) -> Fmi2Status);
+    let cases: [Case; 5] = [
         ("fmi2GetStatus", |f| unsafe {
             fmi2GetStatus(f.c, FMI2_DO_STEP_STATUS, ptr::null_mut())
         }),

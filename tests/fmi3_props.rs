@@ -132,6 +132,7 @@ impl Host {
             saved: [None, None, None],
         }
     }
+    #[allow(clippy::mut_from_ref)] // the instance lives behind the FMU's raw handle, not in `self`
     fn inst(&self) -> &mut Instance {
         unsafe { &mut *(self.c as *mut Instance) }
     }

@@ -313,7 +313,7 @@ fn run(mode: Mode, kind: ManeuverKind, amplitude: f64, fill: f64) -> Table {
         60.0,
         0.01,
         |t, o| {
-            if k % 100 == 0 {
+            if k.is_multiple_of(100) {
                 let mut row = vec![num(t)];
                 row.extend(o.values().iter().map(|v| num(*v)));
                 out.push(row);

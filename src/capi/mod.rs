@@ -6,6 +6,13 @@
 //! is checked; no panic crosses the boundary. The message of the last error is kept per handle
 //! ([`tanker_model_last_error`]) and, for calls without a handle, per thread ([`tanker_last_error`]).
 //! SI units throughout: m, kg, s, rad, N.
+//!
+//! Safety of the exported functions: they are `extern "C"` entry points for C callers, who see no
+//! Rust `unsafe`. Each one checks every pointer argument for NULL before it reads or writes through
+//! it, catches panics at the boundary, and documents what the caller must guarantee beyond that (a
+//! handle from `tanker_model_new` not yet freed, writable output structs); marking them `unsafe fn`
+//! would add nothing for a C caller, so clippy's `not_unsafe_ptr_arg_deref` is allowed here.
+#![allow(clippy::not_unsafe_ptr_arg_deref)]
 
 use std::cell::RefCell;
 use std::ffi::{c_char, CString};

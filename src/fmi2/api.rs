@@ -182,7 +182,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             CString::from(name),
             cb,
             logging_on != FMI2_FALSE,
-            &guid,
+            guid,
             fmu_type == FMI2_MODEL_EXCHANGE,
         );
         let loc = (!fmu_resource_location.is_null()).then(|| CStr::from_ptr(fmu_resource_location));

@@ -32,7 +32,7 @@ pub fn index_html() -> String {
         h,
         "<p>Rollover physics of a partially filled tank truck (tanker-slosh {}). GUID <code>{}</code>.</p>",
         env!("CARGO_PKG_VERSION"),
-        escape(&guid)
+        escape(guid)
     );
 
     let _ = writeln!(h, "<h2>Modes</h2>\n<p>Parameter <code>mode</code> (fixed, Enumeration <code>Mode</code>).</p>");

@@ -114,7 +114,7 @@ pub fn height_fraction(d_v: f64) -> f64 {
         }
         let df = 2.0 - 2.0 * (2.0 * al).cos();
         let mut next = al - f / df;
-        if !(next > lo && next < hi) || !next.is_finite() {
+        if !(next > lo && next < hi && next.is_finite()) {
             next = 0.5 * (lo + hi);
         }
         if (next - al).abs() <= 1e-15 * PI {

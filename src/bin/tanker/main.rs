@@ -1,5 +1,13 @@
 //! `tanker`: the command-line face of tanker-slosh (INTERFACES.md, "Command line").
 
+// As in the library: index loops over parallel arrays and `!(a < b)` tests that refuse NaN are
+// deliberate; the report's tables are nested tuples by design.
+#![allow(
+    clippy::needless_range_loop,
+    clippy::neg_cmp_op_on_partial_ord,
+    clippy::type_complexity
+)]
+
 use clap::{Parser, Subcommand};
 
 /// `println!` for the whole binary: a closed standard output (`tanker ... | head -1`) ends the

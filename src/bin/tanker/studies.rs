@@ -422,7 +422,7 @@ fn simulate(
         tr.peak_roll = tr.peak_roll.max(o.roll_angle.abs());
         tr.peak_ltr = tr.peak_ltr.max(o.load_transfer_ratio.abs());
         tr.wheel_lift |= o.wheel_lift;
-        if k % PLOT_EVERY == 0 {
+        if k.is_multiple_of(PLOT_EVERY) {
             tr.time.push(t);
             let v = channels.iter().map(|spec| spec.value(o));
             for (c, x) in tr.channels.iter_mut().zip(v) {

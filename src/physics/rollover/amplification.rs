@@ -9,7 +9,10 @@ pub const FIT_FILL: (f64, f64) = (0.4, 0.8);
 /// Fitted box of the amplification coefficients: lateral acceleration [g].
 pub const FIT_ACCEL: (f64, f64) = (0.1, 0.4);
 
-/// with D the fill-height fraction and a the lateral acceleration in g.
+/// The poly22 fits of the amplification coefficients as printed in the paper (docs/model.md
+/// section 3): indexed `[tank T1..T5][C_H, C_V, F_H, F_V][c0..c5]`, value
+/// `c0 + c1 D + c2 a + c3 D^2 + c4 D a + c5 a^2` with D the fill-height fraction and a the lateral
+/// acceleration in g.
 pub const AMPLIFICATION_FITS: [[[f64; 6]; 4]; 5] = [
     [
         [1.8, 0.764, 0.402, -0.711, -0.9, -0.645],

@@ -553,7 +553,7 @@ impl RollPlane {
             for i in 0..3 {
                 if self.crossed(&br, i, &next) {
                     let e = self.locate_event(&br, i, pt, next);
-                    if event.map_or(true, |(_, best)| dir * e.p < dir * best.p) {
+                    if event.is_none_or(|(_, best)| dir * e.p < dir * best.p) {
                         event = Some((i, e));
                     }
                 }

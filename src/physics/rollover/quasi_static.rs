@@ -48,6 +48,7 @@ pub const ROLL_WARNING: f64 = 0.2;
 /// The path is traced up to this trailer roll [rad] at most.
 pub const MAX_TRAILER_ROLL: f64 = 1.5;
 
+/// How the liquid is treated.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Method {
     /// The ordinary truck: the same mass rigid at the static liquid centroid (Y_L = 0, Z_L fixed).
@@ -77,9 +78,7 @@ impl Method {
     }
 }
 
-/// The poly22 fits of the amplification coefficients as printed in MODEL.md: indexed
-/// `[tank T1..T5][C_H, C_V, F_H, F_V][c0..c5]`, value `c0 + c1 D + c2 a + c3 D^2 + c4 D a + c5 a^2`
-
+/// One point of the equilibrium path.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Equilibrium {
     /// Lateral acceleration a_y [g].

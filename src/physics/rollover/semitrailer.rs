@@ -237,8 +237,6 @@ impl SemitrailerParams {
     }
 }
 
-/// How the liquid is treated.
-
 /// The weights of (9) for one loading. Weights in N.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Loads {
@@ -259,8 +257,6 @@ pub struct Loads {
     /// Axle loads W_i = W_si + W_ui [N].
     pub w: [f64; 3],
 }
-
-/// One point of the equilibrium path.
 
 pub(super) fn compute_loads(
     v: &SemitrailerParams,

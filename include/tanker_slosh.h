@@ -114,7 +114,7 @@ typedef struct TankerArticulatedModel TankerArticulatedModel;
 typedef struct TankerModel TankerModel;
 
 /**
- * The single-unit truck (paper Table 3; see MODEL.md for the assumed values).
+ * The single-unit truck (paper Table 3; see docs/model.md for the assumed values).
  */
 typedef struct TankerTruckParams {
   /**
@@ -324,7 +324,7 @@ typedef struct TankerOutputs {
 } TankerOutputs;
 
 /**
- * Trammel-pendulum parameters of a tank at one fill (MODEL.md section 4).
+ * Trammel-pendulum parameters of a tank at one fill (docs/model.md section 4).
  */
 typedef struct TankerPendulum {
   /**
@@ -366,7 +366,7 @@ typedef struct TankerPendulum {
 } TankerPendulum;
 
 /**
- * The tractor tank-semitrailer of the quasi-static model (MODEL.md section 3; * values are
+ * The tractor tank-semitrailer of the quasi-static model (docs/model.md section 3; * values are
  * assumptions, see there). Fill with tanker_semitrailer_default().
  */
 typedef struct TankerSemitrailerParams {
@@ -831,7 +831,7 @@ enum TankerStatus tanker_pendulum(double a,
                                   struct TankerPendulum *out);
 
 /**
- * Fills `out` with the default tractor tank-semitrailer (MODEL.md section 3).
+ * Fills `out` with the default tractor tank-semitrailer (docs/model.md section 3).
  */
 enum TankerStatus tanker_semitrailer_default(struct TankerSemitrailerParams *out);
 

@@ -45,7 +45,7 @@ import time
 from dataclasses import dataclass, asdict
 
 TANK_ASPECT = {"T1": 1.0, "T2": 1.25, "T3": 1.5, "T4": 1.75, "T5": 2.0}
-TANK_AREA = 2.4  # m^2, the paper's Table 1 (MODEL.md section 2)
+TANK_AREA = 2.4  # m^2, the paper's Table 1 (docs/model.md section 2)
 SERPENTINE_OMEGA = 0.4  # rad/s (eq 46)
 DEFAULT_FMU = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "target", "fmu", "TankerSlosh.fmu")
 DEFAULT_TANKER = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "target", "release", "tanker")

@@ -1,4 +1,4 @@
-//! Tests of the linear sloshing modal solver (`src/modal.rs`, MODEL.md section 4 `modal`).
+//! Tests of the linear sloshing modal solver (`src/modal.rs`, docs/model.md section 4 `modal`).
 //!
 //! Run the printing tests with `cargo test --test modal -- --nocapture`; the mesh-accuracy sweep
 //! is `#[ignore]`d (about 8 s) and run by scripts/test.sh with `--release -- --ignored`.

@@ -1,4 +1,4 @@
-//! Tests of the quasi-static rollover thresholds (MODEL.md section 3; issue 5).
+//! Tests of the quasi-static rollover thresholds (docs/model.md section 3; issue 5).
 
 use std::process::Command;
 
@@ -272,7 +272,7 @@ fn poly(c: &[f64; 6], d: f64, a: f64) -> f64 {
 
 #[test]
 fn amplification_table_as_printed() {
-    // A few values straight from MODEL.md's table (typed here again, not read from the crate).
+    // A few values straight from docs/model.md's table (typed here again, not read from the crate).
     let (d, a) = (0.6, 0.2);
     let t1_ch = 1.8 + 0.764 * d + 0.402 * a - 0.711 * d * d - 0.9 * d * a - 0.645 * a * a;
     assert!((amplification(TankPreset::T1, d, a).c_h - t1_ch).abs() < 1e-14);

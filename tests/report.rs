@@ -177,7 +177,7 @@ fn page_links_every_plot_and_the_errata() {
     }
     assert!(html.contains("href=\"#errata\""));
     assert!(page("errata").contains("Errata"));
-    // The errata list (8 items of MODEL.md section 6) is on the page itself.
+    // The errata list (8 items of docs/model.md section 6) is on the page itself.
     assert_eq!(html.matches("<li>").count(), 8);
     assert!(html.contains("below 1 as printed"));
 }

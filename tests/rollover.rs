@@ -49,7 +49,7 @@ fn threshold(
     dynamic_threshold(&mut truck(tank, liquid, fill), m, s).unwrap()
 }
 
-/// The rigid truck's steady-turn threshold derived here from the roll plane alone (MODEL.md
+/// The rigid truck's steady-turn threshold derived here from the roll plane alone (docs/model.md
 /// section 5: roll equation and LTR with accelerations zero, a_Y,i = a - r^2 Y_i, r = a / V), by
 /// nested bisection: roll k phi = sum m_i h_i (a_Y,i cos phi + g sin phi) at a given a, then a with
 /// LTR = 1. Independent of the model's assembly, of Newton and of the steer.
@@ -256,7 +256,7 @@ fn threshold_does_not_depend_on_the_output_step() {
     }
 }
 
-/// The liquid hurts most near its own frequency (resonance of the slosh mode, MODEL.md section 9):
+/// The liquid hurts most near its own frequency (resonance of the slosh mode, docs/model.md section 9):
 /// in a lane change at the slosh frequency the sloshing cargo's dynamic factor is lower than at a
 /// quarter of it and at twice it, and lower than the rigid cargo's at the same frequency. Prints
 /// the numbers.

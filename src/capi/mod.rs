@@ -1,4 +1,4 @@
-//! C ABI of tanker-slosh: a thin face over the model core (MODEL.md sections 4-5 through
+//! C ABI of tanker-slosh: a thin face over the model core (docs/model.md sections 4-5 through
 //! [`crate::Model`] and [`crate::PendulumParams`]). `include/tanker_slosh.h` is generated from this
 //! file by cbindgen; its doc comments become the header's.
 //!
@@ -88,7 +88,7 @@ pub enum TankerTank {
     TankerT5 = 5,
 }
 
-/// The single-unit truck (paper Table 3; see MODEL.md for the assumed values).
+/// The single-unit truck (paper Table 3; see docs/model.md for the assumed values).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TankerTruckParams {
@@ -206,7 +206,7 @@ pub struct TankerOutputs {
     pub valid: i32,
 }
 
-/// Trammel-pendulum parameters of a tank at one fill (MODEL.md section 4).
+/// Trammel-pendulum parameters of a tank at one fill (docs/model.md section 4).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TankerPendulum {
@@ -720,7 +720,7 @@ pub extern "C" fn tanker_pendulum(
     })
 }
 
-/// The tractor tank-semitrailer of the quasi-static model (MODEL.md section 3; * values are
+/// The tractor tank-semitrailer of the quasi-static model (docs/model.md section 3; * values are
 /// assumptions, see there). Fill with tanker_semitrailer_default().
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -884,7 +884,7 @@ pub struct TankerThreshold {
     pub warn_amplification_clamped: i32,
 }
 
-/// Fills `out` with the default tractor tank-semitrailer (MODEL.md section 3).
+/// Fills `out` with the default tractor tank-semitrailer (docs/model.md section 3).
 #[no_mangle]
 pub extern "C" fn tanker_semitrailer_default(out: *mut TankerSemitrailerParams) -> TankerStatus {
     guard(|| {

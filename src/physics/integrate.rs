@@ -1,7 +1,7 @@
 //! Embedded Runge-Kutta integrators with error control: Dormand-Prince 5(4), the classical
 //! fourth-order method with a third-order estimate (RK4(3)), and Bogacki-Shampine 3(2), all
 //! first-same-as-last (no paper equation; they integrate the equations of motion of
-//! MODEL.md sections 4 and 5).
+//! docs/model.md sections 4 and 5).
 //!
 //! Fixed-size state vectors (`SVector<f64, N>`): no heap allocation per step. The next step-size
 //! proposal is part of the integrator's state so that a saved and restored model continues

@@ -1,4 +1,4 @@
-//! Input signals of the paper's tests (MODEL.md section 5, "Maneuvers"; eqs 40 and 46), the
+//! Input signals of the paper's tests (docs/model.md section 5, "Maneuvers"; eqs 40 and 46), the
 //! open-loop steer manoeuvres of the dynamic rollover thresholds (docs/model.md section 9: ramp
 //! steer, step steer, single and double lane change, fishhook) and a driver that runs a [`Model`]
 //! through one with a zero-order hold per output interval, as an FMU master does.

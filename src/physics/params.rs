@@ -1,4 +1,4 @@
-//! Parameters with defaults (the paper's Table 3 truck, MODEL.md section 5) and the one place that
+//! Parameters with defaults (the paper's Table 3 truck, docs/model.md section 5) and the one place that
 //! names each limit and writes each error message. Every face (FMU, C ABI, CLI) validates through
 //! [`ModelConfig::validate`] and the `check_*` helpers here.
 
@@ -75,7 +75,7 @@ pub fn check_fraction(name: &str, value: f64) -> Result<f64, ParamError> {
     }
 }
 
-/// Operating mode of the dynamic model (MODEL.md section 5, "Modes").
+/// Operating mode of the dynamic model (docs/model.md section 5, "Modes").
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Mode {
     /// Yaw-roll-slosh truck driven by the steer input.
@@ -125,7 +125,7 @@ coded_enum!(LiquidModel);
 coded_enum!(Mode);
 coded_enum!(PendulumSource);
 
-/// Where the trammel-pendulum parameters come from (MODEL.md section 4).
+/// Where the trammel-pendulum parameters come from (docs/model.md section 4).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum PendulumSource {
     /// The paper's eq (39) fit with the repaired digits.
@@ -163,7 +163,7 @@ impl PendulumSource {
     }
 }
 
-/// The single-unit tank truck of the paper's Table 3 (values marked * in MODEL.md are assumptions).
+/// The single-unit tank truck of the paper's Table 3 (values marked * in docs/model.md are assumptions).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TruckParams {
     /// Sprung mass m_s [kg]; its CG is at the tank bottom.

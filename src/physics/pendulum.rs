@@ -1,4 +1,4 @@
-//! Trammel pendulum equivalent of the sloshing liquid (MODEL.md section 4; paper eqs 23-39).
+//! Trammel pendulum equivalent of the sloshing liquid (docs/model.md section 4; paper eqs 23-39).
 //!
 //! A ball of mass m_p runs on an elliptic path with semi-axes a_p (horizontal) and b_p (vertical),
 //! a_p / b_p = a / b (eq 23), centred on the tank centre: the ball sits at

@@ -1,5 +1,5 @@
 //! Elliptical tank cross-section: fill conversions, level centroid and the centroid of the liquid
-//! under a tilted free surface (MODEL.md section 2; paper Table 1 and eqs 3-8).
+//! under a tilted free surface (docs/model.md section 2; paper Table 1 and eqs 3-8).
 //!
 //! The cross-section is the ellipse y^2/a^2 + z^2/b^2 = 1 with a the horizontal and b the vertical
 //! semi-axis, origin at the tank centre. Lengths in m, angles in rad.
@@ -255,7 +255,7 @@ mod tests {
                 max_relative = 1e-12
             );
         }
-        // MODEL.md's table, given to 4 decimals (some rounded, some truncated).
+        // docs/model.md's table, given to 4 decimals (some rounded, some truncated).
         let table = [
             (0.8740, 0.8740),
             (0.9772, 0.7817),

@@ -1,4 +1,4 @@
-//! Sine and cosine of the roll and pendulum angles for the equations of motion (MODEL.md section 5,
+//! Sine and cosine of the roll and pendulum angles for the equations of motion (docs/model.md section 5,
 //! the rotations by phi and theta); no paper equation of its own.
 //!
 //! The right-hand side needs sin and cos of two angles per evaluation, and glibc's `sincos` was

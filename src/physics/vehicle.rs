@@ -1,5 +1,5 @@
-//! Yaw-roll-slosh model of the single-unit tank truck (MODEL.md section 5; paper eqs 41-47, with the
-//! errata of MODEL.md section 6 applied) and its two reduced modes `roll_plane` and `tank`.
+//! Yaw-roll-slosh model of the single-unit tank truck (docs/model.md section 5; paper eqs 41-47, with the
+//! errata of docs/model.md section 6 applied) and its two reduced modes `roll_plane` and `tank`.
 //!
 //! State x = [beta, r, phi, phi', theta, theta'] (sideslip, yaw rate, roll, roll rate, pendulum angle
 //! and rate). The equations of motion are written M(q) [beta', r', phi'', theta'']^T = f(x, delta, V)

@@ -17,7 +17,7 @@ import sweep_dask  # noqa: E402  (imports dask and fmpy only where it uses them)
 
 
 def test_tank_dimensions_match_the_paper_table():
-    # MODEL.md section 2: T1 a = b = 0.8740 m, T5 a = 1.2361 m, b = 0.6180 m.
+    # docs/model.md section 2: T1 a = b = 0.8740 m, T5 a = 1.2361 m, b = 0.6180 m.
     a1, b1 = sweep_dask.tank_dimensions("T1")
     a5, b5 = sweep_dask.tank_dimensions("T5")
     assert abs(a1 - 0.8740) < 1e-4 and abs(b1 - 0.8740) < 1e-4

@@ -1,7 +1,7 @@
-//! The paper's studies as data (issue 7, `tanker report`): every number the report page prints and
+//! The paper's studies as data (`tanker report`): every number the report page prints and
 //! every curve it plots is computed here, in this run, from the model core. No plotting, no I/O.
 //!
-//! Studies (paper figures and equations, MODEL.md sections 2-5):
+//! Studies (paper figures and equations, docs/model.md sections 2-5):
 //! 1. rollover threshold vs fill, T1-T5, ordinary / quasi-static / improved (Figs 6 and 9; eqs 9-22);
 //! 2. amplification coefficients C_H, C_V, F_H, F_V over fill and a_y for T1 and T5 (Fig 8; eqs 16-22);
 //! 3. trammel-pendulum parameters b_p/b and m_p/m vs fill, `paper` (eq 39) and `modal` (Figs 23-24);
@@ -14,7 +14,7 @@
 //! 9. dynamic rollover thresholds of the single unit in a lane change (docs/model.md section 9):
 //!    T3, volume fills 0.1-0.9, steer frequencies 0.1-1.5 Hz, sloshing and rigid cargo, 20 m/s;
 //!
-//! and the checks of the paper's claims (a)-(j) of MODEL.md section 7 ([`claims`]).
+//! and the checks of the paper's claims (a)-(j) of docs/model.md section 7 ([`claims`]).
 //!
 //! Fills here are the paper's **height** fractions D_h unless a field says `volume`; the model core
 //! takes volume fractions, converted with [`tanker_slosh::tank::volume_fraction`].
@@ -41,13 +41,13 @@ use tanker_slosh::{
 /// Progress callback: called once per finished case.
 pub type Tick<'a> = &'a (dyn Fn() + Sync);
 
-/// Tank length of the single-unit truck [m] (MODEL.md section 5).
+/// Tank length of the single-unit truck [m] (docs/model.md section 5).
 pub const TRUCK_TANK_LENGTH: f64 = 5.3;
 /// Paper speed for the dynamic tests [m/s].
 pub const PAPER_SPEED: f64 = 20.0;
 /// Paper "steering wheel" amplitude [rad].
 pub const PAPER_STEER: f64 = 0.1;
-/// Steering ratio of the paper presets (MODEL.md section 5).
+/// Steering ratio of the paper presets (docs/model.md section 5).
 pub const PAPER_STEERING_RATIO: f64 = 20.0;
 /// Fill height of the paper's Figs 31-32 (and errata 7).
 pub const DYNAMIC_FIGURE_FILL: f64 = 0.8;
@@ -75,7 +75,7 @@ pub fn pendulum_fills() -> Vec<f64> {
     (2..=19).map(|i| i as f64 * 0.05).collect()
 }
 
-/// Height fills of the dynamic sweeps (study 8): 0.2, 0.3, ..., 0.9 (MODEL.md section 5).
+/// Height fills of the dynamic sweeps (study 8): 0.2, 0.3, ..., 0.9 (docs/model.md section 5).
 pub fn dynamic_fills() -> Vec<f64> {
     (2..=9).map(|i| i as f64 / 10.0).collect()
 }

@@ -1,5 +1,5 @@
 //! `tanker threshold`: quasi-static rollover thresholds of the tractor tank-semitrailer [g]
-//! (MODEL.md section 3) over volume fills 0, 0.1, ..., 1.
+//! (docs/model.md section 3) over volume fills 0, 0.1, ..., 1.
 
 use std::path::{Path, PathBuf};
 
@@ -237,7 +237,7 @@ fn print_text(
     c: CentroidMethod,
 ) {
     println!(
-        "Rollover thresholds [g] of the tractor tank-semitrailer (MODEL.md section 3), centroid {}",
+        "Rollover thresholds [g] of the tractor tank-semitrailer (docs/model.md section 3), centroid {}",
         match c {
             CentroidMethod::Exact => "exact",
             CentroidMethod::PaperEq8 => "eq (8)",
@@ -323,7 +323,7 @@ fn run_fills(
         println!("{}", serde_json::to_string_pretty(&v).expect("json"));
         return Ok(());
     }
-    println!("Rollover thresholds [g] of the tractor tank-semitrailer (MODEL.md section 3), compartment fills {fills:?}");
+    println!("Rollover thresholds [g] of the tractor tank-semitrailer (docs/model.md section 3), compartment fills {fills:?}");
     println!(
         "{:<14} {:<4} {:>9} {:>9}  first lift",
         "method", "tank", "threshold", "th_s3"

@@ -141,7 +141,7 @@ impl RollPlane {
     fn branch(&self, set: [bool; 3]) -> Branch {
         let (kf, ktr, kc) = (self.kf, self.ktr, self.kc);
         let kt = |i: usize| if set[i] { 0.0 } else { self.kt[i] };
-        // Rows E1, E2, E4, E5, E6 (MODEL.md (10) rows 1-2 and (11)); columns s1, s2, u1, u2, u3.
+        // Rows E1, E2, E4, E5, E6 (docs/model.md (10) rows 1-2 and (11)); columns s1, s2, u1, u2, u3.
         let mut k = [
             [self.a1 - kf[0] - ktr, ktr, kf[0], 0.0, 0.0],
             [ktr, self.a2 - kf[1] - ktr - kc, 0.0, kf[1], 0.0],

@@ -1,22 +1,22 @@
-//! Quasi-static roll-plane rollover thresholds of the tractor tank-semitrailer (MODEL.md section 3;
+//! Quasi-static roll-plane rollover thresholds of the tractor tank-semitrailer (docs/model.md section 3;
 //! paper eqs 9-22).
 //!
 //! Implements:
 //! - the load bookkeeping (9): `W_5 = kappa_t W_t + kappa_L W_L` (changes with fill, kappa_L from the
 //!   liquid's longitudinal centroid over four compartments 2:1:1:2), `W_fr = kappa_fr W_5`, one
 //!   fifth-wheel height `h_5`;
-//! - the sprung (10) and unsprung (11) roll equations in the consistent form of MODEL.md (errata item 8),
+//! - the sprung (10) and unsprung (11) roll equations in the consistent form of docs/model.md (errata item 8),
 //!   i.e. the nonlinear system (12) with the liquid centroid depending on the trailer roll;
 //! - wheel lift-off per axle with piecewise-linear continuation (the tyre moment of axle i is
 //!   `min(k_ti th_ui, W_i T_i / 2)`, so a lifted axle lands again when its roll falls back);
 //! - the equilibrium path with the trailer roll `th_s3` as the parameter, lift-offs located by root
 //!   finding, the threshold (largest a_y up to the point where axles 2 and 3 have both lifted);
 //! - the improved quasi-static method (eqs 16-22): amplification coefficients C_H, C_V, F_H, F_V as
-//!   printed in MODEL.md, clamped to their fitted box and tapered to 1 above D = 0.8;
+//!   printed in docs/model.md, clamped to their fitted box and tapered to 1 above D = 0.8;
 //! - the rigid-vehicle limit `T / (2 h)`.
 //!
 //! Units: lengths m, masses kg, stiffnesses N m/rad, angles rad, moments N m. Lateral acceleration is
-//! in **g** (as in the paper) everywhere in this module. Sign convention of MODEL.md section 3: a_y,
+//! in **g** (as in the paper) everywhere in this module. Sign convention of docs/model.md section 3: a_y,
 //! roll angles and the lateral liquid shift are positive toward the outside of the turn.
 //!
 //! Files: [`semitrailer`](super::semitrailer) (parameters, loads), [`amplification`](super::amplification)
@@ -296,7 +296,7 @@ impl Scenario {
         Ok(t / (2.0 * moment / wsum))
     }
 
-    /// Residual of (10)-(11) at `eq`, evaluated term by term from MODEL.md section 3 (independently
+    /// Residual of (10)-(11) at `eq`, evaluated term by term from docs/model.md section 3 (independently
     /// of the solver), with the tyre moments min(k_ti th_ui, W_i T_i / 2).
     pub fn residual(&self, eq: &Equilibrium) -> Result<Residual, ParamError> {
         self.validate()?;

@@ -12,7 +12,7 @@ use crate::G;
 /// Number of tank compartments (volumes 2:1:1:2 by default).
 pub const N_COMPARTMENTS: usize = 4;
 
-/// The default tractor tank-semitrailer (MODEL.md section 3, Table 2; values marked * there are
+/// The default tractor tank-semitrailer (docs/model.md section 3, Table 2; values marked * there are
 /// assumptions). Every field can be overridden from a TOML or JSON file (unknown keys are rejected).
 #[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields, default)]

@@ -219,7 +219,7 @@ impl Model {
         }
     }
 
-    /// Linearised mass matrix and right-hand side of MODEL.md section 5 ("Check") at x_i = 0, for
+    /// Linearised mass matrix and right-hand side of docs/model.md section 5 ("Check") at x_i = 0, for
     /// state `x` and the current inputs: M [beta', r', phi'', theta''] = f.
     pub fn linearised(&self, x: &State) -> (Matrix4<f64>, Vector4<f64>) {
         let bd = &self.bodies;

@@ -1,5 +1,5 @@
 //! The report page (`index.html`): every plot with a short text, the tables behind them, the
-//! "paper says / we get" table of MODEL.md section 7 and the errata of section 6. The page is
+//! "paper says / we get" table of docs/model.md section 7 and the errata of section 6. The page is
 //! well-formed XML (XHTML syntax), so tests can parse it. Every number comes from the [`Report`].
 
 use std::fmt::Write;
@@ -10,7 +10,7 @@ use tanker_slosh::{PendulumSource, TankPreset};
 
 use super::figures::FILES;
 
-/// MODEL.md section 6 ("Errata: where this reading departs from the printed paper"), verbatim, so
+/// docs/model.md section 6 ("Errata: where this reading departs from the printed paper"), verbatim, so
 /// the page stands alone.
 pub const ERRATA: [&str; 8] = [
     "(44) D2 has a sign error; D1..D5 are the derivatives of the ball's lateral position (section 5 form).",
@@ -59,7 +59,7 @@ pub fn render(r: &Report, elapsed_s: f64) -> String {
         w,
         "<h1>tanker-slosh: the studies of Zheng et al. (2017), reproduced</h1>\n<p>Written by <code>tanker report</code> \
          (tanker-slosh {}) in {:.1} s. Every number on this page and in every plot was computed in that run from the \
-         model core; the same numbers are in <a href=\"report.json\">report.json</a>. The model is MODEL.md's reading of \
+         model core; the same numbers are in <a href=\"report.json\">report.json</a>. The model is docs/model.md's reading of \
          the paper, which departs from the printed paper where that is inconsistent: see the <a href=\"#errata\">errata</a> \
          below. Fills: the paper's fill percentage is the fill-<em>height</em> fraction D; the rollover table (study 1) \
          uses <em>volume</em> fractions like <code>tanker threshold</code>, with the height fraction in brackets where \
@@ -108,7 +108,7 @@ fn img(w: &mut String, file: &str, alt: &str) {
 fn claims(w: &mut String, r: &Report) {
     let _ = writeln!(
         w,
-        "<h2 id=\"claims\">Paper says / we get</h2>\n<p>The paper's qualitative claims (MODEL.md section 7), checked \
+        "<h2 id=\"claims\">Paper says / we get</h2>\n<p>The paper's qualitative claims (docs/model.md section 7), checked \
          against this run. A verdict is computed from the numbers in the row; \"partly\" means some of the statement \
          holds in our consistent model and some does not.</p>\n<table id=\"claims-table\">\n<tr><th>claim</th><th>figures</th>\
          <th>paper says</th><th>we get</th><th>verdict</th></tr>"
@@ -142,7 +142,7 @@ fn study1(w: &mut String, r: &Report) {
     );
     let _ = writeln!(
         w,
-        "<p>Quasi-static roll-plane model of the tractor tank-semitrailer (MODEL.md section 3, Newton solve traced with \
+        "<p>Quasi-static roll-plane model of the tractor tank-semitrailer (docs/model.md section 3, Newton solve traced with \
          the trailer roll as path parameter): threshold = largest a_y up to the point where axles 2 and 3 have both \
          lifted. <em>ordinary</em>: the same liquid mass rigid at its static centroid; <em>quasi-static</em>: centroid of \
          the tilted free surface; <em>improved</em>: amplified by C_H, C_V, F_H, F_V (eqs 16-22). Same numbers as \
@@ -201,7 +201,7 @@ fn study2(w: &mut String, r: &Report) {
         .collect();
     let _ = writeln!(
         w,
-        "<p>The poly22 fits of MODEL.md section 3 (reconstructed digits), evaluated with fill and a_y clamped to the \
+        "<p>The poly22 fits of docs/model.md section 3 (reconstructed digits), evaluated with fill and a_y clamped to the \
          fitted box D 0.4-0.8, a_y 0.1-0.4 g, and tapered linearly to 1 from D 0.8 to 1 (a full tank cannot slosh); the \
          grey line is 1. <strong>Note:</strong> several C_V and F_V values come out below 1 as printed, which a \
          max/estimate ratio should not; we keep them as printed. Smallest value inside the fitted box, where below 1: \
@@ -574,8 +574,8 @@ fn study9(w: &mut String, r: &Report) {
 fn errata(w: &mut String) {
     let _ = writeln!(
         w,
-        "<h2 id=\"errata\">Errata: where the model departs from the printed paper</h2>\n<p>From MODEL.md section 6 (the \
-         paper's text copy also lost every digit 8, most minus signs and several table cells; MODEL.md is the \
+        "<h2 id=\"errata\">Errata: where the model departs from the printed paper</h2>\n<p>From docs/model.md section 6 (the \
+         paper's text copy also lost every digit 8, most minus signs and several table cells; docs/model.md is the \
          authoritative reading). Equation numbers are the paper's.</p>\n<ol>"
     );
     for e in ERRATA {

@@ -29,7 +29,7 @@ impl Verdict {
 /// One row of the "paper says / we get" table.
 #[derive(Debug, Clone, Serialize)]
 pub struct Claim {
-    /// "a" ... "j" (MODEL.md section 7).
+    /// "a" ... "j" (docs/model.md section 7).
     pub id: &'static str,
     /// Figures of the paper it refers to.
     pub figures: &'static str,

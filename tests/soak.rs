@@ -60,6 +60,11 @@ fn vehicle_random_walk_million_steps() {
     let mut rss_warm = 0;
     let start = std::time::Instant::now();
     for k in 0..N + WARM {
+        if k % 1000 == 0 {
+            // The host keeps every logged message (wheel-lift warnings are logged whatever the
+            // debug setting): drop them, so that RSS measures the FMU and not this host's log.
+            f.clear();
+        }
         if k == WARM {
             rss_warm = rss();
         }

@@ -43,14 +43,15 @@ struct Eval {
     fp: f64,
 }
 
-/// A converged point on the current branch: trailer roll `p` = th_s3 [rad] (the path parameter),
-/// lateral acceleration `a` [g] and the path's slope `da` = da_y/dth_s3.
+/// A converged point on the current branch.
 #[derive(Clone, Copy)]
 struct PathPoint {
-    p: f64,
-    a: f64,
-    /// da/dp along the branch.
-    da: f64,
+    /// Trailer roll th_s3 [rad]: the path parameter.
+    th_s3: f64,
+    /// Lateral acceleration a_y [g].
+    a_y: f64,
+    /// Slope of the path da_y/dth_s3 [g/rad].
+    slope: f64,
 }
 
 /// The roll-plane equations (10)-(11) of one scenario, assembled once: stiffnesses, loads times
@@ -280,9 +281,9 @@ impl RollPlane {
                 // Tangent at the converged point.
                 let e = self.eval(br, a, p, sp, cp);
                 return Some(PathPoint {
-                    p,
-                    a,
-                    da: -e.fp / e.fa,
+                    th_s3: p,
+                    a_y: a,
+                    slope: -e.fp / e.fa,
                 });
             }
         }
@@ -296,10 +297,10 @@ impl RollPlane {
     /// Lift function g_i = k_ti th_ui - W_i T_i / 2 on branch `br`, and its p-derivative.
     fn g(&self, br: &Branch, i: usize, pt: &PathPoint) -> (f64, f64) {
         let j = 2 + i;
-        let u = br.r0[j] + br.ra[j] * pt.a + br.rp[j] * pt.p;
+        let u = br.r0[j] + br.ra[j] * pt.a_y + br.rp[j] * pt.th_s3;
         (
             self.kt[i] * u - self.lim[i],
-            self.kt[i] * (br.ra[j] * pt.da + br.rp[j]),
+            self.kt[i] * (br.ra[j] * pt.slope + br.rp[j]),
         )
     }
 
@@ -314,11 +315,11 @@ impl RollPlane {
     }
 
     fn equilibrium(&self, br: &Branch, pt: &PathPoint) -> Equilibrium {
-        let r = self.rest(br, pt.a, pt.p);
+        let r = self.rest(br, pt.a_y, pt.th_s3);
         let u = [r[2], r[3], r[4]];
         Equilibrium {
-            a_y: pt.a,
-            roll: [r[0], r[1], pt.p, r[2], r[3], r[4]],
+            a_y: pt.a_y,
+            roll: [r[0], r[1], pt.th_s3, r[2], r[3], r[4]],
             lifted: br.set,
             tyre_moments: std::array::from_fn(|i| {
                 if br.set[i] {
@@ -344,26 +345,27 @@ impl RollPlane {
         let (mut g_bad, _) = self.g(br, i, &bad);
         let mut best = bad;
         for _ in 0..80 {
-            let (lo, hi) = (ok.p.min(bad.p), ok.p.max(bad.p));
+            let (lo, hi) = (ok.th_s3.min(bad.th_s3), ok.th_s3.max(bad.th_s3));
             // Secant on the bracket, then one Newton step on g (quadratic for smooth g).
-            let mut p = ok.p - g_ok * (bad.p - ok.p) / (g_bad - g_ok);
+            let mut p = ok.th_s3 - g_ok * (bad.th_s3 - ok.th_s3) / (g_bad - g_ok);
             if !(p > lo && p < hi) {
                 p = 0.5 * (lo + hi);
             }
-            let a0 = ok.a + (bad.a - ok.a) * (p - ok.p) / (bad.p - ok.p);
+            let a0 = ok.a_y + (bad.a_y - ok.a_y) * (p - ok.th_s3) / (bad.th_s3 - ok.th_s3);
             // Stay on this stretch of the branch (not another root of the same th_s3).
-            let span = (ok.a - bad.a).abs() + 1e-9 * ok.a.abs();
-            let inside =
-                |q: &PathPoint| q.a >= ok.a.min(bad.a) - span && q.a <= ok.a.max(bad.a) + span;
+            let span = (ok.a_y - bad.a_y).abs() + 1e-9 * ok.a_y.abs();
+            let inside = |q: &PathPoint| {
+                q.a_y >= ok.a_y.min(bad.a_y) - span && q.a_y <= ok.a_y.max(bad.a_y) + span
+            };
             let Some(mut pt) = self.solve(br, p, a0).filter(inside) else {
                 break;
             };
             let (mut gv, dg) = self.g(br, i, &pt);
             if dg != 0.0 {
-                let pn = pt.p - gv / dg;
+                let pn = pt.th_s3 - gv / dg;
                 if pn > lo && pn < hi {
                     if let Some(q) = self
-                        .solve(br, pn, pt.a + pt.da * (pn - pt.p))
+                        .solve(br, pn, pt.a_y + pt.slope * (pn - pt.th_s3))
                         .filter(inside)
                     {
                         pt = q;
@@ -389,35 +391,35 @@ impl RollPlane {
     /// Zero of da/dp on branch `br` between two points where it has opposite signs (Illinois); returns
     /// the point of largest a_y met.
     fn locate_peak(&self, br: &Branch, x: PathPoint, y: PathPoint) -> PathPoint {
-        let (mut lo, mut hi) = if x.p < y.p { (x, y) } else { (y, x) };
-        let mut best = if lo.a >= hi.a { lo } else { hi };
-        let (mut flo, mut fhi) = (lo.da, hi.da);
+        let (mut lo, mut hi) = if x.th_s3 < y.th_s3 { (x, y) } else { (y, x) };
+        let mut best = if lo.a_y >= hi.a_y { lo } else { hi };
+        let (mut flo, mut fhi) = (lo.slope, hi.slope);
         let mut side = 0;
         for _ in 0..100 {
-            let mut p = (lo.p * fhi - hi.p * flo) / (fhi - flo);
-            if !(p > lo.p && p < hi.p) {
-                p = 0.5 * (lo.p + hi.p);
+            let mut p = (lo.th_s3 * fhi - hi.th_s3 * flo) / (fhi - flo);
+            if !(p > lo.th_s3 && p < hi.th_s3) {
+                p = 0.5 * (lo.th_s3 + hi.th_s3);
             }
-            let a0 = lo.a + (hi.a - lo.a) * (p - lo.p) / (hi.p - lo.p);
+            let a0 = lo.a_y + (hi.a_y - lo.a_y) * (p - lo.th_s3) / (hi.th_s3 - lo.th_s3);
             let Some(pt) = self.solve(br, p, a0) else {
                 break;
             };
-            if pt.a > best.a {
+            if pt.a_y > best.a_y {
                 best = pt;
             }
-            if (hi.p - lo.p) <= 1e-13 * hi.p || pt.da == 0.0 {
+            if (hi.th_s3 - lo.th_s3) <= 1e-13 * hi.th_s3 || pt.slope == 0.0 {
                 break;
             }
-            if (pt.da > 0.0) == (flo > 0.0) {
+            if (pt.slope > 0.0) == (flo > 0.0) {
                 lo = pt;
-                flo = pt.da;
+                flo = pt.slope;
                 if side == -1 {
                     fhi *= 0.5;
                 }
                 side = -1;
             } else {
                 hi = pt;
-                fhi = pt.da;
+                fhi = pt.slope;
                 if side == 1 {
                     flo *= 0.5;
                 }
@@ -436,18 +438,18 @@ impl RollPlane {
             ..Warnings::default()
         };
         if self.method == Method::Improved {
-            let (sp, cp) = tr.best.p.sin_cos();
-            let (_, _, _, flags) = self.liquid(tr.best.a, tr.best.p, sp, cp);
+            let (sp, cp) = tr.best.th_s3.sin_cos();
+            let (_, _, _, flags) = self.liquid(tr.best.a_y, tr.best.th_s3, sp, cp);
             warnings.y_cap_active = flags.capped;
             warnings.amplification_clamped = flags.clamped;
         }
         let both = tr.end == PathEnd::BothLifted;
         Threshold {
-            a_y: tr.best.a,
+            a_y: tr.best.a_y,
             at,
             lift_sequence: tr.events,
-            a_y_both_lifted: if both { Some(tr.last.a) } else { None },
-            peaked: tr.best.a > tr.last.a + 1e-12 * tr.best.a.abs(),
+            a_y_both_lifted: if both { Some(tr.last.a_y) } else { None },
+            peaked: tr.best.a_y > tr.last.a_y + 1e-12 * tr.best.a_y.abs(),
             end: tr.end,
             trailer_roll_reversals: tr.reversals,
             warnings,
@@ -469,9 +471,9 @@ impl RollPlane {
         let mut br = self.branch([false; 3]);
         let e0 = self.eval(&br, 0.0, 0.0, 0.0, 1.0);
         let mut pt = PathPoint {
-            p: 0.0,
-            a: 0.0,
-            da: -e0.fp / e0.fa,
+            th_s3: 0.0,
+            a_y: 0.0,
+            slope: -e0.fp / e0.fa,
         };
         let mut tr = Trace {
             events: Vec::new(),
@@ -486,7 +488,7 @@ impl RollPlane {
         if tr.reached {
             return tr;
         }
-        if !(pt.da > 0.0) {
+        if !(pt.slope > 0.0) {
             // Unstable even upright: no positive acceleration is sustained.
             return tr;
         }
@@ -529,18 +531,19 @@ impl RollPlane {
                 h = p_scale;
             }
             let p1 = if dir > 0.0 {
-                (pt.p + h).min(p_end)
+                (pt.th_s3 + h).min(p_end)
             } else {
-                (pt.p - h).max(0.0)
+                (pt.th_s3 - h).max(0.0)
             };
-            let a_pred = pt.a + pt.da * (p1 - pt.p);
+            let a_pred = pt.a_y + pt.slope * (p1 - pt.th_s3);
             // A converged a_y far from the tangent prediction is another root (near a fold): refuse it
             // and shorten the step.
             let near = |q: &PathPoint| {
-                (q.a - a_pred).abs() <= 0.05 * pt.a.abs().max(0.01) + 0.5 * (a_pred - pt.a).abs()
+                (q.a_y - a_pred).abs()
+                    <= 0.05 * pt.a_y.abs().max(0.01) + 0.5 * (a_pred - pt.a_y).abs()
             };
             let Some(next) = self.solve(&br, p1, a_pred).filter(near) else {
-                h_fail = 0.5 * (p1 - pt.p).abs();
+                h_fail = 0.5 * (p1 - pt.th_s3).abs();
                 if h_fail < 1e-12 * p_scale {
                     tr.end = PathEnd::SolveFailed;
                     return tr;
@@ -553,21 +556,21 @@ impl RollPlane {
             for i in 0..3 {
                 if self.crossed(&br, i, &next) {
                     let e = self.locate_event(&br, i, pt, next);
-                    if event.is_none_or(|(_, best)| dir * e.p < dir * best.p) {
+                    if event.is_none_or(|(_, best)| dir * e.th_s3 < dir * best.th_s3) {
                         event = Some((i, e));
                     }
                 }
             }
             let end_pt = event.map_or(next, |(_, e)| e);
             // An interior maximum of a_y on this branch (a_y rising, then falling along the path).
-            if dir * pt.da > 0.0 && dir * end_pt.da < 0.0 {
+            if dir * pt.slope > 0.0 && dir * end_pt.slope < 0.0 {
                 let pk = self.locate_peak(&br, pt, end_pt);
-                if pk.a > tr.best.a {
+                if pk.a_y > tr.best.a_y {
                     tr.best = pk;
                     tr.best_set = br.set;
                 }
             }
-            if end_pt.a <= 0.0 {
+            if end_pt.a_y <= 0.0 {
                 tr.last = end_pt;
                 tr.last_set = br.set;
                 tr.end = PathEnd::AccelerationVanished;
@@ -579,14 +582,14 @@ impl RollPlane {
                 set[i] = !set[i];
                 tr.events.push(LiftEvent {
                     axle: i + 1,
-                    a_y: pt.a,
-                    th_s3: pt.p,
+                    a_y: pt.a_y,
+                    th_s3: pt.th_s3,
                     lift: set[i],
                 });
                 br = self.branch(set);
-                let (sp, cp) = pt.p.sin_cos();
-                let e = self.eval(&br, pt.a, pt.p, sp, cp);
-                pt.da = -e.fp / e.fa;
+                let (sp, cp) = pt.th_s3.sin_cos();
+                let e = self.eval(&br, pt.a_y, pt.th_s3, sp, cp);
+                pt.slope = -e.fp / e.fa;
                 // The new branch is valid on one side of the event only: a lifted axle needs
                 // g_i >= 0, a landed one g_i <= 0. If that side lies behind, th_s3 folds back.
                 let (_, dg) = self.g(&br, i, &pt);
@@ -596,7 +599,7 @@ impl RollPlane {
                     tr.reversals += 1;
                 }
             }
-            if pt.a > tr.best.a {
+            if pt.a_y > tr.best.a_y {
                 tr.best = pt;
                 tr.best_set = br.set;
             }
@@ -610,12 +613,12 @@ impl RollPlane {
                 tr.end = PathEnd::SolveFailed;
                 return tr;
             }
-            if dir > 0.0 && pt.p >= p_end {
+            if dir > 0.0 && pt.th_s3 >= p_end {
                 tr.reached = stop_at.is_some();
                 tr.end = PathEnd::RollLimit;
                 return tr;
             }
-            if dir < 0.0 && pt.p <= 0.0 {
+            if dir < 0.0 && pt.th_s3 <= 0.0 {
                 tr.end = PathEnd::RollReturned;
                 return tr;
             }

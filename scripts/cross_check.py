@@ -79,8 +79,10 @@ def reference_cli(tanker, args, stop):
     step = step_of(stop)
     with tempfile.TemporaryDirectory() as d:
         out = Path(d) / "run.csv"
-        subprocess.run([tanker, "simulate", "--mode", "vehicle", "--fill", str(FILL), "--duration", str(stop),
-                        "--dt", repr(step), *args, "--out", str(out)], check=True)
+        # The FMU's own defaults: the CLI's default steering ratio is 20 (a steering-wheel angle),
+        # the FMU's is 1, so it is given here.
+        subprocess.run([tanker, "simulate", "--mode", "vehicle", "--fill", str(FILL), "--steering-ratio", "1",
+                        "--duration", str(stop), "--dt", repr(step), *args, "--out", str(out)], check=True)
         with open(out) as f:
             rows = list(csv.DictReader(f))
     # The CLI's time accumulates t += dt; the rows are the communication points k * dt.

@@ -91,8 +91,10 @@ def test_fmpy_cross_check_passes_every_linux_case(layout, monkeypatch, tmp_path)
             assert abs(res[n] - ref[n]).max() <= 1e-5 * scale + 1e-12, (m, n, abs(res[n] - ref[n]).max(), scale)
     # fmpy's validation of the vendor repository with these results (each within the band of its
     # reference from StartTime to StopTime).
+    # One result per Linux case: every interface (cs, and me once the FMU declares it) and model.
+    n_linux = sum(1 for d in layout if d.parents[2].name == "linux64")
     count, results, problems = validate_repo(str(vendor))
-    assert problems == [] and results == len(status), (count, results, problems)
+    assert problems == [] and results == n_linux, (count, results, problems)
 
 
 def test_a_wrong_reference_fails_the_cross_check(layout, monkeypatch, tmp_path):

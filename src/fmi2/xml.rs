@@ -4,7 +4,7 @@ use std::fmt::Write;
 
 use super::structure::{self, N_EVENT_INDICATORS, N_STATES};
 use super::variables::{
-    Causality, EnumType, Slot, Type, Value, Variable, LOG_CATEGORIES, UNITS, VARIABLES,
+    Causality, EnumType, Slot, Type, Variable, LOG_CATEGORIES, UNITS, VARIABLES,
 };
 
 pub const MODEL_NAME: &str = "TankerSlosh";
@@ -40,35 +40,7 @@ pub const MODEL_EXCHANGE_FLAGS: [(&str, &str); 7] = [
     ("providesDirectionalDerivative", "true"),
 ];
 
-/// XML attribute escaping.
-pub fn escape(s: &str) -> String {
-    let mut o = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '&' => o.push_str("&amp;"),
-            '<' => o.push_str("&lt;"),
-            '>' => o.push_str("&gt;"),
-            '"' => o.push_str("&quot;"),
-            '\'' => o.push_str("&apos;"),
-            c => o.push(c),
-        }
-    }
-    o
-}
-
-/// A real number as written to XML: Rust's shortest round-trip form (`{:?}`), a valid xs:double.
-pub fn real(v: f64) -> String {
-    format!("{v:?}")
-}
-
-/// A value as written to a `start` attribute.
-pub fn value_text(v: Value) -> String {
-    match v {
-        Value::Real(x) => real(x),
-        Value::Integer(i) => i.to_string(),
-        Value::Boolean(b) => b.to_string(),
-    }
-}
+pub use crate::fmu::xml::{escape, fnv1a_128, real, value_text};
 
 fn type_element(v: &Variable) -> String {
     let mut e = format!("<{}", v.ty.element());
@@ -239,18 +211,6 @@ fn unknown(x: &mut String, v: &Variable, deps: Option<Vec<structure::Known>>) {
     let _ = writeln!(x, "/>");
 }
 
-/// FNV-1a, 128 bit.
-pub fn fnv1a_128(bytes: &[u8]) -> u128 {
-    const OFFSET: u128 = 0x6c62272e07bb014262b821756295c58d;
-    const PRIME: u128 = 0x0000000001000000000000000000013B;
-    let mut h = OFFSET;
-    for b in bytes {
-        h ^= *b as u128;
-        h = h.wrapping_mul(PRIME);
-    }
-    h
-}
-
 /// The GUID: FNV-1a 128 of the model description written with an empty guid, as `{8-4-4-4-12}`.
 pub fn guid() -> String {
     guid_str().to_owned()
@@ -261,21 +221,7 @@ pub fn guid() -> String {
 /// so that nothing is left behind when a host unloads the FMU.
 pub fn guid_str() -> &'static str {
     static GUID: std::sync::OnceLock<[u8; 38]> = std::sync::OnceLock::new();
-    let bytes = GUID.get_or_init(|| {
-        let h = fnv1a_128(render("").as_bytes());
-        let hex = format!("{h:032x}");
-        let text = format!(
-            "{{{}-{}-{}-{}-{}}}",
-            &hex[0..8],
-            &hex[8..12],
-            &hex[12..16],
-            &hex[16..20],
-            &hex[20..32]
-        );
-        let mut b = [0u8; 38];
-        b.copy_from_slice(text.as_bytes());
-        b
-    });
+    let bytes = GUID.get_or_init(|| crate::fmu::xml::guid_text(fnv1a_128(render("").as_bytes())));
     std::str::from_utf8(bytes).expect("the GUID is ASCII")
 }
 

@@ -1,4 +1,5 @@
-//! Tests of the dynamic rollover thresholds (docs/model.md section 9) of the single-unit truck.
+//! Tests of the dynamic rollover thresholds (docs/model.md section 9) of the single-unit truck and
+//! the tractor tank-semitrailer.
 
 use tanker_slosh::maneuver::{Maneuver, ManeuverKind};
 use tanker_slosh::rollover::dynamic::{
@@ -425,8 +426,21 @@ fn cli_json_has_the_contract_fields() {
 fn cli_refuses_bad_values_by_name() {
     for (args, needle) in [
         (
-            vec!["--vehicle", "tractor-semitrailer"],
-            "not available yet",
+            vec!["--vehicle", "tractor-semitrailer", "--preset", "typical"],
+            "preset 'typical' does not exist",
+        ),
+        (
+            vec!["--compartment-fills", "0.5,0.5,0.5,0.5"],
+            "--compartment-fills needs --vehicle tractor-semitrailer",
+        ),
+        (
+            vec![
+                "--vehicle",
+                "tractor-semitrailer",
+                "--compartment-fills",
+                "0.5,0.5",
+            ],
+            "expected 4 values",
         ),
         (vec!["--vehicle", "bus"], "unknown vehicle 'bus'"),
         (
@@ -539,4 +553,192 @@ fn cli_broken_pipe_exits_quietly() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
+}
+
+// ------------------------------------------------------------------------------ tractor-semitrailer
+
+use tanker_slosh::articulated::{self as art, ArticulatedConfig, RollGeometry};
+use tanker_slosh::quasi_static::{Method, Scenario, N_COMPARTMENTS};
+use tanker_slosh::rollover::articulated::Articulated;
+
+fn semitrailer(liquid: LiquidModel, fill: f64, geometry: RollGeometry) -> Articulated {
+    let cfg = ArticulatedConfig {
+        tank: TankPreset::T3.section(),
+        liquid,
+        speed: SPEED,
+        steering_ratio: RATIO,
+        roll_geometry: geometry,
+        ..ArticulatedConfig::default()
+    };
+    let inputs = art::Inputs {
+        fills: [fill; N_COMPARTMENTS],
+        ..art::Inputs::default()
+    };
+    Articulated::new(art::Model::with_inputs(cfg, inputs).unwrap()).unwrap()
+}
+
+/// docs/model.md section 9's check for the tractor-semitrailer: in a long ramp steer (120 s; at
+/// full fill 60 s is still 1.2 % fast) the dynamic threshold of rigid cargo tends to section 3's
+/// quasi-static first lift-off of the same vehicle and fills, within 1 %, and the same axle lifts
+/// first. The independent fact: section 3's equilibrium path (its own roll-plane equations and
+/// path tracer, no yaw plane, no time). The dynamic model uses its small-angle levers
+/// (`RollGeometry::SmallAngle`, section 3's forms); with exact levers it is +1.07 % at fill 0.5
+/// and +7.1 % at full (60 s ramp), a difference of the models, not of the search.
+#[test]
+fn semitrailer_long_ramp_steer_tends_to_the_first_lift_off() {
+    let s = ThresholdSettings::default();
+    let ramp = Maneuver {
+        ramp_time: 120.0,
+        ..maneuver(ManeuverKind::RampSteer, 0.5)
+    };
+    for fill in [0.3, 0.5, 0.8, 1.0] {
+        let mut v = semitrailer(LiquidModel::Rigid, fill, RollGeometry::SmallAngle);
+        let r = dynamic_threshold(&mut v, &ramp, &s).unwrap();
+        let path = Scenario::new(
+            v.model().config().vehicle.roll,
+            TankPreset::T3,
+            fill,
+            Method::Ordinary,
+        )
+        .threshold()
+        .unwrap();
+        let first = path.lift_sequence.iter().find(|e| e.lift).unwrap();
+        assert_eq!(r.static_threshold_g, first.a_y, "fill {fill}");
+        assert!(
+            (r.threshold_g - first.a_y).abs() < 0.01 * first.a_y,
+            "fill {fill}: {} g vs section 3's {} g",
+            r.threshold_g,
+            first.a_y
+        );
+        assert_eq!(r.axle, first.axle, "fill {fill}");
+        assert_eq!(r.unit, if first.axle < 3 { 1 } else { 2 });
+    }
+}
+
+/// The tractor-semitrailer's threshold in a lane change is bracketed: a fresh run at 0.999 A lifts
+/// no wheel, one at 1.001 A does (both cargoes); the rearward amplification is the trailer's peak
+/// abs(a_y) over the tractor's in the run at the safe amplitude.
+#[test]
+fn semitrailer_threshold_is_bracketed() {
+    let s = ThresholdSettings::default();
+    let m = maneuver(ManeuverKind::LaneChange, 0.5);
+    for liquid in [LiquidModel::Sloshing, LiquidModel::Rigid] {
+        let mut v = semitrailer(liquid, 0.5, RollGeometry::Exact);
+        let r = dynamic_threshold(&mut v, &m, &s).unwrap();
+        assert!(
+            r.safe_steer <= r.critical_steer
+                && r.critical_steer - r.safe_steer <= 1e-4 * r.critical_steer
+        );
+        let below = simulate(&mut v, &m.with_amplitude(0.999 * r.critical_steer), &s).unwrap();
+        let above = simulate(&mut v, &m.with_amplitude(1.001 * r.critical_steer), &s).unwrap();
+        assert!(
+            !below.lifted && below.peak_ltr < 1.0,
+            "{liquid:?}: 0.999 A lifted"
+        );
+        assert!(above.lifted, "{liquid:?}: 1.001 A did not lift");
+        assert!(above.lift_time < m.duration().unwrap());
+        assert!((1..=3).contains(&r.axle));
+        assert_eq!(r.unit, if r.axle < 3 { 1 } else { 2 });
+        let safe = simulate(&mut v, &m.with_amplitude(r.safe_steer), &s).unwrap();
+        let ra = r.rearward_amplification.expect("two units");
+        assert!(ra > 0.0);
+        assert!((ra - safe.peak_a_y[1] / safe.peak_a_y[0]).abs() <= 1e-12 * ra);
+    }
+}
+
+/// The steer is held over pieces of 1 ms (the articulated model holds its inputs over a step):
+/// halving the piece changes the critical steer and threshold by less than 1e-4 relative (the
+/// hold's error vanishes with the piece; this bounds it at the default).
+#[test]
+fn semitrailer_threshold_converges_in_the_hold_step() {
+    let s = ThresholdSettings {
+        rel_tol: 1e-7,
+        ..ThresholdSettings::default()
+    };
+    let m = maneuver(ManeuverKind::LaneChange, 0.5);
+    for liquid in [LiquidModel::Sloshing, LiquidModel::Rigid] {
+        let base = semitrailer(liquid, 0.5, RollGeometry::Exact);
+        assert_eq!(base.hold_step(), 1e-3);
+        let h = base.hold_step();
+        let mut a = base.clone();
+        let mut b = base.with_hold_step(0.5 * h).unwrap();
+        let (ra, rb) = (
+            dynamic_threshold(&mut a, &m, &s).unwrap(),
+            dynamic_threshold(&mut b, &m, &s).unwrap(),
+        );
+        let rel = |x: f64, y: f64| (x - y).abs() / y.abs();
+        assert!(
+            rel(ra.critical_steer, rb.critical_steer) < 1e-4,
+            "{liquid:?}: {} vs {}",
+            ra.critical_steer,
+            rb.critical_steer
+        );
+        assert!(
+            rel(ra.threshold_g, rb.threshold_g) < 1e-4,
+            "{liquid:?}: {} vs {}",
+            ra.threshold_g,
+            rb.threshold_g
+        );
+    }
+}
+
+/// `tanker rollover --vehicle tractor-semitrailer` reports the contract fields, an axle of the
+/// three and a positive rearward amplification, and equals the core's answer for the same case;
+/// `--compartment-fills` with equal values is the same case.
+#[test]
+fn cli_semitrailer_lane_change() {
+    let base = [
+        "rollover",
+        "--vehicle",
+        "tractor-semitrailer",
+        "--maneuver",
+        "lane-change",
+        "--speed",
+        "22",
+        "--frequency",
+        "0.5",
+        "--json",
+    ];
+    let run = |extra: &[&str]| -> serde_json::Value {
+        let mut a = base.to_vec();
+        a.extend(extra);
+        let out = tanker(&a);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        serde_json::from_slice(&out.stdout).unwrap()
+    };
+    let v = run(&["--fill", "0.5"]);
+    let axle = v["axle"].as_u64().unwrap();
+    assert!((1..=3).contains(&axle));
+    assert!(v["rearward_amplification"].as_f64().unwrap() > 0.0);
+    let core = dynamic_threshold(
+        &mut semitrailer(LiquidModel::Sloshing, 0.5, RollGeometry::Exact),
+        &maneuver(ManeuverKind::LaneChange, 0.5),
+        &ThresholdSettings::default(),
+    )
+    .unwrap();
+    for (k, x) in [
+        ("critical_steer", core.critical_steer),
+        ("threshold_g", core.threshold_g),
+        ("static_threshold_g", core.static_threshold_g),
+        (
+            "rearward_amplification",
+            core.rearward_amplification.unwrap(),
+        ),
+    ] {
+        assert!(
+            (v[k].as_f64().unwrap() - x).abs() <= 1e-15 * x.abs(),
+            "{k}: {} vs {x}",
+            v[k]
+        );
+    }
+    let w = run(&["--compartment-fills", "0.5,0.5,0.5,0.5"]);
+    assert_eq!(w["critical_steer"], v["critical_steer"]);
+    assert_eq!(w["fill"].as_f64().unwrap(), 0.5);
+    let r = run(&["--fill", "0.5", "--liquid", "rigid"]);
+    assert_eq!(r["liquid"], "rigid");
+    assert_ne!(r["critical_steer"], v["critical_steer"]);
 }

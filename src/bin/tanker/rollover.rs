@@ -2,9 +2,8 @@
 //! case or a sweep over tanks, fills, speeds, steer frequencies and cargoes (in parallel, with a
 //! progress bar), written as a table (CSV or JSON) and plots.
 //!
-//! The vehicles are chosen in [`threshold_of`]: the single-unit truck now; the tractor-semitrailer
-//! joins with one match arm there once its dynamic model implements
-//! `tanker_slosh::rollover::dynamic::DynamicVehicle`.
+//! The vehicles are chosen in [`threshold_of`]: the single-unit truck (section 5) and the tractor
+//! tank-semitrailer (section 8, `tanker_slosh::rollover::articulated`).
 
 use std::collections::HashMap;
 use std::io::{IsTerminal, Write};
@@ -14,7 +13,10 @@ use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use serde::Serialize;
 
+use tanker_slosh::articulated::{self, ArticulatedConfig};
 use tanker_slosh::maneuver::{Maneuver, ManeuverKind, RAMP_TIME};
+use tanker_slosh::quasi_static::N_COMPARTMENTS;
+use tanker_slosh::rollover::articulated::Articulated;
 use tanker_slosh::rollover::dynamic::{
     dynamic_threshold, liquid_name, DynamicThreshold, SingleUnit, ThresholdSettings,
 };
@@ -57,6 +59,10 @@ pub struct RolloverArgs {
     /// Fills of a sweep (volume fractions): a list (0.2,0.5,0.8) or a range (0.1:0.9:0.1).
     #[arg(long)]
     pub fills: Option<String>,
+    /// Tractor-semitrailer: the four compartments' volume fractions, front to rear (a,b,c,d);
+    /// replaces --fill (the row's fill is then the tank's overall volume fraction).
+    #[arg(long)]
+    pub compartment_fills: Option<String>,
     /// sloshing | rigid, or both as a list (sloshing,rigid: a sweep).
     #[arg(long, default_value = "sloshing")]
     pub liquid: String,
@@ -124,6 +130,8 @@ pub struct Common {
     pub source: PendulumSource,
     pub damping: f64,
     pub settings: ThresholdSettings,
+    /// Tractor-semitrailer: per-compartment fills (else every compartment at the case's fill).
+    pub compartment_fills: Option<[f64; N_COMPARTMENTS]>,
 }
 
 /// One case of a sweep.
@@ -316,11 +324,24 @@ pub fn threshold_of(common: &Common, bases: &Bases, c: &Case) -> Result<DynamicT
                 SingleUnit::new(bases.model(common, c, c.liquid)?).map_err(|e| e.to_string())?;
             dynamic_threshold(&mut v, &maneuver, &common.settings).map_err(|e| e.to_string())
         }
-        VehicleKind::TractorSemitrailer => Err(
-            "the tractor-semitrailer's dynamic model is not available yet \
-             (docs/model.md section 8); use --vehicle single-unit"
-                .into(),
-        ),
+        VehicleKind::TractorSemitrailer => {
+            let cfg = ArticulatedConfig {
+                tank: c.tank.section(),
+                liquid: c.liquid,
+                speed: c.speed,
+                steering_ratio: common.steering_ratio,
+                pendulum_source: common.source,
+                slosh_damping_ratio: common.damping,
+                ..ArticulatedConfig::default()
+            };
+            let inputs = articulated::Inputs {
+                fills: common.compartment_fills.unwrap_or([c.fill; N_COMPARTMENTS]),
+                ..articulated::Inputs::default()
+            };
+            let model = articulated::Model::with_inputs(cfg, inputs).map_err(|e| e.to_string())?;
+            let mut v = Articulated::new(model).map_err(|e| e.to_string())?;
+            dynamic_threshold(&mut v, &maneuver, &common.settings).map_err(|e| e.to_string())
+        }
     }
 }
 
@@ -538,9 +559,11 @@ pub fn run(args: &RolloverArgs) -> Result<(), String> {
     match args.preset.as_str() {
         "paper" => {}
         "typical" => {
-            return Err(
-                "preset 'typical' is not available yet for tanker rollover (use paper)".into(),
-            )
+            return Err(format!(
+                "preset 'typical' does not exist for tanker rollover --vehicle {} \
+                 (only the paper's parameters are defined: use --preset paper)",
+                vehicle.name()
+            ))
         }
         p => return Err(format!("unknown preset '{p}' (expected paper)")),
     }
@@ -572,6 +595,28 @@ pub fn run(args: &RolloverArgs) -> Result<(), String> {
             e.to_string().replace("output_step", "dt").replace('_', "-")
         )
     })?;
+    let compartment_fills =
+        match &args.compartment_fills {
+            None => None,
+            Some(_) if vehicle != VehicleKind::TractorSemitrailer => return Err(
+                "--compartment-fills needs --vehicle tractor-semitrailer (the single unit has one \
+                 tank: use --fill)"
+                    .into(),
+            ),
+            Some(_) if args.fills.is_some() => {
+                return Err("--compartment-fills and --fills exclude each other".into())
+            }
+            Some(s) => {
+                let v = parse_values("compartment-fills", s, fraction)?;
+                let arr: [f64; N_COMPARTMENTS] = v.as_slice().try_into().map_err(|_| {
+                    format!(
+                    "--compartment-fills: expected {N_COMPARTMENTS} values (front to rear), got {}",
+                    v.len()
+                )
+                })?;
+                Some(arr)
+            }
+        };
     let common = Common {
         vehicle,
         maneuver,
@@ -580,6 +625,7 @@ pub fn run(args: &RolloverArgs) -> Result<(), String> {
         source: parse_source(&args.source)?,
         damping: args.damping,
         settings,
+        compartment_fills,
     };
     let tanks: Vec<TankPreset> = match &args.tanks {
         Some(t) => t
@@ -592,9 +638,16 @@ pub fn run(args: &RolloverArgs) -> Result<(), String> {
     if tanks.is_empty() {
         return Err("--tanks: no tanks given".into());
     }
-    let fills = match &args.fills {
-        Some(s) => parse_values("fills", s, fraction)?,
-        None => parse_values("fill", &args.fill.to_string(), fraction)?,
+    let fills = match (&args.fills, compartment_fills) {
+        (Some(s), _) => parse_values("fills", s, fraction)?,
+        // The row's fill: the tank's overall volume fraction (compartments weighted by length).
+        (None, Some(f)) => {
+            let len =
+                tanker_slosh::quasi_static::SemitrailerParams::default().compartment_lengths();
+            let total: f64 = len.iter().sum();
+            vec![(0..N_COMPARTMENTS).map(|i| f[i] * len[i]).sum::<f64>() / total]
+        }
+        (None, None) => parse_values("fill", &args.fill.to_string(), fraction)?,
     };
     let speeds = match &args.speeds {
         Some(s) => parse_values("speeds", s, positive)?,
@@ -611,16 +664,6 @@ pub fn run(args: &RolloverArgs) -> Result<(), String> {
         .collect::<Result<_, _>>()?;
     let list = cases(&tanks, &fills, &speeds, &frequencies, &liquids);
     let is_sweep = list.len() > 1 || args.out.is_some() || args.plot.is_some();
-    if vehicle == VehicleKind::TractorSemitrailer {
-        // Refuse before any work (the message names what is missing).
-        threshold_of(
-            &common,
-            &Bases {
-                models: HashMap::new(),
-            },
-            &list[0],
-        )?;
-    }
     if !is_sweep {
         let bases = Bases::new(&common, &list)?;
         let row = row_of(&common, &bases, &list[0]);

@@ -1010,6 +1010,7 @@ pub fn rollover_study(tick: Tick) -> Result<RolloverStudy, Error> {
         source: PendulumSource::Paper,
         damping: 0.0,
         settings: ThresholdSettings::default(),
+        compartment_fills: None,
     };
     let (fills, freqs) = rollover_grid();
     let list = cases(

@@ -10,8 +10,8 @@
 //! not depend on the output step (to the solver's tolerance; tests/rollover.rs).
 //!
 //! The vehicles plug in through [`DynamicVehicle`]: the single-unit truck ([`SingleUnit`], one roll
-//! plane, so one LTR reported as axle 1 and one unit) now, the tractor-semitrailer (axle groups and
-//! two units) when its dynamic model exists. Rearward amplification (the last unit's peak abs(a_y)
+//! plane, so one LTR reported as axle 1 and one unit) here, the tractor-semitrailer (three axle
+//! groups, two units) in [`super::articulated`]. Rearward amplification (the last unit's peak abs(a_y)
 //! over the first's in a lane change at the largest amplitude that lifts no wheel) needs two units:
 //! for the single unit it is None.
 

@@ -6,9 +6,11 @@
 //! - [`amplification`]: the improved method's amplification coefficients (eqs 16-22);
 //! - [`quasi_static`]: scenarios, thresholds, residuals and the threshold table;
 //! - `path` (private): the equilibrium path tracer behind them;
+//! - [`articulated`]: the tractor tank-semitrailer of section 8 as a dynamic vehicle;
 //! - [`dynamic`]: bisection on the steer amplitude of a manoeuvre until a wheel lifts (section 9).
 
 pub mod amplification;
+pub mod articulated;
 pub mod dynamic;
 mod path;
 pub mod quasi_static;

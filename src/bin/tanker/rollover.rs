@@ -515,11 +515,18 @@ fn print_text(row: &Row) -> Result<(), String> {
         row.axle.map_or("-".into(), |a| a.to_string()),
         f(row.lift_time, 4)
     ));
-    s.push_str(&format!(
-        "  static threshold        {} g (steady turn with LTR = 1, steer {} rad)\n",
-        f(row.static_threshold_g, 4),
-        f(row.static_steer, 4)
-    ));
+    if row.vehicle == VehicleKind::SingleUnit.name() {
+        s.push_str(&format!(
+            "  static threshold        {} g (steady turn with LTR = 1, steer {} rad)\n",
+            f(row.static_threshold_g, 4),
+            f(row.static_steer, 4)
+        ));
+    } else {
+        s.push_str(&format!(
+            "  static threshold        {} g (section 3's quasi-static first lift-off)\n",
+            f(row.static_threshold_g, 4)
+        ));
+    }
     s.push_str(&format!(
         "  dynamic factor          {}\n",
         f(row.dynamic_factor, 4)

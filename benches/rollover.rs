@@ -1,6 +1,6 @@
 //! Speed of the dynamic rollover thresholds (docs/model.md section 9): one threshold (T3, fill 0.5,
 //! lane change at 0.5 Hz, 22 m/s, sloshing and rigid cargo; about 6-12 simulations of 5 s each) on
-//! one core, and the map of 3 tanks x 9 fills x 15 steer frequencies x 2 cargoes (810 thresholds)
+//! one core (single unit and tractor-semitrailer), and the map of 3 tanks x 9 fills x 15 steer frequencies x 2 cargoes (810 thresholds)
 //! on two threads, as `tanker rollover --tanks T1,T3,T5 --fills 0.1:0.9:0.1 --frequencies
 //! 0.1:1.5:0.1 --liquid sloshing,rigid` computes it (models built once per tank and cargo).
 
@@ -8,7 +8,9 @@ use std::hint::black_box;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use tanker_slosh::articulated::{self as art, ArticulatedConfig};
 use tanker_slosh::maneuver::{Maneuver, ManeuverKind};
+use tanker_slosh::rollover::articulated::Articulated;
 use tanker_slosh::rollover::dynamic::{dynamic_threshold, SingleUnit, ThresholdSettings};
 use tanker_slosh::{Inputs, LiquidModel, Model, ModelConfig, TankPreset};
 
@@ -54,6 +56,42 @@ fn one_threshold(c: &mut Criterion) {
         g.bench_function(name, |b| {
             b.iter(|| {
                 let mut v = SingleUnit::new(base.clone()).unwrap();
+                black_box(
+                    dynamic_threshold(&mut v, &lane_change(0.5), &s)
+                        .unwrap()
+                        .critical_steer,
+                )
+            })
+        });
+    }
+    // The tractor-semitrailer (docs/model.md section 8), same case, steer held per 1 ms.
+    for liquid in [LiquidModel::Sloshing, LiquidModel::Rigid] {
+        let cfg = ArticulatedConfig {
+            tank: TankPreset::T3.section(),
+            liquid,
+            speed: 22.0,
+            steering_ratio: 20.0,
+            ..ArticulatedConfig::default()
+        };
+        let base = art::Model::with_inputs(
+            cfg,
+            art::Inputs {
+                fills: [0.5; 4],
+                ..art::Inputs::default()
+            },
+        )
+        .unwrap();
+        let name = format!(
+            "semitrailer_threshold_lane_change_T3_0.5_{}",
+            if liquid == LiquidModel::Rigid {
+                "rigid"
+            } else {
+                "sloshing"
+            }
+        );
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                let mut v = Articulated::new(base.clone()).unwrap();
                 black_box(
                     dynamic_threshold(&mut v, &lane_change(0.5), &s)
                         .unwrap()

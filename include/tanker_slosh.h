@@ -889,6 +889,24 @@ const char *tanker_articulated_last_error(const struct TankerArticulatedModel *m
  */
 void tanker_articulated_free(struct TankerArticulatedModel *model);
 
+/**
+ * The open-loop input signal of a manoeuvre (docs/model.md sections 5 and 9), for a C host that
+ * drives the model itself: the value at time `t` [s] of manoeuvre `maneuver` (1 circle,
+ * 2 serpentine, 3 step, 4 forced, 5 ramp-steer, 6 step-steer, 7 lane-change, 8 double-lane-change,
+ * 9 fishhook) with amplitude `amplitude` (a steering-wheel angle [rad]; the forced tank-mode signal
+ * has its own amplitude 0.2 g), steer `frequency` [Hz] of the lane changes and `ramp_time` [s] of
+ * the ramp steer (each ignored by the other manoeuvres). Writes the value to `value` and the
+ * manoeuvre's duration [s] to `duration` (may be NULL; 0 for the unending circle, serpentine,
+ * step and forced signals).
+ */
+enum TankerStatus tanker_maneuver(int32_t maneuver,
+                                  double amplitude,
+                                  double frequency,
+                                  double ramp_time,
+                                  double t,
+                                  double *value,
+                                  double *duration);
+
 #ifdef __cplusplus
 }  // extern "C"
 #endif  // __cplusplus

@@ -14,6 +14,7 @@
 //! would add nothing for a C caller, so clippy's `not_unsafe_ptr_arg_deref` is allowed here.
 #![allow(clippy::not_unsafe_ptr_arg_deref)]
 
+use crate::maneuver::{Maneuver, ManeuverKind};
 use std::cell::RefCell;
 use std::ffi::{c_char, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -1361,4 +1362,61 @@ pub extern "C" fn tanker_articulated_free(model: *mut TankerArticulatedModel) {
             drop(unsafe { Box::from_raw(model) });
         }
     }));
+}
+
+/// The open-loop input signal of a manoeuvre (docs/model.md sections 5 and 9), for a C host that
+/// drives the model itself: the value at time `t` [s] of manoeuvre `maneuver` (1 circle,
+/// 2 serpentine, 3 step, 4 forced, 5 ramp-steer, 6 step-steer, 7 lane-change, 8 double-lane-change,
+/// 9 fishhook) with amplitude `amplitude` (a steering-wheel angle [rad]; the forced tank-mode signal
+/// has its own amplitude 0.2 g), steer `frequency` [Hz] of the lane changes and `ramp_time` [s] of
+/// the ramp steer (each ignored by the other manoeuvres). Writes the value to `value` and the
+/// manoeuvre's duration [s] to `duration` (may be NULL; 0 for the unending circle, serpentine,
+/// step and forced signals).
+#[no_mangle]
+pub extern "C" fn tanker_maneuver(
+    maneuver: i32,
+    amplitude: f64,
+    frequency: f64,
+    ramp_time: f64,
+    t: f64,
+    value: *mut f64,
+    duration: *mut f64,
+) -> TankerStatus {
+    guard(|| {
+        if value.is_null() {
+            return null("value");
+        }
+        let r = (|| -> Result<(f64, f64), crate::Error> {
+            let kind = ManeuverKind::from_code(maneuver)
+                .ok_or_else(|| code_error("maneuver", maneuver, &ManeuverKind::codes_text()))?;
+            let m = Maneuver {
+                frequency,
+                ramp_time,
+                ..Maneuver::new(kind, amplitude)
+            };
+            m.check_mode(if kind == ManeuverKind::Forced {
+                Mode::Tank
+            } else {
+                Mode::Vehicle
+            })?;
+            crate::params::check_finite("t", t)?;
+            Ok((m.value(t), m.duration().unwrap_or(0.0)))
+        })();
+        match r {
+            Ok((v, d)) => {
+                // SAFETY: `value` checked non-NULL; `duration` written only when non-NULL.
+                unsafe {
+                    value.write(v);
+                    if !duration.is_null() {
+                        duration.write(d);
+                    }
+                }
+                TankerStatus::TankerOk
+            }
+            Err(e) => {
+                set_thread_error(&e.to_string());
+                status_of(&e)
+            }
+        }
+    })
 }

@@ -432,6 +432,8 @@ impl InputTable {
     }
 }
 
+coded_enum!(ManeuverKind);
+
 #[cfg(test)]
 mod tests {
     use super::*;

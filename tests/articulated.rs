@@ -390,6 +390,81 @@ fn snapshot_restores_bit_for_bit() {
     assert!(a.outputs().articulation_angle.abs() > 0.0 && a.outputs().pendulum_angles[0] != 0.0);
 }
 
+/// A steer change at a kept state finishes the first stage and the outputs from what the last
+/// evaluation kept (no new evaluation): the bits of a fresh evaluation at the same state and
+/// inputs, at every step of a serpentine, for the steppers, modes, cargo and lever arms.
+#[test]
+fn steer_change_at_a_kept_state_gives_the_bits_of_a_fresh_evaluation() {
+    let cases = [
+        (
+            Mode::Vehicle,
+            LiquidModel::Sloshing,
+            RollGeometry::Exact,
+            Stepper::Exponential,
+        ),
+        (
+            Mode::Vehicle,
+            LiquidModel::Rigid,
+            RollGeometry::Exact,
+            Stepper::Exponential,
+        ),
+        (
+            Mode::Vehicle,
+            LiquidModel::Sloshing,
+            RollGeometry::SmallAngle,
+            Stepper::Exponential,
+        ),
+        (
+            Mode::Vehicle,
+            LiquidModel::Sloshing,
+            RollGeometry::Exact,
+            Stepper::Adaptive,
+        ),
+    ];
+    for (mode, liquid, roll_geometry, stepper) in cases {
+        let cfg = ArticulatedConfig {
+            mode,
+            liquid,
+            roll_geometry,
+            stepper,
+            slosh_damping_ratio: 0.05,
+            ..ArticulatedConfig::default()
+        };
+        let inputs = Inputs {
+            a_y: if mode == Mode::Vehicle { 0.0 } else { 1.5 },
+            fills: [0.8, 0.0, 0.8, 0.5],
+            ..Inputs::default()
+        };
+        let mut kept = Model::with_inputs(cfg, inputs).unwrap();
+        let mut fresh = Model::with_inputs(cfg, inputs).unwrap();
+        for k in 0..1500 {
+            let u = Inputs {
+                steer: 0.03 * (2.0 * k as f64 * 1e-3).sin(),
+                ..inputs
+            };
+            kept.set_inputs(u).unwrap();
+            // A new model set to the same time, state and inputs evaluates everything afresh.
+            fresh = Model::new(cfg).unwrap();
+            fresh
+                .set_state(&ModelState {
+                    inputs: u,
+                    ..kept.snapshot()
+                })
+                .unwrap();
+            let case = format!("{mode:?} {liquid:?} {roll_geometry:?} {stepper:?} step {k}");
+            assert_eq!(kept.outputs(), fresh.outputs(), "{case}");
+            assert_eq!(kept.derivative(), fresh.derivative(), "{case}");
+            kept.step(1e-3).unwrap();
+        }
+        assert_eq!(kept.snapshot().time, fresh.snapshot().time + 1e-3);
+        let o = kept.outputs();
+        if mode == Mode::Vehicle {
+            assert!(o.articulation_angle.abs() > 1e-4, "{mode:?}: {o:?}");
+        }
+        assert!(o.roll_angle.abs() > 1e-4, "{mode:?}: {o:?}");
+    }
+}
+
 /// Bad inputs and parameters are refused with the variable, the value and the limit (the single
 /// unit's rules, `crate::params`), and a refused call changes nothing.
 #[test]

@@ -173,6 +173,28 @@ pub struct Bodies {
     pub z_bottom: f64,
 }
 
+/// The part of one evaluation of the applied forces that does not depend on the steer
+/// ([`Bodies::assemble`]); [`Bodies::finish_forces`] completes it for any road-wheel angle.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SteerFree {
+    /// The forces without the steer axle's tyre force.
+    pub f: Speeds,
+    /// The steer axle's slip angle without the road-wheel angle, (v_1 + a r_1) / V.
+    pub slip: f64,
+    /// r_t1 cos th_u1: the steer axle's tyre-force lever in the th_u1 row.
+    pub lever_u1: f64,
+}
+
+impl Default for SteerFree {
+    fn default() -> Self {
+        Self {
+            f: Speeds::zeros(),
+            slip: 0.0,
+            lever_u1: 0.0,
+        }
+    }
+}
+
 /// m v for fixed sizes, column by column (the compiler keeps it in registers and vectorises it;
 /// nalgebra's generic product is not inlined in the hot path).
 #[inline(always)]
@@ -475,13 +497,28 @@ impl Bodies {
         }
     }
 
-    /// The applied generalised forces f(q, u) (docs/model.md section 8.3).
+    /// The applied generalised forces f(q, u) (docs/model.md section 8.3) at road-wheel angle
+    /// `delta`: [`Bodies::assemble`], then [`Bodies::finish_forces`].
     #[inline(always)]
     pub fn forces(&self, x: &State, delta: f64, a_y: f64) -> Speeds {
+        self.finish_forces(&self.assemble(x, a_y), delta)
+    }
+
+    /// Everything of the applied forces at `x` that does not depend on the steer. The road-wheel
+    /// angle enters only the steer axle's tyre force F_1 = C_1 (delta - slip), and F_1 only the
+    /// rows v_1, r_1 (with lever a) and th_u1 (with lever r_t1 cos th_u1), as the last term of
+    /// each: [`Bodies::finish_forces`] adds it, so forces finished from a kept assembly are the
+    /// bits of a fresh evaluation.
+    #[inline(always)]
+    pub fn assemble(&self, x: &State, a_y: f64) -> SteerFree {
         let mut f = Speeds::zeros();
         let a = self.base_acceleration(x, a_y);
-        let tyre = self.tyre_forces(x, delta, a_y);
         let vehicle = self.mode == Mode::Vehicle;
+        let mut tyre = self.tyre_forces(x, 0.0, a_y);
+        if vehicle {
+            // The steer axle's force is added in `finish_forces`.
+            tyre[0] = 0.0;
+        }
         let mut sc = [(0.0, 1.0); 3];
         let mut uc = [(0.0, 1.0); 3];
         for i in 0..3 {
@@ -501,12 +538,13 @@ impl Bodies {
             let g = &self.geometry;
             let e = [tractor_base(g.a), tractor_base(-g.b), trailer_base(g, g.l2)];
             for k in 0..3 {
-                f[k] =
-                    tyre[0] * e[0][k] + tyre[1] * e[1][k] + tyre[2] * e[2][k] - a * self.p_base[k];
+                f[k] = tyre[1] * e[1][k] + tyre[2] * e[2][k] - a * self.p_base[k];
             }
         }
         let w5 = self.w_5;
         let kf = [self.kappa_fr, 1.0 - self.kappa_fr, -1.0];
+        // The steer axle's tyre-force lever in th_u1 (F_1 r_t1 cos th_u1), for `finish_forces`.
+        let lever_u1 = self.r_t[0] * uc[0].1;
         for i in 0..3 {
             let (ss, cs) = sc[i];
             let (su, cu) = uc[i];
@@ -519,8 +557,10 @@ impl Bodies {
             let kpu = kf[i] * self.z_u[i] * (f_k * cu + w5 * su);
             f[idx::U_DOT + i] += self.m_body[i] * self.z_u[i] * (G * su + a * cu) + kpu + susp
                 - self.tyre_moment(i, u)
-                - self.c_t[i] * ud
-                + tyre[i] * self.r_t[i] * cu;
+                - self.c_t[i] * ud;
+            if i > 0 || !vehicle {
+                f[idx::U_DOT + i] += tyre[i] * self.r_t[i] * cu;
+            }
         }
         let (s1, s2, s3) = (x[idx::S], x[idx::S + 1], x[idx::S + 2]);
         f[idx::S_DOT] += self.k_tr * (s2 - s1);
@@ -549,13 +589,43 @@ impl Bodies {
                 f[j] = 0.0;
             }
         }
+        let v = &self.geometry;
+        let slip = if vehicle {
+            (x[idx::V1] + v.a * x[idx::R1]) * self.inv_speed
+        } else {
+            0.0
+        };
+        SteerFree { f, slip, lever_u1 }
+    }
+
+    /// The applied forces from a steer-free assembly and the road-wheel angle `delta`: the steer
+    /// axle's tyre force added to its three rows (vehicle mode; in the other modes the tyre
+    /// forces are the prescribed acceleration's and the steer has no effect).
+    #[inline(always)]
+    pub fn finish_forces(&self, a: &SteerFree, delta: f64) -> Speeds {
+        let mut f = a.f;
+        if self.mode == Mode::Vehicle {
+            let f1 = self.cornering[0] * (delta - a.slip);
+            f[0] += f1;
+            f[1] += f1 * self.geometry.a;
+            if self.active[idx::U_DOT] {
+                f[idx::U_DOT] += f1 * a.lever_u1;
+            }
+        }
         f
     }
 
     /// dx/dt and the accelerations u'.
     #[inline(always)]
     pub fn rhs(&self, x: &State, delta: f64, a_y: f64) -> (State, Speeds) {
-        let f = self.forces(x, delta, a_y);
+        self.finish(&self.assemble(x, a_y), x, delta)
+    }
+
+    /// dx/dt and u' at `x` from its steer-free assembly `a` and the road-wheel angle `delta`
+    /// (the same bits as [`Bodies::rhs`]).
+    #[inline(always)]
+    pub fn finish(&self, a: &SteerFree, x: &State, delta: f64) -> (State, Speeds) {
+        let f = self.finish_forces(a, delta);
         let ud = mat_vec(&self.m_inv, &f);
         let mut xd = State::zeros();
         for j in 0..NU {

@@ -6,7 +6,7 @@ use std::sync::Arc;
 
 use nalgebra::DMatrix;
 
-use super::equations::{idx, Bodies, RollGeometry, Speeds, State, NU, NX, STATE_NAMES};
+use super::equations::{idx, Bodies, RollGeometry, Speeds, State, SteerFree, NU, NX, STATE_NAMES};
 use super::exponential::{canonical_step, Etdrk4, MAX_STEP};
 use super::params::ArticulatedParams;
 use crate::integrate::{Integrator, StepStats};
@@ -20,6 +20,20 @@ use crate::tank::{TankPreset, TankSection};
 use crate::{Error, G};
 
 pub use super::outputs::Outputs;
+
+/// What the outputs need from a state alone ([`Model::output_geometry`]): kept with the state, so
+/// that a steer change at a kept state finishes the outputs from the new accelerations only.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+struct OutputGeometry {
+    /// The load-transfer ratios, the largest in magnitude, and whether a wheel lifts.
+    ltr: [f64; 3],
+    largest: f64,
+    lift: bool,
+    /// Each compartment's fixed mass and ball: the moment of its weight about the tank's lowest
+    /// point, and the lever there of its lateral force (zeros for a massless ball).
+    fixed: [(f64, f64); N_COMPARTMENTS],
+    balls: [(f64, f64); N_COMPARTMENTS],
+}
 
 /// Everything the articulated model needs besides its inputs.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -158,9 +172,14 @@ pub struct Model {
     solver: Integrator,
     /// f(time, x) with the current inputs, when known (the integrator's first stage).
     k_first: Option<State>,
+    /// The steer-free assembly of `k_first`'s forces, when known with it: a steer change then
+    /// finishes the first stage without a new evaluation.
+    k_first_free: Option<SteerFree>,
     /// The outputs at `time` and `x` with the current inputs, always finite (the model refuses any
     /// change that would make one of them non-finite).
     outputs: Outputs,
+    /// What the outputs need from the state alone, at `x` (kept with `outputs`).
+    output_geometry: OutputGeometry,
     /// The exponential stepper's matrices for the current bodies and the last internal step
     /// length (derived: rebuilt when the bodies change).
     etd: Option<Arc<Etdrk4>>,
@@ -189,7 +208,9 @@ impl Model {
             x: State::zeros(),
             solver,
             k_first: None,
+            k_first_free: None,
             outputs: Outputs::default(),
+            output_geometry: OutputGeometry::default(),
             etd: None,
         };
         model.refresh_outputs()?;
@@ -202,11 +223,12 @@ impl Model {
     fn refresh_outputs(&mut self) -> Result<(), Error> {
         self.prime();
         let k = self.k_first.expect("primed above");
-        let o = self.outputs_at(&self.x, &k);
+        let geometry = self.output_geometry(&self.x);
+        let o = self.outputs_from(&self.x, &geometry, &k);
         if let Some((output, value)) = o.first_non_finite() {
             return Err(Error::NonFiniteOutput { output, value });
         }
-        self.outputs = o;
+        (self.outputs, self.output_geometry) = (o, geometry);
         Ok(())
     }
 
@@ -214,7 +236,9 @@ impl Model {
     /// known: the next [`Model::step`] reuses it.
     pub fn prime(&mut self) {
         if self.k_first.is_none() {
-            self.k_first = Some(self.rhs(&self.x));
+            let free = self.bodies.assemble(&self.x, self.inputs.a_y);
+            let (k, _) = self.bodies.finish(&free, &self.x, self.road_wheel_angle());
+            (self.k_first, self.k_first_free) = (Some(k), Some(free));
         }
     }
 
@@ -247,6 +271,7 @@ impl Model {
         self.x = State::zeros();
         self.solver.restart();
         self.k_first = None;
+        self.k_first_free = None;
         // At rest with a configuration and inputs that were accepted at rest: finite.
         let _ = self.refresh_outputs();
     }
@@ -267,6 +292,7 @@ impl Model {
         self.solver.max_step = config.solver.max_step;
         self.config = config;
         self.k_first = None;
+        self.k_first_free = None;
         self.enforce_mode();
         self.refresh_outputs().inspect_err(|_| *self = before)
     }
@@ -287,18 +313,38 @@ impl Model {
             // The same values again: state, first stage and outputs stay valid.
             return Ok(());
         }
+        if let (Some(_), Some(free)) = (self.k_first, self.k_first_free) {
+            if bits(&Inputs {
+                steer: self.inputs.steer,
+                ..inputs
+            }) == bits(&self.inputs)
+            {
+                // Only the steer changed at a known first stage: the same state and assembly,
+                // the forces finished with the new steer (the bits a fresh evaluation gives), and
+                // the outputs from the kept geometry and the new accelerations (checked).
+                let delta = inputs.steer / self.config.steering_ratio;
+                let (k, _) = self.bodies.finish(&free, &self.x, delta);
+                let o = self.outputs_from(&self.x, &self.output_geometry, &k);
+                if let Some((output, value)) = o.first_non_finite() {
+                    return Err(Error::NonFiniteOutput { output, value });
+                }
+                (self.inputs, self.k_first, self.outputs) = (inputs, Some(k), o);
+                return Ok(());
+            }
+        }
         // What this call may change, to put back on error; the bodies only when a fill changes.
-        let saved = (self.inputs, self.x, self.k_first);
+        let saved = (self.inputs, self.x, self.k_first, self.k_first_free);
         let mut saved_bodies = None;
         if inputs.fills != self.inputs.fills {
             let bodies = bodies_for(&self.config, self.modal.as_deref(), &inputs.fills)?;
             saved_bodies = Some((std::mem::replace(&mut self.bodies, bodies), self.etd.take()));
         }
         self.k_first = None;
+        self.k_first_free = None;
         self.inputs = inputs;
         self.enforce_mode();
         self.refresh_outputs().inspect_err(|_| {
-            (self.inputs, self.x, self.k_first) = saved;
+            (self.inputs, self.x, self.k_first, self.k_first_free) = saved;
             if let Some((b, e)) = saved_bodies.take() {
                 (self.bodies, self.etd) = (b, e);
             }
@@ -353,6 +399,7 @@ impl Model {
         self.x = State::from_column_slice(&s.x);
         self.solver.h_next = s.h_next;
         self.k_first = None;
+        self.k_first_free = None;
         self.enforce_mode();
         self.refresh_outputs().inspect_err(|_| *self = before)
     }
@@ -440,10 +487,10 @@ impl Model {
             return Err(ParamError::new("step size", dt, "too small to advance the time").into());
         }
         let mut solver = self.solver;
-        let (t, x, k, stats) = match self.config.stepper {
+        let (t, x, k, free, stats) = match self.config.stepper {
             Stepper::Exponential => {
-                let (x, k, stats) = self.advance_exponential(dt)?;
-                (t_end, x, Some(k), stats)
+                let (x, k, free, stats) = self.advance_exponential(dt)?;
+                (t_end, x, Some(k), Some(free), stats)
             }
             Stepper::Adaptive => {
                 let mut t = self.time;
@@ -458,7 +505,7 @@ impl Model {
                     t_end,
                     &mut k,
                 )?;
-                (t, x, k, stats)
+                (t, x, k, None, stats)
             }
         };
         // The integrator leaves f(t_end, x_end) in k on success.
@@ -466,22 +513,27 @@ impl Model {
             Some(k) => k,
             None => self.rhs(&x),
         };
-        let outputs = self.outputs_at(&x, &k_end);
+        let geometry = self.output_geometry(&x);
+        let outputs = self.outputs_from(&x, &geometry, &k_end);
         if let Some((output, value)) = outputs.first_non_finite() {
             return Err(Error::NonFiniteOutput { output, value });
         }
         self.solver = solver;
         self.time = t;
         self.x = x;
-        self.k_first = Some(k_end);
-        self.outputs = outputs;
+        (self.k_first, self.k_first_free) = (Some(k_end), free);
+        (self.outputs, self.output_geometry) = (outputs, geometry);
         Ok(stats)
     }
 
     /// ETDRK4 over `dt` in equal steps of at most [`super::exponential::MAX_STEP`] (and of at most
-    /// `solver.max_step`): the new state, f there and the work. The model is not changed (but for
-    /// the stepper's matrices, which depend only on the bodies and the step length).
-    fn advance_exponential(&mut self, dt: f64) -> Result<(State, State, StepStats), Error> {
+    /// `solver.max_step`): the new state, f there, the steer-free assembly of f there and the work.
+    /// The model is not changed (but for the stepper's matrices, which depend only on the bodies
+    /// and the step length).
+    fn advance_exponential(
+        &mut self,
+        dt: f64,
+    ) -> Result<(State, State, SteerFree, StepStats), Error> {
         let cap = MAX_STEP.min(self.config.solver.max_step);
         let n = ((dt / cap) * (1.0 - 1e-12)).ceil().max(1.0);
         // The matrices are computed once per step length: the internal step is rounded to 9
@@ -501,13 +553,23 @@ impl Model {
         let (delta, a_y) = (self.road_wheel_angle(), self.inputs.a_y);
         let bodies = &self.bodies;
         let mut x = self.x;
+        // f and its assembly at the current state, then at each evaluation (ETDRK4's last one is
+        // at the new state).
+        let mut last = match self.k_first_free {
+            Some(free) if self.k_first.is_some() => free,
+            _ => bodies.assemble(&x, a_y),
+        };
         let mut f = match self.k_first {
             Some(k) => k,
-            None => bodies.rhs(&x, delta, a_y).0,
+            None => bodies.finish(&last, &x, delta).0,
+        };
+        let mut rhs = |y: &State| {
+            last = bodies.assemble(y, a_y);
+            bodies.finish(&last, y, delta).0
         };
         let steps = n as u32;
         for i in 0..steps {
-            match etd.step(&x, &f, |y| bodies.rhs(y, delta, a_y).0) {
+            match etd.step(&x, &f, &mut rhs) {
                 Some((xn, fn_)) => (x, f) = (xn, fn_),
                 None => {
                     return Err(crate::integrate::IntegrationError::NonFinite {
@@ -520,12 +582,13 @@ impl Model {
         let mut evaluations = 4 * steps;
         if rest != 0.0 {
             x += rest * f;
-            f = bodies.rhs(&x, delta, a_y).0;
+            f = rhs(&x);
             evaluations += 1;
         }
         Ok((
             x,
             f,
+            last,
             StepStats {
                 accepted: steps,
                 rejected: 0,
@@ -546,8 +609,54 @@ impl Model {
         super::outputs::output(name).map(|s| s.value(&self.outputs))
     }
 
-    /// The outputs at state `x` with the current inputs, `k` = f(x) the right-hand side there.
-    fn outputs_at(&self, x: &State, k: &State) -> Outputs {
+    /// What the outputs need from the state `x` alone (no accelerations, no inputs).
+    fn output_geometry(&self, x: &State) -> OutputGeometry {
+        let bd = &self.bodies;
+        let mut ltr = [0.0; 3];
+        let mut lift = false;
+        for (i, l) in ltr.iter_mut().enumerate() {
+            let u = x[idx::U + i];
+            lift |= (bd.k_t[i] * u).abs() >= bd.lim[i];
+            *l = bd.tyre_moment(i, u) / bd.lim[i];
+        }
+        let largest = ltr
+            .iter()
+            .copied()
+            .fold(0.0_f64, |m, v| if v.abs() > m.abs() { v } else { m });
+        // The liquid's particles (fixed masses and balls) in the road frame; their weights'
+        // moments and their lateral forces' levers about the tank's lowest point.
+        let (s3, u3) = (x[idx::S + 2], x[idx::U + 2]);
+        let (ss, cs) = crate::trig::sin_cos(s3);
+        let (su, cu) = crate::trig::sin_cos(u3);
+        let zu3 = bd.z_u[2];
+        let pos = |y: f64, z: f64| (-zu3 * su + y * cs - z * ss, zu3 * cu + y * ss + z * cs);
+        let bottom = pos(0.0, bd.z_bottom);
+        let mut fixed = [(0.0, 0.0); N_COMPARTMENTS];
+        let mut balls = [(0.0, 0.0); N_COMPARTMENTS];
+        for (c, cp) in bd.compartments.iter().enumerate() {
+            let p = &cp.pendulum;
+            let (yf, zf) = pos(0.0, cp.z_fixed);
+            fixed[c] = ((yf - bottom.0) * (-p.fixed_mass * G), zf - bottom.1);
+            if p.pendulum_mass > 0.0 {
+                let th = x[idx::TH + c];
+                let (st, ct) = crate::trig::sin_cos(th);
+                let (yb, zb) = (p.a_p * st, cp.b_centre - p.b_p * ct);
+                let (yp, zp) = pos(yb, zb);
+                balls[c] = ((yp - bottom.0) * (-p.pendulum_mass * G), zp - bottom.1);
+            }
+        }
+        OutputGeometry {
+            ltr,
+            largest,
+            lift,
+            fixed,
+            balls,
+        }
+    }
+
+    /// The outputs at state `x` with the current inputs, from its [`Model::output_geometry`] and
+    /// `k` = f(x) the right-hand side there.
+    fn outputs_from(&self, x: &State, geometry: &OutputGeometry, k: &State) -> Outputs {
         let bd = &self.bodies;
         let a_in = self.inputs.a_y;
         let ud = Speeds::from_fn(|j, _| k[j]);
@@ -561,44 +670,25 @@ impl Model {
                 0.0
             }
         };
-        let mut ltr = [0.0; 3];
-        let mut lift = false;
-        for (i, l) in ltr.iter_mut().enumerate() {
-            let u = x[idx::U + i];
-            lift |= (bd.k_t[i] * u).abs() >= bd.lim[i];
-            *l = bd.tyre_moment(i, u) / bd.lim[i];
-        }
-        let largest = ltr
-            .iter()
-            .copied()
-            .fold(0.0_f64, |m, v| if v.abs() > m.abs() { v } else { m });
         // Liquid forces on the tank (fixed masses and balls), lateral with the linearised
         // accelerations, vertical = weight; moment about the tank's lowest point.
-        let (s3, u3) = (x[idx::S + 2], x[idx::U + 2]);
-        let (ss, cs) = crate::trig::sin_cos(s3);
-        let (su, cu) = crate::trig::sin_cos(u3);
         let zu3 = bd.z_u[2];
-        let pos = |y: f64, z: f64| (-zu3 * su + y * cs - z * ss, zu3 * cu + y * ss + z * cs);
-        let bottom = pos(0.0, bd.z_bottom);
         let (mut fy, mut mom) = (0.0, 0.0);
-        for (c, cp) in self.bodies.compartments.iter().enumerate() {
+        for (c, cp) in bd.compartments.iter().enumerate() {
             let p = &cp.pendulum;
             let b = trailer_base(g, cp.xi);
             let a_rel_f = -cp.z_fixed * ud[idx::S_DOT + 2] - zu3 * ud[idx::U_DOT + 2];
             let fyf = -p.fixed_mass * (a + base(b) + a_rel_f);
-            let (yf, zf) = pos(0.0, cp.z_fixed);
             let mut fyc = fyf;
-            mom += (yf - bottom.0) * (-p.fixed_mass * G) - (zf - bottom.1) * fyf;
+            let (weight, lever) = geometry.fixed[c];
+            mom += weight - lever * fyf;
             if p.pendulum_mass > 0.0 {
-                let th = x[idx::TH + c];
-                let (st, ct) = crate::trig::sin_cos(th);
-                let (yb, zb) = (p.a_p * st, cp.b_centre - p.b_p * ct);
                 let a_rel = p.a_p * ud[idx::TH_DOT + c]
                     - (cp.b_centre - p.b_p) * ud[idx::S_DOT + 2]
                     - zu3 * ud[idx::U_DOT + 2];
                 let fyp = -p.pendulum_mass * (a + base(b) + a_rel);
-                let (yp, zp) = pos(yb, zb);
-                mom += (yp - bottom.0) * (-p.pendulum_mass * G) - (zp - bottom.1) * fyp;
+                let (weight, lever) = geometry.balls[c];
+                mom += weight - lever * fyp;
                 fyc += fyp;
             }
             fy += fyc;
@@ -614,8 +704,8 @@ impl Model {
             roll_angle: x[idx::S + 2],
             roll_angles: std::array::from_fn(|i| x[idx::S + i]),
             unsprung_roll_angles: std::array::from_fn(|i| x[idx::U + i]),
-            load_transfer_ratios: ltr,
-            load_transfer_ratio: largest,
+            load_transfer_ratios: geometry.ltr,
+            load_transfer_ratio: geometry.largest,
             articulation_angle: x[idx::GAMMA],
             trailer_lateral_acceleration: trailer_ay,
             trailer_yaw_rate: x[idx::R1] - x[idx::GAMMA_DOT],
@@ -626,7 +716,7 @@ impl Model {
             pendulum_angles: std::array::from_fn(|c| x[idx::TH + c]),
             slosh_force: fy,
             slosh_moment: mom,
-            wheel_lift: lift,
+            wheel_lift: geometry.lift,
         }
     }
 

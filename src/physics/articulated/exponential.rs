@@ -59,7 +59,7 @@ pub struct Etdrk4 {
 
 /// The Jacobian rows of the speeds at rest, zero inputs (central differences; A need not be exact:
 /// N takes whatever A leaves out).
-fn linear_part(bodies: &Bodies) -> SMatrix<f64, NU, NX> {
+pub fn linear_part(bodies: &Bodies) -> SMatrix<f64, NU, NX> {
     let mut a = SMatrix::<f64, NU, NX>::zeros();
     let zero = State::zeros();
     for k in 0..NX {

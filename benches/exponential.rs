@@ -60,7 +60,7 @@ fn steps(c: &mut Criterion) {
     g.bench_function("fill_change_only", |b| {
         b.iter(|| {
             j += 1;
-            black_box(fill.set_fill(0, drained(j)).unwrap())
+            black_box(fill.set_fill(0, drained(j))).unwrap()
         })
     });
     g.finish();

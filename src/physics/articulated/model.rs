@@ -490,12 +490,15 @@ impl Model {
         // an explicit Euler step at the end, so that the time advances by dt exactly.
         let h = canonical_step(dt / n);
         let rest = dt - n * h;
-        let etd = match &self.etd {
+        let etd = match &mut self.etd {
             Some(e) if e.h.to_bits() == h.to_bits() => e.clone(),
-            _ => {
-                let e = Arc::new(Etdrk4::new(&self.bodies, h));
-                self.etd = Some(e.clone());
-                e
+            slot => {
+                // In place when no clone of the model shares the matrices, else in a new Arc.
+                match slot.as_mut().and_then(Arc::get_mut) {
+                    Some(e) => e.rebuild(&self.bodies, h),
+                    None => *slot = Some(Arc::new(Etdrk4::new(&self.bodies, h))),
+                }
+                slot.clone().expect("set above")
             }
         };
         let (delta, a_y) = (self.road_wheel_angle(), self.inputs.a_y);

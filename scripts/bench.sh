@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs the criterion benches (benches/core.rs, fmu.rs, studies.rs, rollover.rs) in release and prints one table:
+# Runs the criterion benches (benches/core.rs, fmu.rs, studies.rs, rollover.rs, exponential.rs) in release and prints one table:
 # figure, measured (criterion's median), goal, met?. The numbers come from criterion's
 # <target>/criterion/<name>/new/estimates.json, not from its text output.
 #   scripts/bench.sh               run all benches, then print the table
@@ -95,7 +95,7 @@ fi
 if [ "${1:-}" != "--table-only" ]; then
   [ "${1:-}" = "--" ] && shift
   echo "load before: $(uptime)"
-  cargo bench --bench core --bench fmu --bench studies --bench rollover -- "$@" 2>&1 | tee "$log"
+  cargo bench --bench core --bench fmu --bench studies --bench rollover --bench exponential -- "$@" 2>&1 | tee "$log"
   echo "load after:  $(uptime)"
 fi
 python3 - "$target/criterion" "$log" <<'PY'
@@ -164,6 +164,13 @@ for liquid in ("sloshing", "rigid"):
 mp = median_ns("rollover/map_810_two_threads")
 row("rollover map 3 tanks x 9 fills x 15 frequencies x 2 cargoes, 2 threads", fmt_t(mp), "< 60 s",
     None if mp is None else mp < 60e9)
+etd = median_ns("etdrk4/new_1ms")
+row("tractor-semitrailer: ETDRK4 matrices of a 1 ms step (rebuild)", fmt_t(etd), "well below 100 us",
+    None if etd is None else etd < 100e3)
+drain = median_ns("articulated_1ms/drained_tank")
+if drain is not None:
+    row("  set_fill + 1 ms step (a tank drained: rebuild every step)", fmt_t(drain), "< 1 ms", drain < 1e6)
+    row("  real-time factor", f"{1e6 / drain:,.1f}x", "> 1x", drain < 1e6)
 
 w = [max(len(r[i]) for r in rows + [("figure", "measured", "goal", "met?")]) for i in range(4)]
 line = lambda r: "| " + " | ".join(c.ljust(w[i]) for i, c in enumerate(r)) + " |"

@@ -132,8 +132,8 @@ type Padded = SMatrix<f64, PAD, NX>;
 /// The weighted 1-norm ||D^-1 h A D||_1, D = diag(1 on the speeds, d on the coordinates),
 /// minimised over d = 2^0 .. 2^-16. It is a norm of h A, so the truncation bound holds in it;
 /// and a power-of-two D changes no rounding, so the computation in the original coordinates is
-/// the computation in the balanced ones. Much smaller than the plain 1-norm (about 2.6 against 11
-/// at 1 ms, paper preset at 20 m/s): the stiffness columns of A (spring and tyre rates over
+/// the computation in the balanced ones. Much smaller than the plain 1-norm (about 1.6 against 11
+/// for hA at 1 ms, paper preset at 20 m/s): the stiffness columns of A (spring and tyre rates over
 /// inertias, up to about 1e4 1/s^2) meet the unit rows q' = u.
 pub fn weighted_norm(a_u: &SMatrix<f64, NU, NX>, active: &[bool; NU], h: f64) -> f64 {
     let sums: [f64; NX] =

@@ -392,7 +392,8 @@ fn snapshot_restores_bit_for_bit() {
 
 /// A steer change at a kept state finishes the first stage and the outputs from what the last
 /// evaluation kept (no new evaluation): the bits of a fresh evaluation at the same state and
-/// inputs, at every step of a serpentine, for the steppers, modes, cargo and lever arms.
+/// inputs, at every step of a serpentine, for the steppers, modes, cargo and lever arms (and the
+/// states a mode does not have stay exactly zero).
 #[test]
 fn steer_change_at_a_kept_state_gives_the_bits_of_a_fresh_evaluation() {
     let cases = [
@@ -416,6 +417,18 @@ fn steer_change_at_a_kept_state_gives_the_bits_of_a_fresh_evaluation() {
         ),
         (
             Mode::Vehicle,
+            LiquidModel::Sloshing,
+            RollGeometry::Exact,
+            Stepper::Adaptive,
+        ),
+        (
+            Mode::RollPlane,
+            LiquidModel::Sloshing,
+            RollGeometry::Exact,
+            Stepper::Exponential,
+        ),
+        (
+            Mode::RollPlane,
             LiquidModel::Sloshing,
             RollGeometry::Exact,
             Stepper::Adaptive,
@@ -460,6 +473,12 @@ fn steer_change_at_a_kept_state_gives_the_bits_of_a_fresh_evaluation() {
         let o = kept.outputs();
         if mode == Mode::Vehicle {
             assert!(o.articulation_angle.abs() > 1e-4, "{mode:?}: {o:?}");
+        } else {
+            // The yaw plane is not a degree of freedom here: its states stay exactly zero.
+            let x = kept.state();
+            for j in [idx::V1, idx::R1, idx::GAMMA_DOT, idx::GAMMA] {
+                assert_eq!(x[j], 0.0, "{mode:?} {stepper:?}: state {j}");
+            }
         }
         assert!(o.roll_angle.abs() > 1e-4, "{mode:?}: {o:?}");
     }

@@ -254,7 +254,8 @@ fn do_step_does_not_allocate() {
 
 /// The tractor tank-semitrailer (`vehicle = tractor_semitrailer`, four individual fills) in a
 /// master's loop allocates nothing either: fmi2SetReal of the steer, fmi2DoStep of 1 ms,
-/// fmi2GetReal of three outputs, 1,999 times after a first step of the same length.
+/// fmi2GetReal of three outputs, 1,999 times after a first step of the same length; and then with
+/// `fill_1` changed before each of 500 steps (a tank being drained).
 #[test]
 fn tractor_semitrailer_do_step_does_not_allocate() {
     let guid = CString::new(tanker_slosh::fmi2::guid()).unwrap();
@@ -301,9 +302,9 @@ fn tractor_semitrailer_do_step_does_not_allocate() {
             vr("articulation_angle"),
         ];
         let mut y = [0.0; 3];
-        // The exponential stepper builds its matrices on the first step of a step length (and
-        // after a change of fill or parameters; docs/model.md section 8.8): that step allocates,
-        // once. The master's loop after it must not.
+        // The exponential stepper builds its matrices on the first step (docs/model.md section
+        // 8.8): that step allocates, once; later rebuilds (a new fill) reuse that storage. The
+        // master's loop after it must not allocate.
         assert_eq!(fmi2DoStep(c, 0.0, 1e-3, 1), Fmi2Status::Ok);
         let mut t = 1e-3;
         COUNTING.store(true, Ordering::SeqCst);
@@ -324,10 +325,32 @@ fn tractor_semitrailer_do_step_does_not_allocate() {
         let n = ALLOCATIONS.load(Ordering::SeqCst);
         assert!(y.iter().all(|v| v.is_finite()));
         assert!(y[2].abs() > 0.0, "the semitrailer articulates");
-        fmi2FreeInstance(c);
         assert_eq!(
             n, 0,
             "the tractor-semitrailer's SetReal/DoStep/GetReal loop allocated"
+        );
+        // A tank drained at every step: each step rebuilds the stepper's matrices, in place.
+        COUNTING.store(true, Ordering::SeqCst);
+        for k in 0..500 {
+            let fill = 0.8 - 1e-4 * k as f64;
+            assert_eq!(fmi2SetReal(c, &fills[0], 1, &fill), Fmi2Status::Ok);
+            assert!(matches!(
+                fmi2DoStep(c, t, 1e-3, 1),
+                Fmi2Status::Ok | Fmi2Status::Warning
+            ));
+            assert_eq!(
+                fmi2GetReal(c, outs.as_ptr(), 3, y.as_mut_ptr()),
+                Fmi2Status::Ok
+            );
+            t += 1e-3;
+        }
+        COUNTING.store(false, Ordering::SeqCst);
+        let n = ALLOCATIONS.load(Ordering::SeqCst);
+        assert!(y.iter().all(|v| v.is_finite()));
+        fmi2FreeInstance(c);
+        assert_eq!(
+            n, 0,
+            "a fill change at every step (a drained tank) allocated"
         );
     }
 }

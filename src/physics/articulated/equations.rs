@@ -414,13 +414,23 @@ impl Bodies {
                 m[(j, j)] = 1.0;
             }
         }
-        let m_inv = m.try_inverse().ok_or_else(|| {
+        let mut m_inv = m.try_inverse().ok_or_else(|| {
             crate::params::ParamError::new(
                 "vehicle",
                 f64::NAN,
                 "mass matrix is singular (check the inertias)",
             )
         })?;
+        // An inactive speed's row of M is a unit row, so is its row of the inverse: exactly, so
+        // that its acceleration is its zero force and the speed stays zero (the elimination
+        // leaves round-off there otherwise).
+        for j in 0..NU {
+            if !active[j] {
+                for k in 0..NU {
+                    m_inv[(j, k)] = if j == k { 1.0 } else { 0.0 };
+                }
+            }
+        }
         Ok(Self {
             mode,
             roll_geometry,

@@ -180,9 +180,12 @@ pub struct Model {
     outputs: Outputs,
     /// What the outputs need from the state alone, at `x` (kept with `outputs`).
     output_geometry: OutputGeometry,
-    /// The exponential stepper's matrices for the current bodies and the last internal step
-    /// length (derived: rebuilt when the bodies change).
+    /// The exponential stepper's matrices for the last internal step length (derived: rebuilt,
+    /// in place when not shared, at the first step after the bodies or the step length change).
     etd: Option<Arc<Etdrk4>>,
+    /// Whether `etd` was built for the current bodies (a fill or configuration change clears it;
+    /// the next step rebuilds the matrices in place).
+    etd_current: bool,
 }
 
 impl Model {
@@ -212,6 +215,7 @@ impl Model {
             outputs: Outputs::default(),
             output_geometry: OutputGeometry::default(),
             etd: None,
+            etd_current: false,
         };
         model.refresh_outputs()?;
         Ok(model)
@@ -285,7 +289,7 @@ impl Model {
         let before = self.clone();
         self.modal = modal;
         self.bodies = bodies;
-        self.etd = None;
+        self.etd_current = false;
         self.solver.method = config.solver.method;
         self.solver.rtol = config.solver.tolerance;
         self.solver.atol = config.solver.tolerance * 1e-2;
@@ -337,7 +341,8 @@ impl Model {
         let mut saved_bodies = None;
         if inputs.fills != self.inputs.fills {
             let bodies = bodies_for(&self.config, self.modal.as_deref(), &inputs.fills)?;
-            saved_bodies = Some((std::mem::replace(&mut self.bodies, bodies), self.etd.take()));
+            let old = std::mem::replace(&mut self.bodies, bodies);
+            saved_bodies = Some((old, std::mem::replace(&mut self.etd_current, false)));
         }
         self.k_first = None;
         self.k_first_free = None;
@@ -346,7 +351,7 @@ impl Model {
         self.refresh_outputs().inspect_err(|_| {
             (self.inputs, self.x, self.k_first, self.k_first_free) = saved;
             if let Some((b, e)) = saved_bodies.take() {
-                (self.bodies, self.etd) = (b, e);
+                (self.bodies, self.etd_current) = (b, e);
             }
         })
     }
@@ -543,8 +548,9 @@ impl Model {
         let h = canonical_step(dt / n);
         let rest = dt - n * h;
         let etd = match &mut self.etd {
-            Some(e) if e.h.to_bits() == h.to_bits() => e.clone(),
+            Some(e) if self.etd_current && e.h.to_bits() == h.to_bits() => e.clone(),
             slot => {
+                self.etd_current = true;
                 // In place when no clone of the model shares the matrices, else in a new Arc.
                 match slot.as_mut().and_then(Arc::get_mut) {
                     Some(e) => e.rebuild(&self.bodies, h),

@@ -59,10 +59,15 @@ pub struct Etdrk4 {
     pub a_u: SMatrix<f64, NU, NX>,
     /// e^{hA/2}.
     pub e_half: Square,
-    /// [e^{hA/2}; e^{hA}] stacked: both products with the state in one pass.
-    pub e_both: SMatrix<f64, { 2 * NX }, NX>,
+    /// e^{hA} (a product of its own: the 24 sums of a 24-row product stay in registers, a
+    /// stacked 48-row one's do not).
+    pub e_full: Square,
     /// Q = (h/2) phi_1(hA/2) on the speed columns.
     pub q: Wide,
+    /// [e^{hA/2} Q - Q, 2 Q] side by side: the third stage c = e^{hA/2} a + Q (2 N_b - N_x)
+    /// with a = e^{hA/2} x + Q N_x is e^{hA} x + [e^{hA/2} Q - Q, 2 Q] [N_x; N_b], one product
+    /// with the stacked remainders instead of a 24 x 24 and a 24 x 13 one.
+    pub c_stage: SMatrix<f64, NX, { 2 * NU }>,
     /// Cox-Matthews' [f_1, f_2, f_3] (each times h) on the speed columns, side by side: the final
     /// combination in one pass.
     pub f: SMatrix<f64, NX, { 3 * NU }>,
@@ -270,13 +275,15 @@ pub fn squarings(norm: f64) -> i32 {
     s
 }
 
-/// The first and second halves of a stacked 48-vector.
+/// Vectors of speeds one above the other (M = K NU).
 #[inline(always)]
-fn halves(v: &SVector<f64, { 2 * NX }>) -> (State, State) {
-    (
-        State::from_fn(|i, _| v[i]),
-        State::from_fn(|i, _| v[NX + i]),
-    )
+fn stack<const K: usize, const M: usize>(parts: &[&Speeds; K]) -> SVector<f64, M> {
+    debug_assert_eq!(M, K * NU);
+    let mut v = SVector::<f64, M>::zeros();
+    for (k, p) in parts.iter().enumerate() {
+        v.as_mut_slice()[k * NU..(k + 1) * NU].copy_from_slice(p.as_slice());
+    }
+    v
 }
 
 impl Etdrk4 {
@@ -286,8 +293,9 @@ impl Etdrk4 {
             h,
             a_u: SMatrix::zeros(),
             e_half: Square::zeros(),
-            e_both: SMatrix::zeros(),
+            e_full: Square::zeros(),
             q: Wide::zeros(),
+            c_stage: SMatrix::zeros(),
             f: SMatrix::zeros(),
         };
         e.rebuild(bodies, h);
@@ -318,10 +326,16 @@ impl Etdrk4 {
         // z = h/2 here (exactly: powers of two).
         self.e_half = full_exponential(&c, &stiffness(z));
         self.q = part(&c, 1) * (0.5 * h);
+        let eq = mul(&self.e_half, &self.q);
+        self.c_stage
+            .fixed_columns_mut::<NU>(0)
+            .copy_from(&(eq - self.q));
+        self.c_stage
+            .fixed_columns_mut::<NU>(NU)
+            .copy_from(&(self.q * 2.0));
         let c = double(&self.e_half, &c);
         let e_full = full_exponential(&c, &stiffness(h));
-        self.e_both.fixed_rows_mut::<NX>(0).copy_from(&self.e_half);
-        self.e_both.fixed_rows_mut::<NX>(NX).copy_from(&e_full);
+        self.e_full = e_full;
         // Cox and Matthews' f_1, f_2, f_3 (eq. 29, times h) from phi_1..phi_3(hA): f1 + 4 f2 + f3
         // = phi_1, so that a constant N is integrated exactly (a steady state stays put).
         let (cd, w) = (c.as_slice(), NX * NU);
@@ -352,23 +366,18 @@ impl Etdrk4 {
         mut rhs: impl FnMut(&State) -> State,
     ) -> Option<(State, State)> {
         let n_x = self.remainder(fx, x);
-        let (ex, e2x) = halves(&mat_vec(&self.e_both, x));
+        let (ex, e2x) = (mat_vec(&self.e_half, x), mat_vec(&self.e_full, x));
         let a = ex + mat_vec(&self.q, &n_x);
         let fa = rhs(&a);
         let n_a = self.remainder(&fa, &a);
         let b = ex + mat_vec(&self.q, &n_a);
         let fb = rhs(&b);
         let n_b = self.remainder(&fb, &b);
-        let c = mat_vec(&self.e_half, &a) + mat_vec(&self.q, &(2.0 * n_b - n_x));
+        let c = e2x + mat_vec(&self.c_stage, &stack(&[&n_x, &n_b]));
         let fc = rhs(&c);
         let n_c = self.remainder(&fc, &c);
         let n_ab = 2.0 * (n_a + n_b);
-        let stacked = SVector::<f64, { 3 * NU }>::from_fn(|i, _| match i / NU {
-            0 => n_x[i],
-            1 => n_ab[i - NU],
-            _ => n_c[i - 2 * NU],
-        });
-        let x_new = e2x + mat_vec(&self.f, &stacked);
+        let x_new = e2x + mat_vec(&self.f, &stack(&[&n_x, &n_ab, &n_c]));
         let f_new = rhs(&x_new);
         if x_new.iter().chain(f_new.iter()).all(|v| v.is_finite()) {
             Some((x_new, f_new))
@@ -465,12 +474,15 @@ mod tests {
         let new = Etdrk4::new(bodies, h);
         let r = reference(bodies, h);
         let f = |b: usize| dynamic(&new.f.fixed_columns::<NU>(b * NU).into_owned());
-        let e_full = dynamic(&new.e_both.fixed_rows::<NX>(NX).into_owned());
-        let e_half_both = dynamic(&new.e_both.fixed_rows::<NX>(0).into_owned());
+        // The third stage's [e^{hA/2} Q - Q, 2 Q] from the reference's factors.
+        let mut c_stage = DMatrix::zeros(NX, 2 * NU);
+        let eq = &r.e_half * &r.q;
+        c_stage.columns_mut(0, NU).copy_from(&(&eq - &r.q));
+        c_stage.columns_mut(NU, NU).copy_from(&(&r.q * 2.0));
         let d = [
             relative(&dynamic(&new.e_half), &r.e_half),
-            relative(&e_half_both, &r.e_half),
-            relative(&e_full, &r.e_full),
+            relative(&dynamic(&new.e_full), &r.e_full),
+            relative(&dynamic(&new.c_stage), &c_stage),
             relative(&dynamic(&new.q), &r.q),
             relative(&f(0), &r.f[0]),
             relative(&f(1), &r.f[1]),

@@ -255,7 +255,8 @@ fn stop_on_wheel_lift_on_any_axle() {
     assert_eq!(term, 1);
 }
 
-/// The single unit reads the documented 0 on the tractor-semitrailer's own outputs (never NaN).
+/// The single unit reads the documented 0 on the tractor-semitrailer's own outputs (never NaN),
+/// and refuses bad values of the inputs it does not read.
 #[test]
 fn single_unit_reads_zero_on_the_semitrailer_outputs() {
     let f = Fmu::ready(&[]);
@@ -269,6 +270,27 @@ fn single_unit_reads_zero_on_the_semitrailer_outputs() {
             assert_eq!(f.get(n), 0.0, "{n}");
         }
     }
+    // The single unit does not read fill_1..fill_4, but a bad one is refused all the same, as is
+    // a bad steer beside kept fills (the single unit's own check); nothing changes.
+    let before: Vec<u64> = NAMES.iter().map(|n| f.get(n).to_bits()).collect();
+    for (name, v, words) in [
+        ("fill_4", 1.5, ["fill_4", "1.5", "[0, 1]"]),
+        ("steer", f64::INFINITY, ["steer", "inf", "finite"]),
+        ("fill", 1.01, ["fill", "1.01", "[0, 1]"]),
+    ] {
+        let mut saved: Fmi2FmuState = ptr::null_mut();
+        assert_eq!(f.get_state(&mut saved), Fmi2Status::Ok);
+        assert_eq!(f.set(name, v), Fmi2Status::Error, "{name} = {v}");
+        let msg = f.last_error();
+        for w in words {
+            assert!(msg.contains(w), "{name} = {v}: {msg:?} lacks {w:?}");
+        }
+        let after: Vec<u64> = NAMES.iter().map(|n| f.get(n).to_bits()).collect();
+        assert_eq!(after, before, "{name} = {v} changed the outputs");
+        assert_eq!(unsafe { fmi2SetFMUstate(f.c, saved) }, Fmi2Status::Ok);
+        f.free_state(&mut saved);
+    }
+    assert_eq!(f.set("fill_4", 0.3), Fmi2Status::Ok);
 }
 
 /// A Model Exchange instance (no resource location, logging off) reporting to `cb`.

@@ -473,9 +473,15 @@ impl Plant {
         }
     }
 
-    /// Sets the inputs; on error nothing changes.
+    /// Sets the inputs; on error nothing changes. Every input is checked as by
+    /// [`FmuInputs::validate`]; when `fill_1`..`fill_4` are the kept ones (checked when they were
+    /// set: what a master's steer change is), the single unit's own [`vehicle::Model::set_inputs`]
+    /// does that check, with the same names in the same order.
     pub fn set_inputs(&mut self, inputs: FmuInputs) -> Result<(), Error> {
-        inputs.validate()?;
+        let single = matches!(self.inner, Inner::SingleUnit(_));
+        if inputs.fills.map(f64::to_bits) != self.inputs.fills.map(f64::to_bits) || !single {
+            inputs.validate()?;
+        }
         match &mut self.inner {
             Inner::SingleUnit(m) => m.set_inputs(inputs.unit)?,
             Inner::TractorSemitrailer(m) => {

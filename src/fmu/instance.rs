@@ -932,23 +932,22 @@ impl<F: Face> Core<F> {
                 ))
             }
         }
-        let outputs = self.model.outputs();
+        let (lift, ltr, invalid) = self.model.step_report();
         let time = self.model.time();
         let mut status = Status::Ok;
-        let lift = outputs.wheel_lift;
         if lift && !self.lifted {
             self.log(
                 Status::Warning,
                 &[CAT_EVENTS, CAT_WARNING],
                 format_args!(
                     "{fname}: wheel lift at t = {time} s: load_transfer_ratio = {} (abs >= 1)",
-                    outputs.load_transfer_ratio
+                    ltr
                 ),
             );
             status = worst(status, Status::Warning);
         }
         self.lifted = lift;
-        if let Some(b) = outputs.invalid {
+        if let Some(b) = invalid {
             if self.warned.first(b.limit) {
                 self.log(
                     Status::Warning,
@@ -969,7 +968,7 @@ impl<F: Face> Core<F> {
                     "{fname}: stop_on_wheel_lift = true: a wheel lifted at t = {time} s (load_transfer_ratio = {}): \
                      the simulation ends here (this step returns {}Discard and {} is true; \
                      the results stop at t = {time} s)",
-                    outputs.load_transfer_ratio,
+                    ltr,
                     F::PREFIX,
                     F::TERMINATED
                 ),

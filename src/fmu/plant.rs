@@ -545,6 +545,23 @@ impl Plant {
         }
     }
 
+    /// Whether a wheel lifted, the load-transfer ratio, and the first limit of docs/limits.md
+    /// broken (the single unit's): the fields of [`Plant::outputs`] a step's end reports, without
+    /// assembling the rest.
+    #[inline]
+    pub fn step_report(&self) -> (bool, f64, Option<crate::params::Breach>) {
+        match &self.inner {
+            Inner::SingleUnit(m) => {
+                let (ltr, invalid) = m.lift_and_validity();
+                (ltr.abs() >= 1.0, ltr, invalid)
+            }
+            Inner::TractorSemitrailer(m) => {
+                let o = m.outputs();
+                (o.wheel_lift, o.load_transfer_ratio, None)
+            }
+        }
+    }
+
     /// The outputs at the current time and state.
     #[inline]
     pub fn outputs(&self) -> PlantOutputs {

@@ -871,6 +871,15 @@ impl Model {
         self.outputs_of(&self.x, &self.terms, self.inputs.steer)
     }
 
+    /// The load-transfer ratio and the first validity limit the current state breaks: the
+    /// [`Outputs`] `load_transfer_ratio` and `invalid`, without assembling the rest (what a step's
+    /// end reports).
+    #[inline]
+    pub fn lift_and_validity(&self) -> (f64, Option<Breach>) {
+        let ltr = self.terms[4];
+        (ltr, self.validity(&self.x, self.inputs.steer, ltr))
+    }
+
     /// Output `i` of [`Outputs::values`] at the current time and state (NaN past the end): a state
     /// or a term read where it is kept, any other output from the assembled outputs.
     #[inline]

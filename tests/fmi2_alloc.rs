@@ -301,28 +301,35 @@ fn tractor_semitrailer_do_step_does_not_allocate() {
             vr("load_transfer_ratio"),
             vr("articulation_angle"),
         ];
-        let mut y = [0.0; 3];
         // The exponential stepper builds its matrices on the first step (docs/model.md section
         // 8.8): that step allocates, once; later rebuilds (a new fill) reuse that storage. The
         // master's loop after it must not allocate.
         assert_eq!(fmi2DoStep(c, 0.0, 1e-3, 1), Fmi2Status::Ok);
         let mut t = 1e-3;
-        COUNTING.store(true, Ordering::SeqCst);
-        for k in 1..2000 {
-            let u = 0.05 * (k as f64 * 1e-3).sin();
+        // `n` master steps of 1 ms, each after `set(k)`: the allocations so far and the outputs
+        // read last.
+        let mut counted = |n: usize, set: &dyn Fn(usize)| {
+            let mut y = [0.0; 3];
+            COUNTING.store(true, Ordering::SeqCst);
+            for k in 0..n {
+                set(k);
+                assert!(matches!(
+                    fmi2DoStep(c, t, 1e-3, 1),
+                    Fmi2Status::Ok | Fmi2Status::Warning
+                ));
+                assert_eq!(
+                    fmi2GetReal(c, outs.as_ptr(), 3, y.as_mut_ptr()),
+                    Fmi2Status::Ok
+                );
+                t += 1e-3;
+            }
+            COUNTING.store(false, Ordering::SeqCst);
+            (ALLOCATIONS.load(Ordering::SeqCst), y)
+        };
+        let (n, y) = counted(1999, &|k| {
+            let u = 0.05 * ((k + 1) as f64 * 1e-3).sin();
             assert_eq!(fmi2SetReal(c, &steer, 1, &u), Fmi2Status::Ok);
-            assert!(matches!(
-                fmi2DoStep(c, t, 1e-3, 1),
-                Fmi2Status::Ok | Fmi2Status::Warning
-            ));
-            assert_eq!(
-                fmi2GetReal(c, outs.as_ptr(), 3, y.as_mut_ptr()),
-                Fmi2Status::Ok
-            );
-            t += 1e-3;
-        }
-        COUNTING.store(false, Ordering::SeqCst);
-        let n = ALLOCATIONS.load(Ordering::SeqCst);
+        });
         assert!(y.iter().all(|v| v.is_finite()));
         assert!(y[2].abs() > 0.0, "the semitrailer articulates");
         assert_eq!(
@@ -330,22 +337,10 @@ fn tractor_semitrailer_do_step_does_not_allocate() {
             "the tractor-semitrailer's SetReal/DoStep/GetReal loop allocated"
         );
         // A tank drained at every step: each step rebuilds the stepper's matrices, in place.
-        COUNTING.store(true, Ordering::SeqCst);
-        for k in 0..500 {
+        let (n, y) = counted(500, &|k| {
             let fill = 0.8 - 1e-4 * k as f64;
             assert_eq!(fmi2SetReal(c, &fills[0], 1, &fill), Fmi2Status::Ok);
-            assert!(matches!(
-                fmi2DoStep(c, t, 1e-3, 1),
-                Fmi2Status::Ok | Fmi2Status::Warning
-            ));
-            assert_eq!(
-                fmi2GetReal(c, outs.as_ptr(), 3, y.as_mut_ptr()),
-                Fmi2Status::Ok
-            );
-            t += 1e-3;
-        }
-        COUNTING.store(false, Ordering::SeqCst);
-        let n = ALLOCATIONS.load(Ordering::SeqCst);
+        });
         assert!(y.iter().all(|v| v.is_finite()));
         fmi2FreeInstance(c);
         assert_eq!(

@@ -116,15 +116,25 @@ fn refused_fills_name_the_variable_and_keep_the_state() {
     let clean = tractor(&setup);
     let f = tractor(&setup);
     assert_eq!(run(&clean, 0.0, 0.01, 50), run(&f, 0.0, 0.01, 50));
+    assert_refused(
+        &f,
+        &[
+            ("fill_3", 1.5, ["fill_3", "1.5", "[0, 1]"]),
+            ("fill_2", f64::NAN, ["fill_2", "NaN", "finite"]),
+            ("fill", -0.1, ["fill", "-0.1", "[0, 1]"]),
+        ],
+    );
+    assert_eq!(run(&clean, 0.5, 0.01, 50), run(&f, 0.5, 0.01, 50));
+}
+
+/// Each case (variable, value, words the message must contain) is refused with an error naming
+/// them and changes no output. An error leaves the instance in FMI 2.0's error state, so the host
+/// restores the state saved before the first case after each.
+fn assert_refused(f: &Fmu, cases: &[(&str, f64, [&str; 3])]) {
     let before: Vec<u64> = NAMES.iter().map(|n| f.get(n).to_bits()).collect();
-    // An error leaves the instance in FMI 2.0's error state: the host restores a saved state.
     let mut saved: Fmi2FmuState = ptr::null_mut();
     assert_eq!(f.get_state(&mut saved), Fmi2Status::Ok);
-    for (name, v, words) in [
-        ("fill_3", 1.5, ["fill_3", "1.5", "[0, 1]"]),
-        ("fill_2", f64::NAN, ["fill_2", "NaN", "finite"]),
-        ("fill", -0.1, ["fill", "-0.1", "[0, 1]"]),
-    ] {
+    for &(name, v, words) in cases {
         assert_eq!(f.set(name, v), Fmi2Status::Error, "{name} = {v}");
         let msg = f.last_error();
         for w in words {
@@ -135,7 +145,6 @@ fn refused_fills_name_the_variable_and_keep_the_state() {
         assert_eq!(unsafe { fmi2SetFMUstate(f.c, saved) }, Fmi2Status::Ok);
     }
     f.free_state(&mut saved);
-    assert_eq!(run(&clean, 0.5, 0.01, 50), run(&f, 0.5, 0.01, 50));
 }
 
 /// An FMU state saved mid-run, restored (in memory, and serialized into another instance),
@@ -272,24 +281,14 @@ fn single_unit_reads_zero_on_the_semitrailer_outputs() {
     }
     // The single unit does not read fill_1..fill_4, but a bad one is refused all the same, as is
     // a bad steer beside kept fills (the single unit's own check); nothing changes.
-    let before: Vec<u64> = NAMES.iter().map(|n| f.get(n).to_bits()).collect();
-    for (name, v, words) in [
-        ("fill_4", 1.5, ["fill_4", "1.5", "[0, 1]"]),
-        ("steer", f64::INFINITY, ["steer", "inf", "finite"]),
-        ("fill", 1.01, ["fill", "1.01", "[0, 1]"]),
-    ] {
-        let mut saved: Fmi2FmuState = ptr::null_mut();
-        assert_eq!(f.get_state(&mut saved), Fmi2Status::Ok);
-        assert_eq!(f.set(name, v), Fmi2Status::Error, "{name} = {v}");
-        let msg = f.last_error();
-        for w in words {
-            assert!(msg.contains(w), "{name} = {v}: {msg:?} lacks {w:?}");
-        }
-        let after: Vec<u64> = NAMES.iter().map(|n| f.get(n).to_bits()).collect();
-        assert_eq!(after, before, "{name} = {v} changed the outputs");
-        assert_eq!(unsafe { fmi2SetFMUstate(f.c, saved) }, Fmi2Status::Ok);
-        f.free_state(&mut saved);
-    }
+    assert_refused(
+        &f,
+        &[
+            ("fill_4", 1.5, ["fill_4", "1.5", "[0, 1]"]),
+            ("steer", f64::INFINITY, ["steer", "inf", "finite"]),
+            ("fill", 1.01, ["fill", "1.01", "[0, 1]"]),
+        ],
+    );
     assert_eq!(f.set("fill_4", 0.3), Fmi2Status::Ok);
 }
 

@@ -246,6 +246,11 @@ impl Model {
         }
     }
 
+    /// Drops the first stage and its assembly (after a change of state, inputs or configuration).
+    fn forget_first_stage(&mut self) {
+        (self.k_first, self.k_first_free) = (None, None);
+    }
+
     /// dx/dt at the current time, state and inputs (the integrator's first stage, kept with the
     /// state).
     pub fn derivative(&mut self) -> State {
@@ -274,8 +279,7 @@ impl Model {
         self.time = 0.0;
         self.x = State::zeros();
         self.solver.restart();
-        self.k_first = None;
-        self.k_first_free = None;
+        self.forget_first_stage();
         // At rest with a configuration and inputs that were accepted at rest: finite.
         let _ = self.refresh_outputs();
     }
@@ -295,8 +299,7 @@ impl Model {
         self.solver.atol = config.solver.tolerance * 1e-2;
         self.solver.max_step = config.solver.max_step;
         self.config = config;
-        self.k_first = None;
-        self.k_first_free = None;
+        self.forget_first_stage();
         self.enforce_mode();
         self.refresh_outputs().inspect_err(|_| *self = before)
     }
@@ -344,8 +347,7 @@ impl Model {
             let old = std::mem::replace(&mut self.bodies, bodies);
             saved_bodies = Some((old, std::mem::replace(&mut self.etd_current, false)));
         }
-        self.k_first = None;
-        self.k_first_free = None;
+        self.forget_first_stage();
         self.inputs = inputs;
         self.enforce_mode();
         self.refresh_outputs().inspect_err(|_| {
@@ -403,8 +405,7 @@ impl Model {
         self.time = s.time;
         self.x = State::from_column_slice(&s.x);
         self.solver.h_next = s.h_next;
-        self.k_first = None;
-        self.k_first_free = None;
+        self.forget_first_stage();
         self.enforce_mode();
         self.refresh_outputs().inspect_err(|_| *self = before)
     }

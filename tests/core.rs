@@ -863,3 +863,91 @@ fn overflowing_steer_change_is_refused_and_reads_stay_exact() {
     }
     assert_eq!(m.snapshot(), twin.snapshot());
 }
+
+/// A steer change at a kept state is refused exactly when a fresh evaluation at that state and
+/// steer has a non-finite output, and otherwise reads the same bits: over steers from 1 to 1e308
+/// (through the bound that shows the outputs finite without computing them, past it where they
+/// are computed and checked, and into overflow), in every mode.
+#[test]
+fn steer_change_is_refused_exactly_when_a_fresh_evaluation_overflows() {
+    for mode in Mode::ALL {
+        let cfg = ModelConfig {
+            mode,
+            steering_ratio: 20.0,
+            ..ModelConfig::default()
+        };
+        let mut m = Model::with_inputs(
+            cfg,
+            Inputs {
+                steer: 0.1,
+                a_y: 2.0,
+                ..Inputs::default()
+            },
+        )
+        .unwrap();
+        for _ in 0..20 {
+            m.step(0.001).unwrap();
+        }
+        let (mut accepted, mut refused) = (0, 0);
+        for e in 0..=308 {
+            for sign in [1.0, -1.0] {
+                let steer = sign * 10f64.powi(e);
+                let mut kept = m.clone();
+                let inputs = Inputs {
+                    steer,
+                    ..m.inputs()
+                };
+                let mut fresh = m.clone();
+                let fresh_result = fresh.set_state(&ModelState {
+                    inputs,
+                    ..m.snapshot()
+                });
+                match kept.set_inputs(inputs) {
+                    Ok(()) => {
+                        accepted += 1;
+                        assert!(fresh_result.is_ok(), "{mode:?} steer {steer:e}");
+                        for i in 0..tanker_slosh::outputs::OUTPUTS.len() {
+                            assert_eq!(
+                                kept.output(i).to_bits(),
+                                fresh.output(i).to_bits(),
+                                "{mode:?} steer {steer:e} output {i}"
+                            );
+                        }
+                        assert_eq!(kept.outputs(), fresh.outputs());
+                        assert_eq!(kept.derivative(), fresh.derivative());
+                        // The next step too (past about 1e4 error control cuts it to tiny
+                        // steps: slow, and no different in kind).
+                        if e > 4 {
+                            continue;
+                        }
+                        assert_eq!(
+                            kept.step(0.001).is_ok(),
+                            fresh.step(0.001).is_ok(),
+                            "{mode:?} steer {steer:e}"
+                        );
+                        assert_eq!(kept.snapshot(), fresh.snapshot());
+                    }
+                    Err(err) => {
+                        refused += 1;
+                        assert!(
+                            matches!(err, tanker_slosh::Error::NonFiniteOutput { .. }),
+                            "{err:?}"
+                        );
+                        assert!(fresh_result.is_err(), "{mode:?} steer {steer:e}");
+                        assert_eq!(kept.snapshot(), m.snapshot());
+                    }
+                }
+            }
+        }
+        if mode == Mode::Vehicle {
+            // Past ~1e300 the accelerations overflow.
+            assert!(
+                refused > 0 && accepted > 500,
+                "{accepted} accepted, {refused} refused"
+            );
+        } else {
+            // Without tyres the steer does not enter the equations.
+            assert_eq!(refused, 0);
+        }
+    }
+}

@@ -535,6 +535,16 @@ impl Plant {
         }
     }
 
+    /// Computes the single unit's outputs' terms now if a steer change left them to be computed
+    /// when read ([`vehicle::Model::settle_outputs`]): a master that reads several outputs then
+    /// computes them once.
+    #[inline]
+    pub fn settle_outputs(&mut self) {
+        if let Inner::SingleUnit(m) = &mut self.inner {
+            m.settle_outputs();
+        }
+    }
+
     /// Output `i` of [`OUTPUTS`]; for the single unit's own rows, read in place (what a master
     /// reads every step), without assembling the outputs.
     #[inline]

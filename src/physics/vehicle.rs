@@ -99,6 +99,9 @@ struct Bodies {
     mh2_sf: f64,
     /// 1 / V in vehicle mode (0 otherwise: no tyre forces there).
     inv_speed: f64,
+    /// Whether every parameter the outputs' terms are built from is at most [`ATOM_BOUND`] in
+    /// magnitude: the premise of [`Model::terms_surely_finite`].
+    atoms_bounded: bool,
 }
 
 /// What the outputs need from one evaluation of [`Model::accelerations`] besides the accelerations:
@@ -255,8 +258,10 @@ pub struct Model {
     /// The outputs that need an evaluation ([`DIFFERENTIABLE_OUTPUTS`]) at `time` and `x` with the
     /// current inputs; with the state, the steer and the fill they give every output, which
     /// [`Model::outputs`] assembles when asked. All outputs are finite: the model refuses any change
-    /// that would make one of them non-finite.
-    terms: [f64; 5],
+    /// that would make one of them non-finite. None after a steer change whose terms
+    /// [`Model::terms_surely_finite`] showed finite without computing them: they are then computed
+    /// from `x`, `k_first` (then known) and `k_first_kin` when read.
+    terms: Option<[f64; 5]>,
 }
 
 /// The part of a model that changes during a simulation: enough to continue bit-for-bit.
@@ -294,7 +299,7 @@ impl Model {
             solver,
             k_first: None,
             k_first_kin: StageKinematics::default(),
-            terms: [0.0; 5],
+            terms: None,
         };
         model.refresh_outputs()?;
         Ok(model)
@@ -307,7 +312,7 @@ impl Model {
         self.prime();
         let terms = self.terms_at(&self.x, self.k_first.as_ref(), &self.k_first_kin);
         self.check_outputs(&self.x, &terms, self.inputs.steer)?;
-        self.terms = terms;
+        self.terms = Some(terms);
         Ok(())
     }
 
@@ -390,12 +395,18 @@ impl Model {
             && inputs.a_y.to_bits() == self.inputs.a_y.to_bits()
         {
             // Only the steer changed at a known first stage: the same state and kinematics, the
-            // accelerations finished with the new steer (the bits a fresh evaluation gives), and
-            // the outputs' terms from them (checked; the rest of the outputs on demand).
+            // accelerations finished with the new steer (the bits a fresh evaluation gives). The
+            // outputs' terms are computed from them when read; here they only need to be finite:
+            // shown by a bound when it holds, else computed and checked.
             let acc = self.finish(&self.k_first_kin.solve, inputs.steer);
             let k = xdot_of(&self.x, &Vector4::from(acc));
-            let terms = self.terms_at(&self.x, Some(&k), &self.k_first_kin);
-            self.check_outputs(&self.x, &terms, inputs.steer)?;
+            let terms = if self.terms_surely_finite(&self.x, &acc, &self.k_first_kin) {
+                None
+            } else {
+                let terms = self.terms_at(&self.x, Some(&k), &self.k_first_kin);
+                self.check_outputs(&self.x, &terms, inputs.steer)?;
+                Some(terms)
+            };
             (self.inputs, self.k_first, self.terms) = (inputs, Some(k), terms);
             return Ok(());
         }
@@ -570,7 +581,7 @@ impl Model {
         if let Some(kin) = kin {
             self.k_first_kin = kin;
         }
-        self.terms = terms;
+        self.terms = Some(terms);
         Ok(stats)
     }
 
@@ -868,7 +879,27 @@ impl Model {
     /// evaluation here).
     #[inline]
     pub fn outputs(&self) -> Outputs {
-        self.outputs_of(&self.x, &self.terms, self.inputs.steer)
+        self.outputs_of(&self.x, &self.terms(), self.inputs.steer)
+    }
+
+    /// The kept [`DIFFERENTIABLE_OUTPUTS`], computed now when a steer change left them to be
+    /// computed when read.
+    #[inline]
+    fn terms(&self) -> [f64; 5] {
+        match self.terms {
+            Some(t) => t,
+            None => self.terms_at(&self.x, self.k_first.as_ref(), &self.k_first_kin),
+        }
+    }
+
+    /// Computes and keeps the outputs' terms if a steer change left them to be computed when read,
+    /// so that reading several outputs computes them once (fmi2GetReal calls this first). Changes
+    /// no value that can be read.
+    #[inline]
+    pub fn settle_outputs(&mut self) {
+        if self.terms.is_none() {
+            self.terms = Some(self.terms());
+        }
     }
 
     /// The load-transfer ratio and the first validity limit the current state breaks: the
@@ -876,7 +907,7 @@ impl Model {
     /// end reports).
     #[inline]
     pub fn lift_and_validity(&self) -> (f64, Option<Breach>) {
-        let ltr = self.terms[4];
+        let ltr = self.terms()[4];
         (ltr, self.validity(&self.x, self.inputs.steer, ltr))
     }
 
@@ -886,7 +917,7 @@ impl Model {
     pub fn output(&self, i: usize) -> f64 {
         match OUTPUT_SOURCES.get(i) {
             Some(OutputSource::State(j)) => self.x[*j],
-            Some(OutputSource::Term(j)) => self.terms[*j],
+            Some(OutputSource::Term(j)) => self.terms()[*j],
             Some(OutputSource::Assembled) => self.outputs().value(i),
             None => f64::NAN,
         }
@@ -1014,15 +1045,64 @@ impl Model {
         }
         let mut dfz = fmul(tr.unsprung_mass, tr.unsprung_cg_height) * ev.a_y
             - (tr.roll_inertia * ev.acc[2] - tr.roll_yaw_inertia * ev.acc[1]);
-        let mut sum_fz = T::cst(fmul(tr.unsprung_mass, G));
         for i in 0..3 {
             let (ay, az) = ev.body_acc[i];
             let (yy, zz) = ev.body_pos[i];
             dfz = dfz + masses[i] * ((tr.roll_axis_height + zz) * ay - yy * (G + az));
-            sum_fz = sum_fz + masses[i] * (G + az);
         }
-        let ltr = fdiv(2.0, tr.track_width) * dfz / sum_fz;
+        let ltr = fdiv(2.0, tr.track_width) * dfz / self.vertical_load(&ev.body_acc);
         [fy, fz, mom, ev.a_y, ltr]
+    }
+
+    /// The sum of the vertical wheel loads, the LTR's denominator in [`Model::output_terms`]:
+    /// m_u G + sum over s, f, p of m_i (G + a_Z,i), from the bodies' accelerations (a_Y, a_Z).
+    #[inline(always)]
+    fn vertical_load<T: Real>(&self, body_acc: &[(T, T); 3]) -> T
+    where
+        f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
+    {
+        let bd = &self.bodies;
+        let masses = [bd.m_s, bd.m_f, bd.m_p];
+        let mut sum_fz = T::cst(fmul(self.config.truck.unsprung_mass, G));
+        for i in 0..3 {
+            sum_fz = sum_fz + masses[i] * (G + body_acc[i].1);
+        }
+        sum_fz
+    }
+
+    /// Whether [`Model::output_terms`] at state `x` with the accelerations `acc` and the kinematics
+    /// `kin` of its evaluation are surely finite, without computing them: a sufficient condition
+    /// (false says nothing). The appendix of docs/model.md ("Finite outputs") proves it: with every
+    /// quantity the terms are built from at most Q = [`ATOM_BOUND`] in magnitude (the parameters,
+    /// checked once in `Bodies::new`; here the four accelerations, r, phi', theta', the roll axis's
+    /// lateral acceleration and the input a_y; sines and cosines are at most 1), every intermediate
+    /// value of the slosh forces and moment, the lateral acceleration and the LTR's numerator is at
+    /// most 410 Q^6 < 1e153, so none overflows; the LTR's denominator, computed here with the same
+    /// operations (so the same bits), is then finite, and a magnitude of at least [`LOAD_FLOOR`]
+    /// keeps the quotient below 1e203.
+    #[inline(always)]
+    fn terms_surely_finite(&self, x: &State, acc: &[f64; 4], kin: &StageKinematics) -> bool {
+        let atoms = [
+            acc[0],
+            acc[1],
+            acc[2],
+            acc[3],
+            x[idx::R],
+            x[idx::PHI_DOT],
+            x[idx::THETA_DOT],
+            kin.base,
+            self.inputs.a_y,
+        ];
+        // One non-short-circuit fold: NaN fails the comparison.
+        let bounded = atoms.iter().fold(self.bodies.atoms_bounded, |ok, v| {
+            ok & (v.abs() <= ATOM_BOUND)
+        });
+        if !bounded {
+            return false;
+        }
+        let xa = [x[0], x[1], x[2], x[3], x[4], x[5]];
+        let ev = self.stage_terms(&xa, acc, kin, self.inputs.a_y);
+        self.vertical_load(&ev.body_acc).abs() >= LOAD_FLOOR
     }
 
     /// Exact directional derivatives at state `x` (restricted to the mode) with the current inputs,
@@ -1168,6 +1248,13 @@ where
 
 /// a b and a / b of two `f64` in the generic code (where the bound `f64: Mul<T>` would otherwise
 /// shadow `f64: Mul<f64>` in type inference).
+/// The bound Q of [`Model::terms_surely_finite`] on every quantity the outputs' terms are built
+/// from.
+const ATOM_BOUND: f64 = 1e25;
+/// The smallest magnitude of the sum of the vertical wheel loads [N] that
+/// [`Model::terms_surely_finite`] takes as keeping the LTR finite.
+const LOAD_FLOOR: f64 = 1e-50;
+
 #[inline(always)]
 fn fmul(a: f64, b: f64) -> f64 {
     a * b
@@ -1313,6 +1400,26 @@ impl Bodies {
             } else {
                 0.0
             },
+            atoms_bounded: [
+                tr.sprung_mass,
+                p.fixed_mass,
+                m_p,
+                h_s,
+                h_s + p.h_f,
+                a_p,
+                b_p,
+                h_s + p.section.b,
+                tr.unsprung_mass,
+                tr.unsprung_cg_height,
+                tr.roll_inertia,
+                tr.roll_yaw_inertia,
+                tr.roll_axis_height,
+                fdiv(2.0, tr.track_width),
+                config.speed,
+                G,
+            ]
+            .iter()
+            .all(|v| v.abs() <= ATOM_BOUND),
         }
     }
 }
@@ -1381,5 +1488,95 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// The terms of every combination of signs of the nine dynamic quantities at the bound Q of
+    /// [`Model::terms_surely_finite`], with the parameters at Q too (the largest magnitudes the
+    /// bound allows, where overflow would come first): the check passes and every term is finite.
+    #[test]
+    fn terms_at_the_bound_are_finite() {
+        let q = ATOM_BOUND;
+        let mut m = Model::new(ModelConfig::default()).unwrap();
+        assert!(m.bodies.atoms_bounded);
+        let bd = &mut m.bodies;
+        (bd.m_s, bd.m_f, bd.m_p, bd.h_s, bd.h1, bd.a_p, bd.b_p, bd.bc) = (q, q, q, q, q, q, q, q);
+        let tr = &mut m.config.truck;
+        (tr.unsprung_mass, tr.unsprung_cg_height, tr.roll_inertia) = (q, q, q);
+        (tr.roll_yaw_inertia, tr.roll_axis_height, tr.track_width) = (-q, q, 2.0 / q);
+        m.config.speed = q;
+        let mut passed = 0;
+        for (phi, th) in [(0.0, 0.0), (0.7, -2.2), (-2.4, 0.8), (1.5, 3.1)] {
+            for signs in 0u32..512 {
+                let sign = |i: u32| if signs >> i & 1 == 1 { -q } else { q };
+                let (s, c) = f64::sin_cos(phi);
+                let (st, ct) = f64::sin_cos(th);
+                m.inputs.a_y = sign(8);
+                let kin = StageKinematics {
+                    s,
+                    c,
+                    st,
+                    ct,
+                    base: sign(7),
+                    solve: SteerFree::default(),
+                };
+                let x = State::from([0.0, sign(4), phi, sign(5), th, sign(6)]);
+                let acc = [sign(0), sign(1), sign(2), sign(3)];
+                let xa = [x[0], x[1], x[2], x[3], x[4], x[5]];
+                let terms = m.output_terms(&xa, &acc, &kin, m.inputs.a_y);
+                if m.terms_surely_finite(&x, &acc, &kin) {
+                    passed += 1;
+                    assert!(
+                        terms.iter().all(|v| v.is_finite()),
+                        "{terms:?} at {phi}, {th}, signs {signs:b}"
+                    );
+                }
+                // Past the bound the check declines.
+                let x10 = State::from([0.0, 10.0 * sign(4), phi, sign(5), th, sign(6)]);
+                assert!(!m.terms_surely_finite(&x10, &acc, &kin));
+            }
+        }
+        assert!(passed >= 2000, "the check passed {passed} of 2048 times");
+        // A parameter past the bound turns the check off for the model.
+        let mut cfg = ModelConfig::default();
+        cfg.truck.roll_inertia = 10.0 * q;
+        assert!(!Bodies::new(&cfg, &m.pendulum).atoms_bounded);
+    }
+
+    /// Where the vertical wheel loads sum to zero the LTR is not finite; the check declines there
+    /// (its floor on the denominator), though every other quantity is small.
+    #[test]
+    fn terms_check_declines_a_vanishing_vertical_load() {
+        let mut cfg = ModelConfig::default();
+        (cfg.truck.unsprung_mass, cfg.truck.sprung_cg_height) = (0.0, 1.0);
+        let m = Model::with_inputs(
+            cfg,
+            Inputs {
+                fill: 0.0,
+                ..Inputs::default()
+            },
+        )
+        .unwrap();
+        let (bd, phi) = (&m.bodies, std::f64::consts::FRAC_PI_2);
+        assert_eq!((bd.m_f, bd.m_p, bd.h_s), (0.0, 0.0, 1.0));
+        let (s, c) = phi.sin_cos();
+        assert_eq!(s, 1.0);
+        let kin = StageKinematics {
+            s,
+            c,
+            st: 0.0,
+            ct: 1.0,
+            base: 0.0,
+            solve: SteerFree::default(),
+        };
+        // Roll acceleration G about the roll axis at a roll of 90 degrees: the sprung mass falls
+        // freely (a_Z = -G), and it is the only mass on the wheels.
+        let x = State::from([0.0, 0.0, phi, 0.0, 0.0, 0.0]);
+        let acc = [0.0, 0.0, G, 0.0];
+        let terms = m.output_terms(&[0.0, 0.0, phi, 0.0, 0.0, 0.0], &acc, &kin, 0.0);
+        assert!(!terms[4].is_finite(), "{terms:?}");
+        assert!(!m.terms_surely_finite(&x, &acc, &kin));
+        // The same with a small roll acceleration passes.
+        let acc = [0.0, 0.0, 0.5 * G, 0.0];
+        assert!(m.terms_surely_finite(&x, &acc, &kin));
     }
 }

@@ -39,33 +39,22 @@ pub const N_EVENT_INDICATORS: usize = 6;
 /// Number of the single unit's states (the first of [`STATE_NAMES`]).
 pub const N_UNIT_STATES: usize = crate::vehicle::STATE_NAMES.len();
 
-/// The variable of each continuous state, in the order of the host's state vector.
-pub const STATE_NAMES: [&str; N_STATES] = [
-    "sideslip",
-    "yaw_rate",
-    "roll_angle",
-    "roll_rate",
-    "pendulum_angle",
-    "pendulum_rate",
-    "articulation_rate",
-    "roll_rate_1",
-    "roll_rate_2",
-    "unsprung_roll_rate_1",
-    "unsprung_roll_rate_2",
-    "unsprung_roll_rate_3",
-    "pendulum_rate_2",
-    "pendulum_rate_3",
-    "pendulum_rate_4",
-    "articulation_angle",
-    "roll_angle_1",
-    "roll_angle_2",
-    "unsprung_roll_angle_1",
-    "unsprung_roll_angle_2",
-    "unsprung_roll_angle_3",
-    "pendulum_angle_2",
-    "pendulum_angle_3",
-    "pendulum_angle_4",
-];
+/// The variable of each continuous state, in the order of the host's state vector: the single
+/// unit's six under its names, then the tractor-semitrailer's other states under the core's names
+/// ([`ARTICULATED_STATE`] maps the first six onto the tractor-semitrailer's too).
+pub const STATE_NAMES: [&str; N_STATES] = {
+    let mut names = [""; N_STATES];
+    let mut i = 0;
+    while i < N_STATES {
+        names[i] = if i < N_UNIT_STATES {
+            crate::vehicle::STATE_NAMES[i]
+        } else {
+            crate::articulated::equations::STATE_NAMES[ARTICULATED_STATE[i]]
+        };
+        i += 1;
+    }
+    names
+};
 
 /// The host's state index of the sideslip (for the tractor-semitrailer v_1 / V, the one state
 /// the FMU converts).
@@ -122,7 +111,7 @@ pub const ARTICULATED_STATE: [usize; N_STATES] = [
     aidx::TH + 3,
 ];
 
-// Every articulated state appears once; the single unit's six come first, in its order.
+// Every articulated state appears once.
 const _: () = {
     assert!(ART_NX == N_STATES);
     let mut seen = [false; ART_NX];
@@ -130,18 +119,6 @@ const _: () = {
     while i < N_STATES {
         assert!(!seen[ARTICULATED_STATE[i]]);
         seen[ARTICULATED_STATE[i]] = true;
-        i += 1;
-    }
-    let unit = crate::vehicle::STATE_NAMES;
-    let mut i = 0;
-    while i < N_UNIT_STATES {
-        let (a, b) = (unit[i].as_bytes(), STATE_NAMES[i].as_bytes());
-        assert!(a.len() == b.len());
-        let mut k = 0;
-        while k < a.len() {
-            assert!(a[k] == b[k]);
-            k += 1;
-        }
         i += 1;
     }
 };

@@ -563,7 +563,7 @@ impl Plant {
         match &self.inner {
             Inner::SingleUnit(m) => {
                 let (ltr, invalid) = m.lift_and_validity();
-                (ltr.abs() >= 1.0, ltr, invalid)
+                (vehicle::wheel_lifts(ltr), ltr, invalid)
             }
             Inner::TractorSemitrailer(m) => {
                 let o = m.outputs();

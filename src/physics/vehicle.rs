@@ -962,7 +962,7 @@ impl Model {
             roll_rate: x[idx::PHI_DOT],
             pendulum_rate: x[idx::THETA_DOT],
             load_transfer_ratio: ltr,
-            wheel_lift: ltr.abs() >= 1.0,
+            wheel_lift: wheel_lifts(ltr),
             slosh_frequency: self.pendulum.frequency_hz(),
             valid: invalid.is_none(),
             invalid,
@@ -992,7 +992,7 @@ impl Model {
     /// lift, roll, pendulum, then the axles' slip angles), None inside its range of validity.
     #[inline]
     fn validity(&self, x: &State, steer: f64, ltr: f64) -> Option<Breach> {
-        if ltr.abs() >= 1.0 {
+        if wheel_lifts(ltr) {
             return Some(Breach {
                 limit: &limits::WHEEL_LIFT,
                 value: ltr,
@@ -1248,6 +1248,13 @@ where
 
 /// a b and a / b of two `f64` in the generic code (where the bound `f64: Mul<T>` would otherwise
 /// shadow `f64: Mul<f64>` in type inference).
+/// Whether a wheel lifts at the load-transfer ratio `ltr`: |LTR| at or past the validity limit
+/// [`limits::WHEEL_LIFT`] (1).
+#[inline]
+pub fn wheel_lifts(ltr: f64) -> bool {
+    ltr.abs() >= limits::WHEEL_LIFT.value
+}
+
 /// The bound Q of [`Model::terms_surely_finite`] on every quantity the outputs' terms are built
 /// from.
 const ATOM_BOUND: f64 = 1e25;

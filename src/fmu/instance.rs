@@ -822,7 +822,9 @@ impl<F: Face> Core<F> {
 
     /// The status of a change the model took (`result`), with the warnings it calls for. The core
     /// refuses a change that would make an output non-finite and keeps its state, so this only
-    /// forwards and names the call and the value in the message.
+    /// forwards and names the call and the value in the message. (The logging is out of line: what
+    /// a master's every input change runs is a few tests.)
+    #[inline]
     fn committed(
         &mut self,
         fname: &str,
@@ -841,10 +843,19 @@ impl<F: Face> Core<F> {
                     status
                 }
             }
-            Err(e @ crate::Error::NonFiniteOutput { .. }) => {
+            Err(e) => self.refused(fname, e, what),
+        }
+    }
+
+    /// The error status and message of a change the model refused.
+    #[cold]
+    #[inline(never)]
+    fn refused(&mut self, fname: &str, e: crate::Error, what: &dyn fmt::Display) -> Status {
+        match e {
+            e @ crate::Error::NonFiniteOutput { .. } => {
                 self.error(format_args!("{fname}: {what}: {e}"))
             }
-            Err(e) => self.error(format_args!("{fname}: {e}")),
+            e => self.error(format_args!("{fname}: {e}")),
         }
     }
 
@@ -852,55 +863,73 @@ impl<F: Face> Core<F> {
     /// break. Returns whether a configuration warning was logged (the call then returns Warning); an
     /// input warning is logged only (a host's signal passing a limit is not a failed call: the output
     /// `valid` and the log tell it).
+    #[inline]
     fn warn_limits(&mut self, fname: &str, config_changed: bool) -> bool {
-        let mut warned_config = false;
-        if config_changed {
-            for b in self.model.config().warnings() {
-                if self.warned.first(b.limit) {
-                    warned_config = true;
-                    self.log(
-                        Status::Warning,
-                        &[CAT_WARNING],
-                        format_args!("{fname}: {b}"),
-                    );
-                }
-            }
-        }
+        let warned_config = config_changed && self.warn_config_limits(fname);
         let u = self.model.inputs();
         if let Some(b) = self.model.config().input_warning(u.steer, u.a_y) {
             if self.warned.first(b.limit) {
-                self.log(
-                    Status::Warning,
-                    &[CAT_WARNING],
-                    format_args!("{fname}: {b}"),
-                );
+                self.log_warning(fname, &b);
             }
         }
         warned_config
     }
 
-    /// Warns once when the pendulum fit is extrapolated.
-    fn warn_extrapolated(&mut self, fname: &str) -> Status {
-        let (name, fill, p) = self.model.fitted_pendulum();
-        if p.extrapolated && !self.warned_extrapolated {
-            self.warned_extrapolated = true;
-            self.log(
-                Status::Warning,
-                &[CAT_WARNING],
-                format_args!(
-                    "{fname}: {name} = {fill} (fill height {:.3}) with a/b = {:.3} lies outside the fitted box of eq (39) \
-                     (fill height {}-{}, a/b {}-{}): the pendulum parameters are extrapolated",
-                    p.level.height_fraction,
-                    p.section.aspect_ratio(),
-                    FIT_FILL_RANGE.0,
-                    FIT_FILL_RANGE.1,
-                    FIT_ASPECT_RANGE.0,
-                    FIT_ASPECT_RANGE.1
-                ),
-            );
-            return Status::Warning;
+    /// The configuration's part of [`Core::warn_limits`].
+    #[cold]
+    #[inline(never)]
+    fn warn_config_limits(&mut self, fname: &str) -> bool {
+        let mut warned_config = false;
+        for b in self.model.config().warnings() {
+            if self.warned.first(b.limit) {
+                warned_config = true;
+                self.log_warning(fname, &b);
+            }
         }
-        Status::Ok
+        warned_config
+    }
+
+    /// Logs a limit's warning.
+    #[cold]
+    #[inline(never)]
+    fn log_warning(&self, fname: &str, b: &dyn fmt::Display) {
+        self.log(
+            Status::Warning,
+            &[CAT_WARNING],
+            format_args!("{fname}: {b}"),
+        );
+    }
+
+    /// Warns once when the pendulum fit is extrapolated.
+    #[inline]
+    fn warn_extrapolated(&mut self, fname: &str) -> Status {
+        if self.warned_extrapolated || !self.model.fitted_pendulum().2.extrapolated {
+            return Status::Ok;
+        }
+        self.warned_extrapolated = true;
+        self.log_extrapolated(fname);
+        Status::Warning
+    }
+
+    /// The message of [`Core::warn_extrapolated`].
+    #[cold]
+    #[inline(never)]
+    fn log_extrapolated(&self, fname: &str) {
+        let (name, fill, p) = self.model.fitted_pendulum();
+        self.log(
+            Status::Warning,
+            &[CAT_WARNING],
+            format_args!(
+                "{fname}: {name} = {fill} (fill height {:.3}) with a/b = {:.3} lies outside the fitted box of eq (39) \
+                 (fill height {}-{}, a/b {}-{}): the pendulum parameters are extrapolated",
+                p.level.height_fraction,
+                p.section.aspect_ratio(),
+                FIT_FILL_RANGE.0,
+                FIT_FILL_RANGE.1,
+                FIT_ASPECT_RANGE.0,
+                FIT_ASPECT_RANGE.1
+            ),
+        );
     }
 
     // ---- stepping -------------------------------------------------------------------------------

@@ -37,7 +37,7 @@ pub struct EventUpdate {
 impl<F: Face> Core<F> {
     /// Model Exchange: brings the model to the host's time and states (once per change), so that
     /// outputs and event indicators belong to them. Co-Simulation: nothing to do.
-    #[inline]
+    #[inline(always)]
     pub fn me_sync(&mut self, fname: &str) -> Result<(), Status> {
         if !self.model_exchange || self.me.synced {
             return Ok(());

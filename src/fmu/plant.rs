@@ -551,8 +551,15 @@ impl Plant {
     pub fn output(&self, i: usize) -> f64 {
         match &self.inner {
             Inner::SingleUnit(m) if i < N_UNIT_OUTPUTS => m.output(i),
-            _ => self.outputs().value(i),
+            _ => self.assembled_output(i),
         }
+    }
+
+    /// Output `i` from the assembled outputs (out of line, so that the single unit's read above
+    /// stays small enough to inline).
+    #[inline(never)]
+    fn assembled_output(&self, i: usize) -> f64 {
+        self.outputs().value(i)
     }
 
     /// Whether a wheel lifted, the load-transfer ratio, and the first limit of docs/limits.md

@@ -917,10 +917,20 @@ impl Model {
     pub fn output(&self, i: usize) -> f64 {
         match OUTPUT_SOURCES.get(i) {
             Some(OutputSource::State(j)) => self.x[*j],
-            Some(OutputSource::Term(j)) => self.terms()[*j],
-            Some(OutputSource::Assembled) => self.outputs().value(i),
+            Some(OutputSource::Term(j)) => match &self.terms {
+                Some(t) => t[*j],
+                None => self.terms()[*j],
+            },
+            Some(OutputSource::Assembled) => self.assembled_output(i),
             None => f64::NAN,
         }
+    }
+
+    /// Output `i` from the assembled outputs (out of line: the rows a master reads every step are
+    /// states and terms).
+    #[inline(never)]
+    fn assembled_output(&self, i: usize) -> f64 {
+        self.outputs().value(i)
     }
 
     /// [`DIFFERENTIABLE_OUTPUTS`] at state `x` with the current inputs, from its first stage

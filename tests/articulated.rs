@@ -484,6 +484,82 @@ fn steer_change_at_a_kept_state_gives_the_bits_of_a_fresh_evaluation() {
     }
 }
 
+/// A steer change at a kept state is refused exactly when a fresh evaluation at that state and
+/// steer has a non-finite output, and otherwise reads the same bits: over steers from 1 to 1e308
+/// (through the bound that shows the outputs finite without computing them, past it where they
+/// are computed and checked, and into overflow), with both steppers.
+#[test]
+fn steer_change_is_refused_exactly_when_a_fresh_evaluation_overflows() {
+    for stepper in [Stepper::Exponential, Stepper::Adaptive] {
+        let cfg = ArticulatedConfig {
+            stepper,
+            ..ArticulatedConfig::default()
+        };
+        let mut m = Model::with_inputs(
+            cfg,
+            Inputs {
+                steer: 0.02,
+                ..Inputs::default()
+            },
+        )
+        .unwrap();
+        for _ in 0..20 {
+            m.step(1e-3).unwrap();
+        }
+        let (mut accepted, mut refused) = (0, 0);
+        for e in 0..=308 {
+            for sign in [1.0, -1.0] {
+                let steer = sign * 10f64.powi(e);
+                let inputs = Inputs {
+                    steer,
+                    ..m.inputs()
+                };
+                let mut kept = m.clone();
+                let mut fresh = Model::new(cfg).unwrap();
+                let fresh_result = fresh.set_state(&ModelState {
+                    inputs,
+                    ..m.snapshot()
+                });
+                match kept.set_inputs(inputs) {
+                    Ok(()) => {
+                        accepted += 1;
+                        assert!(fresh_result.is_ok(), "{stepper:?} steer {steer:e}");
+                        assert_eq!(kept.outputs(), fresh.outputs(), "{stepper:?} {steer:e}");
+                        for name in tanker_slosh::articulated::outputs::Outputs::NAMES {
+                            assert_eq!(
+                                kept.output(name).map(f64::to_bits),
+                                fresh.output(name).map(f64::to_bits),
+                                "{stepper:?} steer {steer:e} {name}"
+                            );
+                        }
+                        assert_eq!(kept.derivative(), fresh.derivative());
+                        if e <= 2 {
+                            kept.step(1e-3).unwrap();
+                            fresh.step(1e-3).unwrap();
+                            assert_eq!(kept.snapshot(), fresh.snapshot());
+                            assert_eq!(kept.outputs(), fresh.outputs());
+                        }
+                    }
+                    Err(err) => {
+                        refused += 1;
+                        assert!(
+                            matches!(err, tanker_slosh::Error::NonFiniteOutput { .. }),
+                            "{err:?}"
+                        );
+                        assert!(fresh_result.is_err(), "{stepper:?} steer {steer:e}");
+                        assert_eq!(kept.snapshot(), m.snapshot());
+                        assert_eq!(kept.outputs(), m.outputs());
+                    }
+                }
+            }
+        }
+        assert!(
+            refused > 0 && accepted > 500,
+            "{accepted} accepted, {refused} refused"
+        );
+    }
+}
+
 /// Bad inputs and parameters are refused with the variable, the value and the limit (the single
 /// unit's rules, `crate::params`), and a refused call changes nothing.
 #[test]

@@ -535,13 +535,14 @@ impl Plant {
         }
     }
 
-    /// Computes the single unit's outputs' terms now if a steer change left them to be computed
-    /// when read ([`vehicle::Model::settle_outputs`]): a master that reads several outputs then
-    /// computes them once.
+    /// Computes the outputs now if a steer change left them to be computed when read
+    /// ([`vehicle::Model::settle_outputs`], [`articulated::Model::settle_outputs`]): a master that
+    /// reads several outputs then computes them once.
     #[inline]
     pub fn settle_outputs(&mut self) {
-        if let Inner::SingleUnit(m) = &mut self.inner {
-            m.settle_outputs();
+        match &mut self.inner {
+            Inner::SingleUnit(m) => m.settle_outputs(),
+            Inner::TractorSemitrailer(m) => m.settle_outputs(),
         }
     }
 

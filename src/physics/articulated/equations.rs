@@ -171,7 +171,15 @@ pub struct Bodies {
     pub m_inv: MassMatrix,
     /// Tank bottom above roll centre 3 [m].
     pub z_bottom: f64,
+    /// Whether every parameter the steer-dependent outputs are built from is at most
+    /// [`ATOM_BOUND`] in magnitude: the premise of the model's check that they are finite
+    /// (docs/model.md, appendix "Finite outputs").
+    pub steer_outputs_bounded: bool,
 }
+
+/// The bound Q on the magnitude of every quantity the steer-dependent outputs are built from
+/// (docs/model.md, appendix "Finite outputs").
+pub const ATOM_BOUND: f64 = 1e25;
 
 /// The part of one evaluation of the applied forces that does not depend on the steer
 /// ([`Bodies::assemble`]); [`Bodies::finish_forces`] completes it for any road-wheel angle.
@@ -431,7 +439,7 @@ impl Bodies {
                 }
             }
         }
-        Ok(Self {
+        let mut bodies = Self {
             mode,
             roll_geometry,
             speed,
@@ -469,6 +477,29 @@ impl Bodies {
             m,
             m_inv,
             z_bottom,
+            steer_outputs_bounded: false,
+        };
+        bodies.steer_outputs_bounded = bodies.steer_output_parameters_bounded();
+        Ok(bodies)
+    }
+
+    /// Whether the parameters the steer-dependent outputs are built from (the speed, the
+    /// semitrailer axles' roll centre height, the stations, and per compartment the fixed and
+    /// pendulum masses, their heights and the ball's ellipse) are at most [`ATOM_BOUND`].
+    fn steer_output_parameters_bounded(&self) -> bool {
+        let ok = |v: f64| v.abs() <= ATOM_BOUND;
+        let g = &self.geometry;
+        let vehicle = ok(self.speed) & ok(self.z_u[2]) & ok(g.d1) & ok(self.trailer_xi);
+        self.compartments.iter().fold(vehicle, |bounded, c| {
+            let p = &c.pendulum;
+            bounded
+                & ok(p.fixed_mass)
+                & ok(p.pendulum_mass)
+                & ok(p.a_p)
+                & ok(p.b_p)
+                & ok(c.z_fixed)
+                & ok(c.b_centre)
+                & ok(c.xi)
         })
     }
 

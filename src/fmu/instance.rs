@@ -548,19 +548,8 @@ impl<F: Face> Core<F> {
                 Some(Variable {
                     slot: Slot::Output(i),
                     ..
-                }) => {
-                    if self.model_exchange
-                        && *i == super::structure::SIDESLIP_OUTPUT
-                        && self.model.config().mode == crate::params::Mode::Vehicle
-                    {
-                        // The sideslip, a state of mode vehicle, reads the host's value: the model
-                        // holds the tractor-semitrailer's v_1 = beta V, whose quotient by V may
-                        // differ in the last bit. (In the other modes it is no state of the model
-                        // and reads 0, as the derivatives and dependencies declare.)
-                        self.me.x[super::structure::SIDESLIP]
-                    } else {
-                        self.model.output(*i)
-                    }
+                }) if !(self.model_exchange && *i == super::structure::SIDESLIP_OUTPUT) => {
+                    self.model.output(*i)
                 }
                 // A state derivative: the model holds the current states (Model Exchange: synced
                 // above).
@@ -573,22 +562,51 @@ impl<F: Face> Core<F> {
                     slot: Slot::State(i),
                     ..
                 }) => self.model.me_state()[*i],
-                _ if extra::<F>(*r).is_some() => match extra::<F>(*r) {
-                    Some(Extra::EventIndicator(i)) => self.model.event_indicators()[i],
-                    _ if self.model_exchange => self.me.time,
-                    _ => self.model.time(),
-                },
-                _ => match self.row(fname, F::family(Type::Real), *r) {
-                    Ok(v) => match v.slot {
-                        Slot::Param(get, _) => get(self.model.config()),
-                        Slot::Input(get, _) => get(&self.model.inputs()),
-                        _ => f64::NAN,
-                    },
+                _ => match self.get_real_other(fname, *r) {
+                    Ok(v) => v,
                     Err(s) => return s,
                 },
             };
         }
         Status::Ok
+    }
+
+    /// The Real value of row `r` that is no output, derivative or state of the model, and the
+    /// sideslip in Model Exchange (out of line: what a master reads every step is above).
+    #[inline(never)]
+    fn get_real_other(&mut self, fname: &str, r: u32) -> Result<f64, Status> {
+        Ok(match variable(r) {
+            Some(Variable {
+                slot: Slot::Output(i),
+                ..
+            }) => {
+                if self.model_exchange
+                    && *i == super::structure::SIDESLIP_OUTPUT
+                    && self.model.config().mode == crate::params::Mode::Vehicle
+                {
+                    // The sideslip, a state of mode vehicle, reads the host's value: the model
+                    // holds the tractor-semitrailer's v_1 = beta V, whose quotient by V may
+                    // differ in the last bit. (In the other modes it is no state of the model
+                    // and reads 0, as the derivatives and dependencies declare.)
+                    self.me.x[super::structure::SIDESLIP]
+                } else {
+                    self.model.output(*i)
+                }
+            }
+            _ if extra::<F>(r).is_some() => match extra::<F>(r) {
+                Some(Extra::EventIndicator(i)) => self.model.event_indicators()[i],
+                _ if self.model_exchange => self.me.time,
+                _ => self.model.time(),
+            },
+            _ => {
+                let v = self.row(fname, F::family(Type::Real), r)?;
+                match v.slot {
+                    Slot::Param(get, _) => get(self.model.config()),
+                    Slot::Input(get, _) => get(&self.model.inputs()),
+                    _ => f64::NAN,
+                }
+            }
+        })
     }
 
     /// The Integer (Enumeration) values of `vrs`.
@@ -678,6 +696,13 @@ impl<F: Face> Core<F> {
             let result = self.model.set_inputs(inp);
             return self.committed(fname, result, false, &Assignments { vrs, vals });
         }
+        self.set_real_general(fname, vrs, vals)
+    }
+
+    /// [`Core::set_real`] of anything but finite inputs alone: every row checked, parameters
+    /// and inputs as one change (out of line: a master's every step sets inputs only).
+    #[inline(never)]
+    fn set_real_general(&mut self, fname: &str, vrs: &[u32], vals: &[f64]) -> Status {
         // The configuration is copied only when a parameter is set (a master sets inputs every step).
         let mut cfg: Option<FmuConfig> = None;
         let mut inp = self.model.inputs();

@@ -2,9 +2,8 @@
 //! same through Model Exchange's fmi2SetContinuousStates + fmi2GetDerivatives (`me_derivatives`), and
 //! a 600 s serpentine at 1 ms steps through the core directly: `core` does what the FMU's
 //! master loop does (set the steer, step, read roll angle and load-transfer ratio), so that its
-//! ratio to `serpentine_600s_1ms/fmi` is the FMI layer's overhead; `core_checked` also evaluates
-//! the outputs right after setting the steer, as fmi2SetReal does to refuse inputs that would make
-//! an output non-finite, so that its ratio to `fmi` is the cost of the FMI calls alone;
+//! ratio to `serpentine_600s_1ms/fmi` is the FMI layer's overhead (the core's `set_inputs` refuses
+//! a steer that would make an output non-finite, as fmi2SetReal does, with the same check);
 //! `state_only/<method>` only steps, for each integrator. Before measuring, the work per simulated second (right-hand-side
 //! evaluations, internal steps) of each integrator is printed.
 
@@ -220,9 +219,6 @@ fn serpentine_core(c: &mut Criterion) {
     g.sample_size(10);
     g.bench_function("core", |b| {
         b.iter(|| black_box(serpentine_600s(config(None), Reads::Outputs, STEP)))
-    });
-    g.bench_function("core_checked", |b| {
-        b.iter(|| black_box(serpentine_600s(config(None), Reads::CheckedOutputs, STEP)))
     });
     for method in Method::ALL {
         g.bench_function(format!("state_only_{}", method.name()), |b| {

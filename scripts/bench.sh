@@ -144,11 +144,6 @@ if core is not None:
 if fmi is not None and core is not None:
     ratio = fmi / core
     row("FMI layer overhead (fmi / core - 1)", f"{100 * (ratio - 1):+.1f} %", "<= 10 %", ratio <= 1.10)
-checked = median_ns("serpentine_600s_1ms/core_checked")
-if checked is not None:
-    row("serpentine through the core + fmi2SetReal's output check", fmt_t(checked), "-", None)
-    if fmi is not None:
-        row("  FMI calls alone (fmi / core with the check - 1)", f"{100 * (fmi / checked - 1):+.1f} %", "-", None)
 for m in ("auto", "rk4", "bs3", "dopri5"):
     t = median_ns(f"serpentine_600s_1ms/state_only_{m}")
     if t is not None:

@@ -42,9 +42,6 @@ pub enum Reads {
     Nothing,
     /// The outputs after the step, as a master reads them.
     Outputs,
-    /// Also the outputs right after setting the steer, checked finite, as fmi2SetReal does (the
-    /// step reuses that evaluation's first stage).
-    CheckedOutputs,
 }
 
 /// `n` steps of `step` seconds through the core: (final roll angle, right-hand sides, internal steps).
@@ -73,10 +70,6 @@ pub fn core_with(
     for k in 0..n {
         u.steer = steer_at(k as f64 * step);
         m.set_inputs(u).unwrap();
-        if reads == Reads::CheckedOutputs {
-            m.prime();
-            assert!(m.outputs().first_non_finite().is_none());
-        }
         let s = m.step(step).unwrap();
         evals += s.evaluations as u64;
         steps += (s.accepted + s.rejected) as u64;

@@ -4,6 +4,8 @@
 
 #[path = "common/contract.rs"]
 mod contract;
+#[path = "common/overflow.rs"]
+mod overflow;
 
 use contract::ARTICULATED_OUTPUTS;
 use tanker_slosh::articulated::equations::idx;
@@ -507,49 +509,43 @@ fn steer_change_is_refused_exactly_when_a_fresh_evaluation_overflows() {
             m.step(1e-3).unwrap();
         }
         let (mut accepted, mut refused) = (0, 0);
-        for e in 0..=308 {
-            for sign in [1.0, -1.0] {
-                let steer = sign * 10f64.powi(e);
-                let inputs = Inputs {
-                    steer,
-                    ..m.inputs()
-                };
-                let mut kept = m.clone();
-                let mut fresh = Model::new(cfg).unwrap();
-                let fresh_result = fresh.set_state(&ModelState {
-                    inputs,
-                    ..m.snapshot()
-                });
-                match kept.set_inputs(inputs) {
-                    Ok(()) => {
-                        accepted += 1;
-                        assert!(fresh_result.is_ok(), "{stepper:?} steer {steer:e}");
-                        assert_eq!(kept.outputs(), fresh.outputs(), "{stepper:?} {steer:e}");
-                        for name in tanker_slosh::articulated::outputs::Outputs::NAMES {
-                            assert_eq!(
-                                kept.output(name).map(f64::to_bits),
-                                fresh.output(name).map(f64::to_bits),
-                                "{stepper:?} steer {steer:e} {name}"
-                            );
-                        }
-                        assert_eq!(kept.derivative(), fresh.derivative());
-                        if e <= 2 {
-                            kept.step(1e-3).unwrap();
-                            fresh.step(1e-3).unwrap();
-                            assert_eq!(kept.snapshot(), fresh.snapshot());
-                            assert_eq!(kept.outputs(), fresh.outputs());
-                        }
-                    }
-                    Err(err) => {
-                        refused += 1;
-                        assert!(
-                            matches!(err, tanker_slosh::Error::NonFiniteOutput { .. }),
-                            "{err:?}"
+        for (e, steer) in overflow::steers_to_overflow() {
+            let inputs = Inputs {
+                steer,
+                ..m.inputs()
+            };
+            let mut kept = m.clone();
+            let mut fresh = Model::new(cfg).unwrap();
+            let fresh_result = fresh.set_state(&ModelState {
+                inputs,
+                ..m.snapshot()
+            });
+            match kept.set_inputs(inputs) {
+                Ok(()) => {
+                    accepted += 1;
+                    assert!(fresh_result.is_ok(), "{stepper:?} steer {steer:e}");
+                    assert_eq!(kept.outputs(), fresh.outputs(), "{stepper:?} {steer:e}");
+                    for name in tanker_slosh::articulated::outputs::Outputs::NAMES {
+                        assert_eq!(
+                            kept.output(name).map(f64::to_bits),
+                            fresh.output(name).map(f64::to_bits),
+                            "{stepper:?} steer {steer:e} {name}"
                         );
-                        assert!(fresh_result.is_err(), "{stepper:?} steer {steer:e}");
-                        assert_eq!(kept.snapshot(), m.snapshot());
-                        assert_eq!(kept.outputs(), m.outputs());
                     }
+                    assert_eq!(kept.derivative(), fresh.derivative());
+                    if e <= 2 {
+                        kept.step(1e-3).unwrap();
+                        fresh.step(1e-3).unwrap();
+                        assert_eq!(kept.snapshot(), fresh.snapshot());
+                        assert_eq!(kept.outputs(), fresh.outputs());
+                    }
+                }
+                Err(err) => {
+                    refused += 1;
+                    let case = format!("{stepper:?} steer {steer:e}");
+                    overflow::assert_refused_as_fresh(&err, &fresh_result, &case);
+                    assert_eq!(kept.snapshot(), m.snapshot());
+                    assert_eq!(kept.outputs(), m.outputs());
                 }
             }
         }

@@ -1,5 +1,8 @@
 //! Tests of the model core (issue 2): geometry, pendulum, vehicle, modes.
 
+#[path = "common/overflow.rs"]
+mod overflow;
+
 use approx::assert_relative_eq;
 use tanker_slosh::tank::{height_fraction, volume_fraction};
 use tanker_slosh::vehicle::{idx, State};
@@ -728,25 +731,28 @@ fn lean_accelerations_equal_general_lu() {
     }
 }
 
+/// A model in `mode` with steering ratio 20, steer 0.1, a_y 2 and fill 0.6, at rest: the start of
+/// the tests that compare a kept first stage with a fresh evaluation.
+fn steered_model(mode: Mode) -> Model {
+    let cfg = ModelConfig {
+        mode,
+        steering_ratio: 20.0,
+        ..ModelConfig::default()
+    };
+    let inputs = Inputs {
+        steer: 0.1,
+        a_y: 2.0,
+        fill: 0.6,
+    };
+    Model::with_inputs(cfg, inputs).unwrap()
+}
+
 /// Outputs right after a step reuse the integrator's last stage; they equal, bit for bit, the
 /// outputs of the same state evaluated from scratch.
 #[test]
 fn outputs_after_step_equal_fresh_evaluation() {
     for mode in Mode::ALL {
-        let cfg = ModelConfig {
-            mode,
-            steering_ratio: 20.0,
-            ..ModelConfig::default()
-        };
-        let mut m = Model::with_inputs(
-            cfg,
-            Inputs {
-                steer: 0.1,
-                a_y: 2.0,
-                fill: 0.6,
-            },
-        )
-        .unwrap();
+        let mut m = steered_model(mode);
         for k in 0..300 {
             if k % 7 == 0 {
                 let mut u = m.inputs();
@@ -871,71 +877,52 @@ fn overflowing_steer_change_is_refused_and_reads_stay_exact() {
 #[test]
 fn steer_change_is_refused_exactly_when_a_fresh_evaluation_overflows() {
     for mode in Mode::ALL {
-        let cfg = ModelConfig {
-            mode,
-            steering_ratio: 20.0,
-            ..ModelConfig::default()
-        };
-        let mut m = Model::with_inputs(
-            cfg,
-            Inputs {
-                steer: 0.1,
-                a_y: 2.0,
-                ..Inputs::default()
-            },
-        )
-        .unwrap();
+        let mut m = steered_model(mode);
         for _ in 0..20 {
             m.step(0.001).unwrap();
         }
         let (mut accepted, mut refused) = (0, 0);
-        for e in 0..=308 {
-            for sign in [1.0, -1.0] {
-                let steer = sign * 10f64.powi(e);
-                let mut kept = m.clone();
-                let inputs = Inputs {
-                    steer,
-                    ..m.inputs()
-                };
-                let mut fresh = m.clone();
-                let fresh_result = fresh.set_state(&ModelState {
-                    inputs,
-                    ..m.snapshot()
-                });
-                match kept.set_inputs(inputs) {
-                    Ok(()) => {
-                        accepted += 1;
-                        assert!(fresh_result.is_ok(), "{mode:?} steer {steer:e}");
-                        for i in 0..tanker_slosh::outputs::OUTPUTS.len() {
-                            assert_eq!(
-                                kept.output(i).to_bits(),
-                                fresh.output(i).to_bits(),
-                                "{mode:?} steer {steer:e} output {i}"
-                            );
-                        }
-                        assert_eq!(kept.outputs(), fresh.outputs());
-                        assert_eq!(kept.derivative(), fresh.derivative());
-                        // The next step too (past about 1e4 error control cuts it to tiny
-                        // steps: slow, and no different in kind).
-                        if e > 4 {
-                            continue;
-                        }
+        for (e, steer) in overflow::steers_to_overflow() {
+            let mut kept = m.clone();
+            let inputs = Inputs {
+                steer,
+                ..m.inputs()
+            };
+            let mut fresh = m.clone();
+            let fresh_result = fresh.set_state(&ModelState {
+                inputs,
+                ..m.snapshot()
+            });
+            match kept.set_inputs(inputs) {
+                Ok(()) => {
+                    accepted += 1;
+                    assert!(fresh_result.is_ok(), "{mode:?} steer {steer:e}");
+                    for i in 0..tanker_slosh::outputs::OUTPUTS.len() {
                         assert_eq!(
-                            kept.step(0.001).is_ok(),
-                            fresh.step(0.001).is_ok(),
-                            "{mode:?} steer {steer:e}"
+                            kept.output(i).to_bits(),
+                            fresh.output(i).to_bits(),
+                            "{mode:?} steer {steer:e} output {i}"
                         );
-                        assert_eq!(kept.snapshot(), fresh.snapshot());
                     }
-                    Err(err) => {
-                        refused += 1;
-                        assert!(
-                            matches!(err, tanker_slosh::Error::NonFiniteOutput { .. }),
-                            "{err:?}"
-                        );
-                        assert!(fresh_result.is_err(), "{mode:?} steer {steer:e}");
-                        assert_eq!(kept.snapshot(), m.snapshot());
+                    assert_eq!(kept.outputs(), fresh.outputs());
+                    assert_eq!(kept.derivative(), fresh.derivative());
+                    // The next step too (past about 1e4 error control cuts it to tiny
+                    // steps: slow, and no different in kind).
+                    if e > 4 {
+                        continue;
                     }
+                    assert_eq!(
+                        kept.step(0.001).is_ok(),
+                        fresh.step(0.001).is_ok(),
+                        "{mode:?} steer {steer:e}"
+                    );
+                    assert_eq!(kept.snapshot(), fresh.snapshot());
+                }
+                Err(err) => {
+                    refused += 1;
+                    let case = format!("{mode:?} steer {steer:e}");
+                    overflow::assert_refused_as_fresh(&err, &fresh_result, &case);
+                    assert_eq!(kept.snapshot(), m.snapshot());
                 }
             }
         }

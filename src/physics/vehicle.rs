@@ -14,6 +14,7 @@ use std::ops::{Add, Div, Mul, Sub};
 use crate::dual::{Dual, Scalar};
 
 use crate::integrate::{Integrator, StepStats};
+use crate::outputs::within_atom_bound;
 use crate::params::PendulumSource;
 use crate::params::{self as limits, Breach};
 use crate::params::{
@@ -99,7 +100,7 @@ struct Bodies {
     mh2_sf: f64,
     /// 1 / V in vehicle mode (0 otherwise: no tyre forces there).
     inv_speed: f64,
-    /// Whether every parameter the outputs' terms are built from is at most [`ATOM_BOUND`] in
+    /// Whether every parameter the outputs' terms are built from is at most [`ATOM_BOUND`](crate::outputs::ATOM_BOUND) in
     /// magnitude: the premise of [`Model::terms_surely_finite`].
     atoms_bounded: bool,
 }
@@ -917,6 +918,7 @@ impl Model {
     pub fn output(&self, i: usize) -> f64 {
         match OUTPUT_SOURCES.get(i) {
             Some(OutputSource::State(j)) => self.x[*j],
+            // (Read in place when kept: `terms()` would copy all five, 10 instructions per read.)
             Some(OutputSource::Term(j)) => match &self.terms {
                 Some(t) => t[*j],
                 None => self.terms()[*j],
@@ -1083,7 +1085,7 @@ impl Model {
     /// Whether [`Model::output_terms`] at state `x` with the accelerations `acc` and the kinematics
     /// `kin` of its evaluation are surely finite, without computing them: a sufficient condition
     /// (false says nothing). The appendix of docs/model.md ("Finite outputs") proves it: with every
-    /// quantity the terms are built from at most Q = [`ATOM_BOUND`] in magnitude (the parameters,
+    /// quantity the terms are built from at most Q = [`ATOM_BOUND`](crate::outputs::ATOM_BOUND) in magnitude (the parameters,
     /// checked once in `Bodies::new`; here the four accelerations, r, phi', theta', the roll axis's
     /// lateral acceleration and the input a_y; sines and cosines are at most 1), every intermediate
     /// value of the slosh forces and moment, the lateral acceleration and the LTR's numerator is at
@@ -1105,7 +1107,7 @@ impl Model {
         ];
         // One non-short-circuit fold: NaN fails the comparison.
         let bounded = atoms.iter().fold(self.bodies.atoms_bounded, |ok, v| {
-            ok & (v.abs() <= ATOM_BOUND)
+            ok & within_atom_bound(*v)
         });
         if !bounded {
             return false;
@@ -1256,8 +1258,6 @@ where
     (adj, inv)
 }
 
-/// a b and a / b of two `f64` in the generic code (where the bound `f64: Mul<T>` would otherwise
-/// shadow `f64: Mul<f64>` in type inference).
 /// Whether a wheel lifts at the load-transfer ratio `ltr`: |LTR| at or past the validity limit
 /// [`limits::WHEEL_LIFT`] (1).
 #[inline]
@@ -1265,13 +1265,12 @@ pub fn wheel_lifts(ltr: f64) -> bool {
     ltr.abs() >= limits::WHEEL_LIFT.value
 }
 
-/// The bound Q of [`Model::terms_surely_finite`] on every quantity the outputs' terms are built
-/// from.
-const ATOM_BOUND: f64 = 1e25;
 /// The smallest magnitude of the sum of the vertical wheel loads [N] that
 /// [`Model::terms_surely_finite`] takes as keeping the LTR finite.
 const LOAD_FLOOR: f64 = 1e-50;
 
+/// a b and a / b of two `f64` in the generic code (where the bound `f64: Mul<T>` would otherwise
+/// shadow `f64: Mul<f64>` in type inference).
 #[inline(always)]
 fn fmul(a: f64, b: f64) -> f64 {
     a * b
@@ -1436,7 +1435,7 @@ impl Bodies {
                 G,
             ]
             .iter()
-            .all(|v| v.abs() <= ATOM_BOUND),
+            .all(|v| within_atom_bound(*v)),
         }
     }
 }
@@ -1512,7 +1511,7 @@ mod tests {
     /// bound allows, where overflow would come first): the check passes and every term is finite.
     #[test]
     fn terms_at_the_bound_are_finite() {
-        let q = ATOM_BOUND;
+        let q = crate::outputs::ATOM_BOUND;
         let mut m = Model::new(ModelConfig::default()).unwrap();
         assert!(m.bodies.atoms_bounded);
         let bd = &mut m.bodies;

@@ -13,6 +13,7 @@
 use nalgebra::SMatrix;
 
 use super::params::{ArticulatedParams, Geometry};
+use crate::outputs::within_atom_bound;
 use crate::params::{LiquidModel, Mode, PendulumSource};
 use crate::pendulum::{ModalTable, PendulumParams};
 use crate::quasi_static::N_COMPARTMENTS;
@@ -172,14 +173,10 @@ pub struct Bodies {
     /// Tank bottom above roll centre 3 [m].
     pub z_bottom: f64,
     /// Whether every parameter the steer-dependent outputs are built from is at most
-    /// [`ATOM_BOUND`] in magnitude: the premise of the model's check that they are finite
+    /// [`ATOM_BOUND`](crate::outputs::ATOM_BOUND) in magnitude: the premise of the model's check that they are finite
     /// (docs/model.md, appendix "Finite outputs").
     pub steer_outputs_bounded: bool,
 }
-
-/// The bound Q on the magnitude of every quantity the steer-dependent outputs are built from
-/// (docs/model.md, appendix "Finite outputs").
-pub const ATOM_BOUND: f64 = 1e25;
 
 /// The part of one evaluation of the applied forces that does not depend on the steer
 /// ([`Bodies::assemble`]); [`Bodies::finish_forces`] completes it for any road-wheel angle.
@@ -485,9 +482,9 @@ impl Bodies {
 
     /// Whether the parameters the steer-dependent outputs are built from (the speed, the
     /// semitrailer axles' roll centre height, the stations, and per compartment the fixed and
-    /// pendulum masses, their heights and the ball's ellipse) are at most [`ATOM_BOUND`].
+    /// pendulum masses, their heights and the ball's ellipse) are at most [`ATOM_BOUND`](crate::outputs::ATOM_BOUND).
     fn steer_output_parameters_bounded(&self) -> bool {
-        let ok = |v: f64| v.abs() <= ATOM_BOUND;
+        let ok = within_atom_bound;
         let g = &self.geometry;
         let vehicle = ok(self.speed) & ok(self.z_u[2]) & ok(g.d1) & ok(self.trailer_xi);
         self.compartments.iter().fold(vehicle, |bounded, c| {

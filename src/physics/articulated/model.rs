@@ -6,12 +6,11 @@ use std::sync::Arc;
 
 use nalgebra::DMatrix;
 
-use super::equations::{
-    idx, Bodies, RollGeometry, Speeds, State, SteerFree, ATOM_BOUND, NU, NX, STATE_NAMES,
-};
+use super::equations::{idx, Bodies, RollGeometry, Speeds, State, SteerFree, NU, NX, STATE_NAMES};
 use super::exponential::{canonical_step, Etdrk4, MAX_STEP};
 use super::params::ArticulatedParams;
 use crate::integrate::{Integrator, StepStats};
+use crate::outputs::within_atom_bound;
 use crate::params::{
     check_finite, check_fraction, check_non_negative, check_positive, LiquidModel, Mode,
     ParamError, PendulumSource, SolverSettings,
@@ -644,13 +643,13 @@ impl Model {
     /// four outputs depend on the steer (the slosh force and moment and the two lateral
     /// accelerations, through the speeds' derivatives); the others are the kept state's, finite.
     /// The appendix of docs/model.md ("Finite outputs") proves that with every quantity the four
-    /// are built from at most Q = [`ATOM_BOUND`] in magnitude (the parameters, checked once per
+    /// are built from at most Q = [`ATOM_BOUND`](crate::outputs::ATOM_BOUND) in magnitude (the parameters, checked once per
     /// bodies; here the speeds' derivatives, the base acceleration and the kept geometry's weights
     /// and levers) they are at most 80 Q^4 < 1e102, with no division.
     #[inline]
     fn steer_outputs_surely_finite(&self, k: &State) -> bool {
         let bd = &self.bodies;
-        let ok = |v: f64| v.abs() <= ATOM_BOUND;
+        let ok = within_atom_bound;
         let mut bounded =
             bd.steer_outputs_bounded & ok(bd.base_acceleration(&self.x, self.inputs.a_y));
         for j in 0..NU {
@@ -884,7 +883,7 @@ mod tests {
     /// combinations: the check passes and the outputs are finite.
     #[test]
     fn steer_outputs_at_the_bound_are_finite() {
-        let q = ATOM_BOUND;
+        let q = crate::outputs::ATOM_BOUND;
         let mut m = Model::new(ArticulatedConfig::default()).unwrap();
         assert!(m.bodies.steer_outputs_bounded);
         let bd = &mut m.bodies;

@@ -47,6 +47,33 @@ impl Counter {
 }
 static COUNTING: Counter = Counter;
 
+/// `n` master steps of 1 ms of instance `c` from time `*t`, each after `set(k)`, reading `outs`
+/// after each: the allocations counted so far and the outputs read last.
+unsafe fn counted_steps<const N: usize>(
+    c: Fmi2Component,
+    t: &mut f64,
+    outs: &[u32; N],
+    n: usize,
+    set: &dyn Fn(usize),
+) -> (usize, [f64; N]) {
+    let mut y = [0.0; N];
+    COUNTING.store(true, Ordering::SeqCst);
+    for k in 0..n {
+        set(k);
+        assert!(matches!(
+            fmi2DoStep(c, *t, 1e-3, 1),
+            Fmi2Status::Ok | Fmi2Status::Warning
+        ));
+        assert_eq!(
+            fmi2GetReal(c, outs.as_ptr(), N, y.as_mut_ptr()),
+            Fmi2Status::Ok
+        );
+        *t += 1e-3;
+    }
+    COUNTING.store(false, Ordering::SeqCst);
+    (ALLOCATIONS.load(Ordering::SeqCst), y)
+}
+
 fn counting() -> bool {
     ON.try_with(|c| c.get()).unwrap_or(false)
 }
@@ -155,27 +182,11 @@ fn do_step_does_not_allocate() {
             by_name("roll_angle").unwrap().vr,
             by_name("load_transfer_ratio").unwrap().vr,
         ];
-        let mut y = [0.0; 2];
-        COUNTING.store(true, Ordering::SeqCst);
-        for k in 0..2000 {
+        let (n, mut y) = counted_steps(c, &mut t, &outs, 2000, &|k| {
             let u = 0.05 * (k as f64 * 1e-3).sin();
             assert_eq!(fmi2SetReal(c, &steer, 1, &u), Fmi2Status::Ok);
-            assert!(matches!(
-                fmi2DoStep(c, t, 1e-3, 1),
-                Fmi2Status::Ok | Fmi2Status::Warning
-            ));
-            assert_eq!(
-                fmi2GetReal(c, outs.as_ptr(), 2, y.as_mut_ptr()),
-                Fmi2Status::Ok
-            );
-            t += 1e-3;
-        }
-        COUNTING.store(false, Ordering::SeqCst);
-        assert_eq!(
-            ALLOCATIONS.load(Ordering::SeqCst),
-            0,
-            "the SetReal/DoStep/GetReal loop allocated"
-        );
+        });
+        assert_eq!(n, 0, "the SetReal/DoStep/GetReal loop allocated");
         assert!(y.iter().all(|v| v.is_finite()));
         fmi2FreeInstance(c);
 
@@ -306,27 +317,7 @@ fn tractor_semitrailer_do_step_does_not_allocate() {
         // master's loop after it must not allocate.
         assert_eq!(fmi2DoStep(c, 0.0, 1e-3, 1), Fmi2Status::Ok);
         let mut t = 1e-3;
-        // `n` master steps of 1 ms, each after `set(k)`: the allocations so far and the outputs
-        // read last.
-        let mut counted = |n: usize, set: &dyn Fn(usize)| {
-            let mut y = [0.0; 3];
-            COUNTING.store(true, Ordering::SeqCst);
-            for k in 0..n {
-                set(k);
-                assert!(matches!(
-                    fmi2DoStep(c, t, 1e-3, 1),
-                    Fmi2Status::Ok | Fmi2Status::Warning
-                ));
-                assert_eq!(
-                    fmi2GetReal(c, outs.as_ptr(), 3, y.as_mut_ptr()),
-                    Fmi2Status::Ok
-                );
-                t += 1e-3;
-            }
-            COUNTING.store(false, Ordering::SeqCst);
-            (ALLOCATIONS.load(Ordering::SeqCst), y)
-        };
-        let (n, y) = counted(1999, &|k| {
+        let (n, y) = counted_steps(c, &mut t, &outs, 1999, &|k| {
             let u = 0.05 * ((k + 1) as f64 * 1e-3).sin();
             assert_eq!(fmi2SetReal(c, &steer, 1, &u), Fmi2Status::Ok);
         });
@@ -337,7 +328,7 @@ fn tractor_semitrailer_do_step_does_not_allocate() {
             "the tractor-semitrailer's SetReal/DoStep/GetReal loop allocated"
         );
         // A tank drained at every step: each step rebuilds the stepper's matrices, in place.
-        let (n, y) = counted(500, &|k| {
+        let (n, y) = counted_steps(c, &mut t, &outs, 500, &|k| {
             let fill = 0.8 - 1e-4 * k as f64;
             assert_eq!(fmi2SetReal(c, &fills[0], 1, &fill), Fmi2Status::Ok);
         });

@@ -100,8 +100,9 @@ struct Bodies {
     mh2_sf: f64,
     /// 1 / V in vehicle mode (0 otherwise: no tyre forces there).
     inv_speed: f64,
-    /// Whether every parameter the outputs' terms are built from is at most [`ATOM_BOUND`](crate::outputs::ATOM_BOUND) in
-    /// magnitude: the premise of [`Model::terms_surely_finite`].
+    /// Whether every parameter the outputs' terms are built from is at most
+    /// [`ATOM_BOUND`](crate::outputs::ATOM_BOUND) in magnitude: the premise of
+    /// [`Model::terms_surely_finite`].
     atoms_bounded: bool,
 }
 
@@ -1085,13 +1086,13 @@ impl Model {
     /// Whether [`Model::output_terms`] at state `x` with the accelerations `acc` and the kinematics
     /// `kin` of its evaluation are surely finite, without computing them: a sufficient condition
     /// (false says nothing). The appendix of docs/model.md ("Finite outputs") proves it: with every
-    /// quantity the terms are built from at most Q = [`ATOM_BOUND`](crate::outputs::ATOM_BOUND) in magnitude (the parameters,
-    /// checked once in `Bodies::new`; here the four accelerations, r, phi', theta', the roll axis's
-    /// lateral acceleration and the input a_y; sines and cosines are at most 1), every intermediate
-    /// value of the slosh forces and moment, the lateral acceleration and the LTR's numerator is at
-    /// most 410 Q^6 < 1e153, so none overflows; the LTR's denominator, computed here with the same
-    /// operations (so the same bits), is then finite, and a magnitude of at least [`LOAD_FLOOR`]
-    /// keeps the quotient below 1e203.
+    /// quantity the terms are built from at most Q = [`ATOM_BOUND`](crate::outputs::ATOM_BOUND) in
+    /// magnitude (the parameters, checked once in `Bodies::new`; here the four accelerations, r,
+    /// phi', theta', the roll axis's lateral acceleration and the input a_y; sines and cosines are
+    /// at most 1), every intermediate value of the slosh forces and moment, the lateral
+    /// acceleration and the LTR's numerator is at most 410 Q^6 < 1e153, so none overflows; the
+    /// LTR's denominator, computed here with the same operations (so the same bits), is then
+    /// finite, and a magnitude of at least [`LOAD_FLOOR`] keeps the quotient below 1e203.
     #[inline(always)]
     fn terms_surely_finite(&self, x: &State, acc: &[f64; 4], kin: &StageKinematics) -> bool {
         let atoms = [

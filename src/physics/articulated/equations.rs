@@ -173,8 +173,8 @@ pub struct Bodies {
     /// Tank bottom above roll centre 3 [m].
     pub z_bottom: f64,
     /// Whether every parameter the steer-dependent outputs are built from is at most
-    /// [`ATOM_BOUND`](crate::outputs::ATOM_BOUND) in magnitude: the premise of the model's check that they are finite
-    /// (docs/model.md, appendix "Finite outputs").
+    /// [`ATOM_BOUND`](crate::outputs::ATOM_BOUND) in magnitude: the premise of the model's check
+    /// that they are finite (docs/model.md, appendix "Finite outputs").
     pub steer_outputs_bounded: bool,
 }
 
@@ -482,7 +482,8 @@ impl Bodies {
 
     /// Whether the parameters the steer-dependent outputs are built from (the speed, the
     /// semitrailer axles' roll centre height, the stations, and per compartment the fixed and
-    /// pendulum masses, their heights and the ball's ellipse) are at most [`ATOM_BOUND`](crate::outputs::ATOM_BOUND).
+    /// pendulum masses, their heights and the ball's ellipse) are at most
+    /// [`ATOM_BOUND`](crate::outputs::ATOM_BOUND).
     fn steer_output_parameters_bounded(&self) -> bool {
         let ok = within_atom_bound;
         let g = &self.geometry;

@@ -639,13 +639,13 @@ impl Model {
     }
 
     /// Whether a steer change at the kept state, with `k` the new first stage, leaves every output
-    /// finite, shown without computing them: a sufficient condition (false says nothing). Only
-    /// four outputs depend on the steer (the slosh force and moment and the two lateral
-    /// accelerations, through the speeds' derivatives); the others are the kept state's, finite.
-    /// The appendix of docs/model.md ("Finite outputs") proves that with every quantity the four
-    /// are built from at most Q = [`ATOM_BOUND`](crate::outputs::ATOM_BOUND) in magnitude (the parameters, checked once per
-    /// bodies; here the speeds' derivatives, the base acceleration and the kept geometry's weights
-    /// and levers) they are at most 80 Q^4 < 1e102, with no division.
+    /// finite, shown without computing them: a sufficient condition (false says nothing). Only four
+    /// outputs depend on the steer (the slosh force and moment and the two lateral accelerations,
+    /// through the speeds' derivatives); the others are the kept state's, finite. The appendix of
+    /// docs/model.md ("Finite outputs") proves that with every quantity the four are built from at
+    /// most Q = [`ATOM_BOUND`](crate::outputs::ATOM_BOUND) in magnitude (the parameters, checked
+    /// once per bodies; here the speeds' derivatives, the base acceleration and the kept geometry's
+    /// weights and levers) they are at most 80 Q^4 < 1e102, with no division.
     #[inline]
     fn steer_outputs_surely_finite(&self, k: &State) -> bool {
         let bd = &self.bodies;

@@ -314,8 +314,15 @@ impl Integrator {
             + k4 * (hs * RK4.a[4][3]);
         let k5 = f(tc + hs, &xn, true);
         let e = k4 * (hs * RK4.e[3]) + k5 * (hs * RK4.e[4]);
-        let err = self.error_norm(&xc, &xn, &e);
-        if !(err <= 1.0) || !xn.iter().all(|v| v.is_finite()) {
+        // The norm itself (six divisions and a root) is needed only when the proposal uses it or
+        // when no component shows the step accepted.
+        let surely = hs < h && self.surely_accepted(&xc, &e);
+        let err = if surely {
+            0.0
+        } else {
+            self.error_norm(&xc, &xn, &e)
+        };
+        if !(surely || err <= 1.0) || !xn.iter().all(|v| v.is_finite()) {
             return None;
         }
         // The proposal of the general loop; its root is needed only when the interval is not
@@ -338,6 +345,22 @@ impl Integrator {
             accepted: 1,
             rejected: 0,
             evaluations: 4,
+        })
+    }
+
+    /// Whether [`Integrator::error_norm`] of a step from `x0` with the estimate `e` is surely at
+    /// most 1 (the step accepted), without its divisions and root: a sufficient condition (false
+    /// says nothing). With rtol >= 0 the weight w_i = atol + rtol |x0_i| is at most the norm's
+    /// sc_i = atol + rtol max(|x0_i|, |x1_i|) (rounding is monotone). If every |e_i| < w_i, then
+    /// 0 <= |e_i| < sc_i, so sc_i > 0 and e_i is finite: each rounded e_i / sc_i is at most 1 in
+    /// magnitude (0 when sc_i is infinite; division is monotone and 1 is a float), so is its
+    /// rounded square, the rounded sum of the N squares is at most N, the rounded mean at most 1,
+    /// and so is its root: the norm would give the same decision. A NaN anywhere fails the test.
+    #[inline(always)]
+    fn surely_accepted<const N: usize>(&self, x0: &SVector<f64, N>, e: &SVector<f64, N>) -> bool {
+        // One non-short-circuit fold: no branch per component.
+        (0..N).fold(self.rtol >= 0.0, |ok, i| {
+            ok & (e[i].abs() < self.atol + self.rtol * x0[i].abs())
         })
     }
 
@@ -506,7 +529,7 @@ coded_enum!(Method);
 #[cfg(test)]
 mod tests {
     use super::*;
-    use nalgebra::Vector2;
+    use nalgebra::{Vector2, Vector3};
 
     /// The order conditions (up to order 4) of the propagated weights b and of the embedded
     /// weights b - e: order 5, 4 and 3 for DOPRI5, RK4(3) and BS3, and one less for the estimates.
@@ -586,5 +609,107 @@ mod tests {
                 "{method:?}: {x}"
             );
         }
+    }
+    /// The quick acceptance test is sufficient: whenever it passes, the error norm accepts the step.
+    /// Estimates around the weights (just below, at, just above), tiny, zero, NaN and infinite,
+    /// with atol 0 too (where 0 / 0 would reject).
+    #[test]
+    fn quick_acceptance_implies_the_norm_accepts() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let specials = [
+            0.0,
+            f64::MIN_POSITIVE,
+            1e-300,
+            f64::NAN,
+            f64::INFINITY,
+            1e300,
+        ];
+        let (mut quick, mut trials) = (0, 0);
+        for atol in [0.0, 1e-10, 1e-300] {
+            let integ = Integrator::new(Method::Rk4, 1e-8, atol, 0.1);
+            for _ in 0..20_000 {
+                let x0 =
+                    Vector3::from_fn(|_, _| (next() - 0.5) * 10f64.powi((next() * 8.0) as i32));
+                let x1 = Vector3::from_fn(|i, _| x0[i] * (1.0 + (next() - 0.5) * 1e-3));
+                let e = Vector3::from_fn(|i, _| {
+                    let w = atol + 1e-8 * x0[i].abs();
+                    match (next() * 8.0) as usize {
+                        0 => specials[(next() * 6.0) as usize],
+                        1 => w,
+                        2 => w * (1.0 - f64::EPSILON),
+                        3 => w * (1.0 + f64::EPSILON),
+                        _ => w * next() * 1.2,
+                    }
+                });
+                trials += 1;
+                if integ.surely_accepted(&x0, &e) {
+                    quick += 1;
+                    let err = integ.error_norm(&x0, &x1, &e);
+                    assert!(err <= 1.0, "x0 {x0} x1 {x1} e {e}: norm {err}");
+                }
+            }
+        }
+        // Not vacuous: a good share passes (about a third: all three components below their weights).
+        assert!(quick > trials / 10, "{quick} of {trials}");
+        let integ = Integrator::new(Method::Rk4, 1e-8, 0.0, 0.1);
+        let zero = Vector3::zeros();
+        assert!(
+            !integ.surely_accepted(&zero, &zero),
+            "0 / 0 rejects in the norm"
+        );
+        let x0 = Vector3::new(1.0, 1.0, 1.0);
+        let w = Vector3::repeat(1e-8);
+        assert!(!integ.surely_accepted(&x0, &w), "at the weight: not shown");
+        assert!(integ.surely_accepted(&x0, &(w * 0.5)));
+        assert!(!integ.surely_accepted(&x0, &Vector3::new(0.0, f64::NAN, 0.0)));
+        assert!(!integ.surely_accepted(&x0, &Vector3::new(0.0, f64::INFINITY, 0.0)));
+    }
+
+    /// A call of one accepted RK4(3) step with its first stage known (written out, with the quick
+    /// acceptance test) ends with the bits of the general loop: time, state, last stage and the
+    /// next step's proposal, over intervals that keep, grow and shrink the step.
+    #[test]
+    fn rk4_single_step_equals_the_general_loop() {
+        let f =
+            |_: f64, x: &Vector2<f64>, _: bool| Vector2::new(x[1], -x[0] - 0.1 * x[1] * x[1].abs());
+        let (mut fast, mut general) = (
+            Integrator::new(Method::Rk4, 1e-8, 1e-10, 0.005),
+            Integrator::new(Method::Rk4, 1e-8, 1e-10, 0.005),
+        );
+        let (mut tf, mut xf, mut kf) = (0.0, Vector2::new(1.0, 0.0), None);
+        let (mut tg, mut xg, mut kg) = (0.0, Vector2::new(1.0, 0.0), None);
+        let mut singles = 0;
+        for i in 0..4000 {
+            let dt = [1e-3, 1e-3, 2e-4, 4e-3, 1e-3][i % 5];
+            let (ef, eg) = (tf + dt, tg + dt);
+            let mut ff = f;
+            if fast
+                .rk4_single(&mut ff, &mut tf, &mut xf, ef, &mut kf)
+                .is_some()
+            {
+                singles += 1;
+            } else {
+                fast.run(&RK4, f, &mut tf, &mut xf, ef, &mut kf).unwrap();
+            }
+            general.run(&RK4, f, &mut tg, &mut xg, eg, &mut kg).unwrap();
+            assert_eq!(
+                (tf.to_bits(), fast.h_next.to_bits()),
+                (tg.to_bits(), general.h_next.to_bits()),
+                "call {i}"
+            );
+            assert_eq!(xf.map(f64::to_bits), xg.map(f64::to_bits), "call {i}");
+            assert_eq!(
+                kf.map(|k| k.map(f64::to_bits)),
+                kg.map(|k| k.map(f64::to_bits)),
+                "call {i}"
+            );
+        }
+        assert!(singles > 2000, "{singles} single steps");
     }
 }

@@ -205,6 +205,31 @@ const BS3: Tableau<4> = Tableau {
     q: 3.0,
 };
 
+/// `v` as a vector for the integrator, written to memory in 16-byte lanes on x86-64. A stage's
+/// derivative leaves the right-hand side (a call, not inlined: it is large) through memory, and
+/// the integrator reads it back two components at a time; written one component at a time, as the
+/// compiler would, such a load spans two stores and cannot be forwarded from them, and waits for
+/// them to reach the cache (measured: 25 ns of a 400 ns serpentine step, docs/benchmarks.md). The
+/// same values either way.
+#[inline(always)]
+pub fn in_lanes<const N: usize>(v: [f64; N]) -> SVector<f64, N> {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use safe_arch::{set_m128d, store_unaligned_m128d};
+        let mut out = [0.0; N];
+        let (pairs, rest) = out.as_chunks_mut::<2>();
+        for (i, pair) in pairs.iter_mut().enumerate() {
+            store_unaligned_m128d(pair, set_m128d(v[2 * i + 1], v[2 * i]));
+        }
+        if let Some(last) = rest.first_mut() {
+            *last = v[N - 1];
+        }
+        SVector::from(out)
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    SVector::from(v)
+}
+
 /// An embedded Runge-Kutta integrator with a relative tolerance, an absolute floor and a maximum step.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Integrator {

@@ -1284,7 +1284,7 @@ fn fdiv(a: f64, b: f64) -> f64 {
 /// dx/dt from the state and the accelerations [beta', r', phi'', theta''].
 #[inline(always)]
 pub(crate) fn xdot_of(x: &State, acc: &Vector4<f64>) -> State {
-    State::from([
+    crate::integrate::in_lanes([
         acc[0],
         acc[1],
         x[idx::PHI_DOT],

@@ -693,7 +693,7 @@ impl<F: Face> Core<F> {
             _ => false,
         });
         if inputs_only {
-            let result = self.model.set_inputs(inp);
+            let result = self.model.set_inputs(&inp);
             return self.committed(fname, result, false, &Assignments { vrs, vals });
         }
         self.set_real_general(fname, vrs, vals)
@@ -839,7 +839,7 @@ impl<F: Face> Core<F> {
         }
         let config_changed = cfg.is_some();
         let result = match cfg {
-            None => self.model.set_inputs(inp),
+            None => self.model.set_inputs(&inp),
             Some(cfg) => self.model.set_config_and_inputs(cfg, inp),
         };
         self.committed(fname, result, config_changed, what)

@@ -477,18 +477,18 @@ impl Plant {
     /// [`FmuInputs::validate`]; when `fill_1`..`fill_4` are the kept ones (checked when they were
     /// set: what a master's steer change is), the single unit's own [`vehicle::Model::set_inputs`]
     /// does that check, with the same names in the same order.
-    pub fn set_inputs(&mut self, inputs: FmuInputs) -> Result<(), Error> {
+    pub fn set_inputs(&mut self, inputs: &FmuInputs) -> Result<(), Error> {
         let single = matches!(self.inner, Inner::SingleUnit(_));
         if inputs.fills.map(f64::to_bits) != self.inputs.fills.map(f64::to_bits) || !single {
             inputs.validate()?;
         }
         match &mut self.inner {
-            Inner::SingleUnit(m) => m.set_inputs(inputs.unit)?,
+            Inner::SingleUnit(m) => m.set_inputs_from(&inputs.unit)?,
             Inner::TractorSemitrailer(m) => {
                 m.set_inputs(inputs.articulated(self.config.compartment_fills))?
             }
         }
-        self.inputs = inputs;
+        self.inputs = *inputs;
         Ok(())
     }
 
@@ -799,7 +799,7 @@ impl Plant {
         inputs: FmuInputs,
     ) -> Result<(MeState, [f64; N_OUTPUTS]), Error> {
         let mut p = self.clone();
-        p.set_inputs(inputs)?;
+        p.set_inputs(&inputs)?;
         p.set_me_state(time, x)?;
         Ok((p.me_derivative(), p.outputs().values()))
     }

@@ -385,7 +385,16 @@ impl Model {
     /// Sets the inputs; recomputes the fill-dependent parameters only when the fill changed.
     /// On error (an input out of its limits, or one that would make an output non-finite) nothing
     /// changes.
+    #[inline]
     pub fn set_inputs(&mut self, inputs: Inputs) -> Result<(), Error> {
+        self.set_inputs_from(&inputs)
+    }
+
+    /// [`Model::set_inputs`] from a reference: for a caller that has just written one field of its
+    /// inputs, which a by-value copy would read back in wide loads that cannot be forwarded from
+    /// that narrow store, and wait (docs/benchmarks.md).
+    pub fn set_inputs_from(&mut self, inputs: &Inputs) -> Result<(), Error> {
+        let inputs = *inputs;
         inputs.validate()?;
         let bits = |u: &Inputs| [u.steer.to_bits(), u.a_y.to_bits(), u.fill.to_bits()];
         if bits(&inputs) == bits(&self.inputs) {

@@ -32,11 +32,8 @@ c_reference() {
   mkdir -p "$cdir/fmu/binaries/linux64"
   cc -std=c99 -O2 -Wall -Wextra benches/c/reference_rk4.c -lm -o "$cdir/reference_rk4"
   cc -std=c99 -O2 -Wall -Wextra -D_POSIX_C_SOURCE=200809L benches/hosts/fmi2_timing.c -ldl -lm -o "$cdir/fmi2_timing"
-  cargo build --release --quiet --lib
-  local tdir
-  tdir=$(cargo metadata --format-version 1 --no-deps | python3 -c 'import json,sys; print(json.load(sys.stdin)["target_directory"])')
   # The library the FMU archive carries (scripts/build_fmu.sh strips it; same code).
-  cp "$tdir/release/libtanker_slosh.so" "$cdir/fmu/binaries/linux64/TankerSlosh.so"
+  cp "$(bash scripts/build_fmu_lib.sh)" "$cdir/fmu/binaries/linux64/TankerSlosh.so"
   cp modelDescription/modelDescription.xml "$cdir/fmu/"
   local steps
   steps=$(cargo bench --bench steps --no-run --message-format=json 2>/dev/null \

@@ -8,12 +8,13 @@
 # from the same libraries: binaries/x86_64-linux/TankerSlosh.so, binaries/x86_64-windows/TankerSlosh.dll.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cargo build --release --quiet --lib --bin package_fmu
+cargo build --release --quiet --bin package_fmu
 tdir=$(cargo metadata --format-version 1 --no-deps | python3 -c 'import json,sys; print(json.load(sys.stdin)["target_directory"])')
+so=$(bash scripts/build_fmu_lib.sh)
 dll=$(bash scripts/build_windows.sh)
 stage=target/fmu/stage
 rm -rf "$stage" && mkdir -p "$stage"
-strip --strip-all -o "$stage/TankerSlosh.so" "$tdir/release/libtanker_slosh.so"
+strip --strip-all -o "$stage/TankerSlosh.so" "$so"
 x86_64-w64-mingw32-strip --strip-all -o "$stage/TankerSlosh.dll" "$dll"
 for b in "$stage/TankerSlosh.so" "$stage/TankerSlosh.dll"; do
   if objdump -h "$b" 2>/dev/null | grep -q '\.debug' || x86_64-w64-mingw32-objdump -h "$b" 2>/dev/null | grep -q '\.debug'; then

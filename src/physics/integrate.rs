@@ -205,14 +205,15 @@ const BS3: Tableau<4> = Tableau {
     q: 3.0,
 };
 
-/// `v` as a vector for the integrator, written to memory in 16-byte lanes on x86-64. A stage's
-/// derivative leaves the right-hand side (a call, not inlined: it is large) through memory, and
+/// `v` as the integrator's stage derivative, written to memory in 16-byte lanes on x86-64 (for a
+/// right-hand side that is a call: where it is inlined, keep the values in registers instead). A
+/// stage's derivative leaves the right-hand side (a call, not inlined: it is large) through memory, and
 /// the integrator reads it back two components at a time; written one component at a time, as the
 /// compiler would, such a load spans two stores and cannot be forwarded from them, and waits for
 /// them to reach the cache (measured: 25 ns of a 400 ns serpentine step, docs/benchmarks.md). The
 /// same values either way.
 #[inline(always)]
-pub fn in_lanes<const N: usize>(v: [f64; N]) -> SVector<f64, N> {
+pub fn in_lanes<const N: usize>(v: SVector<f64, N>) -> SVector<f64, N> {
     #[cfg(target_arch = "x86_64")]
     {
         use safe_arch::{set_m128d, store_unaligned_m128d};
@@ -227,7 +228,7 @@ pub fn in_lanes<const N: usize>(v: [f64; N]) -> SVector<f64, N> {
         SVector::from(out)
     }
     #[cfg(not(target_arch = "x86_64"))]
-    SVector::from(v)
+    v
 }
 
 /// An embedded Runge-Kutta integrator with a relative tolerance, an absolute floor and a maximum step.

@@ -565,14 +565,16 @@ impl Model {
         // kinematics with it for the outputs.
         // (Two copies of the evaluation: the other stages do not build the kinematics at all.)
         let mut kin = None;
+        // (The derivative leaves the closure, a call, in 16-byte lanes: `in_lanes`.)
         let rhs = |ts: f64, x: &State, last: bool| {
-            if last {
+            let xdot = if last {
                 let (acc, k) = self.accelerations_and_kinematics_with(x, steer(ts));
                 kin = Some(k);
                 xdot_of(x, &acc)
             } else {
                 xdot_of(x, &self.accelerations_and_kinematics_with(x, steer(ts)).0)
-            }
+            };
+            crate::integrate::in_lanes(xdot)
         };
         let stats = solver.advance_marked(rhs, &mut t, &mut x, t_end, &mut k)?;
         let s_end = steer(t);
@@ -1293,7 +1295,7 @@ fn fdiv(a: f64, b: f64) -> f64 {
 /// dx/dt from the state and the accelerations [beta', r', phi'', theta''].
 #[inline(always)]
 pub(crate) fn xdot_of(x: &State, acc: &Vector4<f64>) -> State {
-    crate::integrate::in_lanes([
+    State::from([
         acc[0],
         acc[1],
         x[idx::PHI_DOT],

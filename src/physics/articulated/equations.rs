@@ -660,6 +660,14 @@ impl Bodies {
         self.finish(&self.assemble(x, a_y), x, delta)
     }
 
+    /// dx/dt at `x` for a_y and the road-wheel angle `delta`, leaving the steer-free assembly in
+    /// `last` ([`Bodies::assemble`], then [`Bodies::finish`]).
+    #[inline(always)]
+    pub fn evaluate(&self, x: &State, a_y: f64, delta: f64, last: &mut SteerFree) -> State {
+        *last = self.assemble(x, a_y);
+        self.finish(last, x, delta).0
+    }
+
     /// dx/dt and u' at `x` from its steer-free assembly `a` and the road-wheel angle `delta`
     /// (the same bits as [`Bodies::rhs`]).
     #[inline(always)]

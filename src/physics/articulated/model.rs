@@ -482,6 +482,43 @@ impl Model {
     /// committed: on error (a step size out of range, an integrator failure, a non-finite output)
     /// nothing changes.
     pub fn step(&mut self, dt: f64) -> Result<StepStats, Error> {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx") {
+            // SAFETY: the CPU has AVX, checked just now.
+            return unsafe { self.step_avx(dt) };
+        }
+        self.step_with(
+            dt,
+            |b: &Bodies, y: &State, a_y, delta, last: &mut SteerFree| {
+                b.evaluate(y, a_y, delta, last)
+            },
+        )
+    }
+
+    /// [`Model::step`] compiled for AVX: the same operations in the same order (no fused
+    /// multiply-add: Rust never contracts), so the same bits, with the stepper's 24 x 24
+    /// matrix-vector products four lanes wide instead of two. The right-hand side is a closure of
+    /// this function so that it is compiled for AVX too (a closure takes its enclosing function's
+    /// target features).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    fn step_avx(&mut self, dt: f64) -> Result<StepStats, Error> {
+        self.step_with(
+            dt,
+            |b: &Bodies, y: &State, a_y, delta, last: &mut SteerFree| {
+                b.evaluate(y, a_y, delta, last)
+            },
+        )
+    }
+
+    /// [`Model::step`] with the right-hand side `eval` (f at y for a_y and the road-wheel angle,
+    /// leaving the steer-free assembly of that evaluation in `last`).
+    #[inline(always)]
+    fn step_with(
+        &mut self,
+        dt: f64,
+        eval: impl Fn(&Bodies, &State, f64, f64, &mut SteerFree) -> State,
+    ) -> Result<StepStats, Error> {
         check_positive("step size", dt)?;
         let internal = match self.config.stepper {
             Stepper::Exponential => MAX_STEP.min(self.config.solver.max_step),
@@ -506,7 +543,7 @@ impl Model {
         let mut solver = self.solver;
         let (t, x, k, free, stats) = match self.config.stepper {
             Stepper::Exponential => {
-                let (x, k, free, stats) = self.advance_exponential(dt)?;
+                let (x, k, free, stats) = self.advance_exponential(dt, &eval)?;
                 (t_end, x, Some(k), Some(free), stats)
             }
             Stepper::Adaptive => {
@@ -547,9 +584,11 @@ impl Model {
     /// `solver.max_step`): the new state, f there, the steer-free assembly of f there and the work.
     /// The model is not changed (but for the stepper's matrices, which depend only on the bodies
     /// and the step length).
+    #[inline(always)]
     fn advance_exponential(
         &mut self,
         dt: f64,
+        eval: &impl Fn(&Bodies, &State, f64, f64, &mut SteerFree) -> State,
     ) -> Result<(State, State, SteerFree, StepStats), Error> {
         let cap = MAX_STEP.min(self.config.solver.max_step);
         let n = ((dt / cap) * (1.0 - 1e-12)).ceil().max(1.0);
@@ -584,10 +623,7 @@ impl Model {
             Some(k) => k,
             None => bodies.finish(&last, &x, delta).0,
         };
-        let mut rhs = |y: &State| {
-            last = bodies.assemble(y, a_y);
-            bodies.finish(&last, y, delta).0
-        };
+        let mut rhs = |y: &State| eval(bodies, y, a_y, delta, &mut last);
         let steps = n as u32;
         for i in 0..steps {
             match etd.step(&x, &f, &mut rhs) {
@@ -877,6 +913,48 @@ pub fn linear_steady_state(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The step compiled for AVX (what [`Model::step`] takes on this machine when it has AVX) and
+    /// the same step compiled for the baseline give the same bits: a serpentine with a fill
+    /// drained on the way (new bodies and stepper matrices), 3,000 steps of 1 ms, every state,
+    /// derivative and output compared.
+    #[test]
+    fn avx_step_equals_the_baseline_step() {
+        let plain = |b: &Bodies, y: &State, a_y, delta, last: &mut SteerFree| {
+            b.evaluate(y, a_y, delta, last)
+        };
+        let mut fast = Model::new(ArticulatedConfig::default()).unwrap();
+        let mut base = fast.clone();
+        for i in 0..3000 {
+            let t = i as f64 * 1e-3;
+            let mut u = Inputs {
+                steer: 0.1 * (0.4 * t).sin(),
+                ..Inputs::default()
+            };
+            u.fills[1] = 0.6 - 1e-4 * (i / 100) as f64;
+            fast.set_inputs(u).unwrap();
+            base.set_inputs(u).unwrap();
+            fast.step(1e-3).unwrap();
+            base.step_with(1e-3, plain).unwrap();
+            let bits = |m: &Model| {
+                let o = m.outputs();
+                let mut v: Vec<u64> =
+                    m.x.iter()
+                        .chain(m.k_first.unwrap().iter())
+                        .map(|v| v.to_bits())
+                        .collect();
+                v.extend(
+                    [o.roll_angle, o.load_transfer_ratio, o.lateral_acceleration].map(f64::to_bits),
+                );
+                v
+            };
+            assert_eq!(bits(&fast), bits(&base), "step {i}");
+        }
+        #[cfg(target_arch = "x86_64")]
+        if !std::arch::is_x86_feature_detected!("avx") {
+            eprintln!("avx_step_equals_the_baseline_step: no AVX here: both ran the baseline step");
+        }
+    }
 
     /// The steer-dependent outputs with every quantity they are built from at the bound Q of
     /// [`Model::steer_outputs_surely_finite`] (the parameters too), over random sign

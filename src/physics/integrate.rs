@@ -641,13 +641,8 @@ mod tests {
     /// with atol 0 too (where 0 / 0 would reject).
     #[test]
     fn quick_acceptance_implies_the_norm_accepts() {
-        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
-        let mut next = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut bits = crate::physics::xorshift(0x9e37_79b9_7f4a_7c15);
+        let mut next = move || (bits() >> 11) as f64 / (1u64 << 53) as f64;
         let specials = [
             0.0,
             f64::MIN_POSITIVE,

@@ -34,3 +34,15 @@ pub mod rollover;
 pub mod tank;
 pub mod trig;
 pub mod vehicle;
+
+/// The unit tests' pseudo-random numbers: Marsaglia's xorshift64 from `seed` (not 0), each call the
+/// next 64-bit state (repeatable, no dependency).
+#[cfg(test)]
+pub(crate) fn xorshift(mut seed: u64) -> impl FnMut() -> u64 {
+    move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        seed
+    }
+}

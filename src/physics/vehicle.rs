@@ -1460,13 +1460,8 @@ mod tests {
     /// evaluation, equal those of the general body kinematics of [`Model::evaluate`].
     #[test]
     fn stage_evaluation_equals_general_kinematics() {
-        let mut seed = 12345u64;
-        let mut rnd = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed % 2_000_001) as f64 / 1_000_000.0 - 1.0
-        };
+        let mut bits = crate::physics::xorshift(12345);
+        let mut rnd = move || (bits() % 2_000_001) as f64 / 1_000_000.0 - 1.0;
         for mode in Mode::ALL {
             for fill in [0.0, 0.3, 0.7, 1.0] {
                 let cfg = ModelConfig {

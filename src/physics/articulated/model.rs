@@ -971,17 +971,8 @@ mod tests {
             (p.fixed_mass, p.pendulum_mass, p.a_p, p.b_p) = (q, q, q, -q);
             (c.z_fixed, c.b_centre, c.xi) = (q, q, q);
         }
-        let mut seed = 0x2545_f491_4f6c_dd1du64;
-        let mut sign = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            if seed & 1 == 1 {
-                q
-            } else {
-                -q
-            }
-        };
+        let mut bits = crate::physics::xorshift(0x2545_f491_4f6c_dd1d);
+        let mut sign = move || if bits() & 1 == 1 { q } else { -q };
         let mut x = State::zeros();
         x[idx::R1] = 1.0;
         for _ in 0..2000 {

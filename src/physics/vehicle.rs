@@ -255,14 +255,18 @@ pub struct Model {
     solver: Integrator,
     /// f(time, x) with the current inputs, when known (the integrator's first stage).
     k_first: Option<State>,
-    /// The kinematics of the evaluation that gave `k_first` (meaningless while it is None).
-    k_first_kin: StageKinematics,
+    /// The kinematics of the evaluation that gave `k_first` (meaningless while it is None), in
+    /// slot `kin_cur` of `kins`. A step writes its last stage's into the other slot and makes
+    /// that the current one on success: written once, never copied, and a failed step leaves
+    /// the kept ones as they were.
+    kins: [StageKinematics; 2],
+    kin_cur: bool,
     /// The outputs that need an evaluation ([`DIFFERENTIABLE_OUTPUTS`]) at `time` and `x` with the
     /// current inputs; with the state, the steer and the fill they give every output, which
     /// [`Model::outputs`] assembles when asked. All outputs are finite: the model refuses any change
     /// that would make one of them non-finite. None after a steer change whose terms
     /// [`Model::terms_surely_finite`] showed finite without computing them: they are then computed
-    /// from `x`, `k_first` (then known) and `k_first_kin` when read.
+    /// from `x`, `k_first` (then known) and the kept kinematics when read.
     terms: Option<[f64; 5]>,
 }
 
@@ -300,7 +304,8 @@ impl Model {
             x: State::zeros(),
             solver,
             k_first: None,
-            k_first_kin: StageKinematics::default(),
+            kins: [StageKinematics::default(); 2],
+            kin_cur: false,
             terms: None,
         };
         model.refresh_outputs()?;
@@ -312,7 +317,7 @@ impl Model {
     /// configuration or state goes through here, so a face never sees a non-finite output.
     fn refresh_outputs(&mut self) -> Result<(), Error> {
         self.prime();
-        let terms = self.terms_at(&self.x, self.k_first.as_ref(), &self.k_first_kin);
+        let terms = self.terms_at(&self.x, self.k_first.as_ref(), self.kin());
         self.check_outputs(&self.x, &terms, self.inputs.steer)?;
         self.terms = Some(terms);
         Ok(())
@@ -409,12 +414,12 @@ impl Model {
             // accelerations finished with the new steer (the bits a fresh evaluation gives). The
             // outputs' terms are computed from them when read; here they only need to be finite:
             // shown by a bound when it holds, else computed and checked.
-            let acc = self.finish(&self.k_first_kin.solve, inputs.steer);
+            let acc = self.finish(&self.kin().solve, inputs.steer);
             let k = xdot_of(&self.x, &Vector4::from(acc));
-            let terms = if self.terms_surely_finite(&self.x, &acc, &self.k_first_kin) {
+            let terms = if self.terms_surely_finite(&self.x, &acc, self.kin()) {
                 None
             } else {
-                let terms = self.terms_at(&self.x, Some(&k), &self.k_first_kin);
+                let terms = self.terms_at(&self.x, Some(&k), self.kin());
                 self.check_outputs(&self.x, &terms, inputs.steer)?;
                 Some(terms)
             };
@@ -423,7 +428,7 @@ impl Model {
         }
         // What this call may change, to put back on error (copies, no allocation); the
         // fill-dependent parameters only when the fill changes.
-        let saved = (self.inputs, self.x, self.k_first, self.k_first_kin);
+        let saved = (self.inputs, self.x, self.k_first, *self.kin());
         let mut saved_fill = None;
         if inputs.fill != self.inputs.fill {
             let pendulum = pendulum_for(&self.config, self.modal.as_deref(), inputs.fill)?;
@@ -435,7 +440,12 @@ impl Model {
         self.inputs = inputs;
         self.enforce_mode();
         self.refresh_outputs().inspect_err(|_| {
-            (self.inputs, self.x, self.k_first, self.k_first_kin) = saved;
+            (
+                self.inputs,
+                self.x,
+                self.k_first,
+                self.kins[usize::from(self.kin_cur)],
+            ) = saved;
             if let Some((pendulum, bodies)) = saved_fill {
                 (self.pendulum, self.bodies) = (pendulum, bodies);
             }
@@ -561,20 +571,31 @@ impl Model {
         }
         let mut solver = self.solver;
         let mut k = self.k_first;
-        // The last evaluation of a successful call is its last stage, f(t_end, x_end): keep its
-        // kinematics with it for the outputs.
-        // (Two copies of the evaluation: the other stages do not build the kinematics at all.)
-        let mut kin = None;
+        // The last evaluation of a successful call is its last stage, f(t_end, x_end): its
+        // kinematics are written straight into the spare slot, which becomes the kept one on
+        // success (the equations are borrowed apart from the slots: `Equations`).
+        let spare = !self.kin_cur;
+        let mut wrote = false;
+        let eq = Equations {
+            config: &self.config,
+            bodies: &self.bodies,
+            pendulum: &self.pendulum,
+        };
+        let (a_y, slot) = (self.inputs.a_y, &mut self.kins[usize::from(spare)]);
+        let (steer_at, wrote_it) = (&steer, &mut wrote);
         // (The derivative leaves the closure, a call, in 16-byte lanes: `in_lanes`.)
-        let rhs = |ts: f64, x: &State, last: bool| {
-            let xdot = if last {
-                let (acc, k) = self.accelerations_and_kinematics_with(x, steer(ts));
-                kin = Some(k);
-                xdot_of(x, &acc)
+        // (`move`: the closure holds the references themselves, not references to them.)
+        let rhs = move |ts: f64, x: &State, last: bool| {
+            let xa = [x[0], x[1], x[2], x[3], x[4], x[5]];
+            // Two arms, so that the other stages do not build the kinematics at all.
+            let a = if last {
+                let (a, kin) = eq.accelerations_of(xa, steer_at(ts), a_y);
+                (*slot, *wrote_it) = (kin, true);
+                a
             } else {
-                xdot_of(x, &self.accelerations_and_kinematics_with(x, steer(ts)).0)
+                eq.accelerations_of(xa, steer_at(ts), a_y).0
             };
-            crate::integrate::in_lanes(xdot)
+            crate::integrate::in_lanes(xdot_of(x, &Vector4::new(a[0], a[1], a[2], a[3])))
         };
         let stats = solver.advance_marked(rhs, &mut t, &mut x, t_end, &mut k)?;
         let s_end = steer(t);
@@ -583,16 +604,17 @@ impl Model {
         }
         // A state that overflows an output (huge inputs) is a failed step: nothing changes. The
         // outputs come from the last stage, f(t_end, x_end), which the integrator always leaves.
-        // (Borrowed, not copied: the kinematics are copied once, into the model, on success.)
-        let terms = self.terms_at(&x, k.as_ref(), kin.as_ref().unwrap_or(&self.k_first_kin));
+        // (Read where the last stage wrote them.)
+        let kin = &self.kins[usize::from(if wrote { spare } else { self.kin_cur })];
+        let terms = self.terms_at(&x, k.as_ref(), kin);
         self.check_outputs(&x, &terms, s_end)?;
         self.inputs.steer = s_end;
         self.solver = solver;
         self.time = t;
         self.x = x;
         self.k_first = k;
-        if let Some(kin) = kin {
-            self.k_first_kin = kin;
+        if wrote {
+            self.kin_cur = spare;
         }
         self.terms = Some(terms);
         Ok(stats)
@@ -718,164 +740,38 @@ impl Model {
         (Vector4::new(a[0], a[1], a[2], a[3]), kin)
     }
 
-    /// [`Model::accelerations_and_kinematics`] over any [`Real`], with the inputs steer and a_y
-    /// given (the fill enters through the bodies): `f64` for simulation, [`Dual`] for directional
-    /// derivatives of the same code. [`Model::assemble`], then [`Model::finish`].
+    /// [`Equations::accelerations_of`] of this model.
     #[inline(always)]
     fn accelerations_of<T: Real>(&self, x: [T; 6], steer: T, a_y: T) -> ([T; 4], StageKinematics<T>)
     where
         f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
     {
-        let kin = self.assemble(x, a_y);
-        (self.finish(&kin.solve, steer), kin)
+        self.motion().accelerations_of(x, steer, a_y)
     }
 
-    /// Everything of one evaluation at `x` that does not depend on the steer: the kinematics, and
-    /// the equations of [`Model::equations`] assembled with the known zeros of M and the
-    /// closed-form sums over the two bodies that do not slosh, reduced to the adjugate of the 3x3
-    /// system in (beta', phi'', theta'') and the steer-free parts of its right-hand side.
-    #[inline(always)]
-    fn assemble<T: Real>(&self, x: [T; 6], a_y: T) -> StageKinematics<T>
-    where
-        f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
-    {
-        let bd = &self.bodies;
-        let cfg = &self.config;
-        let tr = &cfg.truck;
-        let vehicle = cfg.mode == Mode::Vehicle;
-        let rolls = cfg.mode != Mode::Tank;
-        let slosh = self.pendulum.has_slosh();
-        let v = if vehicle { cfg.speed } else { 0.0 };
-        let (beta, r, phi, phid, th, thd) = (x[0], x[1], x[2], x[3], x[4], x[5]);
-        let (s, c) = phi.sin_cos();
-        let (st, ct) = th.sin_cos();
-        let base = if vehicle { r * v } else { a_y };
-        let mut kin = StageKinematics {
-            s,
-            c,
-            st,
-            ct,
-            base,
-            solve: SteerFree::default(),
-        };
-        let ball = kin.ball(bd);
-        let (y, z, yth, zth) = (ball.y, ball.z, ball.yth, ball.zth);
-        let (py, pz, pyt, pzt) = (ball.py, ball.pz, ball.pyt, ball.pzt);
-        let (phid2, thd2, r2) = (phid * phid, thd * thd, r * r);
-        let w2 = phid2 + r2;
-        // Rotation-invariant products of the ball's tank-frame kinematics: p . p_theta and
-        // p x p_theta.
-        let q = y * yth + z * zth;
-        let cross = y * zth - z * yth;
-        let pay0 = ball.a_y0(&kin, bd.bc, phid, thd, w2);
-        let mp = bd.m_p;
-        // Sums over the bodies; s and f sit on the tank axis (y = 0, no theta dependence).
-        let (mh, mh2) = (bd.mh_sf, bd.mh2_sf);
-        let sum_mz = mh * c + mp * pz;
-        let sum_my2 = mh2 * s * s + mp * py * py;
-        let sum_mr2 = mh2 + mp * (y * y + z * z);
-        let sum_may0 = bd.m_sf * base + mh * s * w2 + mp * pay0;
-        let pyd = pyt * thd - pz * phid;
-        let yaw_extra = r * (2.0 * phid * mh2 * s * c - v * beta * mh * s)
-            + mp * py * r * (2.0 * pyd + v * beta);
-        // pz a_Y0 - py (a_Z0 + G) of the ball, and p_theta . (a_0 + G) in closed form.
-        let p_moment = base * pz - thd2 * y * bd.bc - 2.0 * thd * phid * q - r2 * py * pz - py * G;
-        let p_slosh = base * pyt + thd2 * (bd.bc * zth - q) - phid2 * q - r2 * py * pyt + pzt * G;
-        let roll_f = mh * (c * base + s * G) + mh2 * s * c * r2 + mp * p_moment;
-        // The tyres without the steer: F_f = C_f ((delta - beta) - l_f r / V) in `finish`.
-        let (lf_rv, fr) = if vehicle {
-            let r_v = r * bd.inv_speed;
-            (
-                tr.front_axle_distance * r_v,
-                tr.rear_cornering_stiffness * (-beta + tr.rear_axle_distance * r_v),
-            )
-        } else {
-            (T::cst(0.0), T::cst(0.0))
-        };
-        let coupling = mp * cross;
-        // Lateral row (0), yaw row (1), roll row (2), slosh row (3); zeros of M left out.
-        let (mut m00, mut m02, mut m03) = (T::cst(fmul(bd.m_total, v)), -sum_mz, mp * pyt);
-        let (mut m11, mut m12) = (bd.iz + sum_my2, T::cst(-tr.roll_yaw_inertia));
-        let (mut m20, mut m21, mut m22, mut m23) = (
-            -v * sum_mz,
-            T::cst(-tr.roll_yaw_inertia),
-            tr.roll_inertia + sum_mr2,
-            coupling,
-        );
-        let mut f2 = -tr.roll_stiffness * phi - tr.roll_damping * phid + roll_f;
-        let (mut m30, mut m32, mut m33) =
-            (fmul(mp, v) * pyt, coupling, mp * (yth * yth + zth * zth));
-        let mut f3 = -bd.c_th * thd - mp * p_slosh;
-        // Accelerations a mode (or a missing slosh DOF) does not have: identity rows and columns
-        // (the rows' right-hand sides, lateral and yaw, are zeroed in `finish`).
-        let (one, zero) = (T::cst(1.0), T::cst(0.0));
-        if !vehicle {
-            (m00, m02, m03, m20, m30) = (one, zero, zero, zero, zero);
-            (m11, m12, m21) = (one, zero, zero);
-        }
-        if !rolls {
-            (m22, m02, m20, m23, m32, m12, m21, f2) =
-                (one, zero, zero, zero, zero, zero, zero, zero);
-        }
-        if !slosh {
-            (m33, m03, m30, m23, m32, f3) = (one, zero, zero, zero, zero, zero);
-        }
-        // r' through the yaw row (m11 times the roll row minus m21 times the yaw row: no division
-        // on the way to the 3x3 solve), then the 3x3 system in (beta', phi'', theta'').
-        let (adj, inv) = adjugate3([
-            [m00, m02, m03],
-            [m11 * m20, m11 * m22 - m21 * m12, m11 * m23],
-            [m30, m32, m33],
-        ]);
-        kin.solve = SteerFree {
-            beta,
-            lf_rv,
-            fr,
-            lr_fr: tr.rear_axle_distance * fr,
-            mu_base: tr.unsprung_mass * base,
-            sum_may0,
-            yaw_extra,
-            m11f2: m11 * f2,
-            m21,
-            adj: [
-                [adj[0][0], adj[0][1]],
-                [adj[1][0], adj[1][1]],
-                [adj[2][0], adj[2][1]],
-            ],
-            adj_f3: [adj[0][2] * f3, adj[1][2] * f3, adj[2][2] * f3],
-            inv,
-            m12,
-            inv11: 1.0 / m11,
-        };
-        kin
-    }
-
-    /// The accelerations [beta', r', phi'', theta''] from the steer-free part `a` of an evaluation
-    /// and the steer input `steer` [rad]: the front tyre force, the lateral and yaw rows, and the
-    /// adjugate solve. The same operations whether `a` was assembled just now or kept from the
-    /// last stage of a step, so a steer change at a kept state needs no new evaluation and gives
-    /// the same bits as one.
+    /// [`Equations::finish`] of this model.
     #[inline(always)]
     fn finish<T: Real>(&self, a: &SteerFree<T>, steer: T) -> [T; 4]
     where
         f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
     {
-        let cfg = &self.config;
-        let tr = &cfg.truck;
-        let (f0, f1) = if cfg.mode == Mode::Vehicle {
-            let delta = steer / cfg.steering_ratio;
-            let ff = tr.front_cornering_stiffness * (delta - a.beta - a.lf_rv);
-            (
-                ff + a.fr - a.mu_base - a.sum_may0,
-                tr.front_axle_distance * ff - a.lr_fr - a.yaw_extra,
-            )
-        } else {
-            (T::cst(0.0), T::cst(0.0))
-        };
-        let g1 = a.m11f2 - a.m21 * f1;
-        let y: [T; 3] =
-            std::array::from_fn(|i| (a.adj[i][0] * f0 + a.adj[i][1] * g1 + a.adj_f3[i]) * a.inv);
-        [y[0], (f1 - a.m12 * y[1]) * a.inv11, y[1], y[2]]
+        self.motion().finish(a, steer)
+    }
+
+    /// The equations of motion of this model, borrowed apart from its state.
+    #[inline(always)]
+    fn motion(&self) -> Equations<'_> {
+        Equations {
+            config: &self.config,
+            bodies: &self.bodies,
+            pendulum: &self.pendulum,
+        }
+    }
+
+    /// The kinematics kept with the first stage.
+    #[inline(always)]
+    fn kin(&self) -> &StageKinematics {
+        &self.kins[usize::from(self.kin_cur)]
     }
 
     /// Computes the integrator's first stage f(time, x) for the current inputs now, if it is not
@@ -884,7 +780,7 @@ impl Model {
         if self.k_first.is_none() {
             let (xdot, kin) = self.rhs_and_kinematics(&self.x);
             self.k_first = Some(xdot);
-            self.k_first_kin = kin;
+            self.kins[usize::from(self.kin_cur)] = kin;
         }
     }
 
@@ -901,7 +797,7 @@ impl Model {
     fn terms(&self) -> [f64; 5] {
         match self.terms {
             Some(t) => t,
-            None => self.terms_at(&self.x, self.k_first.as_ref(), &self.k_first_kin),
+            None => self.terms_at(&self.x, self.k_first.as_ref(), self.kin()),
         }
     }
 
@@ -1233,6 +1129,178 @@ impl Model {
             (sm * ay / (tr.roll_stiffness - G * sm), 0.0)
         };
         [beta, r, phi, theta]
+    }
+}
+
+/// The equations of motion of a [`Model`] (its configuration, bodies and pendulum), borrowed apart
+/// from its state and kept kinematics, so that a step can write its last stage's kinematics into
+/// the model while the equations are borrowed.
+#[derive(Clone, Copy)]
+struct Equations<'a> {
+    config: &'a ModelConfig,
+    bodies: &'a Bodies,
+    pendulum: &'a PendulumParams,
+}
+
+impl Equations<'_> {
+    /// [`Model::accelerations_and_kinematics`] over any [`Real`], with the inputs steer and a_y
+    /// given (the fill enters through the bodies): `f64` for simulation, [`Dual`] for directional
+    /// derivatives of the same code. [`Equations::assemble`], then [`Equations::finish`].
+    #[inline(always)]
+    fn accelerations_of<T: Real>(&self, x: [T; 6], steer: T, a_y: T) -> ([T; 4], StageKinematics<T>)
+    where
+        f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
+    {
+        let kin = self.assemble(x, a_y);
+        (self.finish(&kin.solve, steer), kin)
+    }
+
+    /// Everything of one evaluation at `x` that does not depend on the steer: the kinematics, and
+    /// the equations of [`Model::equations`] assembled with the known zeros of M and the
+    /// closed-form sums over the two bodies that do not slosh, reduced to the adjugate of the 3x3
+    /// system in (beta', phi'', theta'') and the steer-free parts of its right-hand side.
+    #[inline(always)]
+    fn assemble<T: Real>(&self, x: [T; 6], a_y: T) -> StageKinematics<T>
+    where
+        f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
+    {
+        let bd = &self.bodies;
+        let cfg = &self.config;
+        let tr = &cfg.truck;
+        let vehicle = cfg.mode == Mode::Vehicle;
+        let rolls = cfg.mode != Mode::Tank;
+        let slosh = self.pendulum.has_slosh();
+        let v = if vehicle { cfg.speed } else { 0.0 };
+        let (beta, r, phi, phid, th, thd) = (x[0], x[1], x[2], x[3], x[4], x[5]);
+        let (s, c) = phi.sin_cos();
+        let (st, ct) = th.sin_cos();
+        let base = if vehicle { r * v } else { a_y };
+        let mut kin = StageKinematics {
+            s,
+            c,
+            st,
+            ct,
+            base,
+            solve: SteerFree::default(),
+        };
+        let ball = kin.ball(bd);
+        let (y, z, yth, zth) = (ball.y, ball.z, ball.yth, ball.zth);
+        let (py, pz, pyt, pzt) = (ball.py, ball.pz, ball.pyt, ball.pzt);
+        let (phid2, thd2, r2) = (phid * phid, thd * thd, r * r);
+        let w2 = phid2 + r2;
+        // Rotation-invariant products of the ball's tank-frame kinematics: p . p_theta and
+        // p x p_theta.
+        let q = y * yth + z * zth;
+        let cross = y * zth - z * yth;
+        let pay0 = ball.a_y0(&kin, bd.bc, phid, thd, w2);
+        let mp = bd.m_p;
+        // Sums over the bodies; s and f sit on the tank axis (y = 0, no theta dependence).
+        let (mh, mh2) = (bd.mh_sf, bd.mh2_sf);
+        let sum_mz = mh * c + mp * pz;
+        let sum_my2 = mh2 * s * s + mp * py * py;
+        let sum_mr2 = mh2 + mp * (y * y + z * z);
+        let sum_may0 = bd.m_sf * base + mh * s * w2 + mp * pay0;
+        let pyd = pyt * thd - pz * phid;
+        let yaw_extra = r * (2.0 * phid * mh2 * s * c - v * beta * mh * s)
+            + mp * py * r * (2.0 * pyd + v * beta);
+        // pz a_Y0 - py (a_Z0 + G) of the ball, and p_theta . (a_0 + G) in closed form.
+        let p_moment = base * pz - thd2 * y * bd.bc - 2.0 * thd * phid * q - r2 * py * pz - py * G;
+        let p_slosh = base * pyt + thd2 * (bd.bc * zth - q) - phid2 * q - r2 * py * pyt + pzt * G;
+        let roll_f = mh * (c * base + s * G) + mh2 * s * c * r2 + mp * p_moment;
+        // The tyres without the steer: F_f = C_f ((delta - beta) - l_f r / V) in `finish`.
+        let (lf_rv, fr) = if vehicle {
+            let r_v = r * bd.inv_speed;
+            (
+                tr.front_axle_distance * r_v,
+                tr.rear_cornering_stiffness * (-beta + tr.rear_axle_distance * r_v),
+            )
+        } else {
+            (T::cst(0.0), T::cst(0.0))
+        };
+        let coupling = mp * cross;
+        // Lateral row (0), yaw row (1), roll row (2), slosh row (3); zeros of M left out.
+        let (mut m00, mut m02, mut m03) = (T::cst(fmul(bd.m_total, v)), -sum_mz, mp * pyt);
+        let (mut m11, mut m12) = (bd.iz + sum_my2, T::cst(-tr.roll_yaw_inertia));
+        let (mut m20, mut m21, mut m22, mut m23) = (
+            -v * sum_mz,
+            T::cst(-tr.roll_yaw_inertia),
+            tr.roll_inertia + sum_mr2,
+            coupling,
+        );
+        let mut f2 = -tr.roll_stiffness * phi - tr.roll_damping * phid + roll_f;
+        let (mut m30, mut m32, mut m33) =
+            (fmul(mp, v) * pyt, coupling, mp * (yth * yth + zth * zth));
+        let mut f3 = -bd.c_th * thd - mp * p_slosh;
+        // Accelerations a mode (or a missing slosh DOF) does not have: identity rows and columns
+        // (the rows' right-hand sides, lateral and yaw, are zeroed in `finish`).
+        let (one, zero) = (T::cst(1.0), T::cst(0.0));
+        if !vehicle {
+            (m00, m02, m03, m20, m30) = (one, zero, zero, zero, zero);
+            (m11, m12, m21) = (one, zero, zero);
+        }
+        if !rolls {
+            (m22, m02, m20, m23, m32, m12, m21, f2) =
+                (one, zero, zero, zero, zero, zero, zero, zero);
+        }
+        if !slosh {
+            (m33, m03, m30, m23, m32, f3) = (one, zero, zero, zero, zero, zero);
+        }
+        // r' through the yaw row (m11 times the roll row minus m21 times the yaw row: no division
+        // on the way to the 3x3 solve), then the 3x3 system in (beta', phi'', theta'').
+        let (adj, inv) = adjugate3([
+            [m00, m02, m03],
+            [m11 * m20, m11 * m22 - m21 * m12, m11 * m23],
+            [m30, m32, m33],
+        ]);
+        kin.solve = SteerFree {
+            beta,
+            lf_rv,
+            fr,
+            lr_fr: tr.rear_axle_distance * fr,
+            mu_base: tr.unsprung_mass * base,
+            sum_may0,
+            yaw_extra,
+            m11f2: m11 * f2,
+            m21,
+            adj: [
+                [adj[0][0], adj[0][1]],
+                [adj[1][0], adj[1][1]],
+                [adj[2][0], adj[2][1]],
+            ],
+            adj_f3: [adj[0][2] * f3, adj[1][2] * f3, adj[2][2] * f3],
+            inv,
+            m12,
+            inv11: 1.0 / m11,
+        };
+        kin
+    }
+
+    /// The accelerations [beta', r', phi'', theta''] from the steer-free part `a` of an evaluation
+    /// and the steer input `steer` [rad]: the front tyre force, the lateral and yaw rows, and the
+    /// adjugate solve. The same operations whether `a` was assembled just now or kept from the
+    /// last stage of a step, so a steer change at a kept state needs no new evaluation and gives
+    /// the same bits as one.
+    #[inline(always)]
+    fn finish<T: Real>(&self, a: &SteerFree<T>, steer: T) -> [T; 4]
+    where
+        f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
+    {
+        let cfg = &self.config;
+        let tr = &cfg.truck;
+        let (f0, f1) = if cfg.mode == Mode::Vehicle {
+            let delta = steer / cfg.steering_ratio;
+            let ff = tr.front_cornering_stiffness * (delta - a.beta - a.lf_rv);
+            (
+                ff + a.fr - a.mu_base - a.sum_may0,
+                tr.front_axle_distance * ff - a.lr_fr - a.yaw_extra,
+            )
+        } else {
+            (T::cst(0.0), T::cst(0.0))
+        };
+        let g1 = a.m11f2 - a.m21 * f1;
+        let y: [T; 3] =
+            std::array::from_fn(|i| (a.adj[i][0] * f0 + a.adj[i][1] * g1 + a.adj_f3[i]) * a.inv);
+        [y[0], (f1 - a.m12 * y[1]) * a.inv11, y[1], y[2]]
     }
 }
 

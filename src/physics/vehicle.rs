@@ -116,6 +116,11 @@ struct StageKinematics<T = f64> {
     st: T,
     ct: T,
     base: T,
+    /// The ball's rotated position and theta-derivative (Y, Z, Y_theta, Z_theta: [`Ball`]'s py,
+    /// pz, pyt, pzt) and the known part of its lateral acceleration ([`Ball::a_y0`]), which the
+    /// equations computed and the outputs need again.
+    ball: [T; 4],
+    pay0: T,
     solve: SteerFree<T>,
 }
 
@@ -177,6 +182,33 @@ impl<T: Real> StageKinematics<T>
 where
     f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
 {
+    /// The kinematics of the angles' sines and cosines and the roll axis's lateral acceleration;
+    /// the ball's part and the solve are filled in by [`Equations::assemble`].
+    #[inline(always)]
+    fn at(s: T, c: T, st: T, ct: T, base: T) -> Self {
+        let zero = T::cst(0.0);
+        Self {
+            s,
+            c,
+            st,
+            ct,
+            base,
+            ball: [zero; 4],
+            pay0: zero,
+            solve: SteerFree::default(),
+        }
+    }
+
+    /// With the ball's part filled in at the rates `phid`, `thd` and `r`, as [`Equations::assemble`]
+    /// does (for the tests that build kinematics from chosen values).
+    #[cfg(test)]
+    fn with_ball(mut self, bd: &Bodies, phid: T, thd: T, r: T) -> Self {
+        let b = self.ball(bd);
+        let pay0 = b.a_y0(&self, bd.bc, phid, thd, phid * phid + r * r);
+        (self.ball, self.pay0) = ([b.py, b.pz, b.pyt, b.pzt], pay0);
+        self
+    }
+
     #[inline(always)]
     fn ball(&self, bd: &Bodies) -> Ball<T> {
         let (s, c) = (self.s, self.c);
@@ -683,14 +715,14 @@ impl Model {
         };
         let (acc_s, pos_s) = axis(bd.h_s);
         let (acc_f, pos_f) = axis(bd.h1);
-        let b = k.ball(bd);
+        // The ball's kinematics as the evaluation computed them.
+        let ([py, pz, pyt, pzt], pay0) = (k.ball, k.pay0);
         let (phid2, thd) = (phid * phid, x[idx::THETA_DOT]);
         let thd2 = thd * thd;
-        let pay0 = b.a_y0(k, bd.bc, phid, thd, w2);
-        let paz0 = (bd.bc * k.c - b.pz) * thd2 + 2.0 * b.pyt * thd * phid - b.pz * phid2;
+        let paz0 = (bd.bc * k.c - pz) * thd2 + 2.0 * pyt * thd * phid - pz * phid2;
         let acc_p = (
-            v * betad + b.pyt * thdd - b.pz * phidd + pay0,
-            b.pzt * thdd + b.py * phidd + paz0,
+            v * betad + pyt * thdd - pz * phidd + pay0,
+            pzt * thdd + py * phidd + paz0,
         );
         let a_y = if self.config.mode == Mode::Vehicle {
             v * (betad + r)
@@ -700,7 +732,7 @@ impl Model {
         StageTerms {
             acc: *acc,
             body_acc: [acc_s, acc_f, acc_p],
-            body_pos: [pos_s, pos_f, (b.py, b.pz)],
+            body_pos: [pos_s, pos_f, (py, pz)],
             a_y,
         }
     }
@@ -1175,14 +1207,7 @@ impl Equations<'_> {
         let (s, c) = phi.sin_cos();
         let (st, ct) = th.sin_cos();
         let base = if vehicle { r * v } else { a_y };
-        let mut kin = StageKinematics {
-            s,
-            c,
-            st,
-            ct,
-            base,
-            solve: SteerFree::default(),
-        };
+        let mut kin = StageKinematics::at(s, c, st, ct, base);
         let ball = kin.ball(bd);
         let (y, z, yth, zth) = (ball.y, ball.z, ball.yth, ball.zth);
         let (py, pz, pyt, pzt) = (ball.py, ball.pz, ball.pyt, ball.pzt);
@@ -1193,6 +1218,7 @@ impl Equations<'_> {
         let q = y * yth + z * zth;
         let cross = y * zth - z * yth;
         let pay0 = ball.a_y0(&kin, bd.bc, phid, thd, w2);
+        (kin.ball, kin.pay0) = ([py, pz, pyt, pzt], pay0);
         let mp = bd.m_p;
         // Sums over the bodies; s and f sit on the tank axis (y = 0, no theta dependence).
         let (mh, mh2) = (bd.mh_sf, bd.mh2_sf);
@@ -1602,14 +1628,12 @@ mod tests {
                 let (s, c) = f64::sin_cos(phi);
                 let (st, ct) = f64::sin_cos(th);
                 m.inputs.a_y = sign(8);
-                let kin = StageKinematics {
-                    s,
-                    c,
-                    st,
-                    ct,
-                    base: sign(7),
-                    solve: SteerFree::default(),
-                };
+                let kin = StageKinematics::at(s, c, st, ct, sign(7)).with_ball(
+                    &m.bodies,
+                    sign(5),
+                    sign(6),
+                    sign(4),
+                );
                 let x = State::from([0.0, sign(4), phi, sign(5), th, sign(6)]);
                 let acc = [sign(0), sign(1), sign(2), sign(3)];
                 let xa = [x[0], x[1], x[2], x[3], x[4], x[5]];
@@ -1651,14 +1675,7 @@ mod tests {
         assert_eq!((bd.m_f, bd.m_p, bd.h_s), (0.0, 0.0, 1.0));
         let (s, c) = phi.sin_cos();
         assert_eq!(s, 1.0);
-        let kin = StageKinematics {
-            s,
-            c,
-            st: 0.0,
-            ct: 1.0,
-            base: 0.0,
-            solve: SteerFree::default(),
-        };
+        let kin = StageKinematics::at(s, c, 0.0, 1.0, 0.0).with_ball(bd, 0.0, 0.0, 0.0);
         // Roll acceleration G about the roll axis at a roll of 90 degrees: the sprung mass falls
         // freely (a_Z = -G), and it is the only mass on the wheels.
         let x = State::from([0.0, 0.0, phi, 0.0, 0.0, 0.0]);

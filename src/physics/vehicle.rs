@@ -199,13 +199,22 @@ where
         }
     }
 
-    /// With the ball's part filled in at the rates `phid`, `thd` and `r`, as [`Equations::assemble`]
-    /// does (for the tests that build kinematics from chosen values).
+    /// Keeps the ball's part: its rotated kinematics `b` (of [`StageKinematics::ball`]) and the
+    /// known part of its lateral acceleration at the rates `phid`, `thd` and w2 = phid^2 + r^2,
+    /// which it returns.
+    #[inline(always)]
+    fn keep_ball(&mut self, b: &Ball<T>, bd: &Bodies, phid: T, thd: T, w2: T) -> T {
+        let pay0 = b.a_y0(self, bd.bc, phid, thd, w2);
+        (self.ball, self.pay0) = ([b.py, b.pz, b.pyt, b.pzt], pay0);
+        pay0
+    }
+
+    /// With the ball's part kept at the rates `phid`, `thd` and `r`, as [`Equations::assemble`]
+    /// keeps it (for the tests that build kinematics from chosen values).
     #[cfg(test)]
     fn with_ball(mut self, bd: &Bodies, phid: T, thd: T, r: T) -> Self {
         let b = self.ball(bd);
-        let pay0 = b.a_y0(&self, bd.bc, phid, thd, phid * phid + r * r);
-        (self.ball, self.pay0) = ([b.py, b.pz, b.pyt, b.pzt], pay0);
+        self.keep_ball(&b, bd, phid, thd, phid * phid + r * r);
         self
     }
 
@@ -446,7 +455,7 @@ impl Model {
             // accelerations finished with the new steer (the bits a fresh evaluation gives). The
             // outputs' terms are computed from them when read; here they only need to be finite:
             // shown by a bound when it holds, else computed and checked.
-            let acc = self.finish(&self.kin().solve, inputs.steer);
+            let acc = self.motion().finish(&self.kin().solve, inputs.steer);
             let k = xdot_of(&self.x, &Vector4::from(acc));
             let terms = if self.terms_surely_finite(&self.x, &acc, self.kin()) {
                 None
@@ -603,18 +612,18 @@ impl Model {
         }
         let mut solver = self.solver;
         let mut k = self.k_first;
-        // The last evaluation of a successful call is its last stage, f(t_end, x_end): its
-        // kinematics are written straight into the spare slot, which becomes the kept one on
-        // success (the equations are borrowed apart from the slots: `Equations`).
+        // The last evaluation of a successful call is its last stage, f(t_end, x_end)
+        // (`Integrator::advance_marked`): its kinematics are written straight into the spare
+        // slot, which becomes the kept one on success (the equations are borrowed apart from the
+        // slots: `Equations`).
         let spare = !self.kin_cur;
-        let mut wrote = false;
         let eq = Equations {
             config: &self.config,
             bodies: &self.bodies,
             pendulum: &self.pendulum,
         };
         let (a_y, slot) = (self.inputs.a_y, &mut self.kins[usize::from(spare)]);
-        let (steer_at, wrote_it) = (&steer, &mut wrote);
+        let steer_at = &steer;
         // (The derivative leaves the closure, a call, in 16-byte lanes: `in_lanes`.)
         // (`move`: the closure holds the references themselves, not references to them.)
         let rhs = move |ts: f64, x: &State, last: bool| {
@@ -622,7 +631,7 @@ impl Model {
             // Two arms, so that the other stages do not build the kinematics at all.
             let a = if last {
                 let (a, kin) = eq.accelerations_of(xa, steer_at(ts), a_y);
-                (*slot, *wrote_it) = (kin, true);
+                *slot = kin;
                 a
             } else {
                 eq.accelerations_of(xa, steer_at(ts), a_y).0
@@ -637,17 +646,14 @@ impl Model {
         // A state that overflows an output (huge inputs) is a failed step: nothing changes. The
         // outputs come from the last stage, f(t_end, x_end), which the integrator always leaves.
         // (Read where the last stage wrote them.)
-        let kin = &self.kins[usize::from(if wrote { spare } else { self.kin_cur })];
-        let terms = self.terms_at(&x, k.as_ref(), kin);
+        let terms = self.terms_at(&x, k.as_ref(), &self.kins[usize::from(spare)]);
         self.check_outputs(&x, &terms, s_end)?;
         self.inputs.steer = s_end;
         self.solver = solver;
         self.time = t;
         self.x = x;
         self.k_first = k;
-        if wrote {
-            self.kin_cur = spare;
-        }
+        self.kin_cur = spare;
         self.terms = Some(terms);
         Ok(stats)
     }
@@ -767,27 +773,12 @@ impl Model {
         x: &State,
         steer: f64,
     ) -> (Vector4<f64>, StageKinematics) {
-        let (a, kin) =
-            self.accelerations_of([x[0], x[1], x[2], x[3], x[4], x[5]], steer, self.inputs.a_y);
+        let (a, kin) = self.motion().accelerations_of(
+            [x[0], x[1], x[2], x[3], x[4], x[5]],
+            steer,
+            self.inputs.a_y,
+        );
         (Vector4::new(a[0], a[1], a[2], a[3]), kin)
-    }
-
-    /// [`Equations::accelerations_of`] of this model.
-    #[inline(always)]
-    fn accelerations_of<T: Real>(&self, x: [T; 6], steer: T, a_y: T) -> ([T; 4], StageKinematics<T>)
-    where
-        f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
-    {
-        self.motion().accelerations_of(x, steer, a_y)
-    }
-
-    /// [`Equations::finish`] of this model.
-    #[inline(always)]
-    fn finish<T: Real>(&self, a: &SteerFree<T>, steer: T) -> [T; 4]
-    where
-        f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
-    {
-        self.motion().finish(a, steer)
     }
 
     /// The equations of motion of this model, borrowed apart from its state.
@@ -1073,7 +1064,9 @@ impl Model {
         self.restrict(&mut dr);
         let xd: [Dual; 6] = std::array::from_fn(|i| Dual::new(xr[i], dr[i]));
         let a_y = Dual::new(self.inputs.a_y, d_a_y);
-        let (acc, kin) = self.accelerations_of(xd, Dual::new(self.inputs.steer, d_steer), a_y);
+        let (acc, kin) =
+            self.motion()
+                .accelerations_of(xd, Dual::new(self.inputs.steer, d_steer), a_y);
         let o = self.output_terms(&xd, &acc, &kin, a_y);
         let xdot = [
             acc[0],
@@ -1101,7 +1094,9 @@ impl Model {
             let mut xr = *x;
             m.restrict(&mut xr);
             let xa = [xr[0], xr[1], xr[2], xr[3], xr[4], xr[5]];
-            let (acc, kin) = m.accelerations_of(xa, m.inputs.steer, m.inputs.a_y);
+            let (acc, kin) = m
+                .motion()
+                .accelerations_of(xa, m.inputs.steer, m.inputs.a_y);
             let o = m.output_terms(&xa, &acc, &kin, m.inputs.a_y);
             Ok((
                 xdot_of(&xr, &Vector4::new(acc[0], acc[1], acc[2], acc[3])),
@@ -1217,8 +1212,7 @@ impl Equations<'_> {
         // p x p_theta.
         let q = y * yth + z * zth;
         let cross = y * zth - z * yth;
-        let pay0 = ball.a_y0(&kin, bd.bc, phid, thd, w2);
-        (kin.ball, kin.pay0) = ([py, pz, pyt, pzt], pay0);
+        let pay0 = kin.keep_ball(&ball, bd, phid, thd, w2);
         let mp = bd.m_p;
         // Sums over the bodies; s and f sit on the tank axis (y = 0, no theta dependence).
         let (mh, mh2) = (bd.mh_sf, bd.mh2_sf);

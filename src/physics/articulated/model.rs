@@ -487,12 +487,7 @@ impl Model {
             // SAFETY: the CPU has AVX, checked just now.
             return unsafe { self.step_avx(dt) };
         }
-        self.step_with(
-            dt,
-            |b: &Bodies, y: &State, a_y, delta, last: &mut SteerFree| {
-                b.evaluate(y, a_y, delta, last)
-            },
-        )
+        self.step_with(dt, Bodies::evaluate)
     }
 
     /// [`Model::step`] compiled for AVX: the same operations in the same order (no fused
@@ -920,9 +915,6 @@ mod tests {
     /// derivative and output compared.
     #[test]
     fn avx_step_equals_the_baseline_step() {
-        let plain = |b: &Bodies, y: &State, a_y, delta, last: &mut SteerFree| {
-            b.evaluate(y, a_y, delta, last)
-        };
         let mut fast = Model::new(ArticulatedConfig::default()).unwrap();
         let mut base = fast.clone();
         for i in 0..3000 {
@@ -935,7 +927,7 @@ mod tests {
             fast.set_inputs(u).unwrap();
             base.set_inputs(u).unwrap();
             fast.step(1e-3).unwrap();
-            base.step_with(1e-3, plain).unwrap();
+            base.step_with(1e-3, Bodies::evaluate).unwrap();
             let bits = |m: &Model| {
                 let o = m.outputs();
                 let mut v: Vec<u64> =

@@ -593,19 +593,19 @@ impl<F: Face> Core<F> {
                     self.model.output(*i)
                 }
             }
-            _ if extra::<F>(r).is_some() => match extra::<F>(r) {
+            _ => match extra::<F>(r) {
                 Some(Extra::EventIndicator(i)) => self.model.event_indicators()[i],
-                _ if self.model_exchange => self.me.time,
-                _ => self.model.time(),
-            },
-            _ => {
-                let v = self.row(fname, F::family(Type::Real), r)?;
-                match v.slot {
-                    Slot::Param(get, _) => get(self.model.config()),
-                    Slot::Input(get, _) => get(&self.model.inputs()),
-                    _ => f64::NAN,
+                Some(_) if self.model_exchange => self.me.time,
+                Some(_) => self.model.time(),
+                None => {
+                    let v = self.row(fname, F::family(Type::Real), r)?;
+                    match v.slot {
+                        Slot::Param(get, _) => get(self.model.config()),
+                        Slot::Input(get, _) => get(&self.model.inputs()),
+                        _ => f64::NAN,
+                    }
                 }
-            }
+            },
         })
     }
 

@@ -205,13 +205,12 @@ const BS3: Tableau<4> = Tableau {
     q: 3.0,
 };
 
-/// `v` as the integrator's stage derivative, written to memory in 16-byte lanes on x86-64 (for a
-/// right-hand side that is a call: where it is inlined, keep the values in registers instead). A
-/// stage's derivative leaves the right-hand side (a call, not inlined: it is large) through memory, and
-/// the integrator reads it back two components at a time; written one component at a time, as the
-/// compiler would, such a load spans two stores and cannot be forwarded from them, and waits for
-/// them to reach the cache (measured: 25 ns of a 400 ns serpentine step, docs/benchmarks.md). The
-/// same values either way.
+/// `v` as the integrator's stage derivative, written to memory in 16-byte lanes on x86-64: for a
+/// right-hand side that is a call (where it is inlined, the values stay in registers and this is
+/// not wanted). Such a call returns the derivative through memory, and the integrator reads it back
+/// two components at a time; written one component at a time, as the compiler would, each load
+/// spans two stores, cannot be forwarded from them and waits for them to reach the cache
+/// (measured: 25 ns of a 400 ns serpentine step, docs/benchmarks.md). The same values either way.
 #[inline(always)]
 pub fn in_lanes<const N: usize>(v: SVector<f64, N>) -> SVector<f64, N> {
     #[cfg(target_arch = "x86_64")]
@@ -636,6 +635,7 @@ mod tests {
             );
         }
     }
+
     /// The quick acceptance test is sufficient: whenever it passes, the error norm accepts the step.
     /// Estimates around the weights (just below, at, just above), tiny, zero, NaN and infinite,
     /// with atol 0 too (where 0 / 0 would reject).

@@ -26,6 +26,12 @@ pub trait Scalar:
     fn value(self) -> f64;
     /// (sin x, cos x), as [`crate::trig::sin_cos`] for the value.
     fn sin_cos(self) -> (Self, Self);
+    /// (sin, cos) of two values at once: [`Scalar::sin_cos`] of each (for `f64`
+    /// [`crate::trig::sin_cos2`], the same bits with the two polynomials side by side).
+    #[inline(always)]
+    fn sin_cos_pair(a: Self, b: Self) -> ((Self, Self), (Self, Self)) {
+        (a.sin_cos(), b.sin_cos())
+    }
 }
 
 impl Scalar for f64 {
@@ -40,6 +46,10 @@ impl Scalar for f64 {
     #[inline(always)]
     fn sin_cos(self) -> (Self, Self) {
         crate::trig::sin_cos(self)
+    }
+    #[inline(always)]
+    fn sin_cos_pair(a: Self, b: Self) -> ((Self, Self), (Self, Self)) {
+        crate::trig::sin_cos2(a, b)
     }
 }
 

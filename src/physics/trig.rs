@@ -46,6 +46,44 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     }
 }
 
+/// ((sin a, cos a), (sin b, cos b)): [`sin_cos`] of two angles, the bits it gives each. On x86-64
+/// the two angles' polynomials run side by side in the two lanes of SSE2 registers (one packed
+/// operation for two scalar ones, the same operations in the same order in each lane); an angle
+/// beyond pi/4 sends both to [`sin_cos`].
+#[inline(always)]
+pub fn sin_cos2(a: f64, b: f64) -> ((f64, f64), (f64, f64)) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use safe_arch::{add_m128d, mul_m128d, set_m128d, set_splat_m128d, sub_m128d};
+        let q = std::f64::consts::FRAC_PI_4;
+        if a.abs() <= q && b.abs() <= q {
+            let k = set_splat_m128d;
+            let x = set_m128d(b, a);
+            let z = mul_m128d(x, x);
+            let w = mul_m128d(z, z);
+            // The same expression trees as `sin_cos`, lane by lane.
+            let poly = |c0: f64, c1: f64, c2: f64, c3: f64, c4: f64, c5: f64| {
+                let p01 = add_m128d(k(c0), mul_m128d(z, k(c1)));
+                let p23 = add_m128d(k(c2), mul_m128d(z, k(c3)));
+                let p45 = add_m128d(k(c4), mul_m128d(z, k(c5)));
+                add_m128d(
+                    add_m128d(p01, mul_m128d(w, p23)),
+                    mul_m128d(mul_m128d(w, w), p45),
+                )
+            };
+            let ps = poly(S1, S2, S3, S4, S5, S6);
+            let s = add_m128d(x, mul_m128d(mul_m128d(z, x), ps));
+            let zr = mul_m128d(w, poly(C1, C2, C3, C4, C5, C6));
+            let hz = mul_m128d(k(0.5), z);
+            let wc = sub_m128d(k(1.0), hz);
+            let c = add_m128d(wc, add_m128d(sub_m128d(sub_m128d(k(1.0), wc), hz), zr));
+            let ([sa, sb], [ca, cb]) = (s.to_array(), c.to_array());
+            return ((sa, ca), (sb, cb));
+        }
+    }
+    (sin_cos(a), sin_cos(b))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -119,5 +157,33 @@ mod tests {
             "worst (sin, cos) error in ulps: {worst:?}"
         );
         assert!(sin_cos(f64::NAN).0.is_nan() && sin_cos(f64::INFINITY).1.is_nan());
+    }
+
+    /// The paired version gives each angle the bits of `sin_cos`, inside pi/4 and beyond, for
+    /// every pairing of the sweep's angles with others (NaN included).
+    #[test]
+    fn pairs_give_the_bits_of_single_angles() {
+        let q = std::f64::consts::FRAC_PI_4;
+        let bits = |(s, c): (f64, f64)| (s.to_bits(), c.to_bits());
+        let mut xs: Vec<f64> = (0..20_001)
+            .map(|i| -1.2 + 2.4 * i as f64 / 20_000.0)
+            .collect();
+        xs.extend([
+            0.0,
+            -0.0,
+            1e-300,
+            q,
+            -q,
+            q.next_up(),
+            f64::NAN,
+            f64::INFINITY,
+        ]);
+        let mut rng = crate::physics::xorshift(7);
+        for &a in &xs {
+            let b = xs[(rng() % xs.len() as u64) as usize];
+            let (pa, pb) = sin_cos2(a, b);
+            assert_eq!(bits(pa), bits(sin_cos(a)), "{a} (with {b})");
+            assert_eq!(bits(pb), bits(sin_cos(b)), "{b} (with {a})");
+        }
     }
 }

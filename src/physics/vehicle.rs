@@ -1199,8 +1199,7 @@ impl Equations<'_> {
         let slosh = self.pendulum.has_slosh();
         let v = if vehicle { cfg.speed } else { 0.0 };
         let (beta, r, phi, phid, th, thd) = (x[0], x[1], x[2], x[3], x[4], x[5]);
-        let (s, c) = phi.sin_cos();
-        let (st, ct) = th.sin_cos();
+        let ((s, c), (st, ct)) = T::sin_cos_pair(phi, th);
         let base = if vehicle { r * v } else { a_y };
         let mut kin = StageKinematics::at(s, c, st, ct, base);
         let ball = kin.ball(bd);

@@ -563,7 +563,7 @@ impl Bodies {
         for i in 0..3 {
             let (s, u) = (x[idx::S + i], x[idx::U + i]);
             (sc[i], uc[i]) = match self.roll_geometry {
-                RollGeometry::Exact => (trig::sin_cos(s), trig::sin_cos(u)),
+                RollGeometry::Exact => trig::sin_cos2(s, u),
                 RollGeometry::SmallAngle => ((s, 1.0), (u, 1.0)),
             };
         }

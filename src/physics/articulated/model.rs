@@ -716,8 +716,7 @@ impl Model {
         // The liquid's particles (fixed masses and balls) in the road frame; their weights'
         // moments and their lateral forces' levers about the tank's lowest point.
         let (s3, u3) = (x[idx::S + 2], x[idx::U + 2]);
-        let (ss, cs) = crate::trig::sin_cos(s3);
-        let (su, cu) = crate::trig::sin_cos(u3);
+        let ((ss, cs), (su, cu)) = crate::trig::sin_cos2(s3, u3);
         let zu3 = bd.z_u[2];
         let pos = |y: f64, z: f64| (-zu3 * su + y * cs - z * ss, zu3 * cu + y * ss + z * cs);
         let bottom = pos(0.0, bd.z_bottom);

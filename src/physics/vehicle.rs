@@ -98,6 +98,10 @@ struct Bodies {
     m_sf: f64,
     mh_sf: f64,
     mh2_sf: f64,
+    /// 2 / track width, the LTR's factor, and the fill's slosh frequency [Hz] (an output): both
+    /// quotients of parameters, computed once per fill instead of once per step.
+    two_over_track: f64,
+    slosh_frequency_hz: f64,
     /// 1 / V in vehicle mode (0 otherwise: no tyre forces there).
     inv_speed: f64,
     /// Whether every parameter the outputs' terms are built from is at most
@@ -455,7 +459,8 @@ impl Model {
             // accelerations finished with the new steer (the bits a fresh evaluation gives). The
             // outputs' terms are computed from them when read; here they only need to be finite:
             // shown by a bound when it holds, else computed and checked.
-            let acc = self.motion().finish(&self.kin().solve, inputs.steer);
+            let eq = self.motion();
+            let acc = eq.finish(&self.kin().solve, eq.road_wheel_angle(inputs.steer));
             let k = xdot_of(&self.x, &Vector4::from(acc));
             let terms = if self.terms_surely_finite(&self.x, &acc, self.kin()) {
                 None
@@ -562,7 +567,9 @@ impl Model {
     /// Advances the model by `dt` [s] with inputs held constant. On error the state is unchanged.
     pub fn step(&mut self, dt: f64) -> Result<StepStats, Error> {
         let steer = self.inputs.steer;
-        self.advance(dt, move |_| steer)
+        // The road-wheel angle once per call, not once per stage (the same quotient).
+        let delta = self.motion().road_wheel_angle(steer);
+        self.advance(dt, move |_| steer, move |_| delta)
     }
 
     /// Advances the model by `dt` [s] with the steer input a function of the absolute time,
@@ -581,16 +588,25 @@ impl Model {
             self.inputs.steer = s0;
             self.k_first = None;
         }
-        self.advance(dt, steer).inspect_err(|_| {
-            // Nothing of a failed call remains.
-            (self.inputs.steer, self.k_first) = (old_steer, old_k);
-        })
+        // (The quotient of `Equations::road_wheel_angle`, which would borrow the model here.)
+        let ratio = self.config.steering_ratio;
+        self.advance(dt, &steer, |t| steer(t) / ratio)
+            .inspect_err(|_| {
+                // Nothing of a failed call remains.
+                (self.inputs.steer, self.k_first) = (old_steer, old_k);
+            })
     }
 
     /// The integration of [`Model::step`] and [`Model::step_steered`]: `steer(t)` must equal the
-    /// current steer input at the current time (the cached first stage was computed with it).
+    /// current steer input at the current time (the cached first stage was computed with it), and
+    /// `delta(t)` the road-wheel angle of `steer(t)` ([`Equations::road_wheel_angle`]).
     #[inline(always)]
-    fn advance(&mut self, dt: f64, steer: impl Fn(f64) -> f64) -> Result<StepStats, Error> {
+    fn advance(
+        &mut self,
+        dt: f64,
+        steer: impl Fn(f64) -> f64,
+        delta: impl Fn(f64) -> f64,
+    ) -> Result<StepStats, Error> {
         check_positive("step size", dt)?;
         let mut t = self.time;
         let mut x = self.x;
@@ -623,18 +639,18 @@ impl Model {
             pendulum: &self.pendulum,
         };
         let (a_y, slot) = (self.inputs.a_y, &mut self.kins[usize::from(spare)]);
-        let steer_at = &steer;
+        let delta_at = &delta;
         // (The derivative leaves the closure, a call, in 16-byte lanes: `in_lanes`.)
         // (`move`: the closure holds the references themselves, not references to them.)
         let rhs = move |ts: f64, x: &State, last: bool| {
             let xa = [x[0], x[1], x[2], x[3], x[4], x[5]];
             // Two arms, so that the other stages do not build the kinematics at all.
             let a = if last {
-                let (a, kin) = eq.accelerations_of(xa, steer_at(ts), a_y);
+                let (a, kin) = eq.accelerations_of(xa, delta_at(ts), a_y);
                 *slot = kin;
                 a
             } else {
-                eq.accelerations_of(xa, steer_at(ts), a_y).0
+                eq.accelerations_of(xa, delta_at(ts), a_y).0
             };
             crate::integrate::in_lanes(xdot_of(x, &Vector4::new(a[0], a[1], a[2], a[3])))
         };
@@ -773,9 +789,10 @@ impl Model {
         x: &State,
         steer: f64,
     ) -> (Vector4<f64>, StageKinematics) {
-        let (a, kin) = self.motion().accelerations_of(
+        let eq = self.motion();
+        let (a, kin) = eq.accelerations_of(
             [x[0], x[1], x[2], x[3], x[4], x[5]],
-            steer,
+            eq.road_wheel_angle(steer),
             self.inputs.a_y,
         );
         (Vector4::new(a[0], a[1], a[2], a[3]), kin)
@@ -906,7 +923,7 @@ impl Model {
             pendulum_rate: x[idx::THETA_DOT],
             load_transfer_ratio: ltr,
             wheel_lift: wheel_lifts(ltr),
-            slosh_frequency: self.pendulum.frequency_hz(),
+            slosh_frequency: self.bodies.slosh_frequency_hz,
             valid: invalid.is_none(),
             invalid,
         }
@@ -921,7 +938,7 @@ impl Model {
         let probe = x
             .iter()
             .chain(terms)
-            .fold(self.pendulum.frequency_hz() * 0.0, |a, v| a + v * 0.0);
+            .fold(self.bodies.slosh_frequency_hz * 0.0, |a, v| a + v * 0.0);
         if probe == 0.0 {
             return Ok(());
         }
@@ -993,7 +1010,7 @@ impl Model {
             let (yy, zz) = ev.body_pos[i];
             dfz = dfz + masses[i] * ((tr.roll_axis_height + zz) * ay - yy * (G + az));
         }
-        let ltr = fdiv(2.0, tr.track_width) * dfz / self.vertical_load(&ev.body_acc);
+        let ltr = bd.two_over_track * dfz / self.vertical_load(&ev.body_acc);
         [fy, fz, mom, ev.a_y, ltr]
     }
 
@@ -1064,9 +1081,9 @@ impl Model {
         self.restrict(&mut dr);
         let xd: [Dual; 6] = std::array::from_fn(|i| Dual::new(xr[i], dr[i]));
         let a_y = Dual::new(self.inputs.a_y, d_a_y);
-        let (acc, kin) =
-            self.motion()
-                .accelerations_of(xd, Dual::new(self.inputs.steer, d_steer), a_y);
+        let eq = self.motion();
+        let delta = eq.road_wheel_angle(Dual::new(self.inputs.steer, d_steer));
+        let (acc, kin) = eq.accelerations_of(xd, delta, a_y);
         let o = self.output_terms(&xd, &acc, &kin, a_y);
         let xdot = [
             acc[0],
@@ -1094,9 +1111,9 @@ impl Model {
             let mut xr = *x;
             m.restrict(&mut xr);
             let xa = [xr[0], xr[1], xr[2], xr[3], xr[4], xr[5]];
-            let (acc, kin) = m
-                .motion()
-                .accelerations_of(xa, m.inputs.steer, m.inputs.a_y);
+            let eq = m.motion();
+            let delta = eq.road_wheel_angle(m.inputs.steer);
+            let (acc, kin) = eq.accelerations_of(xa, delta, m.inputs.a_y);
             let o = m.output_terms(&xa, &acc, &kin, m.inputs.a_y);
             Ok((
                 xdot_of(&xr, &Vector4::new(acc[0], acc[1], acc[2], acc[3])),
@@ -1170,16 +1187,28 @@ struct Equations<'a> {
 }
 
 impl Equations<'_> {
-    /// [`Model::accelerations_and_kinematics`] over any [`Real`], with the inputs steer and a_y
-    /// given (the fill enters through the bodies): `f64` for simulation, [`Dual`] for directional
-    /// derivatives of the same code. [`Equations::assemble`], then [`Equations::finish`].
+    /// The road-wheel angle delta = steer / steering_ratio [rad] of the steer input `steer` [rad]
+    /// (what [`Equations::finish`] takes: a caller that holds the steer over several evaluations
+    /// divides once).
     #[inline(always)]
-    fn accelerations_of<T: Real>(&self, x: [T; 6], steer: T, a_y: T) -> ([T; 4], StageKinematics<T>)
+    fn road_wheel_angle<T: Real>(&self, steer: T) -> T
+    where
+        f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
+    {
+        steer / self.config.steering_ratio
+    }
+
+    /// [`Model::accelerations_and_kinematics`] over any [`Real`], with the road-wheel angle
+    /// `delta` ([`Equations::road_wheel_angle`]) and the input a_y given (the fill enters through
+    /// the bodies): `f64` for simulation, [`Dual`] for directional derivatives of the same code.
+    /// [`Equations::assemble`], then [`Equations::finish`].
+    #[inline(always)]
+    fn accelerations_of<T: Real>(&self, x: [T; 6], delta: T, a_y: T) -> ([T; 4], StageKinematics<T>)
     where
         f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
     {
         let kin = self.assemble(x, a_y);
-        (self.finish(&kin.solve, steer), kin)
+        (self.finish(&kin.solve, delta), kin)
     }
 
     /// Everything of one evaluation at `x` that does not depend on the steer: the kinematics, and
@@ -1295,19 +1324,18 @@ impl Equations<'_> {
     }
 
     /// The accelerations [beta', r', phi'', theta''] from the steer-free part `a` of an evaluation
-    /// and the steer input `steer` [rad]: the front tyre force, the lateral and yaw rows, and the
+    /// and the road-wheel angle `delta` [rad] ([`Equations::road_wheel_angle`]): the front tyre force, the lateral and yaw rows, and the
     /// adjugate solve. The same operations whether `a` was assembled just now or kept from the
     /// last stage of a step, so a steer change at a kept state needs no new evaluation and gives
     /// the same bits as one.
     #[inline(always)]
-    fn finish<T: Real>(&self, a: &SteerFree<T>, steer: T) -> [T; 4]
+    fn finish<T: Real>(&self, a: &SteerFree<T>, delta: T) -> [T; 4]
     where
         f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
     {
         let cfg = &self.config;
         let tr = &cfg.truck;
         let (f0, f1) = if cfg.mode == Mode::Vehicle {
-            let delta = steer / cfg.steering_ratio;
             let ff = tr.front_cornering_stiffness * (delta - a.beta - a.lf_rv);
             (
                 ff + a.fr - a.mu_base - a.sum_may0,
@@ -1368,15 +1396,11 @@ pub fn wheel_lifts(ltr: f64) -> bool {
 /// [`Model::terms_surely_finite`] takes as keeping the LTR finite.
 const LOAD_FLOOR: f64 = 1e-50;
 
-/// a b and a / b of two `f64` in the generic code (where the bound `f64: Mul<T>` would otherwise
-/// shadow `f64: Mul<f64>` in type inference).
+/// a b of two `f64` in the generic code (where the bound `f64: Mul<T>` would otherwise shadow
+/// `f64: Mul<f64>` in type inference).
 #[inline(always)]
 fn fmul(a: f64, b: f64) -> f64 {
     a * b
-}
-#[inline(always)]
-fn fdiv(a: f64, b: f64) -> f64 {
-    a / b
 }
 
 /// dx/dt from the state and the accelerations [beta', r', phi'', theta''].
@@ -1510,6 +1534,8 @@ impl Bodies {
             m_sf: tr.sprung_mass + p.fixed_mass,
             mh_sf: tr.sprung_mass * h_s + p.fixed_mass * (h_s + p.h_f),
             mh2_sf: tr.sprung_mass * h_s * h_s + p.fixed_mass * (h_s + p.h_f) * (h_s + p.h_f),
+            two_over_track: 2.0 / tr.track_width,
+            slosh_frequency_hz: p.frequency_hz(),
             inv_speed: if config.mode == Mode::Vehicle {
                 1.0 / config.speed
             } else {
@@ -1529,7 +1555,7 @@ impl Bodies {
                 tr.roll_inertia,
                 tr.roll_yaw_inertia,
                 tr.roll_axis_height,
-                fdiv(2.0, tr.track_width),
+                2.0 / tr.track_width,
                 config.speed,
                 G,
             ]

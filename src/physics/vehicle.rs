@@ -102,6 +102,15 @@ struct Bodies {
     /// quotients of parameters, computed once per fill instead of once per step.
     two_over_track: f64,
     slosh_frequency_hz: f64,
+    /// Parameters' products and negations that each evaluation would otherwise compute again
+    /// (the same values: a negation is exact): m_total V, m_p V, -V, -I_xz, -k_roll and -c_theta,
+    /// with V the speed in vehicle mode and 0 otherwise.
+    m_total_v: f64,
+    m_p_v: f64,
+    neg_v: f64,
+    neg_ixz: f64,
+    neg_k_roll: f64,
+    neg_c_th: f64,
     /// 1 / V in vehicle mode (0 otherwise: no tyre forces there).
     inv_speed: f64,
     /// Whether every parameter the outputs' terms are built from is at most
@@ -1267,18 +1276,18 @@ impl Equations<'_> {
         };
         let coupling = mp * cross;
         // Lateral row (0), yaw row (1), roll row (2), slosh row (3); zeros of M left out.
-        let (mut m00, mut m02, mut m03) = (T::cst(fmul(bd.m_total, v)), -sum_mz, mp * pyt);
-        let (mut m11, mut m12) = (bd.iz + sum_my2, T::cst(-tr.roll_yaw_inertia));
+        // (-v, -I_xz, -k_roll, -c_theta and the products of parameters: kept in `Bodies`.)
+        let (mut m00, mut m02, mut m03) = (T::cst(bd.m_total_v), -sum_mz, mp * pyt);
+        let (mut m11, mut m12) = (bd.iz + sum_my2, T::cst(bd.neg_ixz));
         let (mut m20, mut m21, mut m22, mut m23) = (
-            -v * sum_mz,
-            T::cst(-tr.roll_yaw_inertia),
+            bd.neg_v * sum_mz,
+            T::cst(bd.neg_ixz),
             tr.roll_inertia + sum_mr2,
             coupling,
         );
-        let mut f2 = -tr.roll_stiffness * phi - tr.roll_damping * phid + roll_f;
-        let (mut m30, mut m32, mut m33) =
-            (fmul(mp, v) * pyt, coupling, mp * (yth * yth + zth * zth));
-        let mut f3 = -bd.c_th * thd - mp * p_slosh;
+        let mut f2 = bd.neg_k_roll * phi - tr.roll_damping * phid + roll_f;
+        let (mut m30, mut m32, mut m33) = (bd.m_p_v * pyt, coupling, mp * (yth * yth + zth * zth));
+        let mut f3 = bd.neg_c_th * thd - mp * p_slosh;
         // Accelerations a mode (or a missing slosh DOF) does not have: identity rows and columns
         // (the rows' right-hand sides, lateral and yaw, are zeroed in `finish`).
         let (one, zero) = (T::cst(1.0), T::cst(0.0));
@@ -1519,6 +1528,13 @@ impl Bodies {
             (p.pendulum_mass, p.a_p, p.b_p)
         };
         let liquid = p.fixed_mass + m_p;
+        let m_total = tr.sprung_mass + tr.unsprung_mass + liquid;
+        let c_th = p.damping_coefficient(config.slosh_damping_ratio);
+        let v = if config.mode == Mode::Vehicle {
+            config.speed
+        } else {
+            0.0
+        };
         Self {
             m_s: tr.sprung_mass,
             h_s,
@@ -1528,14 +1544,20 @@ impl Bodies {
             a_p,
             b_p,
             bc: h_s + p.section.b,
-            m_total: tr.sprung_mass + tr.unsprung_mass + liquid,
+            m_total,
             iz: tr.yaw_inertia + liquid * config.tank_length * config.tank_length / 12.0,
-            c_th: p.damping_coefficient(config.slosh_damping_ratio),
+            c_th,
             m_sf: tr.sprung_mass + p.fixed_mass,
             mh_sf: tr.sprung_mass * h_s + p.fixed_mass * (h_s + p.h_f),
             mh2_sf: tr.sprung_mass * h_s * h_s + p.fixed_mass * (h_s + p.h_f) * (h_s + p.h_f),
             two_over_track: 2.0 / tr.track_width,
             slosh_frequency_hz: p.frequency_hz(),
+            m_total_v: m_total * v,
+            m_p_v: m_p * v,
+            neg_v: -v,
+            neg_ixz: -tr.roll_yaw_inertia,
+            neg_k_roll: -tr.roll_stiffness,
+            neg_c_th: -c_th,
             inv_speed: if config.mode == Mode::Vehicle {
                 1.0 / config.speed
             } else {

@@ -479,7 +479,11 @@ impl Plant {
     /// does that check, with the same names in the same order.
     pub fn set_inputs(&mut self, inputs: &FmuInputs) -> Result<(), Error> {
         let single = matches!(self.inner, Inner::SingleUnit(_));
-        if inputs.fills.map(f64::to_bits) != self.inputs.fills.map(f64::to_bits) || !single {
+        // (Compared one value at a time: arrays of their bits were built 8 bytes at a time and
+        // compared in 16-byte loads, which cannot be forwarded from such stores and wait.)
+        let fills_changed =
+            (inputs.fills.iter().zip(&self.inputs.fills)).any(|(a, b)| a.to_bits() != b.to_bits());
+        if fills_changed || !single {
             inputs.validate()?;
         }
         match &mut self.inner {

@@ -213,6 +213,13 @@ const BS3: Tableau<4> = Tableau {
 /// (measured: 25 ns of a 400 ns serpentine step, docs/benchmarks.md). The same values either way.
 #[inline(always)]
 pub fn in_lanes<const N: usize>(v: SVector<f64, N>) -> SVector<f64, N> {
+    SVector::from(array_in_lanes(v.into()))
+}
+
+/// [`in_lanes`] for an array: what a call that is not inlined returns through memory to a caller
+/// that reads it two values at a time.
+#[inline(always)]
+pub fn array_in_lanes<const N: usize>(v: [f64; N]) -> [f64; N] {
     #[cfg(target_arch = "x86_64")]
     {
         use safe_arch::{set_m128d, store_unaligned_m128d};
@@ -224,7 +231,7 @@ pub fn in_lanes<const N: usize>(v: SVector<f64, N>) -> SVector<f64, N> {
         if let Some(last) = rest.first_mut() {
             *last = v[N - 1];
         }
-        SVector::from(out)
+        out
     }
     #[cfg(not(target_arch = "x86_64"))]
     v

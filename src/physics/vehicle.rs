@@ -451,19 +451,30 @@ impl Model {
 
     /// [`Model::set_inputs`] from a reference: for a caller that has just written one field of its
     /// inputs, which a by-value copy would read back in wide loads that cannot be forwarded from
-    /// that narrow store, and wait (docs/benchmarks.md).
+    /// that narrow store, and wait (docs/benchmarks.md). The three values are read here, in the
+    /// caller, one at a time, and passed on in registers.
+    #[inline(always)]
     pub fn set_inputs_from(&mut self, inputs: &Inputs) -> Result<(), Error> {
-        let inputs = *inputs;
+        self.set_input_values(inputs.steer, inputs.a_y, inputs.fill)
+    }
+
+    /// [`Model::set_inputs`] of the values steer, a_y and fill.
+    fn set_input_values(&mut self, steer: f64, a_y: f64, fill: f64) -> Result<(), Error> {
+        let inputs = Inputs { steer, a_y, fill };
         inputs.validate()?;
-        let bits = |u: &Inputs| [u.steer.to_bits(), u.a_y.to_bits(), u.fill.to_bits()];
-        if bits(&inputs) == bits(&self.inputs) {
+        // (Compared field by field: built as arrays, the values were stored 8 bytes at a time and
+        // compared in 16-byte loads, which cannot be forwarded from such stores and wait.)
+        let same = |a: f64, b: f64| a.to_bits() == b.to_bits();
+        let (steer_same, a_y_same, fill_same) = (
+            same(inputs.steer, self.inputs.steer),
+            same(inputs.a_y, self.inputs.a_y),
+            same(inputs.fill, self.inputs.fill),
+        );
+        if steer_same && a_y_same && fill_same {
             // The same values again: state, first stage and outputs stay valid.
             return Ok(());
         }
-        if self.k_first.is_some()
-            && inputs.fill.to_bits() == self.inputs.fill.to_bits()
-            && inputs.a_y.to_bits() == self.inputs.a_y.to_bits()
-        {
+        if self.k_first.is_some() && fill_same && a_y_same {
             // Only the steer changed at a known first stage: the same state and kinematics, the
             // accelerations finished with the new steer (the bits a fresh evaluation gives). The
             // outputs' terms are computed from them when read; here they only need to be finite:
@@ -636,7 +647,10 @@ impl Model {
             return Err(ParamError::new("step size", dt, "too small to advance the time").into());
         }
         let mut solver = self.solver;
-        let mut k = self.k_first;
+        // (Copied in 16-byte lanes, the pairs the integrator reads: a copy of the whole Option
+        // moves 16-byte chunks that start at its tag, so that each pair of the state would span
+        // two of them and could not be forwarded.)
+        let mut k = self.k_first.map(crate::integrate::in_lanes);
         // The last evaluation of a successful call is its last stage, f(t_end, x_end)
         // (`Integrator::advance_marked`): its kinematics are written straight into the spare
         // slot, which becomes the kept one on success (the equations are borrowed apart from the
@@ -899,7 +913,8 @@ impl Model {
         // its accelerations and kinematics are exactly what a fresh evaluation would compute
         // (used where they are, without a copy).
         let xa = [x[0], x[1], x[2], x[3], x[4], x[5]];
-        match k_first {
+        // (Returned in 16-byte lanes: the step's finite check reads them two at a time.)
+        crate::integrate::array_in_lanes(match k_first {
             Some(k) => self.output_terms(&xa, &[k[0], k[1], k[3], k[5]], kin, self.inputs.a_y),
             None => {
                 let (acc, kin) = self.accelerations_and_kinematics(x);
@@ -910,7 +925,7 @@ impl Model {
                     self.inputs.a_y,
                 )
             }
-        }
+        })
     }
 
     /// The outputs at state `x` from its `terms` ([`DIFFERENTIABLE_OUTPUTS`]) with the current inputs

@@ -551,8 +551,9 @@ impl Plant {
     }
 
     /// Output `i` of [`OUTPUTS`]; for the single unit's own rows, read in place (what a master
-    /// reads every step), without assembling the outputs.
-    #[inline]
+    /// reads every step), without assembling the outputs (inlined with the single unit's read:
+    /// fmi2GetReal then reads a value without a call).
+    #[inline(always)]
     pub fn output(&self, i: usize) -> f64 {
         match &self.inner {
             Inner::SingleUnit(m) if i < N_UNIT_OUTPUTS => m.output(i),

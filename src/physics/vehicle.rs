@@ -885,7 +885,7 @@ impl Model {
 
     /// Output `i` of [`Outputs::values`] at the current time and state (NaN past the end): a state
     /// or a term read where it is kept, any other output from the assembled outputs.
-    #[inline]
+    #[inline(always)]
     pub fn output(&self, i: usize) -> f64 {
         match OUTPUT_SOURCES.get(i) {
             Some(OutputSource::State(j)) => self.x[*j],

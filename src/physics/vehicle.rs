@@ -699,7 +699,7 @@ impl Model {
 
     /// Road-wheel angle delta [rad] for the current steer input.
     pub fn road_wheel_angle(&self) -> f64 {
-        self.inputs.steer / self.config.steering_ratio
+        self.motion().road_wheel_angle(self.inputs.steer)
     }
 
     /// dx/dt at state `x` with the current inputs: what the integrator needs and nothing else

@@ -1348,8 +1348,8 @@ impl Equations<'_> {
     }
 
     /// The accelerations [beta', r', phi'', theta''] from the steer-free part `a` of an evaluation
-    /// and the road-wheel angle `delta` [rad] ([`Equations::road_wheel_angle`]): the front tyre force, the lateral and yaw rows, and the
-    /// adjugate solve. The same operations whether `a` was assembled just now or kept from the
+    /// and the road-wheel angle `delta` [rad] ([`Equations::road_wheel_angle`]): the front tyre
+    /// force, the lateral and yaw rows, and the adjugate solve. The same operations whether `a` was assembled just now or kept from the
     /// last stage of a step, so a steer change at a kept state needs no new evaluation and gives
     /// the same bits as one.
     #[inline(always)]
@@ -1545,11 +1545,9 @@ impl Bodies {
         let liquid = p.fixed_mass + m_p;
         let m_total = tr.sprung_mass + tr.unsprung_mass + liquid;
         let c_th = p.damping_coefficient(config.slosh_damping_ratio);
-        let v = if config.mode == Mode::Vehicle {
-            config.speed
-        } else {
-            0.0
-        };
+        let vehicle = config.mode == Mode::Vehicle;
+        let v = if vehicle { config.speed } else { 0.0 };
+        let two_over_track = 2.0 / tr.track_width;
         Self {
             m_s: tr.sprung_mass,
             h_s,
@@ -1565,7 +1563,7 @@ impl Bodies {
             m_sf: tr.sprung_mass + p.fixed_mass,
             mh_sf: tr.sprung_mass * h_s + p.fixed_mass * (h_s + p.h_f),
             mh2_sf: tr.sprung_mass * h_s * h_s + p.fixed_mass * (h_s + p.h_f) * (h_s + p.h_f),
-            two_over_track: 2.0 / tr.track_width,
+            two_over_track,
             slosh_frequency_hz: p.frequency_hz(),
             m_total_v: m_total * v,
             m_p_v: m_p * v,
@@ -1573,11 +1571,7 @@ impl Bodies {
             neg_ixz: -tr.roll_yaw_inertia,
             neg_k_roll: -tr.roll_stiffness,
             neg_c_th: -c_th,
-            inv_speed: if config.mode == Mode::Vehicle {
-                1.0 / config.speed
-            } else {
-                0.0
-            },
+            inv_speed: if vehicle { 1.0 / config.speed } else { 0.0 },
             atoms_bounded: [
                 tr.sprung_mass,
                 p.fixed_mass,
@@ -1592,7 +1586,7 @@ impl Bodies {
                 tr.roll_inertia,
                 tr.roll_yaw_inertia,
                 tr.roll_axis_height,
-                2.0 / tr.track_width,
+                two_over_track,
                 config.speed,
                 G,
             ]

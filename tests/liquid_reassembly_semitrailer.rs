@@ -62,7 +62,7 @@ type HostState = [f64; 12];
 
 /// The liquid's increment wrench on the host, in the tank frame about O: roll moment M_x and the
 /// force's y and z components.
-#[derive(Clone, Copy, Default)]
+#[derive(Clone, Copy)]
 struct Increment {
     moment_x: f64,
     force_y: f64,
@@ -268,6 +268,7 @@ fn builtin_model() -> Model {
     Model::with_inputs(
         ArticulatedConfig {
             mode: Mode::RollPlane,
+            vehicle: ArticulatedParams::paper(),
             stepper: Stepper::Exponential,
             ..ArticulatedConfig::default()
         },
@@ -361,16 +362,19 @@ fn the_payloads_are_the_built_in_liquid() {
 /// built-in peaks at a 0.025 g pulse.
 ///
 /// Why 0.025 g and not the single unit's 0.05 g: the co-simulation's limit (h -> 0: the
-/// Richardson values from 2/1, 1/0.5 and 0.5/0.25 ms agree to a few 1e-6) differs from the
-/// built-in model by terms cubic in the amplitude, the roll-rate terms that the element's exact
-/// kinematics has and the articulated model leaves out (docs/model.md 8.2 item 5: the balls'
-/// centripetal acceleration th_s3'^2 r and the second half of their Coriolis acceleration
-/// 2 omega x theta' t). At 0.05 g the pendulums swing to 0.24-0.25 rad and the difference is
-/// +4.9e-5 (roll), +1.1e-4, +1.6e-5, +2.8e-4, +7.1e-5 (pendulums 1-4); withholding omega from
-/// the element moves it to +1.7e-4, +3.6e-5, +7.9e-5, -7.9e-5, +5.7e-5, so it is those terms.
-/// The test asserts that it falls like the amplitude squared (a quarter at half the amplitude),
-/// which a difference in the host's equations of section 8.3 (linear or of the levers' order)
-/// would not do.
+/// Richardson values from 2/1, 1/0.5 and 0.5/0.25 ms agree to 6e-6) differs from the built-in
+/// model by terms cubic in the amplitude, the roll-rate terms that the element's exact kinematics
+/// has and the articulated model leaves out (docs/model.md 8.2 item 5: the balls' centripetal
+/// acceleration -th_s3'^2 r and the second half of their Coriolis acceleration 2 omega x theta' t).
+/// At 0.05 g the pendulums swing to 0.24-0.25 rad, and the limit (Richardson from 1 and 0.5 ms)
+/// differs by +4.9e-5 (roll), +1.1e-4, +1.7e-5, +2.8e-4, +7.1e-5 (pendulums 1-4) relative to the
+/// built-in peaks; withholding omega from the element (no centripetal term, no Coriolis term
+/// instead of one too many) moves that to +1.7e-4, +3.5e-5, +8.0e-5, -7.8e-5, +5.7e-5, so it is
+/// those terms. The test asserts that the difference falls like the amplitude squared: at
+/// 0.05 g four times the 0.025 g value to within 1e-5. A difference in the host's linear
+/// equations (a stiffness, an inertia, a lever) would be the same relative difference at both
+/// amplitudes, so that part is below 1e-5 / 3 (1 % more trailer roll inertia in the host moves
+/// the roll's Richardson value to 1.6e-4).
 #[test]
 fn reassembled_roll_plane_semitrailer_converges_to_the_built_in_model() {
     let (reference, small) = errors(0.025);

@@ -712,3 +712,84 @@ fn reassembled_vehicle_converges_to_the_built_in_model() {
         reference[0]
     );
 }
+
+/// The element keeps the terms that its inputs fix for every evaluation (the specific force's
+/// field and each compartment's held terms, docs/model.md section 10.2) beside the inputs. After
+/// any history of changes (accepted and refused inputs, new fills, a new configuration, a
+/// restored snapshot) it computes the same bits as an element built afresh at the same
+/// configuration, inputs and state: outputs, state derivative and the next step.
+#[test]
+fn kept_terms_follow_every_change_of_inputs_fills_and_configuration() {
+    let fresh_twin = |e: &LiquidLoad| {
+        let mut f = LiquidLoad::new(*e.config(), e.inputs()).unwrap();
+        f.set_snapshot(&e.snapshot()).unwrap();
+        f
+    };
+    let same = |e: &mut LiquidLoad, what: &str| {
+        let mut f = fresh_twin(e);
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        let (a, b) = (e.outputs(), f.outputs());
+        assert_eq!(
+            bits(&a.wrench.components()),
+            bits(&b.wrench.components()),
+            "{what}"
+        );
+        assert_eq!(
+            bits(a.pendulum_angles.as_slice()),
+            bits(b.pendulum_angles.as_slice()),
+            "{what}"
+        );
+        let x = *e.state();
+        assert_eq!(
+            bits(e.rhs(&x).as_slice()),
+            bits(f.rhs(&x).as_slice()),
+            "{what}"
+        );
+        let (mut e2, before) = (e.clone(), e.snapshot());
+        e2.step(0.01).unwrap();
+        f.step(0.01).unwrap();
+        assert_eq!(e2.snapshot(), f.snapshot(), "{what}: the next step");
+        assert_eq!(e.snapshot(), before);
+    };
+    let moving = |f_y: f64, w: f64, fills: [f64; MAX_COMPARTMENTS]| LoadInputs {
+        motion: motion([0.4, f_y, 9.7], [w, -0.3 * w, 0.5 * w], [0.2, -w, 0.1]),
+        fills,
+    };
+    let mut e = LiquidLoad::new(
+        LoadConfig {
+            origin: [0.4, -0.2, 0.3],
+            ..LoadConfig::semitrailer()
+        },
+        moving(1.0, 0.1, [0.6, 0.5, 0.7, 0.4]),
+    )
+    .unwrap();
+    e.step(0.05).unwrap();
+    same(&mut e, "after new and a step");
+    e.set_inputs(moving(2.5, -0.2, [0.6, 0.5, 0.7, 0.4]))
+        .unwrap();
+    same(&mut e, "after new kinematics");
+    let mut bad = moving(3.0, 0.3, [0.6, 0.5, 0.7, 0.4]);
+    bad.motion.specific_force[0] = 1e300;
+    bad.motion.angular_velocity[0] = 1e300;
+    assert!(e.set_inputs(bad).is_err());
+    same(&mut e, "after refused kinematics");
+    e.set_inputs(moving(-1.5, 0.25, [0.3, 0.9, 0.0, 0.55]))
+        .unwrap();
+    e.step(0.05).unwrap();
+    same(&mut e, "after new fills");
+    let mut bad = moving(-1.5, 0.25, [0.3, 0.9, 0.0, 0.55]);
+    bad.fills[2] = 1.5;
+    assert!(e.set_inputs(bad).is_err());
+    same(&mut e, "after refused fills");
+    e.set_config(LoadConfig {
+        load_mode: LoadMode::Full,
+        compartments: 1,
+        ..*e.config()
+    })
+    .unwrap();
+    same(&mut e, "after a new configuration");
+    e.set_inputs(moving(0.8, -0.1, [0.45; MAX_COMPARTMENTS]))
+        .unwrap();
+    e.step(0.05).unwrap();
+    same(&mut e, "after one more step");
+}

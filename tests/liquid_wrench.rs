@@ -353,7 +353,7 @@ fn rigid_payload_line_inertia_and_theta_ddot_on_their_own() {
                 line = add(line, cross(lever, f));
             }
             close(
-                b.line_inertia_moment(&m),
+                b.line_inertia_moment(&m.field()),
                 line,
                 10.0 * weight,
                 "line inertia",
@@ -388,7 +388,7 @@ fn rigid_payload_line_inertia_and_theta_ddot_on_their_own() {
 
             let line_w = Wrench {
                 force: [0.0; 3],
-                moment: b.line_inertia_moment(&m),
+                moment: b.line_inertia_moment(&m.field()),
             };
             let sum = inc.plus(rigid).plus(line_w);
             close(sum.force, full.force, weight, "sum force");
@@ -663,7 +663,7 @@ fn surge_adds_newtons_law_of_the_bays_masses() {
                         let (uj, udj) =
                             (u[2 * k * MAX_BAYS + 2 * j], u[2 * k * MAX_BAYS + 2 * j + 1]);
                         assert!(uj != 0.0 && udj != 0.0);
-                        let uddj = sb.surge_ddot(j, uj, udj, &m);
+                        let uddj = sb.surge_ddot(j, uj, udj, &m.field());
                         let r0 = add(sb.centres[j], [0.0, ball_y, 0.0]);
                         let (fs, ms) = point(sb.m_x, &m, |t| {
                             add(r0, [uj + udj * t + 0.5 * uddj * t * t, 0.0, 0.0])

@@ -148,24 +148,78 @@ impl<T: Real> Motion<T>
 where
     f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
 {
-    /// The specific force at the point `r` (relative to O): f_O + alpha x r + omega x (omega x r).
+    /// The specific force over the tank under this motion ([`Field`]).
     #[inline(always)]
+    pub fn field(&self) -> Field<T> {
+        let (w, a) = (self.angular_velocity, self.angular_acceleration);
+        let zero = T::cst(0.0);
+        let w2 = dot(w, w);
+        // Column j of A: alpha x e_j + omega omega_j - |omega|^2 e_j.
+        let column = |j: usize, alpha_x_e: Vec3<T>| {
+            let mut c = add(alpha_x_e, scale(w[j], w));
+            c[j] = c[j] - w2;
+            c
+        };
+        Field {
+            f_o: self.specific_force,
+            columns: [
+                column(0, [zero, a[2], -a[1]]),
+                column(1, [-a[2], zero, a[0]]),
+                column(2, [a[1], -a[0], zero]),
+            ],
+            angular_velocity: w,
+            angular_acceleration: a,
+        }
+    }
+
+    /// The specific force at the point `r` (relative to O): f_O + alpha x r + omega x (omega x r)
+    /// ([`Field::at`]).
     pub fn specific_force_at(&self, r: Vec3<T>) -> Vec3<T> {
-        let w = self.angular_velocity;
-        add(
-            add(self.specific_force, cross(self.angular_acceleration, r)),
-            cross(w, cross(w, r)),
-        )
+        self.field().at(r)
+    }
+}
+
+/// The specific force over the tank under one motion, affine in the point (docs/model.md section
+/// 10.1): f(r) = f_O + A r with A r = alpha x r + omega x (omega x r), that is
+/// A = [alpha]x + omega omega^T - |omega|^2 I. Built once for a held motion and read at every point
+/// and stage; at rest (omega = alpha = 0) A is 0 and every point reads f_O exactly.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Field<T = f64> {
+    /// f_O [m/s^2].
+    pub f_o: Vec3<T>,
+    /// A's columns A e_x, A e_y, A e_z [1/s^2].
+    pub columns: [Vec3<T>; 3],
+    /// omega [rad/s] (the Coriolis terms and the line mass's inertia need it besides A).
+    pub angular_velocity: Vec3<T>,
+    /// alpha [rad/s^2].
+    pub angular_acceleration: Vec3<T>,
+}
+
+impl<T: Real> Field<T>
+where
+    f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
+{
+    /// A r.
+    #[inline(always)]
+    pub fn apply(&self, r: Vec3<T>) -> Vec3<T> {
+        let [cx, cy, cz] = self.columns;
+        add(add(scale(r[0], cx), scale(r[1], cy)), scale(r[2], cz))
+    }
+
+    /// f(r) = f_O + A r.
+    #[inline(always)]
+    pub fn at(&self, r: Vec3<T>) -> Vec3<T> {
+        add(self.f_o, self.apply(r))
     }
 }
 
 /// The ball at one angle and rate: its place on the path from the path's centre, the path's
-/// tangent t and second derivative n, the specific force f(r_b) at it, th'^2, and th''.
+/// tangent t and second derivative n, A times that place, th'^2, and th''.
 struct BallState<T> {
     from_centre: Vec3<T>,
     t: Vec3<T>,
     n: Vec3<T>,
-    f: Vec3<T>,
+    a_offset: Vec3<T>,
     td2: T,
     theta_ddot: T,
 }
@@ -210,42 +264,121 @@ where
     )
 }
 
+/// One compartment's terms that a held motion fixes, shared by every stage of a step
+/// ([`CompartmentBodies::held`]): the specific force at the ball path's centre (the ball's
+/// f(r_b) = f(centre) + A (r_b - centre)), the force offset and lever of the ball's share of the
+/// wrench, and the fixed mass's wrench (with the line mass's inertia moment in "full" mode).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Held<T = f64> {
+    f_centre: Vec3<T>,
+    /// "increment": f(centre) - f(r_G0) = A (centre - r_G0); "full": f(centre).
+    f_offset: Vec3<T>,
+    /// "increment": centre - r_G0 (the ball's moment is taken about r_G0 and moved to O at
+    /// the end); "full": the centre (relative to O).
+    lever: Vec3<f64>,
+    /// The fixed mass's force and moment (about r_G0 in "increment" mode).
+    fixed: Wrench<T>,
+    increment: bool,
+}
+
 impl CompartmentBodies {
-    /// The ball under `motion`: [`path`], the specific force at the ball, and th'' by
-    /// [`path_balance`].
+    /// The terms that the held motion `field` fixes, for the "increment" (`increment` true) or
+    /// the "full" wrench.
+    ///
+    /// The increment is written so that its at-rest terms cancel exactly (at rest A = 0, so every
+    /// point has the specific force f_O and every lever from r_G0 is vertical): F_inc = sum -m_i
+    /// (f_i - f_G) with f_i - f_G = A (r_i - r_G0), and M_inc = sum (r_i - r_G) x F_i + r_G x F_inc,
+    /// which is sum r_i x F_i - r_G x F_rigid (test `increment_is_full_minus_rigid`).
     #[inline(always)]
-    fn ball<T: Real>(&self, theta: T, theta_dot: T, motion: &Motion<T>) -> BallState<T>
+    pub fn held<T: Real>(&self, field: &Field<T>, increment: bool) -> Held<T>
+    where
+        f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
+    {
+        let f_centre = field.at(constant(self.centre));
+        let r_f = constant(self.fixed);
+        let force_f = scale(T::cst(-self.m_f), field.at(r_f));
+        let (f_offset, lever, fixed) = if increment {
+            let from_g = |r: Vec3<f64>| sub::<f64>(r, self.centroid);
+            (
+                field.apply(constant(from_g(self.centre))),
+                from_g(self.centre),
+                Wrench {
+                    force: scale(T::cst(-self.m_f), field.apply(constant(from_g(self.fixed)))),
+                    moment: cross(constant(from_g(self.fixed)), force_f),
+                },
+            )
+        } else {
+            (
+                f_centre,
+                self.centre,
+                Wrench {
+                    force: force_f,
+                    moment: add(cross(r_f, force_f), self.line_inertia_moment(field)),
+                },
+            )
+        };
+        Held {
+            f_centre,
+            f_offset,
+            lever,
+            fixed,
+            increment,
+        }
+    }
+
+    /// The ball under the held terms `h` of `field`: [`path`], A times its place, and th'' by
+    /// [`path_balance`] with f(r_b) = f(centre) + A (r_b - centre).
+    #[inline(always)]
+    fn ball<T: Real>(&self, field: &Field<T>, h: &Held<T>, theta: T, theta_dot: T) -> BallState<T>
     where
         f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
     {
         let (s, c) = theta.sin_cos();
         let [from_centre, t, n] = path(self.a_p, self.b_p, s, c);
-        let f = motion.specific_force_at(add(constant(self.centre), from_centre));
+        // The place's x part is 0: A's first column drops out.
+        let [_, cy, cz] = field.columns;
+        let a_offset = add(scale(from_centre[1], cy), scale(from_centre[2], cz));
+        let f = add(h.f_centre, a_offset);
         let td2 = theta_dot * theta_dot;
         let (num, den) = path_balance(t, n, f, theta_dot, self.damping_per_mass());
-        let theta_ddot = -num / den;
         BallState {
             from_centre,
             t,
             n,
-            f,
+            a_offset,
             td2,
-            theta_ddot,
+            theta_ddot: -num / den,
         }
     }
 
-    /// th'' at pendulum angle `theta` and rate `theta_dot` under `motion` (0 without a slosh
-    /// degree of freedom): what the state derivative needs, without the wrench.
-    #[inline]
-    pub fn theta_ddot<T: Real>(&self, theta: T, theta_dot: T, motion: &Motion<T>) -> T
+    /// th'' at pendulum angle `theta` and rate `theta_dot` under the held terms `h` of `field`
+    /// (0 without a slosh degree of freedom): what the state derivative needs, without the wrench.
+    #[inline(always)]
+    pub fn theta_ddot_held<T: Real>(
+        &self,
+        field: &Field<T>,
+        h: &Held<T>,
+        theta: T,
+        theta_dot: T,
+    ) -> T
     where
         f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
     {
         if self.m_p > 0.0 {
-            self.ball(theta, theta_dot, motion).theta_ddot
+            self.ball(field, h, theta, theta_dot).theta_ddot
         } else {
             T::cst(0.0)
         }
+    }
+
+    /// th'' at pendulum angle `theta` and rate `theta_dot` under `motion` ([`Self::held`] and
+    /// [`Self::theta_ddot_held`]).
+    pub fn theta_ddot<T: Real>(&self, theta: T, theta_dot: T, motion: &Motion<T>) -> T
+    where
+        f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
+    {
+        let field = motion.field();
+        self.theta_ddot_held(&field, &self.held(&field, true), theta, theta_dot)
     }
 
     /// The whole liquid's mass m = m_f + m_p [kg].
@@ -259,15 +392,43 @@ impl CompartmentBodies {
     }
 
     /// th'' and the liquid's wrench about O at pendulum angle `theta` and rate `theta_dot` under
-    /// `motion`: the "increment" over the rigid payload (`increment` true) or the "full" one
-    /// (point masses plus [`CompartmentBodies::line_inertia_moment`]). Without a slosh degree of
-    /// freedom (m_p = 0) th'' is 0 and the liquid is the fixed mass.
-    ///
-    /// The increment is written so that its at-rest terms cancel exactly (at rest every point has
-    /// the same specific force and every lever from r_G0 is vertical): F_inc = sum -m_i (f_i - f_G)
-    /// and M_inc = sum (r_i - r_G) x F_i + r_G x F_inc, which is sum r_i x F_i - r_G x F_rigid
-    /// (test `increment_is_full_minus_rigid`).
-    #[inline]
+    /// the held terms `h` of `field`: the "increment" over the rigid payload or the "full" one (point masses
+    /// plus [`CompartmentBodies::line_inertia_moment`]), as `h` was built. Without a slosh degree
+    /// of freedom (m_p = 0) th'' is 0 and the liquid is the fixed mass.
+    #[inline(always)]
+    pub fn wrench_held<T: Real>(
+        &self,
+        field: &Field<T>,
+        h: &Held<T>,
+        theta: T,
+        theta_dot: T,
+    ) -> (T, Wrench<T>)
+    where
+        f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
+    {
+        let (mut force, mut moment) = (h.fixed.force, h.fixed.moment);
+        let mut theta_ddot = T::cst(0.0);
+        if self.m_p > 0.0 {
+            let ball = self.ball(field, h, theta, theta_dot);
+            let (t, n, td2) = (ball.t, ball.n, ball.td2);
+            theta_ddot = ball.theta_ddot;
+            // The ball's specific-force balance: f(r_b) + 2 omega x th' t + th'' t + th'^2 n.
+            let coriolis = scale(T::cst(2.0) * theta_dot, cross(field.angular_velocity, t));
+            let rel = add(add(coriolis, scale(theta_ddot, t)), scale(td2, n));
+            let m = T::cst(-self.m_p);
+            let force_b = scale(m, add(add(h.f_centre, ball.a_offset), rel));
+            force = add(force, scale(m, add(add(h.f_offset, ball.a_offset), rel)));
+            let lever = add(constant(h.lever), ball.from_centre);
+            moment = add(moment, cross(lever, force_b));
+        }
+        if h.increment {
+            moment = add(moment, cross(constant(self.centroid), force));
+        }
+        (theta_ddot, Wrench { force, moment })
+    }
+
+    /// th'' and the liquid's wrench about O under `motion` ([`Self::held`] and
+    /// [`Self::wrench_held`]).
     pub fn wrench<T: Real>(
         &self,
         theta: T,
@@ -278,53 +439,8 @@ impl CompartmentBodies {
     where
         f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
     {
-        let zero = T::cst(0.0);
-        let r_f = constant(self.fixed);
-        let f_f = motion.specific_force_at(r_f);
-        let force_f = scale(T::cst(-self.m_f), f_f);
-        let f_g = if increment {
-            motion.specific_force_at(constant(self.centroid))
-        } else {
-            [zero; 3]
-        };
-        // Each point mass i adds its force (less -m_i f_G in increment mode) and its moment
-        // about O (about r_G0 in increment mode, moved to O at the end).
-        let (mut force, mut moment) = if increment {
-            (
-                scale(T::cst(-self.m_f), sub(f_f, f_g)),
-                cross(constant(sub::<f64>(self.fixed, self.centroid)), force_f),
-            )
-        } else {
-            (force_f, cross(r_f, force_f))
-        };
-        let mut theta_ddot = zero;
-        if self.m_p > 0.0 {
-            let ball = self.ball(theta, theta_dot, motion);
-            let (t, n, f_b, td2) = (ball.t, ball.n, ball.f, ball.td2);
-            theta_ddot = ball.theta_ddot;
-            // The ball's specific-force balance: f(r_b) + 2 omega x th' t + th'' t + th'^2 n.
-            let coriolis = scale(T::cst(2.0) * theta_dot, cross(motion.angular_velocity, t));
-            let rel = add(add(coriolis, scale(theta_ddot, t)), scale(td2, n));
-            let force_b = scale(T::cst(-self.m_p), add(f_b, rel));
-            if increment {
-                force = add(force, scale(T::cst(-self.m_p), add(sub(f_b, f_g), rel)));
-                let lever = add(
-                    constant(sub::<f64>(self.centre, self.centroid)),
-                    ball.from_centre,
-                );
-                moment = add(moment, cross(lever, force_b));
-            } else {
-                let r_b = add(constant(self.centre), ball.from_centre);
-                force = add(force, force_b);
-                moment = add(moment, cross(r_b, force_b));
-            }
-        }
-        moment = if increment {
-            add(moment, cross(constant(self.centroid), force))
-        } else {
-            add(moment, self.line_inertia_moment(motion))
-        };
-        (theta_ddot, Wrench { force, moment })
+        let field = motion.field();
+        self.wrench_held(&field, &self.held(&field, increment), theta, theta_dot)
     }
 
     /// The rigid payload's wrench about O: the whole liquid as a point mass at r_G0 (without the
@@ -346,12 +462,12 @@ impl CompartmentBodies {
     /// masses' wrench so that "full" = "increment" + the rigid payload the host carries
     /// ([`CompartmentBodies::rigid_wrench`] and this).
     #[inline]
-    pub fn line_inertia_moment<T: Real>(&self, motion: &Motion<T>) -> Vec3<T>
+    pub fn line_inertia_moment<T: Real>(&self, field: &Field<T>) -> Vec3<T>
     where
         f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
     {
         let i = self.line_inertia;
-        let (w, a) = (motion.angular_velocity, motion.angular_acceleration);
+        let (w, a) = (field.angular_velocity, field.angular_acceleration);
         let zero = T::cst(0.0);
         let iw = [zero, i * w[1], i * w[2]];
         let ia = [zero, i * a[1], i * a[2]];
@@ -404,13 +520,13 @@ impl SurgeBodies {
     /// r_j + u e_x, m_x e_x . [f(r_j + u e_x) + u'' e_x] = -k_x u - c_x u' (the Coriolis term
     /// 2 omega x u' e_x is normal to e_x).
     #[inline(always)]
-    pub fn surge_ddot<T: Real>(&self, j: usize, u: T, ud: T, motion: &Motion<T>) -> T
+    pub fn surge_ddot<T: Real>(&self, j: usize, u: T, ud: T, field: &Field<T>) -> T
     where
         f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
     {
         let r = constant(self.centres[j]);
         let zero = T::cst(0.0);
-        let f = motion.specific_force_at(add(r, [u, zero, zero]));
+        let f = field.at(add(r, [u, zero, zero]));
         let (stiff, damp) = self.coefficients();
         -(f[0] + stiff * u + damp * ud)
     }
@@ -420,7 +536,7 @@ impl SurgeBodies {
     /// the bay's centre moved laterally by the ball's `ball_y`) with force
     /// F_s = -m_x [f(r_s) + 2 omega x u' e_x + u'' e_x], less the same mass rigid at r_j'.
     #[inline]
-    pub fn wrench<T: Real>(&self, ball_y: T, uv: &[T], motion: &Motion<T>) -> Wrench<T>
+    pub fn wrench<T: Real>(&self, ball_y: T, uv: &[T], field: &Field<T>) -> Wrench<T>
     where
         f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
     {
@@ -430,23 +546,22 @@ impl SurgeBodies {
             return w;
         }
         let m = T::cst(-self.m_x);
-        let (om, al) = (motion.angular_velocity, motion.angular_acceleration);
+        let om = field.angular_velocity;
+        // 2 omega x e_x and A e_x.
+        let (coriolis, a_x) = (
+            [zero, T::cst(2.0) * om[2], -(T::cst(2.0) * om[1])],
+            field.columns[0],
+        );
         for j in 0..self.bays {
             let (u, ud) = (uv[2 * j], uv[2 * j + 1]);
-            let udd = self.surge_ddot(j, u, ud, motion);
+            let udd = self.surge_ddot(j, u, ud, field);
             let c = self.centres[j];
             let r0 = [T::cst(c[0]), T::cst(c[1]) + ball_y, T::cst(c[2])];
             let du = [u, zero, zero];
-            // f(r_s) - f(r0) = alpha x du + omega x (omega x du) (f is affine in r).
-            let rel = add(
-                add(cross(al, du), cross(om, cross(om, du))),
-                add(
-                    scale(T::cst(2.0) * ud, cross(om, [T::cst(1.0), zero, zero])),
-                    [udd, zero, zero],
-                ),
-            );
+            // f(r_s) - f(r0) = A du (f is affine in r), besides 2 omega x u' e_x + u'' e_x.
+            let rel = add(scale(u, a_x), add(scale(ud, coriolis), [udd, zero, zero]));
             let df = scale(m, rel);
-            let f_s = add(scale(m, motion.specific_force_at(r0)), df);
+            let f_s = add(scale(m, field.at(r0)), df);
             // r_s x F_s - r0 x F_0 = r0 x dF + du x F_s.
             let dm = add(cross(r0, df), cross(du, f_s));
             w = w.plus(Wrench {
@@ -460,18 +575,18 @@ impl SurgeBodies {
     /// Advances every bay's (u, u') over `h` [s] with `motion` held: the linear system
     /// u'' + 2 zeta omega_x u' + (omega_x^2 - w_y^2 - w_z^2) u = -f_x(r_j) is solved exactly
     /// (its 2 x 2 exponential and integral by a Taylor series with scaling and squaring).
-    pub fn advance(&self, uv: &mut [f64], motion: &Motion, h: f64) {
+    pub fn advance(&self, uv: &mut [f64], field: &Field, h: f64) {
         if !self.active() {
             return;
         }
-        let om = motion.angular_velocity;
+        let om = field.angular_velocity;
         let w = self.omega;
         let kappa = w * w - om[1] * om[1] - om[2] * om[2];
         let c = 2.0 * self.zeta * w;
         let (e, phi) = exp_and_integral([[0.0, 1.0], [-kappa, -c]], h);
         for j in 0..self.bays {
             let (u, ud) = (uv[2 * j], uv[2 * j + 1]);
-            let f0 = motion.specific_force_at(self.centres[j])[0];
+            let f0 = field.at(self.centres[j])[0];
             // x(h) = E x0 + Phi (0, -f0).
             uv[2 * j] = e[0][0] * u + e[0][1] * ud - phi[0][1] * f0;
             uv[2 * j + 1] = e[1][0] * u + e[1][1] * ud - phi[1][1] * f0;
@@ -500,29 +615,39 @@ fn exp_and_integral(a: M2, h: f64) -> (M2, M2) {
         squarings += 1;
         hs *= 0.5;
     }
-    // Taylor: E = sum (A hs)^k / k!, Phi = hs sum (A hs)^k / (k + 1)!.
-    let ah = [[a[0][0] * hs, a[0][1] * hs], [a[1][0] * hs, a[1][1] * hs]];
-    let mut term = [[1.0, 0.0], [0.0, 1.0]];
-    let mut e = term;
-    let mut p = [[hs, 0.0], [0.0, hs]];
+    // Taylor: E = sum M^k / k!, Phi = hs sum M^k / (k + 1)! with M = A hs. By Cayley-Hamilton
+    // (M^2 = tr M M - det M I) every power is M^k = p_k M + r_k I with p_0 = 0, r_0 = 1,
+    // p_(k+1) = tr M p_k + r_k, r_(k+1) = -det M p_k: the series is two scalar ones.
+    let m = [[a[0][0] * hs, a[0][1] * hs], [a[1][0] * hs, a[1][1] * hs]];
+    let (tr, det) = (m[0][0] + m[1][1], m[0][0] * m[1][1] - m[0][1] * m[1][0]);
+    let m_max = m.iter().flatten().map(|v| v.abs()).fold(0.0, f64::max);
+    let (mut p_k, mut r_k) = (0.0, 1.0);
+    // 1/k! and 1/(k+1)!, and the sums of p_k and r_k weighted by them.
+    let (mut inv_fact, mut inv_fact1) = (1.0, 1.0);
+    let (mut e_m, mut e_i, mut p_m, mut p_i) = (0.0, 1.0, 0.0, 1.0);
     // Until the terms no longer change E (entries of order 1): the remainder of a series whose
-    // ratio is at most |A hs| <= 1/2 is below the last term. 16 terms at most (|A hs| = 1/2).
+    // ratio is at most |A hs| <= 1/2 is below the last term, whose entries are at most
+    // (|p_k| max|M| + |r_k|) / k!. 16 terms at most (|A hs| = 1/2).
     for k in 1..=16 {
-        term = mul2(term, ah);
-        let (f, g) = (1.0 / k as f64, hs / (k + 1) as f64);
-        let mut largest: f64 = 0.0;
-        for i in 0..2 {
-            for j in 0..2 {
-                term[i][j] *= f;
-                e[i][j] += term[i][j];
-                p[i][j] += g * term[i][j];
-                largest = largest.max(term[i][j].abs());
-            }
-        }
-        if largest < 1e-18 {
+        (p_k, r_k) = (tr * p_k + r_k, -det * p_k);
+        inv_fact /= k as f64;
+        inv_fact1 /= (k + 1) as f64;
+        e_m += p_k * inv_fact;
+        e_i += r_k * inv_fact;
+        p_m += p_k * inv_fact1;
+        p_i += r_k * inv_fact1;
+        if (p_k.abs() * m_max + r_k.abs()) * inv_fact < 1e-18 {
             break;
         }
     }
+    let combine = |cm: f64, ci: f64, s: f64| {
+        [
+            [s * (cm * m[0][0] + ci), s * (cm * m[0][1])],
+            [s * (cm * m[1][0]), s * (cm * m[1][1] + ci)],
+        ]
+    };
+    let mut e = combine(e_m, e_i, 1.0);
+    let mut p = combine(p_m, p_i, hs);
     for _ in 0..squarings {
         // Phi(2s) = Phi(s) + E(s) Phi(s), E(2s) = E(s)^2.
         let ep = mul2(e, p);
@@ -539,6 +664,56 @@ fn exp_and_integral(a: M2, h: f64) -> (M2, M2) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The undamped oscillator's exponential and its integral against their closed forms, for a
+    /// step that needs no scaling and for one that needs squarings; and a damped one against
+    /// the same series summed term by term on the matrices.
+    #[test]
+    fn exponential_and_integral_match_closed_forms() {
+        for (w, h) in [(3.0_f64, 1e-3), (3.0, 0.1), (3.0, 2.0), (0.5, 7.0)] {
+            let (e, p) = exp_and_integral([[0.0, 1.0], [-w * w, 0.0]], h);
+            let (s, c) = (w * h).sin_cos();
+            let want_e = [[c, s / w], [-w * s, c]];
+            let want_p = [[s / w, (1.0 - c) / (w * w)], [c - 1.0, s / w]];
+            for i in 0..2 {
+                for j in 0..2 {
+                    assert!(
+                        (e[i][j] - want_e[i][j]).abs() <= 1e-13 * w.max(1.0),
+                        "E {w} {h}"
+                    );
+                    assert!(
+                        (p[i][j] - want_p[i][j]).abs() <= 1e-13 * h.max(1.0),
+                        "Phi {w} {h}"
+                    );
+                }
+            }
+        }
+        let a = [[0.0, 1.0], [-9.0, -1.2]];
+        let h = 0.3;
+        let (e, p) = exp_and_integral(a, h);
+        let ah = [[0.0, 0.3], [-2.7, -0.36]];
+        let (mut term, mut want_e, mut want_p) = (
+            [[1.0, 0.0], [0.0, 1.0]],
+            [[1.0, 0.0], [0.0, 1.0]],
+            [[h, 0.0], [0.0, h]],
+        );
+        for k in 1..40 {
+            term = mul2(term, ah);
+            for i in 0..2 {
+                for j in 0..2 {
+                    term[i][j] /= k as f64;
+                    want_e[i][j] += term[i][j];
+                    want_p[i][j] += h * term[i][j] / (k + 1) as f64;
+                }
+            }
+        }
+        for i in 0..2 {
+            for j in 0..2 {
+                assert!((e[i][j] - want_e[i][j]).abs() <= 1e-14, "damped E");
+                assert!((p[i][j] - want_p[i][j]).abs() <= 1e-14, "damped Phi");
+            }
+        }
+    }
 
     /// The increment, written to cancel exactly at rest, is the full point-mass wrench less the
     /// rigid payload's (to rounding), and "full" is that plus the line mass's inertia moment.
@@ -566,7 +741,7 @@ mod tests {
         assert_eq!(a1, a2);
         assert_eq!(a1, b.theta_ddot(th, thd, &motion));
         let rigid = b.rigid_wrench(&motion);
-        let line = b.line_inertia_moment(&motion);
+        let line = b.line_inertia_moment(&motion.field());
         let points = Wrench {
             force: full.force,
             moment: sub(full.moment, line),

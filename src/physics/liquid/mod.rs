@@ -30,7 +30,7 @@ use crate::pendulum::{ModalTable, PendulumParams, SurgeTable, PENDULUM_BOUND};
 use crate::tank::{TankPreset, TankSection};
 use crate::Error;
 
-pub use equations::{CompartmentBodies, Motion, SurgeBodies, Vec3, Wrench, MAX_BAYS};
+pub use equations::{CompartmentBodies, Field, Held, Motion, SurgeBodies, Vec3, Wrench, MAX_BAYS};
 
 /// Length of the surge state: (u, u') per bay of every compartment, compartment k's bay j at
 /// `2 (k MAX_BAYS + j)`.
@@ -270,7 +270,14 @@ impl LoadInputs {
 
     /// Validates the inputs (finite kinematics; fills in [0, 1]).
     pub fn validate(&self) -> Result<(), ParamError> {
-        for (name, v) in KINEMATIC_INPUTS.iter().zip(self.kinematics()) {
+        // A sum of finite values is finite unless it overflows; only a non-finite sum (or a fill
+        // out of [0, 1]) looks for the culprit.
+        let k = self.kinematics();
+        let fills_ok = self.fills.iter().all(|f| (0.0..=1.0).contains(f));
+        if k.iter().sum::<f64>().is_finite() && fills_ok {
+            return Ok(());
+        }
+        for (name, v) in KINEMATIC_INPUTS.iter().zip(k) {
             check_finite(name, v)?;
         }
         for (k, f) in self.fills.iter().enumerate() {
@@ -373,19 +380,16 @@ pub struct LiquidLoad {
     /// The outputs at `time`, `x` and the inputs: finite, since every change is refused that
     /// would make one of them non-finite.
     outputs: LoadOutputs,
+    /// The terms that the inputs fix for every evaluation ([`LiquidLoad::hold`]: kept with the
+    /// inputs, the bodies and the configuration).
+    held: Hold,
 }
 
 /// [`Equations`] of a [`LiquidLoad`], borrowing its fields one by one (so that its outputs or
 /// integrator can be borrowed mutably beside them).
 macro_rules! equations {
     ($e:expr) => {
-        Equations {
-            config: &$e.config,
-            bodies: &$e.bodies,
-            surge: &$e.surge,
-            pendulums: &$e.pendulums,
-            motion: &$e.inputs.motion,
-        }
+        Equations::new(&$e.config, &$e.bodies, &$e.surge, &$e.pendulums, &$e.held)
     };
 }
 
@@ -426,6 +430,7 @@ impl LiquidLoad {
             solver: Integrator::new(s.method, s.tolerance, s.tolerance * 1e-2, s.max_step),
             k_first: None,
             outputs: LoadOutputs::default(),
+            held: Hold::default(),
         };
         e.apply_fills(&inputs.fills)?;
         e.refresh()?;
@@ -509,9 +514,11 @@ impl LiquidLoad {
         // refusal the old inputs' outputs are written back).
         let old = self.inputs;
         self.inputs = inputs;
+        self.hold();
         let xdot = equations!(self).evaluate(&self.x, &self.u, &mut self.outputs);
         if let Err(e) = check_outputs(&self.outputs) {
             self.inputs = old;
+            self.hold();
             self.restore_outputs();
             return Err(e);
         }
@@ -610,25 +617,41 @@ impl LiquidLoad {
             }
             self.pendulums[k] = p;
         }
+        self.hold();
         Ok(())
     }
 
     /// dx/dt at state `x` with the current inputs.
     pub fn rhs(&self, x: &LoadState) -> LoadState {
-        rhs_of(&self.bodies, &self.inputs.motion, x)
+        let eq = equations!(self);
+        rhs_of(eq.bodies, eq.held, x)
     }
 
     /// dx/dt at the current time, state and inputs.
     pub fn derivative(&mut self) -> LoadState {
-        *self
-            .k_first
-            .get_or_insert_with(|| rhs_of(&self.bodies, &self.inputs.motion, &self.x))
+        *self.k_first.get_or_insert_with(|| {
+            let eq = equations!(self);
+            rhs_of(eq.bodies, eq.held, &self.x)
+        })
     }
 
     /// The outputs at state `x` (and the current surge states) with the current inputs (not
     /// checked).
     pub fn outputs_at(&self, x: &LoadState) -> LoadOutputs {
         self.evaluate_at(x).0
+    }
+
+    /// Computes the terms that the inputs fix for every evaluation ([`Hold`]): wherever the
+    /// inputs, the bodies or the configuration change.
+    fn hold(&mut self) {
+        let c = &self.config;
+        held_terms(
+            &mut self.held,
+            &self.bodies,
+            c.compartments,
+            c.load_mode,
+            &self.inputs.motion.field(),
+        );
     }
 
     /// The outputs and dx/dt at state `x` with the current inputs, from one evaluation of each
@@ -669,21 +692,23 @@ impl LiquidLoad {
         // The surge masses first (their exact step depends on the inputs alone), so that the
         // integrator's last stage, f(t + dt, x_end) at the new surge state, gives the outputs.
         let n = self.config.compartments;
-        let mut u = self.u;
-        if self.config.longitudinal_slosh {
+        // The surge states advance in place (a refused step puts back the kept ones).
+        let kept_surge = if self.config.longitudinal_slosh {
+            Some(self.u)
+        } else {
+            None
+        };
+        if kept_surge.is_some() {
             for k in (0..n).filter(|&k| self.surge[k].active()) {
-                self.surge[k].advance(
-                    &mut u[2 * k * MAX_BAYS..2 * (k + 1) * MAX_BAYS],
-                    &self.inputs.motion,
-                    dt,
-                );
+                let uk = &mut self.u[2 * k * MAX_BAYS..2 * (k + 1) * MAX_BAYS];
+                self.surge[k].advance(uk, &self.held.field, dt);
             }
         }
         // The last stage writes the outputs in place; a refused step writes the kept ones back.
         let advanced = if n == 1 {
-            self.advance::<2>(dt, &u)
+            self.advance::<2>(dt)
         } else {
-            self.advance::<{ 2 * MAX_COMPARTMENTS }>(dt, &u)
+            self.advance::<{ 2 * MAX_COMPARTMENTS }>(dt)
         };
         let refused = match advanced {
             Ok((stats, solver, t, x, k_end)) => match check_outputs(&self.outputs) {
@@ -695,7 +720,7 @@ impl LiquidLoad {
                         time: self.time,
                     }),
                     None => {
-                        (self.time, self.x, self.u, self.k_first) = (t, x, u, k_end);
+                        (self.time, self.x, self.k_first) = (t, x, k_end);
                         self.solver = solver;
                         return Ok(stats);
                     }
@@ -703,24 +728,27 @@ impl LiquidLoad {
             },
             Err(e) => Err(e.into()),
         };
+        if let Some(u) = kept_surge {
+            self.u = u;
+        }
         self.restore_outputs();
         refused
     }
 
-    /// Integrates the first N states over `dt` (the others are 0) with the surge state `u` at the
-    /// step's end: the stats, the new time and state and f there; the last stage's evaluation
+    /// Integrates the first N states over `dt` (the others are 0) with the surge states at the
+    /// step's end (already advanced): the stats, the new time and state and f there; the last stage's evaluation
     /// (`Integrator::advance_marked`) writes the outputs there. On success the integrator's
     /// step-size history is updated; nothing else of the element changes but the outputs.
     #[inline]
     fn advance<const N: usize>(
         &mut self,
         dt: f64,
-        u: &[f64; SURGE_STATES],
     ) -> Result<
         (StepStats, Integrator, f64, LoadState, Option<LoadState>),
         crate::integrate::IntegrationError,
     > {
         let eq = equations!(self);
+        let u = &self.u;
         let narrow = |v: &LoadState| SVector::<f64, N>::from_fn(|i, _| v[i]);
         let widen = |v: &SVector<f64, N>| LoadState::from_fn(|i, _| if i < N { v[i] } else { 0.0 });
         let (mut t, mut x) = (self.time, narrow(&self.x));
@@ -735,7 +763,7 @@ impl LiquidLoad {
                     // Two arms, so that the other stages do not build the wrench at all.
                     narrow(&eq.evaluate(&widen(x), u, outputs))
                 } else {
-                    rhs_of(eq.bodies, eq.motion, x)
+                    rhs_of(eq.bodies, eq.held, x)
                 }
             },
             &mut t,
@@ -848,18 +876,12 @@ impl LiquidLoad {
         ud: &[Dual; SURGE_STATES],
         dk: &[f64; 9],
     ) -> (LoadState, [f64; 6]) {
-        let motion = self.dual_motion(dk);
+        let field = self.dual_motion(dk).field();
         let xd: [Dual; 8] = std::array::from_fn(|i| Dual::new(x[i], dx[i]));
         let n = self.config.compartments;
-        let (w, thdd) = wrench_of(
-            &self.bodies,
-            &self.surge,
-            n,
-            self.config.load_mode,
-            &motion,
-            &xd,
-            ud,
-        );
+        let mut held = Hold::default();
+        held_terms(&mut held, &self.bodies, n, self.config.load_mode, &field);
+        let (w, thdd) = wrench_of(&self.bodies, &self.surge, &held, n, &xd, ud);
         let mut xdot = LoadState::zeros();
         for c in 0..n {
             if self.bodies[c].m_p > 0.0 {
@@ -904,12 +926,7 @@ impl LiquidLoad {
 
     /// d/dt of the surge coordinates `m` with the current inputs (0 without surge).
     pub fn surge_modes_rhs(&self, m: &SurgeModes) -> SurgeModes {
-        modes_rhs_of(
-            &self.surge,
-            self.config.compartments,
-            &self.inputs.motion,
-            m,
-        )
+        modes_rhs_of(&self.surge, self.config.compartments, &self.held.field, m)
     }
 
     /// [`LiquidLoad::directional_derivative`] with the surge coordinates: at the pendulums' `x`
@@ -928,8 +945,8 @@ impl LiquidLoad {
         let n = self.config.compartments;
         let ud = bays_of(&self.surge, n, &md);
         let (xdot, w) = self.directional_at(x, dx, &ud, dk);
-        let motion = self.dual_motion(dk);
-        let dmdot = modes_rhs_of(&self.surge, n, &motion, &md).map(|v| v.d);
+        let field = self.dual_motion(dk).field();
+        let dmdot = modes_rhs_of(&self.surge, n, &field, &md).map(|v| v.d);
         (xdot, dmdot, w)
     }
 
@@ -1094,13 +1111,13 @@ fn modes_of(
     m
 }
 
-/// d/dt of the surge coordinates `m` under `motion`: (P', mean u_j'', S', spread of u_j'') per
+/// d/dt of the surge coordinates `m` under `field`: (P', mean u_j'', S', spread of u_j'') per
 /// compartment, u_j'' the bays' equation of motion ([`SurgeBodies::surge_ddot`]) at the bays'
 /// states of `m`; 0 for a compartment without surge, and for the spread with one bay.
 fn modes_rhs_of<T: crate::vehicle::Real>(
     surge: &[SurgeBodies; MAX_COMPARTMENTS],
     n: usize,
-    motion: &Motion<T>,
+    field: &Field<T>,
     m: &[T; SURGE_MODES],
 ) -> [T; SURGE_MODES]
 where
@@ -1119,7 +1136,7 @@ where
         let (xi, inv_sq) = bay_offsets(s);
         let uk = &u[2 * k * MAX_BAYS..];
         let (pdd, qdd) = mean_and_slope(s.bays, &xi, inv_sq, |j| {
-            s.surge_ddot(j, uk[2 * j], uk[2 * j + 1], motion)
+            s.surge_ddot(j, uk[2 * j], uk[2 * j + 1], field)
         });
         d[4 * k] = m[4 * k + 1];
         d[4 * k + 1] = pdd;
@@ -1144,10 +1161,28 @@ struct Equations<'a> {
     bodies: &'a [CompartmentBodies; MAX_COMPARTMENTS],
     surge: &'a [SurgeBodies; MAX_COMPARTMENTS],
     pendulums: &'a [PendulumParams; MAX_COMPARTMENTS],
-    motion: &'a Motion,
+    /// The terms the held motion fixes ([`held_terms`]).
+    held: &'a Hold,
 }
 
-impl Equations<'_> {
+impl<'a> Equations<'a> {
+    #[inline(always)]
+    fn new(
+        config: &'a LoadConfig,
+        bodies: &'a [CompartmentBodies; MAX_COMPARTMENTS],
+        surge: &'a [SurgeBodies; MAX_COMPARTMENTS],
+        pendulums: &'a [PendulumParams; MAX_COMPARTMENTS],
+        held: &'a Hold,
+    ) -> Self {
+        Self {
+            config,
+            bodies,
+            surge,
+            pendulums,
+            held,
+        }
+    }
+
     /// The outputs at state `x` and surge state `u`, written into `o` (not checked), and dx/dt
     /// there, from one evaluation of each compartment (the wrench's evaluation yields th'' too).
     #[inline(always)]
@@ -1155,9 +1190,8 @@ impl Equations<'_> {
         let (w, thdd) = wrench_of(
             self.bodies,
             self.surge,
+            self.held,
             self.config.compartments,
-            self.config.load_mode,
-            self.motion,
             &x.as_slice().try_into().expect("8 states"),
             u,
         );
@@ -1192,13 +1226,42 @@ impl Equations<'_> {
     }
 }
 
-/// dx/dt of the first N / 2 compartments under `motion`: a compartment without a slosh degree of
-/// freedom (beyond `compartments`, empty or full: m_p = 0) has derivative 0. The step integrates
-/// only the used compartments' states (N = 2 for one compartment, 8 for four).
+/// What a held motion fixes for every evaluation (docs/model.md section 10.2): the specific
+/// force's [`Field`] and each compartment's [`Held`] terms.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct Hold<T = f64> {
+    field: Field<T>,
+    compartments: [Held<T>; MAX_COMPARTMENTS],
+}
+
+/// Writes into `held` the terms that the held motion `field` fixes for each of the first `n`
+/// compartments under load mode `mode` ([`CompartmentBodies::held`]); the others' are left as
+/// they were (no evaluation reads them).
+fn held_terms<T: crate::vehicle::Real>(
+    held: &mut Hold<T>,
+    bodies: &[CompartmentBodies; MAX_COMPARTMENTS],
+    n: usize,
+    mode: LoadMode,
+    field: &Field<T>,
+) where
+    f64: std::ops::Add<T, Output = T>
+        + std::ops::Sub<T, Output = T>
+        + std::ops::Mul<T, Output = T>
+        + std::ops::Div<T, Output = T>,
+{
+    held.field = *field;
+    for k in 0..n {
+        held.compartments[k] = bodies[k].held(field, mode == LoadMode::Increment);
+    }
+}
+
+/// dx/dt of the first N / 2 compartments under their held terms: a compartment without a slosh
+/// degree of freedom (beyond `compartments`, empty or full: m_p = 0) has derivative 0. The step
+/// integrates only the used compartments' states (N = 2 for one compartment, 8 for four).
 #[inline]
 fn rhs_of<const N: usize>(
     bodies: &[CompartmentBodies; MAX_COMPARTMENTS],
-    motion: &Motion,
+    held: &Hold,
     x: &SVector<f64, N>,
 ) -> SVector<f64, N> {
     let mut d = SVector::<f64, N>::zeros();
@@ -1207,20 +1270,19 @@ fn rhs_of<const N: usize>(
         if b.m_p > 0.0 {
             let (th, thd) = (x[2 * k], x[2 * k + 1]);
             d[2 * k] = thd;
-            d[2 * k + 1] = b.theta_ddot(th, thd, motion);
+            d[2 * k + 1] = b.theta_ddot_held(&held.field, &held.compartments[k], th, thd);
         }
     }
     d
 }
 
-/// The wrench of `mode` about O and each compartment's th'' at state `x` and surge state `u`
-/// under `motion`.
+/// The wrench about O (of the load mode `held` was built for) and each compartment's th'' at
+/// state `x` and surge state `u` under the held terms.
 fn wrench_of<T: crate::vehicle::Real>(
     bodies: &[CompartmentBodies; MAX_COMPARTMENTS],
     surge: &[SurgeBodies; MAX_COMPARTMENTS],
+    held: &Hold<T>,
     n: usize,
-    mode: LoadMode,
-    motion: &Motion<T>,
     x: &[T; 2 * MAX_COMPARTMENTS],
     u: &[T; SURGE_STATES],
 ) -> (Wrench<T>, [T; MAX_COMPARTMENTS])
@@ -1234,7 +1296,7 @@ where
     let mut thdd = [T::cst(0.0); MAX_COMPARTMENTS];
     for k in 0..n {
         let (thdd_k, wk) =
-            bodies[k].wrench(x[2 * k], x[2 * k + 1], motion, mode == LoadMode::Increment);
+            bodies[k].wrench_held(&held.field, &held.compartments[k], x[2 * k], x[2 * k + 1]);
         thdd[k] = thdd_k;
         w = w.plus(wk);
         if surge[k].bays > 0 && surge[k].active() {
@@ -1244,7 +1306,7 @@ where
             } else {
                 T::cst(0.0)
             };
-            w = w.plus(surge[k].wrench(ball_y, &u[2 * k * MAX_BAYS..], motion));
+            w = w.plus(surge[k].wrench(ball_y, &u[2 * k * MAX_BAYS..], &held.field));
         }
     }
     (w, thdd)

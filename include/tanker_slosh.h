@@ -163,6 +163,42 @@ typedef enum TankerPreset {
 } TankerPreset;
 
 /**
+ * The criterion of a threshold through the wheel lift (the CLI's `--criterion`).
+ */
+typedef enum TankerCriterion {
+  /**
+   * The first wheel lift (|LTR| >= 1 with bilateral contact).
+   */
+  TANKER_CRITERION_FIRST_LIFT = 1,
+  /**
+   * All wheels of one side 50.8 mm off the road (NHTSA's fishhook rule; unilateral contact).
+   */
+  TANKER_CRITERION_TWO_INCH = 2,
+  /**
+   * The roll-over (unilateral contact).
+   */
+  TANKER_CRITERION_TIP = 3,
+} TankerCriterion;
+
+/**
+ * How a run through the wheel lift ends.
+ */
+typedef enum TankerEndState {
+  /**
+   * Rolled over.
+   */
+  TANKER_END_STATE_TIPPED = 1,
+  /**
+   * Did not roll over; an axle reached its friction limit at some time.
+   */
+  TANKER_END_STATE_SLID = 2,
+  /**
+   * Neither.
+   */
+  TANKER_END_STATE_RECOVERED = 3,
+} TankerEndState;
+
+/**
  * An opaque articulated model.
  */
 typedef struct TankerArticulatedModel TankerArticulatedModel;
@@ -1058,6 +1094,79 @@ typedef struct TankerLiftOutputs {
   double impact_energy_loss;
 } TankerLiftOutputs;
 
+/**
+ * The tilt-table result (tanker_tilt; docs/model.md section 11.3).
+ */
+typedef struct TankerTilt {
+  /**
+   * The table's angle where all wheels of one side have lifted [rad] (both axles together).
+   */
+  double angle;
+  /**
+   * tan(angle) [-]: the lateral acceleration in g that the table stands for quasi-statically.
+   */
+  double tan_tilt;
+  /**
+   * The suspension roll there [rad].
+   */
+  double roll_angle;
+  /**
+   * Height of the whole vehicle's centre of gravity at rest above the road [m].
+   */
+  double cg_height;
+  /**
+   * The rigid vehicle's T / (2 h) at rest, for comparison [-].
+   */
+  double rigid_t_over_2h;
+} TankerTilt;
+
+/**
+ * A threshold through the wheel lift (tanker_lift_threshold; docs/model.md section 11.3).
+ */
+typedef struct TankerLiftThreshold {
+  /**
+   * 1 when an amplitude up to 20 times the guess met the criterion, else 0.
+   */
+  int32_t found;
+  /**
+   * The smallest steer amplitude that meets the criterion [rad] (NaN when not found).
+   */
+  double critical_steer;
+  /**
+   * The largest amplitude found not to meet it [rad].
+   */
+  double safe_steer;
+  /**
+   * The largest amplitude run [rad].
+   */
+  double largest_steer;
+  /**
+   * The peak |a_y| of the critical run up to the criterion [g] (NaN when not found).
+   */
+  double threshold_g;
+  /**
+   * When the critical run met the criterion [s] (NaN when not found).
+   */
+  double time;
+  /**
+   * The end state of the critical run (when not found: of the largest amplitude's run), a
+   * TankerEndState value.
+   */
+  int32_t end_state;
+  /**
+   * That run's largest lift height [m], lifts, landings and the kinetic energy its landings'
+   * impacts took [J].
+   */
+  double max_lift_height;
+  uint32_t lifts;
+  uint32_t landings;
+  double impact_energy_loss;
+  /**
+   * Runs made.
+   */
+  uint32_t runs;
+} TankerLiftThreshold;
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -1422,6 +1531,37 @@ const char *tanker_lift_last_error(const struct TankerLiftModel *model);
  * model: "".
  */
 const char *tanker_lift_last_warning(const struct TankerLiftModel *model);
+
+/**
+ * The tilt-table test (SAE J2180, ISO 16333, UN ECE R111) of the single unit `params` (its
+ * truck, tank, liquid and slosh damping; the mode is set to roll-plane) at volume fill `fill`:
+ * the vehicle at rest on a plane tilted at `rate` [rad/s] (in (0, 5 deg/s]; the `tanker tilt`
+ * default is 0.25 deg/s) with unilateral contact until all wheels of one side have lifted. A rate
+ * outside its range, or a table that reaches 80 deg without a lift, is refused by name.
+ */
+enum TankerStatus tanker_tilt(const struct TankerParams *params,
+                              double fill,
+                              double rate,
+                              struct TankerTilt *out);
+
+/**
+ * The threshold through the wheel lift of the model `model` (its parameters, fill and options;
+ * each run starts at rest): the smallest steer amplitude of the manoeuvre `maneuver` (the codes
+ * of tanker_maneuver(); its `frequency` [Hz] and `ramp_time` [s]) that meets `criterion` (a
+ * TankerCriterion value; two-inch and tip need unilateral contact), searched from the amplitude
+ * `guess` [rad] (grown by 1.25 up to 20 times, or shrunk, then bisected to the relative
+ * tolerance `rel_tol` in [1e-4, 0.5)), with runs sampled every `output_step` [s] (the CLI's
+ * 0.01). The model's own state is not changed.
+ */
+enum TankerStatus tanker_lift_threshold(const struct TankerLiftModel *model,
+                                        int32_t maneuver,
+                                        double guess,
+                                        double frequency,
+                                        double ramp_time,
+                                        int32_t criterion,
+                                        double output_step,
+                                        double rel_tol,
+                                        struct TankerLiftThreshold *out);
 
 #ifdef __cplusplus
 }  // extern "C"

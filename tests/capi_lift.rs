@@ -152,3 +152,221 @@ fn c_lift_run_equals_the_core_bit_for_bit() {
     });
     tanker_lift_free(h);
 }
+
+fn default_params() -> TankerParams {
+    let mut p = std::mem::MaybeUninit::<TankerParams>::uninit();
+    assert_eq!(
+        tanker_params_default(p.as_mut_ptr()),
+        TankerStatus::TankerOk
+    );
+    unsafe { p.assume_init() }
+}
+
+fn last_error() -> String {
+    unsafe { std::ffi::CStr::from_ptr(tanker_last_error()) }
+        .to_string_lossy()
+        .into_owned()
+}
+
+/// tanker_tilt is the core's tilt table bit for bit; a rigid vehicle (suspension 1e8 N m/rad,
+/// rigid liquid) lifts at the closed form T / (2 h) within 1%; the paper's soft truck with
+/// sloshing liquid lifts earlier than with rigid liquid; a bad rate is refused by name.
+#[test]
+fn c_tilt_table_is_the_core_and_a_rigid_vehicle_lifts_at_t_over_2h() {
+    use tanker_slosh::rollover::tilt_table::tilt_table;
+    let rate = 0.25f64.to_radians();
+    let p = default_params();
+    let mut t = std::mem::MaybeUninit::<TankerTilt>::uninit();
+    assert_eq!(
+        tanker_tilt(&p, 0.6, rate, t.as_mut_ptr()),
+        TankerStatus::TankerOk
+    );
+    let t = unsafe { t.assume_init() };
+    let core = tilt_table(ModelConfig::default(), 0.6, rate).unwrap();
+    assert_eq!(t.angle.to_bits(), core.angle.to_bits());
+    assert_eq!(t.roll_angle.to_bits(), core.roll_angle.to_bits());
+    assert_eq!(t.tan_tilt, t.angle.tan());
+    assert_eq!(t.rigid_t_over_2h, core.rigid_t_over_2h);
+    let mut rigid = p;
+    rigid.rigid_liquid = 1;
+    rigid.truck.roll_stiffness = 1e8;
+    rigid.truck.roll_damping = 1e6;
+    let mut r = std::mem::MaybeUninit::<TankerTilt>::uninit();
+    assert_eq!(
+        tanker_tilt(&rigid, 0.6, rate, r.as_mut_ptr()),
+        TankerStatus::TankerOk
+    );
+    let r = unsafe { r.assume_init() };
+    // The closed form from the parameters alone: T / (2 h) with h the whole vehicle's centre of
+    // gravity at rest (the core's rest properties give h; T is the track).
+    assert!(
+        (r.tan_tilt / r.rigid_t_over_2h - 1.0).abs() < 0.01,
+        "rigid vehicle: tan {} against T/(2h) {}",
+        r.tan_tilt,
+        r.rigid_t_over_2h
+    );
+    assert!((r.rigid_t_over_2h - p.truck.track_width / (2.0 * r.cg_height)).abs() < 1e-12);
+    assert!(
+        t.tan_tilt < 0.9 * r.tan_tilt,
+        "soft sloshing {} against rigid {}",
+        t.tan_tilt,
+        r.tan_tilt
+    );
+    let mut bad = std::mem::MaybeUninit::<TankerTilt>::uninit();
+    assert_eq!(
+        tanker_tilt(&p, 0.6, 0.0, bad.as_mut_ptr()),
+        TankerStatus::TankerInvalidArgument
+    );
+    assert!(last_error().contains("tilt rate"), "{}", last_error());
+    assert_eq!(
+        tanker_tilt(ptr::null(), 0.6, rate, bad.as_mut_ptr()),
+        TankerStatus::TankerNullPointer
+    );
+}
+
+/// tanker_lift_threshold by the tip criterion in the 0.5 Hz lane change (fill 0.5, unilateral
+/// contact) against a C host's own runs through tanker_lift_step (the steer from tanker_maneuver,
+/// held over each 10 ms step where the search drives it continuously, hence 2% either side): 2%
+/// above the critical amplitude it tips, 2% below the safe amplitude it does not. The threshold
+/// in g is the peak |a_y| of the core's own run at the critical amplitude up to its tip (the
+/// face reports it, bit for bit). The bracket is as tight as asked, the
+/// first-lift threshold lies below the tip's, the codes are the core's, bad codes are refused by
+/// name.
+#[test]
+fn c_lift_threshold_brackets_the_tip() {
+    use tanker_slosh::rollover::through_lift::Criterion;
+    assert_eq!(
+        TankerCriterion::TankerCriterionFirstLift as i32,
+        Criterion::FirstLift.code()
+    );
+    assert_eq!(
+        TankerCriterion::TankerCriterionTwoInch as i32,
+        Criterion::TwoInch.code()
+    );
+    assert_eq!(
+        TankerCriterion::TankerCriterionTip as i32,
+        Criterion::Tip.code()
+    );
+    let p = default_params();
+    let mut c = std::mem::MaybeUninit::<TankerLiftConfig>::uninit();
+    assert_eq!(
+        tanker_lift_config_default(c.as_mut_ptr()),
+        TankerStatus::TankerOk
+    );
+    let mut c = unsafe { c.assume_init() };
+    c.contact = TankerContact::TankerContactUnilateral;
+    let u = TankerInputs {
+        steer: 0.0,
+        a_y: 0.0,
+        fill: 0.5,
+    };
+    let mut h: *mut TankerLiftModel = ptr::null_mut();
+    assert_eq!(tanker_lift_new(&p, &u, &c, &mut h), TankerStatus::TankerOk);
+    let threshold = |criterion: TankerCriterion| {
+        let mut t = std::mem::MaybeUninit::<TankerLiftThreshold>::uninit();
+        assert_eq!(
+            tanker_lift_threshold(
+                h,
+                7,
+                1.2,
+                0.5,
+                0.0,
+                criterion as i32,
+                0.01,
+                1e-3,
+                t.as_mut_ptr()
+            ),
+            TankerStatus::TankerOk,
+            "{}",
+            last_error()
+        );
+        unsafe { t.assume_init() }
+    };
+    let tip = threshold(TankerCriterion::TankerCriterionTip);
+    assert_eq!(tip.found, 1);
+    assert_eq!(tip.end_state, TankerEndState::TankerEndStateTipped as i32);
+    assert!(tip.critical_steer - tip.safe_steer <= 1e-3 * tip.critical_steer);
+    assert!(
+        tip.threshold_g > 0.2 && tip.threshold_g < 0.7,
+        "{}",
+        tip.threshold_g
+    );
+    let first = threshold(TankerCriterion::TankerCriterionFirstLift);
+    assert_eq!(first.found, 1);
+    assert!(first.critical_steer < 0.9 * tip.critical_steer);
+    // Independently of the search: step the lane change through tanker_lift_step at the two
+    // bracketing amplitudes (a fresh model each, the manoeuvre's signal from tanker_maneuver).
+    let rolled = |amp: f64| -> (bool, f64) {
+        let mut m: *mut TankerLiftModel = ptr::null_mut();
+        assert_eq!(tanker_lift_new(&p, &u, &c, &mut m), TankerStatus::TankerOk);
+        let (mut value, mut duration) = (0.0, 0.0);
+        assert_eq!(
+            tanker_maneuver(7, amp, 0.5, 0.0, 0.0, &mut value, &mut duration),
+            TankerStatus::TankerOk
+        );
+        let mut o = std::mem::MaybeUninit::<TankerLiftOutputs>::uninit();
+        let (mut tipped, mut peak) = (false, 0.0f64);
+        for k in 1..=(duration / 0.01).ceil() as usize {
+            let t = k as f64 * 0.01;
+            tanker_maneuver(7, amp, 0.5, 0.0, t, &mut value, ptr::null_mut());
+            let i = TankerInputs { steer: value, ..u };
+            assert_eq!(
+                tanker_lift_step(m, 0.01, &i, o.as_mut_ptr()),
+                TankerStatus::TankerOk
+            );
+            let o = unsafe { o.assume_init() };
+            peak = peak.max(o.unit.lateral_acceleration.abs() / tanker_slosh::G);
+            if o.rolled_over == 1 {
+                tipped = true;
+                break;
+            }
+        }
+        tanker_lift_free(m);
+        (tipped, peak)
+    };
+    assert!(
+        rolled(1.02 * tip.critical_steer).0,
+        "2% above the critical amplitude it tips"
+    );
+    // The core's run at the critical amplitude, sampled every 10 ms as the search samples it.
+    let mut m = LiftModel::new(
+        ModelConfig::default(),
+        LiftConfig {
+            contact: Contact::Unilateral,
+            ..LiftConfig::default()
+        },
+        0.5,
+    )
+    .unwrap();
+    let man = tanker_slosh::maneuver::Maneuver {
+        frequency: 0.5,
+        ..tanker_slosh::maneuver::Maneuver::new(
+            tanker_slosh::maneuver::ManeuverKind::LaneChange,
+            tip.critical_steer,
+        )
+    };
+    let mut peak = 0.0f64;
+    loop {
+        m.step_driven(0.01, |t| Drive {
+            steer: man.value(t),
+            ..Drive::default()
+        })
+        .unwrap();
+        peak = peak.max(m.outputs().lateral_acceleration.abs() / tanker_slosh::G);
+        if m.outputs().rolled_over {
+            break;
+        }
+    }
+    assert_eq!(peak.to_bits(), tip.threshold_g.to_bits());
+    assert!(
+        !rolled(0.98 * tip.safe_steer).0,
+        "2% below the safe amplitude it does not"
+    );
+    let mut t = std::mem::MaybeUninit::<TankerLiftThreshold>::uninit();
+    assert_eq!(
+        tanker_lift_threshold(h, 7, 1.2, 0.5, 0.0, 9, 0.01, 1e-3, t.as_mut_ptr()),
+        TankerStatus::TankerInvalidArgument
+    );
+    assert!(last_error().contains("criterion"), "{}", last_error());
+    tanker_lift_free(h);
+}

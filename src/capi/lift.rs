@@ -334,3 +334,201 @@ pub extern "C" fn tanker_lift_last_warning(model: *const TankerLiftModel) -> *co
     // SAFETY: non-NULL handle from tanker_lift_new, not yet freed (caller's contract).
     unsafe { (*model).warning.as_ptr() }
 }
+
+/// The tilt-table result (tanker_tilt; docs/model.md section 11.3).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TankerTilt {
+    /// The table's angle where all wheels of one side have lifted [rad] (both axles together).
+    pub angle: f64,
+    /// tan(angle) [-]: the lateral acceleration in g that the table stands for quasi-statically.
+    pub tan_tilt: f64,
+    /// The suspension roll there [rad].
+    pub roll_angle: f64,
+    /// Height of the whole vehicle's centre of gravity at rest above the road [m].
+    pub cg_height: f64,
+    /// The rigid vehicle's T / (2 h) at rest, for comparison [-].
+    pub rigid_t_over_2h: f64,
+}
+
+/// The tilt-table test (SAE J2180, ISO 16333, UN ECE R111) of the single unit `params` (its
+/// truck, tank, liquid and slosh damping; the mode is set to roll-plane) at volume fill `fill`:
+/// the vehicle at rest on a plane tilted at `rate` [rad/s] (in (0, 5 deg/s]; the `tanker tilt`
+/// default is 0.25 deg/s) with unilateral contact until all wheels of one side have lifted. A rate
+/// outside its range, or a table that reaches 80 deg without a lift, is refused by name.
+#[no_mangle]
+pub extern "C" fn tanker_tilt(
+    params: *const TankerParams,
+    fill: f64,
+    rate: f64,
+    out: *mut TankerTilt,
+) -> TankerStatus {
+    guard(|| {
+        if params.is_null() {
+            return null("params");
+        }
+        if out.is_null() {
+            return null("out");
+        }
+        let r = TankerParams::to_config(params)
+            .and_then(|config| crate::rollover::tilt_table::tilt_table(config, fill, rate));
+        match r {
+            Ok(t) => {
+                // SAFETY: checked non-NULL.
+                unsafe {
+                    out.write(TankerTilt {
+                        angle: t.angle,
+                        tan_tilt: t.tan_tilt(),
+                        roll_angle: t.roll_angle,
+                        cg_height: t.cg_height,
+                        rigid_t_over_2h: t.rigid_t_over_2h,
+                    })
+                };
+                TankerStatus::TankerOk
+            }
+            Err(e) => {
+                set_thread_error(&e.to_string());
+                status_of(&e)
+            }
+        }
+    })
+}
+
+/// The criterion of a threshold through the wheel lift (the CLI's `--criterion`).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TankerCriterion {
+    /// The first wheel lift (|LTR| >= 1 with bilateral contact).
+    TankerCriterionFirstLift = 1,
+    /// All wheels of one side 50.8 mm off the road (NHTSA's fishhook rule; unilateral contact).
+    TankerCriterionTwoInch = 2,
+    /// The roll-over (unilateral contact).
+    TankerCriterionTip = 3,
+}
+
+/// How a run through the wheel lift ends.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TankerEndState {
+    /// Rolled over.
+    TankerEndStateTipped = 1,
+    /// Did not roll over; an axle reached its friction limit at some time.
+    TankerEndStateSlid = 2,
+    /// Neither.
+    TankerEndStateRecovered = 3,
+}
+
+/// A threshold through the wheel lift (tanker_lift_threshold; docs/model.md section 11.3).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TankerLiftThreshold {
+    /// 1 when an amplitude up to 20 times the guess met the criterion, else 0.
+    pub found: i32,
+    /// The smallest steer amplitude that meets the criterion [rad] (NaN when not found).
+    pub critical_steer: f64,
+    /// The largest amplitude found not to meet it [rad].
+    pub safe_steer: f64,
+    /// The largest amplitude run [rad].
+    pub largest_steer: f64,
+    /// The peak |a_y| of the critical run up to the criterion [g] (NaN when not found).
+    pub threshold_g: f64,
+    /// When the critical run met the criterion [s] (NaN when not found).
+    pub time: f64,
+    /// The end state of the critical run (when not found: of the largest amplitude's run), a
+    /// TankerEndState value.
+    pub end_state: i32,
+    /// That run's largest lift height [m], lifts, landings and the kinetic energy its landings'
+    /// impacts took [J].
+    pub max_lift_height: f64,
+    pub lifts: u32,
+    pub landings: u32,
+    pub impact_energy_loss: f64,
+    /// Runs made.
+    pub runs: u32,
+}
+
+/// The threshold through the wheel lift of the model `model` (its parameters, fill and options;
+/// each run starts at rest): the smallest steer amplitude of the manoeuvre `maneuver` (the codes
+/// of tanker_maneuver(); its `frequency` [Hz] and `ramp_time` [s]) that meets `criterion` (a
+/// TankerCriterion value; two-inch and tip need unilateral contact), searched from the amplitude
+/// `guess` [rad] (grown by 1.25 up to 20 times, or shrunk, then bisected to the relative
+/// tolerance `rel_tol` in [1e-4, 0.5)), with runs sampled every `output_step` [s] (the CLI's
+/// 0.01). The model's own state is not changed.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub extern "C" fn tanker_lift_threshold(
+    model: *const TankerLiftModel,
+    maneuver: i32,
+    guess: f64,
+    frequency: f64,
+    ramp_time: f64,
+    criterion: i32,
+    output_step: f64,
+    rel_tol: f64,
+    out: *mut TankerLiftThreshold,
+) -> TankerStatus {
+    use crate::maneuver::{Maneuver, ManeuverKind};
+    use crate::rollover::through_lift::{critical_steer, Criterion, EndState};
+    guard(|| {
+        if model.is_null() {
+            return null("model");
+        }
+        if out.is_null() {
+            return null("out");
+        }
+        // SAFETY: non-NULL handle from tanker_lift_new, not yet freed (caller's contract).
+        let m = unsafe { &(*model).model };
+        let r = (|| -> Result<TankerLiftThreshold, crate::Error> {
+            let kind = ManeuverKind::from_code(maneuver)
+                .ok_or_else(|| code_error("maneuver", maneuver, &ManeuverKind::codes_text()))?;
+            let criterion = Criterion::from_code(criterion)
+                .ok_or_else(|| code_error("criterion", criterion, &Criterion::codes_text()))?;
+            if !(1e-4..0.5).contains(&rel_tol) {
+                return Err(crate::params::ParamError::new(
+                    "rel_tol",
+                    rel_tol,
+                    "must lie in [1e-4, 0.5)",
+                )
+                .into());
+            }
+            let man = Maneuver {
+                frequency,
+                ramp_time,
+                ..Maneuver::new(kind, guess)
+            };
+            man.check_mode(m.model().config().mode)?;
+            let th = critical_steer(m, &man, criterion, output_step, rel_tol, 20.0)?;
+            let run = &th.run;
+            let found = th.critical_steer.is_some();
+            Ok(TankerLiftThreshold {
+                found: found as i32,
+                critical_steer: th.critical_steer.unwrap_or(f64::NAN),
+                safe_steer: th.safe_steer,
+                largest_steer: th.largest_steer,
+                threshold_g: if found { run.peak_a_y_g } else { f64::NAN },
+                time: run.time.unwrap_or(f64::NAN),
+                end_state: match run.end_state {
+                    EndState::Tipped => TankerEndState::TankerEndStateTipped,
+                    EndState::Slid => TankerEndState::TankerEndStateSlid,
+                    EndState::Recovered => TankerEndState::TankerEndStateRecovered,
+                } as i32,
+                max_lift_height: run.max_lift_height,
+                lifts: run.lifts,
+                landings: run.landings,
+                impact_energy_loss: run.impact_energy_loss,
+                runs: u32::try_from(th.runs).unwrap_or(u32::MAX),
+            })
+        })();
+        match r {
+            Ok(t) => {
+                // SAFETY: checked non-NULL.
+                unsafe { out.write(t) };
+                TankerStatus::TankerOk
+            }
+            Err(e) => {
+                set_thread_error(&e.to_string());
+                status_of(&e)
+            }
+        }
+    })
+}

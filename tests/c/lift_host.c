@@ -6,7 +6,11 @@
  * before the lift and rising past the two-inch line after it, rolled_over turning 1 and
  * valid 0 with the reason as the last warning, the step past lying on its side refused naming
  * unit_roll; bad options (road_friction 0 and 3, an unknown contact, a tyre count of 0) and NULL
- * pointers refused with messages naming the parameter. Run under valgrind by scripts/test_c.sh. */
+ * pointers refused with messages naming the parameter; the tilt table (tanker_tilt) of the rigid
+ * unit at T / (2 h) within 1% and of the paper's truck below it, a bad rate refused; the tip
+ * threshold (tanker_lift_threshold) of the paper's truck in the 0.5 Hz lane change bracketed as
+ * asked, its critical run tipped, the first lift below it. Run under valgrind by
+ * scripts/test_c.sh. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -132,9 +136,58 @@ static void refused(void) {
     tanker_lift_free(NULL);
 }
 
+static void tilt_and_threshold(void) {
+    TankerParams p;
+    TankerTilt t, r;
+    TankerLiftConfig c;
+    TankerInputs u;
+    TankerLiftModel *m = NULL;
+    TankerLiftThreshold tip, first;
+    const double rate = 1.0 * 3.141592653589793 / 180.0; /* 1 deg/s: quasi-static enough */
+    rigid_params(&p);
+    CHECK(tanker_tilt(&p, 0.6, rate, &r) == TANKER_OK, "tilt rigid: %s", tanker_last_error());
+    CHECK(fabs(r.tan_tilt / r.rigid_t_over_2h - 1.0) < 0.01, "rigid tilt %.4f against T/(2h) %.4f",
+          r.tan_tilt, r.rigid_t_over_2h);
+    CHECK(tanker_params_default(&p) == TANKER_OK, "params_default");
+    CHECK(tanker_tilt(&p, 0.6, rate, &t) == TANKER_OK, "tilt: %s", tanker_last_error());
+    CHECK(t.tan_tilt > 0.0 && t.tan_tilt < 0.9 * t.rigid_t_over_2h, "soft truck tilt %.4f",
+          t.tan_tilt);
+    CHECK(tanker_tilt(&p, 0.6, 0.0, &t) == TANKER_INVALID_ARGUMENT, "rate 0 refused");
+    CHECK(strstr(tanker_last_error(), "tilt rate") != NULL, "message: %s", tanker_last_error());
+    CHECK(tanker_tilt(&p, 0.6, rate, NULL) == TANKER_NULL_POINTER, "NULL out");
+    CHECK(tanker_lift_config_default(&c) == TANKER_OK, "lift_config_default");
+    c.contact = TANKER_CONTACT_UNILATERAL;
+    CHECK(tanker_inputs_default(&u) == TANKER_OK, "inputs_default");
+    u.fill = 0.5;
+    CHECK(tanker_lift_new(&p, &u, &c, &m) == TANKER_OK, "lift_new: %s", tanker_last_error());
+    if (!m) return;
+    CHECK(tanker_lift_threshold(m, 7, 0.06, 0.5, 0.0, TANKER_CRITERION_TIP, 0.01, 1e-2, &tip) ==
+              TANKER_OK,
+          "threshold tip: %s", tanker_last_error());
+    CHECK(tip.found == 1 && tip.end_state == TANKER_END_STATE_TIPPED &&
+              tip.critical_steer - tip.safe_steer <= 1e-2 * tip.critical_steer,
+          "tip at %.5f rad (safe %.5f), end state %d", tip.critical_steer, tip.safe_steer,
+          tip.end_state);
+    CHECK(tanker_lift_threshold(m, 7, 0.06, 0.5, 0.0, TANKER_CRITERION_FIRST_LIFT, 0.01, 1e-2,
+                                &first) == TANKER_OK,
+          "threshold first lift: %s", tanker_last_error());
+    CHECK(first.found == 1 && first.critical_steer < 0.9 * tip.critical_steer,
+          "first lift %.5f rad against the tip's %.5f", first.critical_steer, tip.critical_steer);
+    CHECK(tanker_lift_threshold(m, 7, 1.2, 0.5, 0.0, 9, 0.01, 1e-3, &tip) ==
+              TANKER_INVALID_ARGUMENT,
+          "criterion 9 refused");
+    CHECK(strstr(tanker_last_error(), "criterion") != NULL, "message: %s", tanker_last_error());
+    printf("lift_host: tilt table tan %.4f (rigid unit %.4f, T/(2h) %.4f); lane change at fill 0.5: "
+           "first lift %.4f rad, tip %.4f rad (%.3f g)\n",
+           t.tan_tilt, r.tan_tilt, r.rigid_t_over_2h, first.critical_steer, tip.critical_steer,
+           tip.threshold_g);
+    tanker_lift_free(m);
+}
+
 int main(void) {
     ramp_tips();
     refused();
+    tilt_and_threshold();
     if (failures) {
         fprintf(stderr, "%d failure(s)\n", failures);
         return 1;

@@ -7,11 +7,12 @@ use std::io::Write;
 use serde::Serialize;
 use tanker_slosh::maneuver::{InputTable, Maneuver};
 use tanker_slosh::rollover::through_lift::EndState;
+use tanker_slosh::rollover::tilt_table::tilt_table;
 use tanker_slosh::tyre::{Tyres, TyresPerSide};
 use tanker_slosh::vehicle::lift::{
     Contact, Drive, LiftConfig, LiftModel, LiftOutputs, Phase, LIFT_OUTPUTS,
 };
-use tanker_slosh::{LiquidModel, Mode, ModelConfig};
+use tanker_slosh::{LiquidModel, ModelConfig};
 
 use crate::simulate::{parse_preset, time_text, TankArgs};
 use crate::vehicle_file::OwnVehicle;
@@ -438,34 +439,17 @@ pub fn tilt(args: &TiltArgs) -> Result<(), String> {
         )
     })?;
     let section = args.tank.section()?;
+    let rate = args.rate.to_radians();
     let run = |liquid: LiquidModel, fill: f64| -> Result<(f64, f64, f64), String> {
         let config = ModelConfig {
-            mode: Mode::RollPlane,
             tank: section,
             liquid,
             slosh_damping_ratio: args.damping,
             truck,
             ..ModelConfig::default()
         };
-        let lift = LiftConfig {
-            contact: Contact::Unilateral,
-            ..LiftConfig::default()
-        };
-        let mut m = LiftModel::new(config, lift, fill).map_err(|e| e.to_string())?;
-        let rate = args.rate.to_radians();
-        let (h, _, _) = m.rest_properties();
-        let limit = 80f64.to_radians() / rate;
-        while m.lifts() == 0 {
-            if m.time() > limit {
-                return Err("the table reached 80 deg without a lift".into());
-            }
-            m.step_driven(0.01, |t| Drive {
-                tilt: rate * t,
-                ..Drive::default()
-            })
-            .map_err(|e| e.to_string())?;
-        }
-        Ok((m.drive().tilt, m.state()[2], h))
+        let t = tilt_table(config, fill, rate).map_err(|e| e.to_string())?;
+        Ok((t.angle, t.roll_angle, t.cg_height))
     };
     if let Some(path) = &args.plot {
         return tilt_plot(path, &run, section, truck, args.damping);

@@ -9,7 +9,8 @@
 //! - [`articulated`]: the tractor tank-semitrailer of section 8 as a dynamic vehicle;
 //! - [`dynamic`]: bisection on the steer amplitude of a manoeuvre until a wheel lifts (section 9);
 //! - [`through_lift`]: the same through the lift, by the first-lift, two-inch and tip criteria,
-//!   with the end state (section 11.3).
+//!   with the end state (section 11.3);
+//! - [`tilt_table`]: the tilt-table test of the single unit (section 11.3).
 
 pub mod amplification;
 pub mod articulated;
@@ -18,3 +19,4 @@ mod path;
 pub mod quasi_static;
 pub mod semitrailer;
 pub mod through_lift;
+pub mod tilt_table;

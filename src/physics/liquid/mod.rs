@@ -5,8 +5,11 @@
 //! fill; one compartment (the single unit's tank) or the semitrailer's four of section 8.
 //!
 //! - [`equations`]: one compartment's pendulum and wrench, generic over the scalar;
-//! - this module: the configuration, the inputs and their limits, and the element's lifecycle
-//!   (state, integration, outputs checked finite at every change, rollback on refusal).
+//! - `config`: the configuration, the inputs and their names and limits;
+//! - `outputs`: the outputs, the rigid payload, the states' names, the finite-output rule;
+//! - `surge_modes`: the longitudinal slosh's bays and their coordinates for Model Exchange;
+//! - this module: the element's lifecycle (state, integration, outputs checked finite at every
+//!   change, rollback on refusal) and its evaluation of the equations.
 //!
 //! Load modes ([`LoadMode`]): `increment` (default) returns the pendulum model's wrench minus that
 //! of the rigid payload the host carries (the whole liquid as a point mass at its static centroid,
@@ -14,7 +17,10 @@
 //! coupling stays stable at any fill; `full` returns the whole liquid's wrench (with the line
 //! mass's pitch and yaw inertia), for a host that carries no liquid.
 
+mod config;
 pub mod equations;
+mod outputs;
+mod surge_modes;
 
 use std::sync::Arc;
 
@@ -23,14 +29,18 @@ use nalgebra::SVector;
 use crate::dual::Dual;
 use crate::integrate::{Integrator, StepStats};
 use crate::params::{
-    check_finite, check_fraction, check_non_negative, check_positive, Breach, LiquidModel,
-    ParamError, PendulumSource, SolverSettings, PENDULUM_ANGLE, SURGE_ANGLE,
+    check_finite, check_non_negative, LiquidModel, ParamError, PendulumSource, PENDULUM_ANGLE,
+    SURGE_ANGLE,
 };
-use crate::pendulum::{ModalTable, PendulumParams, SurgeTable, PENDULUM_BOUND};
-use crate::tank::{TankPreset, TankSection};
+use crate::pendulum::{ModalTable, PendulumParams, PENDULUM_BOUND};
 use crate::Error;
 
+pub use config::*;
 pub use equations::{CompartmentBodies, Field, Held, Motion, SurgeBodies, Vec3, Wrench, MAX_BAYS};
+use outputs::check_outputs;
+pub use outputs::{LoadOutputs, Payload, STATE_NAMES};
+use surge_modes::{bays_of, modes_of, modes_rhs_of, surge_bodies};
+pub use surge_modes::{SurgeModes, SURGE_MODES, SURGE_MODE_NAMES};
 
 /// Length of the surge state: (u, u') per bay of every compartment, compartment k's bay j at
 /// `2 (k MAX_BAYS + j)`.
@@ -43,312 +53,7 @@ pub const MAX_COMPARTMENTS: usize = 4;
 /// compartments' entries stay 0.
 pub type LoadState = SVector<f64, { 2 * MAX_COMPARTMENTS }>;
 
-/// Largest distance of the host's point O from the tank reference point R, per component [m].
-pub const ORIGIN_LIMIT: f64 = 50.0;
-
-/// What the element returns (docs/model.md section 10.3).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum LoadMode {
-    /// The pendulum model's wrench minus the rigid payload's (the host carries the liquid rigid).
-    #[default]
-    Increment,
-    /// The whole liquid's wrench (the host carries no liquid).
-    Full,
-}
-
-impl LoadMode {
-    /// Every mode, in the order of the interfaces' codes.
-    pub const ALL: [LoadMode; 2] = [LoadMode::Increment, LoadMode::Full];
-    /// Interface name: `increment`, `full`.
-    pub fn name(self) -> &'static str {
-        match self {
-            LoadMode::Increment => "increment",
-            LoadMode::Full => "full",
-        }
-    }
-    /// One line for the enumeration items and the documentation.
-    pub fn description(self) -> &'static str {
-        match self {
-            LoadMode::Increment => {
-                "the wrench of the sloshing liquid minus that of the rigid payload the host carries \
-                 (liquid_mass_k at liquid_cg_k with liquid_inertia_k): 0 at rest; stable in an \
-                 explicit coupling at any fill"
-            }
-            LoadMode::Full => {
-                "the whole liquid's wrench (weight included); the host carries no liquid"
-            }
-        }
-    }
-}
-
 coded_enum!(LoadMode);
-
-/// The semitrailer's compartment volumes (= lengths), front to rear (section 8: 2:1:1:2).
-pub const SEMITRAILER_VOLUMES: [f64; MAX_COMPARTMENTS] = [2.0, 1.0, 1.0, 2.0];
-
-/// Everything the element needs besides its inputs.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct LoadConfig {
-    pub load_mode: LoadMode,
-    /// The host's point O relative to the tank reference point R, in T [m].
-    pub origin: Vec3<f64>,
-    /// 1 (one tank) or 4 (the semitrailer's compartments, volumes 2:1:1:2, contiguous, front to
-    /// rear, centred on R).
-    pub compartments: usize,
-    /// Custom tank cross-section (used when `tank_preset` is None).
-    pub tank: TankSection,
-    pub tank_preset: Option<TankPreset>,
-    /// Length of the whole tank [m] (all compartments together).
-    pub tank_length: f64,
-    pub liquid_density: f64,
-    pub pendulum_source: PendulumSource,
-    /// Slosh damping ratio zeta [-] of every compartment.
-    pub slosh_damping_ratio: f64,
-    /// Longitudinal slosh (docs/model.md section 13): one surge spring-mass per bay. Off by
-    /// default, so that section 10's results stay bit for bit; a host that brakes or accelerates
-    /// switches it on.
-    pub longitudinal_slosh: bool,
-    /// Solid transverse baffles per compartment, equally spaced: b + 1 bays of L_k / (b + 1)
-    /// (0 to `MAX_BAYS - 1`; orifices are not modelled).
-    pub baffles_per_compartment: usize,
-    /// Damping ratio of the surge spring-masses [-].
-    pub longitudinal_damping_ratio: f64,
-    pub solver: SolverSettings,
-}
-
-impl Default for LoadConfig {
-    /// One compartment: the single unit's tank (T3's section, 5.3 m), water, O = R, increment.
-    fn default() -> Self {
-        Self {
-            load_mode: LoadMode::Increment,
-            origin: [0.0; 3],
-            compartments: 1,
-            tank: TankPreset::T3.section(),
-            tank_preset: None,
-            tank_length: 5.3,
-            liquid_density: crate::WATER_DENSITY,
-            pendulum_source: PendulumSource::Paper,
-            slosh_damping_ratio: 0.0,
-            longitudinal_slosh: false,
-            baffles_per_compartment: 0,
-            longitudinal_damping_ratio: 0.0,
-            solver: SolverSettings::default(),
-        }
-    }
-}
-
-impl LoadConfig {
-    /// The semitrailer's tank of section 8: four compartments over 12 m.
-    pub fn semitrailer() -> Self {
-        Self {
-            compartments: 4,
-            tank_length: crate::quasi_static::SemitrailerParams::default().tank_length,
-            ..Self::default()
-        }
-    }
-
-    /// The tank cross-section in use.
-    pub fn section(&self) -> TankSection {
-        self.tank_preset.map_or(self.tank, TankPreset::section)
-    }
-
-    /// Compartment lengths L_k [m] and stations x_k (centre of the compartment in front of R) [m].
-    pub fn layout(&self) -> ([f64; MAX_COMPARTMENTS], [f64; MAX_COMPARTMENTS]) {
-        let (mut len, mut x) = ([0.0; MAX_COMPARTMENTS], [0.0; MAX_COMPARTMENTS]);
-        if self.compartments == 1 {
-            len[0] = self.tank_length;
-            return (len, x);
-        }
-        let total: f64 = SEMITRAILER_VOLUMES.iter().sum();
-        let mut front = self.tank_length / 2.0;
-        for k in 0..MAX_COMPARTMENTS {
-            len[k] = self.tank_length * SEMITRAILER_VOLUMES[k] / total;
-            x[k] = front - len[k] / 2.0;
-            front -= len[k];
-        }
-        (len, x)
-    }
-
-    /// Validates every parameter; the first violation is returned.
-    pub fn validate(&self) -> Result<(), ParamError> {
-        TankSection::new(self.tank.a, self.tank.b)?;
-        check_positive("tank_length", self.tank_length)?;
-        check_positive("liquid_density", self.liquid_density)?;
-        check_non_negative("slosh_damping_ratio", self.slosh_damping_ratio)?;
-        check_non_negative(
-            "longitudinal_damping_ratio",
-            self.longitudinal_damping_ratio,
-        )?;
-        if self.baffles_per_compartment >= MAX_BAYS {
-            return Err(ParamError::new(
-                "baffles_per_compartment",
-                self.baffles_per_compartment as f64,
-                format!("must be at most {}", MAX_BAYS - 1),
-            ));
-        }
-        if self.compartments != 1 && self.compartments != MAX_COMPARTMENTS {
-            return Err(ParamError::new(
-                "compartments",
-                self.compartments as f64,
-                "must be 1 or 4",
-            ));
-        }
-        for (name, v) in ["origin_x", "origin_y", "origin_z"].iter().zip(self.origin) {
-            if !(v.abs() <= ORIGIN_LIMIT) {
-                return Err(ParamError::new(
-                    name,
-                    v,
-                    format!(
-                        "must be finite, within {ORIGIN_LIMIT} m of the tank reference point R"
-                    ),
-                ));
-            }
-        }
-        self.solver.validate()
-    }
-}
-
-/// The inputs, held constant over a step.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct LoadInputs {
-    pub motion: Motion,
-    /// Volume fraction per compartment [-] (only the first `compartments` are used).
-    pub fills: [f64; MAX_COMPARTMENTS],
-}
-
-impl Default for LoadInputs {
-    /// At rest on level ground (f = (0, 0, g)), every compartment at fill 0.6.
-    fn default() -> Self {
-        Self {
-            motion: Motion {
-                specific_force: [0.0, 0.0, crate::G],
-                angular_velocity: [0.0; 3],
-                angular_acceleration: [0.0; 3],
-            },
-            fills: [0.6; MAX_COMPARTMENTS],
-        }
-    }
-}
-
-/// Interface names of the kinematic inputs, in the order of [`LoadInputs::kinematics`].
-pub const KINEMATIC_INPUTS: [&str; 9] = [
-    "specific_force_x",
-    "specific_force_y",
-    "specific_force_z",
-    "angular_velocity_x",
-    "angular_velocity_y",
-    "angular_velocity_z",
-    "angular_acceleration_x",
-    "angular_acceleration_y",
-    "angular_acceleration_z",
-];
-
-/// Interface names of the wrench's components, in the order of [`Wrench::components`].
-pub const WRENCH_OUTPUTS: [&str; 6] = [
-    "force_x", "force_y", "force_z", "moment_x", "moment_y", "moment_z",
-];
-
-impl LoadInputs {
-    /// The nine kinematic inputs, in the order of [`KINEMATIC_INPUTS`].
-    pub fn kinematics(&self) -> [f64; 9] {
-        let m = &self.motion;
-        let (f, w, a) = (m.specific_force, m.angular_velocity, m.angular_acceleration);
-        [f[0], f[1], f[2], w[0], w[1], w[2], a[0], a[1], a[2]]
-    }
-
-    /// Inputs with the kinematics `k` (order of [`KINEMATIC_INPUTS`]) and these fills.
-    pub fn from_kinematics(k: [f64; 9], fills: [f64; MAX_COMPARTMENTS]) -> Self {
-        Self {
-            motion: Motion {
-                specific_force: [k[0], k[1], k[2]],
-                angular_velocity: [k[3], k[4], k[5]],
-                angular_acceleration: [k[6], k[7], k[8]],
-            },
-            fills,
-        }
-    }
-
-    /// Validates the inputs (finite kinematics; fills in [0, 1]).
-    pub fn validate(&self) -> Result<(), ParamError> {
-        // A sum of finite values is finite unless it overflows; only a non-finite sum (or a fill
-        // out of [0, 1]) looks for the culprit.
-        let k = self.kinematics();
-        let fills_ok = self.fills.iter().all(|f| (0.0..=1.0).contains(f));
-        if k.iter().sum::<f64>().is_finite() && fills_ok {
-            return Ok(());
-        }
-        for (name, v) in KINEMATIC_INPUTS.iter().zip(k) {
-            check_finite(name, v)?;
-        }
-        for (k, f) in self.fills.iter().enumerate() {
-            check_fraction(FILL_NAMES[k], *f)?;
-        }
-        Ok(())
-    }
-}
-
-/// Interface names of the per-compartment fills.
-pub const FILL_NAMES: [&str; MAX_COMPARTMENTS] = ["fill_1", "fill_2", "fill_3", "fill_4"];
-
-/// The rigid payload the host carries for compartment k in "increment" mode (docs/model.md
-/// section 10.3): the whole liquid as a point mass at the static centroid, with the pitch and yaw
-/// inertia of a line mass along the compartment.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Payload {
-    /// Liquid mass m = m_f + m_p [kg].
-    pub mass: f64,
-    /// The static centroid r_G0 relative to O, in T [m].
-    pub centroid: Vec3<f64>,
-    /// Pitch and yaw inertia about the centroid, m L_k^2 / 12 [kg m^2].
-    pub inertia: f64,
-}
-
-/// The element's outputs at its current time, state and inputs.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct LoadOutputs {
-    /// The wrench of the chosen [`LoadMode`] about O.
-    pub wrench: Wrench,
-    pub pendulum_angles: [f64; MAX_COMPARTMENTS],
-    pub pendulum_rates: [f64; MAX_COMPARTMENTS],
-    /// Linear slosh frequency per compartment [Hz] (0 without a slosh degree of freedom).
-    pub slosh_frequencies: [f64; MAX_COMPARTMENTS],
-    /// Linear surge (longitudinal slosh) frequency per compartment's bay [Hz] (0 without).
-    pub surge_frequencies: [f64; MAX_COMPARTMENTS],
-    /// Surge displacement u of the compartment's bays' masses, their mean [m] (forward +).
-    pub surge_displacements: [f64; MAX_COMPARTMENTS],
-    /// The first validity limit the state breaks (docs/limits.md): a compartment's pendulum angle
-    /// past [`PENDULUM_ANGLE`], then a bay's surge pendulum angle past [`SURGE_ANGLE`]; None
-    /// while the element is inside its range of validity (output `valid`).
-    pub invalid: Option<Breach>,
-}
-
-impl LoadOutputs {
-    /// Output `valid`: true while no validity limit is broken ([`LoadOutputs::invalid`]).
-    pub fn valid(&self) -> bool {
-        self.invalid.is_none()
-    }
-
-    /// The output of interface name `name`, if it is one (`valid` as 1 or 0).
-    pub fn get(&self, name: &str) -> Option<f64> {
-        if name == "valid" {
-            return Some(f64::from(u8::from(self.valid())));
-        }
-        if let Some(i) = WRENCH_OUTPUTS.iter().position(|n| *n == name) {
-            return Some(self.wrench.components()[i]);
-        }
-        let (stem, k) = name.rsplit_once('_')?;
-        let k: usize = k.parse().ok()?;
-        let k = k.checked_sub(1).filter(|k| *k < MAX_COMPARTMENTS)?;
-        match stem {
-            "pendulum_angle" => Some(self.pendulum_angles[k]),
-            "pendulum_rate" => Some(self.pendulum_rates[k]),
-            "slosh_frequency" => Some(self.slosh_frequencies[k]),
-            "surge_frequency" => Some(self.surge_frequencies[k]),
-            "surge_displacement" => Some(self.surge_displacements[k]),
-            _ => None,
-        }
-    }
-}
 
 /// The part of an element that changes during a simulation: enough to continue bit for bit.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -962,192 +667,6 @@ impl LiquidLoad {
     }
 }
 
-/// Interface names of the continuous states.
-pub const STATE_NAMES: [&str; 2 * MAX_COMPARTMENTS] = [
-    "pendulum_angle_1",
-    "pendulum_rate_1",
-    "pendulum_angle_2",
-    "pendulum_rate_2",
-    "pendulum_angle_3",
-    "pendulum_rate_3",
-    "pendulum_angle_4",
-    "pendulum_rate_4",
-];
-
-/// Number of the surge's continuous coordinates for a host's integrator (Model Exchange): per
-/// compartment the bays' mean displacement P and rate P', and the spread S (the front bay's
-/// displacement less the mean) and its rate S' (docs/model.md section 13). The bays share
-/// omega_x, zeta and m_x, and the specific force's x component is affine in x along the
-/// compartment (f_x(r_j) = A - (w_y^2 + w_z^2) x_j), so u_j = P + eta_j S, u_j' = P' + eta_j S'
-/// (eta_j the bay's offset from the bays' mean centre over the front bay's; eta = 1 in front)
-/// holds at all times once it holds at the start (at rest it does): the four coordinates carry
-/// the bays exactly.
-pub const SURGE_MODES: usize = 4 * MAX_COMPARTMENTS;
-
-/// The surge coordinates ([`SURGE_MODES`]), compartment k's (P, P', S, S') at `4 k`.
-pub type SurgeModes = [f64; SURGE_MODES];
-
-/// Interface names of the surge coordinates, in the order of [`SurgeModes`].
-pub const SURGE_MODE_NAMES: [&str; SURGE_MODES] = [
-    "surge_displacement_1",
-    "surge_rate_1",
-    "surge_spread_1",
-    "surge_spread_rate_1",
-    "surge_displacement_2",
-    "surge_rate_2",
-    "surge_spread_2",
-    "surge_spread_rate_2",
-    "surge_displacement_3",
-    "surge_rate_3",
-    "surge_spread_3",
-    "surge_spread_rate_3",
-    "surge_displacement_4",
-    "surge_rate_4",
-    "surge_spread_4",
-    "surge_spread_rate_4",
-];
-
-/// The bays' offsets eta_j along x from their mean centre over the front bay's (eta_0 = 1) and
-/// 1 / sum eta_j^2 (all 0 for one bay).
-fn bay_offsets(s: &SurgeBodies) -> ([f64; MAX_BAYS], f64) {
-    let n = s.bays.max(1);
-    let mean = s.centres[..n].iter().map(|c| c[0]).sum::<f64>() / n as f64;
-    let mut eta = [0.0; MAX_BAYS];
-    if s.bays < 2 {
-        return (eta, 0.0);
-    }
-    let front = s.centres[0][0] - mean;
-    let mut sq = 0.0;
-    for j in 0..s.bays {
-        eta[j] = (s.centres[j][0] - mean) / front;
-        sq += eta[j] * eta[j];
-    }
-    (eta, 1.0 / sq)
-}
-
-/// (mean, slope) of per-bay values `v(j)` over the offsets `xi` (the slope: the least-squares
-/// one, exact for values affine in the offsets).
-fn mean_and_slope<T: crate::vehicle::Real>(
-    bays: usize,
-    xi: &[f64; MAX_BAYS],
-    inv_sq: f64,
-    v: impl Fn(usize) -> T,
-) -> (T, T)
-where
-    f64: std::ops::Add<T, Output = T>
-        + std::ops::Sub<T, Output = T>
-        + std::ops::Mul<T, Output = T>
-        + std::ops::Div<T, Output = T>,
-{
-    let (mut mean, mut slope) = (T::cst(0.0), T::cst(0.0));
-    for j in 0..bays {
-        let x = v(j);
-        mean = mean + x;
-        slope = slope + xi[j] * x;
-    }
-    let inv_n = f64::recip(bays.max(1) as f64);
-    (mean * inv_n, slope * inv_sq)
-}
-
-/// The per-bay states (u_j, u_j') of compartment coordinates `m` = (P, P', S, S').
-fn bays_of_modes<T: crate::vehicle::Real>(s: &SurgeBodies, m: &[T], uk: &mut [T])
-where
-    f64: std::ops::Add<T, Output = T>
-        + std::ops::Sub<T, Output = T>
-        + std::ops::Mul<T, Output = T>
-        + std::ops::Div<T, Output = T>,
-{
-    let (xi, _) = bay_offsets(s);
-    for j in 0..s.bays {
-        uk[2 * j] = m[0] + xi[j] * m[2];
-        uk[2 * j + 1] = m[1] + xi[j] * m[3];
-    }
-}
-
-/// The per-bay surge states of the coordinates `m` (0 for a compartment without surge).
-fn bays_of<T: crate::vehicle::Real>(
-    surge: &[SurgeBodies; MAX_COMPARTMENTS],
-    n: usize,
-    m: &[T; SURGE_MODES],
-) -> [T; SURGE_STATES]
-where
-    f64: std::ops::Add<T, Output = T>
-        + std::ops::Sub<T, Output = T>
-        + std::ops::Mul<T, Output = T>
-        + std::ops::Div<T, Output = T>,
-{
-    let mut u = [T::cst(0.0); SURGE_STATES];
-    for k in 0..n {
-        if surge[k].active() {
-            bays_of_modes(
-                &surge[k],
-                &m[4 * k..4 * k + 4],
-                &mut u[2 * k * MAX_BAYS..2 * (k + 1) * MAX_BAYS],
-            );
-        }
-    }
-    u
-}
-
-/// The surge coordinates of the per-bay states `u` (0 for a compartment without surge; the
-/// spread 0 with one bay).
-fn modes_of(
-    surge: &[SurgeBodies; MAX_COMPARTMENTS],
-    n: usize,
-    u: &[f64; SURGE_STATES],
-) -> SurgeModes {
-    let mut m = [0.0; SURGE_MODES];
-    for k in 0..n {
-        let s = &surge[k];
-        if !s.active() {
-            continue;
-        }
-        let (xi, inv_sq) = bay_offsets(s);
-        let uk = &u[2 * k * MAX_BAYS..];
-        let (p, q) = mean_and_slope(s.bays, &xi, inv_sq, |j| uk[2 * j]);
-        let (pd, qd) = mean_and_slope(s.bays, &xi, inv_sq, |j| uk[2 * j + 1]);
-        m[4 * k..4 * k + 4].copy_from_slice(&[p, pd, q, qd]);
-    }
-    m
-}
-
-/// d/dt of the surge coordinates `m` under `field`: (P', mean u_j'', S', spread of u_j'') per
-/// compartment, u_j'' the bays' equation of motion ([`SurgeBodies::surge_ddot`]) at the bays'
-/// states of `m`; 0 for a compartment without surge, and for the spread with one bay.
-fn modes_rhs_of<T: crate::vehicle::Real>(
-    surge: &[SurgeBodies; MAX_COMPARTMENTS],
-    n: usize,
-    field: &Field<T>,
-    m: &[T; SURGE_MODES],
-) -> [T; SURGE_MODES]
-where
-    f64: std::ops::Add<T, Output = T>
-        + std::ops::Sub<T, Output = T>
-        + std::ops::Mul<T, Output = T>
-        + std::ops::Div<T, Output = T>,
-{
-    let mut d = [T::cst(0.0); SURGE_MODES];
-    let u = bays_of(surge, n, m);
-    for k in 0..n {
-        let s = &surge[k];
-        if !s.active() {
-            continue;
-        }
-        let (xi, inv_sq) = bay_offsets(s);
-        let uk = &u[2 * k * MAX_BAYS..];
-        let (pdd, qdd) = mean_and_slope(s.bays, &xi, inv_sq, |j| {
-            s.surge_ddot(j, uk[2 * j], uk[2 * j + 1], field)
-        });
-        d[4 * k] = m[4 * k + 1];
-        d[4 * k + 1] = pdd;
-        if s.bays > 1 {
-            d[4 * k + 2] = m[4 * k + 3];
-            d[4 * k + 3] = qdd;
-        }
-    }
-    d
-}
-
 /// The first of the first `n` compartments (0-based) whose pendulum angle in `x` is past
 /// [`PENDULUM_BOUND`].
 fn past_bound(x: &LoadState, n: usize) -> Option<usize> {
@@ -1310,76 +829,6 @@ where
         }
     }
     (w, thdd)
-}
-
-/// Refuses non-finite outputs, naming the first.
-fn check_outputs(o: &LoadOutputs) -> Result<(), Error> {
-    let w = o.wrench.components();
-    let mut sum = 0.0;
-    for k in 0..6 {
-        sum += w[k];
-    }
-    for k in 0..MAX_COMPARTMENTS {
-        sum += o.pendulum_angles[k] + o.pendulum_rates[k] + o.surge_displacements[k];
-    }
-    // A sum of finite values is finite unless it overflows (beyond 1e308: refused as well); a
-    // NaN or an infinity makes it non-finite. Only then is the culprit looked for: the first
-    // non-finite output, or the largest when each is finite.
-    if sum.is_finite() {
-        return Ok(());
-    }
-    let states = o
-        .pendulum_angles
-        .into_iter()
-        .zip(o.pendulum_rates)
-        .flat_map(|(a, r)| [a, r]);
-    let all = || {
-        WRENCH_OUTPUTS
-            .iter()
-            .chain(STATE_NAMES.iter())
-            .zip(w.into_iter().chain(states.clone()))
-    };
-    let (output, value) = all()
-        .find(|(_, v)| !v.is_finite())
-        .or_else(|| all().max_by(|a, b| a.1.abs().total_cmp(&b.1.abs())))
-        .expect("outputs");
-    Err(Error::NonFiniteOutput { output, value })
-}
-
-/// The surge spring-masses of one compartment (docs/model.md section 13) of length `len` whose
-/// centre is `centre` (relative to O, at the tank bottom's height) for pendulum parameters `p`:
-/// `baffles_per_compartment + 1` equal bays, each with the first longitudinal mode of its length
-/// from the modal solver (tabulated over the fill, [`SurgeTable`]). None in an empty or full
-/// compartment or where the liquid is too thin to mesh.
-fn surge_bodies(c: &LoadConfig, p: &PendulumParams, len: f64, centre: Vec3<f64>) -> SurgeBodies {
-    let d = p.level.height_fraction;
-    if !(d > 0.0 && d < 1.0) || p.mass <= 0.0 {
-        return SurgeBodies::NONE;
-    }
-    let bays = c.baffles_per_compartment + 1;
-    let bay = len / bays as f64;
-    let section = c.section();
-    let Some([omega, frac, hb]) = SurgeTable::shared(section, bay).at(d) else {
-        return SurgeBodies::NONE;
-    };
-    if !(omega > 0.0 && frac > 0.0 && omega.is_finite() && frac.is_finite() && hb.is_finite()) {
-        return SurgeBodies::NONE;
-    }
-    let mut centres = [[0.0; 3]; MAX_BAYS];
-    for (j, r) in centres.iter_mut().enumerate().take(bays) {
-        *r = [
-            centre[0] + 0.5 * len - (j as f64 + 0.5) * bay,
-            centre[1],
-            centre[2] + hb * section.b,
-        ];
-    }
-    SurgeBodies {
-        bays,
-        m_x: frac.min(1.0) * p.mass / bays as f64,
-        omega,
-        zeta: c.longitudinal_damping_ratio,
-        centres,
-    }
 }
 
 fn modal_table_for(config: &LoadConfig, old: Option<&Arc<ModalTable>>) -> Option<Arc<ModalTable>> {

@@ -224,11 +224,23 @@ pub fn simulate(
 /// The figure of a run through the lift: roll angles, lift height per axle (with the two-inch
 /// line) and LTR (with +-1) against time.
 fn plot_run(path: &std::path::Path, series: &[LiftOutputs]) -> Result<(), String> {
-    use crate::report::plot::{figure, Line, Panel, EXTRA_COLORS};
     let t: Vec<f64> = series.iter().map(|o| o.time).collect();
+    let panels = run_panels(&t, series, "");
+    crate::report::plot::figure(path, "Through the wheel lift", (3, 1), (800, 280), &panels)
+}
+
+/// The three panels of a run through the lift (`t`: the samples' times), their titles after
+/// `prefix`: roll angles (phi, psi and their sum), lift height per axle with the two-inch line,
+/// and the unclipped LTR with +-1, against time.
+pub fn run_panels<'a>(
+    t: &'a [f64],
+    series: &[LiftOutputs],
+    prefix: &str,
+) -> [crate::report::plot::Panel<'a>; 3] {
+    use crate::report::plot::{Line, Panel, EXTRA_COLORS};
     let col = |f: &dyn Fn(&LiftOutputs) -> f64| series.iter().map(f).collect::<Vec<f64>>();
-    let panels = [
-        Panel::new("Roll", "time [s]", "roll [deg]")
+    [
+        Panel::new(format!("{prefix}Roll"), "time [s]", "roll [deg]")
             .line(Line::new(
                 "body against the road (phi + psi)",
                 &t,
@@ -250,25 +262,32 @@ fn plot_run(path: &std::path::Path, series: &[LiftOutputs]) -> Result<(), String
                 )
                 .dashed(),
             ),
-        Panel::new("Lift height (two-inch line)", "time [s]", "lift height [m]")
-            .line(Line::new(
-                "axle 1",
-                &t,
-                col(&|o| o.lift_height[0]),
-                EXTRA_COLORS[0],
-            ))
-            .line(Line::new("axle 2", &t, col(&|o| o.lift_height[1]), EXTRA_COLORS[1]).dashed())
-            .reference(tanker_slosh::rollover::through_lift::TWO_INCH),
-        Panel::new("Load-transfer ratio (unclipped)", "time [s]", "LTR [-]")
-            .line(Line::new(
-                "LTR",
-                &t,
-                col(&|o| o.load_transfer_ratio),
-                EXTRA_COLORS[0],
-            ))
-            .reference(1.0),
-    ];
-    figure(path, "Through the wheel lift", (3, 1), (800, 280), &panels)
+        Panel::new(
+            format!("{prefix}Lift height (two-inch line)"),
+            "time [s]",
+            "lift height [m]",
+        )
+        .line(Line::new(
+            "axle 1",
+            &t,
+            col(&|o| o.lift_height[0]),
+            EXTRA_COLORS[0],
+        ))
+        .line(Line::new("axle 2", &t, col(&|o| o.lift_height[1]), EXTRA_COLORS[1]).dashed())
+        .reference(tanker_slosh::rollover::through_lift::TWO_INCH),
+        Panel::new(
+            format!("{prefix}Load-transfer ratio (unclipped)"),
+            "time [s]",
+            "LTR [-]",
+        )
+        .line(Line::new(
+            "LTR",
+            &t,
+            col(&|o| o.load_transfer_ratio),
+            EXTRA_COLORS[0],
+        ))
+        .reference(1.0),
+    ]
 }
 
 #[derive(clap::Args, Debug)]

@@ -309,7 +309,7 @@ fn fraction(v: f64) -> Result<(), String> {
 }
 
 /// The model configuration of a case (vehicle mode).
-fn config(common: &Common, tank: TankPreset, liquid: LiquidModel, speed: f64) -> ModelConfig {
+pub fn config(common: &Common, tank: TankPreset, liquid: LiquidModel, speed: f64) -> ModelConfig {
     ModelConfig {
         tank: tank.section(),
         liquid,

@@ -9,7 +9,7 @@ use tanker_slosh::{PendulumSource, TankPreset};
 use super::plot::{figure, Line, Panel, EXTRA_COLORS, ORDINARY_COLOR, TANK_COLORS};
 
 /// File names of the figures, in study order.
-pub const FILES: [&str; 13] = [
+pub const FILES: [&str; 15] = [
     "1_thresholds.svg",
     "2_amplification.svg",
     "3_pendulum_parameters.svg",
@@ -23,6 +23,8 @@ pub const FILES: [&str; 13] = [
     ROLLOVER_FILES[1],
     "10_articulated_lane_change.svg",
     "11_braking.svg",
+    "12_tip_or_land.svg",
+    "12_tip_map.svg",
 ];
 
 fn tank_color(name: &str) -> plotters::style::RGBColor {
@@ -49,7 +51,141 @@ pub fn draw_all(r: &Report, dir: &Path) -> Result<(), String> {
     std::fs::create_dir_all(&typical).map_err(|e| format!("{}: {e}", typical.display()))?;
     rollover_figures(&r.rollover_typical.rows, &typical)?;
     articulated(r, &dir.join(FILES[11]))?;
-    braking(r, &dir.join(FILES[12]))
+    braking(r, &dir.join(FILES[12]))?;
+    tip_or_land(r, &dir.join(FILES[13]))?;
+    tip_map(r, &dir.join(FILES[14]))
+}
+
+/// The label of a run of study 12's table.
+pub fn tip_run_label(
+    tyres: tanker_slosh::tyre::Tyres,
+    liquid: tanker_slosh::LiquidModel,
+    fill: f64,
+    factor: f64,
+) -> String {
+    format!(
+        "{} tyres, {} cargo, fill {fill:.1}, {factor:.1} x first-lift steer",
+        tyres.name().replace('_', " "),
+        liquid.name()
+    )
+}
+
+/// Study 12: the two runs of [`crate::studies::TIP_PLOTTED`] (a tip and a recovery), side by
+/// side: roll, lift height per axle and LTR against time.
+fn tip_or_land(r: &Report, path: &Path) -> Result<(), String> {
+    let runs: Vec<(String, &crate::studies::TipRun)> = crate::studies::TIP_PLOTTED
+        .iter()
+        .map(|&(tyres, liquid, fill, factor)| {
+            let run = r.tip.case(tyres, liquid, fill).run(factor);
+            (
+                format!(
+                    "{} {fill:.1} x{factor:.1}, {}: ",
+                    liquid.name(),
+                    run.end_state.name()
+                ),
+                run,
+            )
+        })
+        .collect();
+    let times: Vec<Vec<f64>> = runs
+        .iter()
+        .map(|(_, run)| run.samples.iter().map(|o| o.time).collect())
+        .collect();
+    let mut columns: Vec<_> = runs
+        .iter()
+        .zip(&times)
+        .map(|((label, run), t)| crate::lift::run_panels(t, &run.samples, label).into_iter())
+        .collect();
+    // Row-major: roll, lift and LTR of the two runs side by side.
+    let mut panels = Vec::new();
+    for _ in 0..3 {
+        for c in &mut columns {
+            panels.extend(c.next());
+        }
+    }
+    let t = &r.tip;
+    let title = format!(
+        "12. Tip or land: lane change {} Hz at {} m/s, {}, contact {}, {} tyres (section 11)",
+        t.frequency,
+        t.speed,
+        t.tank,
+        t.contact,
+        crate::studies::TIP_PLOTTED[0].0.name().replace('_', " ")
+    );
+    figure(path, &title, (3, 2), (620, 300), &panels)
+}
+
+/// Study 12's map: the tip steer over section 9's first-lift steer against the lane change's
+/// frequency, one line per fill, a panel per cargo; crosses where no steer up to
+/// [`crate::studies::TIP_MAX_FACTOR`] times the first-lift steer tips the truck (it slides),
+/// open circles where the critical run left the model's range before the tip.
+fn tip_map(r: &Report, path: &Path) -> Result<(), String> {
+    let t = &r.tip;
+    let (fills, freqs) = crate::studies::tip_map_grid();
+    let mut data = Vec::new();
+    for liquid in ["sloshing", "rigid"] {
+        let mut owned = Vec::new();
+        let (mut slid, mut bad) = (Vec::new(), Vec::new());
+        for (k, &fill) in fills.iter().enumerate() {
+            let (mut x, mut y) = (Vec::new(), Vec::new());
+            for &f in &freqs {
+                let Some(c) = t.cell(fill, f, liquid) else {
+                    continue;
+                };
+                match c.tip_steer {
+                    Some(a) => {
+                        let ratio = a / c.first_lift_steer;
+                        x.push(f);
+                        y.push(ratio);
+                        if c.validity_lost.is_some() {
+                            bad.push((f, ratio));
+                        }
+                    }
+                    None => slid.push((f, c.largest_steer / c.first_lift_steer)),
+                }
+            }
+            owned.push((
+                format!("volume fill {fill:.1}"),
+                x,
+                y,
+                TANK_COLORS[k % TANK_COLORS.len()],
+            ));
+        }
+        data.push((liquid, owned, slid, bad));
+    }
+    let panels: Vec<Panel> = data
+        .iter()
+        .map(|(liquid, owned, slid, bad)| {
+            let mut p = Panel::new(
+                format!("{liquid} cargo"),
+                "lane-change steer frequency [Hz]",
+                "tip steer / first-lift steer (section 9)",
+            )
+            .reference(1.0);
+            for (label, x, y, color) in owned {
+                p = p.line(Line::new(label.clone(), x, y.clone(), *color));
+            }
+            if !slid.is_empty() {
+                p = p.crosses(
+                    slid.clone(),
+                    format!("slides: no tip up to {} x", crate::studies::TIP_MAX_FACTOR),
+                );
+            }
+            if !bad.is_empty() {
+                p = p.marks(bad.clone(), "validity lost before the tip");
+            }
+            p
+        })
+        .collect();
+    let title = format!(
+        "12. Tip threshold of the lane change, {} tyres (road friction {}), contact {}, {} at {} m/s",
+        t.map_tyres.replace('_', " "),
+        t.road_friction,
+        t.contact,
+        t.tank,
+        t.speed
+    );
+    figure(path, &title, (1, 2), (620, 460), &panels)
 }
 
 /// Study 11: peak/rigid longitudinal force of the braking step against fill, one colour per

@@ -89,6 +89,7 @@ pub fn render(r: &Report, elapsed_s: f64) -> String {
     study9(w, r);
     study10(w, r);
     study11(w, r);
+    study12(w, r);
     errata(w);
     let _ = writeln!(w, "</body>\n</html>");
     h
@@ -790,6 +791,304 @@ fn study11(w: &mut String, r: &Report) {
     let _ = writeln!(
         w,
         "<p>The surge displacement is that of the equivalent mass: at these decelerations it reaches a sizeable          part of the bay's length, the free surface's end-wall rise exceeds what a linear mode describes, and the          liquid may reach the shell's top. The element says so: its output <code>valid</code> turns false when a          bay's surge mass, read as the pendulum of length g / omega_x^2 it stands for, passes 0.5 rad (docs/limits.md).          Undamped under a 0.3 g step that angle swings to 2 x 0.3 = 0.6 rad, so every row leaves the range of          validity (the last column: at cos(omega_x t) = -2/3, before the peak at omega_x t = pi). The peak ratios          are therefore those of the linear model carried past its range, a reading of the trend and not a          number for a real tank; docs/liquid_load.md says where they stop holding.</p>"
+    );
+}
+
+/// Short id parts of study 12's cells: tyres (l, m) and cargo (s, r).
+pub fn tip_id(tyres: &str, liquid: &str) -> String {
+    format!(
+        "{}-{}",
+        if tyres == "linear" { "l" } else { "m" },
+        &liquid[..1]
+    )
+}
+
+/// The validity cell of a run through the lift.
+fn lift_validity_text(v: Option<crate::studies::LiftValidity>) -> String {
+    v.map_or_else(
+        || "inside its range up to the end or the roll-over".to_string(),
+        |v| format!("left at {:.2} s: {}", v.time, v.reason),
+    )
+}
+
+fn study12(w: &mut String, r: &Report) {
+    use crate::studies::{TIP_FACTORS, TIP_FILLS, TIP_MAX_FACTOR, TIP_PLOTTED};
+    let t = &r.tip;
+    let _ = writeln!(
+        w,
+        "<h2>12. Tip or land: through the wheel lift (docs/model.md section 11)</h2>"
+    );
+    let _ = writeln!(
+        w,
+        "<p>Beyond the paper, and for the <strong>single unit only</strong>: the tractor tank-semitrailer has no model \
+         through the lift yet (docs/model.md 11.2), so study 10's vehicle is not in this study. Every model of studies \
+         1-11 stops being physical at the first wheel lift; this one goes on. The wheel-lift model (<code>LiftModel</code>, \
+         docs/model.md 11.2, MODEL.md's form (b), the rigid-contact hybrid) has contact <code>{}</code>: once one side's \
+         load reaches zero the whole unit pivots about its outer tyres, and a landing is a plastic impact. Two tyre models: \
+         <code>linear</code> (section 5's C alpha per axle: no friction limit) and <code>magic_formula</code> (the 315/80 \
+         R22.5 truck tyre of Pacejka's book, docs/model.md 11.1, road friction {} = the data's dry road, {} tyre(s) a side \
+         in front and {} behind): tyres that saturate, with a friction limit. The manoeuvre is study 9's lane change (one \
+         sine period of the steering wheel at {} Hz, then 3 s straight), tank {}, {} m/s, steering ratio {}, the paper's \
+         undamped slosh, fills by volume. For each tyre model, cargo and fill the first-lift steer is this model's own \
+         (the smallest steering-wheel amplitude that lifts a wheel, bisected to 1e-4 from section 9's first-lift steer of \
+         section 5's model: <code>tanker rollover --criterion first-lift --contact unilateral --tyres T</code>), and the \
+         lane change is run at 1.0, 1.1, 1.2 and 1.3 times it. End state: <em>tipped</em> (the centre of gravity has \
+         passed the outer contact line), else <em>slid</em> (an axle reached its friction limit), else \
+         <em>recovered</em>. Peak roll: the largest |phi + psi| (the body against the road); lift: the largest height of \
+         the lifted side (both axles lift together), each up to the end or the roll-over; the a_y column is the peak \
+         |a_y| up to the first lift. Each run is <code>tanker simulate --contact unilateral --tyres T --maneuver \
+         lane-change --frequency {} --steer A --steering-ratio {} --fill F --liquid L --duration 5</code>.</p>",
+        t.contact,
+        t.road_friction,
+        t.tyres_per_side[0],
+        t.tyres_per_side[1],
+        t.frequency,
+        t.tank,
+        t.speed,
+        t.steering_ratio,
+        t.frequency,
+        t.steering_ratio
+    );
+    let _ = writeln!(
+        w,
+        "<table id=\"tip\">\n<tr><th>tyres</th><th>cargo</th><th>fill</th><th>section 9 first-lift steer [rad]</th>\
+         <th>first-lift steer here [rad]</th><th>x</th><th>steer [rad]</th><th>end state</th><th>peak roll [deg]</th>\
+         <th>largest lift [m]</th><th>lifts / landings</th><th>impact loss [kJ]</th><th>peak |a_y| to the lift [g]</th>\
+         <th>slid</th><th>validity</th></tr>"
+    );
+    for c in &t.cases {
+        let i = TIP_FILLS
+            .iter()
+            .position(|f| *f == c.volume_fill)
+            .unwrap_or(0);
+        let id = tip_id(c.tyres, c.liquid);
+        for (k, run) in c.runs.iter().enumerate() {
+            let head = if k == 0 {
+                format!(
+                    "<td class=\"t\" rowspan=\"{n}\">{}</td><td class=\"t\" rowspan=\"{n}\">{}</td><td rowspan=\"{n}\">{:.1}</td>\
+                     <td rowspan=\"{n}\" id=\"tip-s9-{id}-{i}\">{}</td><td rowspan=\"{n}\" id=\"tip-fl-{id}-{i}\">{}</td>",
+                    c.tyres.replace('_', " "),
+                    c.liquid,
+                    c.volume_fill,
+                    f4(c.section9_steer),
+                    f4(c.first_lift_steer),
+                    n = c.runs.len()
+                )
+            } else {
+                String::new()
+            };
+            let _ = writeln!(
+                w,
+                "<tr>{head}<td>{:.1}</td><td id=\"tip-steer-{id}-{i}-{k}\">{}</td><td class=\"t\" id=\"tip-end-{id}-{i}-{k}\">{}</td>\
+                 <td id=\"tip-roll-{id}-{i}-{k}\">{:.2}</td><td id=\"tip-lift-{id}-{i}-{k}\">{}</td>\
+                 <td id=\"tip-lands-{id}-{i}-{k}\">{} / {}</td><td>{:.2}</td><td id=\"tip-g-{id}-{i}-{k}\">{}</td>\
+                 <td>{}</td><td class=\"t\" id=\"tip-valid-{id}-{i}-{k}\">{}</td></tr>",
+                run.factor,
+                f4(run.steer),
+                run.end_state.name(),
+                run.peak_roll_deg,
+                f3(run.max_lift_height),
+                run.lifts,
+                run.landings,
+                run.impact_energy_loss / 1e3,
+                if run.lift_time.is_some() {
+                    f3(run.lift_g)
+                } else {
+                    format!("{} (no lift)", f3(run.lift_g))
+                },
+                if run.slid { "yes" } else { "no" },
+                esc(&lift_validity_text(run.validity_lost))
+            );
+        }
+    }
+    let _ = writeln!(w, "</table>");
+    // What the table shows, counted from it.
+    let count = |tyres: &str, liquid: &str, state: &str| {
+        t.cases
+            .iter()
+            .filter(|c| c.tyres == tyres && c.liquid == liquid)
+            .flat_map(|c| &c.runs)
+            .filter(|x| x.end_state.name() == state)
+            .count()
+    };
+    let per = TIP_FILLS.len() * TIP_FACTORS.len();
+    let mut summary = Vec::new();
+    for tyres in ["linear", "magic_formula"] {
+        for liquid in ["sloshing", "rigid"] {
+            summary.push(format!(
+                "{} tyres, {liquid}: {} of {per} tipped, {} slid, {} recovered",
+                tyres.replace('_', " "),
+                count(tyres, liquid, "tipped"),
+                count(tyres, liquid, "slid"),
+                count(tyres, liquid, "recovered")
+            ));
+        }
+    }
+    let _ = writeln!(w, "<p id=\"tip-summary\">{}.</p>", summary.join("; "));
+    // Validity: where the model leaves its range, by reason, and how many before the first lift.
+    let runs: Vec<&crate::studies::TipRun> = t.cases.iter().flat_map(|c| &c.runs).collect();
+    let mut reasons: Vec<(&str, usize, usize)> = Vec::new();
+    for x in &runs {
+        if let Some(v) = x.validity_lost {
+            let before = x.lift_time.is_none_or(|l| v.time < l);
+            match reasons.iter_mut().find(|e| e.0 == v.reason) {
+                Some(e) => {
+                    e.1 += 1;
+                    e.2 += usize::from(before);
+                }
+                None => reasons.push((v.reason, 1, usize::from(before))),
+            }
+        }
+    }
+    let lost: usize = reasons.iter().map(|e| e.1).sum();
+    // The linear tyres' slip limit: how many of their runs pass it, by when at the latest.
+    let slip: Vec<f64> = t
+        .cases
+        .iter()
+        .filter(|c| c.tyres == "linear")
+        .flat_map(|c| &c.runs)
+        .filter_map(|x| x.validity_lost)
+        .filter(|v| v.reason.contains("slip angle"))
+        .map(|v| v.time)
+        .collect();
+    let slip = if slip.is_empty() {
+        String::new()
+    } else {
+        format!(
+            "{} linear-tyre runs pass the linear tyre's slip limit, all by {:.2} s: of the two tyre models the Magic \
+             Formula rows are the ones to read.",
+            slip.len(),
+            slip.iter().copied().fold(0.0, f64::max)
+        )
+    };
+    let list: Vec<String> = reasons
+        .iter()
+        .map(|(why, n, before)| {
+            format!("{n} because {why} ({before} of them before the first lift)")
+        })
+        .collect();
+    let _ = writeln!(
+        w,
+        "<p id=\"tip-validity\"><strong>Validity.</strong> {lost} of the {} runs leave the model's range of validity \
+         (docs/limits.md; the roll-over itself not counted) before their end or roll-over: {}. Past that time the \
+         end state is the model's carried beyond its range: read it as an estimate, not a verdict. {slip}</p>",
+        runs.len(),
+        esc(&list.join("; "))
+    );
+    img(
+        w,
+        FILES[13],
+        "roll angle, lift height per axle and LTR against time for a tip and a recovery",
+    );
+    let shown: Vec<String> = TIP_PLOTTED
+        .iter()
+        .map(|&(tyres, liquid, fill, factor)| {
+            let run = t.case(tyres, liquid, fill).run(factor);
+            format!(
+                "{} (steer {} rad: {}, peak roll {:.1} deg, largest lift {} m; validity: {})",
+                super::figures::tip_run_label(tyres, liquid, fill, factor),
+                f4(run.steer),
+                run.end_state.name(),
+                run.peak_roll_deg,
+                f3(run.max_lift_height),
+                lift_validity_text(run.validity_lost)
+            )
+        })
+        .collect();
+    let _ = writeln!(
+        w,
+        "<p id=\"tip-plotted\">The figure shows two runs of the table, the same fill and amplitude factor with the two \
+         cargoes: left {}; right {}. Rows: the roll of the body against the road (phi + psi), of the suspension (phi) \
+         and of the unit about its outer tyres (psi); the lift height per axle with the two-inch line (50.8 mm, NHTSA); \
+         the load-transfer ratio, unclipped (+-1 while a side is lifted). A tipped run ends at the roll-over.</p>",
+        esc(&shown[0]),
+        esc(&shown[1])
+    );
+    // The map.
+    let (fills, freqs) = crate::studies::tip_map_grid();
+    let (all_fills, all_freqs) = crate::studies::rollover_grid();
+    img(
+        w,
+        FILES[14],
+        "tip steer over the first-lift steer against lane-change frequency, slid cells marked",
+    );
+    let _ = writeln!(
+        w,
+        "<p>Study 9's map redrawn through the lift: contact {}, {} tyres (road friction {}). Each cell is the smallest \
+         steering-wheel amplitude that rolls the truck over (<code>tanker rollover --criterion tip --contact unilateral \
+         --tyres magic-formula --fill F --frequency f --liquid L</code>: from section 9's first-lift steer, grown by 1.25 \
+         until it tips, up to {} times, then bisected to 1e-4). <strong>Slides</strong> marks the cells where no amplitude \
+         up to {} times the first-lift steer tips the truck and an axle reached its friction limit: the truck slides \
+         instead of tipping. The plot gives the tip steer over section 9's first-lift steer (crosses: the slid cells, at \
+         the largest amplitude tried). The threshold is a steer, not a g: during a tip the ground point's a_y is not the \
+         centre of gravity's (the falling body drags the contact inwards, docs/model.md 11.3), so the peak |a_y| up to \
+         the roll-over is no lateral-acceleration threshold. <strong>A coarser grid than study 9's:</strong> volume \
+         fills {} and frequencies {} Hz ({} of study 9's {} cells per cargo), because each cell's search takes {} to {} \
+         runs of the wheel-lift model, whose Magic Formula loads are solved by Newton's method at every evaluation: \
+         in this run the map's {} cells took {:.1} s on {} thread(s), so study 9's {} cells would add about {:.0} s \
+         to the report.</p>",
+        t.contact,
+        t.map_tyres.replace('_', " "),
+        t.road_friction,
+        TIP_MAX_FACTOR,
+        TIP_MAX_FACTOR,
+        fills.iter().map(|f| format!("{f:.1}")).collect::<Vec<_>>().join(", "),
+        freqs.iter().map(|f| format!("{f:.1}")).collect::<Vec<_>>().join(", "),
+        fills.len() * freqs.len(),
+        all_fills.len() * all_freqs.len(),
+        t.map.iter().map(|c| c.runs).min().unwrap_or(0),
+        t.map.iter().map(|c| c.runs).max().unwrap_or(0),
+        t.map.len(),
+        t.map_seconds,
+        t.map_threads,
+        2 * all_fills.len() * all_freqs.len(),
+        t.map_seconds * (2 * all_fills.len() * all_freqs.len()) as f64 / t.map.len().max(1) as f64
+    );
+    let _ = write!(w, "<table id=\"tip-map\">\n<tr><th>fill</th><th>cargo</th>");
+    for f in &freqs {
+        let _ = write!(w, "<th>{f:.1} Hz</th>");
+    }
+    let _ = writeln!(w, "</tr>");
+    for (i, &fill) in fills.iter().enumerate() {
+        for liquid in ["sloshing", "rigid"] {
+            let _ = write!(w, "<tr><td>{fill:.1}</td><td class=\"t\">{liquid}</td>");
+            for (j, &f) in freqs.iter().enumerate() {
+                let text = t.cell(fill, f, liquid).map_or("-".to_string(), |c| {
+                    let v = match c.tip_steer {
+                        Some(a) => f3(a),
+                        None if c.end_state.name() == "slid" => "slides".to_string(),
+                        None => format!("no tip ({})", c.end_state.name()),
+                    };
+                    if c.validity_lost.is_some() {
+                        format!("{v} *")
+                    } else {
+                        v
+                    }
+                });
+                let _ = write!(w, "<td id=\"tipmap-{}-{i}-{j}\">{text}</td>", &liquid[..1]);
+            }
+            let _ = writeln!(w, "</tr>");
+        }
+    }
+    let _ = writeln!(w, "</table>");
+    let mut counts = Vec::new();
+    for liquid in ["sloshing", "rigid"] {
+        let cells: Vec<&crate::studies::TipMapCell> =
+            t.map.iter().filter(|c| c.liquid == liquid).collect();
+        let slid = cells.iter().filter(|c| c.tip_steer.is_none()).count();
+        let bad = cells.iter().filter(|c| c.validity_lost.is_some()).count();
+        counts.push(format!(
+            "{liquid}: {slid} of {} cells slide instead of tipping, {bad} cells' reported runs leave the model's range \
+             before the tip or the end",
+            cells.len()
+        ));
+    }
+    let _ = writeln!(
+        w,
+        "<p id=\"tip-map-summary\">Tip steer in rad of steering wheel; * marks a cell whose reported run (the critical one, \
+         or the largest amplitude's) left the model's range of validity (docs/limits.md) before the tip or its end, an \
+         estimate only. {}.</p>",
+        counts.join("; ")
     );
 }
 

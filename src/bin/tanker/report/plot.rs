@@ -60,6 +60,9 @@ pub struct Panel<'a> {
     /// Points drawn as open circles, with their legend entry (results past validity).
     pub marks: Vec<(f64, f64)>,
     pub marks_label: String,
+    /// Points drawn as crosses, with their legend entry (a second kind of marked result).
+    pub crosses: Vec<(f64, f64)>,
+    pub crosses_label: String,
     /// Values of y above this are shaded, with their legend entry (a region to ignore).
     pub shade_above: Option<(f64, String)>,
 }
@@ -78,6 +81,8 @@ impl<'a> Panel<'a> {
             reference: None,
             marks: Vec::new(),
             marks_label: String::new(),
+            crosses: Vec::new(),
+            crosses_label: String::new(),
             shade_above: None,
         }
     }
@@ -95,6 +100,12 @@ impl<'a> Panel<'a> {
         self.marks_label = label.into();
         self
     }
+    /// Marks `points` as crosses under the legend entry `label` (they count in the axes' range).
+    pub fn crosses(mut self, points: Vec<(f64, f64)>, label: impl Into<String>) -> Self {
+        self.crosses = points;
+        self.crosses_label = label.into();
+        self
+    }
     /// Shades the values of y above `y` (when the data reach them), legend entry `label`.
     pub fn shade_above(mut self, y: f64, label: impl Into<String>) -> Self {
         self.shade_above = Some((y, label.into()));
@@ -110,6 +121,9 @@ impl<'a> Panel<'a> {
             .collect();
         if !self.marks.is_empty() {
             v.push(&self.marks_label);
+        }
+        if !self.crosses.is_empty() {
+            v.push(&self.crosses_label);
         }
         if let Some((y, label)) = &self.shade_above {
             if *y < y1 {
@@ -158,6 +172,7 @@ pub fn legend_place(
         }
     }
     pts.extend(p.marks.iter().map(|&(x, y)| norm(x, y)));
+    pts.extend(p.crosses.iter().map(|&(x, y)| norm(x, y)));
     let corners = [
         (SeriesLabelPosition::UpperRight, true, true),
         (SeriesLabelPosition::UpperLeft, false, true),
@@ -209,6 +224,12 @@ fn bounds(p: &Panel) -> (f64, f64, f64, f64) {
                 y1 = y1.max(y);
             }
         }
+    }
+    for &(x, y) in &p.crosses {
+        x0 = x0.min(x);
+        x1 = x1.max(x);
+        y0 = y0.min(y);
+        y1 = y1.max(y);
     }
     if let Some(r) = p.reference {
         y0 = y0.min(r);
@@ -305,6 +326,14 @@ fn draw_panel(area: &DrawingArea<SVGBackend, Shift>, p: &Panel) -> Result<(), St
             .map_err(err)?
             .label(p.marks_label.as_str())
             .legend(move |(x, y)| Circle::new((x + 11, y), 5, style));
+    }
+    if !p.crosses.is_empty() {
+        let style = BLACK.stroke_width(2);
+        chart
+            .draw_series(p.crosses.iter().map(|&pt| Cross::new(pt, 5, style)))
+            .map_err(err)?
+            .label(p.crosses_label.as_str())
+            .legend(move |(x, y)| Cross::new((x + 11, y), 5, style));
     }
     if !labels.is_empty() {
         chart

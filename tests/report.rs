@@ -9,7 +9,7 @@ use std::sync::OnceLock;
 
 use serde_json::Value;
 
-const FIGURES: [&str; 13] = [
+const FIGURES: [&str; 15] = [
     "1_thresholds.svg",
     "2_amplification.svg",
     "3_pendulum_parameters.svg",
@@ -23,6 +23,8 @@ const FIGURES: [&str; 13] = [
     "9_rollover_fill.svg",
     "10_articulated_lane_change.svg",
     "11_braking.svg",
+    "12_tip_or_land.svg",
+    "12_tip_map.svg",
 ];
 
 struct Run {
@@ -191,6 +193,8 @@ fn every_svg_is_xml_with_data_paths() {
         let doc =
             roxmltree::Document::parse(&text).unwrap_or_else(|e| panic!("{f} is not XML: {e}"));
         assert_eq!(doc.root_element().tag_name().name(), "svg", "{f}");
+        // The tip map's lines run over 8 frequencies, and only through the cells that tip.
+        let points = if f == "12_tip_map.svg" { 3 } else { 8 };
         let long_lines = doc
             .descendants()
             .filter(|n| n.tag_name().name() == "polyline")
@@ -198,12 +202,12 @@ fn every_svg_is_xml_with_data_paths() {
                 n.attribute("points")
                     .map(|p| p.split_whitespace().count())
                     .unwrap_or(0)
-                    >= 8
+                    >= points
             })
             .count();
         assert!(
             long_lines >= 2,
-            "{f}: only {long_lines} data polylines with >= 8 points"
+            "{f}: only {long_lines} data polylines with >= {points} points"
         );
         let texts = doc
             .descendants()
@@ -677,4 +681,391 @@ fn braking_table_matches_the_core_and_the_closed_form() {
         .map(|l| l.split(',').nth(c).unwrap().parse::<f64>().unwrap())
         .fold(f64::MIN, f64::max);
     assert_eq!(page("brk-peak-6-0"), format!("{:.2}", peak / 1e3));
+}
+
+/// Study 12's cases: (tyres as the CLI spells them, as report.json does, page id part).
+const TIP_TYRES: [(&str, &str, &str); 2] = [
+    ("linear", "linear", "l"),
+    ("magic-formula", "magic_formula", "m"),
+];
+const TIP_FILLS: [&str; 3] = ["0.3", "0.5", "0.8"];
+
+/// `tanker rollover --contact unilateral --tyres T --criterion C [extra] --json` (T3, 20 m/s,
+/// ratio 20: the CLI's defaults, study 12's) and its `through_lift` object.
+fn through_lift_cli(
+    tyres: &str,
+    criterion: &str,
+    fill: &str,
+    frequency: &str,
+    liquid: &str,
+) -> (Value, Value) {
+    let text = tanker(&[
+        "rollover",
+        "--contact",
+        "unilateral",
+        "--tyres",
+        tyres,
+        "--criterion",
+        criterion,
+        "--fill",
+        fill,
+        "--frequency",
+        frequency,
+        "--liquid",
+        liquid,
+        "--json",
+    ]);
+    let v: Value = serde_json::from_str(&text).unwrap();
+    let t = v["through_lift"].clone();
+    (v, t)
+}
+
+/// Study 12's case of report.json.
+fn tip_case(tyres: &str, liquid: &str, fill: f64) -> Value {
+    report_json()["tip"]["cases"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["tyres"] == tyres && c["liquid"] == liquid && c["volume_fill"] == fill)
+        .unwrap_or_else(|| panic!("no tip case {tyres} {liquid} {fill}"))
+        .clone()
+}
+
+/// Study 12's first-lift steers equal `tanker rollover --criterion first-lift --contact
+/// unilateral --tyres T` (the lift model's own bisection), the section 9 column equals plain
+/// `tanker rollover` (section 5's model), and with linear tyres the two agree within 1e-3: before
+/// any lift the wheel-lift model is section 5's (docs/model.md 11.2, check 1), another code. The
+/// peak |a_y| of the first-lift run is the CLI's threshold.
+#[test]
+fn tip_or_land_first_lift_steers_match_tanker_rollover() {
+    for (cli_tyres, tyres, t) in TIP_TYRES {
+        for liquid in ["sloshing", "rigid"] {
+            for (i, fill) in TIP_FILLS.iter().enumerate() {
+                let id = format!("{t}-{}-{i}", &liquid[..1]);
+                let (plain, lift) = through_lift_cli(cli_tyres, "first-lift", fill, "0.5", liquid);
+                let a = lift["critical_steer"].as_f64().unwrap();
+                assert_eq!(page(&format!("tip-fl-{id}")), format!("{a:.4}"), "{id}");
+                let s9 = plain["critical_steer"].as_f64().unwrap();
+                assert_eq!(page(&format!("tip-s9-{id}")), format!("{s9:.4}"), "{id}");
+                if tyres == "linear" {
+                    assert!(
+                        (a / s9 - 1.0).abs() < 1e-3,
+                        "{id}: {a} against section 9's {s9}"
+                    );
+                } else {
+                    // The Magic Formula's rear axle is softer than the linear tyre's (465 against
+                    // 600 kN/rad) and saturates: it needs more steer to lift a wheel.
+                    assert!(a > 1.1 * s9, "{id}: {a} against section 9's {s9}");
+                }
+                let g = lift["threshold_g"].as_f64().unwrap();
+                assert_eq!(page(&format!("tip-g-{id}-0")), format!("{g:.3}"), "{id}");
+                let case = tip_case(tyres, liquid, fill.parse().unwrap());
+                assert_eq!(case["first_lift_steer"].as_f64().unwrap(), a, "{id}");
+            }
+        }
+    }
+}
+
+/// Every run of study 12's table has the end state that `tanker rollover --criterion tip` (its own
+/// bisection on the amplitude) implies: tipped exactly when its steer is at or above the CLI's tip
+/// steer.
+#[test]
+fn tip_or_land_end_states_agree_with_the_tip_threshold() {
+    let mut tipped = 0;
+    for (cli_tyres, tyres, t) in TIP_TYRES {
+        for liquid in ["sloshing", "rigid"] {
+            for (i, fill) in TIP_FILLS.iter().enumerate() {
+                let (_, tip) = through_lift_cli(cli_tyres, "tip", fill, "0.5", liquid);
+                let a_tip = tip["critical_steer"].as_f64().unwrap();
+                let case = tip_case(tyres, liquid, fill.parse().unwrap());
+                for (k, run) in case["runs"].as_array().unwrap().iter().enumerate() {
+                    let steer = run["steer"].as_f64().unwrap();
+                    let id = format!("tip-end-{t}-{}-{i}-{k}", &liquid[..1]);
+                    let expect = if steer >= a_tip { "tipped" } else { "landed" };
+                    let state = page(&id);
+                    assert!(
+                        (expect == "tipped") == (state == "tipped"),
+                        "{id}: steer {steer} against the tip steer {a_tip}: {state}"
+                    );
+                    tipped += usize::from(state == "tipped");
+                }
+            }
+        }
+    }
+    assert!(tipped > 0, "some run of the table tips");
+}
+
+/// A CSV of `tanker simulate` as columns by name, and its standard error.
+fn simulate_columns(args: &[&str]) -> (HashMap<String, Vec<f64>>, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_tanker"))
+        .arg("simulate")
+        .args(args)
+        .output()
+        .expect("run tanker simulate");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<String> = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(str::to_string)
+        .collect();
+    let mut cols: HashMap<String, Vec<f64>> = header.iter().map(|h| (h.clone(), vec![])).collect();
+    for l in lines {
+        for (h, v) in header.iter().zip(l.split(',')) {
+            cols.get_mut(h).unwrap().push(v.parse().unwrap());
+        }
+    }
+    (cols, String::from_utf8_lossy(&out.stderr).into_owned())
+}
+
+/// `tanker simulate --contact unilateral --tyres T --maneuver lane-change` at `steer` (its own
+/// loop over the wheel-lift model, not the report's) and what it says of the run: end state, peak
+/// |phi + psi| [deg], largest lift, "lifts / landings", peak |a_y| up to the first lift [g], the
+/// first sample outside the range of validity before a roll-over, the landings' impact loss [J]
+/// and whether an axle reached its friction limit.
+fn simulate_through_lift(
+    tyres: &str,
+    liquid: &str,
+    fill: &str,
+    frequency: f64,
+    steer: f64,
+) -> (String, f64, f64, String, f64, Option<f64>, f64, bool) {
+    let (c, err) = simulate_columns(&[
+        "--contact",
+        "unilateral",
+        "--tyres",
+        tyres,
+        "--maneuver",
+        "lane-change",
+        "--frequency",
+        &frequency.to_string(),
+        "--steer",
+        &steer.to_string(),
+        "--fill",
+        fill,
+        "--liquid",
+        liquid,
+        "--duration",
+        &(1.0 / frequency + 3.0).to_string(),
+    ]);
+    let n = c["time"].len();
+    let end = if c["rolled_over"][n - 1] == 1.0 {
+        "tipped"
+    } else if c["sliding"].iter().any(|s| *s == 1.0) {
+        "slid"
+    } else {
+        "recovered"
+    };
+    let peak = |v: &[f64]| v.iter().map(|x| x.abs()).fold(0.0, f64::max);
+    let first = (0..n)
+        .find(|&i| c["lift_height_1"][i] > 0.0 || c["load_transfer_ratio"][i].abs() >= 1.0)
+        .unwrap_or(n - 1);
+    let g = peak(&c["lateral_acceleration"][..=first]) / tanker_slosh::G;
+    let lost = (0..n)
+        .find(|&i| c["valid"][i] == 0.0 && c["rolled_over"][i] == 0.0)
+        .map(|i| c["time"][i]);
+    // stderr's summary: "tanker: N lift(s), M landing(s), ..."
+    let summary = err
+        .lines()
+        .find(|l| l.contains("lift(s),"))
+        .expect("the run's summary");
+    let nums: Vec<&str> = summary
+        .trim_start_matches("tanker: ")
+        .split(", ")
+        .take(2)
+        .map(|p| p.split(' ').next().unwrap())
+        .collect();
+    let loss: f64 = summary
+        .split("impact loss ")
+        .nth(1)
+        .and_then(|t| t.split(' ').next())
+        .expect("the impact loss")
+        .parse()
+        .unwrap();
+    (
+        end.to_string(),
+        peak(&c["total_roll"]).to_degrees(),
+        peak(&c["lift_height_1"]),
+        format!("{} / {}", nums[0], nums[1]),
+        g,
+        lost,
+        loss,
+        c["sliding"].iter().any(|s| *s == 1.0),
+    )
+}
+
+/// Study 12's rows equal `tanker simulate` through the lift at the same steer: end state, peak
+/// roll, largest lift, lifts and landings, impact loss, peak |a_y| up to the lift, the slid and
+/// validity columns, for the two plotted runs and one of each other kind (linear tyres tipping,
+/// Magic Formula landing, sliding and then tipping).
+#[test]
+fn tip_or_land_runs_match_tanker_simulate() {
+    for (cli_tyres, tyres, t, liquid, i, k) in [
+        (
+            "magic-formula",
+            "magic_formula",
+            "m",
+            "rigid",
+            2usize,
+            3usize,
+        ),
+        ("magic-formula", "magic_formula", "m", "sloshing", 2, 3),
+        ("linear", "linear", "l", "rigid", 1, 2),
+        ("magic-formula", "magic_formula", "m", "sloshing", 0, 1),
+        ("magic-formula", "magic_formula", "m", "rigid", 0, 1),
+    ] {
+        let fill = TIP_FILLS[i];
+        let case = tip_case(tyres, liquid, fill.parse().unwrap());
+        let run = &case["runs"][k];
+        let steer = run["steer"].as_f64().unwrap();
+        let factor = run["factor"].as_f64().unwrap();
+        assert_eq!(steer, case["first_lift_steer"].as_f64().unwrap() * factor);
+        let id = format!("{t}-{}-{i}-{k}", &liquid[..1]);
+        assert_eq!(page(&format!("tip-steer-{id}")), format!("{steer:.4}"));
+        let (end, roll, lift, lands, g, lost, loss, slid) =
+            simulate_through_lift(cli_tyres, liquid, fill, 0.5, steer);
+        // The CLI prints the loss to 0.1 J, the page to 10 J.
+        let page_loss: f64 = page(&format!("tip-loss-{id}")).parse().unwrap();
+        assert!(
+            (page_loss - loss / 1e3).abs() <= 0.0051,
+            "{id}: {page_loss} kJ, {loss} J"
+        );
+        assert_eq!(
+            page(&format!("tip-slid-{id}")),
+            if slid { "yes" } else { "no" }
+        );
+        assert_eq!(page(&format!("tip-end-{id}")), end, "{id}");
+        assert_eq!(
+            page(&format!("tip-roll-{id}")),
+            format!("{roll:.2}"),
+            "{id}"
+        );
+        assert_eq!(
+            page(&format!("tip-lift-{id}")),
+            format!("{lift:.3}"),
+            "{id}"
+        );
+        assert_eq!(page(&format!("tip-lands-{id}")), lands, "{id}");
+        assert_eq!(page(&format!("tip-g-{id}")), format!("{g:.3}"), "{id}");
+        let valid = page(&format!("tip-valid-{id}"));
+        match lost {
+            Some(t) => assert!(
+                valid.starts_with(&format!("left at {t:.2} s")),
+                "{id}: {valid}"
+            ),
+            None => assert!(valid.starts_with("inside"), "{id}: {valid}"),
+        }
+    }
+    // The figure's two runs: the rigid one tips and the sloshing one lands (the page says which).
+    let text = page("tip-plotted");
+    assert!(text.contains("rigid cargo, fill 0.8, 1.3 x first-lift steer (steer"));
+    assert_eq!(page("tip-end-m-r-2-3"), "tipped");
+    assert_eq!(page("tip-end-m-s-2-3"), "recovered");
+}
+
+/// Study 12's map: its cells equal `tanker rollover --criterion tip --contact unilateral --tyres
+/// magic-formula` (tips and slides), and `tanker simulate` at a cell's tip steer rolls over, at a
+/// slid cell's largest steer slides without a lift; the page marks validity as the CSV's `valid`
+/// says.
+#[test]
+fn tip_map_matches_tanker_rollover_and_simulate() {
+    let json = report_json();
+    let map = json["tip"]["map"].as_array().unwrap();
+    assert_eq!(map.len(), 5 * 8 * 2);
+    let fills = ["0.1", "0.3", "0.5", "0.7", "0.9"];
+    let freqs = ["0.1", "0.3", "0.5", "0.7", "0.9", "1.1", "1.3", "1.5"];
+    for (i, j, liquid) in [
+        (2usize, 2usize, "sloshing"),
+        (2, 2, "rigid"),
+        (0, 7, "rigid"),
+        (4, 0, "sloshing"),
+        (1, 4, "sloshing"),
+    ] {
+        let (fill, f) = (fills[i], freqs[j]);
+        let cell = map
+            .iter()
+            .find(|c| {
+                c["volume_fill"].as_f64() == fill.parse().ok()
+                    && c["frequency"].as_f64() == f.parse().ok()
+                    && c["liquid"] == liquid
+            })
+            .unwrap();
+        let (plain, tip) = through_lift_cli("magic-formula", "tip", fill, f, liquid);
+        assert_eq!(cell["first_lift_steer"], plain["critical_steer"]);
+        assert_eq!(
+            cell["tip_steer"], tip["critical_steer"],
+            "{fill} {f} {liquid}"
+        );
+        assert_eq!(cell["end_state"], tip["end_state"], "{fill} {f} {liquid}");
+        let id = format!("tipmap-{}-{i}-{j}", &liquid[..1]);
+        let text = page(&id);
+        let freq: f64 = f.parse().unwrap();
+        let (steer, expect) = match tip["critical_steer"].as_f64() {
+            Some(a) => {
+                assert!(text.starts_with(&format!("{a:.3}")), "{id}: {text}");
+                (a, "tipped")
+            }
+            None => {
+                assert_eq!(tip["end_state"], "slid");
+                assert!(text.starts_with("slides"), "{id}: {text}");
+                (tip["largest_steer"].as_f64().unwrap(), "slid")
+            }
+        };
+        let (end, _, lift, _, _, lost, _, _) =
+            simulate_through_lift("magic-formula", liquid, fill, freq, steer);
+        assert_eq!(end, expect, "{id}");
+        if expect == "tipped" {
+            assert!(lift > 0.5, "{id}: a tip lifts the wheels: {lift} m");
+        }
+        assert_eq!(text.ends_with(" *"), lost.is_some(), "{id}: {text}");
+    }
+    // The counts under the map are the map's.
+    let text = page("tip-map-summary");
+    for liquid in ["sloshing", "rigid"] {
+        let cells: Vec<&Value> = map.iter().filter(|c| c["liquid"] == liquid).collect();
+        let slid = cells.iter().filter(|c| c["tip_steer"].is_null()).count();
+        let lost = cells
+            .iter()
+            .filter(|c| !c["validity_lost"].is_null())
+            .count();
+        let want = format!(
+            "{liquid}: {slid} of {} cells slide instead of tipping, {lost} cells'",
+            cells.len()
+        );
+        assert!(text.contains(&want), "{want}: {text}");
+    }
+}
+
+/// The sentence under study 12's table counts its end states.
+#[test]
+fn tip_or_land_summary_counts_the_table() {
+    let json = report_json();
+    let text = page("tip-summary");
+    for (_, tyres, _) in TIP_TYRES {
+        for liquid in ["sloshing", "rigid"] {
+            let runs: Vec<Value> = json["tip"]["cases"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .filter(|c| c["tyres"] == tyres && c["liquid"] == liquid)
+                .flat_map(|c| c["runs"].as_array().unwrap().clone())
+                .collect();
+            let n = |s: &str| runs.iter().filter(|r| r["end_state"] == s).count();
+            let want = format!(
+                "{} tyres, {liquid}: {} of {} tipped, {} slid, {} recovered",
+                tyres.replace('_', " "),
+                n("tipped"),
+                runs.len(),
+                n("slid"),
+                n("recovered")
+            );
+            assert!(text.contains(&want), "{want}: {text}");
+        }
+    }
 }

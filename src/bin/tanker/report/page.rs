@@ -881,8 +881,8 @@ fn study12(w: &mut String, r: &Report) {
                 w,
                 "<tr>{head}<td>{:.1}</td><td id=\"tip-steer-{id}-{i}-{k}\">{}</td><td class=\"t\" id=\"tip-end-{id}-{i}-{k}\">{}</td>\
                  <td id=\"tip-roll-{id}-{i}-{k}\">{:.2}</td><td id=\"tip-lift-{id}-{i}-{k}\">{}</td>\
-                 <td id=\"tip-lands-{id}-{i}-{k}\">{} / {}</td><td>{:.2}</td><td id=\"tip-g-{id}-{i}-{k}\">{}</td>\
-                 <td>{}</td><td class=\"t\" id=\"tip-valid-{id}-{i}-{k}\">{}</td></tr>",
+                 <td id=\"tip-lands-{id}-{i}-{k}\">{} / {}</td><td id=\"tip-loss-{id}-{i}-{k}\">{:.2}</td>\
+                 <td id=\"tip-g-{id}-{i}-{k}\">{}</td><td id=\"tip-slid-{id}-{i}-{k}\">{}</td><td class=\"t\" id=\"tip-valid-{id}-{i}-{k}\">{}</td></tr>",
                 run.factor,
                 f4(run.steer),
                 run.end_state.name(),

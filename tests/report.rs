@@ -857,7 +857,7 @@ fn simulate_through_lift(
     let n = c["time"].len();
     let end = if c["rolled_over"][n - 1] == 1.0 {
         "tipped"
-    } else if c["sliding"].iter().any(|s| *s == 1.0) {
+    } else if c["sliding"].contains(&1.0) {
         "slid"
     } else {
         "recovered"
@@ -896,7 +896,7 @@ fn simulate_through_lift(
         g,
         lost,
         loss,
-        c["sliding"].iter().any(|s| *s == 1.0),
+        c["sliding"].contains(&1.0),
     )
 }
 

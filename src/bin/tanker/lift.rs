@@ -243,20 +243,20 @@ pub fn run_panels<'a>(
         Panel::new(format!("{prefix}Roll"), "time [s]", "roll [deg]")
             .line(Line::new(
                 "body against the road (phi + psi)",
-                &t,
+                t,
                 col(&|o| (o.roll_angle + o.unit_roll).to_degrees()),
                 EXTRA_COLORS[0],
             ))
             .line(Line::new(
                 "suspension (phi)",
-                &t,
+                t,
                 col(&|o| o.roll_angle.to_degrees()),
                 EXTRA_COLORS[2],
             ))
             .line(
                 Line::new(
                     "unit about its outer tyres (psi)",
-                    &t,
+                    t,
                     col(&|o| o.unit_roll.to_degrees()),
                     EXTRA_COLORS[1],
                 )
@@ -269,11 +269,11 @@ pub fn run_panels<'a>(
         )
         .line(Line::new(
             "axle 1",
-            &t,
+            t,
             col(&|o| o.lift_height[0]),
             EXTRA_COLORS[0],
         ))
-        .line(Line::new("axle 2", &t, col(&|o| o.lift_height[1]), EXTRA_COLORS[1]).dashed())
+        .line(Line::new("axle 2", t, col(&|o| o.lift_height[1]), EXTRA_COLORS[1]).dashed())
         .reference(tanker_slosh::rollover::through_lift::TWO_INCH),
         Panel::new(
             format!("{prefix}Load-transfer ratio (unclipped)"),
@@ -282,7 +282,7 @@ pub fn run_panels<'a>(
         )
         .line(Line::new(
             "LTR",
-            &t,
+            t,
             col(&|o| o.load_transfer_ratio),
             EXTRA_COLORS[0],
         ))

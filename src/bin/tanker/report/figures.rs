@@ -70,6 +70,9 @@ pub fn tip_run_label(
     )
 }
 
+/// The legend entry of the point where a run through the lift leaves the model's range.
+pub const TIP_LOST_LABEL: &str = "validity lost (curve goes on)";
+
 /// Study 12: the two runs of [`crate::studies::TIP_PLOTTED`] (a tip and a recovery), side by
 /// side: roll, lift height per axle and LTR against time.
 fn tip_or_land(r: &Report, path: &Path) -> Result<(), String> {
@@ -91,10 +94,28 @@ fn tip_or_land(r: &Report, path: &Path) -> Result<(), String> {
         .iter()
         .map(|(_, run)| run.samples.iter().map(|o| o.time).collect())
         .collect();
+    // Where a run leaves the model's range (docs/limits.md) its curves go on, marked there.
     let mut columns: Vec<_> = runs
         .iter()
         .zip(&times)
-        .map(|((label, run), t)| crate::lift::run_panels(t, &run.samples, label).into_iter())
+        .map(|((label, run), t)| {
+            let [roll, lift, ltr] = crate::lift::run_panels(t, &run.samples, label);
+            let lost = run
+                .validity_lost
+                .and_then(|v| run.samples.iter().find(|o| o.time == v.time));
+            match lost {
+                Some(o) => [
+                    roll.marks(
+                        vec![(o.time, (o.roll_angle + o.unit_roll).to_degrees())],
+                        TIP_LOST_LABEL,
+                    ),
+                    lift.marks(vec![(o.time, o.lift_height[0])], TIP_LOST_LABEL),
+                    ltr.marks(vec![(o.time, o.load_transfer_ratio)], TIP_LOST_LABEL),
+                ],
+                None => [roll, lift, ltr],
+            }
+            .into_iter()
+        })
         .collect();
     // Row-major: roll, lift and LTR of the two runs side by side.
     let mut panels = Vec::new();

@@ -1000,9 +1000,12 @@ fn study12(w: &mut String, r: &Report) {
         "<p id=\"tip-plotted\">The figure shows two runs of the table, the same fill and amplitude factor with the two \
          cargoes: left {}; right {}. Rows: the roll of the body against the road (phi + psi), of the suspension (phi) \
          and of the unit about its outer tyres (psi); the lift height per axle with the two-inch line (50.8 mm, NHTSA); \
-         the load-transfer ratio, unclipped (+-1 while a side is lifted). A tipped run ends at the roll-over.</p>",
+         the load-transfer ratio, unclipped (+-1 while a side is lifted). A tipped run ends at the roll-over. \
+         An open circle (\"{}\") marks where a run leaves the model's range of validity: its curves go on past \
+         it, as the model's estimate.</p>",
         esc(&shown[0]),
-        esc(&shown[1])
+        esc(&shown[1]),
+        super::figures::TIP_LOST_LABEL
     );
     // The map.
     let (fills, freqs) = crate::studies::tip_map_grid();

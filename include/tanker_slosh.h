@@ -13,6 +13,11 @@
 #define TANKER_MAX_LIFT_EVENTS 8
 
 /**
+ * Size of a reason buffer (with its NUL).
+ */
+#define TANKER_REASON_LEN 96
+
+/**
  * Status code of every tanker_ function.
  */
 typedef enum TankerStatus {
@@ -1118,6 +1123,19 @@ typedef struct TankerTilt {
    * The rigid vehicle's T / (2 h) at rest, for comparison [-].
    */
   double rigid_t_over_2h;
+  /**
+   * 1 when the ramp stayed inside the wheel-lift model's range of validity up to the lift, else
+   * 0 (then the angle is an estimate).
+   */
+  int32_t valid;
+  /**
+   * The table's angle where the ramp left the range of validity [rad] (NaN when valid).
+   */
+  double invalid_angle;
+  /**
+   * Why it left it, NUL-terminated ("" when valid).
+   */
+  char invalid_reason[TANKER_REASON_LEN];
 } TankerTilt;
 
 /**

@@ -187,6 +187,16 @@ fn c_tilt_table_is_the_core_and_a_rigid_vehicle_lifts_at_t_over_2h() {
     assert_eq!(t.roll_angle.to_bits(), core.roll_angle.to_bits());
     assert_eq!(t.tan_tilt, t.angle.tan());
     assert_eq!(t.rigid_t_over_2h, core.rigid_t_over_2h);
+    // The paper's soft truck with sloshing liquid leaves the model's range before the lift (the
+    // pendulum past 0.5 rad), as the core says; the face reports where and why.
+    let (at, why) = core
+        .left_validity
+        .expect("the sloshing ramp leaves the range");
+    assert_eq!(t.valid, 0);
+    assert_eq!(t.invalid_angle.to_bits(), at.to_bits());
+    let reason = unsafe { std::ffi::CStr::from_ptr(t.invalid_reason.as_ptr()) };
+    assert_eq!(reason.to_str().unwrap(), why);
+    assert!(why.contains("pendulum"), "{why}");
     let mut rigid = p;
     rigid.rigid_liquid = 1;
     rigid.truck.roll_stiffness = 1e8;
@@ -206,6 +216,11 @@ fn c_tilt_table_is_the_core_and_a_rigid_vehicle_lifts_at_t_over_2h() {
         r.rigid_t_over_2h
     );
     assert!((r.rigid_t_over_2h - p.truck.track_width / (2.0 * r.cg_height)).abs() < 1e-12);
+    assert_eq!(
+        r.valid, 1,
+        "the rigid vehicle stays inside the model's range"
+    );
+    assert!(r.invalid_angle.is_nan() && r.invalid_reason[0] == 0);
     assert!(
         t.tan_tilt < 0.9 * r.tan_tilt,
         "soft sloshing {} against rigid {}",

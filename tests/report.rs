@@ -9,7 +9,7 @@ use std::sync::OnceLock;
 
 use serde_json::Value;
 
-const FIGURES: [&str; 15] = [
+const FIGURES: [&str; 16] = [
     "1_thresholds.svg",
     "2_amplification.svg",
     "3_pendulum_parameters.svg",
@@ -25,6 +25,7 @@ const FIGURES: [&str; 15] = [
     "11_braking.svg",
     "12_tip_or_land.svg",
     "12_tip_map.svg",
+    "13_tilt_table.svg",
 ];
 
 struct Run {
@@ -1067,5 +1068,104 @@ fn tip_or_land_summary_counts_the_table() {
             );
             assert!(text.contains(&want), "{want}: {text}");
         }
+    }
+}
+
+/// Study 13 (the tilt table, docs/model.md section 11.3) against the CLI: for a sloshing and a
+/// rigid row, tan(tilt), T / (2 h) and where the ramp left the model's range equal `tanker tilt
+/// --json` (the same rate and damping), the steady-turn threshold equals `tanker rollover --damping
+/// 0.1 --json`'s static_threshold_g to rounding, and the page prints them; the summary's counts are re-counted from
+/// report.json. (tanker tilt's own angle is checked against a rigid vehicle's T / (2 h) in
+/// tests/wheel_lift_cli.rs and tests/capi_lift.rs.)
+#[test]
+fn tilt_table_equals_tanker_tilt_and_rollover() {
+    let r = report_json();
+    let rows = r["tilt"]["rows"].as_array().expect("tilt rows");
+    assert_eq!(rows.len(), 18);
+    let row = |fill: f64, liquid: &str| {
+        rows.iter()
+            .find(|x| {
+                (x["volume_fill"].as_f64().unwrap() - fill).abs() < 1e-9 && x["liquid"] == liquid
+            })
+            .unwrap_or_else(|| panic!("row {fill} {liquid}"))
+    };
+    for (fill, liquid, i) in [(0.3, "sloshing", 2), (0.8, "rigid", 7)] {
+        let x = row(fill, liquid);
+        let f = format!("{fill}");
+        let t: Value = serde_json::from_str(&tanker(&[
+            "tilt", "--tank", "T3", "--fill", &f, "--liquid", liquid, "--json",
+        ]))
+        .unwrap();
+        for (a, b) in [
+            ("tan_tilt", "tan_tilt"),
+            ("rigid_t_over_2h", "rigid_t_over_2h"),
+            ("angle_deg", "tilt_angle_deg"),
+        ] {
+            assert_eq!(
+                x[a].as_f64().unwrap(),
+                t[b].as_f64().unwrap(),
+                "{fill} {liquid} {a}"
+            );
+        }
+        assert_eq!(x["invalid_at_deg"], t["invalid_at_deg"], "{fill} {liquid}");
+        assert_eq!(x["invalid_reason"], t["invalid_reason"], "{fill} {liquid}");
+        assert_eq!(t["valid"].as_bool().unwrap(), x["invalid_at_deg"].is_null());
+        let ro: Value = serde_json::from_str(&tanker(&[
+            "rollover",
+            "--tank",
+            "T3",
+            "--fill",
+            &f,
+            "--liquid",
+            liquid,
+            "--damping",
+            "0.1",
+            "--json",
+        ]))
+        .unwrap();
+        // The same steady-turn solve; `tanker rollover` assembles its configuration from the
+        // preset's tables, the study from ModelConfig's defaults: equal to rounding (4 ulp seen).
+        let (st, rs) = (
+            x["steady_turn_g"].as_f64().unwrap(),
+            ro["static_threshold_g"].as_f64().unwrap(),
+        );
+        assert!(
+            (st / rs - 1.0).abs() < 1e-12,
+            "{fill} {liquid}: {st} against {rs}"
+        );
+        let id = format!("{}-{i}", &liquid[..1]);
+        assert_eq!(
+            page(&format!("tilt-tan-{id}")),
+            format!("{:.4}", x["tan_tilt"].as_f64().unwrap())
+        );
+        assert_eq!(
+            page(&format!("tilt-steady-{id}")),
+            format!("{:.4}", x["steady_turn_g"].as_f64().unwrap())
+        );
+        assert_eq!(
+            page(&format!("tilt-rigid-{id}")),
+            format!("{:.4}", x["rigid_t_over_2h"].as_f64().unwrap())
+        );
+        let valid_cell = page(&format!("tilt-valid-{id}"));
+        match x["invalid_at_deg"].as_f64() {
+            Some(a) => assert!(
+                valid_cell.starts_with(&format!("at {a:.2} deg")),
+                "{valid_cell}"
+            ),
+            None => assert_eq!(valid_cell, "no"),
+        }
+    }
+    let count = |f: &dyn Fn(&Value) -> bool| rows.iter().filter(|x| f(x)).count();
+    let above = count(&|x| x["tan_tilt"].as_f64().unwrap() > x["steady_turn_g"].as_f64().unwrap());
+    let below =
+        count(&|x| x["tan_tilt"].as_f64().unwrap() < x["rigid_t_over_2h"].as_f64().unwrap());
+    let invalid = count(&|x| !x["invalid_at_deg"].is_null());
+    let summary = page("tilt-summary");
+    for text in [
+        format!("steady-turn threshold in {above} of 18 rows"),
+        format!("T / (2 h) in {below} of 18"),
+        format!("{invalid} of 18 ramps leave"),
+    ] {
+        assert!(summary.contains(&text), "{summary} lacks {text}");
     }
 }

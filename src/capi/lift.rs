@@ -349,6 +349,25 @@ pub struct TankerTilt {
     pub cg_height: f64,
     /// The rigid vehicle's T / (2 h) at rest, for comparison [-].
     pub rigid_t_over_2h: f64,
+    /// 1 when the ramp stayed inside the wheel-lift model's range of validity up to the lift, else
+    /// 0 (then the angle is an estimate).
+    pub valid: i32,
+    /// The table's angle where the ramp left the range of validity [rad] (NaN when valid).
+    pub invalid_angle: f64,
+    /// Why it left it, NUL-terminated ("" when valid).
+    pub invalid_reason: [c_char; TANKER_REASON_LEN],
+}
+
+/// Size of a reason buffer (with its NUL).
+pub const TANKER_REASON_LEN: usize = 96;
+
+/// `text` as a NUL-terminated C buffer, cut to fit.
+fn reason_buffer(text: &str) -> [c_char; TANKER_REASON_LEN] {
+    let mut b = [0 as c_char; TANKER_REASON_LEN];
+    for (d, s) in b.iter_mut().zip(text.bytes().take(TANKER_REASON_LEN - 1)) {
+        *d = s as c_char;
+    }
+    b
 }
 
 /// The tilt-table test (SAE J2180, ISO 16333, UN ECE R111) of the single unit `params` (its
@@ -382,6 +401,9 @@ pub extern "C" fn tanker_tilt(
                         roll_angle: t.roll_angle,
                         cg_height: t.cg_height,
                         rigid_t_over_2h: t.rigid_t_over_2h,
+                        valid: i32::from(t.left_validity.is_none()),
+                        invalid_angle: t.left_validity.map_or(f64::NAN, |(a, _)| a),
+                        invalid_reason: reason_buffer(t.left_validity.map_or("", |(_, w)| w)),
                     })
                 };
                 TankerStatus::TankerOk

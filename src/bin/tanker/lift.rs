@@ -7,7 +7,7 @@ use std::io::Write;
 use serde::Serialize;
 use tanker_slosh::maneuver::{InputTable, Maneuver};
 use tanker_slosh::rollover::through_lift::EndState;
-use tanker_slosh::rollover::tilt_table::tilt_table;
+use tanker_slosh::rollover::tilt_table::{tilt_table, TiltTable};
 use tanker_slosh::tyre::{Tyres, TyresPerSide};
 use tanker_slosh::vehicle::lift::{
     Contact, Drive, LiftConfig, LiftModel, LiftOutputs, Phase, LIFT_OUTPUTS,
@@ -321,32 +321,103 @@ pub struct TiltArgs {
     pub plot: Option<std::path::PathBuf>,
 }
 
-/// The figure of `tanker tilt --plot`: tan(tilt angle) over fill for both cargoes, against the
-/// steady-turn threshold [g] of the same truck in vehicle mode at 20 m/s (section 9) and the
-/// rigid vehicle's T / (2 h).
+/// One cargo's curves of [`tilt_panel`], per fill: tan(tilt angle), the steady-turn threshold
+/// [g], the rigid vehicle's T / (2 h), and whether the ramp left the model's range before the lift.
+pub struct TiltSeries {
+    pub liquid: LiquidModel,
+    pub tan: Vec<f64>,
+    pub steady: Vec<f64>,
+    pub rigid: Vec<f64>,
+    pub invalid: Vec<bool>,
+}
+
+/// The tilt table against the steady-turn threshold over fill (`tanker tilt --plot` and the
+/// report's study 13): one colour per cargo, the steady turn dashed, the rigid vehicle's T / (2 h)
+/// once (the same centre of gravity for both cargoes), open circles where the ramp left the
+/// model's range of validity before the lift.
+pub fn tilt_panel<'a>(
+    title: impl Into<String>,
+    fills: &'a [f64],
+    series: &[TiltSeries],
+) -> crate::report::plot::Panel<'a> {
+    use crate::report::plot::{Line, Panel, EXTRA_COLORS, ORDINARY_COLOR};
+    let mut panel = Panel::new(title, "fill (volume fraction)", "tan(tilt angle) | a_y / g");
+    let mut marks = Vec::new();
+    for s in series {
+        let color = if s.liquid == LiquidModel::Sloshing {
+            EXTRA_COLORS[0]
+        } else {
+            ORDINARY_COLOR
+        };
+        let name = s.liquid.name();
+        panel = panel
+            .line(Line::new(
+                format!("tilt table, {name}"),
+                fills,
+                s.tan.clone(),
+                color,
+            ))
+            .line(
+                Line::new(
+                    format!("steady turn (section 9), {name}"),
+                    fills,
+                    s.steady.clone(),
+                    color,
+                )
+                .dashed(),
+            );
+        if s.liquid == LiquidModel::Sloshing {
+            panel = panel.line(
+                Line::new(
+                    "rigid vehicle T/(2h)",
+                    fills,
+                    s.rigid.clone(),
+                    EXTRA_COLORS[2],
+                )
+                .dashed(),
+            );
+        }
+        marks.extend(
+            fills
+                .iter()
+                .zip(&s.tan)
+                .zip(&s.invalid)
+                .filter(|(_, bad)| **bad)
+                .map(|((f, t), _)| (*f, *t)),
+        );
+    }
+    if marks.is_empty() {
+        panel
+    } else {
+        panel.marks(marks, "left the model's range before the lift")
+    }
+}
+
+/// The figure of `tanker tilt --plot`: [`tilt_panel`] for both cargoes, against the steady-turn
+/// threshold [g] of the same truck in vehicle mode at the default speed (section 9).
 fn tilt_plot(
     path: &std::path::Path,
-    run: &dyn Fn(LiquidModel, f64) -> Result<(f64, f64, f64), String>,
+    run: &dyn Fn(LiquidModel, f64) -> Result<TiltTable, String>,
     section: tanker_slosh::TankSection,
     truck: tanker_slosh::TruckParams,
     damping: f64,
 ) -> Result<(), String> {
-    use crate::report::plot::{figure, Line, Panel, EXTRA_COLORS, ORDINARY_COLOR};
+    use crate::report::plot::figure;
     let fills: Vec<f64> = (1..=9).map(|i| f64::from(i) / 10.0).collect();
-    let mut panel = Panel::new(
-        "Tilt table against the steady-turn threshold",
-        "fill (volume fraction)",
-        "tan(tilt angle) | a_y / g",
-    );
-    for (liquid, color) in [
-        (LiquidModel::Sloshing, EXTRA_COLORS[0]),
-        (LiquidModel::Rigid, ORDINARY_COLOR),
-    ] {
-        let (mut tilt, mut stat, mut rigid) = (Vec::new(), Vec::new(), Vec::new());
+    let mut series = Vec::new();
+    for liquid in [LiquidModel::Sloshing, LiquidModel::Rigid] {
+        let mut s = TiltSeries {
+            liquid,
+            tan: Vec::new(),
+            steady: Vec::new(),
+            rigid: Vec::new(),
+            invalid: Vec::new(),
+        };
         for &fill in &fills {
-            let (angle, _, h) = run(liquid, fill)?;
-            tilt.push(angle.tan());
-            rigid.push(truck.track_width / (2.0 * h));
+            let t = run(liquid, fill)?;
+            s.tan.push(t.tan_tilt());
+            s.rigid.push(t.rigid_t_over_2h);
+            s.invalid.push(t.left_validity.is_some());
             let cfg = ModelConfig {
                 tank: section,
                 liquid,
@@ -362,40 +433,27 @@ fn tilt_plot(
                 },
             )
             .map_err(|e| e.to_string())?;
-            let s = tanker_slosh::rollover::dynamic::steady_state_threshold(&model)
+            let st = tanker_slosh::rollover::dynamic::steady_state_threshold(&model)
                 .map_err(|e| e.to_string())?;
-            stat.push(s.g());
+            s.steady.push(st.g());
             eprintln!(
-                "tanker: {} fill {fill:.1}: tan(tilt) {:.4}, steady-turn threshold {:.4} g, rigid vehicle T/(2h) {:.4}",
+                "tanker: {} fill {fill:.1}: tan(tilt) {:.4}, steady-turn threshold {:.4} g, rigid vehicle T/(2h) {:.4}{}",
                 liquid.name(),
-                tilt.last().unwrap(),
-                s.g(),
-                rigid.last().unwrap()
+                t.tan_tilt(),
+                st.g(),
+                t.rigid_t_over_2h,
+                t.left_validity
+                    .map(|(a, why)| format!(" (left the model's range at {:.2} deg: {why})", a.to_degrees()))
+                    .unwrap_or_default()
             );
         }
-        let name = liquid.name();
-        panel = panel
-            .line(Line::new(
-                format!("tilt table, {name}"),
-                &fills,
-                tilt,
-                color,
-            ))
-            .line(
-                Line::new(
-                    format!("steady turn (section 9), {name}"),
-                    &fills,
-                    stat,
-                    color,
-                )
-                .dashed(),
-            );
-        // The same centre of gravity for both cargoes: one curve.
-        if liquid == LiquidModel::Sloshing {
-            panel = panel
-                .line(Line::new("rigid vehicle T/(2h)", &fills, rigid, EXTRA_COLORS[2]).dashed());
-        }
+        series.push(s);
     }
+    let panel = tilt_panel(
+        "Tilt table against the steady-turn threshold",
+        &fills,
+        &series,
+    );
     figure(path, "tanker tilt", (1, 1), (800, 480), &[panel])
 }
 
@@ -415,6 +473,11 @@ struct TiltResult {
     /// The rigid vehicle's T / (2 h) at rest, for comparison (h: centre-of-gravity height).
     rigid_t_over_2h: f64,
     cg_height: f64,
+    /// False when the ramp left the wheel-lift model's range of validity before the lift (the
+    /// angle is then an estimate): where [deg] and why.
+    valid: bool,
+    invalid_at_deg: Option<f64>,
+    invalid_reason: Option<&'static str>,
 }
 
 /// `tanker tilt`: the tilt-table test (SAE J2180, ISO 16333, UN ECE R111): the single unit at rest
@@ -459,7 +522,7 @@ pub fn tilt(args: &TiltArgs) -> Result<(), String> {
     })?;
     let section = args.tank.section()?;
     let rate = args.rate.to_radians();
-    let run = |liquid: LiquidModel, fill: f64| -> Result<(f64, f64, f64), String> {
+    let run = |liquid: LiquidModel, fill: f64| -> Result<TiltTable, String> {
         let config = ModelConfig {
             tank: section,
             liquid,
@@ -467,13 +530,13 @@ pub fn tilt(args: &TiltArgs) -> Result<(), String> {
             truck,
             ..ModelConfig::default()
         };
-        let t = tilt_table(config, fill, rate).map_err(|e| e.to_string())?;
-        Ok((t.angle, t.roll_angle, t.cg_height))
+        tilt_table(config, fill, rate).map_err(|e| e.to_string())
     };
     if let Some(path) = &args.plot {
         return tilt_plot(path, &run, section, truck, args.damping);
     }
-    let (angle, roll, h) = run(liquid, args.tank.fill)?;
+    let t = run(liquid, args.tank.fill)?;
+    let (angle, roll, h) = (t.angle, t.roll_angle, t.cg_height);
     let ratio = truck.track_width / (2.0 * h);
     let r = TiltResult {
         vehicle: "single-unit",
@@ -485,6 +548,9 @@ pub fn tilt(args: &TiltArgs) -> Result<(), String> {
         roll_angle: roll,
         rigid_t_over_2h: ratio,
         cg_height: h,
+        valid: t.left_validity.is_none(),
+        invalid_at_deg: t.left_validity.map(|(a, _)| a.to_degrees()),
+        invalid_reason: t.left_validity.map(|(_, w)| w),
     };
     if args.json {
         println!(
@@ -500,6 +566,11 @@ pub fn tilt(args: &TiltArgs) -> Result<(), String> {
             "suspension roll there {:.4} rad; the rigid vehicle's T/(2h) = {:.4} (h = {:.3} m)",
             r.roll_angle, r.rigid_t_over_2h, r.cg_height
         );
+        if let (Some(at), Some(why)) = (r.invalid_at_deg, r.invalid_reason) {
+            println!(
+                "warning: the model leaves its range of validity at {at:.3} deg, before the lift ({why}): the angle is an estimate"
+            );
+        }
     }
     Ok(())
 }

@@ -24,6 +24,8 @@
 //!     first-lift steer, T3 at volume fills 0.3, 0.5, 0.8, sloshing and rigid: end state, peak
 //!     roll and lift; and study 9's map redrawn for the tip on a coarser grid, the cells where the
 //!     truck slides instead marked;
+//! 13. the tilt table (docs/model.md section 11.3): the single unit's tilt-table test over volume
+//!     fills 0.1-0.9, sloshing and rigid cargo, against its steady-turn threshold and T / (2 h);
 //!
 //! and the checks of the paper's claims (a)-(k) of docs/model.md section 7 ([`claims`]).
 //!
@@ -1760,6 +1762,98 @@ pub fn tip_study(rollover: &RolloverStudy, tick: Tick) -> Result<TipStudy, Error
     })
 }
 
+// ------------------------------------------------------------------------------ study 13: tilt table
+
+/// Study 13's volume fills.
+pub const TILT_FILLS: [f64; 9] = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9];
+/// Study 13's tilt rate [deg/s] and slosh damping ratio (`tanker tilt`'s defaults).
+pub const TILT_RATE_DEG: f64 = 0.25;
+pub const TILT_DAMPING: f64 = 0.1;
+
+/// One fill and cargo of study 13.
+#[derive(Debug, Clone, Serialize)]
+pub struct TiltRow {
+    pub volume_fill: f64,
+    pub liquid: &'static str,
+    /// The table's angle where all wheels of one side have lifted [deg] and its tangent.
+    pub angle_deg: f64,
+    pub tan_tilt: f64,
+    /// The same truck's steady-turn threshold (section 9, vehicle mode, the default speed) [g].
+    pub steady_turn_g: f64,
+    /// The rigid vehicle's T / (2 h).
+    pub rigid_t_over_2h: f64,
+    /// Where the ramp left the wheel-lift model's range before the lift: the table's angle [deg]
+    /// and why (None: valid throughout).
+    pub invalid_at_deg: Option<f64>,
+    pub invalid_reason: Option<&'static str>,
+}
+
+/// Study 13: the tilt-table test (SAE J2180, ISO 16333, UN ECE R111; docs/model.md section 11.3)
+/// of the paper's single unit, tank T3, over fill for sloshing and rigid cargo, against its
+/// steady-turn threshold and the rigid vehicle's T / (2 h): `tanker tilt --plot`'s data.
+#[derive(Debug, Clone, Serialize)]
+pub struct TiltStudy {
+    pub tank: &'static str,
+    pub rate_deg_s: f64,
+    pub slosh_damping_ratio: f64,
+    pub rows: Vec<TiltRow>,
+}
+
+impl TiltStudy {
+    pub fn row(&self, fill: f64, liquid: &str) -> &TiltRow {
+        self.rows
+            .iter()
+            .find(|r| (r.volume_fill - fill).abs() < 1e-9 && r.liquid == liquid)
+            .expect("study 13 row")
+    }
+}
+
+/// Runs study 13 (one `tick` per row).
+pub fn tilt_study(tick: Tick) -> Result<TiltStudy, Error> {
+    use tanker_slosh::rollover::{dynamic::steady_state_threshold, tilt_table::tilt_table};
+    let cases: Vec<(LiquidModel, f64)> = [LiquidModel::Sloshing, LiquidModel::Rigid]
+        .into_iter()
+        .flat_map(|l| TILT_FILLS.map(|f| (l, f)))
+        .collect();
+    let rows = cases
+        .par_iter()
+        .map(|&(liquid, fill)| -> Result<TiltRow, Error> {
+            let config = ModelConfig {
+                tank: TankPreset::T3.section(),
+                liquid,
+                slosh_damping_ratio: TILT_DAMPING,
+                ..ModelConfig::default()
+            };
+            let t = tilt_table(config, fill, TILT_RATE_DEG.to_radians())?;
+            let model = Model::with_inputs(
+                config,
+                Inputs {
+                    fill,
+                    ..Inputs::default()
+                },
+            )?;
+            let steady = steady_state_threshold(&model)?;
+            tick();
+            Ok(TiltRow {
+                volume_fill: fill,
+                liquid: liquid.name(),
+                angle_deg: t.angle.to_degrees(),
+                tan_tilt: t.tan_tilt(),
+                steady_turn_g: steady.g(),
+                rigid_t_over_2h: t.rigid_t_over_2h,
+                invalid_at_deg: t.left_validity.map(|(a, _)| a.to_degrees()),
+                invalid_reason: t.left_validity.map(|(_, w)| w),
+            })
+        })
+        .collect::<Result<Vec<_>, Error>>()?;
+    Ok(TiltStudy {
+        tank: TankPreset::T3.name(),
+        rate_deg_s: TILT_RATE_DEG,
+        slosh_damping_ratio: TILT_DAMPING,
+        rows,
+    })
+}
+
 // ------------------------------------------------------------------------------------ all studies
 
 /// Every study's data and the claim checks: what `tanker report` plots and prints.
@@ -1782,6 +1876,8 @@ pub struct Report {
     pub rollover_typical: RolloverStudy,
     /// Study 12: through the wheel lift (docs/model.md section 11).
     pub tip: TipStudy,
+    /// Study 13: the tilt table (docs/model.md section 11.3).
+    pub tilt: TiltStudy,
     pub claims: Vec<Claim>,
 }
 
@@ -1805,6 +1901,7 @@ pub fn run_all(tick: Tick) -> Result<Report, Error> {
     tick();
     let rollover_typical = rollover_study_of(tanker_slosh::params::Preset::Typical, tick)?;
     let tip = tip_study(&rollover, tick)?;
+    let tilt = tilt_study(tick)?;
     let mut r = Report {
         thresholds,
         amplification,
@@ -1820,6 +1917,7 @@ pub fn run_all(tick: Tick) -> Result<Report, Error> {
         thresholds_typical,
         rollover_typical,
         tip,
+        tilt,
         claims: Vec::new(),
     };
     r.claims = claims(&r);
@@ -1834,4 +1932,5 @@ pub fn total_cases() -> u64 {
         + 2 * ARTICULATED_FILLS.len() as u64
         + (BRAKING_FILLS.len() * BRAKING_BAFFLES.len()) as u64
         + (tip_cases().len() + tip_map_cells().len()) as u64
+        + 2 * TILT_FILLS.len() as u64
 }

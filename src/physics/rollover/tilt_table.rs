@@ -27,6 +27,10 @@ pub struct TiltTable {
     pub cg_height: f64,
     /// The rigid vehicle's T / (2 h) at rest (h: `cg_height`), for comparison [-].
     pub rigid_t_over_2h: f64,
+    /// Where the ramp first left the wheel-lift model's range of validity, if it did before the
+    /// lift: the table's angle then [rad] and why (the model's `invalid`, e.g. the pendulum or the
+    /// suspension roll past its limit).
+    pub left_validity: Option<(f64, &'static str)>,
 }
 
 impl TiltTable {
@@ -61,6 +65,7 @@ pub fn tilt_table(config: ModelConfig, fill: f64, rate: f64) -> Result<TiltTable
     let mut m = LiftModel::new(config, lift, fill)?;
     let (h, _, _) = m.rest_properties();
     let limit = MAX_TILT / rate;
+    let mut left_validity = None;
     while m.lifts() == 0 {
         if m.time() > limit {
             return Err(ParamError::new(
@@ -74,11 +79,15 @@ pub fn tilt_table(config: ModelConfig, fill: f64, rate: f64) -> Result<TiltTable
             tilt: rate * t,
             ..Drive::default()
         })?;
+        if left_validity.is_none() && m.lifts() == 0 {
+            left_validity = m.outputs().invalid.map(|why| (m.drive().tilt, why));
+        }
     }
     Ok(TiltTable {
         angle: m.drive().tilt,
         roll_angle: m.state()[crate::vehicle::idx::PHI],
         cg_height: h,
         rigid_t_over_2h: config.truck.track_width / (2.0 * h),
+        left_validity,
     })
 }

@@ -9,7 +9,7 @@ use tanker_slosh::{PendulumSource, TankPreset};
 use super::plot::{figure, Line, Panel, EXTRA_COLORS, ORDINARY_COLOR, TANK_COLORS};
 
 /// File names of the figures, in study order.
-pub const FILES: [&str; 15] = [
+pub const FILES: [&str; 16] = [
     "1_thresholds.svg",
     "2_amplification.svg",
     "3_pendulum_parameters.svg",
@@ -25,6 +25,7 @@ pub const FILES: [&str; 15] = [
     "11_braking.svg",
     "12_tip_or_land.svg",
     "12_tip_map.svg",
+    "13_tilt_table.svg",
 ];
 
 fn tank_color(name: &str) -> plotters::style::RGBColor {
@@ -53,7 +54,8 @@ pub fn draw_all(r: &Report, dir: &Path) -> Result<(), String> {
     articulated(r, &dir.join(FILES[11]))?;
     braking(r, &dir.join(FILES[12]))?;
     tip_or_land(r, &dir.join(FILES[13]))?;
-    tip_map(r, &dir.join(FILES[14]))
+    tip_map(r, &dir.join(FILES[14]))?;
+    tilt_table(r, &dir.join(FILES[15]))
 }
 
 /// The label of a run of study 12's table.
@@ -207,6 +209,37 @@ fn tip_map(r: &Report, path: &Path) -> Result<(), String> {
         t.speed
     );
     figure(path, &title, (1, 2), (620, 460), &panels)
+}
+
+/// Study 13: the tilt table against the steady-turn threshold over fill (the panel of `tanker
+/// tilt --plot`).
+fn tilt_table(r: &Report, path: &Path) -> Result<(), String> {
+    use tanker_slosh::LiquidModel;
+    let t = &r.tilt;
+    let fills = crate::studies::TILT_FILLS;
+    let series: Vec<crate::lift::TiltSeries> = [LiquidModel::Sloshing, LiquidModel::Rigid]
+        .into_iter()
+        .map(|liquid| {
+            let rows: Vec<_> = fills.iter().map(|&f| t.row(f, liquid.name())).collect();
+            crate::lift::TiltSeries {
+                liquid,
+                tan: rows.iter().map(|x| x.tan_tilt).collect(),
+                steady: rows.iter().map(|x| x.steady_turn_g).collect(),
+                rigid: rows.iter().map(|x| x.rigid_t_over_2h).collect(),
+                invalid: rows.iter().map(|x| x.invalid_at_deg.is_some()).collect(),
+            }
+        })
+        .collect();
+    let title = format!(
+        "13. Tilt table at {} deg/s, tank {}, slosh damping {} (section 11.3)",
+        t.rate_deg_s, t.tank, t.slosh_damping_ratio
+    );
+    let panel = crate::lift::tilt_panel(
+        "tilt table against the steady-turn threshold",
+        &fills,
+        &series,
+    );
+    figure(path, &title, (1, 1), (800, 480), &[panel])
 }
 
 /// Study 11: peak/rigid longitudinal force of the braking step against fill, one colour per

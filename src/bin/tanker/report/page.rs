@@ -90,6 +90,7 @@ pub fn render(r: &Report, elapsed_s: f64) -> String {
     study10(w, r);
     study11(w, r);
     study12(w, r);
+    study13(w, r);
     errata(w);
     let _ = writeln!(w, "</body>\n</html>");
     h
@@ -809,6 +810,72 @@ fn lift_validity_text(v: Option<crate::studies::LiftValidity>) -> String {
         || "inside its range up to the end or the roll-over".to_string(),
         |v| format!("left at {:.2} s: {}", v.time, v.reason),
     )
+}
+
+fn study13(w: &mut String, r: &Report) {
+    use crate::studies::TILT_FILLS;
+    let t = &r.tilt;
+    let _ = writeln!(
+        w,
+        "<h2>13. The tilt table (docs/model.md section 11.3)</h2>"
+    );
+    img(
+        w,
+        FILES[15],
+        "tilt table: tan(tilt angle) over fill against the steady-turn threshold and T/(2h)",
+    );
+    let _ = writeln!(
+        w,
+        "<p>Beyond the paper, single unit only: the tilt-table test of SAE J2180, ISO 16333 and UN ECE R111 (tank \
+         vehicles). The paper's truck, tank {}, stands on a plane tilted at {} deg/s with unilateral contact \
+         (the wheel-lift model of study 12), the liquid settling with slosh damping ratio {}, until all wheels of one side \
+         have lifted; tan(angle) is the lateral acceleration in g that the table stands for quasi-statically. Beside it the \
+         same truck's steady-turn threshold of section 9 (vehicle mode, the default speed) and the rigid vehicle's \
+         T / (2 h) from the centre of gravity at rest. Same numbers as <code>tanker tilt --fill F --liquid L --json</code>; \
+         the figure is <code>tanker tilt --plot</code>'s.</p>",
+        t.tank, t.rate_deg_s, t.slosh_damping_ratio
+    );
+    let _ = writeln!(
+        w,
+        "<table id=\"tilt\">\n<tr><th>fill</th><th>cargo</th><th>tilt angle [deg]</th><th>tan(tilt)</th>\
+         <th>steady turn [g]</th><th>tan / steady</th><th>T/(2h)</th><th>left the model's range</th></tr>"
+    );
+    let (mut invalid, mut above, mut below) = (0, 0, 0);
+    for (i, &fill) in TILT_FILLS.iter().enumerate() {
+        for liquid in ["sloshing", "rigid"] {
+            let x = t.row(fill, liquid);
+            invalid += usize::from(x.invalid_at_deg.is_some());
+            above += usize::from(x.tan_tilt > x.steady_turn_g);
+            below += usize::from(x.tan_tilt < x.rigid_t_over_2h);
+            let id = format!("{}-{i}", &liquid[..1]);
+            let _ = writeln!(
+                w,
+                "<tr><td>{fill:.1}</td><td>{liquid}</td><td id=\"tilt-angle-{id}\">{:.3}</td>\
+                 <td id=\"tilt-tan-{id}\">{}</td><td id=\"tilt-steady-{id}\">{}</td><td>{}</td>\
+                 <td id=\"tilt-rigid-{id}\">{}</td><td id=\"tilt-valid-{id}\">{}</td></tr>",
+                x.angle_deg,
+                f4(x.tan_tilt),
+                f4(x.steady_turn_g),
+                f4(x.tan_tilt / x.steady_turn_g),
+                f4(x.rigid_t_over_2h),
+                match (x.invalid_at_deg, x.invalid_reason) {
+                    (Some(a), Some(why)) => format!("at {a:.2} deg: {why}"),
+                    _ => "no".to_string(),
+                }
+            );
+        }
+    }
+    let _ = writeln!(w, "</table>");
+    let n = 2 * TILT_FILLS.len();
+    let _ = writeln!(
+        w,
+        "<p id=\"tilt-summary\">The table reads above the steady-turn threshold in {above} of {n} rows and below \
+         T / (2 h) in {below} of {n}: on the table the lateral component is g sin(angle) and the normal one g cos(angle), \
+         in the turn a_y and g, the same ratio but not the same loads; the soft suspension and, with sloshing cargo, \
+         the liquid's shift take the rest of T / (2 h). {invalid} of {n} ramps leave the wheel-lift model's range \
+         before the lift (the last column: the paper's soft suspension rolls past 0.15 rad, the pendulum past 0.5 rad); \
+         their angles are the model carried past its range, marked with open circles in the figure.</p>"
+    );
 }
 
 fn study12(w: &mut String, r: &Report) {

@@ -11,12 +11,12 @@
 # constant specific force f = 2 m/s^2: force_y(30 s) = -2 liquid_mass_1 within 1e-4, and force_y at
 # t = 0 not yet there (the liquid moved). A binary left from an older copy of the sources (a
 # different checksum of third_party/fmusim) is rebuilt.
-# (TANKER_APT_GET replaces apt-get: for the tests.)
+# (TANKER_FMUSIM_DIR replaces target/tools/fmusim and TANKER_APT_GET apt-get: for the tests.)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 apt_get=${TANKER_APT_GET:-apt-get}
 src=third_party/fmusim
-out=target/tools/fmusim
+out=${TANKER_FMUSIM_DIR:-target/tools/fmusim}
 exe=$out/fmusim
 fmu=${1:-target/fmu/LiquidLoad.fmu}
 packages="cmake make gcc libc6-dev libsundials-dev libxml2-dev zlib1g-dev libminizip-dev"

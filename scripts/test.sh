@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs every test the project has: Rust (unit, integration, CLI), Python (fmpy), the Windows DLL under
 # wine and C hosts. Installs what the tests need (a Python venv with fmpy, a C compiler, valgrind, the
-# mingw-w64 cross toolchain and wine) when missing.
+# mingw-w64 cross toolchain and wine, fmusim built against Debian's SUNDIALS) when missing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -18,8 +18,9 @@ cargo test --release --test modal -- --ignored sweep_default_mesh_accuracy
 
 echo "== FMU build"
 bash scripts/build_fmu.sh
-echo "== Python tests (fmpy)"
+echo "== Python tests (fmpy, libcosim, fmusim)"
 bash scripts/setup_venv.sh
+bash scripts/install_fmusim.sh >/dev/null   # builds fmusim from third_party/fmusim, checked on LiquidLoad.fmu
 .venv/bin/python -m pytest -q tests/python
 
 echo "== Windows (wine)"

@@ -9,10 +9,11 @@ its largest magnitude over the run relative to the output's largest magnitude (f
   the same inputs, so the only differences are rounding (fmusim's CSV has 16 significant digits)
   grown over 1000 steps: measured 1.2e-15 (TankerSlosh), 2.2e-16 (LiquidLoad); bound 1e-13.
 - Model Exchange under fmusim's CVODE (BDF, rtol 1e-10, atol rtol x nominal) with the inputs as
-  start values (constant from t = 0: a step from rest) against fmpy's CVode at the same rtol: the
-  bound is the solvers' accuracy, 1e-6; both runs' error at 1e-10 lies below a hundredth of the
-  difference between rtol 1e-8 and 1e-10, which fmpy measures at 5.8e-6 (TankerSlosh) and 4.6e-6
-  (LiquidLoad). Measured: 4.1e-16 and 4.9e-16 (the two CVODE builds take the same steps).
+  start values (constant from t = 0: a step from rest) against fmpy's CVode (fmpy's own SUNDIALS
+  7.5) at the same rtol: the bound is the solvers' accuracy, 1e-6; both runs' error at 1e-10 lies
+  below a hundredth of the difference between rtol 1e-8 and 1e-10, which fmpy measures at 5.8e-6
+  (TankerSlosh) and 4.6e-6 (LiquidLoad). Measured: 4.1e-16 and 4.9e-16 (the two CVODE builds take
+  the same steps).
 - Model Exchange under fmusim's forward Euler (one step per output interval) with the held input
   table: it converges at first order to fmpy's CVode run (the error halves from 1 ms to 0.5 ms:
   roll_angle 9.7e-4 -> 4.8e-4), and the difference of the two Euler runs bounds the error
@@ -175,7 +176,8 @@ def test_model_exchange_under_euler_converges_to_fmpy(fmusim, tmp_path, name):
                                solver=["--solver", "euler"]) for step in (2 * h, h))
     e_coarse, e_fine = differences(coarse, ref, outputs), differences(fine, ref, outputs)
     between = differences(fine, coarse, outputs)
-    print(f"{name} ME: fmusim Euler h = {h} vs fmpy CVode " + ", ".join(f"{o} {e:.1e}" for o, e in e_fine.items()))
+    print(f"{name} ME: fmusim Euler h = {2 * h} -> {h} vs fmpy CVode "
+          + ", ".join(f"{o} {e_coarse[o]:.1e} -> {e_fine[o]:.1e}" for o in outputs))
     for o in outputs:
         assert e_fine[o] < 1e-2, f"{name}: {o}: Euler h = {h} differs by {e_fine[o]:.2e}"
         # First order: halving the step halves the error (to 10 %), and Richardson bounds it.

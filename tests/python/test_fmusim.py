@@ -7,12 +7,12 @@ its largest magnitude over the run relative to the output's largest magnitude (f
 - Co-Simulation, communication step 0.01 s, an input table held over 0.02 s (the value changes at
   the table's repeated times): fmusim and fmpy call fmi2DoStep/fmi3DoStep at the same points with
   the same inputs, so the only differences are rounding (fmusim's CSV has 16 significant digits)
-  grown over 1000 steps: measured 1.2e-15 (TankerSlosh), 2.2e-16 (LiquidLoad); bound 1e-13.
+  grown over 1000 steps: measured 1.2e-15 (TankerSlosh), 6.2e-16 (LiquidLoad); bound 1e-13.
 - Model Exchange under fmusim's CVODE (BDF, rtol 1e-10, atol rtol x nominal) with the inputs as
   start values (constant from t = 0: a step from rest) against fmpy's CVode (fmpy's own SUNDIALS
-  7.5) at the same rtol: the bound is the solvers' accuracy, 1e-6; both runs' error at 1e-10 lies
-  below a hundredth of the difference between rtol 1e-8 and 1e-10, which fmpy measures at 5.8e-6
-  (TankerSlosh) and 4.6e-6 (LiquidLoad). Measured: 4.1e-16 and 4.9e-16 (the two CVODE builds take
+  7.5) at the same rtol: the bound is the solvers' accuracy, 1e-6; CVODE's error scales about with
+  rtol, so at 1e-10 each run's is about a hundredth of the difference between rtol 1e-8 and 1e-10,
+  which fmpy measures at 5.8e-6 (TankerSlosh) and 4.6e-6 (LiquidLoad). Measured: 4.1e-16 and 4.9e-16 (the two CVODE builds take
   the same steps).
 - Model Exchange under fmusim's forward Euler (one step per output interval) with the held input
   table: it converges at first order to fmpy's CVode run (the error halves from 1 ms to 0.5 ms:

@@ -32,8 +32,8 @@ pub mod physics;
 pub use physics::articulated;
 pub use physics::rollover::quasi_static;
 pub use physics::{
-    dual, error, integrate, liquid, maneuver, modal, outputs, params, pendulum, rollover, tank,
-    trig, typical, tyre, vehicle,
+    dual, error, integrate, lifecycle, liquid, maneuver, modal, outputs, params, pendulum,
+    rollover, tank, trig, typical, tyre, vehicle,
 };
 
 pub use error::Error;

@@ -13,6 +13,8 @@
 //! - [`liquid`]: the liquid alone as a load element for the host's own vehicle (section 10);
 //! - [`articulated`]: the tractor tank-semitrailer in motion, yaw-roll-slosh (section 8);
 //! - [`rollover`]: roll-plane rollover thresholds of the tractor tank-semitrailer (section 3);
+//! - [`lifecycle`]: the one model lifecycle (state, kept first stage, rollback, outputs, snapshot)
+//!   over each vehicle's equations (appendix, "One lifecycle");
 //! - [`integrate`]: embedded Runge-Kutta pairs with error control, no allocation per step;
 //! - [`maneuver`]: open-loop input signals of the paper's tests;
 //! - [`trig`]: sin/cos kernels for the right-hand side;
@@ -28,6 +30,7 @@ pub mod articulated;
 pub mod dual;
 pub mod error;
 pub mod integrate;
+pub mod lifecycle;
 pub mod liquid;
 pub mod maneuver;
 pub mod modal;

@@ -15,11 +15,12 @@ use std::ops::{Add, Div, Mul, Sub};
 
 use crate::dual::{Dual, Scalar};
 
-use crate::integrate::{Integrator, StepStats};
+use crate::integrate::StepStats;
+use crate::lifecycle::{End, InputChange, Lifecycle, Vehicle};
 use crate::params::PendulumSource;
 use crate::params::{self as limits, Breach};
 use crate::params::{
-    check_finite, check_fraction, check_positive, LiquidModel, Mode, ModelConfig, ParamError,
+    check_finite, check_fraction, LiquidModel, Mode, ModelConfig, ParamError, SolverSettings,
 };
 use crate::pendulum::{ModalTable, PendulumParams};
 use crate::{Error, G};
@@ -276,33 +277,50 @@ pub struct Evaluation {
     pub a_y: f64,
 }
 
-/// The dynamic tank-vehicle model: configuration, current inputs, time and state.
+/// The single unit's part of its [`Model`] ([`Vehicle`]): the configuration and what is derived
+/// from it and the fill (the modal table, the pendulum, the bodies); the equations of motion and
+/// the outputs are written over it.
 #[derive(Debug, Clone)]
-pub struct Model {
+pub struct Unit {
     config: ModelConfig,
     /// Modal pendulum parameters over fill (only with `PendulumSource::Modal`), built once.
     modal: Option<Arc<ModalTable>>,
     pendulum: PendulumParams,
     bodies: Bodies,
-    inputs: Inputs,
-    time: f64,
-    x: State,
-    solver: Integrator,
-    /// f(time, x) with the current inputs, when known (the integrator's first stage).
-    k_first: Option<State>,
-    /// The kinematics of the evaluation that gave `k_first` (meaningless while it is None), in
-    /// slot `kin_cur` of `kins`. A step writes its last stage's into the other slot and makes
-    /// that the current one on success: written once, never copied, and a failed step leaves
-    /// the kept ones as they were.
-    kins: [StageKinematics; 2],
-    kin_cur: bool,
-    /// The outputs that need an evaluation ([`DIFFERENTIABLE_OUTPUTS`]) at `time` and `x` with the
-    /// current inputs; with the state, the steer and the fill they give every output, which
-    /// [`Model::outputs`] assembles when asked. All outputs are finite: every change of inputs,
-    /// configuration or state computes them and is refused when one of them is not (the finite-
-    /// output rule is checked, never proved).
-    terms: [f64; 5],
 }
+
+/// What the evaluation of the kept first stage left ([`Vehicle::Kept`]): its kinematics, in slot
+/// `cur` of `kins`. A step writes its last stage's into the other slot and makes that the
+/// current one on success: written once, never copied, and a failed step leaves the kept ones as
+/// they were.
+#[derive(Debug, Clone, Default)]
+pub struct UnitKept {
+    kins: [StageKinematics; 2],
+    cur: bool,
+}
+
+impl UnitKept {
+    /// The kinematics kept with the first stage.
+    #[inline(always)]
+    fn kin(&self) -> &StageKinematics {
+        &self.kins[usize::from(self.cur)]
+    }
+}
+
+/// The fill-dependent data a change of fill replaced ([`Vehicle::Derived`]), put back on a
+/// refusal.
+#[derive(Debug)]
+pub struct Refilled {
+    pendulum: PendulumParams,
+    bodies: Bodies,
+}
+
+/// The dynamic tank-vehicle model: configuration, current inputs, time and state; the one
+/// [`Lifecycle`] over the single unit's equations ([`Unit`]). Its kept outputs are the ones that
+/// need an evaluation ([`DIFFERENTIABLE_OUTPUTS`]) at `time` and `x` with the current inputs; with
+/// the state, the steer and the fill they give every output, which [`Model::outputs`] assembles
+/// when asked.
+pub type Model = Lifecycle<Unit>;
 
 /// The part of a model that changes during a simulation: enough to continue bit-for-bit.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -313,112 +331,183 @@ pub struct ModelState {
     pub inputs: Inputs,
 }
 
-impl Model {
-    /// A model at time 0, at rest, with default inputs (fill 0.6).
-    pub fn new(config: ModelConfig) -> Result<Self, Error> {
-        Self::with_inputs(config, Inputs::default())
+impl Vehicle for Unit {
+    type Config = ModelConfig;
+    type Inputs = Inputs;
+    type State = State;
+    type Kept = UnitKept;
+    type Outputs = [f64; 5];
+    type Derived = Refilled;
+    /// The slot of the step's last stage's kinematics, and the steer at the step's end.
+    type Pending = (bool, f64);
+    type Snapshot = ModelState;
+    const STATE_NAMES: &'static [&'static str] = &STATE_NAMES;
+    const INTERNAL_STEP: Option<&'static str> = Some("solver.max_step");
+
+    fn validate_config(config: &ModelConfig) -> Result<(), ParamError> {
+        config.validate()
     }
 
-    /// A model at time 0, at rest, with the given inputs.
-    pub fn with_inputs(config: ModelConfig, inputs: Inputs) -> Result<Self, Error> {
-        config.validate()?;
-        inputs.validate()?;
+    fn new(config: ModelConfig, inputs: &Inputs) -> Result<Self, Error> {
         let modal = modal_table_for(&config, None);
         let pendulum = pendulum_for(&config, modal.as_deref(), inputs.fill)?;
         let bodies = Bodies::new(&config, &pendulum);
-        let s = &config.solver;
-        let solver = Integrator::new(s.method, s.tolerance, s.tolerance * 1e-2, s.max_step);
-        let mut model = Self {
+        Ok(Self {
             config,
             modal,
             pendulum,
             bodies,
-            inputs,
-            time: 0.0,
-            x: State::zeros(),
-            solver,
-            k_first: None,
-            kins: [StageKinematics::default(); 2],
-            kin_cur: false,
-            terms: [0.0; 5],
-        };
-        model.refresh_outputs()?;
-        Ok(model)
+        })
     }
 
-    /// Evaluates the first stage f(time, x) if it is not known and the outputs from it; refuses
-    /// (with the first non-finite output) when any output is not finite. Every change of inputs,
-    /// configuration or state goes through here, so a face never sees a non-finite output.
-    fn refresh_outputs(&mut self) -> Result<(), Error> {
-        self.prime();
-        let terms = self.terms_at(&self.x, self.k_first.as_ref(), self.kin());
-        self.check_outputs(&self.x, &terms, self.inputs.steer)?;
-        self.terms = terms;
-        Ok(())
-    }
-
-    pub fn config(&self) -> &ModelConfig {
-        &self.config
-    }
-    pub fn pendulum(&self) -> &PendulumParams {
-        &self.pendulum
-    }
-    pub fn inputs(&self) -> Inputs {
-        self.inputs
-    }
-    pub fn time(&self) -> f64 {
-        self.time
-    }
-    pub fn state(&self) -> &State {
-        &self.x
-    }
-
-    /// Back to time 0, at rest; keeps configuration and inputs.
-    pub fn reset(&mut self) {
-        self.time = 0.0;
-        self.x = State::zeros();
-        self.solver.restart();
-        self.k_first = None;
-        // At rest with a configuration and inputs that were accepted at rest: finite.
-        let _ = self.refresh_outputs();
-    }
-
-    /// Replaces the configuration (tunable parameters); the state is kept. On error (a value out of
-    /// its limits, or one that would make an output non-finite) nothing changes.
-    pub fn set_config(&mut self, config: ModelConfig) -> Result<(), Error> {
-        let before = self.clone();
-        self.apply_config(config).inspect_err(|_| *self = before)
-    }
-
-    /// [`Model::set_config`] and then [`Model::set_inputs`] as one change with one copy of the
-    /// model to put back: on any error nothing changes.
-    pub fn set_config_and_inputs(
-        &mut self,
-        config: ModelConfig,
-        inputs: Inputs,
-    ) -> Result<(), Error> {
-        let before = self.clone();
-        self.apply_config(config)
-            .and_then(|()| self.set_inputs(inputs))
-            .inspect_err(|_| *self = before)
-    }
-
-    /// The work of [`Model::set_config`] without the copy to put back on error.
-    fn apply_config(&mut self, config: ModelConfig) -> Result<(), Error> {
-        config.validate()?;
+    fn configure(&mut self, config: ModelConfig, inputs: &Inputs) -> Result<(), Error> {
         let modal = modal_table_for(&config, self.modal.as_ref());
-        let pendulum = pendulum_for(&config, modal.as_deref(), self.inputs.fill)?;
+        let pendulum = pendulum_for(&config, modal.as_deref(), inputs.fill)?;
         self.modal = modal;
         self.bodies = Bodies::new(&config, &pendulum);
         self.pendulum = pendulum;
-        self.solver.method = config.solver.method;
-        self.solver.rtol = config.solver.tolerance;
-        self.solver.atol = config.solver.tolerance * 1e-2;
-        self.solver.max_step = config.solver.max_step;
         self.config = config;
-        self.k_first = None;
-        self.enforce_mode();
-        self.refresh_outputs()
+        Ok(())
+    }
+
+    fn config(&self) -> &ModelConfig {
+        &self.config
+    }
+
+    fn solver_settings(config: &ModelConfig) -> &SolverSettings {
+        &config.solver
+    }
+
+    #[inline(always)]
+    fn internal_step(&self) -> f64 {
+        self.config.solver.max_step
+    }
+
+    #[inline(always)]
+    fn validate_inputs(inputs: &Inputs) -> Result<(), ParamError> {
+        inputs.validate()
+    }
+
+    #[inline(always)]
+    fn input_change(old: &Inputs, new: &Inputs) -> InputChange {
+        let [steer_same, a_y_same, fill_same] = [
+            (new.steer, old.steer),
+            (new.a_y, old.a_y),
+            (new.fill, old.fill),
+        ]
+        .map(|(a, b)| a.to_bits() == b.to_bits());
+        if steer_same && a_y_same && fill_same {
+            InputChange::Same
+        } else if fill_same && a_y_same {
+            InputChange::Finish
+        } else {
+            InputChange::Evaluate
+        }
+    }
+
+    fn refill(&mut self, old: &Inputs, new: &Inputs) -> Result<Option<Self::Derived>, Error> {
+        if new.fill == old.fill {
+            return Ok(None);
+        }
+        let pendulum = pendulum_for(&self.config, self.modal.as_deref(), new.fill)?;
+        let saved = Refilled {
+            pendulum: self.pendulum,
+            bodies: self.bodies,
+        };
+        self.bodies = Bodies::new(&self.config, &pendulum);
+        self.pendulum = pendulum;
+        Ok(Some(saved))
+    }
+
+    fn unfill(&mut self, saved: Refilled) {
+        (self.pendulum, self.bodies) = (saved.pendulum, saved.bodies);
+    }
+
+    /// Zeroes in `x` the states the mode (or a missing slosh DOF) does not have.
+    #[inline]
+    fn restrict(&self, x: &mut State) {
+        if self.config.mode != Mode::Vehicle {
+            x[idx::BETA] = 0.0;
+            x[idx::R] = 0.0;
+        }
+        if self.config.mode == Mode::Tank {
+            x[idx::PHI] = 0.0;
+            x[idx::PHI_DOT] = 0.0;
+        }
+        if !self.pendulum.has_slosh() {
+            x[idx::THETA] = 0.0;
+            x[idx::THETA_DOT] = 0.0;
+        }
+    }
+
+    fn first_stage(&self, x: &State, inputs: &Inputs, kept: &mut UnitKept) -> State {
+        let (acc, kin) = self.accelerations_and_kinematics(x, inputs);
+        kept.kins[usize::from(kept.cur)] = kin;
+        xdot_of(x, &acc)
+    }
+
+    #[inline(always)]
+    fn forget(_: &mut UnitKept) {
+        // The kinematics are meaningless while the first stage is not kept: nothing to drop.
+    }
+
+    fn outputs(
+        &self,
+        x: &State,
+        inputs: &Inputs,
+        k: &State,
+        kept: &mut UnitKept,
+    ) -> Result<[f64; 5], Error> {
+        let terms = self.terms_from(x, k, kept.kin(), inputs.a_y);
+        self.check_outputs(x, &terms, inputs.steer)?;
+        Ok(terms)
+    }
+
+    /// Only the steer changed at a kept first stage: the same state and kinematics, the
+    /// accelerations finished with the new steer (the bits a fresh evaluation gives), and the
+    /// outputs' terms from them, checked finite.
+    #[inline(always)]
+    fn finish(
+        &self,
+        x: &State,
+        inputs: &Inputs,
+        kept: &UnitKept,
+    ) -> Option<Result<(State, [f64; 5]), Error>> {
+        let eq = self.motion();
+        let acc = eq.finish(&kept.kin().solve, eq.road_wheel_angle(inputs.steer));
+        let k = xdot_of(x, &Vector4::from(acc));
+        let terms = self.terms_from(x, &k, kept.kin(), inputs.a_y);
+        Some(
+            self.check_outputs(x, &terms, inputs.steer)
+                .map(|()| (k, terms)),
+        )
+    }
+
+    #[inline(always)]
+    fn keep(kept: &mut UnitKept, inputs: &mut Inputs, (cur, steer): (bool, f64)) {
+        kept.cur = cur;
+        inputs.steer = steer;
+    }
+
+    fn snapshot(time: f64, x: &State, h_next: f64, inputs: &Inputs) -> ModelState {
+        let mut xs = [0.0; 6];
+        xs.copy_from_slice(x.as_slice());
+        ModelState {
+            time,
+            x: xs,
+            h_next,
+            inputs: *inputs,
+        }
+    }
+
+    fn unpack(s: &ModelState) -> (f64, &[f64], f64, Inputs) {
+        (s.time, &s.x, s.h_next, s.inputs)
+    }
+}
+
+impl Model {
+    pub fn pendulum(&self) -> &PendulumParams {
+        &self.eq.pendulum
     }
 
     /// Sets the inputs; recomputes the fill-dependent parameters only when the fill changed.
@@ -438,130 +527,26 @@ impl Model {
         self.set_input_values(inputs.steer, inputs.a_y, inputs.fill)
     }
 
-    /// [`Model::set_inputs`] of the values steer, a_y and fill.
+    /// [`Model::set_inputs`] of the values steer, a_y and fill ([`Lifecycle::change_inputs`]).
     fn set_input_values(&mut self, steer: f64, a_y: f64, fill: f64) -> Result<(), Error> {
-        let inputs = Inputs { steer, a_y, fill };
-        inputs.validate()?;
-        let [steer_same, a_y_same, fill_same] = [
-            (inputs.steer, self.inputs.steer),
-            (inputs.a_y, self.inputs.a_y),
-            (inputs.fill, self.inputs.fill),
-        ]
-        .map(|(a, b)| a.to_bits() == b.to_bits());
-        if steer_same && a_y_same && fill_same {
-            // The same values again: state, first stage and outputs stay valid.
-            return Ok(());
-        }
-        if self.k_first.is_some() && fill_same && a_y_same {
-            // Only the steer changed at a known first stage: the same state and kinematics, the
-            // accelerations finished with the new steer (the bits a fresh evaluation gives), and
-            // the outputs' terms from them, checked finite.
-            let eq = self.motion();
-            let acc = eq.finish(&self.kin().solve, eq.road_wheel_angle(inputs.steer));
-            let k = xdot_of(&self.x, &Vector4::from(acc));
-            let terms = self.terms_at(&self.x, Some(&k), self.kin());
-            self.check_outputs(&self.x, &terms, inputs.steer)?;
-            (self.inputs, self.k_first, self.terms) = (inputs, Some(k), terms);
-            return Ok(());
-        }
-        // What this call may change, to put back on error (copies, no allocation); the
-        // fill-dependent parameters only when the fill changes.
-        let saved = (self.inputs, self.x, self.k_first, *self.kin());
-        let mut saved_fill = None;
-        if inputs.fill != self.inputs.fill {
-            let pendulum = pendulum_for(&self.config, self.modal.as_deref(), inputs.fill)?;
-            saved_fill = Some((self.pendulum, self.bodies));
-            self.bodies = Bodies::new(&self.config, &pendulum);
-            self.pendulum = pendulum;
-        }
-        self.k_first = None;
-        self.inputs = inputs;
-        self.enforce_mode();
-        self.refresh_outputs().inspect_err(|_| {
-            (
-                self.inputs,
-                self.x,
-                self.k_first,
-                self.kins[usize::from(self.kin_cur)],
-            ) = saved;
-            if let Some((pendulum, bodies)) = saved_fill {
-                (self.pendulum, self.bodies) = (pendulum, bodies);
-            }
-        })
-    }
-
-    /// Sets the time and state directly (initial conditions, restoring). Validated: finite values,
-    /// and finite outputs at that state; on error nothing changes.
-    pub fn set_state(&mut self, s: &ModelState) -> Result<(), Error> {
-        check_finite("time", s.time)?;
-        for (i, v) in s.x.iter().enumerate() {
-            check_finite(STATE_NAMES[i], *v)?;
-        }
-        if !(s.h_next.is_finite() && s.h_next >= 0.0) {
-            return Err(
-                ParamError::new("solver.h_next", s.h_next, "must be finite and >= 0").into(),
-            );
-        }
-        let before = self.clone();
-        self.set_inputs(s.inputs)?;
-        self.time = s.time;
-        self.x = State::from_column_slice(&s.x);
-        self.solver.h_next = s.h_next;
-        self.k_first = None;
-        self.enforce_mode();
-        self.refresh_outputs().inspect_err(|_| *self = before)
-    }
-
-    /// The current time, state and inputs.
-    pub fn snapshot(&self) -> ModelState {
-        let mut x = [0.0; 6];
-        x.copy_from_slice(self.x.as_slice());
-        ModelState {
-            time: self.time,
-            x,
-            h_next: self.solver.h_next,
-            inputs: self.inputs,
-        }
-    }
-
-    /// Zeroes the states a mode or a missing slosh DOF does not have.
-    fn enforce_mode(&mut self) {
-        let mut x = self.x;
-        self.restrict(&mut x);
-        self.x = x;
+        self.change_inputs(Inputs { steer, a_y, fill })
     }
 
     /// Zeroes in `x` the states the mode (or a missing slosh DOF) does not have: with them zero, the
     /// equations of motion give them derivative 0, so they stay zero.
     #[inline]
     pub fn restrict(&self, x: &mut State) {
-        if self.config.mode != Mode::Vehicle {
-            x[idx::BETA] = 0.0;
-            x[idx::R] = 0.0;
-        }
-        if self.config.mode == Mode::Tank {
-            x[idx::PHI] = 0.0;
-            x[idx::PHI_DOT] = 0.0;
-        }
-        if !self.pendulum.has_slosh() {
-            x[idx::THETA] = 0.0;
-            x[idx::THETA_DOT] = 0.0;
-        }
-    }
-
-    /// dx/dt at the current time, state and inputs (the integrator's first stage, computed once
-    /// and kept with the state).
-    pub fn derivative(&mut self) -> State {
-        self.prime();
-        self.k_first.unwrap_or_else(|| self.rhs(&self.x))
+        self.eq.restrict(x)
     }
 
     /// Advances the model by `dt` [s] with inputs held constant. On error the state is unchanged.
     pub fn step(&mut self, dt: f64) -> Result<StepStats, Error> {
         let steer = self.inputs.steer;
         // The road-wheel angle once per call, not once per stage (the same quotient).
-        let delta = self.motion().road_wheel_angle(steer);
-        self.advance(dt, move |_| steer, move |_| delta)
+        let delta = self.eq.motion().road_wheel_angle(steer);
+        self.step_by(dt, move |m, t_end| {
+            m.advance(t_end, move |_| steer, move |_| delta)
+        })
     }
 
     /// Advances the model by `dt` [s] with the steer input a function of the absolute time,
@@ -581,43 +566,31 @@ impl Model {
             self.k_first = None;
         }
         // (The quotient of `Equations::road_wheel_angle`, which would borrow the model here.)
-        let ratio = self.config.steering_ratio;
-        self.advance(dt, &steer, |t| steer(t) / ratio)
-            .inspect_err(|_| {
-                // Nothing of a failed call remains.
-                (self.inputs.steer, self.k_first) = (old_steer, old_k);
-            })
+        let ratio = self.eq.config.steering_ratio;
+        self.step_by(dt, |m, t_end| {
+            m.advance(t_end, &steer, |t| steer(t) / ratio)
+        })
+        .inspect_err(|_| {
+            // Nothing of a failed call remains.
+            (self.inputs.steer, self.k_first) = (old_steer, old_k);
+        })
     }
 
-    /// The integration of [`Model::step`] and [`Model::step_steered`]: `steer(t)` must equal the
-    /// current steer input at the current time (the cached first stage was computed with it), and
-    /// `delta(t)` the road-wheel angle of `steer(t)` ([`Equations::road_wheel_angle`]).
+    /// The integration of [`Model::step`] and [`Model::step_steered`] to `t_end` (checked by
+    /// [`Lifecycle::step_end`]), with the outputs at the end computed and checked: `steer(t)`
+    /// must equal the current steer input at the current time (the cached first stage was
+    /// computed with it), and `delta(t)` the road-wheel angle of `steer(t)`
+    /// ([`Equations::road_wheel_angle`]). Changes nothing of the model but the spare slot of the
+    /// kept kinematics.
     #[inline(always)]
     fn advance(
         &mut self,
-        dt: f64,
+        t_end: f64,
         steer: impl Fn(f64) -> f64,
         delta: impl Fn(f64) -> f64,
-    ) -> Result<StepStats, Error> {
-        check_positive("step size", dt)?;
+    ) -> Result<(End<Unit>, StepStats), Error> {
         let mut t = self.time;
         let mut x = self.x;
-        let longest = crate::integrate::MAX_STEPS as f64 * self.config.solver.max_step;
-        if dt > longest {
-            return Err(ParamError::new(
-                "step size",
-                dt,
-                format!(
-                    "must be <= {longest} s ({} internal steps of solver.max_step)",
-                    crate::integrate::MAX_STEPS
-                ),
-            )
-            .into());
-        }
-        let t_end = self.time + dt;
-        if t_end <= self.time {
-            return Err(ParamError::new("step size", dt, "too small to advance the time").into());
-        }
         let mut solver = self.solver;
         // (Copied in 16-byte lanes, the pairs the integrator reads: a copy of the whole Option
         // moves 16-byte chunks that start at its tag, so that each pair of the state would span
@@ -627,13 +600,9 @@ impl Model {
         // (`Integrator::advance_marked`): its kinematics are written straight into the spare
         // slot, which becomes the kept one on success (the equations are borrowed apart from the
         // slots: `Equations`).
-        let spare = !self.kin_cur;
-        let eq = Equations {
-            config: &self.config,
-            bodies: &self.bodies,
-            pendulum: &self.pendulum,
-        };
-        let (a_y, slot) = (self.inputs.a_y, &mut self.kins[usize::from(spare)]);
+        let spare = !self.kept.cur;
+        let eq = self.eq.motion();
+        let (a_y, slot) = (self.inputs.a_y, &mut self.kept.kins[usize::from(spare)]);
         let delta_at = &delta;
         // (The derivative leaves the closure, a call, in 16-byte lanes: `in_lanes`.)
         // (`move`: the closure holds the references themselves, not references to them.)
@@ -657,21 +626,27 @@ impl Model {
         // A state that overflows an output (huge inputs) is a failed step: nothing changes. The
         // outputs come from the last stage, f(t_end, x_end), which the integrator always leaves.
         // (Read where the last stage wrote them.)
-        let terms = self.terms_at(&x, k.as_ref(), &self.kins[usize::from(spare)]);
-        self.check_outputs(&x, &terms, s_end)?;
-        self.inputs.steer = s_end;
-        self.solver = solver;
-        self.time = t;
-        self.x = x;
-        self.k_first = k;
-        self.kin_cur = spare;
-        self.terms = terms;
-        Ok(stats)
+        let terms = self.eq.terms_at(
+            &x,
+            k.as_ref(),
+            &self.kept.kins[usize::from(spare)],
+            &self.inputs,
+        );
+        self.eq.check_outputs(&x, &terms, s_end)?;
+        let end = End {
+            solver,
+            time: t,
+            x,
+            k_first: k,
+            outputs: terms,
+            pending: (spare, s_end),
+        };
+        Ok((end, stats))
     }
 
     /// Road-wheel angle delta [rad] for the current steer input.
     pub fn road_wheel_angle(&self) -> f64 {
-        self.motion().road_wheel_angle(self.inputs.steer)
+        self.eq.motion().road_wheel_angle(self.inputs.steer)
     }
 
     /// dx/dt at state `x` with the current inputs: what the integrator needs and nothing else
@@ -688,7 +663,9 @@ impl Model {
     fn stage_evaluation(&self, acc: &Vector4<f64>, k: &StageKinematics) -> Evaluation {
         let mut x = [0.0; 6];
         x.copy_from_slice(self.x.as_slice());
-        let t = self.stage_terms(&x, &[acc[0], acc[1], acc[2], acc[3]], k, self.inputs.a_y);
+        let t = self
+            .eq
+            .stage_terms(&x, &[acc[0], acc[1], acc[2], acc[3]], k, self.inputs.a_y);
         Evaluation {
             xdot: xdot_of(&self.x, acc),
             acc: *acc,
@@ -696,6 +673,232 @@ impl Model {
             body_pos: t.body_pos,
             a_y: t.a_y,
         }
+    }
+
+    /// The accelerations [beta', r', phi'', theta''] at `x` with the current inputs: the equations
+    /// of [`Model::equations`] assembled with the closed-form sums over the two bodies that do not
+    /// slosh (`Equations::system`), then solved as [`solve_structured`] does (tests/core.rs keeps
+    /// it equal to a general LU solve of [`Model::equations`]). Not finite when M is singular.
+    #[inline(always)]
+    pub fn accelerations(&self, x: &State) -> Vector4<f64> {
+        self.accelerations_and_kinematics(x).0
+    }
+
+    /// [`Model::accelerations`] and the kinematics the outputs need.
+    #[inline(always)]
+    fn accelerations_and_kinematics(&self, x: &State) -> (Vector4<f64>, StageKinematics) {
+        self.eq.accelerations_and_kinematics(x, &self.inputs)
+    }
+
+    /// The equations of motion of this model, borrowed apart from its state.
+    #[inline(always)]
+    fn motion(&self) -> Equations<'_> {
+        self.eq.motion()
+    }
+
+    /// The outputs at the current time and state, assembled from the state and the kept terms (no
+    /// evaluation here).
+    #[inline]
+    pub fn outputs(&self) -> Outputs {
+        self.eq
+            .outputs_of(&self.x, &self.outputs, self.inputs.steer)
+    }
+
+    /// The load-transfer ratio and the first validity limit the current state breaks: the
+    /// [`Outputs`] `load_transfer_ratio` and `invalid`, without assembling the rest (what a step's
+    /// end reports).
+    #[inline]
+    pub fn lift_and_validity(&self) -> (f64, Option<Breach>) {
+        let ltr = self.outputs[4];
+        (ltr, self.eq.validity(&self.x, self.inputs.steer, ltr))
+    }
+
+    /// Output `i` of [`Outputs::values`] at the current time and state (NaN past the end): a state
+    /// or a term read where it is kept, any other output from the assembled outputs.
+    #[inline(always)]
+    pub fn output(&self, i: usize) -> f64 {
+        match OUTPUT_SOURCES.get(i) {
+            Some(OutputSource::State(j)) => self.x[*j],
+            Some(OutputSource::Term(j)) => self.outputs[*j],
+            Some(OutputSource::Assembled) => self.assembled_output(i),
+            None => f64::NAN,
+        }
+    }
+
+    /// Output `i` from the assembled outputs (out of line: the rows a master reads every step are
+    /// states and terms).
+    #[inline(never)]
+    fn assembled_output(&self, i: usize) -> f64 {
+        self.outputs().value(i)
+    }
+
+    /// Exact directional derivatives at state `x` (restricted to the mode) with the current inputs,
+    /// along the tangent (`dx`, `d_steer`, `d_a_y`): of dx/dt and of [`DIFFERENTIABLE_OUTPUTS`].
+    /// Forward-mode automatic differentiation ([`Dual`]) of the code that [`Model::rhs`] and the
+    /// outputs run; the states a mode does not have get tangent 0, as they are zero for it.
+    pub fn directional_derivative(
+        &self,
+        x: &State,
+        dx: &State,
+        d_steer: f64,
+        d_a_y: f64,
+    ) -> (State, [f64; 5]) {
+        let (mut xr, mut dr) = (*x, *dx);
+        self.restrict(&mut xr);
+        self.restrict(&mut dr);
+        let xd: [Dual; 6] = std::array::from_fn(|i| Dual::new(xr[i], dr[i]));
+        let a_y = Dual::new(self.inputs.a_y, d_a_y);
+        let eq = self.motion();
+        let delta = eq.road_wheel_angle(Dual::new(self.inputs.steer, d_steer));
+        let (acc, kin) = eq.accelerations_of(xd, delta, a_y);
+        let o = self.eq.output_terms(&xd, &acc, &kin, a_y);
+        let xdot = [
+            acc[0],
+            acc[1],
+            xd[idx::PHI_DOT],
+            acc[2],
+            xd[idx::THETA_DOT],
+            acc[3],
+        ];
+        (State::from(xdot.map(|v| v.d)), o.map(|v| v.d))
+    }
+
+    /// d/d fill of dx/dt, of [`DIFFERENTIABLE_OUTPUTS`] and of the slosh frequency [Hz] at state
+    /// `x`: the fill enters through
+    /// the pendulum parameters (tank geometry, eq (39) or the modal table), so this one is a
+    /// fourth-order central difference with step 1e-3 (second order, one-sided, within 2e-3 of an
+    /// empty or full tank), not automatic differentiation.
+    pub fn fill_sensitivity(&self, x: &State) -> Result<(State, [f64; 5], f64), Error> {
+        let eval = |fill: f64| -> Result<(State, [f64; 5], f64), Error> {
+            let mut m = self.clone();
+            m.set_inputs(Inputs {
+                fill,
+                ..self.inputs
+            })?;
+            let mut xr = *x;
+            m.restrict(&mut xr);
+            let xa = [xr[0], xr[1], xr[2], xr[3], xr[4], xr[5]];
+            let eq = m.motion();
+            let delta = eq.road_wheel_angle(m.inputs.steer);
+            let (acc, kin) = eq.accelerations_of(xa, delta, m.inputs.a_y);
+            let o = m.eq.output_terms(&xa, &acc, &kin, m.inputs.a_y);
+            Ok((
+                xdot_of(&xr, &Vector4::new(acc[0], acc[1], acc[2], acc[3])),
+                o,
+                m.eq.pendulum.frequency_hz(),
+            ))
+        };
+        let f = self.inputs.fill;
+        let h = 1e-3;
+        let comb = |w: &[(f64, f64)], scale: f64| -> Result<(State, [f64; 5], f64), Error> {
+            let (mut d, mut o, mut fr) = (State::zeros(), [0.0; 5], 0.0);
+            for (df, wk) in w {
+                let (dk, ok, fk) = eval(f + df * h)?;
+                d += dk * *wk;
+                for (a, b) in o.iter_mut().zip(ok) {
+                    *a += wk * b;
+                }
+                fr += wk * fk;
+            }
+            Ok((d / scale, o.map(|v| v / scale), fr / scale))
+        };
+        if f - 2.0 * h >= 0.0 && f + 2.0 * h <= 1.0 {
+            comb(
+                &[(-2.0, 1.0), (-1.0, -8.0), (1.0, 8.0), (2.0, -1.0)],
+                12.0 * h,
+            )
+        } else if f + 2.0 * h <= 1.0 {
+            comb(&[(0.0, -3.0), (1.0, 4.0), (2.0, -1.0)], 2.0 * h)
+        } else {
+            comb(&[(0.0, 3.0), (-1.0, -4.0), (-2.0, 1.0)], 2.0 * h)
+        }
+    }
+
+    /// Closed-form steady state of the linearised vehicle equations at the current steer:
+    /// (beta, r, phi, theta).
+    pub fn linear_steady_state(&self) -> [f64; 4] {
+        let bd = &self.eq.bodies;
+        let tr = &self.eq.config.truck;
+        let v = self.eq.config.speed;
+        let (lf, lr) = (tr.front_axle_distance, tr.rear_axle_distance);
+        let (cf, cr) = (tr.front_cornering_stiffness, tr.rear_cornering_stiffness);
+        let delta = self.road_wheel_angle();
+        // Lateral and yaw balance: F_f + F_r = m V r, l_f F_f = l_r F_r.
+        let l = lf + lr;
+        let k_us = bd.m_total / l * (lr / cf - lf / cr);
+        let r = v * delta / (l + k_us * v * v);
+        let f_f = bd.m_total * v * r * lr / l;
+        let beta = delta - lf * r / v - f_f / cf;
+        let sm = bd.m_s * bd.h_s + bd.m_f * bd.h1 + bd.m_p * (bd.bc - bd.b_p);
+        let ay = v * r;
+        let (mp, ap, bp) = (bd.m_p, bd.a_p, bd.b_p);
+        let (phi, theta) = if mp > 0.0 {
+            let phi = (sm * ay + mp * ap * ap * ay / bp)
+                / (tr.roll_stiffness - G * sm - mp * G * ap * ap / bp);
+            (phi, -ap * (ay + G * phi) / (G * bp))
+        } else {
+            (sm * ay / (tr.roll_stiffness - G * sm), 0.0)
+        };
+        [beta, r, phi, theta]
+    }
+}
+
+impl Unit {
+    /// The equations of motion of this unit, borrowed apart from the kept kinematics.
+    #[inline(always)]
+    fn motion(&self) -> Equations<'_> {
+        Equations {
+            config: &self.config,
+            bodies: &self.bodies,
+            pendulum: &self.pendulum,
+        }
+    }
+
+    /// The accelerations [beta', r', phi'', theta''] at `x` with `inputs` and the kinematics the
+    /// outputs need.
+    #[inline(always)]
+    fn accelerations_and_kinematics(
+        &self,
+        x: &State,
+        inputs: &Inputs,
+    ) -> (Vector4<f64>, StageKinematics) {
+        let eq = self.motion();
+        let (a, kin) = eq.accelerations_of(
+            [x[0], x[1], x[2], x[3], x[4], x[5]],
+            eq.road_wheel_angle(inputs.steer),
+            inputs.a_y,
+        );
+        (Vector4::new(a[0], a[1], a[2], a[3]), kin)
+    }
+
+    /// [`DIFFERENTIABLE_OUTPUTS`] at state `x` with `inputs`, from its first stage `k_first` (and
+    /// that stage's kinematics `kin`) when known, else from a fresh evaluation.
+    #[inline(always)]
+    fn terms_at(
+        &self,
+        x: &State,
+        k_first: Option<&State>,
+        kin: &StageKinematics,
+        inputs: &Inputs,
+    ) -> [f64; 5] {
+        match k_first {
+            Some(k) => self.terms_from(x, k, kin, inputs.a_y),
+            None => {
+                let xa = [x[0], x[1], x[2], x[3], x[4], x[5]];
+                let (acc, kin) = self.accelerations_and_kinematics(x, inputs);
+                self.output_terms(&xa, &[acc[0], acc[1], acc[2], acc[3]], &kin, inputs.a_y)
+            }
+        }
+    }
+
+    /// [`DIFFERENTIABLE_OUTPUTS`] at state `x` from its first stage `k` = f(x) and that stage's
+    /// kinematics `kin`: after a step (or `prime`) the integrator's last stage is f(time, x) with
+    /// these inputs, and its accelerations and kinematics are exactly what a fresh evaluation
+    /// would compute (used where they are, without a copy).
+    #[inline(always)]
+    fn terms_from(&self, x: &State, k: &State, kin: &StageKinematics, a_y: f64) -> [f64; 5] {
+        let xa = [x[0], x[1], x[2], x[3], x[4], x[5]];
+        self.output_terms(&xa, &[k[0], k[1], k[3], k[5]], kin, a_y)
     }
 
     /// [`Model::stage_evaluation`] at state `x` over any [`Real`].
@@ -751,127 +954,6 @@ impl Model {
             body_acc: [acc_s, acc_f, acc_p],
             body_pos: [pos_s, pos_f, (py, pz)],
             a_y,
-        }
-    }
-
-    /// The accelerations [beta', r', phi'', theta''] at `x` with the current inputs: the equations
-    /// of [`Model::equations`] assembled with the closed-form sums over the two bodies that do not
-    /// slosh (`Equations::system`), then solved as [`solve_structured`] does (tests/core.rs keeps
-    /// it equal to a general LU solve of [`Model::equations`]). Not finite when M is singular.
-    #[inline(always)]
-    pub fn accelerations(&self, x: &State) -> Vector4<f64> {
-        self.accelerations_and_kinematics(x).0
-    }
-
-    /// [`Model::rhs`] and the kinematics the outputs need.
-    #[inline(always)]
-    fn rhs_and_kinematics(&self, x: &State) -> (State, StageKinematics) {
-        let (acc, kin) = self.accelerations_and_kinematics(x);
-        (xdot_of(x, &acc), kin)
-    }
-
-    /// [`Model::accelerations`] and the kinematics the outputs need.
-    #[inline(always)]
-    fn accelerations_and_kinematics(&self, x: &State) -> (Vector4<f64>, StageKinematics) {
-        self.accelerations_and_kinematics_with(x, self.inputs.steer)
-    }
-
-    /// [`Model::accelerations_and_kinematics`] with the steer input `steer` [rad] in place of the
-    /// current one.
-    #[inline(always)]
-    fn accelerations_and_kinematics_with(
-        &self,
-        x: &State,
-        steer: f64,
-    ) -> (Vector4<f64>, StageKinematics) {
-        let eq = self.motion();
-        let (a, kin) = eq.accelerations_of(
-            [x[0], x[1], x[2], x[3], x[4], x[5]],
-            eq.road_wheel_angle(steer),
-            self.inputs.a_y,
-        );
-        (Vector4::new(a[0], a[1], a[2], a[3]), kin)
-    }
-
-    /// The equations of motion of this model, borrowed apart from its state.
-    #[inline(always)]
-    fn motion(&self) -> Equations<'_> {
-        Equations {
-            config: &self.config,
-            bodies: &self.bodies,
-            pendulum: &self.pendulum,
-        }
-    }
-
-    /// The kinematics kept with the first stage.
-    #[inline(always)]
-    fn kin(&self) -> &StageKinematics {
-        &self.kins[usize::from(self.kin_cur)]
-    }
-
-    /// Computes the integrator's first stage f(time, x) for the current inputs now, if it is not
-    /// known: the next [`Model::step`] then reuses it, and [`Model::outputs`] needs no solve.
-    pub fn prime(&mut self) {
-        if self.k_first.is_none() {
-            let (xdot, kin) = self.rhs_and_kinematics(&self.x);
-            self.k_first = Some(xdot);
-            self.kins[usize::from(self.kin_cur)] = kin;
-        }
-    }
-
-    /// The outputs at the current time and state, assembled from the state and the kept terms (no
-    /// evaluation here).
-    #[inline]
-    pub fn outputs(&self) -> Outputs {
-        self.outputs_of(&self.x, &self.terms, self.inputs.steer)
-    }
-
-    /// The load-transfer ratio and the first validity limit the current state breaks: the
-    /// [`Outputs`] `load_transfer_ratio` and `invalid`, without assembling the rest (what a step's
-    /// end reports).
-    #[inline]
-    pub fn lift_and_validity(&self) -> (f64, Option<Breach>) {
-        let ltr = self.terms[4];
-        (ltr, self.validity(&self.x, self.inputs.steer, ltr))
-    }
-
-    /// Output `i` of [`Outputs::values`] at the current time and state (NaN past the end): a state
-    /// or a term read where it is kept, any other output from the assembled outputs.
-    #[inline(always)]
-    pub fn output(&self, i: usize) -> f64 {
-        match OUTPUT_SOURCES.get(i) {
-            Some(OutputSource::State(j)) => self.x[*j],
-            Some(OutputSource::Term(j)) => self.terms[*j],
-            Some(OutputSource::Assembled) => self.assembled_output(i),
-            None => f64::NAN,
-        }
-    }
-
-    /// Output `i` from the assembled outputs (out of line: the rows a master reads every step are
-    /// states and terms).
-    #[inline(never)]
-    fn assembled_output(&self, i: usize) -> f64 {
-        self.outputs().value(i)
-    }
-
-    /// [`DIFFERENTIABLE_OUTPUTS`] at state `x` with the current inputs, from its first stage
-    /// `k_first` (and that stage's kinematics `kin`) when known, else from a fresh evaluation.
-    fn terms_at(&self, x: &State, k_first: Option<&State>, kin: &StageKinematics) -> [f64; 5] {
-        // After a step (or `prime`) the integrator's last stage is f(time, x) with these inputs:
-        // its accelerations and kinematics are exactly what a fresh evaluation would compute
-        // (used where they are, without a copy).
-        let xa = [x[0], x[1], x[2], x[3], x[4], x[5]];
-        match k_first {
-            Some(k) => self.output_terms(&xa, &[k[0], k[1], k[3], k[5]], kin, self.inputs.a_y),
-            None => {
-                let (acc, kin) = self.accelerations_and_kinematics(x);
-                self.output_terms(
-                    &xa,
-                    &[acc[0], acc[1], acc[2], acc[3]],
-                    &kin,
-                    self.inputs.a_y,
-                )
-            }
         }
     }
 
@@ -999,116 +1081,6 @@ impl Model {
             sum_fz = sum_fz + masses[i] * (G + body_acc[i].1);
         }
         sum_fz
-    }
-
-    /// Exact directional derivatives at state `x` (restricted to the mode) with the current inputs,
-    /// along the tangent (`dx`, `d_steer`, `d_a_y`): of dx/dt and of [`DIFFERENTIABLE_OUTPUTS`].
-    /// Forward-mode automatic differentiation ([`Dual`]) of the code that [`Model::rhs`] and the
-    /// outputs run; the states a mode does not have get tangent 0, as they are zero for it.
-    pub fn directional_derivative(
-        &self,
-        x: &State,
-        dx: &State,
-        d_steer: f64,
-        d_a_y: f64,
-    ) -> (State, [f64; 5]) {
-        let (mut xr, mut dr) = (*x, *dx);
-        self.restrict(&mut xr);
-        self.restrict(&mut dr);
-        let xd: [Dual; 6] = std::array::from_fn(|i| Dual::new(xr[i], dr[i]));
-        let a_y = Dual::new(self.inputs.a_y, d_a_y);
-        let eq = self.motion();
-        let delta = eq.road_wheel_angle(Dual::new(self.inputs.steer, d_steer));
-        let (acc, kin) = eq.accelerations_of(xd, delta, a_y);
-        let o = self.output_terms(&xd, &acc, &kin, a_y);
-        let xdot = [
-            acc[0],
-            acc[1],
-            xd[idx::PHI_DOT],
-            acc[2],
-            xd[idx::THETA_DOT],
-            acc[3],
-        ];
-        (State::from(xdot.map(|v| v.d)), o.map(|v| v.d))
-    }
-
-    /// d/d fill of dx/dt, of [`DIFFERENTIABLE_OUTPUTS`] and of the slosh frequency [Hz] at state
-    /// `x`: the fill enters through
-    /// the pendulum parameters (tank geometry, eq (39) or the modal table), so this one is a
-    /// fourth-order central difference with step 1e-3 (second order, one-sided, within 2e-3 of an
-    /// empty or full tank), not automatic differentiation.
-    pub fn fill_sensitivity(&self, x: &State) -> Result<(State, [f64; 5], f64), Error> {
-        let eval = |fill: f64| -> Result<(State, [f64; 5], f64), Error> {
-            let mut m = self.clone();
-            m.set_inputs(Inputs {
-                fill,
-                ..self.inputs
-            })?;
-            let mut xr = *x;
-            m.restrict(&mut xr);
-            let xa = [xr[0], xr[1], xr[2], xr[3], xr[4], xr[5]];
-            let eq = m.motion();
-            let delta = eq.road_wheel_angle(m.inputs.steer);
-            let (acc, kin) = eq.accelerations_of(xa, delta, m.inputs.a_y);
-            let o = m.output_terms(&xa, &acc, &kin, m.inputs.a_y);
-            Ok((
-                xdot_of(&xr, &Vector4::new(acc[0], acc[1], acc[2], acc[3])),
-                o,
-                m.pendulum.frequency_hz(),
-            ))
-        };
-        let f = self.inputs.fill;
-        let h = 1e-3;
-        let comb = |w: &[(f64, f64)], scale: f64| -> Result<(State, [f64; 5], f64), Error> {
-            let (mut d, mut o, mut fr) = (State::zeros(), [0.0; 5], 0.0);
-            for (df, wk) in w {
-                let (dk, ok, fk) = eval(f + df * h)?;
-                d += dk * *wk;
-                for (a, b) in o.iter_mut().zip(ok) {
-                    *a += wk * b;
-                }
-                fr += wk * fk;
-            }
-            Ok((d / scale, o.map(|v| v / scale), fr / scale))
-        };
-        if f - 2.0 * h >= 0.0 && f + 2.0 * h <= 1.0 {
-            comb(
-                &[(-2.0, 1.0), (-1.0, -8.0), (1.0, 8.0), (2.0, -1.0)],
-                12.0 * h,
-            )
-        } else if f + 2.0 * h <= 1.0 {
-            comb(&[(0.0, -3.0), (1.0, 4.0), (2.0, -1.0)], 2.0 * h)
-        } else {
-            comb(&[(0.0, 3.0), (-1.0, -4.0), (-2.0, 1.0)], 2.0 * h)
-        }
-    }
-
-    /// Closed-form steady state of the linearised vehicle equations at the current steer:
-    /// (beta, r, phi, theta).
-    pub fn linear_steady_state(&self) -> [f64; 4] {
-        let bd = &self.bodies;
-        let tr = &self.config.truck;
-        let v = self.config.speed;
-        let (lf, lr) = (tr.front_axle_distance, tr.rear_axle_distance);
-        let (cf, cr) = (tr.front_cornering_stiffness, tr.rear_cornering_stiffness);
-        let delta = self.road_wheel_angle();
-        // Lateral and yaw balance: F_f + F_r = m V r, l_f F_f = l_r F_r.
-        let l = lf + lr;
-        let k_us = bd.m_total / l * (lr / cf - lf / cr);
-        let r = v * delta / (l + k_us * v * v);
-        let f_f = bd.m_total * v * r * lr / l;
-        let beta = delta - lf * r / v - f_f / cf;
-        let sm = bd.m_s * bd.h_s + bd.m_f * bd.h1 + bd.m_p * (bd.bc - bd.b_p);
-        let ay = v * r;
-        let (mp, ap, bp) = (bd.m_p, bd.a_p, bd.b_p);
-        let (phi, theta) = if mp > 0.0 {
-            let phi = (sm * ay + mp * ap * ap * ay / bp)
-                / (tr.roll_stiffness - G * sm - mp * G * ap * ap / bp);
-            (phi, -ap * (ay + G * phi) / (G * bp))
-        } else {
-            (sm * ay / (tr.roll_stiffness - G * sm), 0.0)
-        };
-        [beta, r, phi, theta]
     }
 }
 
@@ -1623,7 +1595,7 @@ mod tests {
             },
         )
         .unwrap();
-        let (bd, phi) = (&m.bodies, std::f64::consts::FRAC_PI_2);
+        let (bd, phi) = (&m.eq.bodies, std::f64::consts::FRAC_PI_2);
         assert_eq!((bd.m_f, bd.m_p, bd.h_s), (0.0, 0.0, 1.0));
         let (s, c) = phi.sin_cos();
         assert_eq!(s, 1.0);
@@ -1631,16 +1603,21 @@ mod tests {
         // Roll acceleration G about the roll axis at a roll of 90 degrees: the sprung mass falls
         // freely (a_Z = -G), and it is the only mass on the wheels.
         let acc = [0.0, 0.0, G, 0.0];
-        let terms = m.output_terms(&[0.0, 0.0, phi, 0.0, 0.0, 0.0], &acc, &kin, 0.0);
+        let terms =
+            m.eq.output_terms(&[0.0, 0.0, phi, 0.0, 0.0, 0.0], &acc, &kin, 0.0);
         assert!(!terms[4].is_finite(), "{terms:?}");
         let bad = Model::new(ModelConfig::default()).unwrap();
         let before = bad.snapshot();
-        let err = bad.check_outputs(&State::zeros(), &terms, 0.0).unwrap_err();
+        let err = bad
+            .eq
+            .check_outputs(&State::zeros(), &terms, 0.0)
+            .unwrap_err();
         assert!(err.to_string().contains("load_transfer_ratio"), "{err}");
         assert_eq!(bad.snapshot(), before);
         // The same with a small roll acceleration is finite.
         let acc = [0.0, 0.0, 0.5 * G, 0.0];
-        let terms = m.output_terms(&[0.0, 0.0, phi, 0.0, 0.0, 0.0], &acc, &kin, 0.0);
+        let terms =
+            m.eq.output_terms(&[0.0, 0.0, phi, 0.0, 0.0, 0.0], &acc, &kin, 0.0);
         assert!(terms.iter().all(|t| t.is_finite()), "{terms:?}");
     }
 }

@@ -586,7 +586,7 @@ impl LiftModel {
     /// The kinematics of the bodies s, f, p (sprung: they roll by phi + psi) and u (unsprung: by
     /// psi only) at `x` pivoting on side `sigma` (its value is immaterial in contact, psi = 0).
     fn bodies(&self, x: &LiftState, sigma: f64) -> [BodyKin; 4] {
-        let bd = &self.model.bodies;
+        let bd = &self.model.eq.bodies;
         let tr = &self.model.config().truck;
         let (phi, phid, th, thd) = (x[2], x[3], x[4], x[5]);
         let (psi, psid) = (x[lidx::PSI], x[lidx::PSI_DOT]);
@@ -654,7 +654,7 @@ impl LiftModel {
         d: &Drive,
     ) -> (SMatrix<f64, 5, 5>, SVector<f64, 5>, [BodyKin; 4]) {
         let cfg = self.model.config();
-        let bd = &self.model.bodies;
+        let bd = &self.model.eq.bodies;
         let tr = &cfg.truck;
         let vehicle = cfg.mode == Mode::Vehicle;
         let v = if vehicle { cfg.speed } else { 0.0 };

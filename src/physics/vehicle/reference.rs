@@ -43,8 +43,8 @@ impl Model {
     /// The bodies s, f, p with their kinematics at `x`, and the speed V of the mode.
     #[inline]
     fn body_kinematics(&self, x: &State) -> ([(f64, BodyKin); 3], f64) {
-        let bd = &self.bodies;
-        let cfg = &self.config;
+        let bd = &self.eq.bodies;
+        let cfg = &self.eq.config;
         let mode = cfg.mode;
         let v = if mode == Mode::Vehicle {
             cfg.speed
@@ -102,11 +102,11 @@ impl Model {
     }
 
     fn build(&self, x: &State) -> Built {
-        let bd = &self.bodies;
-        let cfg = &self.config;
+        let bd = &self.eq.bodies;
+        let cfg = &self.eq.config;
         let tr = &cfg.truck;
         let mode = cfg.mode;
-        let slosh = self.pendulum.has_slosh();
+        let slosh = self.eq.pendulum.has_slosh();
         let (bodies, v) = self.body_kinematics(x);
         let (beta, r) = (x[idx::BETA], x[idx::R]);
         let (phi, phid) = (x[idx::PHI], x[idx::PHI_DOT]);
@@ -205,7 +205,7 @@ impl Model {
             body_pos[i] = (k.y, k.z);
         }
         let xdot = xdot_of(x, &acc);
-        let a_y = if self.config.mode == Mode::Vehicle {
+        let a_y = if self.eq.config.mode == Mode::Vehicle {
             v * (betad + r)
         } else {
             self.inputs.a_y
@@ -222,9 +222,9 @@ impl Model {
     /// Linearised mass matrix and right-hand side of docs/model.md section 5 ("Check") at x_i = 0, for
     /// state `x` and the current inputs: M [beta', r', phi'', theta''] = f.
     pub fn linearised(&self, x: &State) -> (Matrix4<f64>, Vector4<f64>) {
-        let bd = &self.bodies;
-        let tr = &self.config.truck;
-        let v = self.config.speed;
+        let bd = &self.eq.bodies;
+        let tr = &self.eq.config.truck;
+        let v = self.eq.config.speed;
         let sm = bd.m_s * bd.h_s + bd.m_f * bd.h1 + bd.m_p * (bd.bc - bd.b_p);
         let j = tr.roll_inertia
             + bd.m_s * bd.h_s * bd.h_s

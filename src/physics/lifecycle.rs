@@ -17,7 +17,7 @@
 
 use std::fmt::Debug;
 
-use crate::integrate::{Integrator, StepStats, MAX_STEPS};
+use crate::integrate::{Integrator, MAX_STEPS};
 use crate::params::{check_finite, check_positive, ParamError, SolverSettings};
 use crate::Error;
 
@@ -397,23 +397,12 @@ impl<V: Vehicle> Lifecycle<V> {
         Ok(t_end)
     }
 
-    /// A step of `dt` [s]: [`Lifecycle::step_end`]'s checks, then `advance` (which integrates to
-    /// the end time it is given, computes and checks the outputs there and changes nothing of the
-    /// model but its vehicle's own stepper caches), then [`Lifecycle::accept`]. On error nothing
-    /// changes.
-    #[inline(always)]
-    pub(crate) fn step_by(
-        &mut self,
-        dt: f64,
-        advance: impl FnOnce(&mut Self, f64) -> Result<(End<V>, StepStats), Error>,
-    ) -> Result<StepStats, Error> {
-        let t_end = self.step_end(dt)?;
-        let (end, stats) = advance(self, t_end)?;
-        self.accept(end);
-        Ok(stats)
-    }
-
-    /// Keeps the end of an accepted step.
+    /// Keeps the end of an accepted step. A vehicle's step is [`Lifecycle::step_end`], then its
+    /// integration to that end, which computes and checks the outputs there and changes nothing
+    /// of the model (but its own stepper caches) and gives an [`End`], then this: on error
+    /// nothing changes. (Called in that order by each vehicle's step rather than through a
+    /// closure: a closure is compiled with the target features of the function it is written
+    /// in, and the tractor-semitrailer's step is compiled for AVX.)
     #[inline(always)]
     pub(crate) fn accept(&mut self, end: End<V>) {
         self.solver = end.solver;

@@ -544,9 +544,10 @@ impl Model {
         let steer = self.inputs.steer;
         // The road-wheel angle once per call, not once per stage (the same quotient).
         let delta = self.eq.motion().road_wheel_angle(steer);
-        self.step_by(dt, move |m, t_end| {
-            m.advance(t_end, move |_| steer, move |_| delta)
-        })
+        let t_end = self.step_end(dt)?;
+        let (end, stats) = self.advance(t_end, move |_| steer, move |_| delta)?;
+        self.accept(end);
+        Ok(stats)
     }
 
     /// Advances the model by `dt` [s] with the steer input a function of the absolute time,
@@ -567,13 +568,20 @@ impl Model {
         }
         // (The quotient of `Equations::road_wheel_angle`, which would borrow the model here.)
         let ratio = self.eq.config.steering_ratio;
-        self.step_by(dt, |m, t_end| {
-            m.advance(t_end, &steer, |t| steer(t) / ratio)
-        })
-        .inspect_err(|_| {
-            // Nothing of a failed call remains.
-            (self.inputs.steer, self.k_first) = (old_steer, old_k);
-        })
+        match self
+            .step_end(dt)
+            .and_then(|t_end| self.advance(t_end, &steer, |t| steer(t) / ratio))
+        {
+            Ok((end, stats)) => {
+                self.accept(end);
+                Ok(stats)
+            }
+            Err(e) => {
+                // Nothing of a failed call remains.
+                (self.inputs.steer, self.k_first) = (old_steer, old_k);
+                Err(e)
+            }
+        }
     }
 
     /// The integration of [`Model::step`] and [`Model::step_steered`] to `t_end` (checked by

@@ -16,6 +16,6 @@ pub mod outputs;
 pub mod params;
 
 pub use equations::RollGeometry;
-pub use model::{ArticulatedConfig, Inputs, Model, ModelState, Stepper};
+pub use model::{ArticulatedConfig, Inputs, Model, ModelState, Semitrailer, Stepper};
 pub use outputs::{output, Outputs, OUTPUTS};
 pub use params::{ArticulatedParams, Geometry, YawField, YawPlaneParams, YAW_FIELDS};

@@ -9,7 +9,8 @@ use nalgebra::DMatrix;
 use super::equations::{idx, Bodies, RollGeometry, Speeds, State, SteerFree, NU, NX, STATE_NAMES};
 use super::exponential::{canonical_step, Etdrk4, MAX_STEP};
 use super::params::ArticulatedParams;
-use crate::integrate::{Integrator, StepStats};
+use crate::integrate::StepStats;
+use crate::lifecycle::{End, InputChange, Lifecycle, Vehicle};
 use crate::params::{
     self as limits, check_finite, check_fraction, check_non_negative, check_positive, Breach,
     LiquidModel, Mode, ParamError, PendulumSource, SolverSettings, LATERAL_ACCELERATION,
@@ -198,27 +199,14 @@ pub struct ModelState {
     pub inputs: Inputs,
 }
 
-/// The articulated tank-vehicle model: configuration, inputs, time and state.
+/// The tractor-semitrailer's part of its [`Model`] ([`Vehicle`]): the configuration and what is
+/// derived from it and the fills (the modal table, the bodies, the exponential stepper's
+/// matrices); the equations of motion ([`Bodies`]) and the outputs are written over it.
 #[derive(Debug, Clone)]
-pub struct Model {
+pub struct Semitrailer {
     config: ArticulatedConfig,
     modal: Option<Arc<ModalTable>>,
     bodies: Bodies,
-    inputs: Inputs,
-    time: f64,
-    x: State,
-    solver: Integrator,
-    /// f(time, x) with the current inputs, when known (the integrator's first stage).
-    k_first: Option<State>,
-    /// The steer-free assembly of `k_first`'s forces, when known with it: a steer change then
-    /// finishes the first stage without a new evaluation.
-    k_first_free: Option<SteerFree>,
-    /// The outputs at `time` and `x` with the current inputs, always finite: every change computes
-    /// them and is refused when one of them is not (the finite-output rule is checked, never
-    /// proved).
-    outputs: Outputs,
-    /// What the outputs need from the state alone, at `x` (kept with `outputs`).
-    output_geometry: OutputGeometry,
     /// The exponential stepper's matrices for the last internal step length (derived: rebuilt,
     /// in place when not shared, at the first step after the bodies or the step length change).
     etd: Option<Arc<Etdrk4>>,
@@ -227,127 +215,90 @@ pub struct Model {
     etd_current: bool,
 }
 
-impl Model {
-    /// A model at time 0, at rest, with default inputs (every compartment at 0.6).
-    pub fn new(config: ArticulatedConfig) -> Result<Self, Error> {
-        Self::with_inputs(config, Inputs::default())
+/// What the evaluation of the kept first stage left ([`Vehicle::Kept`]).
+#[derive(Debug, Clone, Default)]
+pub struct SemitrailerKept {
+    /// The steer-free assembly of the first stage's forces, when known with it: a steer change
+    /// then finishes the first stage without a new evaluation.
+    free: Option<SteerFree>,
+    /// What the outputs need from the state alone, at the kept state (kept with the outputs).
+    geometry: OutputGeometry,
+}
+
+/// The bodies a change of fill replaced ([`Vehicle::Derived`]), put back on a refusal.
+#[derive(Debug)]
+pub struct Refilled {
+    bodies: Bodies,
+    etd_current: bool,
+}
+
+/// The articulated tank-vehicle model: configuration, inputs, time and state; the one
+/// [`Lifecycle`] over the tractor-semitrailer's equations ([`Semitrailer`]), its outputs kept
+/// with the state.
+pub type Model = Lifecycle<Semitrailer>;
+
+impl Vehicle for Semitrailer {
+    type Config = ArticulatedConfig;
+    type Inputs = Inputs;
+    type State = State;
+    type Kept = SemitrailerKept;
+    type Outputs = Outputs;
+    type Derived = Refilled;
+    /// The steer-free assembly of the step's last evaluation and the outputs' geometry there.
+    type Pending = SemitrailerKept;
+    type Snapshot = ModelState;
+    const STATE_NAMES: &'static [&'static str] = &STATE_NAMES;
+    const INTERNAL_STEP: Option<&'static str> = None;
+
+    fn validate_config(config: &ArticulatedConfig) -> Result<(), ParamError> {
+        config.validate()
     }
 
-    /// A model at time 0, at rest, with the given inputs.
-    pub fn with_inputs(config: ArticulatedConfig, inputs: Inputs) -> Result<Self, Error> {
-        config.validate()?;
-        inputs.validate()?;
+    fn new(config: ArticulatedConfig, inputs: &Inputs) -> Result<Self, Error> {
         let modal = modal_table_for(&config, None);
         let bodies = bodies_for(&config, modal.as_deref(), &inputs.fills)?;
-        let s = &config.solver;
-        let solver = Integrator::new(s.method, s.tolerance, s.tolerance * 1e-2, s.max_step);
-        let mut model = Self {
+        Ok(Self {
             config,
             modal,
             bodies,
-            inputs,
-            time: 0.0,
-            x: State::zeros(),
-            solver,
-            k_first: None,
-            k_first_free: None,
-            outputs: Outputs::default(),
-            output_geometry: OutputGeometry::default(),
             etd: None,
             etd_current: false,
-        };
-        model.refresh_outputs()?;
-        Ok(model)
+        })
     }
 
-    /// Evaluates the first stage f(time, x) if it is not known and the outputs from it; refuses
-    /// (with the first non-finite output) when any output is not finite. Every change of inputs,
-    /// configuration or state goes through here, so a face never sees a non-finite output.
-    fn refresh_outputs(&mut self) -> Result<(), Error> {
-        self.prime();
-        let k = self.k_first.expect("primed above");
-        let geometry = self.output_geometry(&self.x);
-        let o = self.outputs_from(&self.x, &geometry, &k);
-        if let Some((output, value)) = o.first_non_finite() {
-            return Err(Error::NonFiniteOutput { output, value });
-        }
-        (self.outputs, self.output_geometry) = (o, geometry);
-        Ok(())
-    }
-
-    /// Computes the integrator's first stage f(time, x) for the current inputs now, if it is not
-    /// known: the next [`Model::step`] reuses it.
-    pub fn prime(&mut self) {
-        if self.k_first.is_none() {
-            let free = self.bodies.assemble(&self.x, self.inputs.a_y);
-            let (k, _) = self.bodies.finish(&free, &self.x, self.road_wheel_angle());
-            (self.k_first, self.k_first_free) = (Some(k), Some(free));
-        }
-    }
-
-    /// Drops the first stage and its assembly (after a change of state, inputs or configuration).
-    fn forget_first_stage(&mut self) {
-        (self.k_first, self.k_first_free) = (None, None);
-    }
-
-    /// dx/dt at the current time, state and inputs (the integrator's first stage, kept with the
-    /// state).
-    pub fn derivative(&mut self) -> State {
-        self.prime();
-        self.k_first.unwrap_or_else(|| self.rhs(&self.x))
-    }
-
-    pub fn config(&self) -> &ArticulatedConfig {
-        &self.config
-    }
-    pub fn bodies(&self) -> &Bodies {
-        &self.bodies
-    }
-    pub fn inputs(&self) -> Inputs {
-        self.inputs
-    }
-    pub fn time(&self) -> f64 {
-        self.time
-    }
-    pub fn state(&self) -> &State {
-        &self.x
-    }
-
-    /// Back to time 0, at rest; keeps configuration and inputs.
-    pub fn reset(&mut self) {
-        self.time = 0.0;
-        self.x = State::zeros();
-        self.solver.restart();
-        self.forget_first_stage();
-        // At rest with a configuration and inputs that were accepted at rest: finite.
-        let _ = self.refresh_outputs();
-    }
-
-    /// Replaces the configuration; the state is kept. On error (a value out of its limits, or one
-    /// that would make an output non-finite) nothing changes.
-    pub fn set_config(&mut self, config: ArticulatedConfig) -> Result<(), Error> {
-        config.validate()?;
+    fn configure(&mut self, config: ArticulatedConfig, inputs: &Inputs) -> Result<(), Error> {
         let modal = modal_table_for(&config, self.modal.as_ref());
-        let bodies = bodies_for(&config, modal.as_deref(), &self.inputs.fills)?;
-        let before = self.clone();
+        let bodies = bodies_for(&config, modal.as_deref(), &inputs.fills)?;
         self.modal = modal;
         self.bodies = bodies;
         self.etd_current = false;
-        self.solver.method = config.solver.method;
-        self.solver.rtol = config.solver.tolerance;
-        self.solver.atol = config.solver.tolerance * 1e-2;
-        self.solver.max_step = config.solver.max_step;
         self.config = config;
-        self.forget_first_stage();
-        self.enforce_mode();
-        self.refresh_outputs().inspect_err(|_| *self = before)
+        Ok(())
     }
 
-    /// Sets the inputs (steer, a_y and every compartment's fill); rebuilds the bodies only when a
-    /// fill changed. On error (an input out of its limits, or one that would make an output
-    /// non-finite) nothing changes.
-    pub fn set_inputs(&mut self, inputs: Inputs) -> Result<(), Error> {
-        inputs.validate()?;
+    fn config(&self) -> &ArticulatedConfig {
+        &self.config
+    }
+
+    fn solver_settings(config: &ArticulatedConfig) -> &SolverSettings {
+        &config.solver
+    }
+
+    #[inline(always)]
+    fn internal_step(&self) -> f64 {
+        match self.config.stepper {
+            Stepper::Exponential => MAX_STEP.min(self.config.solver.max_step),
+            Stepper::Adaptive => self.config.solver.max_step,
+        }
+    }
+
+    #[inline(always)]
+    fn validate_inputs(inputs: &Inputs) -> Result<(), ParamError> {
+        inputs.validate()
+    }
+
+    #[inline(always)]
+    fn input_change(old: &Inputs, new: &Inputs) -> InputChange {
         let bits = |u: &Inputs| {
             let mut b = [u.steer.to_bits(), u.a_y.to_bits(), 0, 0, 0, 0];
             for (c, f) in u.fills.iter().enumerate() {
@@ -355,50 +306,130 @@ impl Model {
             }
             b
         };
-        if bits(&inputs) == bits(&self.inputs) {
-            // The same values again: state, first stage and outputs stay valid.
-            return Ok(());
+        if bits(new) == bits(old) {
+            InputChange::Same
+        } else if bits(&Inputs {
+            steer: old.steer,
+            ..*new
+        }) == bits(old)
+        {
+            InputChange::Finish
+        } else {
+            InputChange::Evaluate
         }
-        if let (Some(_), Some(free)) = (self.k_first, self.k_first_free) {
-            if bits(&Inputs {
-                steer: self.inputs.steer,
-                ..inputs
-            }) == bits(&self.inputs)
-            {
-                // Only the steer changed at a known first stage: the same state and assembly,
-                // the forces finished with the new steer (the bits a fresh evaluation gives), and
-                // the outputs from the kept geometry and the new accelerations, checked finite.
-                let delta = inputs.steer / self.config.steering_ratio;
-                let (k, _) = self.bodies.finish(&free, &self.x, delta);
-                // (The outputs' validity reads the steer: the new inputs first, the old back on
-                // a refusal.)
-                let old = std::mem::replace(&mut self.inputs, inputs);
-                let outputs = self.outputs_from(&self.x, &self.output_geometry, &k);
-                if let Some((output, value)) = outputs.first_non_finite() {
-                    self.inputs = old;
-                    return Err(Error::NonFiniteOutput { output, value });
-                }
-                (self.k_first, self.outputs) = (Some(k), outputs);
-                return Ok(());
+    }
+
+    fn refill(&mut self, old: &Inputs, new: &Inputs) -> Result<Option<Refilled>, Error> {
+        if new.fills == old.fills {
+            return Ok(None);
+        }
+        let bodies = bodies_for(&self.config, self.modal.as_deref(), &new.fills)?;
+        Ok(Some(Refilled {
+            bodies: std::mem::replace(&mut self.bodies, bodies),
+            etd_current: std::mem::replace(&mut self.etd_current, false),
+        }))
+    }
+
+    fn unfill(&mut self, saved: Refilled) {
+        (self.bodies, self.etd_current) = (saved.bodies, saved.etd_current);
+    }
+
+    /// Zeroes in `x` the states the mode does not have (a rigid compartment keeps its pendulum
+    /// state).
+    #[inline]
+    fn restrict(&self, x: &mut State) {
+        let mode = self.config.mode;
+        if mode != Mode::Vehicle {
+            for j in [idx::V1, idx::R1, idx::GAMMA_DOT, idx::GAMMA] {
+                x[j] = 0.0;
             }
         }
-        // What this call may change, to put back on error; the bodies only when a fill changes.
-        let saved = (self.inputs, self.x, self.k_first, self.k_first_free);
-        let mut saved_bodies = None;
-        if inputs.fills != self.inputs.fills {
-            let bodies = bodies_for(&self.config, self.modal.as_deref(), &inputs.fills)?;
-            let old = std::mem::replace(&mut self.bodies, bodies);
-            saved_bodies = Some((old, std::mem::replace(&mut self.etd_current, false)));
-        }
-        self.forget_first_stage();
-        self.inputs = inputs;
-        self.enforce_mode();
-        self.refresh_outputs().inspect_err(|_| {
-            (self.inputs, self.x, self.k_first, self.k_first_free) = saved;
-            if let Some((b, e)) = saved_bodies.take() {
-                (self.bodies, self.etd_current) = (b, e);
+        if mode == Mode::Tank {
+            for j in 0..6 {
+                x[idx::S_DOT + j] = 0.0;
+                x[idx::S + j] = 0.0;
             }
+        }
+    }
+
+    fn first_stage(&self, x: &State, inputs: &Inputs, kept: &mut SemitrailerKept) -> State {
+        let free = self.bodies.assemble(x, inputs.a_y);
+        let (k, _) = self.bodies.finish(&free, x, self.road_wheel_angle(inputs));
+        kept.free = Some(free);
+        k
+    }
+
+    #[inline(always)]
+    fn forget(kept: &mut SemitrailerKept) {
+        kept.free = None;
+    }
+
+    fn outputs(
+        &self,
+        x: &State,
+        inputs: &Inputs,
+        k: &State,
+        kept: &mut SemitrailerKept,
+    ) -> Result<Outputs, Error> {
+        let geometry = self.output_geometry(x);
+        let o = self.outputs_from(x, inputs, &geometry, k);
+        if let Some((output, value)) = o.first_non_finite() {
+            return Err(Error::NonFiniteOutput { output, value });
+        }
+        kept.geometry = geometry;
+        Ok(o)
+    }
+
+    /// Only the steer changed at a known first stage and assembly: the same state and assembly,
+    /// the forces finished with the new steer (the bits a fresh evaluation gives), and the
+    /// outputs from the kept geometry and the new accelerations, checked finite.
+    #[inline(always)]
+    fn finish(
+        &self,
+        x: &State,
+        inputs: &Inputs,
+        kept: &SemitrailerKept,
+    ) -> Option<Result<(State, Outputs), Error>> {
+        let free = kept.free.as_ref()?;
+        let (k, _) = self.bodies.finish(free, x, self.road_wheel_angle(inputs));
+        let outputs = self.outputs_from(x, inputs, &kept.geometry, &k);
+        Some(match outputs.first_non_finite() {
+            Some((output, value)) => Err(Error::NonFiniteOutput { output, value }),
+            None => Ok((k, outputs)),
         })
+    }
+
+    #[inline(always)]
+    fn keep(kept: &mut SemitrailerKept, _: &mut Inputs, pending: SemitrailerKept) {
+        *kept = pending;
+    }
+
+    fn snapshot(time: f64, x: &State, h_next: f64, inputs: &Inputs) -> ModelState {
+        let mut xs = [0.0; NX];
+        xs.copy_from_slice(x.as_slice());
+        ModelState {
+            time,
+            x: xs,
+            h_next,
+            inputs: *inputs,
+        }
+    }
+
+    fn unpack(s: &ModelState) -> (f64, &[f64], f64, Inputs) {
+        (s.time, &s.x, s.h_next, s.inputs)
+    }
+}
+
+impl Model {
+    pub fn bodies(&self) -> &Bodies {
+        &self.eq.bodies
+    }
+
+    /// Sets the inputs (steer, a_y and every compartment's fill); rebuilds the bodies only when a
+    /// fill changed. On error (an input out of its limits, or one that would make an output
+    /// non-finite) nothing changes.
+    pub fn set_inputs(&mut self, inputs: Inputs) -> Result<(), Error> {
+        self.change_inputs(inputs)
     }
 
     /// Sets one compartment's fill (0-based `compartment`), the other inputs kept; as
@@ -430,69 +461,18 @@ impl Model {
         })
     }
 
-    /// Sets time, state and inputs (initial conditions, restoring). Validated: finite values, and
-    /// finite outputs at that state; on error nothing changes. A snapshot restores the model bit
-    /// for bit: the steps that follow give the same results as after the snapshot was taken.
-    pub fn set_state(&mut self, s: &ModelState) -> Result<(), Error> {
-        check_finite("time", s.time)?;
-        for (i, v) in s.x.iter().enumerate() {
-            check_finite(STATE_NAMES[i], *v)?;
-        }
-        if !(s.h_next.is_finite() && s.h_next >= 0.0) {
-            return Err(
-                ParamError::new("solver.h_next", s.h_next, "must be finite and >= 0").into(),
-            );
-        }
-        let before = self.clone();
-        self.set_inputs(s.inputs)?;
-        self.time = s.time;
-        self.x = State::from_column_slice(&s.x);
-        self.solver.h_next = s.h_next;
-        self.forget_first_stage();
-        self.enforce_mode();
-        self.refresh_outputs().inspect_err(|_| *self = before)
-    }
-
-    /// The current time, state and inputs.
-    pub fn snapshot(&self) -> ModelState {
-        ModelState {
-            time: self.time,
-            x: self.state_vector(),
-            h_next: self.solver.h_next,
-            inputs: self.inputs,
-        }
-    }
-
-    /// Zeroes the states a mode does not have (a rigid compartment keeps its pendulum state).
-    fn enforce_mode(&mut self) {
-        let mut x = self.x;
-        self.restrict(&mut x);
-        self.x = x;
-    }
-
     /// Zeroes in `x` the states the mode does not have (what setting a state does): with them
     /// zero, the right-hand side gives them derivative 0, so they stay zero.
     #[inline]
     pub fn restrict(&self, x: &mut State) {
-        let mode = self.config.mode;
-        if mode != Mode::Vehicle {
-            for j in [idx::V1, idx::R1, idx::GAMMA_DOT, idx::GAMMA] {
-                x[j] = 0.0;
-            }
-        }
-        if mode == Mode::Tank {
-            for j in 0..6 {
-                x[idx::S_DOT + j] = 0.0;
-                x[idx::S + j] = 0.0;
-            }
-        }
+        self.eq.restrict(x)
     }
 
     /// k_ti th_ui / (W_i T_i / 2) of each axle group at the current state, without the limit of
     /// the load-transfer ratio: abs >= 1 is wheel lift on that axle (docs/model.md section 8.3).
     /// Unlike the limited ratio it passes through +-1, so 1 -+ it changes sign at the lift.
     pub fn lift_ratios(&self) -> [f64; 3] {
-        let bd = &self.bodies;
+        let bd = &self.eq.bodies;
         std::array::from_fn(|i| bd.k_t[i] * self.x[idx::U + i] / bd.lim[i])
     }
 
@@ -508,13 +488,14 @@ impl Model {
 
     /// Road-wheel angle [rad].
     pub fn road_wheel_angle(&self) -> f64 {
-        self.inputs.steer / self.config.steering_ratio
+        self.inputs.steer / self.eq.config.steering_ratio
     }
 
     /// dx/dt at `x` with the current inputs.
     #[inline]
     pub fn rhs(&self, x: &State) -> State {
-        self.bodies
+        self.eq
+            .bodies
             .rhs(x, self.road_wheel_angle(), self.inputs.a_y)
             .0
     }
@@ -556,31 +537,26 @@ impl Model {
         dt: f64,
         eval: impl Fn(&Bodies, &State, f64, f64, &mut SteerFree) -> State,
     ) -> Result<StepStats, Error> {
-        check_positive("step size", dt)?;
-        let internal = match self.config.stepper {
-            Stepper::Exponential => MAX_STEP.min(self.config.solver.max_step),
-            Stepper::Adaptive => self.config.solver.max_step,
-        };
-        let longest = crate::integrate::MAX_STEPS as f64 * internal;
-        if dt > longest {
-            return Err(ParamError::new(
-                "step size",
-                dt,
-                format!(
-                    "must be <= {longest} s ({} internal steps of {internal} s)",
-                    crate::integrate::MAX_STEPS
-                ),
-            )
-            .into());
-        }
-        let t_end = self.time + dt;
-        if t_end <= self.time {
-            return Err(ParamError::new("step size", dt, "too small to advance the time").into());
-        }
+        let t_end = self.step_end(dt)?;
+        let (end, stats) = self.advance(dt, t_end, &eval)?;
+        self.accept(end);
+        Ok(stats)
+    }
+
+    /// The integration of [`Model::step_with`] over `dt` to `t_end` (checked by
+    /// [`Lifecycle::step_end`]), with the outputs at the end computed and checked, and the
+    /// pendulums' bound. Changes nothing of the model but the stepper's matrices.
+    #[inline(always)]
+    fn advance(
+        &mut self,
+        dt: f64,
+        t_end: f64,
+        eval: &impl Fn(&Bodies, &State, f64, f64, &mut SteerFree) -> State,
+    ) -> Result<(End<Semitrailer>, StepStats), Error> {
         let mut solver = self.solver;
-        let (t, x, k, free, stats) = match self.config.stepper {
+        let (t, x, k, free, stats) = match self.eq.config.stepper {
             Stepper::Exponential => {
-                let (x, k, free, stats) = self.advance_exponential(dt, &eval)?;
+                let (x, k, free, stats) = self.advance_exponential(dt, eval)?;
                 (t_end, x, Some(k), Some(free), stats)
             }
             Stepper::Adaptive => {
@@ -588,7 +564,7 @@ impl Model {
                 let mut x = self.x;
                 let mut k = self.k_first;
                 let (delta, a_y) = (self.road_wheel_angle(), self.inputs.a_y);
-                let bodies = &self.bodies;
+                let bodies = &self.eq.bodies;
                 let stats = solver.advance(
                     |_, x: &State| bodies.rhs(x, delta, a_y).0,
                     &mut t,
@@ -604,8 +580,8 @@ impl Model {
             Some(k) => k,
             None => self.rhs(&x),
         };
-        let geometry = self.output_geometry(&x);
-        let outputs = self.outputs_from(&x, &geometry, &k_end);
+        let geometry = self.eq.output_geometry(&x);
+        let outputs = self.eq.outputs_from(&x, &self.inputs, &geometry, &k_end);
         if let Some((output, value)) = outputs.first_non_finite() {
             return Err(Error::NonFiniteOutput { output, value });
         }
@@ -616,12 +592,15 @@ impl Model {
                 time: self.time,
             });
         }
-        self.solver = solver;
-        self.time = t;
-        self.x = x;
-        (self.k_first, self.k_first_free) = (Some(k_end), free);
-        (self.outputs, self.output_geometry) = (outputs, geometry);
-        Ok(stats)
+        let end = End {
+            solver,
+            time: t,
+            x,
+            k_first: Some(k_end),
+            outputs,
+            pending: SemitrailerKept { free, geometry },
+        };
+        Ok((end, stats))
     }
 
     /// ETDRK4 over `dt` in equal steps of at most [`super::exponential::MAX_STEP`] (and of at most
@@ -634,7 +613,7 @@ impl Model {
         dt: f64,
         eval: &impl Fn(&Bodies, &State, f64, f64, &mut SteerFree) -> State,
     ) -> Result<(State, State, SteerFree, StepStats), Error> {
-        let cap = MAX_STEP.min(self.config.solver.max_step);
+        let cap = MAX_STEP.min(self.eq.config.solver.max_step);
         let n = ((dt / cap) * (1.0 - 1e-12)).ceil().max(1.0);
         // The matrices are computed once per step length: the internal step is rounded to 9
         // significant digits (a host's 1 ms steps that come out of time differences as
@@ -642,24 +621,24 @@ impl Model {
         // an explicit Euler step at the end, so that the time advances by dt exactly.
         let h = canonical_step(dt / n);
         let rest = dt - n * h;
-        let etd = match &mut self.etd {
-            Some(e) if self.etd_current && e.h.to_bits() == h.to_bits() => e.clone(),
+        let etd = match &mut self.eq.etd {
+            Some(e) if self.eq.etd_current && e.h.to_bits() == h.to_bits() => e.clone(),
             slot => {
-                self.etd_current = true;
+                self.eq.etd_current = true;
                 // In place when no clone of the model shares the matrices, else in a new Arc.
                 match slot.as_mut().and_then(Arc::get_mut) {
-                    Some(e) => e.rebuild(&self.bodies, h),
-                    None => *slot = Some(Arc::new(Etdrk4::new(&self.bodies, h))),
+                    Some(e) => e.rebuild(&self.eq.bodies, h),
+                    None => *slot = Some(Arc::new(Etdrk4::new(&self.eq.bodies, h))),
                 }
                 slot.clone().expect("set above")
             }
         };
         let (delta, a_y) = (self.road_wheel_angle(), self.inputs.a_y);
-        let bodies = &self.bodies;
+        let bodies = &self.eq.bodies;
         let mut x = self.x;
         // f and its assembly at the current state, then at each evaluation (ETDRK4's last one is
         // at the new state).
-        let mut last = match self.k_first_free {
+        let mut last = match self.kept.free {
             Some(free) if self.k_first.is_some() => free,
             _ => bodies.assemble(&x, a_y),
         };
@@ -710,6 +689,53 @@ impl Model {
         super::outputs::output(name).map(|s| s.value(&self.outputs()))
     }
 
+    /// Indices of the states that are degrees of freedom in this mode and loading.
+    pub fn active_states(&self) -> Vec<usize> {
+        let act = &self.eq.bodies.active;
+        let mut v: Vec<usize> = (0..NU).filter(|&j| act[j]).collect();
+        v.extend((2..NU).filter(|&j| act[j]).map(|j| j + idx::Q_OFFSET));
+        v
+    }
+
+    /// Jacobian of the right-hand side at `x` over the active states (central differences), the
+    /// linearisation of docs/model.md section 8.5.
+    pub fn jacobian(&self, x: &State) -> DMatrix<f64> {
+        let act = self.active_states();
+        let n = act.len();
+        let mut j = DMatrix::zeros(n, n);
+        for (c, &k) in act.iter().enumerate() {
+            let h = 1e-7 * (1.0 + x[k].abs());
+            let (mut xp, mut xm) = (*x, *x);
+            xp[k] += h;
+            xm[k] -= h;
+            let (fp, fm) = (self.rhs(&xp), self.rhs(&xm));
+            for (r, &i) in act.iter().enumerate() {
+                j[(r, c)] = (fp[i] - fm[i]) / (2.0 * h);
+            }
+        }
+        j
+    }
+
+    /// Eigenvalues of the linearisation about straight running at rest (zero steer), sorted by
+    /// decreasing real part.
+    pub fn eigenvalues(&self) -> Vec<nalgebra::Complex<f64>> {
+        let mut m = self.clone();
+        m.inputs.steer = 0.0;
+        m.inputs.a_y = 0.0;
+        let j = m.jacobian(&State::zeros());
+        let mut ev: Vec<_> = j.complex_eigenvalues().iter().copied().collect();
+        ev.sort_by(|a, b| b.re.partial_cmp(&a.re).unwrap_or(std::cmp::Ordering::Equal));
+        ev
+    }
+}
+
+impl Semitrailer {
+    /// Road-wheel angle [rad] of `inputs`.
+    #[inline(always)]
+    fn road_wheel_angle(&self, inputs: &Inputs) -> f64 {
+        inputs.steer / self.config.steering_ratio
+    }
+
     /// What the outputs need from the state `x` alone (no accelerations, no inputs).
     fn output_geometry(&self, x: &State) -> OutputGeometry {
         let bd = &self.bodies;
@@ -754,11 +780,17 @@ impl Model {
         }
     }
 
-    /// The outputs at state `x` with the current inputs, from its [`Model::output_geometry`] and
+    /// The outputs at state `x` with `inputs`, from its [`Model::output_geometry`] and
     /// `k` = f(x) the right-hand side there.
-    fn outputs_from(&self, x: &State, geometry: &OutputGeometry, k: &State) -> Outputs {
+    fn outputs_from(
+        &self,
+        x: &State,
+        inputs: &Inputs,
+        geometry: &OutputGeometry,
+        k: &State,
+    ) -> Outputs {
         let bd = &self.bodies;
-        let a_in = self.inputs.a_y;
+        let a_in = inputs.a_y;
         let ud = Speeds::from_fn(|j, _| k[j]);
         let a = bd.base_acceleration(x, a_in);
         let g = &bd.geometry;
@@ -802,7 +834,7 @@ impl Model {
             a_in
         };
         let v = if vehicle { self.config.speed } else { 0.0 };
-        let invalid = self.validity(x, geometry);
+        let invalid = self.validity(x, inputs, geometry);
         Outputs {
             roll_angle: x[idx::S + 2],
             roll_angles: std::array::from_fn(|i| x[idx::S + i]),
@@ -832,7 +864,7 @@ impl Model {
     /// `lift`), the sprung roll th_s1..th_s3, the pendulum angle of every compartment that has a
     /// ball, then (mode `vehicle`) the slip angle of each axle group.
     #[inline]
-    fn validity(&self, x: &State, geometry: &OutputGeometry) -> Option<Breach> {
+    fn validity(&self, x: &State, inputs: &Inputs, geometry: &OutputGeometry) -> Option<Breach> {
         let bd = &self.bodies;
         if geometry.lift {
             let ratio = (0..3)
@@ -855,48 +887,9 @@ impl Model {
                 }
             }
         }
-        bd.slip_angles(x, self.road_wheel_angle())
+        bd.slip_angles(x, self.road_wheel_angle(inputs))
             .into_iter()
             .find_map(|a| limits::TYRE_SLIP.check(a))
-    }
-
-    /// Indices of the states that are degrees of freedom in this mode and loading.
-    pub fn active_states(&self) -> Vec<usize> {
-        let act = &self.bodies.active;
-        let mut v: Vec<usize> = (0..NU).filter(|&j| act[j]).collect();
-        v.extend((2..NU).filter(|&j| act[j]).map(|j| j + idx::Q_OFFSET));
-        v
-    }
-
-    /// Jacobian of the right-hand side at `x` over the active states (central differences), the
-    /// linearisation of docs/model.md section 8.5.
-    pub fn jacobian(&self, x: &State) -> DMatrix<f64> {
-        let act = self.active_states();
-        let n = act.len();
-        let mut j = DMatrix::zeros(n, n);
-        for (c, &k) in act.iter().enumerate() {
-            let h = 1e-7 * (1.0 + x[k].abs());
-            let (mut xp, mut xm) = (*x, *x);
-            xp[k] += h;
-            xm[k] -= h;
-            let (fp, fm) = (self.rhs(&xp), self.rhs(&xm));
-            for (r, &i) in act.iter().enumerate() {
-                j[(r, c)] = (fp[i] - fm[i]) / (2.0 * h);
-            }
-        }
-        j
-    }
-
-    /// Eigenvalues of the linearisation about straight running at rest (zero steer), sorted by
-    /// decreasing real part.
-    pub fn eigenvalues(&self) -> Vec<nalgebra::Complex<f64>> {
-        let mut m = self.clone();
-        m.inputs.steer = 0.0;
-        m.inputs.a_y = 0.0;
-        let j = m.jacobian(&State::zeros());
-        let mut ev: Vec<_> = j.complex_eigenvalues().iter().copied().collect();
-        ev.sort_by(|a, b| b.re.partial_cmp(&a.re).unwrap_or(std::cmp::Ordering::Equal));
-        ev
     }
 }
 

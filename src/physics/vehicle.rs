@@ -73,6 +73,7 @@ impl Default for Inputs {
 
 impl Inputs {
     /// Validates the inputs (finite; fill in [0, 1]).
+    #[inline]
     pub fn validate(&self) -> Result<(), ParamError> {
         check_finite("steer", self.steer)?;
         check_finite("a_y", self.a_y)?;
@@ -880,8 +881,9 @@ impl Unit {
     }
 
     /// [`DIFFERENTIABLE_OUTPUTS`] at state `x` with `inputs`, from its first stage `k_first` (and
-    /// that stage's kinematics `kin`) when known, else from a fresh evaluation.
-    #[inline(always)]
+    /// that stage's kinematics `kin`) when known, else from a fresh evaluation. (Out of line, as
+    /// a step's end calls it: inlined there it costs the 1 ms step 28 instructions more.)
+    #[inline(never)]
     fn terms_at(
         &self,
         x: &State,

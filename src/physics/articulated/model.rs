@@ -177,6 +177,7 @@ impl Default for Inputs {
 
 impl Inputs {
     /// Validates the inputs (finite; each fill in [0, 1], named `fill_1`..`fill_4`).
+    #[inline]
     pub fn validate(&self) -> Result<(), ParamError> {
         check_finite("steer", self.steer)?;
         check_finite("a_y", self.a_y)?;

@@ -143,7 +143,7 @@ pub trait Vehicle: Sized + Clone + Debug {
         x: &Self::State,
         inputs: &Self::Inputs,
         kept: &Self::Kept,
-    ) -> Option<Result<(Self::State, Self::Outputs), Error>>;
+    ) -> Option<Finished<Self>>;
     /// Keeps what an accepted step left ([`End::pending`]): in `kept`, and in the inputs it
     /// changed (a steer that followed a function of time).
     fn keep(kept: &mut Self::Kept, inputs: &mut Self::Inputs, pending: Self::Pending);
@@ -153,6 +153,10 @@ pub trait Vehicle: Sized + Clone + Debug {
     /// Time, state, proposed step and inputs of a snapshot.
     fn unpack(s: &Self::Snapshot) -> (f64, &[f64], f64, Self::Inputs);
 }
+
+/// The first stage and the outputs of an input change finished from the kept evaluation
+/// ([`Vehicle::finish`]), or the refusal.
+pub type Finished<V> = Result<(<V as Vehicle>::State, <V as Vehicle>::Outputs), Error>;
 
 /// A dynamic model: a [`Vehicle`] with its inputs, time, state, integrator, the kept first stage
 /// f(time, x), what its evaluation left, and the outputs there.

@@ -16,7 +16,7 @@ use std::ops::{Add, Div, Mul, Sub};
 use crate::dual::{Dual, Scalar};
 
 use crate::integrate::StepStats;
-use crate::lifecycle::{End, InputChange, Lifecycle, Vehicle};
+use crate::lifecycle::{End, Finished, InputChange, Lifecycle, Vehicle};
 use crate::params::PendulumSource;
 use crate::params::{self as limits, Breach};
 use crate::params::{
@@ -468,12 +468,7 @@ impl Vehicle for Unit {
     /// accelerations finished with the new steer (the bits a fresh evaluation gives), and the
     /// outputs' terms from them, checked finite.
     #[inline(always)]
-    fn finish(
-        &self,
-        x: &State,
-        inputs: &Inputs,
-        kept: &UnitKept,
-    ) -> Option<Result<(State, [f64; 5]), Error>> {
+    fn finish(&self, x: &State, inputs: &Inputs, kept: &UnitKept) -> Option<Finished<Unit>> {
         let eq = self.motion();
         let acc = eq.finish(&kept.kin().solve, eq.road_wheel_angle(inputs.steer));
         let k = xdot_of(x, &Vector4::from(acc));

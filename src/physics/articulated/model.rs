@@ -10,7 +10,7 @@ use super::equations::{idx, Bodies, RollGeometry, Speeds, State, SteerFree, NU, 
 use super::exponential::{canonical_step, Etdrk4, MAX_STEP};
 use super::params::ArticulatedParams;
 use crate::integrate::StepStats;
-use crate::lifecycle::{End, InputChange, Lifecycle, Vehicle};
+use crate::lifecycle::{End, Finished, InputChange, Lifecycle, Vehicle};
 use crate::params::{
     self as limits, check_finite, check_fraction, check_non_negative, check_positive, Breach,
     LiquidModel, Mode, ParamError, PendulumSource, SolverSettings, LATERAL_ACCELERATION,
@@ -390,7 +390,7 @@ impl Vehicle for Semitrailer {
         x: &State,
         inputs: &Inputs,
         kept: &SemitrailerKept,
-    ) -> Option<Result<(State, Outputs), Error>> {
+    ) -> Option<Finished<Semitrailer>> {
         let free = kept.free.as_ref()?;
         let (k, _) = self.bodies.finish(free, x, self.road_wheel_angle(inputs));
         let outputs = self.outputs_from(x, inputs, &kept.geometry, &k);

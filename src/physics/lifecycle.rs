@@ -80,7 +80,7 @@ pub trait Vehicle: Sized + Clone + Debug {
     type Snapshot;
     /// The state's components as the interfaces name them.
     const STATE_NAMES: &'static [&'static str];
-    /// How the refusal of a too long step names the internal step ([`Lifecycle::step_end`]);
+    /// How the refusal of a too long step names the internal step (`Lifecycle::step_end`);
     /// None: by its length.
     const INTERNAL_STEP: Option<&'static str>;
 
@@ -144,7 +144,7 @@ pub trait Vehicle: Sized + Clone + Debug {
         inputs: &Self::Inputs,
         kept: &Self::Kept,
     ) -> Option<Finished<Self>>;
-    /// Keeps what an accepted step left ([`End::pending`]): in `kept`, and in the inputs it
+    /// Keeps what an accepted step left (`End::pending`): in `kept`, and in the inputs it
     /// changed (a steer that followed a function of time).
     fn keep(kept: &mut Self::Kept, inputs: &mut Self::Inputs, pending: Self::Pending);
 

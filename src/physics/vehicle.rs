@@ -1072,7 +1072,7 @@ impl Unit {
         [fy, fz, mom, ev.a_y, ltr]
     }
 
-    /// The sum of the vertical wheel loads, the LTR's denominator in [`Model::output_terms`]:
+    /// The sum of the vertical wheel loads, the LTR's denominator in [`Unit::output_terms`]:
     /// m_u G + sum over s, f, p of m_i (G + a_Z,i), from the bodies' accelerations (a_Y, a_Z).
     #[inline(always)]
     fn vertical_load<T: Real>(&self, body_acc: &[(T, T); 3]) -> T

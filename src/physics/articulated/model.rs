@@ -27,7 +27,7 @@ pub use super::outputs::Outputs;
 /// each step of every compartment.
 pub use crate::pendulum::PENDULUM_BOUND;
 
-/// What the outputs need from a state alone ([`Model::output_geometry`]): kept with the state, so
+/// What the outputs need from a state alone ([`Semitrailer::output_geometry`]): kept with the state, so
 /// that a steer change at a kept state finishes the outputs from the new accelerations only.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 struct OutputGeometry {
@@ -781,7 +781,7 @@ impl Semitrailer {
         }
     }
 
-    /// The outputs at state `x` with `inputs`, from its [`Model::output_geometry`] and
+    /// The outputs at state `x` with `inputs`, from its [`Semitrailer::output_geometry`] and
     /// `k` = f(x) the right-hand side there.
     fn outputs_from(
         &self,

@@ -403,10 +403,11 @@ impl<V: Vehicle> Lifecycle<V> {
 
     /// Keeps the end of an accepted step. A vehicle's step is [`Lifecycle::step_end`], then its
     /// integration to that end, which computes and checks the outputs there and changes nothing
-    /// of the model (but its own stepper caches) and gives an [`End`], then this: on error
-    /// nothing changes. (Called in that order by each vehicle's step rather than through a
-    /// closure: a closure is compiled with the target features of the function it is written
-    /// in, and the tractor-semitrailer's step is compiled for AVX.)
+    /// of the model (but its own stepper caches) until it has an [`End`], which it gives to this
+    /// as its last act: on error nothing changes. (Called so by each vehicle's step rather than
+    /// through a closure: a closure is compiled with the target features of the function it is
+    /// written in, and the tractor-semitrailer's step is compiled for AVX; and an `End` returned
+    /// to the caller would be stored and copied again, 25 instructions per step.)
     #[inline(always)]
     pub(crate) fn accept(&mut self, end: End<V>) {
         self.solver = end.solver;

@@ -541,9 +541,7 @@ impl Model {
         // The road-wheel angle once per call, not once per stage (the same quotient).
         let delta = self.eq.motion().road_wheel_angle(steer);
         let t_end = self.step_end(dt)?;
-        let (end, stats) = self.advance(t_end, move |_| steer, move |_| delta)?;
-        self.accept(end);
-        Ok(stats)
+        self.advance(t_end, move |_| steer, move |_| delta)
     }
 
     /// Advances the model by `dt` [s] with the steer input a function of the absolute time,
@@ -564,20 +562,12 @@ impl Model {
         }
         // (The quotient of `Equations::road_wheel_angle`, which would borrow the model here.)
         let ratio = self.eq.config.steering_ratio;
-        match self
-            .step_end(dt)
+        self.step_end(dt)
             .and_then(|t_end| self.advance(t_end, &steer, |t| steer(t) / ratio))
-        {
-            Ok((end, stats)) => {
-                self.accept(end);
-                Ok(stats)
-            }
-            Err(e) => {
+            .inspect_err(|_| {
                 // Nothing of a failed call remains.
                 (self.inputs.steer, self.k_first) = (old_steer, old_k);
-                Err(e)
-            }
-        }
+            })
     }
 
     /// The integration of [`Model::step`] and [`Model::step_steered`] to `t_end` (checked by
@@ -585,14 +575,14 @@ impl Model {
     /// must equal the current steer input at the current time (the cached first stage was
     /// computed with it), and `delta(t)` the road-wheel angle of `steer(t)`
     /// ([`Equations::road_wheel_angle`]). Changes nothing of the model but the spare slot of the
-    /// kept kinematics.
+    /// kept kinematics before the end is accepted ([`Lifecycle::accept`]).
     #[inline(always)]
     fn advance(
         &mut self,
         t_end: f64,
         steer: impl Fn(f64) -> f64,
         delta: impl Fn(f64) -> f64,
-    ) -> Result<(End<Unit>, StepStats), Error> {
+    ) -> Result<StepStats, Error> {
         let mut t = self.time;
         let mut x = self.x;
         let mut solver = self.solver;
@@ -645,7 +635,8 @@ impl Model {
             outputs: terms,
             pending: (spare, s_end),
         };
-        Ok((end, stats))
+        self.accept(end);
+        Ok(stats)
     }
 
     /// Road-wheel angle delta [rad] for the current steer input.

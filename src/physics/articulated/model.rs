@@ -539,21 +539,20 @@ impl Model {
         eval: impl Fn(&Bodies, &State, f64, f64, &mut SteerFree) -> State,
     ) -> Result<StepStats, Error> {
         let t_end = self.step_end(dt)?;
-        let (end, stats) = self.advance(dt, t_end, &eval)?;
-        self.accept(end);
-        Ok(stats)
+        self.advance(dt, t_end, &eval)
     }
 
     /// The integration of [`Model::step_with`] over `dt` to `t_end` (checked by
     /// [`Lifecycle::step_end`]), with the outputs at the end computed and checked, and the
-    /// pendulums' bound. Changes nothing of the model but the stepper's matrices.
+    /// pendulums' bound. Changes nothing of the model but the stepper's matrices before the end
+    /// is accepted ([`Lifecycle::accept`]).
     #[inline(always)]
     fn advance(
         &mut self,
         dt: f64,
         t_end: f64,
         eval: &impl Fn(&Bodies, &State, f64, f64, &mut SteerFree) -> State,
-    ) -> Result<(End<Semitrailer>, StepStats), Error> {
+    ) -> Result<StepStats, Error> {
         let mut solver = self.solver;
         let (t, x, k, free, stats) = match self.eq.config.stepper {
             Stepper::Exponential => {
@@ -601,7 +600,8 @@ impl Model {
             outputs,
             pending: SemitrailerKept { free, geometry },
         };
-        Ok((end, stats))
+        self.accept(end);
+        Ok(stats)
     }
 
     /// ETDRK4 over `dt` in equal steps of at most [`super::exponential::MAX_STEP`] (and of at most

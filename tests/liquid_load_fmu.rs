@@ -7,106 +7,13 @@
 use std::ffi::CString;
 
 mod common;
+use common::liquid_load::{vr, Load};
 use common::{callbacks, Log};
 
 use tanker_slosh::fmi2::api::*;
 use tanker_slosh::fmi2::types::*;
-use tanker_slosh::fmu::liquid_load::variables::by_name;
 use tanker_slosh::fmu::liquid_load::{structure, Element, LoadFmuConfig, LoadFmuInputs, N_STATES};
 use tanker_slosh::fmu::variables::Causality;
-
-fn vr(name: &str) -> u32 {
-    by_name(name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .vr
-}
-
-struct Load {
-    c: Fmi2Component,
-    log: Box<Log>,
-    _cb: Box<Fmi2CallbackFunctions>,
-}
-
-impl Load {
-    fn new(ty: i32, params: &[(&str, f64)], ints: &[(&str, i32)]) -> Self {
-        Self::with_bools(ty, params, ints, &[])
-    }
-
-    fn with_bools(
-        ty: i32,
-        params: &[(&str, f64)],
-        ints: &[(&str, i32)],
-        bools: &[(&str, bool)],
-    ) -> Self {
-        let log = Box::new(Log::default());
-        let cb = Box::new(callbacks(&log));
-        let g = CString::new(tanker_slosh::fmi2::xml::liquid_load_guid()).unwrap();
-        let c = unsafe {
-            fmi2Instantiate(
-                c"load".as_ptr(),
-                ty,
-                g.as_ptr(),
-                std::ptr::null(),
-                &*cb,
-                0,
-                0,
-            )
-        };
-        assert!(!c.is_null());
-        let l = Load { c, log, _cb: cb };
-        for (n, v) in bools {
-            let b = Fmi2Boolean::from(*v);
-            assert_eq!(
-                unsafe { fmi2SetBoolean(c, &vr(n), 1, &b) },
-                Fmi2Status::Ok,
-                "{n}"
-            );
-        }
-        for (n, v) in ints {
-            assert_eq!(
-                unsafe { fmi2SetInteger(c, &vr(n), 1, v) },
-                Fmi2Status::Ok,
-                "{n}"
-            );
-        }
-        for (n, v) in params {
-            assert_eq!(l.set(n, *v), Fmi2Status::Ok, "{n}");
-        }
-        unsafe {
-            assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::Ok);
-            assert_eq!(fmi2EnterInitializationMode(c), Fmi2Status::Ok);
-            assert_eq!(fmi2ExitInitializationMode(c), Fmi2Status::Ok);
-        }
-        l
-    }
-    fn set(&self, name: &str, v: f64) -> Fmi2Status {
-        unsafe { fmi2SetReal(self.c, &vr(name), 1, &v) }
-    }
-    fn get(&self, name: &str) -> f64 {
-        let mut v = f64::NAN;
-        assert_eq!(
-            unsafe { fmi2GetReal(self.c, &vr(name), 1, &mut v) },
-            Fmi2Status::Ok,
-            "{name}"
-        );
-        v
-    }
-    fn last_error(&self) -> String {
-        self.log
-            .msgs
-            .lock()
-            .unwrap()
-            .last()
-            .map(|m| m.text.clone())
-            .unwrap_or_default()
-    }
-}
-
-impl Drop for Load {
-    fn drop(&mut self) {
-        unsafe { fmi2FreeInstance(self.c) }
-    }
-}
 
 const FORCES: [&str; 6] = [
     "force_x", "force_y", "force_z", "moment_x", "moment_y", "moment_z",

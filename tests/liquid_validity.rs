@@ -6,15 +6,14 @@
 //! carry a pendulum past pi/2 refused with the last good state kept (the core, the FMU's Discard,
 //! the C ABI).
 
-use std::ffi::{CStr, CString};
+use std::ffi::CStr;
 
 mod common;
-use common::{callbacks, Log};
+use common::liquid_load::Load;
 
 use tanker_slosh::capi::*;
 use tanker_slosh::fmi2::api::*;
 use tanker_slosh::fmi2::types::*;
-use tanker_slosh::fmu::liquid_load::variables::by_name;
 use tanker_slosh::liquid::{LiquidLoad, LoadConfig, LoadInputs, MAX_COMPARTMENTS};
 use tanker_slosh::pendulum::PENDULUM_BOUND;
 use tanker_slosh::{Error, G};
@@ -173,86 +172,13 @@ fn a_step_past_the_pendulum_bound_is_refused_and_the_state_kept() {
 
 // ---- the FMU --------------------------------------------------------------------------------
 
-fn vr(name: &str) -> u32 {
-    by_name(name).unwrap_or_else(|| panic!("{name}")).vr
-}
-
-struct Fmu {
-    c: Fmi2Component,
-    log: Box<Log>,
-    _cb: Box<Fmi2CallbackFunctions>,
-}
-
-impl Fmu {
-    fn new(ty: i32) -> Self {
-        let log = Box::new(Log::default());
-        let cb = Box::new(callbacks(&log));
-        let g = CString::new(tanker_slosh::fmi2::xml::liquid_load_guid()).unwrap();
-        let c = unsafe {
-            fmi2Instantiate(
-                c"load".as_ptr(),
-                ty,
-                g.as_ptr(),
-                std::ptr::null(),
-                &*cb,
-                0,
-                1,
-            )
-        };
-        assert!(!c.is_null());
-        unsafe {
-            assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::Ok);
-            assert_eq!(fmi2EnterInitializationMode(c), Fmi2Status::Ok);
-            assert_eq!(fmi2ExitInitializationMode(c), Fmi2Status::Ok);
-        }
-        Fmu { c, log, _cb: cb }
-    }
-    fn set(&self, name: &str, v: f64) {
-        assert_eq!(
-            unsafe { fmi2SetReal(self.c, &vr(name), 1, &v) },
-            Fmi2Status::Ok
-        );
-    }
-    fn get(&self, name: &str) -> f64 {
-        let mut v = f64::NAN;
-        assert_eq!(
-            unsafe { fmi2GetReal(self.c, &vr(name), 1, &mut v) },
-            Fmi2Status::Ok
-        );
-        v
-    }
-    fn valid(&self) -> bool {
-        let mut b: Fmi2Boolean = -1;
-        assert_eq!(
-            unsafe { fmi2GetBoolean(self.c, &vr("valid"), 1, &mut b) },
-            Fmi2Status::Ok
-        );
-        b != 0
-    }
-    fn messages(&self) -> Vec<String> {
-        self.log
-            .msgs
-            .lock()
-            .unwrap()
-            .iter()
-            .map(|m| m.text.clone())
-            .collect()
-    }
-}
-
-impl Drop for Fmu {
-    fn drop(&mut self) {
-        unsafe { fmi2FreeInstance(self.c) }
-    }
-}
-
 /// Co-Simulation: `valid` is the core's at every step, the loss is logged once with the limit,
 /// and the step past pi/2 returns Discard with terminate requested and the state kept.
 #[test]
 fn the_fmu_says_valid_and_stops_at_the_bound() {
-    let fmu = Fmu::new(FMI2_CO_SIMULATION);
+    let fmu = Load::logging(FMI2_CO_SIMULATION);
     let mut core = LiquidLoad::new(LoadConfig::default(), inputs([0.0, 2.0 * G, G])).unwrap();
-    fmu.set("specific_force_y", 2.0 * G);
+    fmu.set_ok("specific_force_y", 2.0 * G);
     assert!(fmu.valid());
     let mut discarded = false;
     for i in 0..5_000 {
@@ -307,7 +233,7 @@ fn the_fmu_says_valid_and_stops_at_the_bound() {
 /// bound ends in terminateSimulation.
 #[test]
 fn model_exchange_asks_for_step_events_and_holds_valid_between_them() {
-    let fmu = Fmu::new(FMI2_MODEL_EXCHANGE);
+    let fmu = Load::logging(FMI2_MODEL_EXCHANGE);
     let n = tanker_slosh::fmu::liquid_load::N_STATES;
     let completed = || {
         let (mut enter, mut term): (Fmi2Boolean, Fmi2Boolean) = (-1, -1);

@@ -6,6 +6,7 @@
 
 pub mod contract;
 pub mod fmi3;
+pub mod liquid_load;
 
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::sync::Mutex;

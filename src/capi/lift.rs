@@ -9,8 +9,8 @@
 use std::ffi::{c_char, CString};
 
 use super::{
-    code_error, guard, inputs_of, null, outputs_of, set_thread_error, status_of, TankerInputs,
-    TankerOutputs, TankerParams, TankerStatus,
+    code_error, guard, inputs_of, null, outputs_of, set_thread_error, status_of, write_result,
+    TankerInputs, TankerOutputs, TankerParams, TankerStatus,
 };
 use crate::tyre::{Tyres, TyresPerSide};
 use crate::vehicle::lift::{Contact, Drive, LiftConfig, LiftModel, Phase};
@@ -390,29 +390,18 @@ pub extern "C" fn tanker_tilt(
             return null("out");
         }
         let r = TankerParams::to_config(params)
-            .and_then(|config| crate::rollover::tilt_table::tilt_table(config, fill, rate));
-        match r {
-            Ok(t) => {
-                // SAFETY: checked non-NULL.
-                unsafe {
-                    out.write(TankerTilt {
-                        angle: t.angle,
-                        tan_tilt: t.tan_tilt(),
-                        roll_angle: t.roll_angle,
-                        cg_height: t.cg_height,
-                        rigid_t_over_2h: t.rigid_t_over_2h,
-                        valid: i32::from(t.left_validity.is_none()),
-                        invalid_angle: t.left_validity.map_or(f64::NAN, |(a, _)| a),
-                        invalid_reason: reason_buffer(t.left_validity.map_or("", |(_, w)| w)),
-                    })
-                };
-                TankerStatus::TankerOk
-            }
-            Err(e) => {
-                set_thread_error(&e.to_string());
-                status_of(&e)
-            }
-        }
+            .and_then(|config| crate::rollover::tilt_table::tilt_table(config, fill, rate))
+            .map(|t| TankerTilt {
+                angle: t.angle,
+                tan_tilt: t.tan_tilt(),
+                roll_angle: t.roll_angle,
+                cg_height: t.cg_height,
+                rigid_t_over_2h: t.rigid_t_over_2h,
+                valid: i32::from(t.left_validity.is_none()),
+                invalid_angle: t.left_validity.map_or(f64::NAN, |(a, _)| a),
+                invalid_reason: reason_buffer(t.left_validity.map_or("", |(_, w)| w)),
+            });
+        write_result(out, r)
     })
 }
 
@@ -541,16 +530,6 @@ pub extern "C" fn tanker_lift_threshold(
                 runs: u32::try_from(th.runs).unwrap_or(u32::MAX),
             })
         })();
-        match r {
-            Ok(t) => {
-                // SAFETY: checked non-NULL.
-                unsafe { out.write(t) };
-                TankerStatus::TankerOk
-            }
-            Err(e) => {
-                set_thread_error(&e.to_string());
-                status_of(&e)
-            }
-        }
+        write_result(out, r)
     })
 }

@@ -311,6 +311,22 @@ fn set_thread_error(msg: &str) {
     LAST_ERROR.with(|e| *e.borrow_mut() = c);
 }
 
+/// Writes a function's result to `out` (checked non-NULL by the caller) and returns TankerOk, or
+/// keeps the error as the thread's last error and returns its status.
+fn write_result<T>(out: *mut T, r: Result<T, crate::Error>) -> TankerStatus {
+    match r {
+        Ok(v) => {
+            // SAFETY: the caller checked `out` for NULL.
+            unsafe { out.write(v) };
+            TankerStatus::TankerOk
+        }
+        Err(e) => {
+            set_thread_error(&e.to_string());
+            status_of(&e)
+        }
+    }
+}
+
 fn status_of(e: &crate::Error) -> TankerStatus {
     match e {
         crate::Error::Param(_) | crate::Error::NonFiniteOutput { .. } => {
@@ -1039,17 +1055,7 @@ pub extern "C" fn tanker_threshold(
                 warn_amplification_clamped: th.warnings.amplification_clamped as i32,
             })
         })();
-        match result {
-            Ok(t) => {
-                // SAFETY: checked non-NULL.
-                unsafe { out.write(t) };
-                TankerStatus::TankerOk
-            }
-            Err(e) => {
-                set_thread_error(&e.to_string());
-                status_of(&e)
-            }
-        }
+        write_result(out, result)
     })
 }
 

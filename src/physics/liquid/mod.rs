@@ -328,16 +328,14 @@ impl LiquidLoad {
 
     /// dx/dt at state `x` with the current inputs.
     pub fn rhs(&self, x: &LoadState) -> LoadState {
-        let eq = equations!(self);
-        rhs_of(eq.bodies, eq.held, x)
+        rhs_of(&self.bodies, &self.held, x)
     }
 
     /// dx/dt at the current time, state and inputs.
     pub fn derivative(&mut self) -> LoadState {
-        *self.k_first.get_or_insert_with(|| {
-            let eq = equations!(self);
-            rhs_of(eq.bodies, eq.held, &self.x)
-        })
+        *self
+            .k_first
+            .get_or_insert_with(|| rhs_of(&self.bodies, &self.held, &self.x))
     }
 
     /// The outputs at state `x` (and the current surge states) with the current inputs (not

@@ -393,15 +393,30 @@ pub fn tilt_panel<'a>(
     }
 }
 
+/// The tilt table of `config` (its truck, tank, liquid and slosh damping) at volume fill `fill`
+/// and tilt rate `rate` [rad/s], beside the same truck's steady-turn threshold [g] (section 9, in
+/// `config`'s mode, vehicle by default): one point of `tanker tilt --plot` and one row of the
+/// report's study 13.
+pub fn tilt_beside_steady_turn(
+    config: ModelConfig,
+    fill: f64,
+    rate: f64,
+) -> Result<(TiltTable, f64), tanker_slosh::Error> {
+    let t = tilt_table(config, fill, rate)?;
+    let model = tanker_slosh::Model::with_inputs(
+        config,
+        tanker_slosh::Inputs {
+            fill,
+            ..tanker_slosh::Inputs::default()
+        },
+    )?;
+    let steady = tanker_slosh::rollover::dynamic::steady_state_threshold(&model)?;
+    Ok((t, steady.g()))
+}
+
 /// The figure of `tanker tilt --plot`: [`tilt_panel`] for both cargoes, against the steady-turn
 /// threshold [g] of the same truck in vehicle mode at the default speed (section 9).
-fn tilt_plot(
-    path: &std::path::Path,
-    run: &dyn Fn(LiquidModel, f64) -> Result<TiltTable, String>,
-    section: tanker_slosh::TankSection,
-    truck: tanker_slosh::TruckParams,
-    damping: f64,
-) -> Result<(), String> {
+fn tilt_plot(path: &std::path::Path, base: ModelConfig, rate: f64) -> Result<(), String> {
     use crate::report::plot::figure;
     let fills: Vec<f64> = (1..=9).map(|i| f64::from(i) / 10.0).collect();
     let mut series = Vec::new();
@@ -414,33 +429,18 @@ fn tilt_plot(
             invalid: Vec::new(),
         };
         for &fill in &fills {
-            let t = run(liquid, fill)?;
+            let config = ModelConfig { liquid, ..base };
+            let (t, steady) =
+                tilt_beside_steady_turn(config, fill, rate).map_err(|e| e.to_string())?;
             s.tan.push(t.tan_tilt());
             s.rigid.push(t.rigid_t_over_2h);
             s.invalid.push(t.left_validity.is_some());
-            let cfg = ModelConfig {
-                tank: section,
-                liquid,
-                slosh_damping_ratio: damping,
-                truck,
-                ..ModelConfig::default()
-            };
-            let model = tanker_slosh::Model::with_inputs(
-                cfg,
-                tanker_slosh::Inputs {
-                    fill,
-                    ..tanker_slosh::Inputs::default()
-                },
-            )
-            .map_err(|e| e.to_string())?;
-            let st = tanker_slosh::rollover::dynamic::steady_state_threshold(&model)
-                .map_err(|e| e.to_string())?;
-            s.steady.push(st.g());
+            s.steady.push(steady);
             eprintln!(
                 "tanker: {} fill {fill:.1}: tan(tilt) {:.4}, steady-turn threshold {:.4} g, rigid vehicle T/(2h) {:.4}{}",
                 liquid.name(),
                 t.tan_tilt(),
-                st.g(),
+                steady,
                 t.rigid_t_over_2h,
                 t.left_validity
                     .map(|(a, why)| format!(" (left the model's range at {:.2} deg: {why})", a.to_degrees()))
@@ -522,22 +522,19 @@ pub fn tilt(args: &TiltArgs) -> Result<(), String> {
     })?;
     let section = args.tank.section()?;
     let rate = args.rate.to_radians();
-    let run = |liquid: LiquidModel, fill: f64| -> Result<TiltTable, String> {
-        let config = ModelConfig {
-            tank: section,
-            liquid,
-            slosh_damping_ratio: args.damping,
-            truck,
-            ..ModelConfig::default()
-        };
-        tilt_table(config, fill, rate).map_err(|e| e.to_string())
+    let base = ModelConfig {
+        tank: section,
+        slosh_damping_ratio: args.damping,
+        truck,
+        ..ModelConfig::default()
     };
     if let Some(path) = &args.plot {
-        return tilt_plot(path, &run, section, truck, args.damping);
+        return tilt_plot(path, base, rate);
     }
-    let t = run(liquid, args.tank.fill)?;
+    let t = tilt_table(ModelConfig { liquid, ..base }, args.tank.fill, rate)
+        .map_err(|e| e.to_string())?;
     let (angle, roll, h) = (t.angle, t.roll_angle, t.cg_height);
-    let ratio = truck.track_width / (2.0 * h);
+    let ratio = t.rigid_t_over_2h;
     let r = TiltResult {
         vehicle: "single-unit",
         fill: args.tank.fill,

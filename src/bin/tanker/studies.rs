@@ -1810,7 +1810,6 @@ impl TiltStudy {
 
 /// Runs study 13 (one `tick` per row).
 pub fn tilt_study(tick: Tick) -> Result<TiltStudy, Error> {
-    use tanker_slosh::rollover::{dynamic::steady_state_threshold, tilt_table::tilt_table};
     let cases: Vec<(LiquidModel, f64)> = [LiquidModel::Sloshing, LiquidModel::Rigid]
         .into_iter()
         .flat_map(|l| TILT_FILLS.map(|f| (l, f)))
@@ -1824,22 +1823,15 @@ pub fn tilt_study(tick: Tick) -> Result<TiltStudy, Error> {
                 slosh_damping_ratio: TILT_DAMPING,
                 ..ModelConfig::default()
             };
-            let t = tilt_table(config, fill, TILT_RATE_DEG.to_radians())?;
-            let model = Model::with_inputs(
-                config,
-                Inputs {
-                    fill,
-                    ..Inputs::default()
-                },
-            )?;
-            let steady = steady_state_threshold(&model)?;
+            let (t, steady_turn_g) =
+                crate::lift::tilt_beside_steady_turn(config, fill, TILT_RATE_DEG.to_radians())?;
             tick();
             Ok(TiltRow {
                 volume_fill: fill,
                 liquid: liquid.name(),
                 angle_deg: t.angle.to_degrees(),
                 tan_tilt: t.tan_tilt(),
-                steady_turn_g: steady.g(),
+                steady_turn_g,
                 rigid_t_over_2h: t.rigid_t_over_2h,
                 invalid_at_deg: t.left_validity.map(|(a, _)| a.to_degrees()),
                 invalid_reason: t.left_validity.map(|(_, w)| w),

@@ -2,7 +2,7 @@
 //! on this binary gives repeatable costs where wall-clock timing on a loaded machine does not.
 //!
 //!   steps <what> <n> [method]
-//!     what = rhs | rhs_chain | reference | core | load | load_surge | articulated | fmi | fmi_held | fmi_articulated | instantiate
+//!     what = rhs | rhs_chain | reference | core | load | fmi_load | load_surge | articulated | fmi | fmi_held | fmi_articulated | instantiate
 //!     n = evaluations, 1 ms steps or fmi2Instantiate + fmi2FreeInstance pairs
 //!     method (core only) = auto | dopri5 | rk4 | bs3 (default auto)
 //!
@@ -90,6 +90,10 @@ fn main() {
             let (force, evals) = serpentine::load_element(n);
             println!("load x{n}: {evals} evaluations, lateral force {force}");
         }
+        "fmi_load" => {
+            let force = serpentine::fmi_load_element(n);
+            println!("fmi_load x{n}: lateral force {force}");
+        }
         "load_surge" => {
             let (force, evals) = serpentine::load_element_surge(n);
             println!("load_surge x{n}: {evals} evaluations, lateral force {force}");
@@ -122,7 +126,7 @@ fn main() {
             let roll = Fmu::ready_vehicle(2).serpentine(n, false);
             println!("{what} x{n}: roll {roll}");
         }
-        _ => panic!("what = rhs | rhs_chain | reference | core | load | load_surge | articulated | fmi | fmi_held | fmi_articulated | instantiate"),
+        _ => panic!("what = rhs | rhs_chain | reference | core | load | fmi_load | load_surge | articulated | fmi | fmi_held | fmi_articulated | instantiate"),
     }
 }
 

@@ -484,6 +484,15 @@ fn bad_input_is_refused_and_the_state_kept() {
         "an overflowing output is refused"
     );
     assert_eq!(e.snapshot(), snap);
+    // Finite inputs whose sum overflows are refused at the inputs, naming the largest.
+    let mut bad = e.inputs();
+    bad.motion.specific_force = [1.5e308, 1.7e308, 9.81];
+    let msg = e.set_inputs(bad).unwrap_err().to_string();
+    assert!(
+        msg.contains("specific_force_y") && msg.contains("overflow"),
+        "{msg}"
+    );
+    assert_eq!(e.snapshot(), snap);
     let msg = LiquidLoad::new(
         LoadConfig {
             origin: [0.0, 60.0, 0.0],
@@ -739,6 +748,9 @@ fn kept_terms_follow_every_change_of_inputs_fills_and_configuration() {
             bits(b.pendulum_angles.as_slice()),
             "{what}"
         );
+        // Every other output too (rates, frequencies, surge, validity): those the parameters fix
+        // are written with them, the others at each evaluation.
+        assert_eq!(a, b, "{what}: every output");
         let x = *e.state();
         assert_eq!(
             bits(e.rhs(&x).as_slice()),
@@ -782,8 +794,16 @@ fn kept_terms_follow_every_change_of_inputs_fills_and_configuration() {
     assert!(e.set_inputs(bad).is_err());
     same(&mut e, "after refused fills");
     e.set_config(LoadConfig {
+        longitudinal_slosh: true,
+        ..*e.config()
+    })
+    .unwrap();
+    e.step(0.05).unwrap();
+    same(&mut e, "after longitudinal slosh on and a step");
+    e.set_config(LoadConfig {
         load_mode: LoadMode::Full,
         compartments: 1,
+        longitudinal_slosh: false,
         ..*e.config()
     })
     .unwrap();

@@ -134,7 +134,7 @@ fn a_step_past_the_pendulum_bound_is_refused_and_the_state_kept() {
         let mut e = LiquidLoad::new(base, inputs([0.0, 2.0 * G, G])).unwrap();
         let mut refused = false;
         for _ in 0..5_000 {
-            let (t, x, o) = (e.time(), *e.state(), e.outputs());
+            let (t, x, o) = (e.time(), *e.state(), *e.outputs());
             match e.step(H) {
                 Ok(_) => {
                     let n = base.compartments;
@@ -153,7 +153,7 @@ fn a_step_past_the_pendulum_bound_is_refused_and_the_state_kept() {
                     assert!((1..=base.compartments).contains(&compartment));
                     assert!(angle.abs() > PENDULUM_BOUND, "{angle}");
                     assert_eq!(time, t);
-                    assert_eq!((e.time(), *e.state(), e.outputs()), (t, x, o));
+                    assert_eq!((e.time(), *e.state(), *e.outputs()), (t, x, o));
                     assert!(!e.outputs().valid(), "invalid since 0.5 rad");
                     refused = true;
                     break;
@@ -366,13 +366,13 @@ fn the_c_abi_says_valid_and_refuses_the_bound() {
 fn a_step_of_no_length_is_refused_by_name() {
     let mut e = LiquidLoad::new(LoadConfig::default(), inputs([0.0, 2.0, G])).unwrap();
     e.step(H).unwrap();
-    let (t, x, o) = (e.time(), *e.state(), e.outputs());
+    let (t, x, o) = (e.time(), *e.state(), *e.outputs());
     for dt in [0.0, -1e-3, f64::NAN, f64::INFINITY] {
         let err = e.step(dt).unwrap_err().to_string();
         assert!(
             err.contains("step size") && err.contains("must be finite and > 0"),
             "{err}"
         );
-        assert_eq!((e.time(), *e.state(), e.outputs()), (t, x, o));
+        assert_eq!((e.time(), *e.state(), *e.outputs()), (t, x, o));
     }
 }

@@ -499,7 +499,7 @@ fn overflowing_wrench_is_refused_by_name() {
     x1[0] = good[0];
     x1[1] = good[1];
     e.set_state(&x1).unwrap();
-    let before = e.outputs();
+    let before = *e.outputs();
     // theta'^2 m_p overflows: the centripetal force along the ellipse's normal is infinite.
     let mut bad = x1;
     bad[1] = 1e160;
@@ -508,7 +508,7 @@ fn overflowing_wrench_is_refused_by_name() {
     assert!(err.contains("output force_x = "), "{err}");
     assert!(err.contains("inf") || err.contains("NaN"), "{err}");
     assert_eq!(*e.state(), x1);
-    assert_eq!(e.outputs(), before);
+    assert_eq!(*e.outputs(), before);
     let mut big = x1;
     big[1] = 1e100;
     e.set_state(&big).unwrap();

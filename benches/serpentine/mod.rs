@@ -240,6 +240,52 @@ pub fn load_element_surge(n: usize) -> (f64, u64) {
     load_element_with(config, -0.3 * tanker_slosh::G, n)
 }
 
+/// [`load_element`] through fmi2* (LiquidLoad.fmu's Co-Simulation, instantiated by its GUID):
+/// the nine kinematic inputs set in one fmi2SetReal, fmi2DoStep, the six wrench components read
+/// in one fmi2GetReal. Returns the last lateral force.
+pub fn fmi_load_element(n: usize) -> f64 {
+    use tanker_slosh::fmu::liquid_load::variables::by_name as load_var;
+    use tanker_slosh::liquid::{KINEMATIC_INPUTS, WRENCH_OUTPUTS};
+    let host = Host {
+        guid: CString::new(tanker_slosh::fmi2::xml::liquid_load_guid()).unwrap(),
+        ..Host::new()
+    };
+    let vr = |n: &str| load_var(n).unwrap_or_else(|| panic!("no variable {n}")).vr;
+    let ins = KINEMATIC_INPUTS.map(vr);
+    let outs = WRENCH_OUTPUTS.map(vr);
+    let mut w = [0.0; 6];
+    unsafe {
+        let c = host.instantiate();
+        assert!(!c.is_null());
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::Ok);
+        assert_eq!(fmi2EnterInitializationMode(c), Fmi2Status::Ok);
+        assert_eq!(fmi2ExitInitializationMode(c), Fmi2Status::Ok);
+        for k in 0..n {
+            let t = k as f64 * STEP;
+            let (s, co) = (0.4 * t).sin_cos();
+            let g = tanker_slosh::G;
+            let u = [
+                0.0,
+                0.27 * g * s,
+                g,
+                0.02 * co,
+                0.0,
+                0.1 * s,
+                -0.008 * s,
+                0.0,
+                0.04 * co,
+            ];
+            let st = fmi2SetReal(c, ins.as_ptr(), 9, u.as_ptr());
+            let sd = fmi2DoStep(c, t, STEP, 1);
+            let sg = fmi2GetReal(c, outs.as_ptr(), 6, w.as_mut_ptr());
+            assert!(st == Fmi2Status::Ok && sd == Fmi2Status::Ok && sg == Fmi2Status::Ok);
+            black_box(&w);
+        }
+        fmi2FreeInstance(c);
+    }
+    w[1]
+}
+
 fn load_element_with(config: tanker_slosh::liquid::LoadConfig, fx: f64, n: usize) -> (f64, u64) {
     use tanker_slosh::liquid::{LiquidLoad, LoadInputs};
     let mut e = LiquidLoad::new(config, LoadInputs::default()).unwrap();

@@ -465,7 +465,7 @@ pub fn run(args: &LoadArgs) -> Result<(), String> {
         if let Some(w) = sink.as_mut() {
             writeln!(w, "{line}").map_err(crate::write_error)?;
         }
-        last = o;
+        last = *o;
         if let Some(&(_, next, _)) = motion.rows.get(i + 1) {
             match e.step(next - t) {
                 Ok(_) => {}

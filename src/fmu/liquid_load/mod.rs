@@ -108,7 +108,26 @@ impl Default for LoadFmuInputs {
 impl LoadFmuInputs {
     /// Every input checked, `fill_1`..`fill_4` whether or not they are read (an error names the
     /// variable, the value and the limit).
+    #[inline]
     pub fn validate(&self) -> Result<(), ParamError> {
+        // As the core's inputs (`LoadInputs::validate`): a finite sum and fills in [0, 1] pass;
+        // anything else looks for the culprit.
+        let fraction = |f: &f64| (0.0..=1.0).contains(f);
+        let ok = self.kinematics.iter().sum::<f64>().is_finite()
+            && fraction(&self.fill)
+            && self.fills.iter().all(fraction);
+        if ok {
+            Ok(())
+        } else {
+            self.culprit()
+        }
+    }
+
+    /// The first input that [`LoadFmuInputs::validate`] refuses, by name with its limit (the core
+    /// names the largest kinematic input when only their sum overflows).
+    #[cold]
+    #[inline(never)]
+    fn culprit(&self) -> Result<(), ParamError> {
         for (name, v) in KINEMATIC_INPUTS.iter().zip(self.kinematics) {
             check_finite(name, v)?;
         }
@@ -116,7 +135,7 @@ impl LoadFmuInputs {
         for (name, v) in FILL_NAMES.iter().zip(self.fills) {
             check_fraction(name, v)?;
         }
-        Ok(())
+        self.load_inputs(CompartmentFills::Individual).validate()
     }
 
     /// The core's inputs under `fills`.
@@ -278,7 +297,7 @@ impl Element {
 
     /// Output `i` of [`OUTPUT_NAMES`] at the current time, state and inputs.
     pub fn output(&self, i: usize) -> f64 {
-        output_value(&self.model.outputs(), i)
+        output_value(self.model.outputs(), i)
     }
 
     /// Calculated parameter `j` (see [`payload_value`]).

@@ -233,21 +233,43 @@ impl LoadInputs {
     }
 
     /// Validates the inputs (finite kinematics; fills in [0, 1]).
+    #[inline]
     pub fn validate(&self) -> Result<(), ParamError> {
         // A sum of finite values is finite unless it overflows; only a non-finite sum (or a fill
         // out of [0, 1]) looks for the culprit.
-        let k = self.kinematics();
         let fills_ok = self.fills.iter().all(|f| (0.0..=1.0).contains(f));
-        if k.iter().sum::<f64>().is_finite() && fills_ok {
-            return Ok(());
+        if self.kinematics().iter().sum::<f64>().is_finite() && fills_ok {
+            Ok(())
+        } else {
+            Err(self.culprit())
         }
-        for (name, v) in KINEMATIC_INPUTS.iter().zip(k) {
-            check_finite(name, v)?;
-        }
-        for (k, f) in self.fills.iter().enumerate() {
-            check_fraction(FILL_NAMES[k], *f)?;
-        }
-        Ok(())
+    }
+
+    /// The refusal of inputs that [`LoadInputs::validate`] found wrong: the first non-finite
+    /// kinematic input, else the first fill out of [0, 1], else the largest input (a sum that
+    /// overflows).
+    #[cold]
+    #[inline(never)]
+    fn culprit(&self) -> ParamError {
+        let k = self.kinematics();
+        KINEMATIC_INPUTS
+            .iter()
+            .zip(k)
+            .find_map(|(name, v)| check_finite(name, v).err())
+            .or_else(|| {
+                self.fills
+                    .iter()
+                    .enumerate()
+                    .find_map(|(k, f)| check_fraction(FILL_NAMES[k], *f).err())
+            })
+            .unwrap_or_else(|| {
+                let (name, v) = KINEMATIC_INPUTS
+                    .iter()
+                    .zip(k)
+                    .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+                    .expect("nine inputs");
+                ParamError::new(name, v, "makes the inputs' sum overflow (beyond 1e308)")
+            })
     }
 }
 

@@ -171,8 +171,8 @@ impl LiquidLoad {
         &self.u
     }
     /// The outputs at the current time, state and inputs.
-    pub fn outputs(&self) -> LoadOutputs {
-        self.outputs
+    pub fn outputs(&self) -> &LoadOutputs {
+        &self.outputs
     }
 
     /// The rigid payload of compartment `k` (0-based) at its current fill: what the host carries
@@ -201,9 +201,6 @@ impl LiquidLoad {
     /// non-finite) nothing changes.
     pub fn set_inputs(&mut self, inputs: LoadInputs) -> Result<(), Error> {
         inputs.validate()?;
-        if inputs == self.inputs {
-            return Ok(());
-        }
         if inputs.fills != self.inputs.fills {
             // New pendulums (and perhaps states at rest): the rare path, with a whole copy to put
             // back.
@@ -215,18 +212,19 @@ impl LiquidLoad {
                 .and_then(|()| self.refresh())
                 .inspect_err(|_| *self = before);
         }
+        if inputs.motion == self.inputs.motion {
+            return Ok(());
+        }
         // The kinematics alone: the outputs at the new inputs, written in place and checked (on
-        // refusal the old inputs' outputs are written back).
-        let old = self.inputs;
-        self.inputs = inputs;
-        self.hold();
+        // refusal the kept inputs' terms and outputs are written back).
+        self.hold_motion(&inputs.motion);
         let xdot = equations!(self).evaluate(&self.x, &self.u, &mut self.outputs);
-        if let Err(e) = check_outputs(&self.outputs) {
-            self.inputs = old;
+        if let Err(e) = check_outputs(&self.outputs, self.config.compartments) {
             self.hold();
             self.restore_outputs();
             return Err(e);
         }
+        self.inputs = inputs;
         // The evaluation gave the integrator's first stage at the new inputs, too.
         self.k_first = Some(xdot);
         Ok(())
@@ -322,6 +320,7 @@ impl LiquidLoad {
             }
             self.pendulums[k] = p;
         }
+        self.outputs = equations!(self).fixed_outputs();
         self.hold();
         Ok(())
     }
@@ -347,14 +346,26 @@ impl LiquidLoad {
     /// Computes the terms that the inputs fix for every evaluation ([`Hold`]): wherever the
     /// inputs, the bodies or the configuration change.
     fn hold(&mut self) {
+        let motion = self.inputs.motion;
+        self.hold_motion(&motion);
+    }
+
+    /// [`LiquidLoad::hold`] for the motion `motion` (that of inputs not yet kept).
+    fn hold_motion(&mut self, motion: &Motion) {
         let c = &self.config;
-        held_terms(
-            &mut self.held,
-            &self.bodies,
-            c.compartments,
-            c.load_mode,
-            &self.inputs.motion.field(),
-        );
+        let field = motion.field();
+        // One compartment gets a loop that the compiler sees end at one (as in `evaluate`).
+        if c.compartments == 1 {
+            held_terms::<1, f64>(&mut self.held, &self.bodies, 1, c.load_mode, field);
+        } else {
+            held_terms::<MAX_COMPARTMENTS, f64>(
+                &mut self.held,
+                &self.bodies,
+                c.compartments,
+                c.load_mode,
+                field,
+            );
+        }
     }
 
     /// The outputs and dx/dt at state `x` with the current inputs, from one evaluation of each
@@ -364,7 +375,7 @@ impl LiquidLoad {
     }
 
     fn evaluate_with(&self, x: &LoadState, u: &[f64; SURGE_STATES]) -> (LoadOutputs, LoadState) {
-        let mut o = LoadOutputs::default();
+        let mut o = self.outputs;
         let xdot = equations!(self).evaluate(x, u, &mut o);
         (o, xdot)
     }
@@ -373,7 +384,7 @@ impl LiquidLoad {
     /// when any is not finite: every change goes through here.
     fn refresh(&mut self) -> Result<(), Error> {
         let (o, xdot) = self.evaluate_at(&self.x);
-        check_outputs(&o)?;
+        check_outputs(&o, self.config.compartments)?;
         (self.outputs, self.k_first) = (o, Some(xdot));
         Ok(())
     }
@@ -414,21 +425,23 @@ impl LiquidLoad {
             self.advance::<{ 2 * MAX_COMPARTMENTS }>(dt)
         };
         let refused = match advanced {
-            Ok((stats, solver, t, x, k_end)) => match check_outputs(&self.outputs) {
-                Err(e) => Err(e),
-                Ok(()) => match past_bound(&x, n) {
-                    Some(k) => Err(Error::PendulumBound {
-                        compartment: k + 1,
-                        angle: x[2 * k],
-                        time: self.time,
-                    }),
-                    None => {
-                        (self.time, self.x, self.k_first) = (t, x, k_end);
-                        self.solver = solver;
-                        return Ok(stats);
-                    }
-                },
-            },
+            Ok((stats, solver, t, x, k_end)) => {
+                match check_outputs(&self.outputs, self.config.compartments) {
+                    Err(e) => Err(e),
+                    Ok(()) => match past_bound(&x, n) {
+                        Some(k) => Err(Error::PendulumBound {
+                            compartment: k + 1,
+                            angle: x[2 * k],
+                            time: self.time,
+                        }),
+                        None => {
+                            (self.time, self.x, self.k_first) = (t, x, k_end);
+                            self.solver = solver;
+                            return Ok(stats);
+                        }
+                    },
+                }
+            }
             Err(e) => Err(e.into()),
         };
         if let Some(u) = kept_surge {
@@ -456,10 +469,10 @@ impl LiquidLoad {
         let widen = |v: &SVector<f64, N>| LoadState::from_fn(|i, _| if i < N { v[i] } else { 0.0 });
         let (mut t, mut x) = (self.time, narrow(&self.x));
         let mut k = self.k_first.as_ref().map(narrow);
-        let mut solver = self.solver;
         let outputs = &mut self.outputs;
         // A successful call's last evaluation is its last stage, f(t_end, x_end), which writes
         // the outputs there.
+        let mut solver = self.solver;
         let stats = solver.advance_marked(
             |_, x, last| {
                 if last {
@@ -583,8 +596,9 @@ impl LiquidLoad {
         let xd: [Dual; 8] = std::array::from_fn(|i| Dual::new(x[i], dx[i]));
         let n = self.config.compartments;
         let mut held = Hold::default();
-        held_terms(&mut held, &self.bodies, n, self.config.load_mode, &field);
-        let (w, thdd) = wrench_of(&self.bodies, &self.surge, &held, n, &xd, ud);
+        held_terms::<MAX_COMPARTMENTS, _>(&mut held, &self.bodies, n, self.config.load_mode, field);
+        let (w, thdd) =
+            wrench_of::<MAX_COMPARTMENTS, _>(&self.bodies, &self.surge, &held, n, &xd, ud);
         let mut xdot = LoadState::zeros();
         for c in 0..n {
             if self.bodies[c].m_p > 0.0 {
@@ -700,30 +714,47 @@ impl<'a> Equations<'a> {
         }
     }
 
-    /// The outputs at state `x` and surge state `u`, written into `o` (not checked), and dx/dt
-    /// there, from one evaluation of each compartment (the wrench's evaluation yields th'' too).
+    /// The outputs that depend on the state at state `x` and surge state `u`, written into `o`
+    /// (not checked), and dx/dt there, from one evaluation of each compartment (the wrench's
+    /// evaluation yields th'' too).
     #[inline(always)]
     fn evaluate(&self, x: &LoadState, u: &[f64; SURGE_STATES], o: &mut LoadOutputs) -> LoadState {
-        let (w, thdd) = wrench_of(
+        // One compartment (the single unit's tank) gets loops that the compiler sees end at one.
+        if self.config.compartments == 1 {
+            self.evaluate_up_to::<1>(x, u, o)
+        } else {
+            self.evaluate_up_to::<MAX_COMPARTMENTS>(x, u, o)
+        }
+    }
+
+    /// [`Equations::evaluate`] for at most C compartments.
+    #[inline(never)]
+    fn evaluate_up_to<const C: usize>(
+        &self,
+        x: &LoadState,
+        u: &[f64; SURGE_STATES],
+        o: &mut LoadOutputs,
+    ) -> LoadState {
+        let n = self.config.compartments.min(C);
+        let (w, thdd) = wrench_of::<C, f64>(
             self.bodies,
             self.surge,
             self.held,
-            self.config.compartments,
+            n,
             &x.as_slice().try_into().expect("8 states"),
             u,
         );
-        *o = LoadOutputs::default();
+        // The outputs the parameters fix are written with them ([`Equations::fixed_outputs`]).
         o.wrench = w;
+        o.invalid = None;
         let mut xdot = LoadState::zeros();
         let mut surge_breach = None;
-        for k in 0..self.config.compartments {
+        for k in 0..n {
             o.pendulum_angles[k] = x[2 * k];
             o.pendulum_rates[k] = x[2 * k + 1];
-            o.slosh_frequencies[k] = self.pendulums[k].frequency_hz();
             o.invalid = o.invalid.or_else(|| PENDULUM_ANGLE.check(x[2 * k]));
             let sb = &self.surge[k];
             if self.config.longitudinal_slosh && sb.active() {
-                o.surge_frequencies[k] = sb.omega / (2.0 * std::f64::consts::PI);
                 let uk = &u[2 * k * MAX_BAYS..];
                 o.surge_displacements[k] =
                     (0..sb.bays).map(|j| uk[2 * j]).sum::<f64>() / sb.bays as f64;
@@ -741,6 +772,20 @@ impl<'a> Equations<'a> {
         o.invalid = o.invalid.or(surge_breach);
         xdot
     }
+
+    /// The outputs that the parameters and fills alone fix (the slosh and surge frequencies), the
+    /// others 0: what [`Equations::evaluate`] writes the state's outputs over.
+    fn fixed_outputs(&self) -> LoadOutputs {
+        let mut o = LoadOutputs::default();
+        for k in 0..self.config.compartments {
+            o.slosh_frequencies[k] = self.pendulums[k].frequency_hz();
+            let sb = &self.surge[k];
+            if self.config.longitudinal_slosh && sb.active() {
+                o.surge_frequencies[k] = sb.omega / (2.0 * std::f64::consts::PI);
+            }
+        }
+        o
+    }
 }
 
 /// What a held motion fixes for every evaluation (docs/model.md section 10.2): the specific
@@ -752,30 +797,30 @@ struct Hold<T = f64> {
 }
 
 /// Writes into `held` the terms that the held motion `field` fixes for each of the first `n`
-/// compartments under load mode `mode` ([`CompartmentBodies::held`]); the others' are left as
-/// they were (no evaluation reads them).
-fn held_terms<T: crate::vehicle::Real>(
+/// compartments (at most C) under load mode `mode` ([`CompartmentBodies::held`]); the others' are
+/// left as they were (no evaluation reads them).
+fn held_terms<const C: usize, T: crate::vehicle::Real>(
     held: &mut Hold<T>,
     bodies: &[CompartmentBodies; MAX_COMPARTMENTS],
     n: usize,
     mode: LoadMode,
-    field: &Field<T>,
+    field: Field<T>,
 ) where
     f64: std::ops::Add<T, Output = T>
         + std::ops::Sub<T, Output = T>
         + std::ops::Mul<T, Output = T>
         + std::ops::Div<T, Output = T>,
 {
-    held.field = *field;
-    for k in 0..n {
-        held.compartments[k] = bodies[k].held(field, mode == LoadMode::Increment);
+    held.field = field;
+    for k in 0..n.min(C) {
+        held.compartments[k] = bodies[k].held(&held.field, mode == LoadMode::Increment);
     }
 }
 
 /// dx/dt of the first N / 2 compartments under their held terms: a compartment without a slosh
 /// degree of freedom (beyond `compartments`, empty or full: m_p = 0) has derivative 0. The step
 /// integrates only the used compartments' states (N = 2 for one compartment, 8 for four).
-#[inline]
+#[inline(always)]
 fn rhs_of<const N: usize>(
     bodies: &[CompartmentBodies; MAX_COMPARTMENTS],
     held: &Hold,
@@ -794,8 +839,8 @@ fn rhs_of<const N: usize>(
 }
 
 /// The wrench about O (of the load mode `held` was built for) and each compartment's th'' at
-/// state `x` and surge state `u` under the held terms.
-fn wrench_of<T: crate::vehicle::Real>(
+/// state `x` and surge state `u` under the held terms, for the first `n` compartments (at most C).
+fn wrench_of<const C: usize, T: crate::vehicle::Real>(
     bodies: &[CompartmentBodies; MAX_COMPARTMENTS],
     surge: &[SurgeBodies; MAX_COMPARTMENTS],
     held: &Hold<T>,
@@ -811,7 +856,7 @@ where
 {
     let mut w = Wrench::zero();
     let mut thdd = [T::cst(0.0); MAX_COMPARTMENTS];
-    for k in 0..n {
+    for k in 0..n.min(C) {
         let (thdd_k, wk) =
             bodies[k].wrench_held(&held.field, &held.compartments[k], x[2 * k], x[2 * k + 1]);
         thdd[k] = thdd_k;

@@ -2,7 +2,7 @@
 //! payload the host carries in "increment" mode, the interface names of its states, and the rule
 //! that refuses a non-finite output.
 
-use super::{Vec3, Wrench, MAX_COMPARTMENTS, WRENCH_OUTPUTS};
+use super::{Vec3, Wrench, MAX_COMPARTMENTS, SURGE_MODE_NAMES, WRENCH_OUTPUTS};
 use crate::params::Breach;
 use crate::Error;
 
@@ -78,36 +78,49 @@ pub const STATE_NAMES: [&str; 2 * MAX_COMPARTMENTS] = [
     "pendulum_rate_4",
 ];
 
-/// Refuses non-finite outputs, naming the first.
-pub(super) fn check_outputs(o: &LoadOutputs) -> Result<(), Error> {
+/// Refuses non-finite outputs of the first `n` compartments (the others have no states: their
+/// outputs are 0), naming the first.
+#[inline]
+pub(super) fn check_outputs(o: &LoadOutputs, n: usize) -> Result<(), Error> {
     let w = o.wrench.components();
     let mut sum = 0.0;
-    for k in 0..6 {
-        sum += w[k];
+    for v in w {
+        sum += v;
     }
-    for k in 0..MAX_COMPARTMENTS {
+    for k in 0..n.min(MAX_COMPARTMENTS) {
         sum += o.pendulum_angles[k] + o.pendulum_rates[k] + o.surge_displacements[k];
     }
     // A sum of finite values is finite unless it overflows (beyond 1e308: refused as well); a
-    // NaN or an infinity makes it non-finite. Only then is the culprit looked for: the first
-    // non-finite output, or the largest when each is finite.
+    // NaN or an infinity makes it non-finite. Only then is the culprit looked for.
     if sum.is_finite() {
-        return Ok(());
+        Ok(())
+    } else {
+        Err(culprit(o))
     }
+}
+
+/// The refusal of outputs whose sum is not finite: the first non-finite output, or the largest
+/// when each is finite.
+#[cold]
+#[inline(never)]
+fn culprit(o: &LoadOutputs) -> Error {
+    let w = o.wrench.components();
     let states = o
         .pendulum_angles
         .into_iter()
         .zip(o.pendulum_rates)
         .flat_map(|(a, r)| [a, r]);
+    let surge = (0..MAX_COMPARTMENTS).map(|k| (&SURGE_MODE_NAMES[4 * k], o.surge_displacements[k]));
     let all = || {
         WRENCH_OUTPUTS
             .iter()
             .chain(STATE_NAMES.iter())
             .zip(w.into_iter().chain(states.clone()))
+            .chain(surge.clone())
     };
     let (output, value) = all()
         .find(|(_, v)| !v.is_finite())
         .or_else(|| all().max_by(|a, b| a.1.abs().total_cmp(&b.1.abs())))
         .expect("outputs");
-    Err(Error::NonFiniteOutput { output, value })
+    Error::NonFiniteOutput { output, value }
 }

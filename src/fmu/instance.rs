@@ -550,7 +550,26 @@ impl<F: Face> Core<F> {
     // ---- values ---------------------------------------------------------------------------------
 
     /// The row of `vr` if it exists and is served by the family `fam` (`F::family`).
+    #[inline]
     pub(crate) fn row(&self, fname: &str, fam: &str, vr: u32) -> Result<&'static Variable, Status> {
+        // The per-step case (a row of the table in the family asked for) without the refusals'
+        // formatting; everything else, by the rules below.
+        if extra::<F>(vr).is_none() {
+            if let Some(v) = self.table().get(vr as usize) {
+                let f = F::family(v.ty);
+                // Same literal first (no memcmp on the per-step path), then by content.
+                if std::ptr::eq(f, fam) || f == fam {
+                    return Ok(v);
+                }
+            }
+        }
+        self.row_refused(fname, fam, vr)
+    }
+
+    /// [`Core::row`]'s refusals (and the rows it did not take on its fast path).
+    #[cold]
+    #[inline(never)]
+    fn row_refused(&self, fname: &str, fam: &str, vr: u32) -> Result<&'static Variable, Status> {
         // LiquidLoad has no event indicators: of the face's extra variables only `time`.
         let load = self.element.is_some();
         if let Some(e) = extra::<F>(vr).filter(|e| !load || *e == Extra::Time) {
@@ -590,7 +609,20 @@ impl<F: Face> Core<F> {
     /// Whether `v` may be set now: inputs always; parameters before the end of initialization;
     /// tunable parameters also in Step Mode and Event Mode, no parameter in Continuous-Time Mode;
     /// outputs and derivatives never.
+    #[inline]
     pub(crate) fn settable(&self, fname: &str, v: &Variable) -> Result<(), Status> {
+        // Inputs always (the per-step case).
+        if v.causality == Causality::Input {
+            Ok(())
+        } else {
+            self.settable_by_phase(fname, v)
+        }
+    }
+
+    /// [`Core::settable`] for every causality.
+    #[cold]
+    #[inline(never)]
+    fn settable_by_phase(&self, fname: &str, v: &Variable) -> Result<(), Status> {
         let phase = self.state.phase();
         match (v.causality, v.variability) {
             (Causality::Output | Causality::Local | Causality::CalculatedParameter, _) => Err(self.refuse(format_args!(

@@ -272,10 +272,23 @@ impl Scenario {
         Ok(RollPlane::new(self).equilibrium_at(th_s3))
     }
 
-    /// The rigid-vehicle threshold T / (2 h) [g] of the same loads: T = sum W_i T_i / sum W_i and h
-    /// the load-weighted CG height (unsprung at R_ti, sprung at h_rci + z_ri, liquid at tank bottom
-    /// + h_cg0 of each compartment).
+    /// The rigid-vehicle threshold T / (2 h) [g] of the same loads (see
+    /// [`Scenario::rigid_track_and_cg_height`]).
     pub fn rigid_threshold(&self) -> Result<f64, ParamError> {
+        let (t, moment, wsum) = self.rigid_sums()?;
+        Ok(t / (2.0 * moment / wsum))
+    }
+
+    /// The rigid vehicle's track and centre-of-gravity height at rest [m, m]: T = sum W_i T_i /
+    /// sum W_i and h the load-weighted CG height (unsprung at R_ti, sprung at h_rci + z_ri, liquid
+    /// at tank bottom + h_cg0 of each compartment).
+    pub fn rigid_track_and_cg_height(&self) -> Result<(f64, f64), ParamError> {
+        let (t, moment, wsum) = self.rigid_sums()?;
+        Ok((t, moment / wsum))
+    }
+
+    /// T, the weight moment sum W_j h_j [N m] and the total weight sum W_i [N] of the rigid vehicle.
+    fn rigid_sums(&self) -> Result<(f64, f64, f64), ParamError> {
         self.validate()?;
         let v = &self.vehicle;
         let sec = self.tank.section();
@@ -295,7 +308,7 @@ impl Scenario {
             let lv = sec.level_at_height(height_fraction(self.fills[c]));
             moment += ld.w_liquid[c] * (v.tank_bottom + lv.h_cg0);
         }
-        Ok(t / (2.0 * moment / wsum))
+        Ok((t, moment, wsum))
     }
 
     /// Residual of (10)-(11) at `eq`, evaluated term by term from docs/model.md section 3 (independently

@@ -673,6 +673,70 @@ typedef struct TankerThreshold {
 } TankerThreshold;
 
 /**
+ * The tractor-semitrailer's tilt-table result (tanker_semitrailer_tilt; docs/model.md section
+ * 11.3): section 3's quasi-static roll-plane model on the tilted table, linear in the roll angles
+ * (its quasi-static answer, not the exact trigonometry of the single unit's tanker_tilt).
+ */
+typedef struct TankerSemitrailerTilt {
+  /**
+   * The table's angle where the vehicle rolls over (axles 2 and 3 both lifted, or an earlier
+   * peak of section 3's a_y) [rad].
+   */
+  double angle;
+  /**
+   * tan(angle) [-]: the lateral acceleration in g that the table stands for quasi-statically.
+   */
+  double tan_tilt;
+  /**
+   * The axle (1, 2, 3) that lifts first, 0 when none lifts before the roll-over.
+   */
+  int32_t first_lift_axle;
+  /**
+   * The table's angle at that first lift [rad] (NaN when none).
+   */
+  double first_lift_angle;
+  /**
+   * The axle whose lift completed axles 2 and 3 at `angle`, 0 when a_y peaked earlier or
+   * they never both lifted.
+   */
+  int32_t last_lift_axle;
+  /**
+   * 1 for each axle (1..3) whose inner wheels are lifted at `angle`.
+   */
+  int32_t lifted[3];
+  /**
+   * 1 when section 3's a_y peaked before axles 2 and 3 had both lifted (the roll-over is there).
+   */
+  int32_t peaked;
+  /**
+   * Roll angles relative to the table at `angle`: sprung th_s1..th_s3, unsprung th_u1..th_u3 [rad].
+   */
+  double roll[6];
+  /**
+   * Section 3's steady-turn threshold of the same vehicle and loading (level road) [g].
+   */
+  double steady_turn;
+  /**
+   * Height of the whole vehicle's centre of gravity at rest above the road [m].
+   */
+  double cg_height;
+  /**
+   * The rigid vehicle's T / (2 h) of the same loads, for comparison [-].
+   */
+  double rigid_t_over_2h;
+  /**
+   * 1 when nothing limits the answer, else 0 (then the angle is an estimate): section 3's
+   * warnings at the angle (e.g. a roll above 0.2 rad), a path on which axles 2 and 3 never
+   * both lifted, broken parameter limits.
+   */
+  int32_t valid;
+  /**
+   * The first of those reasons, NUL-terminated ("" when valid).
+   */
+  char invalid_reason[TANKER_REASON_LEN];
+} TankerSemitrailerTilt;
+
+/**
  * Yaw-plane, inertia and damping data of the tractor-semitrailer (docs/model.md section 8.7).
  */
 typedef struct TankerYawPlaneParams {
@@ -1293,6 +1357,23 @@ enum TankerStatus tanker_threshold(const struct TankerSemitrailerParams *params,
                                    int32_t method,
                                    int32_t paper_centroid,
                                    struct TankerThreshold *out);
+
+/**
+ * The tilt-table test (SAE J2180, ISO 16333, UN ECE R111) of the tractor tank-semitrailer
+ * `params` with paper tank `tank` (1..5 = T1..T5), all compartments at volume fraction `fill`,
+ * through section 3's quasi-static model: on a plane tilted by th its equations are section 3's
+ * steady turn at a_y = tan(th) with every roll stiffness divided by cos(th), and the angle is the
+ * fixed point th = atan(A(th)) of that threshold A (to 1e-10 rad). `method` is a
+ * TankerThresholdMethod value, ordinary (rigid liquid) or quasi-static (the improved method is
+ * refused: its coefficients are peaks of sloshing in a turn); `paper_centroid` nonzero uses the
+ * paper's eq (8) centroid. A fixed point that does not converge is refused naming "tilt angle".
+ */
+enum TankerStatus tanker_semitrailer_tilt(const struct TankerSemitrailerParams *params,
+                                          int32_t tank,
+                                          double fill,
+                                          int32_t method,
+                                          int32_t paper_centroid,
+                                          struct TankerSemitrailerTilt *out);
 
 /**
  * Fills `out` with the default articulated model: vehicle mode, tank T3, sloshing cargo, paper

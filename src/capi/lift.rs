@@ -362,7 +362,7 @@ pub struct TankerTilt {
 pub const TANKER_REASON_LEN: usize = 96;
 
 /// `text` as a NUL-terminated C buffer, cut to fit.
-fn reason_buffer(text: &str) -> [c_char; TANKER_REASON_LEN] {
+pub(super) fn reason_buffer(text: &str) -> [c_char; TANKER_REASON_LEN] {
     let mut b = [0 as c_char; TANKER_REASON_LEN];
     for (d, s) in b.iter_mut().zip(text.bytes().take(TANKER_REASON_LEN - 1)) {
         *d = s as c_char;

@@ -1059,6 +1059,103 @@ pub extern "C" fn tanker_threshold(
     })
 }
 
+/// The tractor-semitrailer's tilt-table result (tanker_semitrailer_tilt; docs/model.md section
+/// 11.3): section 3's quasi-static roll-plane model on the tilted table, linear in the roll angles
+/// (its quasi-static answer, not the exact trigonometry of the single unit's tanker_tilt).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TankerSemitrailerTilt {
+    /// The table's angle where the vehicle rolls over (axles 2 and 3 both lifted, or an earlier
+    /// peak of section 3's a_y) [rad].
+    pub angle: f64,
+    /// tan(angle) [-]: the lateral acceleration in g that the table stands for quasi-statically.
+    pub tan_tilt: f64,
+    /// The axle (1, 2, 3) that lifts first, 0 when none lifts before the roll-over.
+    pub first_lift_axle: i32,
+    /// The table's angle at that first lift [rad] (NaN when none).
+    pub first_lift_angle: f64,
+    /// The axle whose lift completed axles 2 and 3 at `angle`, 0 when a_y peaked earlier or
+    /// they never both lifted.
+    pub last_lift_axle: i32,
+    /// 1 for each axle (1..3) whose inner wheels are lifted at `angle`.
+    pub lifted: [i32; 3],
+    /// 1 when section 3's a_y peaked before axles 2 and 3 had both lifted (the roll-over is there).
+    pub peaked: i32,
+    /// Roll angles relative to the table at `angle`: sprung th_s1..th_s3, unsprung th_u1..th_u3 [rad].
+    pub roll: [f64; 6],
+    /// Section 3's steady-turn threshold of the same vehicle and loading (level road) [g].
+    pub steady_turn: f64,
+    /// Height of the whole vehicle's centre of gravity at rest above the road [m].
+    pub cg_height: f64,
+    /// The rigid vehicle's T / (2 h) of the same loads, for comparison [-].
+    pub rigid_t_over_2h: f64,
+    /// 1 when nothing limits the answer, else 0 (then the angle is an estimate): section 3's
+    /// warnings at the angle (e.g. a roll above 0.2 rad), a path on which axles 2 and 3 never
+    /// both lifted, broken parameter limits.
+    pub valid: i32,
+    /// The first of those reasons, NUL-terminated ("" when valid).
+    pub invalid_reason: [c_char; TANKER_REASON_LEN],
+}
+
+/// The tilt-table test (SAE J2180, ISO 16333, UN ECE R111) of the tractor tank-semitrailer
+/// `params` with paper tank `tank` (1..5 = T1..T5), all compartments at volume fraction `fill`,
+/// through section 3's quasi-static model: on a plane tilted by th its equations are section 3's
+/// steady turn at a_y = tan(th) with every roll stiffness divided by cos(th), and the angle is the
+/// fixed point th = atan(A(th)) of that threshold A (to 1e-10 rad). `method` is a
+/// TankerThresholdMethod value, ordinary (rigid liquid) or quasi-static (the improved method is
+/// refused: its coefficients are peaks of sloshing in a turn); `paper_centroid` nonzero uses the
+/// paper's eq (8) centroid. A fixed point that does not converge is refused naming "tilt angle".
+#[no_mangle]
+pub extern "C" fn tanker_semitrailer_tilt(
+    params: *const TankerSemitrailerParams,
+    tank: i32,
+    fill: f64,
+    method: i32,
+    paper_centroid: i32,
+    out: *mut TankerSemitrailerTilt,
+) -> TankerStatus {
+    guard(|| {
+        if params.is_null() {
+            return null("params");
+        }
+        if out.is_null() {
+            return null("out");
+        }
+        let result = (|| -> Result<TankerSemitrailerTilt, crate::Error> {
+            let tank = TankPreset::from_code(tank)
+                .ok_or_else(|| code_error("tank", tank, &TankPreset::codes_text()))?;
+            let method = Method::from_code(method)
+                .ok_or_else(|| code_error("method", method, &Method::codes_text()))?;
+            // SAFETY: non-NULL; plain data.
+            let p = unsafe { &*params };
+            let vehicle = semitrailer_fields!(p => SemitrailerParams);
+            let mut scenario = Scenario::new(vehicle, tank, fill, method);
+            if paper_centroid != 0 {
+                scenario.centroid = CentroidMethod::PaperEq8;
+            }
+            let t = crate::rollover::tilt_table::semitrailer_tilt_table(&scenario)?;
+            let validity = t.validity();
+            let axle = |a: Option<usize>| a.map_or(0, |a| a as i32);
+            Ok(TankerSemitrailerTilt {
+                angle: t.angle,
+                tan_tilt: t.tan_tilt(),
+                first_lift_axle: axle(t.first_lift.map(|(a, _)| a)),
+                first_lift_angle: t.first_lift.map_or(f64::NAN, |(_, th)| th),
+                last_lift_axle: axle(t.last_lift_axle()),
+                lifted: t.threshold.at.lifted.map(i32::from),
+                peaked: i32::from(t.threshold.peaked),
+                roll: t.threshold.at.roll,
+                steady_turn: t.steady_turn,
+                cg_height: t.cg_height,
+                rigid_t_over_2h: t.rigid_t_over_2h,
+                valid: i32::from(validity.is_empty()),
+                invalid_reason: reason_buffer(validity.first().map_or("", String::as_str)),
+            })
+        })();
+        write_result(out, result)
+    })
+}
+
 // ---------------------------------------------------------------------------------------------
 // The tractor tank-semitrailer in motion (docs/model.md section 8).
 

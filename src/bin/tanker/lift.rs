@@ -7,12 +7,13 @@ use std::io::Write;
 use serde::Serialize;
 use tanker_slosh::maneuver::{InputTable, Maneuver};
 use tanker_slosh::rollover::through_lift::EndState;
-use tanker_slosh::rollover::tilt_table::{tilt_table, TiltTable};
+use tanker_slosh::quasi_static::{Method, Scenario, SemitrailerParams};
+use tanker_slosh::rollover::tilt_table::{semitrailer_tilt_table, tilt_table, TiltTable};
 use tanker_slosh::tyre::{Tyres, TyresPerSide};
 use tanker_slosh::vehicle::lift::{
     Contact, Drive, LiftConfig, LiftModel, LiftOutputs, Phase, LIFT_OUTPUTS,
 };
-use tanker_slosh::{LiquidModel, ModelConfig};
+use tanker_slosh::{LiquidModel, ModelConfig, TankPreset};
 
 use crate::simulate::{parse_preset, time_text, TankArgs};
 use crate::vehicle_file::OwnVehicle;
@@ -292,10 +293,13 @@ pub fn run_panels<'a>(
 
 #[derive(clap::Args, Debug)]
 pub struct TiltArgs {
-    /// single-unit (the only one so far; the tractor-semitrailer is refused).
+    /// single-unit (default: the wheel-lift model on a tilted table, exact trigonometry) |
+    /// tractor-semitrailer (section 3's quasi-static roll-plane model on the tilted table, linear
+    /// in the roll angles).
     #[arg(long)]
     pub vehicle: Option<String>,
-    /// Your own single unit: a .toml or .json file overriding the preset's values.
+    /// Your own vehicle: a .toml or .json file overriding the preset's values (single-unit or
+    /// tractor-semitrailer keys, as `tanker threshold --vehicle-file` takes them).
     #[arg(long, value_name = "FILE")]
     pub vehicle_file: Option<std::path::PathBuf>,
     /// Parameter preset: paper | typical.
@@ -303,23 +307,36 @@ pub struct TiltArgs {
     pub preset: String,
     #[command(flatten)]
     pub tank: TankArgs,
-    /// sloshing | rigid.
+    /// Tractor-semitrailer: per-compartment volume fills, front to rear (e.g. 0.8,0,0.8,0.5),
+    /// instead of every compartment at --fill.
+    #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
+    pub fills: Option<Vec<f64>>,
+    /// sloshing | rigid (tractor-semitrailer: section 3's quasi-static | ordinary method).
     #[arg(long, default_value = "sloshing")]
     pub liquid: String,
-    /// Slosh damping ratio zeta [-] (the liquid settles on the slowly tilted table with some).
-    #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
-    pub damping: f64,
-    /// Tilt rate of the table [deg/s] (slow: the test is quasi-static).
-    #[arg(long, default_value_t = 0.25, allow_negative_numbers = true)]
-    pub rate: f64,
+    /// Slosh damping ratio zeta [-] (the liquid settles on the slowly tilted table with some;
+    /// default 0.1). Single unit only: section 3's model is at rest.
+    #[arg(long, allow_negative_numbers = true)]
+    pub damping: Option<f64>,
+    /// Tilt rate of the table [deg/s] (slow: the test is quasi-static; default 0.25). Single unit
+    /// only: section 3's model is at rest.
+    #[arg(long, allow_negative_numbers = true)]
+    pub rate: Option<f64>,
     /// Machine-readable output.
     #[arg(long)]
     pub json: bool,
     /// Instead of one case: the tilt-table result over fills 0.1-0.9 (sloshing and rigid liquid)
-    /// against the steady-turn threshold of section 9 and the rigid vehicle's T / (2 h), as SVG.
+    /// against the steady-turn threshold of section 9 and the rigid vehicle's T / (2 h), as SVG
+    /// (single unit).
     #[arg(long, value_name = "FILE.svg")]
     pub plot: Option<std::path::PathBuf>,
 }
+
+/// `tanker tilt`'s default tilt rate [deg/s].
+pub const TILT_RATE_DEG: f64 = 0.25;
+
+/// `tanker tilt`'s default slosh damping ratio [-].
+pub const TILT_DAMPING: f64 = 0.1;
 
 /// One cargo's curves of [`tilt_panel`], per fill: tan(tilt angle), the steady-turn threshold
 /// [g], the rigid vehicle's T / (2 h), and whether the ramp left the model's range before the lift.
@@ -482,7 +499,8 @@ struct TiltResult {
 
 /// `tanker tilt`: the tilt-table test (SAE J2180, ISO 16333, UN ECE R111): the single unit at rest
 /// on a plane tilted at --rate until all wheels of one side have lifted (unilateral contact,
-/// docs/model.md 11.2); prints the angle and its tangent.
+/// docs/model.md 11.2), or the tractor-semitrailer through section 3's quasi-static model
+/// ([`tilt_semitrailer`]); prints the angle and its tangent.
 pub fn tilt(args: &TiltArgs) -> Result<(), String> {
     let preset = parse_preset(&args.preset)?;
     let named = args
@@ -490,27 +508,33 @@ pub fn tilt(args: &TiltArgs) -> Result<(), String> {
         .as_deref()
         .map(crate::rollover::VehicleKind::parse)
         .transpose()?;
-    if named == Some(crate::rollover::VehicleKind::TractorSemitrailer) {
-        return Err("tanker tilt: the tractor-semitrailer's tilt table is not built yet (docs/model.md 11.2 covers the single unit)".into());
-    }
-    let truck = match &args.vehicle_file {
-        Some(p) => match crate::vehicle_file::load(
+    let own = match &args.vehicle_file {
+        Some(p) => Some(crate::vehicle_file::load(
             p,
             named,
             crate::rollover::VehicleKind::SingleUnit,
             preset,
-        )? {
-            OwnVehicle::SingleUnit(t) => t,
-            OwnVehicle::TractorSemitrailer(_) => {
-                return Err("tanker tilt: the tractor-semitrailer's tilt table is not built yet (docs/model.md 11.2 covers the single unit)".into())
-            }
-        },
+        )?),
+        None => None,
+    };
+    let truck = match own {
+        Some(OwnVehicle::SingleUnit(t)) => t,
+        Some(OwnVehicle::TractorSemitrailer(v)) => return tilt_semitrailer(args, v.roll),
+        None if named == Some(crate::rollover::VehicleKind::TractorSemitrailer) => {
+            return tilt_semitrailer(
+                args,
+                tanker_slosh::articulated::ArticulatedParams::preset(preset).roll,
+            )
+        }
         None => preset.truck(),
     };
-    if !(args.rate.is_finite() && args.rate > 0.0 && args.rate <= 5.0) {
+    if args.fills.is_some() {
+        return Err("--fills (one fill per compartment) needs --vehicle tractor-semitrailer: the single unit's tank has one fill (--fill)".into());
+    }
+    let rate_deg = args.rate.unwrap_or(TILT_RATE_DEG);
+    if !(rate_deg.is_finite() && rate_deg > 0.0 && rate_deg <= 5.0) {
         return Err(format!(
-            "--rate {}: must lie in (0, 5] deg/s (the test is quasi-static)",
-            args.rate
+            "--rate {rate_deg}: must lie in (0, 5] deg/s (the test is quasi-static)"
         ));
     }
     let liquid = LiquidModel::from_name(&args.liquid).ok_or_else(|| {
@@ -521,10 +545,10 @@ pub fn tilt(args: &TiltArgs) -> Result<(), String> {
         )
     })?;
     let section = args.tank.section()?;
-    let rate = args.rate.to_radians();
+    let rate = rate_deg.to_radians();
     let base = ModelConfig {
         tank: section,
-        slosh_damping_ratio: args.damping,
+        slosh_damping_ratio: args.damping.unwrap_or(TILT_DAMPING),
         truck,
         ..ModelConfig::default()
     };
@@ -568,6 +592,151 @@ pub fn tilt(args: &TiltArgs) -> Result<(), String> {
                 "warning: the model leaves its range of validity at {at:.3} deg, before the lift ({why}): the angle is an estimate"
             );
         }
+    }
+    Ok(())
+}
+
+/// The tractor-semitrailer's tilt-table result (section 3's quasi-static model).
+#[derive(Debug, Serialize)]
+struct SemitrailerTiltResult {
+    vehicle: &'static str,
+    /// What computed it: section 3's quasi-static roll-plane model, linear in the roll angles.
+    model: &'static str,
+    tank: &'static str,
+    /// Volume fills of the four compartments, front to rear.
+    fills: [f64; 4],
+    liquid: &'static str,
+    /// Section 3's method standing for the liquid (quasi-static | ordinary).
+    method: &'static str,
+    /// The table's angle where the vehicle tips (axles 2 and 3 both lifted, or an earlier peak)
+    /// [deg] and its tangent.
+    tilt_angle_deg: f64,
+    tan_tilt: f64,
+    /// The axles lifted there, in the order they lifted.
+    axle: Vec<usize>,
+    /// The axle that lifts first and the table's angle then [deg].
+    first_lift_axle: Option<usize>,
+    first_lift_angle_deg: Option<f64>,
+    /// The axle whose lift completed axles 2 and 3 at the tilt angle (null when a_y peaked
+    /// earlier or they never both lifted).
+    last_lift_axle: Option<usize>,
+    /// True when section 3's a_y peaked before axles 2 and 3 had both lifted (the tip is there).
+    peaked: bool,
+    /// Roll angles relative to the table there: th_s1..th_s3, th_u1..th_u3 [rad].
+    roll: [f64; 6],
+    /// Section 3's steady-turn threshold of the same vehicle and loading (level road) [g].
+    steady_turn_threshold: f64,
+    /// The rigid vehicle's T / (2 h), for comparison, and h [m].
+    rigid_t_over_2h: f64,
+    cg_height: f64,
+    /// False when something in `warnings` limits the answer (the angle is then an estimate).
+    valid: bool,
+    warnings: Vec<String>,
+}
+
+/// `tanker tilt --vehicle tractor-semitrailer`: [`semitrailer_tilt_table`] of `vehicle` with the
+/// tank preset, fills and liquid of `args` (sloshing: section 3's quasi-static method; rigid: the
+/// ordinary truck); text or JSON.
+fn tilt_semitrailer(args: &TiltArgs, vehicle: SemitrailerParams) -> Result<(), String> {
+    for (given, name) in [
+        (args.rate.is_some(), "--rate"),
+        (args.damping.is_some(), "--damping"),
+        (args.plot.is_some(), "--plot"),
+    ] {
+        if given {
+            return Err(format!("{name}: the tractor-semitrailer's tilt table is section 3's quasi-static model at rest (docs/model.md 11.3), with no tilt rate, slosh damping or plot; {name} is the single unit's"));
+        }
+    }
+    if args.tank.a.is_some() || args.tank.tank.eq_ignore_ascii_case("custom") {
+        return Err("--tank custom / --a --b: section 3's model takes the paper's tanks T1..T5 (docs/model.md section 3)".into());
+    }
+    let tank = TankPreset::parse(&args.tank.tank).ok_or_else(|| {
+        format!(
+            "unknown tank '{}' (expected T1, T2, T3, T4 or T5)",
+            args.tank.tank
+        )
+    })?;
+    let liquid = LiquidModel::from_name(&args.liquid).ok_or_else(|| {
+        format!(
+            "unknown liquid model '{}' (expected {})",
+            args.liquid,
+            LiquidModel::names_text()
+        )
+    })?;
+    let method = match liquid {
+        LiquidModel::Rigid => Method::Ordinary,
+        _ => Method::QuasiStatic,
+    };
+    let fills = crate::simulate::compartment_fills(&args.fills, args.tank.fill)?;
+    if let Some(f) = fills.iter().find(|f| !(0.0..=1.0).contains(*f)) {
+        let name = if args.fills.is_some() { "--fills" } else { "--fill" };
+        return Err(format!("{name} {f}: a volume fill must lie in [0, 1]"));
+    }
+    let scenario = Scenario {
+        fills,
+        ..Scenario::new(vehicle, tank, fills[0], method)
+    };
+    let t = semitrailer_tilt_table(&scenario).map_err(|e| e.to_string())?;
+    let warnings = t.validity();
+    let r = SemitrailerTiltResult {
+        vehicle: "tractor-semitrailer",
+        model: "section 3 quasi-static roll plane, linear in the roll angles",
+        tank: tank.name(),
+        fills,
+        liquid: liquid.name(),
+        method: method.name(),
+        tilt_angle_deg: t.angle.to_degrees(),
+        tan_tilt: t.tan_tilt(),
+        axle: t.lifted_axles(),
+        first_lift_axle: t.first_lift.map(|(a, _)| a),
+        first_lift_angle_deg: t.first_lift.map(|(_, th)| th.to_degrees()),
+        last_lift_axle: t.last_lift_axle(),
+        peaked: t.threshold.peaked,
+        roll: t.threshold.at.roll,
+        steady_turn_threshold: t.steady_turn,
+        rigid_t_over_2h: t.rigid_t_over_2h,
+        cg_height: t.cg_height,
+        valid: warnings.is_empty(),
+        warnings,
+    };
+    if args.json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&r).map_err(|e| e.to_string())?
+        );
+        return Ok(());
+    }
+    let axles = r
+        .axle
+        .iter()
+        .map(|a| a.to_string())
+        .collect::<Vec<_>>()
+        .join(", ");
+    let how = if r.peaked {
+        format!("rolls over at a peak of section 3's a_y, axles {axles} lifted, before axles 2 and 3 have both lifted,")
+    } else if r.last_lift_axle.is_some() {
+        format!("rolls over (section 3's end point: axles 2 and 3 lifted; lifted: {axles})")
+    } else {
+        format!("reaches the largest a_y of section 3's path (lifted: {axles})")
+    };
+    println!(
+        "tilt table of the tractor-semitrailer ({} liquid: section 3's {} method; {}, fills {:?}): it {how} at {:.3} deg, tan = {:.4}",
+        r.liquid, r.method, r.tank, r.fills, r.tilt_angle_deg, r.tan_tilt
+    );
+    if let (Some(a), Some(th)) = (r.first_lift_axle, r.first_lift_angle_deg) {
+        let last = r
+            .last_lift_axle
+            .map(|l| format!(", axle {l} last"))
+            .unwrap_or_default();
+        println!("axle {a} lifts first, at {th:.3} deg{last}");
+    }
+    println!(
+        "section 3's steady-turn threshold of the same loading: {:.4} g; the rigid vehicle's T/(2h) = {:.4} (h = {:.3} m); trailer roll there {:.4} rad",
+        r.steady_turn_threshold, r.rigid_t_over_2h, r.cg_height, r.roll[2]
+    );
+    println!("section 3's model is linear in the roll angles (small-angle): the angle is its quasi-static answer, not the exact trigonometry of the single unit's tilt table");
+    for w in &r.warnings {
+        println!("warning: {w}: the angle is an estimate");
     }
     Ok(())
 }

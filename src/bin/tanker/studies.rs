@@ -1766,9 +1766,8 @@ pub fn tip_study(rollover: &RolloverStudy, tick: Tick) -> Result<TipStudy, Error
 
 /// Study 13's volume fills.
 pub const TILT_FILLS: [f64; 9] = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9];
-/// Study 13's tilt rate [deg/s] and slosh damping ratio (`tanker tilt`'s defaults).
-pub const TILT_RATE_DEG: f64 = 0.25;
-pub const TILT_DAMPING: f64 = 0.1;
+/// Study 13's tilt rate [deg/s] and slosh damping ratio: `tanker tilt`'s defaults.
+pub use crate::lift::{TILT_DAMPING, TILT_RATE_DEG};
 
 /// One fill and cargo of study 13.
 #[derive(Debug, Clone, Serialize)]

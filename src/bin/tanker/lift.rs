@@ -6,8 +6,8 @@ use std::io::Write;
 
 use serde::Serialize;
 use tanker_slosh::maneuver::{InputTable, Maneuver};
-use tanker_slosh::rollover::through_lift::EndState;
 use tanker_slosh::quasi_static::{Method, Scenario, SemitrailerParams};
+use tanker_slosh::rollover::through_lift::EndState;
 use tanker_slosh::rollover::tilt_table::{semitrailer_tilt_table, tilt_table, TiltTable};
 use tanker_slosh::tyre::{Tyres, TyresPerSide};
 use tanker_slosh::vehicle::lift::{
@@ -669,7 +669,11 @@ fn tilt_semitrailer(args: &TiltArgs, vehicle: SemitrailerParams) -> Result<(), S
     };
     let fills = crate::simulate::compartment_fills(&args.fills, args.tank.fill)?;
     if let Some(f) = fills.iter().find(|f| !(0.0..=1.0).contains(*f)) {
-        let name = if args.fills.is_some() { "--fills" } else { "--fill" };
+        let name = if args.fills.is_some() {
+            "--fills"
+        } else {
+            "--fill"
+        };
         return Err(format!("{name} {f}: a volume fill must lie in [0, 1]"));
     }
     let scenario = Scenario {

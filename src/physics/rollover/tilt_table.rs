@@ -183,7 +183,12 @@ impl SemitrailerTilt {
     /// limits.
     pub fn validity(&self) -> Vec<String> {
         let t = &self.threshold;
-        let mut m: Vec<String> = t.warnings.messages().into_iter().map(String::from).collect();
+        let mut m: Vec<String> = t
+            .warnings
+            .messages()
+            .into_iter()
+            .map(String::from)
+            .collect();
         if t.end != PathEnd::BothLifted {
             m.push(format!(
                 "axles 2 and 3 never both lifted on section 3's path ({}): the angle is that of the largest a_y on it",

@@ -266,3 +266,163 @@ fn plots_of_the_lift_and_the_tilt_table() {
     let (ok, _, err) = tanker(&["simulate", "--duration", "1", "--plot", "x.svg"]);
     assert!(!ok && err.contains("--plot needs"), "{err}");
 }
+
+/// The core's tilt table of the tractor-semitrailer `sc` (what `tanker tilt --vehicle
+/// tractor-semitrailer` must print).
+fn semitrailer_tilt(
+    sc: &tanker_slosh::quasi_static::Scenario,
+) -> tanker_slosh::rollover::tilt_table::SemitrailerTilt {
+    tanker_slosh::rollover::tilt_table::semitrailer_tilt_table(sc).unwrap()
+}
+
+/// `tanker tilt --vehicle tractor-semitrailer`: its JSON (tilt_angle_deg, tan_tilt, axle, the
+/// first and last lift, section 3's threshold, T/(2h), h, the roll, validity) is the core's
+/// semitrailer_tilt_table, bit for bit, for the paper's vehicle at the default fill, a rigid
+/// liquid at uneven --fills, an own --vehicle-file and --preset typical; the text prints the same
+/// numbers, says the model is linear in the roll angles and warns of the roll past 0.2 rad.
+#[test]
+fn tilt_table_of_the_tractor_semitrailer() {
+    use tanker_slosh::quasi_static::{Method, Scenario, SemitrailerParams};
+    use tanker_slosh::TankPreset;
+    let json = |args: &[&str]| -> serde_json::Value {
+        let mut a = vec!["tilt", "--vehicle", "tractor-semitrailer", "--json"];
+        a.extend_from_slice(args);
+        let (ok, out, err) = tanker(&a);
+        assert!(ok, "{a:?}: {err}");
+        serde_json::from_str(&out).unwrap()
+    };
+    let same = |v: &serde_json::Value, sc: &Scenario| {
+        let t = semitrailer_tilt(sc);
+        // serde_json reads a float to within an ulp or so.
+        let close = |k: &str, want: f64| {
+            let got = v[k].as_f64().unwrap_or_else(|| panic!("{k}: {v}"));
+            assert!(
+                (got - want).abs() <= 1e-14 * want.abs(),
+                "{k}: {got} {want}"
+            );
+        };
+        close("tilt_angle_deg", t.angle.to_degrees());
+        close("tan_tilt", t.tan_tilt());
+        close("steady_turn_threshold", t.steady_turn);
+        close("rigid_t_over_2h", t.rigid_t_over_2h);
+        close("cg_height", t.cg_height);
+        close("first_lift_angle_deg", t.first_lift.unwrap().1.to_degrees());
+        assert_eq!(v["first_lift_axle"], t.first_lift.unwrap().0);
+        assert_eq!(v["last_lift_axle"], serde_json::json!(t.last_lift_axle()));
+        assert_eq!(v["axle"], serde_json::json!(t.lifted_axles()));
+        for (k, want) in t.threshold.at.roll.iter().enumerate() {
+            let got = v["roll"][k].as_f64().unwrap();
+            assert!(
+                (got - want).abs() <= 1e-14 * want.abs(),
+                "roll[{k}]: {got} {want}"
+            );
+        }
+        assert_eq!(v["peaked"], t.threshold.peaked);
+        assert_eq!(v["warnings"], serde_json::json!(t.validity()));
+        assert_eq!(v["valid"], t.validity().is_empty());
+        assert_eq!(v["fills"], serde_json::json!(sc.fills));
+        assert_eq!(v["method"], sc.method.name());
+    };
+    let paper = Scenario::new(
+        SemitrailerParams::default(),
+        TankPreset::T3,
+        0.6,
+        Method::QuasiStatic,
+    );
+    let v = json(&[]);
+    same(&v, &paper);
+    assert_eq!(v["vehicle"], "tractor-semitrailer");
+    assert_eq!(v["axle"], serde_json::json!([2, 3]));
+    assert!(v["model"]
+        .as_str()
+        .unwrap()
+        .contains("linear in the roll angles"));
+    assert_eq!(v["valid"], false);
+    let uneven = Scenario {
+        fills: [0.8, 0.0, 0.8, 0.5],
+        ..Scenario::new(
+            SemitrailerParams::default(),
+            TankPreset::T1,
+            0.8,
+            Method::Ordinary,
+        )
+    };
+    same(
+        &json(&[
+            "--liquid",
+            "rigid",
+            "--tank",
+            "T1",
+            "--fills",
+            "0.8,0,0.8,0.5",
+        ]),
+        &uneven,
+    );
+    let dir = std::env::temp_dir().join(format!("tanker-semitilt-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("stiff_trailer.json");
+    std::fs::write(&file, r#"{"k_f3": 800000.0, "t_3": 2.0}"#).unwrap();
+    let own = Scenario::new(
+        SemitrailerParams {
+            k_f3: 8e5,
+            t_3: 2.0,
+            ..SemitrailerParams::default()
+        },
+        TankPreset::T3,
+        0.6,
+        Method::QuasiStatic,
+    );
+    let (ok, out, err) = tanker(&["tilt", "--vehicle-file", file.to_str().unwrap(), "--json"]);
+    assert!(ok, "{err}");
+    same(&serde_json::from_str(&out).unwrap(), &own);
+    let typical = Scenario::new(
+        tanker_slosh::articulated::ArticulatedParams::preset(tanker_slosh::params::Preset::Typical)
+            .roll,
+        TankPreset::T3,
+        1.0,
+        Method::QuasiStatic,
+    );
+    same(&json(&["--preset", "typical", "--fill", "1"]), &typical);
+    // The text.
+    let (ok, out, err) = tanker(&["tilt", "--vehicle", "tractor-semitrailer"]);
+    assert!(ok, "{err}");
+    let t = semitrailer_tilt(&paper);
+    let (a1, th1) = t.first_lift.unwrap();
+    for text in [
+        format!(
+            "at {:.3} deg, tan = {:.4}",
+            t.angle.to_degrees(),
+            t.tan_tilt()
+        ),
+        format!(
+            "axle {a1} lifts first, at {:.3} deg, axle 3 last",
+            th1.to_degrees()
+        ),
+        format!("threshold of the same loading: {:.4} g", t.steady_turn),
+        format!(
+            "T/(2h) = {:.4} (h = {:.3} m); trailer roll there {:.4} rad",
+            t.rigid_t_over_2h, t.cg_height, t.threshold.at.roll[2]
+        ),
+        "linear in the roll angles".to_string(),
+        "warning: roll angle above 0.2 rad".to_string(),
+    ] {
+        assert!(out.contains(&text), "no '{text}' in\n{out}");
+    }
+    // Refused by name.
+    for (args, want) in [
+        (vec!["--fill", "1.2"], "--fill 1.2"),
+        (vec!["--fills", "0.5,2,0.5,0.5"], "--fills 2"),
+        (vec!["--fills", "1,1"], "4 values"),
+        (vec!["--rate", "1"], "--rate"),
+        (vec!["--damping", "0.2"], "--damping"),
+        (vec!["--tank", "custom"], "T1..T5"),
+        (vec!["--liquid", "mud"], "mud"),
+    ] {
+        let mut a = vec!["tilt", "--vehicle", "tractor-semitrailer"];
+        a.extend(args);
+        let (ok, _, err) = tanker(&a);
+        assert!(!ok && err.contains(want), "{a:?}: {err}");
+    }
+    let (ok, _, err) = tanker(&["tilt", "--fills", "1,1,1,1"]);
+    assert!(!ok && err.contains("--fills"), "{err}");
+}

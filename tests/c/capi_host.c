@@ -1,6 +1,9 @@
 /* C host for the tanker-slosh C API: runs a serpentine in vehicle mode and compares the roll angle
  * with the CSV that `tanker simulate` wrote for the same maneuver (argv[1]); then calls every
- * function with NULL pointers and bad values and checks the statuses and messages. */
+ * function with NULL pointers and bad values and checks the statuses and messages; the
+ * tractor-semitrailer's quasi-static thresholds and tilt table (tanker_semitrailer_tilt: above
+ * section 3's threshold, axle 2 first and 3 last, the roll warning; a rigid vehicle at T / (2 h)
+ * within 1%). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -175,6 +178,59 @@ static void thresholds(void) {
     CHECK(strstr(tanker_last_error(), "m_t") != NULL, "message: %s", tanker_last_error());
 }
 
+static void semitrailer_tilt(void) {
+    TankerSemitrailerParams v;
+    TankerSemitrailerTilt t, r;
+    TankerThreshold q;
+    CHECK(tanker_semitrailer_default(&v) == TANKER_OK, "semitrailer_default");
+    CHECK(tanker_threshold(&v, TANKER_T3, 0.6, TANKER_METHOD_QUASI_STATIC, 0, &q) == TANKER_OK,
+          "threshold");
+    CHECK(tanker_semitrailer_tilt(&v, TANKER_T3, 0.6, TANKER_METHOD_QUASI_STATIC, 0, &t) ==
+              TANKER_OK,
+          "semitrailer_tilt: %s", tanker_last_error());
+    /* Every stiffness counts 1 / cos(angle) times on the table: above the steady turn, by 4.1%. */
+    CHECK(t.steady_turn == q.a_y && t.tan_tilt > 1.040 * q.a_y && t.tan_tilt < 1.042 * q.a_y,
+          "tilt tan %.6f against section 3's %.6f g", t.tan_tilt, q.a_y);
+    CHECK(fabs(tan(t.angle) - t.tan_tilt) < 1e-15 && t.tan_tilt < 0.7 * t.rigid_t_over_2h,
+          "angle %.6f rad, tan %.6f, T/(2h) %.6f", t.angle, t.tan_tilt, t.rigid_t_over_2h);
+    CHECK(t.first_lift_axle == 2 && t.last_lift_axle == 3 && t.first_lift_angle < t.angle &&
+              t.lifted[0] == 0 && t.lifted[1] == 1 && t.lifted[2] == 1 && t.peaked == 0,
+          "axle %d first at %.6f rad, axle %d last", t.first_lift_axle, t.first_lift_angle,
+          t.last_lift_axle);
+    CHECK(t.valid == 0 && strstr(t.invalid_reason, "roll angle above 0.2 rad") != NULL,
+          "reason: %s", t.invalid_reason);
+    printf("tilt table of the tractor-semitrailer, T3 at 60%% volume: %.4f deg, tan %.4f (section 3: "
+           "%.4f g)\n",
+           t.angle * 180.0 / 3.141592653589793, t.tan_tilt, q.a_y);
+    /* A rigid vehicle with equal tracks and a rigid liquid tilts at T / (2 h). */
+    v.k_f1 *= 1e6;
+    v.k_f2 *= 1e6;
+    v.k_f3 *= 1e6;
+    v.k_t1 *= 1e6;
+    v.k_t2 *= 1e6;
+    v.k_t3 *= 1e6;
+    v.k_tr *= 1e6;
+    v.k_c *= 1e6;
+    v.t_1 = v.t_2 = v.t_3 = 1.83;
+    CHECK(tanker_semitrailer_tilt(&v, TANKER_T3, 0.6, TANKER_METHOD_ORDINARY, 0, &r) == TANKER_OK,
+          "rigid semitrailer_tilt: %s", tanker_last_error());
+    CHECK(fabs(r.tan_tilt / r.rigid_t_over_2h - 1.0) < 0.01 &&
+              fabs(r.rigid_t_over_2h - 1.83 / (2.0 * r.cg_height)) < 1e-12,
+          "rigid tilt %.6f against T/(2h) %.6f", r.tan_tilt, r.rigid_t_over_2h);
+    CHECK(tanker_semitrailer_tilt(&v, TANKER_T3, 0.6, TANKER_METHOD_IMPROVED, 0, &r) ==
+              TANKER_INVALID_ARGUMENT,
+          "improved refused");
+    CHECK(strstr(tanker_last_error(), "method") != NULL, "message: %s", tanker_last_error());
+    CHECK(tanker_semitrailer_tilt(&v, TANKER_T3, 1.5, TANKER_METHOD_ORDINARY, 0, &r) ==
+              TANKER_INVALID_ARGUMENT,
+          "fill 1.5");
+    CHECK(strstr(tanker_last_error(), "1.5") != NULL, "message: %s", tanker_last_error());
+    CHECK(tanker_semitrailer_tilt(NULL, TANKER_T3, 0.6, 2, 0, &r) == TANKER_NULL_POINTER,
+          "semitrailer_tilt(NULL params)");
+    CHECK(tanker_semitrailer_tilt(&v, TANKER_T3, 0.6, 2, 0, NULL) == TANKER_NULL_POINTER,
+          "semitrailer_tilt(NULL out)");
+}
+
 int main(int argc, char **argv) {
     if (argc < 2) {
         fprintf(stderr, "usage: %s SERPENTINE.csv\n", argv[0]);
@@ -183,6 +239,7 @@ int main(int argc, char **argv) {
     serpentine_matches_cli(argv[1]);
     nulls_and_bad_values();
     thresholds();
+    semitrailer_tilt();
     if (failures) {
         fprintf(stderr, "capi_host: %d check(s) failed\n", failures);
         return 1;

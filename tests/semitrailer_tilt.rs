@@ -362,3 +362,70 @@ fn refusals() {
     let e = semitrailer_tilt_table(&top_heavy).unwrap_err();
     assert!(e.to_string().contains("section 3 threshold"), "{e}");
 }
+
+/// docs/model.md 11.3's table of the paper's vehicle is this core's, row by row.
+#[test]
+fn docs_table_is_the_cores() {
+    let doc =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/model.md")).unwrap();
+    let start = doc
+        .find("**The tractor-semitrailer's tilt table**")
+        .unwrap();
+    let section = &doc[start..];
+    let rows = [
+        (
+            Method::QuasiStatic,
+            "sloshing",
+            vec![0.0, 0.3, 0.6, 0.9, 1.0],
+        ),
+        (Method::Ordinary, "rigid", vec![0.3, 0.6, 0.9]),
+    ];
+    for (method, liquid, fills) in rows {
+        for fill in fills {
+            let t = tilt(&scenario(fill, method));
+            let (a, th1) = t.first_lift.unwrap();
+            let axles: Vec<String> = t.lifted_axles().iter().map(|a| a.to_string()).collect();
+            let row = format!(
+                "| {liquid} | {fill} | {:.3} | {:.4} | {:.4} | {:+.1}% | {a} at {:.3} | {} | {:.3} | {:.4} |",
+                t.angle.to_degrees(),
+                t.tan_tilt(),
+                t.steady_turn,
+                100.0 * (t.tan_tilt() / t.steady_turn - 1.0),
+                th1.to_degrees(),
+                axles.join(", "),
+                t.threshold.at.roll[2],
+                t.rigid_t_over_2h
+            );
+            assert!(section.contains(&row), "docs/model.md lacks\n{row}");
+        }
+    }
+}
+
+/// The full typical tractor-semitrailer (docs/model.md 8.10) rolls over at a peak of section 3's
+/// a_y: as its trailer axle (3) lifts, before the drive axle (2) does, so no last lift is reported
+/// and the first lift is at the tilt angle; the tilted plane's equations hold there.
+#[test]
+fn typical_vehicle_rolls_over_at_a_peak() {
+    use tanker_slosh::articulated::ArticulatedParams;
+    use tanker_slosh::params::Preset;
+    let sc = Scenario::new(
+        ArticulatedParams::preset(Preset::Typical).roll,
+        TankPreset::T3,
+        1.0,
+        Method::QuasiStatic,
+    );
+    let t = tilt(&sc);
+    assert!(t.threshold.peaked);
+    assert_eq!(t.lifted_axles(), vec![3]);
+    assert_eq!(t.last_lift_axle(), None);
+    let (axle, th1) = t.first_lift.unwrap();
+    assert_eq!(axle, 3);
+    assert!((th1 - t.angle).abs() < 1e-9, "{th1} {}", t.angle);
+    let later = &t.threshold.lift_sequence;
+    assert!(later
+        .iter()
+        .any(|e| e.axle == 2 && e.lift && e.a_y < t.tan_tilt()));
+    let r = tilted_residual(&sc, t.angle, &t.threshold.at.roll);
+    assert!(r < 1e-8, "{r:e}");
+    assert!(t.tan_tilt() > t.steady_turn);
+}

@@ -425,4 +425,25 @@ fn tilt_table_of_the_tractor_semitrailer() {
     }
     let (ok, _, err) = tanker(&["tilt", "--fills", "1,1,1,1"]);
     assert!(!ok && err.contains("--fills"), "{err}");
+    // The README's numbers are these.
+    let readme =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let typical = semitrailer_tilt(&typical);
+    for text in [
+        format!(
+            "{:.3} deg, tan = {:.4} (section 3's steady turn: {:.4} g)",
+            t.angle.to_degrees(),
+            t.tan_tilt(),
+            t.steady_turn
+        ),
+        format!(
+            "at {:.3} deg, tan = {:.4} (T3), {:.1} % above",
+            typical.angle.to_degrees(),
+            typical.tan_tilt(),
+            100.0 * (typical.tan_tilt() / typical.steady_turn - 1.0)
+        ),
+        format!("({:.4} g)", typical.steady_turn),
+    ] {
+        assert!(readme.contains(&text), "README lacks '{text}'");
+    }
 }

@@ -710,6 +710,7 @@ fn tilt_semitrailer(args: &TiltArgs, vehicle: SemitrailerParams) -> Result<(), S
         );
         return Ok(());
     }
+    let which = if r.axle.len() == 1 { "axle" } else { "axles" };
     let axles = r
         .axle
         .iter()
@@ -717,7 +718,7 @@ fn tilt_semitrailer(args: &TiltArgs, vehicle: SemitrailerParams) -> Result<(), S
         .collect::<Vec<_>>()
         .join(", ");
     let how = if r.peaked {
-        format!("rolls over at a peak of section 3's a_y, axles {axles} lifted, before axles 2 and 3 have both lifted,")
+        format!("rolls over at a peak of section 3's a_y, {which} {axles} lifted, before axles 2 and 3 have both lifted,")
     } else if r.last_lift_axle.is_some() {
         format!("rolls over (section 3's end point: axles 2 and 3 lifted; lifted: {axles})")
     } else {

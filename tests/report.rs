@@ -1169,3 +1169,99 @@ fn tilt_table_equals_tanker_tilt_and_rollover() {
         assert!(summary.contains(&text), "{summary} lacks {text}");
     }
 }
+
+/// Study 13's tractor-semitrailer: its rows (tilt angle, tan(tilt), section 3's threshold, the
+/// first lift, the lifted axles, the warnings) equal `tanker tilt --vehicle tractor-semitrailer
+/// --json` (the same core), the page prints them, and the summary's counts and range are
+/// re-counted from report.json.
+#[test]
+fn semitrailer_tilt_rows_equal_tanker_tilt() {
+    let r = report_json();
+    let rows = r["tilt"]["semitrailer"]
+        .as_array()
+        .expect("tilt semitrailer rows");
+    assert_eq!(rows.len(), 18);
+    for (fill, liquid, i) in [(0.3, "sloshing", 2), (0.8, "rigid", 7), (0.1, "rigid", 0)] {
+        let x = rows
+            .iter()
+            .find(|x| {
+                (x["volume_fill"].as_f64().unwrap() - fill).abs() < 1e-9 && x["liquid"] == liquid
+            })
+            .unwrap_or_else(|| panic!("row {fill} {liquid}"));
+        let f = format!("{fill}");
+        let t: Value = serde_json::from_str(&tanker(&[
+            "tilt",
+            "--vehicle",
+            "tractor-semitrailer",
+            "--tank",
+            "T3",
+            "--fill",
+            &f,
+            "--liquid",
+            liquid,
+            "--json",
+        ]))
+        .unwrap();
+        for (a, b) in [
+            ("tan_tilt", "tan_tilt"),
+            ("angle_deg", "tilt_angle_deg"),
+            ("section3_g", "steady_turn_threshold"),
+            ("first_lift_angle_deg", "first_lift_angle_deg"),
+        ] {
+            assert_eq!(
+                x[a].as_f64().unwrap(),
+                t[b].as_f64().unwrap(),
+                "{fill} {liquid} {a}"
+            );
+        }
+        assert_eq!(x["first_lift_axle"], t["first_lift_axle"]);
+        assert_eq!(x["lifted"], t["axle"]);
+        assert_eq!(x["warnings"], t["warnings"]);
+        let id = format!("{}-{i}", &liquid[..1]);
+        let num = |k: &str| x[k].as_f64().unwrap();
+        assert_eq!(
+            page(&format!("tilt-semi-angle-{id}")),
+            format!("{:.3}", num("angle_deg"))
+        );
+        assert_eq!(
+            page(&format!("tilt-semi-tan-{id}")),
+            format!("{:.4}", num("tan_tilt"))
+        );
+        assert_eq!(
+            page(&format!("tilt-semi-steady-{id}")),
+            format!("{:.4}", num("section3_g"))
+        );
+        assert_eq!(
+            page(&format!("tilt-semi-first-{id}")),
+            format!(
+                "{} at {:.3}",
+                x["first_lift_axle"],
+                num("first_lift_angle_deg")
+            )
+        );
+        let warn = page(&format!("tilt-semi-warn-{id}"));
+        match x["warnings"].as_array().unwrap().first() {
+            Some(w) => assert!(warn.contains(w.as_str().unwrap()), "{warn}"),
+            None => assert_eq!(warn, "none"),
+        }
+    }
+    let ratios: Vec<f64> = rows
+        .iter()
+        .map(|x| x["tan_tilt"].as_f64().unwrap() / x["section3_g"].as_f64().unwrap())
+        .collect();
+    let above = ratios.iter().filter(|&&q| q > 1.0).count();
+    let warned = rows
+        .iter()
+        .filter(|x| !x["warnings"].as_array().unwrap().is_empty())
+        .count();
+    let lo = ratios.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = ratios.iter().copied().fold(0.0, f64::max);
+    let summary = page("tilt-semi-summary");
+    for text in [
+        format!("steady turn in {above} of 18"),
+        format!("by {:.1}-{:.1}%", 100.0 * (lo - 1.0), 100.0 * (hi - 1.0)),
+        format!("{warned} of 18 rows carry a warning"),
+    ] {
+        assert!(summary.contains(&text), "{summary} lacks {text}");
+    }
+}

@@ -596,6 +596,16 @@ pub fn tilt(args: &TiltArgs) -> Result<(), String> {
     Ok(())
 }
 
+/// Section 3's method standing for `liquid` on the tractor-semitrailer's tilt table: the ordinary
+/// truck for a rigid liquid, the quasi-static method for a sloshing one (the improved method's
+/// amplification is a turn's, docs/model.md 11.3).
+pub fn semitrailer_method(liquid: LiquidModel) -> Method {
+    match liquid {
+        LiquidModel::Rigid => Method::Ordinary,
+        _ => Method::QuasiStatic,
+    }
+}
+
 /// The tractor-semitrailer's tilt-table result (section 3's quasi-static model).
 #[derive(Debug, Serialize)]
 struct SemitrailerTiltResult {
@@ -663,10 +673,7 @@ fn tilt_semitrailer(args: &TiltArgs, vehicle: SemitrailerParams) -> Result<(), S
             LiquidModel::names_text()
         )
     })?;
-    let method = match liquid {
-        LiquidModel::Rigid => Method::Ordinary,
-        _ => Method::QuasiStatic,
-    };
+    let method = semitrailer_method(liquid);
     let fills = crate::simulate::compartment_fills(&args.fills, args.tank.fill)?;
     if let Some(f) = fills.iter().find(|f| !(0.0..=1.0).contains(*f)) {
         let name = if args.fills.is_some() {

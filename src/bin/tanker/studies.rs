@@ -26,6 +26,7 @@
 //!     truck slides instead marked;
 //! 13. the tilt table (docs/model.md section 11.3): the single unit's tilt-table test over volume
 //!     fills 0.1-0.9, sloshing and rigid cargo, against its steady-turn threshold and T / (2 h);
+//!     beside it the tractor-semitrailer's through section 3's model on the tilted table;
 //!
 //! and the checks of the paper's claims (a)-(k) of docs/model.md section 7 ([`claims`]).
 //!
@@ -1787,15 +1788,37 @@ pub struct TiltRow {
     pub invalid_reason: Option<&'static str>,
 }
 
+/// One fill and cargo of study 13's tractor-semitrailer (section 3's model on the tilted table).
+#[derive(Debug, Clone, Serialize)]
+pub struct SemitrailerTiltRow {
+    pub volume_fill: f64,
+    pub liquid: &'static str,
+    /// The table's angle where the vehicle rolls over [deg] and its tangent.
+    pub angle_deg: f64,
+    pub tan_tilt: f64,
+    /// Section 3's steady-turn threshold of the same loading [g].
+    pub section3_g: f64,
+    /// The axle that lifts first and the table's angle then [deg].
+    pub first_lift_axle: Option<usize>,
+    pub first_lift_angle_deg: Option<f64>,
+    /// The axles lifted at the roll-over, in lifting order.
+    pub lifted: Vec<usize>,
+    /// What limits the answer (section 3's warnings, parameter limits); empty: nothing.
+    pub warnings: Vec<String>,
+}
+
 /// Study 13: the tilt-table test (SAE J2180, ISO 16333, UN ECE R111; docs/model.md section 11.3)
 /// of the paper's single unit, tank T3, over fill for sloshing and rigid cargo, against its
-/// steady-turn threshold and the rigid vehicle's T / (2 h): `tanker tilt --plot`'s data.
+/// steady-turn threshold and the rigid vehicle's T / (2 h): `tanker tilt --plot`'s data; and the
+/// paper's tractor-semitrailer at the same fills through section 3's model on the tilted table
+/// (`tanker tilt --vehicle tractor-semitrailer`).
 #[derive(Debug, Clone, Serialize)]
 pub struct TiltStudy {
     pub tank: &'static str,
     pub rate_deg_s: f64,
     pub slosh_damping_ratio: f64,
     pub rows: Vec<TiltRow>,
+    pub semitrailer: Vec<SemitrailerTiltRow>,
 }
 
 impl TiltStudy {
@@ -1804,6 +1827,13 @@ impl TiltStudy {
             .iter()
             .find(|r| (r.volume_fill - fill).abs() < 1e-9 && r.liquid == liquid)
             .expect("study 13 row")
+    }
+
+    pub fn semitrailer_row(&self, fill: f64, liquid: &str) -> &SemitrailerTiltRow {
+        self.semitrailer
+            .iter()
+            .find(|r| (r.volume_fill - fill).abs() < 1e-9 && r.liquid == liquid)
+            .expect("study 13 tractor-semitrailer row")
     }
 }
 
@@ -1837,11 +1867,35 @@ pub fn tilt_study(tick: Tick) -> Result<TiltStudy, Error> {
             })
         })
         .collect::<Result<Vec<_>, Error>>()?;
+    let semitrailer = cases
+        .iter()
+        .map(|&(liquid, fill)| -> Result<SemitrailerTiltRow, Error> {
+            let sc = tanker_slosh::quasi_static::Scenario::new(
+                SemitrailerParams::default(),
+                TankPreset::T3,
+                fill,
+                crate::lift::semitrailer_method(liquid),
+            );
+            let t = tanker_slosh::rollover::tilt_table::semitrailer_tilt_table(&sc)?;
+            Ok(SemitrailerTiltRow {
+                volume_fill: fill,
+                liquid: liquid.name(),
+                angle_deg: t.angle.to_degrees(),
+                tan_tilt: t.tan_tilt(),
+                section3_g: t.steady_turn,
+                first_lift_axle: t.first_lift.map(|(a, _)| a),
+                first_lift_angle_deg: t.first_lift.map(|(_, th)| th.to_degrees()),
+                lifted: t.lifted_axles(),
+                warnings: t.validity(),
+            })
+        })
+        .collect::<Result<Vec<_>, Error>>()?;
     Ok(TiltStudy {
         tank: TankPreset::T3.name(),
         rate_deg_s: TILT_RATE_DEG,
         slosh_damping_ratio: TILT_DAMPING,
         rows,
+        semitrailer,
     })
 }
 

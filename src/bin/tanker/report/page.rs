@@ -826,7 +826,7 @@ fn study13(w: &mut String, r: &Report) {
     );
     let _ = writeln!(
         w,
-        "<p>Beyond the paper, single unit only: the tilt-table test of SAE J2180, ISO 16333 and UN ECE R111 (tank \
+        "<p>Beyond the paper: the tilt-table test of SAE J2180, ISO 16333 and UN ECE R111 (tank \
          vehicles). The paper's truck, tank {}, stands on a plane tilted at {} deg/s with unilateral contact \
          (the wheel-lift model of study 12), the liquid settling with slosh damping ratio {}, until all wheels of one side \
          have lifted; tan(angle) is the lateral acceleration in g that the table stands for quasi-statically. Beside it the \
@@ -875,6 +875,59 @@ fn study13(w: &mut String, r: &Report) {
          the liquid's shift take the rest of T / (2 h). {invalid} of {n} ramps leave the wheel-lift model's range \
          before the lift (the last column: the paper's soft suspension rolls past 0.15 rad, the pendulum past 0.5 rad); \
          their angles are the model carried past its range, marked with open circles in the figure.</p>"
+    );
+    let _ = writeln!(
+        w,
+        "<p>The paper's tractor-semitrailer (study 10's vehicle, tank {}, every compartment at the fill) has no          wheel-lift model; its tilt table goes through section 3's quasi-static roll-plane model: on the plane tilted by th          its equations are section 3's steady turn at a_y = tan(th) with every roll stiffness divided by cos(th), and the          angle is the fixed point th = atan(A(th)) of that threshold A (axles 2 and 3 both lifted, or an earlier peak;          docs/model.md 11.3). The sloshing cargo is section 3's quasi-static method, the rigid one its ordinary truck.          Section 3's model is linear in the roll angles: these angles are its quasi-static answer, not the exact          trigonometry of the single unit's table above. Same numbers as <code>tanker tilt --vehicle tractor-semitrailer          --fill F --liquid L --json</code>.</p>",
+        t.tank
+    );
+    let _ = writeln!(
+        w,
+        "<table id=\"tilt-semi\">\n<tr><th>fill</th><th>cargo</th><th>tilt angle [deg]</th><th>tan(tilt)</th>\
+         <th>section 3 [g]</th><th>tan / section 3</th><th>first lift: axle at [deg]</th><th>lifted at the roll-over</th>\
+         <th>warnings</th></tr>"
+    );
+    let (mut above, mut warned, mut lo, mut hi) = (0, 0, f64::INFINITY, 0.0_f64);
+    for (i, &fill) in TILT_FILLS.iter().enumerate() {
+        for liquid in ["sloshing", "rigid"] {
+            let x = t.semitrailer_row(fill, liquid);
+            let ratio = x.tan_tilt / x.section3_g;
+            above += usize::from(ratio > 1.0);
+            warned += usize::from(!x.warnings.is_empty());
+            (lo, hi) = (lo.min(ratio), hi.max(ratio));
+            let id = format!("{}-{i}", &liquid[..1]);
+            let first = match (x.first_lift_axle, x.first_lift_angle_deg) {
+                (Some(a), Some(th)) => format!("{a} at {th:.3}"),
+                _ => "none".to_string(),
+            };
+            let lifted: Vec<String> = x.lifted.iter().map(|a| a.to_string()).collect();
+            let _ = writeln!(
+                w,
+                "<tr><td>{fill:.1}</td><td>{liquid}</td><td id=\"tilt-semi-angle-{id}\">{:.3}</td>\
+                 <td id=\"tilt-semi-tan-{id}\">{}</td><td id=\"tilt-semi-steady-{id}\">{}</td><td>{}</td>\
+                 <td id=\"tilt-semi-first-{id}\">{first}</td><td>{}</td><td id=\"tilt-semi-warn-{id}\">{}</td></tr>",
+                x.angle_deg,
+                f4(x.tan_tilt),
+                f4(x.section3_g),
+                f4(ratio),
+                lifted.join(", "),
+                if x.warnings.is_empty() {
+                    "none".to_string()
+                } else {
+                    x.warnings.join("; ")
+                }
+            );
+        }
+    }
+    let _ = writeln!(w, "</table>");
+    let _ = writeln!(
+        w,
+        "<p id=\"tilt-semi-summary\">The tractor-semitrailer's table reads above section 3's steady turn in {above} of {n} \
+         rows, by {:.1}-{:.1}%: on the table every stiffness counts 1 / cos(th) times. {warned} of {n} rows carry a \
+         warning (a trailer roll above 0.2 rad at the roll-over, where section 3's small-angle terms no longer hold): \
+         estimates, not verdicts.</p>",
+        100.0 * (lo - 1.0),
+        100.0 * (hi - 1.0)
     );
 }
 

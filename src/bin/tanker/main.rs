@@ -83,7 +83,8 @@ enum Command {
     /// and acceleration in the tank frame) -> CSV of force_x..moment_z and the pendulums.
     Load(load::LoadArgs),
     /// The tilt-table test (SAE J2180, ISO 16333, UN ECE R111): the angle of a slowly tilted plane
-    /// at which all wheels of one side lift (single unit, unilateral contact).
+    /// at which all wheels of one side lift (single unit: unilateral contact; tractor-semitrailer:
+    /// section 3's quasi-static model on the tilted plane).
     Tilt(lift::TiltArgs),
     /// The paper's studies as SVG plots and one HTML page comparing them with the paper's claims.
     Report(report::ReportArgs),

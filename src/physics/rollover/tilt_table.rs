@@ -316,3 +316,32 @@ pub fn semitrailer_tilt_table(scenario: &Scenario) -> Result<SemitrailerTilt, Er
         parameter_warnings: scenario.vehicle.warnings(&scenario.tank.section()),
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A smooth contraction converges to its fixed point within the tolerance; a map whose
+    /// f(th) - th jumps over zero (no fixed point) is refused by name after the evaluations allowed.
+    #[test]
+    fn fixed_point_converges_or_is_refused_by_name() {
+        let (x, n) = fixed_point("tilt angle", 0.3, |x| Ok((0.4 + 0.1 * x.sin(), 1))).unwrap();
+        assert!((0.4 + 0.1 * x.sin() - x).abs() <= FIXED_POINT_TOL && n == 1);
+        let jump = |x: f64| Ok((if x < 0.5 { 0.7 } else { 0.3 }, ()));
+        let e = fixed_point("tilt angle", 0.4, jump)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("tilt angle") && e.contains("did not converge"),
+            "{e}"
+        );
+        let beyond = |x: f64| Ok((x + 0.5, ()));
+        let e = fixed_point("first-lift tilt angle", 0.4, beyond)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("first-lift tilt angle") && e.contains("80 deg"),
+            "{e}"
+        );
+    }
+}

@@ -391,10 +391,12 @@ impl CompartmentBodies {
         self.c_th / self.m_p
     }
 
-    /// th'' and the liquid's wrench about O at pendulum angle `theta` and rate `theta_dot` under
-    /// the held terms `h` of `field`: the "increment" over the rigid payload or the "full" one (point masses
-    /// plus [`CompartmentBodies::line_inertia_moment`]), as `h` was built. Without a slosh degree
-    /// of freedom (m_p = 0) th'' is 0 and the liquid is the fixed mass.
+    /// th'', the liquid's wrench about O and the ball's lateral place a_p sin(theta) (what the
+    /// surge's bays move with, [`SurgeBodies::wrench`]) at pendulum angle `theta` and rate
+    /// `theta_dot` under the held terms `h` of `field`: the "increment" over the rigid payload or
+    /// the "full" one (point masses plus [`CompartmentBodies::line_inertia_moment`]), as `h` was
+    /// built. Without a slosh degree of freedom (m_p = 0) th'' and the place are 0 and the liquid
+    /// is the fixed mass.
     #[inline(always)]
     pub fn wrench_held<T: Real>(
         &self,
@@ -402,16 +404,17 @@ impl CompartmentBodies {
         h: &Held<T>,
         theta: T,
         theta_dot: T,
-    ) -> (T, Wrench<T>)
+    ) -> (T, Wrench<T>, T)
     where
         f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
     {
         let (mut force, mut moment) = (h.fixed.force, h.fixed.moment);
-        let mut theta_ddot = T::cst(0.0);
+        let (mut theta_ddot, mut ball_y) = (T::cst(0.0), T::cst(0.0));
         if self.m_p > 0.0 {
             let ball = self.ball(field, h, theta, theta_dot);
             let (t, n, td2) = (ball.t, ball.n, ball.td2);
             theta_ddot = ball.theta_ddot;
+            ball_y = ball.from_centre[1];
             // The ball's specific-force balance: f(r_b) + 2 omega x th' t + th'' t + th'^2 n.
             let coriolis = scale(T::cst(2.0) * theta_dot, cross(field.angular_velocity, t));
             let rel = add(add(coriolis, scale(theta_ddot, t)), scale(td2, n));
@@ -424,7 +427,7 @@ impl CompartmentBodies {
         if h.increment {
             moment = add(moment, cross(constant(self.centroid), force));
         }
-        (theta_ddot, Wrench { force, moment })
+        (theta_ddot, Wrench { force, moment }, ball_y)
     }
 
     /// th'' and the liquid's wrench about O under `motion` ([`Self::held`] and
@@ -440,7 +443,9 @@ impl CompartmentBodies {
         f64: Add<T, Output = T> + Sub<T, Output = T> + Mul<T, Output = T> + Div<T, Output = T>,
     {
         let field = motion.field();
-        self.wrench_held(&field, &self.held(&field, increment), theta, theta_dot)
+        let (theta_ddot, w, _) =
+            self.wrench_held(&field, &self.held(&field, increment), theta, theta_dot);
+        (theta_ddot, w)
     }
 
     /// The rigid payload's wrench about O: the whole liquid as a point mass at r_G0 (without the

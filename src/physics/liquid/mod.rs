@@ -857,17 +857,11 @@ where
     let mut w = Wrench::zero();
     let mut thdd = [T::cst(0.0); MAX_COMPARTMENTS];
     for k in 0..n.min(C) {
-        let (thdd_k, wk) =
+        let (thdd_k, wk, ball_y) =
             bodies[k].wrench_held(&held.field, &held.compartments[k], x[2 * k], x[2 * k + 1]);
         thdd[k] = thdd_k;
         w = w.plus(wk);
-        if surge[k].bays > 0 && surge[k].active() {
-            let b = &bodies[k];
-            let ball_y = if b.m_p > 0.0 {
-                b.a_p * x[2 * k].sin_cos().0
-            } else {
-                T::cst(0.0)
-            };
+        if surge[k].active() {
             w = w.plus(surge[k].wrench(ball_y, &u[2 * k * MAX_BAYS..], &held.field));
         }
     }

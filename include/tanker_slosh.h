@@ -8,14 +8,14 @@
 #include <stdint.h>
 
 /**
- * Largest number of lift-off / landing events reported in a TankerThreshold.
- */
-#define TANKER_MAX_LIFT_EVENTS 8
-
-/**
  * Size of a reason buffer (with its NUL).
  */
 #define TANKER_REASON_LEN 96
+
+/**
+ * Largest number of lift-off / landing events reported in a TankerThreshold.
+ */
+#define TANKER_MAX_LIFT_EVENTS 8
 
 /**
  * Status code of every tanker_ function.
@@ -474,6 +474,317 @@ typedef struct TankerPendulum {
    */
   int32_t extrapolated;
 } TankerPendulum;
+
+/**
+ * Parameters of a load element. Fill with tanker_load_config_default() (one compartment) or
+ * tanker_load_config_semitrailer() (four).
+ */
+typedef struct TankerLoadConfig {
+  /**
+   * What the element returns.
+   */
+  enum TankerLoadMode load_mode;
+  /**
+   * The host's point O relative to the tank reference point R (the lowest point of the
+   * cross-section at the tank's longitudinal middle), in the tank frame T [m]; each component
+   * within 50 m.
+   */
+  double origin[3];
+  /**
+   * 1 (one tank) or 4 (the semitrailer's compartments, volumes 2:1:1:2, front to rear).
+   */
+  int32_t compartments;
+  /**
+   * 0: the custom section tank_half_width, tank_half_height; 1..5: the paper tank T1..T5
+   * (a TankerTank value; the axes are then ignored).
+   */
+  int32_t tank;
+  /**
+   * Tank horizontal semi-axis a [m] (tank = 0).
+   */
+  double tank_half_width;
+  /**
+   * Tank vertical semi-axis b [m] (tank = 0).
+   */
+  double tank_half_height;
+  /**
+   * Length of the whole tank, all compartments together [m].
+   */
+  double tank_length;
+  /**
+   * Liquid density [kg/m^3].
+   */
+  double liquid_density;
+  /**
+   * Source of the pendulum parameters.
+   */
+  enum TankerPendulumSource pendulum_source;
+  /**
+   * Slosh damping ratio zeta [-] of every compartment.
+   */
+  double slosh_damping_ratio;
+  /**
+   * Integrator relative tolerance [-].
+   */
+  double solver_tolerance;
+  /**
+   * Largest internal integrator step [s].
+   */
+  double solver_max_step;
+  /**
+   * Longitudinal slosh (docs/model.md section 13): 1 adds one surge spring-mass per bay,
+   * driven by specific_force[0], to the wrench; 0 (default) keeps the liquid moving with the
+   * tank along x.
+   */
+  int32_t longitudinal_slosh;
+  /**
+   * Solid transverse baffles per compartment, equally spaced (0..7): b + 1 bays of
+   * L_k / (b + 1), each with its own surge (orifices are not modelled).
+   */
+  int32_t baffles_per_compartment;
+  /**
+   * Damping ratio of the surge spring-masses [-] (>= 0).
+   */
+  double longitudinal_damping_ratio;
+} TankerLoadConfig;
+
+/**
+ * The load element's inputs, all resolved in the tank frame T, held constant over a step.
+ */
+typedef struct TankerLoadInputs {
+  /**
+   * Specific force at O, f_O = a_O - g [m/s^2]: (0, 0, 9.81) at rest on level ground.
+   */
+  double specific_force[3];
+  /**
+   * Angular velocity of T relative to the ground [rad/s].
+   */
+  double angular_velocity[3];
+  /**
+   * Angular acceleration of T [rad/s^2].
+   */
+  double angular_acceleration[3];
+  /**
+   * Liquid volume fraction of each compartment, front to rear [-], 0..1 (only the first
+   * `compartments` are used).
+   */
+  double fills[4];
+} TankerLoadInputs;
+
+/**
+ * The load element's outputs at its current time.
+ */
+typedef struct TankerLoadOutputs {
+  /**
+   * Element time [s].
+   */
+  double time;
+  /**
+   * The liquid's force on the tank (of the chosen load mode), in T [N].
+   */
+  double force[3];
+  /**
+   * Its moment about O, in T [N m].
+   */
+  double moment[3];
+  /**
+   * Pendulum angle of each compartment [rad] (0 for unused compartments).
+   */
+  double pendulum_angle[4];
+  /**
+   * Pendulum rate of each compartment [rad/s].
+   */
+  double pendulum_rate[4];
+  /**
+   * Linear slosh frequency of each compartment [Hz] (0 without a slosh degree of freedom).
+   */
+  double slosh_frequency[4];
+  /**
+   * Linear surge (longitudinal slosh) frequency of a bay of each compartment [Hz] (0 without
+   * longitudinal_slosh, or empty or full).
+   */
+  double surge_frequency[4];
+  /**
+   * Surge displacement of each compartment: the mean of its bays' surge masses' displacements
+   * along x [m] (forward +; 0 without longitudinal_slosh).
+   */
+  double surge_displacement[4];
+  /**
+   * 1 while the element is inside its range of validity; 0 while a compartment's pendulum
+   * angle is above 0.5 rad or a bay's surge pendulum angle abs(u omega_x^2 / g) is (docs/limits.md;
+   * the reason is in tanker_load_last_warning()). Results past that point are not physical.
+   */
+  int32_t valid;
+} TankerLoadOutputs;
+
+/**
+ * The rigid payload of one compartment at its current fill: what the host carries in
+ * "increment" mode.
+ */
+typedef struct TankerLoadPayload {
+  /**
+   * Liquid mass m = m_f + m_p [kg].
+   */
+  double mass;
+  /**
+   * The static centroid r_G0 relative to O, in T [m].
+   */
+  double centroid[3];
+  /**
+   * Pitch and yaw inertia about the centroid, m L_k^2 / 12 [kg m^2] (no roll inertia).
+   */
+  double inertia;
+} TankerLoadPayload;
+
+/**
+ * The wheel-lift options. Fill with tanker_lift_config_default().
+ */
+typedef struct TankerLiftConfig {
+  /**
+   * Contact.
+   */
+  enum TankerContact contact;
+  /**
+   * Tyre model.
+   */
+  enum TankerTyres tyres;
+  /**
+   * Road friction lambda_mu of the Magic Formula, in (0, 2] (1: the tyre data's dry road).
+   */
+  double road_friction;
+  /**
+   * Tyres per side of the front axle, 1 to 4.
+   */
+  uint32_t tyres_per_side_front;
+  /**
+   * Tyres per side of the rear axle, 1 to 4 (2: duals).
+   */
+  uint32_t tyres_per_side_rear;
+} TankerLiftConfig;
+
+/**
+ * Outputs of the wheel-lift model at its current time.
+ */
+typedef struct TankerLiftOutputs {
+  /**
+   * Section 5's outputs as the wheel-lift model gives them: roll_angle is the suspension roll
+   * phi, load_transfer_ratio unclipped (+-1 while pivoting), wheel_lift 1 while a side is
+   * lifted, valid as the wheel-lift model says (the reason in tanker_lift_last_warning()).
+   */
+  struct TankerOutputs unit;
+  /**
+   * Roll psi of the whole unit about its outer tyre contact [rad] (0 in contact).
+   */
+  double unit_roll;
+  /**
+   * Height of each axle's lifted tyres above the road [m] (0 in contact; the single unit
+   * has two axles: lift_height[2] is 0).
+   */
+  double lift_height[3];
+  /**
+   * 1 once the unit's centre of gravity has passed its outer contact line, else 0.
+   */
+  int32_t rolled_over;
+  /**
+   * 1 while an axle is at its friction limit (Magic Formula tyres), else 0.
+   */
+  int32_t sliding;
+  /**
+   * Lifts and landings so far.
+   */
+  uint32_t lifts;
+  uint32_t landings;
+  /**
+   * Kinetic energy the landings' impacts took so far [J].
+   */
+  double impact_energy_loss;
+} TankerLiftOutputs;
+
+/**
+ * The tilt-table result (tanker_tilt; docs/model.md section 11.3).
+ */
+typedef struct TankerTilt {
+  /**
+   * The table's angle where all wheels of one side have lifted [rad] (both axles together).
+   */
+  double angle;
+  /**
+   * tan(angle) [-]: the lateral acceleration in g that the table stands for quasi-statically.
+   */
+  double tan_tilt;
+  /**
+   * The suspension roll there [rad].
+   */
+  double roll_angle;
+  /**
+   * Height of the whole vehicle's centre of gravity at rest above the road [m].
+   */
+  double cg_height;
+  /**
+   * The rigid vehicle's T / (2 h) at rest, for comparison [-].
+   */
+  double rigid_t_over_2h;
+  /**
+   * 1 when the ramp stayed inside the wheel-lift model's range of validity up to the lift, else
+   * 0 (then the angle is an estimate).
+   */
+  int32_t valid;
+  /**
+   * The table's angle where the ramp left the range of validity [rad] (NaN when valid).
+   */
+  double invalid_angle;
+  /**
+   * Why it left it, NUL-terminated ("" when valid).
+   */
+  char invalid_reason[TANKER_REASON_LEN];
+} TankerTilt;
+
+/**
+ * A threshold through the wheel lift (tanker_lift_threshold; docs/model.md section 11.3).
+ */
+typedef struct TankerLiftThreshold {
+  /**
+   * 1 when an amplitude up to 20 times the guess met the criterion, else 0.
+   */
+  int32_t found;
+  /**
+   * The smallest steer amplitude that meets the criterion [rad] (NaN when not found).
+   */
+  double critical_steer;
+  /**
+   * The largest amplitude found not to meet it [rad].
+   */
+  double safe_steer;
+  /**
+   * The largest amplitude run [rad].
+   */
+  double largest_steer;
+  /**
+   * The peak |a_y| of the critical run up to the criterion [g] (NaN when not found).
+   */
+  double threshold_g;
+  /**
+   * When the critical run met the criterion [s] (NaN when not found).
+   */
+  double time;
+  /**
+   * The end state of the critical run (when not found: of the largest amplitude's run), a
+   * TankerEndState value.
+   */
+  int32_t end_state;
+  /**
+   * That run's largest lift height [m], lifts, landings and the kinetic energy its landings'
+   * impacts took [J].
+   */
+  double max_lift_height;
+  uint32_t lifts;
+  uint32_t landings;
+  double impact_energy_loss;
+  /**
+   * Runs made.
+   */
+  uint32_t runs;
+} TankerLiftThreshold;
 
 /**
  * The tractor tank-semitrailer of the quasi-static model (docs/model.md section 3; * values are
@@ -938,317 +1249,6 @@ typedef struct TankerArticulatedOutputs {
   int32_t valid;
 } TankerArticulatedOutputs;
 
-/**
- * Parameters of a load element. Fill with tanker_load_config_default() (one compartment) or
- * tanker_load_config_semitrailer() (four).
- */
-typedef struct TankerLoadConfig {
-  /**
-   * What the element returns.
-   */
-  enum TankerLoadMode load_mode;
-  /**
-   * The host's point O relative to the tank reference point R (the lowest point of the
-   * cross-section at the tank's longitudinal middle), in the tank frame T [m]; each component
-   * within 50 m.
-   */
-  double origin[3];
-  /**
-   * 1 (one tank) or 4 (the semitrailer's compartments, volumes 2:1:1:2, front to rear).
-   */
-  int32_t compartments;
-  /**
-   * 0: the custom section tank_half_width, tank_half_height; 1..5: the paper tank T1..T5
-   * (a TankerTank value; the axes are then ignored).
-   */
-  int32_t tank;
-  /**
-   * Tank horizontal semi-axis a [m] (tank = 0).
-   */
-  double tank_half_width;
-  /**
-   * Tank vertical semi-axis b [m] (tank = 0).
-   */
-  double tank_half_height;
-  /**
-   * Length of the whole tank, all compartments together [m].
-   */
-  double tank_length;
-  /**
-   * Liquid density [kg/m^3].
-   */
-  double liquid_density;
-  /**
-   * Source of the pendulum parameters.
-   */
-  enum TankerPendulumSource pendulum_source;
-  /**
-   * Slosh damping ratio zeta [-] of every compartment.
-   */
-  double slosh_damping_ratio;
-  /**
-   * Integrator relative tolerance [-].
-   */
-  double solver_tolerance;
-  /**
-   * Largest internal integrator step [s].
-   */
-  double solver_max_step;
-  /**
-   * Longitudinal slosh (docs/model.md section 13): 1 adds one surge spring-mass per bay,
-   * driven by specific_force[0], to the wrench; 0 (default) keeps the liquid moving with the
-   * tank along x.
-   */
-  int32_t longitudinal_slosh;
-  /**
-   * Solid transverse baffles per compartment, equally spaced (0..7): b + 1 bays of
-   * L_k / (b + 1), each with its own surge (orifices are not modelled).
-   */
-  int32_t baffles_per_compartment;
-  /**
-   * Damping ratio of the surge spring-masses [-] (>= 0).
-   */
-  double longitudinal_damping_ratio;
-} TankerLoadConfig;
-
-/**
- * The load element's inputs, all resolved in the tank frame T, held constant over a step.
- */
-typedef struct TankerLoadInputs {
-  /**
-   * Specific force at O, f_O = a_O - g [m/s^2]: (0, 0, 9.81) at rest on level ground.
-   */
-  double specific_force[3];
-  /**
-   * Angular velocity of T relative to the ground [rad/s].
-   */
-  double angular_velocity[3];
-  /**
-   * Angular acceleration of T [rad/s^2].
-   */
-  double angular_acceleration[3];
-  /**
-   * Liquid volume fraction of each compartment, front to rear [-], 0..1 (only the first
-   * `compartments` are used).
-   */
-  double fills[4];
-} TankerLoadInputs;
-
-/**
- * The load element's outputs at its current time.
- */
-typedef struct TankerLoadOutputs {
-  /**
-   * Element time [s].
-   */
-  double time;
-  /**
-   * The liquid's force on the tank (of the chosen load mode), in T [N].
-   */
-  double force[3];
-  /**
-   * Its moment about O, in T [N m].
-   */
-  double moment[3];
-  /**
-   * Pendulum angle of each compartment [rad] (0 for unused compartments).
-   */
-  double pendulum_angle[4];
-  /**
-   * Pendulum rate of each compartment [rad/s].
-   */
-  double pendulum_rate[4];
-  /**
-   * Linear slosh frequency of each compartment [Hz] (0 without a slosh degree of freedom).
-   */
-  double slosh_frequency[4];
-  /**
-   * Linear surge (longitudinal slosh) frequency of a bay of each compartment [Hz] (0 without
-   * longitudinal_slosh, or empty or full).
-   */
-  double surge_frequency[4];
-  /**
-   * Surge displacement of each compartment: the mean of its bays' surge masses' displacements
-   * along x [m] (forward +; 0 without longitudinal_slosh).
-   */
-  double surge_displacement[4];
-  /**
-   * 1 while the element is inside its range of validity; 0 while a compartment's pendulum
-   * angle is above 0.5 rad or a bay's surge pendulum angle abs(u omega_x^2 / g) is (docs/limits.md;
-   * the reason is in tanker_load_last_warning()). Results past that point are not physical.
-   */
-  int32_t valid;
-} TankerLoadOutputs;
-
-/**
- * The rigid payload of one compartment at its current fill: what the host carries in
- * "increment" mode.
- */
-typedef struct TankerLoadPayload {
-  /**
-   * Liquid mass m = m_f + m_p [kg].
-   */
-  double mass;
-  /**
-   * The static centroid r_G0 relative to O, in T [m].
-   */
-  double centroid[3];
-  /**
-   * Pitch and yaw inertia about the centroid, m L_k^2 / 12 [kg m^2] (no roll inertia).
-   */
-  double inertia;
-} TankerLoadPayload;
-
-/**
- * The wheel-lift options. Fill with tanker_lift_config_default().
- */
-typedef struct TankerLiftConfig {
-  /**
-   * Contact.
-   */
-  enum TankerContact contact;
-  /**
-   * Tyre model.
-   */
-  enum TankerTyres tyres;
-  /**
-   * Road friction lambda_mu of the Magic Formula, in (0, 2] (1: the tyre data's dry road).
-   */
-  double road_friction;
-  /**
-   * Tyres per side of the front axle, 1 to 4.
-   */
-  uint32_t tyres_per_side_front;
-  /**
-   * Tyres per side of the rear axle, 1 to 4 (2: duals).
-   */
-  uint32_t tyres_per_side_rear;
-} TankerLiftConfig;
-
-/**
- * Outputs of the wheel-lift model at its current time.
- */
-typedef struct TankerLiftOutputs {
-  /**
-   * Section 5's outputs as the wheel-lift model gives them: roll_angle is the suspension roll
-   * phi, load_transfer_ratio unclipped (+-1 while pivoting), wheel_lift 1 while a side is
-   * lifted, valid as the wheel-lift model says (the reason in tanker_lift_last_warning()).
-   */
-  struct TankerOutputs unit;
-  /**
-   * Roll psi of the whole unit about its outer tyre contact [rad] (0 in contact).
-   */
-  double unit_roll;
-  /**
-   * Height of each axle's lifted tyres above the road [m] (0 in contact; the single unit
-   * has two axles: lift_height[2] is 0).
-   */
-  double lift_height[3];
-  /**
-   * 1 once the unit's centre of gravity has passed its outer contact line, else 0.
-   */
-  int32_t rolled_over;
-  /**
-   * 1 while an axle is at its friction limit (Magic Formula tyres), else 0.
-   */
-  int32_t sliding;
-  /**
-   * Lifts and landings so far.
-   */
-  uint32_t lifts;
-  uint32_t landings;
-  /**
-   * Kinetic energy the landings' impacts took so far [J].
-   */
-  double impact_energy_loss;
-} TankerLiftOutputs;
-
-/**
- * The tilt-table result (tanker_tilt; docs/model.md section 11.3).
- */
-typedef struct TankerTilt {
-  /**
-   * The table's angle where all wheels of one side have lifted [rad] (both axles together).
-   */
-  double angle;
-  /**
-   * tan(angle) [-]: the lateral acceleration in g that the table stands for quasi-statically.
-   */
-  double tan_tilt;
-  /**
-   * The suspension roll there [rad].
-   */
-  double roll_angle;
-  /**
-   * Height of the whole vehicle's centre of gravity at rest above the road [m].
-   */
-  double cg_height;
-  /**
-   * The rigid vehicle's T / (2 h) at rest, for comparison [-].
-   */
-  double rigid_t_over_2h;
-  /**
-   * 1 when the ramp stayed inside the wheel-lift model's range of validity up to the lift, else
-   * 0 (then the angle is an estimate).
-   */
-  int32_t valid;
-  /**
-   * The table's angle where the ramp left the range of validity [rad] (NaN when valid).
-   */
-  double invalid_angle;
-  /**
-   * Why it left it, NUL-terminated ("" when valid).
-   */
-  char invalid_reason[TANKER_REASON_LEN];
-} TankerTilt;
-
-/**
- * A threshold through the wheel lift (tanker_lift_threshold; docs/model.md section 11.3).
- */
-typedef struct TankerLiftThreshold {
-  /**
-   * 1 when an amplitude up to 20 times the guess met the criterion, else 0.
-   */
-  int32_t found;
-  /**
-   * The smallest steer amplitude that meets the criterion [rad] (NaN when not found).
-   */
-  double critical_steer;
-  /**
-   * The largest amplitude found not to meet it [rad].
-   */
-  double safe_steer;
-  /**
-   * The largest amplitude run [rad].
-   */
-  double largest_steer;
-  /**
-   * The peak |a_y| of the critical run up to the criterion [g] (NaN when not found).
-   */
-  double threshold_g;
-  /**
-   * When the critical run met the criterion [s] (NaN when not found).
-   */
-  double time;
-  /**
-   * The end state of the critical run (when not found: of the largest amplitude's run), a
-   * TankerEndState value.
-   */
-  int32_t end_state;
-  /**
-   * That run's largest lift height [m], lifts, landings and the kinetic energy its landings'
-   * impacts took [J].
-   */
-  double max_lift_height;
-  uint32_t lifts;
-  uint32_t landings;
-  double impact_energy_loss;
-  /**
-   * Runs made.
-   */
-  uint32_t runs;
-} TankerLiftThreshold;
-
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -1339,128 +1339,6 @@ enum TankerStatus tanker_pendulum(double a,
                                   double fill,
                                   int32_t source,
                                   struct TankerPendulum *out);
-
-/**
- * Fills `out` with the default tractor tank-semitrailer (docs/model.md section 3).
- */
-enum TankerStatus tanker_semitrailer_default(struct TankerSemitrailerParams *out);
-
-/**
- * Quasi-static rollover threshold of the tractor tank-semitrailer `params` with paper tank `tank`
- * (1..5 = T1..T5), all compartments at volume fraction `fill`, by `method` (a
- * TankerThresholdMethod value); `paper_centroid` nonzero uses the paper's eq (8) centroid instead of
- * the exact one.
- */
-enum TankerStatus tanker_threshold(const struct TankerSemitrailerParams *params,
-                                   int32_t tank,
-                                   double fill,
-                                   int32_t method,
-                                   int32_t paper_centroid,
-                                   struct TankerThreshold *out);
-
-/**
- * The tilt-table test (SAE J2180, ISO 16333, UN ECE R111) of the tractor tank-semitrailer
- * `params` with paper tank `tank` (1..5 = T1..T5), all compartments at volume fraction `fill`,
- * through section 3's quasi-static model: on a plane tilted by th its equations are section 3's
- * steady turn at a_y = tan(th) with every roll stiffness divided by cos(th), and the angle is the
- * fixed point th = atan(A(th)) of that threshold A (to 1e-10 rad). `method` is a
- * TankerThresholdMethod value, ordinary (rigid liquid) or quasi-static (the improved method is
- * refused: its coefficients are peaks of sloshing in a turn); `paper_centroid` nonzero uses the
- * paper's eq (8) centroid. A fixed point that does not converge is refused naming "tilt angle".
- */
-enum TankerStatus tanker_semitrailer_tilt(const struct TankerSemitrailerParams *params,
-                                          int32_t tank,
-                                          double fill,
-                                          int32_t method,
-                                          int32_t paper_centroid,
-                                          struct TankerSemitrailerTilt *out);
-
-/**
- * Fills `out` with the default articulated model: vehicle mode, tank T3, sloshing cargo, paper
- * pendulum, 20 m/s, section 3's vehicle and the published yaw-plane data (docs/model.md 8.7).
- */
-enum TankerStatus tanker_articulated_params_default(struct TankerArticulatedParams *out);
-
-/**
- * Fills `out` with the default articulated model on the vehicle of a preset (TankerPreset
- * value): `roll` and `yaw` are `ArticulatedParams::preset`'s (the typical semitrailer carries
- * its petrol, roll.liquid_density = 745 kg/m^3), everything else the defaults of
- * tanker_articulated_params_default(). Fields set after the call override the preset's.
- */
-enum TankerStatus tanker_articulated_params_preset(int32_t preset,
-                                                   struct TankerArticulatedParams *out);
-
-/**
- * Creates an articulated model at time 0, at rest, with `params` and initial `inputs` (NULL: every
- * compartment at 0.6, no steer). On success `*out` holds a handle to free with
- * tanker_articulated_free(); on error `*out` is NULL and tanker_last_error() says why.
- */
-enum TankerStatus tanker_articulated_new(const struct TankerArticulatedParams *params,
-                                         const struct TankerArticulatedInputs *inputs,
-                                         struct TankerArticulatedModel **out);
-
-/**
- * Sets `inputs`, advances the articulated model by `dt` [s] and writes the outputs at the new time
- * to `out` (may be NULL). On error the model keeps its last good state and inputs.
- */
-enum TankerStatus tanker_articulated_step(struct TankerArticulatedModel *model,
-                                          double dt,
-                                          const struct TankerArticulatedInputs *inputs,
-                                          struct TankerArticulatedOutputs *out);
-
-/**
- * Writes the articulated model's outputs at its current time to `out`.
- */
-enum TankerStatus tanker_articulated_outputs(const struct TankerArticulatedModel *model,
-                                             struct TankerArticulatedOutputs *out);
-
-/**
- * The message of the articulated model's last error ("" if none). NULL model: the thread's last
- * error.
- */
-const char *tanker_articulated_last_error(const struct TankerArticulatedModel *model);
-
-/**
- * The articulated model's last warning ("" if none): a value past a warning limit of
- * docs/limits.md with the tractor-semitrailer's own masses, tracks and tank (tank wider than road
- * vehicles, speed, liquid-to-empty-vehicle mass ratio, track width, empty mass, road-wheel angle,
- * prescribed a_y), or the moment the model left its range of validity (output `valid` = 0) and
- * why. Each limit is reported once per model; valid until the next call on that model. NULL
- * model: "".
- */
-const char *tanker_articulated_last_warning(const struct TankerArticulatedModel *model);
-
-/**
- * Fills `out` with the articulated model's default inputs: steer 0, a_y 0, every compartment at
- * fill 0.6.
- */
-enum TankerStatus tanker_articulated_inputs_default(struct TankerArticulatedInputs *out);
-
-/**
- * Fills `out` with the default articulated model (tanker_articulated_params_default()) and the
- * tank section of a paper tank T1..T5 (TankerTank value).
- */
-enum TankerStatus tanker_articulated_params_tank(int32_t tank, struct TankerArticulatedParams *out);
-
-/**
- * Sets the tractor-semitrailer's parameter `name` in `params.roll` or `params.yaw` to `value`, by
- * the name the FMU gives it (`"semitrailer.k_f3"`, `"tractor.m_f"`, `"tractor.wheelbase"`,
- * `"semitrailer.cornering_stiffness_3"`: the `tractor.*` and `semitrailer.*` parameters of
- * TankerSlosh.fmu, the same fields, README "C API"). A value outside the parameter's range
- * (finite; finite and positive; non-negative; in [0, 1]; or a track width of at most 4 m) or an
- * unknown name is an error naming it
- * (tanker_last_error()); `params` is then unchanged. The limits that tie several parameters (the
- * tank against the track, the tractor's yaw inertia against its axle masses) are checked by
- * tanker_articulated_new().
- */
-enum TankerStatus tanker_articulated_params_set(struct TankerArticulatedParams *params,
-                                                const char *name,
-                                                double value);
-
-/**
- * Frees an articulated model; NULL is ignored.
- */
-void tanker_articulated_free(struct TankerArticulatedModel *model);
 
 /**
  * The open-loop input signal of a manoeuvre (docs/model.md sections 5 and 9), for a C host that
@@ -1661,6 +1539,128 @@ enum TankerStatus tanker_lift_threshold(const struct TankerLiftModel *model,
                                         double output_step,
                                         double rel_tol,
                                         struct TankerLiftThreshold *out);
+
+/**
+ * Fills `out` with the default tractor tank-semitrailer (docs/model.md section 3).
+ */
+enum TankerStatus tanker_semitrailer_default(struct TankerSemitrailerParams *out);
+
+/**
+ * Quasi-static rollover threshold of the tractor tank-semitrailer `params` with paper tank `tank`
+ * (1..5 = T1..T5), all compartments at volume fraction `fill`, by `method` (a
+ * TankerThresholdMethod value); `paper_centroid` nonzero uses the paper's eq (8) centroid instead of
+ * the exact one.
+ */
+enum TankerStatus tanker_threshold(const struct TankerSemitrailerParams *params,
+                                   int32_t tank,
+                                   double fill,
+                                   int32_t method,
+                                   int32_t paper_centroid,
+                                   struct TankerThreshold *out);
+
+/**
+ * The tilt-table test (SAE J2180, ISO 16333, UN ECE R111) of the tractor tank-semitrailer
+ * `params` with paper tank `tank` (1..5 = T1..T5), all compartments at volume fraction `fill`,
+ * through section 3's quasi-static model: on a plane tilted by th its equations are section 3's
+ * steady turn at a_y = tan(th) with every roll stiffness divided by cos(th), and the angle is the
+ * fixed point th = atan(A(th)) of that threshold A (to 1e-10 rad). `method` is a
+ * TankerThresholdMethod value, ordinary (rigid liquid) or quasi-static (the improved method is
+ * refused: its coefficients are peaks of sloshing in a turn); `paper_centroid` nonzero uses the
+ * paper's eq (8) centroid. A fixed point that does not converge is refused naming "tilt angle".
+ */
+enum TankerStatus tanker_semitrailer_tilt(const struct TankerSemitrailerParams *params,
+                                          int32_t tank,
+                                          double fill,
+                                          int32_t method,
+                                          int32_t paper_centroid,
+                                          struct TankerSemitrailerTilt *out);
+
+/**
+ * Fills `out` with the default articulated model: vehicle mode, tank T3, sloshing cargo, paper
+ * pendulum, 20 m/s, section 3's vehicle and the published yaw-plane data (docs/model.md 8.7).
+ */
+enum TankerStatus tanker_articulated_params_default(struct TankerArticulatedParams *out);
+
+/**
+ * Fills `out` with the default articulated model on the vehicle of a preset (TankerPreset
+ * value): `roll` and `yaw` are `ArticulatedParams::preset`'s (the typical semitrailer carries
+ * its petrol, roll.liquid_density = 745 kg/m^3), everything else the defaults of
+ * tanker_articulated_params_default(). Fields set after the call override the preset's.
+ */
+enum TankerStatus tanker_articulated_params_preset(int32_t preset,
+                                                   struct TankerArticulatedParams *out);
+
+/**
+ * Creates an articulated model at time 0, at rest, with `params` and initial `inputs` (NULL: every
+ * compartment at 0.6, no steer). On success `*out` holds a handle to free with
+ * tanker_articulated_free(); on error `*out` is NULL and tanker_last_error() says why.
+ */
+enum TankerStatus tanker_articulated_new(const struct TankerArticulatedParams *params,
+                                         const struct TankerArticulatedInputs *inputs,
+                                         struct TankerArticulatedModel **out);
+
+/**
+ * Sets `inputs`, advances the articulated model by `dt` [s] and writes the outputs at the new time
+ * to `out` (may be NULL). On error the model keeps its last good state and inputs.
+ */
+enum TankerStatus tanker_articulated_step(struct TankerArticulatedModel *model,
+                                          double dt,
+                                          const struct TankerArticulatedInputs *inputs,
+                                          struct TankerArticulatedOutputs *out);
+
+/**
+ * Writes the articulated model's outputs at its current time to `out`.
+ */
+enum TankerStatus tanker_articulated_outputs(const struct TankerArticulatedModel *model,
+                                             struct TankerArticulatedOutputs *out);
+
+/**
+ * The message of the articulated model's last error ("" if none). NULL model: the thread's last
+ * error.
+ */
+const char *tanker_articulated_last_error(const struct TankerArticulatedModel *model);
+
+/**
+ * The articulated model's last warning ("" if none): a value past a warning limit of
+ * docs/limits.md with the tractor-semitrailer's own masses, tracks and tank (tank wider than road
+ * vehicles, speed, liquid-to-empty-vehicle mass ratio, track width, empty mass, road-wheel angle,
+ * prescribed a_y), or the moment the model left its range of validity (output `valid` = 0) and
+ * why. Each limit is reported once per model; valid until the next call on that model. NULL
+ * model: "".
+ */
+const char *tanker_articulated_last_warning(const struct TankerArticulatedModel *model);
+
+/**
+ * Fills `out` with the articulated model's default inputs: steer 0, a_y 0, every compartment at
+ * fill 0.6.
+ */
+enum TankerStatus tanker_articulated_inputs_default(struct TankerArticulatedInputs *out);
+
+/**
+ * Fills `out` with the default articulated model (tanker_articulated_params_default()) and the
+ * tank section of a paper tank T1..T5 (TankerTank value).
+ */
+enum TankerStatus tanker_articulated_params_tank(int32_t tank, struct TankerArticulatedParams *out);
+
+/**
+ * Sets the tractor-semitrailer's parameter `name` in `params.roll` or `params.yaw` to `value`, by
+ * the name the FMU gives it (`"semitrailer.k_f3"`, `"tractor.m_f"`, `"tractor.wheelbase"`,
+ * `"semitrailer.cornering_stiffness_3"`: the `tractor.*` and `semitrailer.*` parameters of
+ * TankerSlosh.fmu, the same fields, README "C API"). A value outside the parameter's range
+ * (finite; finite and positive; non-negative; in [0, 1]; or a track width of at most 4 m) or an
+ * unknown name is an error naming it
+ * (tanker_last_error()); `params` is then unchanged. The limits that tie several parameters (the
+ * tank against the track, the tractor's yaw inertia against its axle masses) are checked by
+ * tanker_articulated_new().
+ */
+enum TankerStatus tanker_articulated_params_set(struct TankerArticulatedParams *params,
+                                                const char *name,
+                                                double value);
+
+/**
+ * Frees an articulated model; NULL is ignored.
+ */
+void tanker_articulated_free(struct TankerArticulatedModel *model);
 
 #ifdef __cplusplus
 }  // extern "C"

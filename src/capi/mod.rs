@@ -1,6 +1,7 @@
 //! C ABI of tanker-slosh: a thin face over the model core (docs/model.md sections 4-5 through
 //! [`crate::Model`] and [`crate::PendulumParams`]). `include/tanker_slosh.h` is generated from this
-//! file by cbindgen; its doc comments become the header's.
+//! module and its modules by concept (`load`, `lift`, `semitrailer`, `articulated`) by cbindgen;
+//! their doc comments become the header's.
 //!
 //! Conventions: every function returns a [`TankerStatus`]; outputs go through pointers; every pointer
 //! is checked; no panic crosses the boundary. The message of the last error is kept per handle

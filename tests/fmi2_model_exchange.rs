@@ -974,3 +974,431 @@ fn articulated_fmu_state_round_trips_bit_for_bit() {
         fmi2FreeFMUstate(g.c, &mut t);
     }
 }
+
+// ---- The single unit with magic_formula tyres (bilateral contact) in Model Exchange ----------
+
+/// The core's wheel-lift model of the FMU's default configuration in `mode` with magic_formula
+/// tyres on a road of friction `friction`, bilateral contact, at the host's six states `x` and
+/// the inputs (steer, a_y, fill), in its contact phase.
+fn magic_formula_core(
+    mode: tanker_slosh::Mode,
+    friction: f64,
+    x: &[f64; N_STATES],
+    (steer, a_y, fill): (f64, f64, f64),
+) -> tanker_slosh::vehicle::lift::LiftModel {
+    use tanker_slosh::vehicle::lift::{Drive, LiftConfig, LiftModel, Phase};
+    let cfg = tanker_slosh::ModelConfig {
+        mode,
+        ..tanker_slosh::ModelConfig::default()
+    };
+    let lift = LiftConfig {
+        tyres: tanker_slosh::tyre::Tyres::MagicFormula,
+        road_friction: friction,
+        ..LiftConfig::default()
+    };
+    let mut m = LiftModel::new(cfg, lift, fill).unwrap();
+    let mut s = [0.0; 8];
+    s[..6].copy_from_slice(&x[..6]);
+    m.set_state(
+        0.0,
+        s,
+        Phase::Contact,
+        Drive {
+            steer,
+            a_y,
+            tilt: 0.0,
+        },
+    )
+    .unwrap();
+    m
+}
+
+/// Model Exchange takes `tyres = magic_formula` with bilateral contact: at random states and
+/// inputs in modes vehicle and roll_plane, fmi2GetDerivatives (before and after the outputs are
+/// read: `Plant::me_rhs` and the synced model) is the core `LiftModel::evaluate`'s derivative bit
+/// for bit (the states a mode lacks zeroed, as setting them in the core does), and the outputs
+/// `load_transfer_ratio` (unclipped), `lateral_acceleration`, `sliding`, the lift heights (0) and
+/// the indicators 1 -+ LTR are the core's at those states. At a state past |LTR| = 1 the event
+/// turns `valid` false with the wheel-lift model's reason logged, and with `stop_on_wheel_lift`
+/// asks to terminate. Unilateral contact is still refused, saying why.
+#[test]
+fn magic_formula_derivatives_and_outputs_are_the_lift_models() {
+    use tanker_slosh::Mode;
+    let mut seed = 0x51_7cc1_b727_220au64;
+    let mut rnd = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed % 2_000_001) as f64 / 1_000_000.0 - 1.0
+    };
+    let mut slid = 0;
+    for (mode, code) in [(Mode::Vehicle, 1.0), (Mode::RollPlane, 2.0)] {
+        for k in 0..6 {
+            let friction = [1.0, 0.5, 0.3][k % 3];
+            let (steer, a_y, fill) = (0.3 * rnd(), 3.0 * rnd(), 0.6 + 0.2 * rnd());
+            let f = Me::ready(&[
+                ("mode", code),
+                ("tyres", 2.0),
+                ("road_friction", friction),
+                ("steer", steer),
+                ("a_y", a_y),
+                ("fill", fill),
+            ]);
+            let x: [f64; N_STATES] = std::array::from_fn(|i| {
+                if i < 6 {
+                    0.1 * rnd() * (1 + i % 2) as f64
+                } else {
+                    0.0
+                }
+            });
+            f.states(&x);
+            let before = f.derivatives();
+            let m = magic_formula_core(mode, friction, &x, (steer, a_y, fill));
+            let o = m.outputs();
+            let ltr = f.real("load_transfer_ratio");
+            let after = f.derivatives();
+            let core: Vec<u64> = m.evaluation().xdot.as_slice()[..6]
+                .iter()
+                .map(|v| v.to_bits())
+                .collect();
+            for d in [before, after] {
+                let bits: Vec<u64> = d[..6].iter().map(|v| v.to_bits()).collect();
+                assert_eq!(bits, core, "mode {code} k {k}");
+                assert!(d[6..].iter().all(|v| *v == 0.0));
+            }
+            assert_eq!(ltr.to_bits(), o.load_transfer_ratio.to_bits());
+            assert_eq!(
+                f.real("lateral_acceleration").to_bits(),
+                o.lateral_acceleration.to_bits()
+            );
+            for n in ["lift_height_1", "lift_height_2", "lift_height_3"] {
+                assert_eq!(f.real(n), 0.0, "{n}");
+            }
+            assert_eq!(f.boolean("sliding") != 0, o.sliding, "mode {code} k {k}");
+            assert_eq!(f.boolean("rolled_over"), 0);
+            slid += usize::from(o.sliding);
+            let mut want = [1.0; N_EVENT_INDICATORS];
+            (want[0], want[1]) = (1.0 - ltr, 1.0 + ltr);
+            assert_eq!(f.indicators(), want);
+        }
+    }
+    assert!(slid > 0, "some state slides");
+    // Past |LTR| = 1 (roll_plane, a_y = 6 m/s^2, phi = 0.3 rad): the event decides wheel_lift and
+    // valid, logs the model's reason and, with stop_on_wheel_lift, asks to terminate.
+    let f = Me::ready(&[
+        ("mode", 2.0),
+        ("tyres", 2.0),
+        ("a_y", 6.0),
+        ("stop_on_wheel_lift", 1.0),
+    ]);
+    let mut x = [0.0; N_STATES];
+    x[2] = 0.3;
+    f.states(&x);
+    assert!(f.real("load_transfer_ratio") > 1.0);
+    assert_eq!((f.boolean("wheel_lift"), f.boolean("valid")), (0, 1));
+    assert_eq!(unsafe { fmi2EnterEventMode(f.c) }, Fmi2Status::Ok);
+    let mut ev = event_info();
+    assert_eq!(
+        unsafe { fmi2NewDiscreteStates(f.c, &mut ev) },
+        Fmi2Status::Ok
+    );
+    assert_eq!((f.boolean("wheel_lift"), f.boolean("valid")), (1, 0));
+    assert_eq!(ev.terminate_simulation, 1);
+    let log: Vec<String> = f.log.msgs.lock().unwrap().iter().map(|m| m.text.clone()).collect();
+    assert!(
+        log.iter().any(|m| m.contains("the wheel-lift model leaves its range of validity")
+            && m.contains("the contact is bilateral")),
+        "{log:?}"
+    );
+    // Unilateral contact: refused by name, with the reason.
+    let g = Me::new(FMI2_MODEL_EXCHANGE);
+    let st = unsafe { fmi2SetInteger(g.c, &vr("contact"), 1, &2) };
+    assert_eq!(st, Fmi2Status::Error);
+    let msg = g.last();
+    assert!(
+        msg.contains("contact = unilateral is invalid in Model Exchange")
+            && msg.contains("new degree of freedom")
+            && msg.contains("Co-Simulation"),
+        "{msg}"
+    );
+}
+
+/// Sets `steer` on an instance (Model Exchange: in continuous-time mode, as a host changes an
+/// input between its steps).
+fn set_steer(f: &Me, steer: f64) {
+    let r = vr("steer");
+    assert!(matches!(
+        unsafe { fmi2SetReal(f.c, &r, 1, &steer) },
+        Fmi2Status::Ok | Fmi2Status::Warning
+    ));
+}
+
+/// A host's fixed-step RK4 on the Model Exchange derivatives with magic_formula tyres against the
+/// Co-Simulation FMU with the same options (its own error-controlled solver, solver.tolerance
+/// 1e-8) through a lane change, the steer held over each 10 ms: returns the largest difference
+/// of each watched value over the run relative to its range, at RK4 step `h`, and the
+/// Co-Simulation run's rows (watched values, then `sliding`) and the host's.
+#[allow(clippy::type_complexity)]
+fn magic_formula_me_against_cs(
+    setup: &[(&str, f64)],
+    steer: impl Fn(f64) -> f64,
+    h: f64,
+    watch: &[&str],
+    seconds: usize,
+) -> (Vec<f64>, Vec<Vec<f64>>, Vec<Vec<f64>>) {
+    let me = Me::ready(setup);
+    let cs = co_simulation(setup);
+    let vrs: Vec<u32> = watch.iter().map(|n| vr(n)).collect();
+    let mut x = me.continuous_states();
+    let (mut me_rows, mut cs_rows) = (Vec::new(), Vec::new());
+    let per = (0.01 / h).round() as usize;
+    for k in 0..100 * seconds {
+        let t0 = 0.01 * k as f64;
+        set_steer(&me, steer(t0));
+        set_steer(&cs, steer(t0));
+        for j in 0..per {
+            x = rk4(&me, t0 + j as f64 * h, &x, h);
+        }
+        assert_eq!(unsafe { fmi2SetTime(me.c, t0 + 0.01) }, Fmi2Status::Ok);
+        me.states(&x);
+        let mut row = me.reals(&vrs);
+        row.push(f64::from(me.boolean("sliding")));
+        me_rows.push(row);
+        assert!(
+            matches!(cs.step(t0, 0.01), Fmi2Status::Ok | Fmi2Status::Warning),
+            "{}",
+            cs.last()
+        );
+        let mut row = cs.reals(&vrs);
+        row.push(f64::from(cs.boolean("sliding")));
+        cs_rows.push(row);
+    }
+    let rel = (0..watch.len())
+        .map(|i| {
+            let range = cs_rows.iter().fold(0.0f64, |m, r| m.max(r[i].abs()));
+            let diff = me_rows
+                .iter()
+                .zip(&cs_rows)
+                .fold(0.0f64, |m, (a, b)| m.max((a[i] - b[i]).abs()));
+            diff / range.max(1e-300)
+        })
+        .collect();
+    (rel, me_rows, cs_rows)
+}
+
+/// The lane change of tests/fmi2_wheel_lift.rs (steer A sin(pi t) for 2 s, then 0; A = 0.2 rad at
+/// the default steering ratio) with magic_formula tyres on a road of friction 0.4: the host's RK4 at
+/// h = 1 ms on fmi2GetDerivatives against the Co-Simulation FMU. The six states and the outputs
+/// agree every 10 ms over 4 s to 1e-8 of each value's range (measured at most 1.7e-9, roll_rate):
+/// the Co-Simulation solver's tolerance is 1e-8, and RK4's own error at 1 ms is below the
+/// measured difference (halving the step to 0.5 ms changes it by under 1e-11, printed); a 5%
+/// error of any value would be 5e-2. An axle slides in the run (peak |LTR| 0.83, no lift), in
+/// both interfaces at the same samples but at most one either side of a change.
+#[test]
+fn magic_formula_host_rk4_equals_co_simulation() {
+    let setup = [("fill", 0.6), ("tyres", 2.0), ("road_friction", 0.4)];
+    let steer = |t: f64| {
+        if t < 2.0 {
+            0.2 * (std::f64::consts::PI * t).sin()
+        } else {
+            0.0
+        }
+    };
+    let watch = [
+        "sideslip",
+        "yaw_rate",
+        "roll_angle",
+        "roll_rate",
+        "pendulum_angle",
+        "pendulum_rate",
+        "lateral_acceleration",
+        "load_transfer_ratio",
+        "slosh_force",
+        "slosh_moment",
+    ];
+    let (rel, me_rows, cs_rows) = magic_formula_me_against_cs(&setup, steer, 1e-3, &watch, 4);
+    let (fine, _, _) = magic_formula_me_against_cs(&setup, steer, 5e-4, &watch, 4);
+    let peak_ltr = cs_rows.iter().fold(0.0f64, |m, r| m.max(r[7].abs()));
+    let peak_ay = cs_rows.iter().fold(0.0f64, |m, r| m.max(r[6].abs()));
+    eprintln!("peak |LTR| {peak_ltr:.4}, peak |a_y| {peak_ay:.4} m/s^2");
+    for (i, n) in watch.iter().enumerate() {
+        eprintln!(
+            "{n}: |ME - CS| / range {:.2e} at h = 1 ms, {:.2e} at 0.5 ms",
+            rel[i], fine[i]
+        );
+        assert!(rel[i] < 1e-8, "{n}: {:.3e}", rel[i]);
+    }
+    // The tyres leave their linear range: an axle slides in the run, in both interfaces at the
+    // same samples but at most one on either side of a change.
+    let flags = |rows: &[Vec<f64>]| rows.iter().map(|r| r[watch.len()] != 0.0).collect::<Vec<_>>();
+    let (a, b) = (flags(&me_rows), flags(&cs_rows));
+    assert!(b.iter().any(|s| *s), "the run slides");
+    for k in 0..a.len() {
+        if a[k] != b[k] {
+            let near = |v: &[bool]| v[k.saturating_sub(1)..(k + 2).min(v.len())].iter().any(|s| *s != v[k]);
+            assert!(near(&a) || near(&b), "sliding differs at sample {k}");
+        }
+    }
+    assert!(peak_ltr < 1.0, "no wheel lift: {peak_ltr}");
+}
+
+/// Slide, don't roll (MODEL.md 11 check 4) in Model Exchange: magic_formula tyres on a slippery
+/// road (road_friction 0.3) under a slow steer ramp 0.005 rad/s (road-wheel angle, 14 s): the
+/// host's RK4 (h = 1 ms) reports `sliding` and its lateral acceleration saturates, as the
+/// Co-Simulation FMU does: from 10 s to 14 s the steer grows by 40% while |a_y| changes by under
+/// 1% (measured 2.158 -> 2.159 m/s^2); the plateau is within 10% below the tyres' friction limit
+/// sum(mu_y(F_z) F_z) / m at the static loads (2.245 m/s^2: the closed form of tyre.rs's mu_y;
+/// load transfer only lowers it, PDY2 < 0), the LTR stays below 0.6 (no lift; measured 0.498),
+/// `sliding` turns true at the same 10 ms sample in both (13.19 s) and stays true, and states and
+/// outputs equal Co-Simulation's to 1e-8 of their range (measured 2.4e-10, the CS solver's
+/// tolerance 1e-8 and RK4's error at 1 ms both below it).
+#[test]
+fn magic_formula_slides_on_a_slippery_road_as_in_co_simulation() {
+    use tanker_slosh::tyre::TRUCK_315_80_R22_5 as TYRE;
+    const STEER: f64 = 0.005;
+    let setup = [("fill", 0.6), ("tyres", 2.0), ("road_friction", 0.3)];
+    let watch = [
+        "sideslip",
+        "yaw_rate",
+        "roll_angle",
+        "roll_rate",
+        "lateral_acceleration",
+        "load_transfer_ratio",
+    ];
+    let (rel, me_rows, cs_rows) =
+        magic_formula_me_against_cs(&setup, |t| STEER * t, 1e-3, &watch, 14);
+    for (i, n) in watch.iter().enumerate() {
+        eprintln!("{n}: |ME - CS| / range {:.2e}", rel[i]);
+        assert!(rel[i] < 1e-8, "{n}: {:.3e}", rel[i]);
+    }
+    let m = magic_formula_core(
+        tanker_slosh::Mode::Vehicle,
+        0.3,
+        &[0.0; N_STATES],
+        (0.0, 0.0, 0.6),
+    );
+    let (_, mass, _) = m.rest_properties();
+    let w = mass * tanker_slosh::G;
+    // Front 1 tyre per side at l_r / L of W, rear 2 per side at l_f / L (3 m and 2 m).
+    let (fz_f, fz_r) = (0.4 * w / 2.0, 0.6 * w / 4.0);
+    let d = |fz: f64| TYRE.friction(fz, 0.3) * fz;
+    let limit = (2.0 * d(fz_f) + 4.0 * d(fz_r)) / mass;
+    let ay = |rows: &[Vec<f64>], k: usize| rows[k][4].abs();
+    let n = me_rows.len();
+    let (a3, a4) = (ay(&me_rows, n - 401), ay(&me_rows, n - 1));
+    eprintln!(
+        "|a_y| at 10 s {a3:.4}, at 14 s {a4:.4} m/s^2; friction limit {limit:.4} m/s^2; peak |LTR| {:.3}",
+        me_rows.iter().fold(0.0f64, |m, r| m.max(r[5].abs()))
+    );
+    assert!((a4 / a3 - 1.0).abs() < 0.01, "{a3} -> {a4}: no plateau");
+    assert!(a4 <= limit && a4 > 0.9 * limit, "{a4} vs {limit}");
+    assert!(me_rows.iter().all(|r| r[5].abs() < 0.6), "no lift");
+    // Sliding from some sample on to the end, in both interfaces.
+    let sliding = |rows: &[Vec<f64>]| rows.iter().map(|r| r[watch.len()] != 0.0).collect::<Vec<_>>();
+    let (a, b) = (sliding(&me_rows), sliding(&cs_rows));
+    assert!(!a[0] && a[n - 1] && b[n - 1], "sliding at the end");
+    let first = |v: &[bool]| v.iter().position(|s| *s).unwrap();
+    eprintln!("sliding from {} s (ME), {} s (CS)", 0.01 * (first(&a) + 1) as f64, 0.01 * (first(&b) + 1) as f64);
+    assert!(first(&a).abs_diff(first(&b)) <= 1);
+    assert!(a[first(&a)..].iter().all(|s| *s));
+}
+
+/// The directional derivatives with magic_formula tyres (a fourth-order difference quotient inside
+/// the FMU, step 1e-4 along the seed: the wheel-lift model is not generic over the dual type)
+/// against the host's own second-order central differences at another step (1e-5) of
+/// fmi2GetDerivatives and fmi2GetReal: every column of the six states, steer, a_y and fill, in
+/// modes vehicle and roll_plane, on a dry and a slippery road, to 1e-5 of the column's size (the
+/// bound of the section 5 test above; measured below it, printed); and a seed along all of them at
+/// once gives the sum of the columns (to 1e-7: each quotient's own rounding, about 1e-16 of the
+/// values over the step 1e-4, and the Newton iteration's 1e-12 of the weight over it, about 1e-8).
+#[test]
+fn magic_formula_directional_derivatives_equal_central_differences() {
+    let mut seed = 0x2f6b_41d9_8a3c_0e57u64;
+    let mut rnd = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed % 2_000_001) as f64 / 1_000_000.0 - 1.0
+    };
+    let u = unknowns();
+    let inputs = ["steer", "a_y", "fill"];
+    let mut worst = 0.0f64;
+    for mode in [1.0, 2.0] {
+        for friction in [1.0, 0.3] {
+            let base = [0.2 * rnd(), 3.0 * rnd(), 0.65 + 0.15 * rnd()];
+            let mut setup = vec![("mode", mode), ("tyres", 2.0), ("road_friction", friction)];
+            setup.extend(inputs.iter().copied().zip(base.iter().copied()));
+            let f = Me::ready(&setup);
+            let x: [f64; N_STATES] = std::array::from_fn(|i| {
+                if i < 6 {
+                    0.1 * rnd() * (1 + i % 2) as f64
+                } else {
+                    0.0
+                }
+            });
+            f.states(&x);
+            let knowns: Vec<u32> = (0..6)
+                .map(|i| structure::state_variable(i).vr)
+                .chain(inputs.iter().map(|n| vr(n)))
+                .collect();
+            let directional = |kn: &[u32], seed: &[f64]| {
+                let mut ad = vec![f64::NAN; u.len()];
+                let st = unsafe {
+                    fmi2GetDirectionalDerivative(
+                        f.c,
+                        u.as_ptr(),
+                        u.len(),
+                        kn.as_ptr(),
+                        kn.len(),
+                        seed.as_ptr(),
+                        ad.as_mut_ptr(),
+                    )
+                };
+                assert_eq!(st, Fmi2Status::Ok, "{}", f.last());
+                ad
+            };
+            let mut sum = vec![0.0; u.len()];
+            for (j, kn) in knowns.iter().enumerate() {
+                let ad = directional(std::slice::from_ref(kn), &[1.0]);
+                let h = 1e-5;
+                let at = |d: f64| {
+                    if j < 6 {
+                        let mut xs = x;
+                        xs[j] += d;
+                        f.states(&xs);
+                    } else {
+                        f.set(inputs[j - 6], base[j - 6] + d);
+                    }
+                    values(&f)
+                };
+                let (p, m) = (at(h), at(-h));
+                let v0 = at(0.0);
+                for (i, r) in u.iter().enumerate() {
+                    let cd = (p[i] - m[i]) / (2.0 * h);
+                    let scale = 1.0 + cd.abs().max(ad[i].abs()) + v0[i].abs() * 1e-3;
+                    let e = (ad[i] - cd).abs() / scale;
+                    worst = worst.max(e);
+                    assert!(
+                        e < 1e-5,
+                        "mode {mode} friction {friction}: d {} / d {}: FMU {} central {cd}",
+                        VARIABLES[*r as usize].name,
+                        VARIABLES[*kn as usize].name,
+                        ad[i]
+                    );
+                    sum[i] += ad[i];
+                }
+            }
+            let all = directional(&knowns, &vec![1.0; knowns.len()]);
+            for (i, r) in u.iter().enumerate() {
+                assert!(
+                    (all[i] - sum[i]).abs() <= 1e-7 * (1.0 + sum[i].abs()),
+                    "{}: {} vs {}",
+                    VARIABLES[*r as usize].name,
+                    all[i],
+                    sum[i]
+                );
+            }
+        }
+    }
+    eprintln!("largest |FMU - central| / (1 + |value|) with magic_formula tyres: {worst:.1e}");
+}

@@ -475,8 +475,8 @@ fn try_setup(ty: i32, setup: &[(&str, f64)]) -> (Fmi2Status, String) {
 
 /// Bad values are refused by name with their limits: road_friction 0 and 3 (outside (0, 2]), a
 /// contact or tyres value that is no item, a tyre count of 0 or 5; the options with vehicle =
-/// tractor_semitrailer (whichever is set first) and in Model Exchange, naming the parameter; the
-/// good values pass.
+/// tractor_semitrailer (whichever is set first), naming the parameter; unilateral contact in Model
+/// Exchange, saying why (magic_formula tyres alone pass there); the good values pass.
 #[test]
 fn bad_values_are_refused_by_name() {
     let cs = FMI2_CO_SIMULATION;
@@ -522,12 +522,23 @@ fn bad_values_are_refused_by_name() {
         msg.contains("tyres") && msg.contains("single unit only"),
         "{msg}"
     );
+    // Model Exchange refuses unilateral contact (with or without magic_formula tyres) and takes
+    // magic_formula tyres with bilateral contact.
     let me = FMI2_MODEL_EXCHANGE;
-    for (n, v) in [("contact", 2.0), ("tyres", 2.0)] {
-        let (st, msg) = try_setup(me, &[(n, v)]);
+    for setup in [
+        &[("contact", 2.0)][..],
+        &[("tyres", 2.0), ("contact", 2.0)][..],
+    ] {
+        let (st, msg) = try_setup(me, setup);
         assert_eq!(st, Fmi2Status::Error);
-        assert!(msg.contains(n) && msg.contains("Model Exchange"), "{msg}");
+        assert!(
+            msg.contains("contact = unilateral is invalid in Model Exchange")
+                && msg.contains("hybrid"),
+            "{msg}"
+        );
     }
+    let (st, msg) = try_setup(me, &[("tyres", 2.0), ("road_friction", 0.3)]);
+    assert_eq!(st, Fmi2Status::Ok, "{msg}");
     let (st, msg) = try_setup(
         cs,
         &[

@@ -272,12 +272,18 @@ fn equals_the_fmi2_model_exchange_face() {
         .map(|i| structure::state_variable(i).vr)
         .chain(["steer", "a_y", "fill"].iter().map(|n| vr(n)))
         .collect();
-    for (vehicle, mode) in [1.0, 2.0]
+    // Both vehicles in every mode with linear tyres; the single unit with magic_formula tyres
+    // (bilateral contact: the wheel-lift model in Model Exchange) in modes vehicle and
+    // roll_plane (it needs a roll).
+    for (vehicle, mode, tyres) in [1.0, 2.0]
         .into_iter()
-        .flat_map(|v| [(v, 1.0), (v, 2.0), (v, 3.0)])
+        .flat_map(|v| [(v, 1.0, 1.0), (v, 2.0, 1.0), (v, 3.0, 1.0)])
+        .chain([(1.0, 1.0, 2.0), (1.0, 2.0, 2.0)])
     {
         for k in 0..4 {
             let setup = [
+                ("tyres", tyres),
+                ("road_friction", if tyres == 2.0 { 0.4 } else { 1.0 }),
                 ("vehicle", vehicle),
                 ("compartment_fills", 1.0 + (k % 2) as f64),
                 ("fill_3", 0.65 + 0.15 * rnd()),
@@ -404,10 +410,22 @@ fn equals_the_fmi2_model_exchange_face() {
 /// A host integrating the FMI 3.0 derivatives with its own fixed-step classical RK4 (h = 1 ms)
 /// reaches, after 4 s of a 0.08 rad step steer, the states of the FMI 3.0 Co-Simulation run (the
 /// FMU's internal error-controlled solver at solver.tolerance = 1e-8) to 1e-8 of their range: the
-/// two are different integrations of the same right-hand side.
+/// two are different integrations of the same right-hand side. With linear tyres (section 5's
+/// model) and with magic_formula tyres (the wheel-lift model, bilateral contact).
 #[test]
 fn host_integration_equals_co_simulation() {
-    let setup = [("steering_ratio", 20.0), ("fill", 0.7), ("steer", 0.08)];
+    for tyres in [1.0, 2.0] {
+        host_integration_equals_co_simulation_with(tyres);
+    }
+}
+
+fn host_integration_equals_co_simulation_with(tyres: f64) {
+    let setup = [
+        ("steering_ratio", 20.0),
+        ("fill", 0.7),
+        ("steer", 0.08),
+        ("tyres", tyres),
+    ];
     let me = Fmu3::ready(true, &setup);
     let cs = Fmu3::ready(false, &setup);
     let h = 1e-3;
@@ -439,7 +457,9 @@ fn host_integration_equals_co_simulation() {
         .zip(&y)
         .map(|(a, b)| (a - b).abs())
         .fold(0.0f64, f64::max);
-    eprintln!("host RK4 vs Co-Simulation after 4 s: max |dx| = {worst:.2e} (range {range:.3})");
+    eprintln!(
+        "tyres {tyres}: host RK4 vs Co-Simulation after 4 s: max |dx| = {worst:.2e} (range {range:.3})"
+    );
     assert!(worst < 1e-8 * range, "{x:?} vs {y:?}");
 }
 

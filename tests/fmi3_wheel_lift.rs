@@ -153,16 +153,21 @@ fn rigid_unit_on_a_slow_ramp_equals_the_core_and_tips_at_t_over_2h() {
     assert!(rolled && ended, "rolled {rolled} ended {ended}");
 }
 
-/// Model Exchange refuses unilateral contact and Magic Formula tyres by name; an unknown item and
-/// road_friction 3 are refused by name in Co-Simulation.
+/// Model Exchange refuses unilateral contact by name, saying why, and takes Magic Formula tyres
+/// (with bilateral contact); an unknown item and road_friction 3 are refused by name in
+/// Co-Simulation.
 #[test]
 fn refused_by_name() {
-    for (n, v) in [("contact", 2.0), ("tyres", 2.0)] {
-        let f = Instance3::instantiate(true, tanker_slosh::fmi3::instantiation_token());
-        assert_eq!(set(&f, n, v), Fmi3Status::Error);
-        let log = f.log.lock().unwrap().join("\n");
-        assert!(log.contains(n) && log.contains("Model Exchange"), "{log}");
-    }
+    let f = Instance3::instantiate(true, tanker_slosh::fmi3::instantiation_token());
+    assert_eq!(set(&f, "contact", 2.0), Fmi3Status::Error);
+    let log = f.log.lock().unwrap().join("\n");
+    assert!(
+        log.contains("contact = unilateral is invalid in Model Exchange")
+            && log.contains("new degree of freedom"),
+        "{log}"
+    );
+    let f = Instance3::instantiate(true, tanker_slosh::fmi3::instantiation_token());
+    assert_eq!(set(&f, "tyres", 2.0), Fmi3Status::Ok);
     for (n, v, want) in [
         ("contact", 0.0, "2 (unilateral)"),
         ("road_friction", 3.0, "(0, 2]"),

@@ -4,9 +4,11 @@
 //! automatic differentiation of the core's right-hand side and outputs,
 //! `Model::directional_derivative`, docs/model.md section 5); the fill enters through the pendulum
 //! parameters (docs/model.md section 4) and is differentiated by a fourth-order central difference
-//! (`Model::fill_sensitivity`). The tractor-semitrailer (docs/model.md section 8.3): a fourth-order
-//! central difference along the seed of the core's right-hand side and outputs
-//! (`Plant::me_evaluate`), one-sided second order where a fill would leave [0, 1].
+//! (`Model::fill_sensitivity`). The tractor-semitrailer (docs/model.md section 8.3) and the single
+//! unit's wheel-lift model (`tyres = magic_formula`, docs/model.md section 11; its equations, with
+//! the Newton iteration that makes the tyre forces and loads agree, are not generic over the dual
+//! type): a fourth-order central difference along the seed of the core's right-hand side and
+//! outputs (`Plant::me_evaluate`), one-sided second order where a fill would leave [0, 1].
 
 use super::instance::{Core, Face, Status};
 use super::plant::{VehicleKind, N_OUTPUTS};
@@ -25,10 +27,12 @@ struct Seed {
     fills: [f64; 4],
 }
 
-/// Step of the difference quotients of the tractor-semitrailer along a seed of unit size
-/// (states of order 0.01, accelerations smooth: truncation e^4 and rounding 1e-16 / e balance
-/// near 1e-4 with errors of order 1e-12 of the values).
-const ARTICULATED_STEP: f64 = 1e-4;
+/// Step of the difference quotients (the tractor-semitrailer, the wheel-lift model) along a seed
+/// of unit size (states of order 0.01, accelerations smooth: truncation e^4 and rounding
+/// 1e-16 / e balance near 1e-4 with errors of order 1e-12 of the values; the wheel-lift model's
+/// Newton iteration on the Magic Formula forces stops within 1e-12 of the weight, which the
+/// quotient turns into 1e-8 of the values).
+const DIFFERENCE_STEP: f64 = 1e-4;
 
 /// The names of the arguments of the face's function, for messages.
 pub struct DirectionalArgs<'a> {
@@ -94,8 +98,10 @@ impl<Fc: Face> Core<Fc> {
                 }
             }
         }
-        if self.model.vehicle() == VehicleKind::TractorSemitrailer {
-            return self.articulated_directional(fname, &seed, unknowns, out);
+        if self.model.vehicle() == VehicleKind::TractorSemitrailer
+            || self.model.lift_model().is_some()
+        {
+            return self.difference_directional(fname, &seed, unknowns, out);
         }
         // The single unit: its six states and the inputs it reads (fill_1..fill_4: columns 0).
         let x = State::from_column_slice(&self.model.me_state()[..N_UNIT_STATES]);
@@ -142,10 +148,10 @@ impl<Fc: Face> Core<Fc> {
         Status::Ok
     }
 
-    /// The tractor-semitrailer's directional derivative: a difference quotient along the seed of
-    /// the derivatives and outputs at the host's states (`Plant::me_evaluate`, a copy of the model:
-    /// the instance is not changed).
-    fn articulated_directional(
+    /// The directional derivative of the tractor-semitrailer and of the wheel-lift model: a
+    /// difference quotient along the seed of the derivatives and outputs at the host's states
+    /// (`Plant::me_evaluate`, a copy of the model: the instance is not changed).
+    fn difference_directional(
         &mut self,
         fname: &str,
         seed: &Seed,
@@ -163,7 +169,7 @@ impl<Fc: Face> Core<Fc> {
             out.fill(0.0);
             return Status::Ok;
         }
-        let e = ARTICULATED_STEP / size;
+        let e = DIFFERENCE_STEP / size;
         let at = |k: f64| {
             let mut ui = u;
             ui.unit.steer += k * e * seed.steer;
@@ -201,7 +207,12 @@ impl<Fc: Face> Core<Fc> {
                 Ok(v) => v,
                 Err(e) => {
                     return self.error(format_args!(
-                        "{fname}: difference quotient of the tractor-semitrailer: {e}"
+                        "{fname}: difference quotient of the {}: {e}",
+                        if self.model.lift_model().is_some() {
+                            "wheel-lift model"
+                        } else {
+                            "tractor-semitrailer"
+                        }
                     ))
                 }
             };

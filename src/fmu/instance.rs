@@ -816,7 +816,8 @@ impl<F: Face> Core<F> {
                 Slot::BoolOutput(i) if self.model_exchange => match OUTPUTS[i].name {
                     "wheel_lift" => self.lifted,
                     "valid" => self.held_valid,
-                    // rolled_over, sliding: the wheel-lift model's, which Model Exchange refuses.
+                    // sliding: the wheel-lift model's at the host's states (magic_formula
+                    // tyres); rolled_over: false (bilateral contact never pivots).
                     _ => outputs.value(i) != 0.0,
                 },
                 Slot::BoolOutput(i) => outputs.value(i) != 0.0,
@@ -1057,7 +1058,8 @@ impl<F: Face> Core<F> {
             if let Err(e) = cfg.validate() {
                 return self.error(format_args!("{fname}: {e}"));
             }
-            if self.model_exchange && cfg.uses_lift_model() {
+            if self.model_exchange && cfg.lift.contact != crate::vehicle::lift::Contact::Bilateral
+            {
                 return self.refuse_lift_in_me(fname, cfg);
             }
             if let Err(e) = inp.validate() {
@@ -1072,17 +1074,14 @@ impl<F: Face> Core<F> {
         self.committed(fname, result, config_changed, what)
     }
 
-    /// Model Exchange's refusal of the wheel-lift options, naming the parameter.
+    /// Model Exchange's refusal of unilateral contact, naming the parameter (magic_formula tyres
+    /// with bilateral contact are continuous and run in Model Exchange).
     #[cold]
     #[inline(never)]
     fn refuse_lift_in_me(&self, fname: &str, cfg: &FmuConfig) -> Status {
-        let (name, value) = if cfg.lift.contact != crate::vehicle::lift::Contact::Bilateral {
-            ("contact", cfg.lift.contact.name())
-        } else {
-            ("tyres", cfg.lift.tyres.name())
-        };
         self.error(format_args!(
-            "{fname}: {name} = {value} is invalid in Model Exchange: {} ; instantiate the FMU for Co-Simulation",
+            "{fname}: contact = {} is invalid in Model Exchange: {}; instantiate the FMU for Co-Simulation",
+            cfg.lift.contact.name(),
             super::plant::NO_ME_LIFT
         ))
     }
@@ -1305,19 +1304,7 @@ impl<F: Face> Core<F> {
         if let Some(b) = invalid {
             self.warn_invalid(fname, time, b);
         }
-        if let Some((Some(reason), _)) = self.model.lift_report() {
-            if !self.warned_lift {
-                self.warned_lift = true;
-                self.log(
-                    Status::Warning,
-                    &[CAT_WARNING],
-                    format_args!(
-                        "{fname}: t = {} s: the wheel-lift model leaves its range of validity (output valid = false): {reason}",
-                        Num(time)
-                    ),
-                );
-            }
-        }
+        self.warn_lift_invalid(fname, time);
         if lift && self.stop_on_wheel_lift {
             self.terminate_requested = true;
             self.log(
@@ -1336,6 +1323,25 @@ impl<F: Face> Core<F> {
             status = worst(status, Status::Discard);
         }
         status
+    }
+
+    /// The warning, once, that the wheel-lift model (when it is the one in use) left its range of
+    /// validity at `time` [s], with its reason (output valid = false): after a step
+    /// (Co-Simulation), at an event (Model Exchange).
+    pub(crate) fn warn_lift_invalid(&mut self, fname: &str, time: f64) {
+        if let Some((Some(reason), _)) = self.model.lift_report() {
+            if !self.warned_lift {
+                self.warned_lift = true;
+                self.log(
+                    Status::Warning,
+                    &[CAT_WARNING],
+                    format_args!(
+                        "{fname}: t = {} s: the wheel-lift model leaves its range of validity (output valid = false): {reason}",
+                        Num(time)
+                    ),
+                );
+            }
+        }
     }
 
     /// The warning, once per limit, that the model left its range of validity at `time` [s]

@@ -1,6 +1,8 @@
 //! Model Exchange, version-neutral (FMI 2.0 chapter 3, FMI 3.0 chapter 3): the host integrates
-//! the equations of motion itself, of the single unit (docs/model.md section 5) or of the
-//! tractor-semitrailer (docs/model.md section 8.3). It sets the time and the 24 continuous states
+//! the equations of motion itself, of the single unit (docs/model.md section 5; with
+//! `tyres = magic_formula` and bilateral contact the wheel-lift model of section 11 in its contact
+//! phase, on the same six states) or of the tractor-semitrailer (docs/model.md section 8.3). It
+//! sets the time and the 24 continuous states
 //! of [`super::structure`], reads their derivatives (the core's right-hand side of the vehicle in
 //! use, nothing else; 0 for the states it does not use) and the event indicators: 1 - LTR_i and
 //! 1 + LTR_i, whose zeros are wheel lift on an axle group (abs(LTR_i) = 1, docs/model.md sections 5
@@ -321,6 +323,9 @@ impl<F: Face> Core<F> {
         }
         self.lifted = lift;
         self.held_valid = outputs.valid;
+        if !outputs.valid {
+            self.warn_lift_invalid(fname, self.me.time);
+        }
         self.terminate_at_bound(fname, self.model.pendulum_at_bound());
         if lift && self.stop_on_wheel_lift && !self.terminate_requested {
             self.terminate_requested = true;

@@ -921,8 +921,10 @@ pub struct Plant {
 
 const NO_DIRECTIONAL: &str = "the automatic differentiation is the single unit's";
 
-/// Why Model Exchange does not take the wheel-lift options.
-pub const NO_ME_LIFT: &str = "Model Exchange carries section 5's continuous states only: the wheel-lift model (contact = unilateral, tyres = magic_formula) is a hybrid whose lifts, landings and impacts it locates itself, so it runs in Co-Simulation (docs/model_exchange.md)";
+/// Why Model Exchange does not take `contact = unilateral` (it takes `tyres = magic_formula` with
+/// bilateral contact: the wheel-lift model then stays in its contact phase, a continuous model on
+/// section 5's six states).
+pub const NO_ME_LIFT: &str = "unilateral contact makes the single unit a hybrid: at a lift it enters a phase of its own with a new degree of freedom (the unit's roll psi about its outer contact, and its rate), which it leaves at a landing with an impact that changes the rates; the 24 continuous states and the event indicators of Model Exchange carry neither, so it runs in Co-Simulation (tyres = magic_formula with contact = bilateral is continuous and runs in Model Exchange; docs/model_exchange.md)";
 
 /// The wheel-lift model of the FMU's configuration at rest, in contact, with its inputs.
 fn lift_model(config: &FmuConfig, inputs: &FmuInputs) -> Result<LiftModel, Error> {
@@ -1312,9 +1314,9 @@ impl Plant {
                 Err(ParamError::new("vehicle", 2.0, NO_DIRECTIONAL).into())
             }
             Inner::SingleUnitLift(_) => Err(ParamError::new(
-                "contact",
-                f64::from(self.config.lift.contact.code()),
-                "the automatic differentiation is section 5's model's (contact = bilateral, tyres = linear)",
+                "tyres",
+                f64::from(self.config.lift.tyres.code()),
+                "the automatic differentiation is section 5's model's (contact = bilateral, tyres = linear); the wheel-lift model's directional derivative is a difference quotient",
             )
             .into()),
         }
@@ -1350,7 +1352,10 @@ impl Plant {
     }
 
     /// Model Exchange: sets time and continuous states (`super::structure::STATE_NAMES`); the
-    /// states the vehicle or mode does not have are not used (zero for the model).
+    /// states the vehicle or mode does not have are not used (zero for the model). The wheel-lift
+    /// model takes them with bilateral contact only (`tyres = magic_formula`): it is then in its
+    /// contact phase, psi = psi' = 0, and the host's six states are all it has; unilateral
+    /// contact is refused ([`NO_ME_LIFT`]).
     pub fn set_me_state(&mut self, time: f64, x: &MeState) -> Result<(), Error> {
         let mut s = PlantState {
             time,
@@ -1361,9 +1366,15 @@ impl Plant {
         };
         match &self.inner {
             Inner::SingleUnit(_) => s.x[..N_UNIT_STATES].copy_from_slice(&x[..N_UNIT_STATES]),
-            Inner::SingleUnitLift(_) => {
-                return Err(ParamError::new("contact", 0.0, NO_ME_LIFT).into())
+            Inner::SingleUnitLift(m) if m.lift_config().contact != Contact::Bilateral => {
+                return Err(ParamError::new(
+                    "contact",
+                    f64::from(m.lift_config().contact.code()),
+                    NO_ME_LIFT,
+                )
+                .into())
             }
+            Inner::SingleUnitLift(_) => s.x[..N_UNIT_STATES].copy_from_slice(&x[..N_UNIT_STATES]),
             Inner::TractorSemitrailer(_) => s.x = self.articulated_state(x),
         }
         self.set_plant_state(&s)
@@ -1378,7 +1389,7 @@ impl Plant {
                 x
             }
             Inner::TractorSemitrailer(m) => self.me_of_articulated(m.state()),
-            // (Model Exchange refuses the wheel-lift options: its section 5 states, psi aside.)
+            // Section 5's six states (Model Exchange takes bilateral contact only: psi = psi' = 0).
             Inner::SingleUnitLift(m) => {
                 let mut x = [0.0; N_STATES];
                 x[..N_UNIT_STATES].copy_from_slice(&m.state().as_slice()[..N_UNIT_STATES]);
@@ -1420,9 +1431,12 @@ impl Plant {
                 d = self.me_of_articulated(&m.rhs(&a));
             }
             Inner::SingleUnitLift(m) => {
-                let mut s = m.snapshot().x;
-                s[..N_UNIT_STATES].copy_from_slice(&x[..N_UNIT_STATES]);
-                let e = m.evaluate(&s.into(), m.phase(), &m.drive());
+                // The wheel-lift model's own evaluation (Model Exchange: bilateral contact, in
+                // the contact phase), at the host's six states restricted as setting them would.
+                let mut s = *m.state();
+                s.as_mut_slice()[..N_UNIT_STATES].copy_from_slice(&x[..N_UNIT_STATES]);
+                m.restrict_state(&mut s, m.phase());
+                let e = m.evaluate(&s, m.phase(), &m.drive());
                 d[..N_UNIT_STATES].copy_from_slice(&e.xdot.as_slice()[..N_UNIT_STATES]);
             }
         }
@@ -1453,7 +1467,13 @@ impl Plant {
                 x[..N_UNIT_STATES].copy_from_slice(s.as_slice());
                 x[N_UNIT_STATES..].fill(0.0);
             }
-            Inner::SingleUnitLift(_) => x[N_UNIT_STATES..].fill(0.0),
+            Inner::SingleUnitLift(m) => {
+                let mut s = crate::vehicle::lift::LiftState::zeros();
+                s.as_mut_slice()[..N_UNIT_STATES].copy_from_slice(&x[..N_UNIT_STATES]);
+                m.restrict_state(&mut s, m.phase());
+                x[..N_UNIT_STATES].copy_from_slice(&s.as_slice()[..N_UNIT_STATES]);
+                x[N_UNIT_STATES..].fill(0.0);
+            }
             Inner::TractorSemitrailer(m) => {
                 let keep = *x;
                 let mut a = articulated::equations::State::from(self.articulated_state(x));

@@ -568,18 +568,25 @@ impl LiftModel {
 
     /// Zeroes the states the phase and mode do not have.
     fn restrict(&mut self) {
-        let cfg = self.model.config();
-        if cfg.mode != Mode::Vehicle {
-            self.x[0] = 0.0;
-            self.x[1] = 0.0;
+        let mut x = self.x;
+        self.restrict_state(&mut x, self.phase);
+        self.x = x;
+    }
+
+    /// Zeroes in `x` the states the mode and `phase` do not have (what setting them does): a
+    /// host's states before [`LiftModel::evaluate`].
+    pub fn restrict_state(&self, x: &mut LiftState, phase: Phase) {
+        if self.model.config().mode != Mode::Vehicle {
+            x[0] = 0.0;
+            x[1] = 0.0;
         }
         if !self.model.pendulum().has_slosh() {
-            self.x[4] = 0.0;
-            self.x[5] = 0.0;
+            x[4] = 0.0;
+            x[5] = 0.0;
         }
-        if self.phase == Phase::Contact {
-            self.x[lidx::PSI] = 0.0;
-            self.x[lidx::PSI_DOT] = 0.0;
+        if phase == Phase::Contact {
+            x[lidx::PSI] = 0.0;
+            x[lidx::PSI_DOT] = 0.0;
         }
     }
 

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="TankerSlosh"
-  guid="{a3781bef-f9f1-bd30-b891-8ebb5be7d5f1}"
+  guid="{6d1b81f6-46c5-7b70-856e-8cb47f929b0c}"
   description="Rollover physics of a partially filled tank truck: yaw-roll-slosh vehicle with a trammel-pendulum liquid"
   generationTool="tanker-slosh 0.1.0"
   variableNamingConvention="structured"
@@ -98,13 +98,13 @@
     <SimpleType name="Contact">
       <Enumeration>
         <Item name="bilateral" value="1" description="the ground pulls as well as pushes (section 5&apos;s model): the results stop being physical at the first wheel lift, where valid turns false"/>
-        <Item name="unilateral" value="2" description="tyres that cannot pull (single_unit, Co-Simulation): once a side is unloaded the unit pivots about its outer contact (docs/model.md 11.2); valid stays true through the lift"/>
+        <Item name="unilateral" value="2" description="tyres that cannot pull (single_unit, Co-Simulation only: a hybrid with a phase and a degree of freedom of its own, which Model Exchange refuses): once a side is unloaded the unit pivots about its outer contact (docs/model.md 11.2); valid stays true through the lift"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="Tyres">
       <Enumeration>
         <Item name="linear" value="1" description="C alpha per axle (vehicle.*_cornering_stiffness): no load sensitivity, no friction limit"/>
-        <Item name="magic_formula" value="2" description="the 315/80 R22.5 truck tyre&apos;s pure-slip Magic Formula with load sensitivity and the friction road_friction (single_unit, Co-Simulation; docs/model.md 11.1)"/>
+        <Item name="magic_formula" value="2" description="the 315/80 R22.5 truck tyre&apos;s pure-slip Magic Formula with load sensitivity and the friction road_friction (single_unit; Co-Simulation, and Model Exchange with contact = bilateral; docs/model.md 11.1)"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -1702,7 +1702,7 @@
     <ScalarVariable
       name="contact"
       valueReference="159"
-      description="Tyre contact: bilateral (default: section 5&apos;s model, the ground pulls on a lifted tyre) or unilateral (tyres that cannot pull: once a side is unloaded the whole unit pivots about its outer contact, a hybrid with its own lift and landing events, docs/model.md 11.2). Unilateral contact or magic_formula tyres: single_unit in Co-Simulation only (refused with vehicle = tractor_semitrailer and in Model Exchange)"
+      description="Tyre contact: bilateral (default: section 5&apos;s model, the ground pulls on a lifted tyre) or unilateral (tyres that cannot pull: once a side is unloaded the whole unit pivots about its outer contact, a hybrid with its own lift and landing events, docs/model.md 11.2). Unilateral contact: single_unit in Co-Simulation only (refused with vehicle = tractor_semitrailer and in Model Exchange, whose continuous states and event indicators do not carry the pivot&apos;s degree of freedom and its landing impact)"
       causality="parameter"
       variability="fixed"
       initial="exact">
@@ -1712,7 +1712,7 @@
     <ScalarVariable
       name="tyres"
       valueReference="160"
-      description="Tyre model: linear (default: C alpha per axle) or magic_formula (the 315/80 R22.5 truck tyre&apos;s pure-slip Magic Formula with load sensitivity, per tyre at each side&apos;s load, friction road_friction; docs/model.md 11.1). With magic_formula the vehicle.*_cornering_stiffness parameters are not used"
+      description="Tyre model: linear (default: C alpha per axle) or magic_formula (the 315/80 R22.5 truck tyre&apos;s pure-slip Magic Formula with load sensitivity, per tyre at each side&apos;s load, friction road_friction; docs/model.md 11.1). With magic_formula the vehicle.*_cornering_stiffness parameters are not used. magic_formula: single_unit only; in Co-Simulation with either contact, in Model Exchange with contact = bilateral (a continuous model on the six states of section 5)"
       causality="parameter"
       variability="fixed"
       initial="exact">
@@ -1752,7 +1752,7 @@
     <ScalarVariable
       name="lift_height_1"
       valueReference="164"
-      description="height of axle 1&apos;s lifted tyres above the road (0 in contact) (single_unit with contact = unilateral or tyres = magic_formula, docs/model.md 11; otherwise 0: section 5&apos;s model and the tractor_semitrailer have no lift)"
+      description="height of axle 1&apos;s lifted tyres above the road (0 in contact) (single_unit with contact = unilateral or tyres = magic_formula, docs/model.md 11; otherwise 0: section 5&apos;s model and the tractor_semitrailer have no lift; Model Exchange takes bilateral contact only, which never lifts)"
       causality="output"
       variability="continuous"
       initial="calculated">
@@ -1762,7 +1762,7 @@
     <ScalarVariable
       name="lift_height_2"
       valueReference="165"
-      description="height of axle 2&apos;s lifted tyres above the road (0 in contact) (single_unit with contact = unilateral or tyres = magic_formula, docs/model.md 11; otherwise 0: section 5&apos;s model and the tractor_semitrailer have no lift)"
+      description="height of axle 2&apos;s lifted tyres above the road (0 in contact) (single_unit with contact = unilateral or tyres = magic_formula, docs/model.md 11; otherwise 0: section 5&apos;s model and the tractor_semitrailer have no lift; Model Exchange takes bilateral contact only, which never lifts)"
       causality="output"
       variability="continuous"
       initial="calculated">
@@ -1782,7 +1782,7 @@
     <ScalarVariable
       name="rolled_over"
       valueReference="167"
-      description="1 once the unit&apos;s centre of gravity has passed its outer contact line (single_unit with contact = unilateral or tyres = magic_formula, docs/model.md 11; otherwise 0: section 5&apos;s model and the tractor_semitrailer have no lift)"
+      description="1 once the unit&apos;s centre of gravity has passed its outer contact line (single_unit with contact = unilateral or tyres = magic_formula, docs/model.md 11; otherwise 0: section 5&apos;s model and the tractor_semitrailer have no lift; Model Exchange takes bilateral contact only, which never lifts)"
       causality="output"
       variability="discrete"
       initial="calculated">
@@ -1792,7 +1792,7 @@
     <ScalarVariable
       name="sliding"
       valueReference="168"
-      description="1 while an axle is at its friction limit (Magic Formula tyres) (single_unit with contact = unilateral or tyres = magic_formula, docs/model.md 11; otherwise 0: section 5&apos;s model and the tractor_semitrailer have no lift)"
+      description="1 while an axle is at its friction limit (Magic Formula tyres) (single_unit with contact = unilateral or tyres = magic_formula, docs/model.md 11; otherwise 0: section 5&apos;s model and the tractor_semitrailer have no lift; Model Exchange takes bilateral contact only, which never lifts)"
       causality="output"
       variability="discrete"
       initial="calculated">

@@ -17,7 +17,9 @@
 //! The wheel-lift options `contact`, `tyres`, `road_friction` and `tyres_per_side.*` (docs/model.md
 //! section 11; [`FmuConfig::lift`]) choose, for the single unit, the core's [`LiftModel`] (form (b),
 //! the rigid-contact hybrid) in place of section 5's [`vehicle::Model`] when they differ from
-//! section 5's (bilateral contact, linear tyres); with their defaults nothing changes. The
+//! section 5's (bilateral contact, linear tyres); with their defaults nothing changes. Model
+//! Exchange takes the wheel-lift model with bilateral contact only (`tyres = magic_formula`: no
+//! lift, no new state, section 5's six states; [`Plant::set_me_state`]). The
 //! tractor-semitrailer has no wheel-lift model yet: [`FmuConfig::validate`] refuses the options
 //! for it, by name, rather than ignore them (a host asking for the run through the lift would
 //! otherwise read section 8's bilateral numbers as if they were that).
@@ -802,7 +804,7 @@ macro_rules! lift_row {
             ty: $ty,
             description: concat_str!(
                 LIFT_OUTPUTS[$i].description,
-                " (single_unit with contact = unilateral or tyres = magic_formula, docs/model.md 11; otherwise 0: section 5's model and the tractor_semitrailer have no lift)"
+                " (single_unit with contact = unilateral or tyres = magic_formula, docs/model.md 11; otherwise 0: section 5's model and the tractor_semitrailer have no lift; Model Exchange takes bilateral contact only, which never lifts)"
             ),
             single_unit: |_| 0.0,
             tractor_semitrailer: |_| 0.0,

@@ -270,13 +270,14 @@ pub fn output_dependencies(v: &Variable) -> Option<Vec<Known>> {
             | "slosh_moment"
             | "lateral_acceleration"
             | "trailer_lateral_acceleration" => everything(),
-            // The wheel-lift model's (Co-Simulation only; 0 in Model Exchange): T sin|psi| of
-            // its own roll about the outer contact, no input reaches it directly.
+            // The wheel-lift model's T sin|psi| of its own roll about the outer contact (0 in
+            // Model Exchange, which takes bilateral contact only), no input reaches it directly.
             "lift_height_1" | "lift_height_2" | "lift_height_3" => vec![],
             _ => return None,
         }),
         // Changes only at events (Model Exchange) and at the end of a step (Co-Simulation);
-        // rolled_over is the wheel-lift model's record (false in Model Exchange).
+        // rolled_over is the wheel-lift model's record (false in Model Exchange: bilateral
+        // contact never pivots).
         Slot::BoolOutput(_) if v.name == "wheel_lift" || v.name == "rolled_over" => Some(vec![]),
         _ => None,
     }

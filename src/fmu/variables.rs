@@ -267,7 +267,7 @@ pub fn mode_description(mode: Mode) -> &'static str {
 pub fn contact_description(c: Contact) -> &'static str {
     match c {
         Contact::Bilateral => "the ground pulls as well as pushes (section 5's model): the results stop being physical at the first wheel lift, where valid turns false",
-        Contact::Unilateral => "tyres that cannot pull (single_unit, Co-Simulation): once a side is unloaded the unit pivots about its outer contact (docs/model.md 11.2); valid stays true through the lift",
+        Contact::Unilateral => "tyres that cannot pull (single_unit, Co-Simulation only: a hybrid with a phase and a degree of freedom of its own, which Model Exchange refuses): once a side is unloaded the unit pivots about its outer contact (docs/model.md 11.2); valid stays true through the lift",
     }
 }
 
@@ -275,7 +275,7 @@ pub fn contact_description(c: Contact) -> &'static str {
 pub fn tyres_description(t: Tyres) -> &'static str {
     match t {
         Tyres::Linear => "C alpha per axle (vehicle.*_cornering_stiffness): no load sensitivity, no friction limit",
-        Tyres::MagicFormula => "the 315/80 R22.5 truck tyre's pure-slip Magic Formula with load sensitivity and the friction road_friction (single_unit, Co-Simulation; docs/model.md 11.1)",
+        Tyres::MagicFormula => "the 315/80 R22.5 truck tyre's pure-slip Magic Formula with load sensitivity and the friction road_friction (single_unit; Co-Simulation, and Model Exchange with contact = bilateral; docs/model.md 11.1)",
     }
 }
 
@@ -862,9 +862,9 @@ pub const VARIABLES: &[Variable] = &[
     articulated_param!(158, 56),
     // Through the wheel lift (docs/model.md section 11; the single unit in Co-Simulation).
     fixed!(159, "contact", Type::Enumeration(EnumType::Contact), Slot::Contact,
-        "Tyre contact: bilateral (default: section 5's model, the ground pulls on a lifted tyre) or unilateral (tyres that cannot pull: once a side is unloaded the whole unit pivots about its outer contact, a hybrid with its own lift and landing events, docs/model.md 11.2). Unilateral contact or magic_formula tyres: single_unit in Co-Simulation only (refused with vehicle = tractor_semitrailer and in Model Exchange)"),
+        "Tyre contact: bilateral (default: section 5's model, the ground pulls on a lifted tyre) or unilateral (tyres that cannot pull: once a side is unloaded the whole unit pivots about its outer contact, a hybrid with its own lift and landing events, docs/model.md 11.2). Unilateral contact: single_unit in Co-Simulation only (refused with vehicle = tractor_semitrailer and in Model Exchange, whose continuous states and event indicators do not carry the pivot's degree of freedom and its landing impact)"),
     fixed!(160, "tyres", Type::Enumeration(EnumType::Tyres), Slot::Tyres,
-        "Tyre model: linear (default: C alpha per axle) or magic_formula (the 315/80 R22.5 truck tyre's pure-slip Magic Formula with load sensitivity, per tyre at each side's load, friction road_friction; docs/model.md 11.1). With magic_formula the vehicle.*_cornering_stiffness parameters are not used"),
+        "Tyre model: linear (default: C alpha per axle) or magic_formula (the 315/80 R22.5 truck tyre's pure-slip Magic Formula with load sensitivity, per tyre at each side's load, friction road_friction; docs/model.md 11.1). With magic_formula the vehicle.*_cornering_stiffness parameters are not used. magic_formula: single_unit only; in Co-Simulation with either contact, in Model Exchange with contact = bilateral (a continuous model on the six states of section 5)"),
     param!(161, "road_friction", lift.road_friction, Fixed, "1", ZERO, Some(2.0),
         "Road friction lambda_mu of the magic_formula tyres, in (0, 2] (1: the tyre data's dry road; about 0.3-0.5 wet or icy); not used with linear tyres"),
     Variable {

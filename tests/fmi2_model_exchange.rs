@@ -1104,10 +1104,19 @@ fn magic_formula_derivatives_and_outputs_are_the_lift_models() {
     );
     assert_eq!((f.boolean("wheel_lift"), f.boolean("valid")), (1, 0));
     assert_eq!(ev.terminate_simulation, 1);
-    let log: Vec<String> = f.log.msgs.lock().unwrap().iter().map(|m| m.text.clone()).collect();
+    let log: Vec<String> = f
+        .log
+        .msgs
+        .lock()
+        .unwrap()
+        .iter()
+        .map(|m| m.text.clone())
+        .collect();
     assert!(
-        log.iter().any(|m| m.contains("the wheel-lift model leaves its range of validity")
-            && m.contains("the contact is bilateral")),
+        log.iter().any(
+            |m| m.contains("the wheel-lift model leaves its range of validity")
+                && m.contains("the contact is bilateral")
+        ),
         "{log:?}"
     );
     // Unilateral contact: refused by name, with the reason.
@@ -1230,12 +1239,20 @@ fn magic_formula_host_rk4_equals_co_simulation() {
     }
     // The tyres leave their linear range: an axle slides in the run, in both interfaces at the
     // same samples but at most one on either side of a change.
-    let flags = |rows: &[Vec<f64>]| rows.iter().map(|r| r[watch.len()] != 0.0).collect::<Vec<_>>();
+    let flags = |rows: &[Vec<f64>]| {
+        rows.iter()
+            .map(|r| r[watch.len()] != 0.0)
+            .collect::<Vec<_>>()
+    };
     let (a, b) = (flags(&me_rows), flags(&cs_rows));
     assert!(b.iter().any(|s| *s), "the run slides");
     for k in 0..a.len() {
         if a[k] != b[k] {
-            let near = |v: &[bool]| v[k.saturating_sub(1)..(k + 2).min(v.len())].iter().any(|s| *s != v[k]);
+            let near = |v: &[bool]| {
+                v[k.saturating_sub(1)..(k + 2).min(v.len())]
+                    .iter()
+                    .any(|s| *s != v[k])
+            };
             assert!(near(&a) || near(&b), "sliding differs at sample {k}");
         }
     }
@@ -1294,11 +1311,19 @@ fn magic_formula_slides_on_a_slippery_road_as_in_co_simulation() {
     assert!(a4 <= limit && a4 > 0.9 * limit, "{a4} vs {limit}");
     assert!(me_rows.iter().all(|r| r[5].abs() < 0.6), "no lift");
     // Sliding from some sample on to the end, in both interfaces.
-    let sliding = |rows: &[Vec<f64>]| rows.iter().map(|r| r[watch.len()] != 0.0).collect::<Vec<_>>();
+    let sliding = |rows: &[Vec<f64>]| {
+        rows.iter()
+            .map(|r| r[watch.len()] != 0.0)
+            .collect::<Vec<_>>()
+    };
     let (a, b) = (sliding(&me_rows), sliding(&cs_rows));
     assert!(!a[0] && a[n - 1] && b[n - 1], "sliding at the end");
     let first = |v: &[bool]| v.iter().position(|s| *s).unwrap();
-    eprintln!("sliding from {} s (ME), {} s (CS)", 0.01 * (first(&a) + 1) as f64, 0.01 * (first(&b) + 1) as f64);
+    eprintln!(
+        "sliding from {} s (ME), {} s (CS)",
+        0.01 * (first(&a) + 1) as f64,
+        0.01 * (first(&b) + 1) as f64
+    );
     assert!(first(&a).abs_diff(first(&b)) <= 1);
     assert!(a[first(&a)..].iter().all(|s| *s));
 }

@@ -1058,8 +1058,7 @@ impl<F: Face> Core<F> {
             if let Err(e) = cfg.validate() {
                 return self.error(format_args!("{fname}: {e}"));
             }
-            if self.model_exchange && cfg.lift.contact != crate::vehicle::lift::Contact::Bilateral
-            {
+            if self.model_exchange && cfg.lift.contact != crate::vehicle::lift::Contact::Bilateral {
                 return self.refuse_lift_in_me(fname, cfg);
             }
             if let Err(e) = inp.validate() {

@@ -2,8 +2,10 @@
 Co-Simulation): a rigid unit on a slow a_y ramp in mode roll_plane with contact = unilateral lifts
 where section 5's model (the default, bilateral) reaches |LTR| = 1, equals it before, keeps `valid`
 through the lift, raises lift_height_1 and _2 past the two-inch line, rolls over and ends the
-simulation on its side; the default run's wheel-lift outputs stay 0; Model Exchange refuses the
-option."""
+simulation on its side; the default run's wheel-lift outputs stay 0. Model Exchange takes
+tyres = magic_formula with contact = bilateral (fmpy's CVode on the FMU's derivatives equals the
+Co-Simulation run, the tyres saturate and `sliding` turns true on a road of friction 0.3) and
+refuses contact = unilateral."""
 
 import numpy as np
 import pytest
@@ -52,8 +54,49 @@ def test_unilateral_ramp_lifts_where_bilateral_does_then_tips(fmu_path):
     assert u["time"][-1] < 120.0 and b["time"][-1] == pytest.approx(120.0)
 
 
+# Magic Formula tyres on a slippery road under a slow steer ramp, 0.005 rad/s road-wheel angle at
+# 20 m/s (mode vehicle, bilateral contact), held by fmpy over each 10 ms in both interfaces: the
+# lateral force saturates and an axle slides (tests/fmi2_model_exchange.rs
+# magic_formula_slides_on_a_slippery_road_as_in_co_simulation).
+SLIPPERY = {"tyres": 2, "road_friction": 0.3, "fill": 0.6}
+STEER = np.array([(0.0, 0.0), (100.0, 0.5)], dtype=[("time", np.float64), ("steer", np.float64)])
+ME_OUT = ["sideslip", "yaw_rate", "roll_angle", "lateral_acceleration", "load_transfer_ratio",
+          "lift_height_1", "sliding", "valid"]
+
+
+def test_model_exchange_takes_magic_formula_tyres(fmu_path):
+    """fmpy's CVode (relative tolerance 1e-9) on the Model Exchange derivatives against the
+    Co-Simulation run (the FMU's own solver, tolerance 1e-8) over 14 s sampled every 10 ms: the
+    states and outputs agree to 1e-5 of their range (both solvers' tolerances; a 5% error would
+    be 5e-2); |a_y| saturates (within 1% from 10 s to 14 s while the steer grows by 40%) below
+    the tyres' friction limit at the static loads (2.245 m/s^2) and above 90% of it; sliding
+    turns true in both at the same sample within one and stays true; no wheel lifts."""
+    common = dict(stop_time=14.0, output_interval=0.01, start_values=SLIPPERY, input=STEER,
+                  output=ME_OUT)
+    cs = simulate_fmu(fmu_path, **common)
+    me = simulate_fmu(fmu_path, fmi_type="ModelExchange", relative_tolerance=1e-9, **common)
+    assert len(me) == len(cs) and me["time"][-1] == pytest.approx(14.0)
+    for n in ["sideslip", "yaw_rate", "roll_angle", "lateral_acceleration", "load_transfer_ratio"]:
+        rng = np.max(np.abs(cs[n]))
+        assert rng > 0.0, n
+        assert np.max(np.abs(me[n] - cs[n])) <= 1e-5 * rng, (n, np.max(np.abs(me[n] - cs[n])), rng)
+    a_y = np.abs(me["lateral_acceleration"])
+    a10 = a_y[np.argmin(np.abs(me["time"] - 10.0))]
+    assert abs(a_y[-1] / a10 - 1.0) < 0.01, (a10, a_y[-1])
+    assert 0.9 * 2.245 < a_y[-1] and np.max(a_y) < 2.245, (a_y[-1], np.max(a_y))
+    assert np.max(np.abs(me["load_transfer_ratio"])) < 0.6
+    assert not np.any(me["lift_height_1"]) and np.all(me["valid"])
+    s_me, s_cs = me["sliding"].astype(bool), cs["sliding"].astype(bool)
+    assert s_me[-1] and s_cs[-1] and not s_me[0]
+    i_me, i_cs = int(np.argmax(s_me)), int(np.argmax(s_cs))
+    assert abs(i_me - i_cs) <= 1 and np.all(s_me[i_me:]) and np.all(s_cs[i_cs:])
+
+
 def test_model_exchange_refuses_unilateral_contact(fmu_path):
     with pytest.raises(Exception):
         simulate_fmu(fmu_path, fmi_type="ModelExchange", stop_time=1.0, start_values={"contact": 2})
+    with pytest.raises(Exception):
+        simulate_fmu(fmu_path, fmi_type="ModelExchange", stop_time=1.0,
+                     start_values={"contact": 2, "tyres": 2})
     with pytest.raises(Exception):
         simulate_fmu(fmu_path, stop_time=1.0, start_values={"road_friction": 3.0})

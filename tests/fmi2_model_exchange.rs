@@ -1020,7 +1020,8 @@ fn magic_formula_core(
 /// `load_transfer_ratio` (unclipped), `lateral_acceleration`, `sliding`, the lift heights (0) and
 /// the indicators 1 -+ LTR are the core's at those states. At a state past |LTR| = 1 the event
 /// turns `valid` false with the wheel-lift model's reason logged, and with `stop_on_wheel_lift`
-/// asks to terminate. Unilateral contact is still refused, saying why.
+/// asks to terminate. An FMU state carries it bit for bit. Unilateral contact is still refused,
+/// saying why.
 #[test]
 fn magic_formula_derivatives_and_outputs_are_the_lift_models() {
     use tanker_slosh::Mode;
@@ -1083,6 +1084,50 @@ fn magic_formula_derivatives_and_outputs_are_the_lift_models() {
         }
     }
     assert!(slid > 0, "some state slides");
+    // An FMU state in continuous-time mode carries the options and the host's states: restored
+    // in the same instance and, serialized, in a fresh default one, the derivatives and outputs
+    // come back bit for bit.
+    let f = Me::ready(&[("tyres", 2.0), ("road_friction", 0.3), ("steer", 0.2)]);
+    let x = unit([0.01, 0.05, 0.02, -0.03, 0.1, 0.2]);
+    assert_eq!(unsafe { fmi2SetTime(f.c, 1.25) }, Fmi2Status::Ok);
+    f.states(&x);
+    let snap = |m: &Me| {
+        let mut v = m.derivatives().to_vec();
+        v.extend(values(m));
+        v.push(f64::from(m.boolean("sliding")));
+        v.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+    };
+    let want = snap(&f);
+    let mut s: Fmi2FmuState = ptr::null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(f.c, &mut s) }, Fmi2Status::Ok);
+    f.states(&[0.0; N_STATES]);
+    assert_ne!(snap(&f), want);
+    assert_eq!(unsafe { fmi2SetFMUstate(f.c, s) }, Fmi2Status::Ok);
+    assert_eq!(snap(&f), want, "restored in the same instance");
+    let mut size = 0;
+    assert_eq!(
+        unsafe { fmi2SerializedFMUstateSize(f.c, s, &mut size) },
+        Fmi2Status::Ok
+    );
+    let mut bytes = vec![0 as Fmi2Byte; size];
+    assert_eq!(
+        unsafe { fmi2SerializeFMUstate(f.c, s, bytes.as_mut_ptr(), size) },
+        Fmi2Status::Ok
+    );
+    let g = Me::ready(&[]);
+    let mut t: Fmi2FmuState = ptr::null_mut();
+    assert_eq!(
+        unsafe { fmi2DeSerializeFMUstate(g.c, bytes.as_ptr(), size, &mut t) },
+        Fmi2Status::Ok,
+        "{}",
+        g.last()
+    );
+    assert_eq!(unsafe { fmi2SetFMUstate(g.c, t) }, Fmi2Status::Ok);
+    assert_eq!(snap(&g), want, "restored from the serialized state");
+    unsafe {
+        fmi2FreeFMUstate(f.c, &mut s);
+        fmi2FreeFMUstate(g.c, &mut t);
+    }
     // Past |LTR| = 1 (roll_plane, a_y = 6 m/s^2, phi = 0.3 rad): the event decides wheel_lift and
     // valid, logs the model's reason and, with stop_on_wheel_lift, asks to terminate.
     let f = Me::ready(&[

@@ -1327,6 +1327,7 @@ impl<F: Face> Core<F> {
     /// The warning, once, that the wheel-lift model (when it is the one in use) left its range of
     /// validity at `time` [s], with its reason (output valid = false): after a step
     /// (Co-Simulation), at an event (Model Exchange).
+    #[inline]
     pub(crate) fn warn_lift_invalid(&mut self, fname: &str, time: f64) {
         if let Some((Some(reason), _)) = self.model.lift_report() {
             if !self.warned_lift {

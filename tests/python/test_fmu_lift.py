@@ -55,26 +55,37 @@ def test_unilateral_ramp_lifts_where_bilateral_does_then_tips(fmu_path):
 
 
 # Magic Formula tyres on a slippery road under a slow steer ramp, 0.005 rad/s road-wheel angle at
-# 20 m/s (mode vehicle, bilateral contact), held by fmpy over each 10 ms in both interfaces: the
-# lateral force saturates and an axle slides (tests/fmi2_model_exchange.rs
-# magic_formula_slides_on_a_slippery_road_as_in_co_simulation).
+# 20 m/s (mode vehicle, bilateral contact): the lateral force saturates and an axle slides
+# (tests/fmi2_model_exchange.rs magic_formula_slides_on_a_slippery_road_as_in_co_simulation). The
+# ramp is a staircase held over each 10 ms (a step at each communication point): Co-Simulation
+# holds its input over a step, and fmpy's CVode in Model Exchange would otherwise interpolate it
+# inside the step (a 5 ms lag of the one against the other, 6e-4 of the sideslip's range); with the
+# staircase both see the same input, fmpy's Model Exchange stopping at each step as an input event.
 SLIPPERY = {"tyres": 2, "road_friction": 0.3, "fill": 0.6}
-STEER = np.array([(0.0, 0.0), (100.0, 0.5)], dtype=[("time", np.float64), ("steer", np.float64)])
+_ROWS = [(0.0, 0.0)]
+for _k in range(1, 1401):
+    # At t_k the value held since t_{k-1}, then (the same time: a step) the new one.
+    _ROWS += [(0.01 * _k, 0.005 * 0.01 * (_k - 1)), (0.01 * _k, 0.005 * 0.01 * _k)]
+STEER = np.array(_ROWS, dtype=[("time", np.float64), ("steer", np.float64)])
 ME_OUT = ["sideslip", "yaw_rate", "roll_angle", "lateral_acceleration", "load_transfer_ratio",
           "lift_height_1", "sliding", "valid"]
 
 
 def test_model_exchange_takes_magic_formula_tyres(fmu_path):
-    """fmpy's CVode (relative tolerance 1e-9) on the Model Exchange derivatives against the
+    """fmpy's CVode (relative tolerance 1e-10) on the Model Exchange derivatives against the
     Co-Simulation run (the FMU's own solver, tolerance 1e-8) over 14 s sampled every 10 ms: the
-    states and outputs agree to 1e-5 of their range (both solvers' tolerances; a 5% error would
-    be 5e-2); |a_y| saturates (within 1% from 10 s to 14 s while the steer grows by 40%) below
+    states and outputs agree to 1e-5 of their range (measured at most 6.3e-7, sideslip; CVode's
+    error dominates it: 6.0e-5 at relative tolerance 1e-8, 7.9e-6 at 1e-9; a 5% error would be
+    5e-2); |a_y| saturates (within 1% from 10 s to 14 s while the steer grows by 40%) below
     the tyres' friction limit at the static loads (2.245 m/s^2) and above 90% of it; sliding
     turns true in both at the same sample within one and stays true; no wheel lifts."""
     common = dict(stop_time=14.0, output_interval=0.01, start_values=SLIPPERY, input=STEER,
                   output=ME_OUT)
     cs = simulate_fmu(fmu_path, **common)
-    me = simulate_fmu(fmu_path, fmi_type="ModelExchange", relative_tolerance=1e-9, **common)
+    me = simulate_fmu(fmu_path, fmi_type="ModelExchange", relative_tolerance=1e-10, **common)
+    # fmpy records each input event twice, before and after the step; Co-Simulation's outputs at
+    # t_k are those of the input held over the step that ends there: the rows before the event.
+    me = me[np.unique(me["time"], return_index=True)[1]]
     assert len(me) == len(cs) and me["time"][-1] == pytest.approx(14.0)
     for n in ["sideslip", "yaw_rate", "roll_angle", "lateral_acceleration", "load_transfer_ratio"]:
         rng = np.max(np.abs(cs[n]))

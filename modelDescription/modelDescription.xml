@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="TankerSlosh"
-  guid="{6d1b81f6-46c5-7b70-856e-8cb47f929b0c}"
+  guid="{57080257-0c5b-2b3b-cab0-be8c7017687b}"
   description="Rollover physics of a partially filled tank truck: yaw-roll-slosh vehicle with a trammel-pendulum liquid"
   generationTool="tanker-slosh 0.1.0"
   variableNamingConvention="structured"
@@ -10,7 +10,7 @@
   <ModelExchange
     modelIdentifier="TankerSlosh"
     needsExecutionTool="false"
-    completedIntegratorStepNotNeeded="true"
+    completedIntegratorStepNotNeeded="false"
     canBeInstantiatedOnlyOncePerProcess="false"
     canNotUseMemoryManagementFunctions="true"
     canGetAndSetFMUstate="true"

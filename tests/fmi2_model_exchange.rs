@@ -512,6 +512,31 @@ fn co_simulation(setup: &[(&str, f64)]) -> Me {
 }
 
 impl Me {
+    /// fmi2CompletedIntegratorStep after a host's step; when it asks for event mode, the event
+    /// iteration and back to continuous-time mode. Returns whether it asked.
+    fn completed_step(&self) -> bool {
+        let (mut enter, mut term) = (9, 9);
+        assert_eq!(
+            unsafe { fmi2CompletedIntegratorStep(self.c, 1, &mut enter, &mut term) },
+            Fmi2Status::Ok
+        );
+        assert_eq!(term, 0);
+        if enter == 0 {
+            return false;
+        }
+        assert_eq!(unsafe { fmi2EnterEventMode(self.c) }, Fmi2Status::Ok);
+        let mut ev = event_info();
+        assert_eq!(
+            unsafe { fmi2NewDiscreteStates(self.c, &mut ev) },
+            Fmi2Status::Ok
+        );
+        assert_eq!(
+            unsafe { fmi2EnterContinuousTimeMode(self.c) },
+            Fmi2Status::Ok
+        );
+        true
+    }
+
     fn reals(&self, vrs: &[u32]) -> Vec<f64> {
         let mut v = vec![f64::NAN; vrs.len()];
         assert_eq!(
@@ -1215,6 +1240,17 @@ fn magic_formula_me_against_cs(
         }
         assert_eq!(unsafe { fmi2SetTime(me.c, t0 + 0.01) }, Fmi2Status::Ok);
         me.states(&x);
+        // `sliding` is discrete: held until the step event that the host's step asks for.
+        let held = me.boolean("sliding");
+        if me.completed_step() {
+            assert_ne!(
+                me.boolean("sliding"),
+                held,
+                "a step event where sliding changes"
+            );
+        } else {
+            assert_eq!(me.boolean("sliding"), held);
+        }
         let mut row = me.reals(&vrs);
         row.push(f64::from(me.boolean("sliding")));
         me_rows.push(row);

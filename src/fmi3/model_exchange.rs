@@ -4,8 +4,8 @@
 //! the ten event indicators (wheel lift, 1 -+ LTR_i per axle group; the pendulum bound per compartment) of `crate::fmu::structure`; and fmi3GetDirectionalDerivative for both
 //! interfaces (`crate::fmu::directional`). The state machine: fmi3ExitInitializationMode enters
 //! Event Mode, fmi3EnterContinuousTimeMode and fmi3EnterEventMode switch between the two; the
-//! allowed calls are those of the one table in [`super::states`]. No time events, no step events
-//! (`needsCompletedIntegratorStep = false`).
+//! allowed calls are those of the one table in [`super::states`]. No time events; step events
+//! (`needsCompletedIntegratorStep = true`) where `sliding` changes with magic_formula tyres.
 
 #![allow(non_snake_case)]
 #![allow(clippy::missing_safety_doc)]

@@ -268,6 +268,9 @@ pub struct Core<F: Face> {
     pub(crate) terminate_requested: bool,
     /// Model Exchange: `valid` as of the last event (a discrete output changes only at events).
     pub(crate) held_valid: bool,
+    /// Model Exchange: `sliding` as of the last event (magic_formula tyres: a step event is asked
+    /// for when the host's states would change it).
+    pub(crate) held_sliding: bool,
     /// Model Exchange: the host's time and continuous states and what was computed from them.
     pub(crate) me: MeCache,
     /// FNV-1a 128 of the GUID or instantiation token: stamps serialized states.
@@ -316,6 +319,7 @@ impl<F: Face> Core<F> {
             warned: WarnOnce::default(),
             terminate_requested: false,
             held_valid: true,
+            held_sliding: false,
             fingerprint: super::xml::fnv1a_128(token.as_bytes()),
             element,
             refused_only: Cell::new(false),
@@ -542,6 +546,7 @@ impl<F: Face> Core<F> {
         self.warned = WarnOnce::default();
         self.terminate_requested = false;
         self.held_valid = true;
+        self.held_sliding = false;
         self.me = self.me_of_model();
         self.state = F::State::INSTANTIATED;
         Status::Ok
@@ -816,8 +821,8 @@ impl<F: Face> Core<F> {
                 Slot::BoolOutput(i) if self.model_exchange => match OUTPUTS[i].name {
                     "wheel_lift" => self.lifted,
                     "valid" => self.held_valid,
-                    // sliding: the wheel-lift model's at the host's states (magic_formula
-                    // tyres); rolled_over: false (bilateral contact never pivots).
+                    "sliding" => self.held_sliding,
+                    // rolled_over: false (bilateral contact never pivots).
                     _ => outputs.value(i) != 0.0,
                 },
                 Slot::BoolOutput(i) => outputs.value(i) != 0.0,
@@ -1389,6 +1394,7 @@ impl<F: Face> Core<F> {
             warned_extrapolated: self.warned_extrapolated,
             terminate_requested: self.terminate_requested,
             held_valid: self.held_valid,
+            held_sliding: self.held_sliding,
             me_states: self.model_exchange,
             element: self.element.is_some().then(|| self.load_save()),
         }
@@ -1449,6 +1455,7 @@ impl<F: Face> Core<F> {
         self.warned_extrapolated = s.warned_extrapolated;
         self.terminate_requested = s.terminate_requested;
         self.held_valid = s.held_valid;
+        self.held_sliding = s.held_sliding;
         self.me = if s.me_states {
             // The model holds these states (restricted to its mode): bit for bit what was saved.
             MeCache {

@@ -114,10 +114,11 @@ impl<F: Face> Core<F> {
         }
     }
 
-    /// TankerSlosh: no step events (`completedIntegratorStepNotNeeded`), never asks for event
-    /// mode. LiquidLoad: asks for event mode when `valid` would change at the host's states or
-    /// a pendulum is past its bound (a step event: located within the host's step). Both:
-    /// terminateSimulation once a stop was requested.
+    /// Asks for event mode (a step event: located within the host's step) when a discrete
+    /// output without an event indicator would change at the host's states. TankerSlosh:
+    /// `sliding` (magic_formula tyres; with linear tyres it is always false and this asks
+    /// nothing). LiquidLoad: `valid`, or a pendulum past its bound. Both: terminateSimulation once
+    /// a stop was requested.
     ///
     /// # Safety
     /// Each pointer is NULL (refused) or writable.
@@ -144,6 +145,11 @@ impl<F: Face> Core<F> {
                 .expect("a LiquidLoad instance")
                 .model();
             event = e.outputs().valid() != self.held_valid || e.pendulum_past_bound().is_some();
+        } else if self.model.config().lift.tyres != crate::tyre::Tyres::Linear {
+            if let Err(s) = self.me_sync(fname) {
+                return s;
+            }
+            event = (self.model.outputs().value(super::plant::SLIDING) != 0.0) != self.held_sliding;
         }
         *enter_event_mode = T::from(event);
         *terminate_simulation = T::from(self.terminate_requested);
@@ -323,6 +329,18 @@ impl<F: Face> Core<F> {
         }
         self.lifted = lift;
         self.held_valid = outputs.valid;
+        let sliding = outputs.value(super::plant::SLIDING) != 0.0;
+        if sliding != self.held_sliding {
+            self.log(
+                Status::Ok,
+                &[CAT_EVENTS],
+                format_args!(
+                    "{fname}: sliding = {sliding} at t = {} s",
+                    Num(self.me.time)
+                ),
+            );
+        }
+        self.held_sliding = sliding;
         if !outputs.valid {
             self.warn_lift_invalid(fname, self.me.time);
         }

@@ -820,6 +820,8 @@ pub const N_OUTPUTS: usize = 35;
 /// tractor-semitrailer, whose lift is not built, so `tanker simulate --vehicle
 /// tractor-semitrailer` writes these first rows only, its CSV and golden files as before).
 pub const N_VEHICLE_OUTPUTS: usize = 30;
+/// The row of `sliding` in [`OUTPUTS`] (the last).
+pub const SLIDING: usize = N_OUTPUTS - 1;
 /// Number of the single unit's outputs (the first rows of [`OUTPUTS`]).
 pub const N_UNIT_OUTPUTS: usize = crate::outputs::N_OUTPUTS;
 
@@ -889,6 +891,7 @@ const _: () = {
     assert!(LIFT_OUTPUTS[9].name.len() == "lift_height_1".len());
     assert!(LIFT_OUTPUTS[11].name.len() == "rolled_over".len());
     assert!(LIFT_OUTPUTS[12].name.len() == "sliding".len());
+    assert!(OUTPUTS[SLIDING].name.len() == "sliding".len());
     assert!(OUTPUTS[N_VEHICLE_OUTPUTS].name.len() == "lift_height_1".len());
     assert!(N_VEHICLE_OUTPUTS + 5 == N_OUTPUTS);
 };

@@ -10,7 +10,7 @@
 //! | 12 | 4 | total length in bytes ([`LEN`]) |
 //! | 16 | 16 | fingerprint of the FMU (FNV-1a 128 of its GUID or instantiation token): blobs of other FMUs are refused |
 //! | 32 | 1 | FMI state (code of the face's state machine, [`FmiState`]; FMI 2.0: 1, 2, 4, 8, 16, or 32 and 64 for Model Exchange's event and continuous-time modes) |
-//! | 33 | 1 | flags: 1 stop_on_wheel_lift, 2 wheel lifted, 4 extrapolation warned, 8 terminate requested, 16 Model Exchange's held `valid` is false (clear in states written before the flag existed: valid), 32 x[0..24] are a Model Exchange host's continuous states in the order of the FMU's (`structure::STATE_NAMES`; else the model's own state vector, which for the single unit is the same) |
+//! | 33 | 1 | flags: 1 stop_on_wheel_lift, 2 wheel lifted, 4 extrapolation warned, 8 terminate requested, 16 Model Exchange's held `valid` is false (clear in states written before the flag existed: valid), 32 x[0..24] are a Model Exchange host's continuous states in the order of the FMU's (`structure::STATE_NAMES`; else the model's own state vector, which for the single unit is the same), 64 Model Exchange's held `sliding` is true (clear in states written before the flag existed: not sliding) |
 //! | 34 | 1 | mode (FMI enumeration value) |
 //! | 35 | 1 | pendulum_source (FMI enumeration value) |
 //! | 36 | 1 | liquid model (0 sloshing, 1 rigid) |
@@ -82,6 +82,7 @@ const FLAG_WARNED: u8 = 4;
 const FLAG_TERMINATE: u8 = 8;
 const FLAG_HELD_INVALID: u8 = 16;
 const FLAG_ME_STATES: u8 = 32;
+const FLAG_HELD_SLIDING: u8 = 64;
 
 /// Where a state of a face's state machine stands in the life of an instance, as far as the
 /// version-neutral instance (`crate::fmu::instance`) needs to know.
@@ -139,6 +140,8 @@ pub struct Saved<S: FmiState> {
     pub terminate_requested: bool,
     /// Model Exchange: `valid` as of the last event.
     pub held_valid: bool,
+    /// Model Exchange: `sliding` as of the last event.
+    pub held_sliding: bool,
     /// `model.x` holds a Model Exchange host's continuous states (`super::structure::STATE_NAMES`)
     /// rather than the model's own state vector.
     pub me_states: bool,
@@ -329,7 +332,8 @@ pub fn encode<S: FmiState>(s: &Saved<S>, fingerprint: u128, out: &mut [u8; LEN])
         | (s.warned_extrapolated as u8 * FLAG_WARNED)
         | (s.terminate_requested as u8 * FLAG_TERMINATE)
         | (!s.held_valid as u8 * FLAG_HELD_INVALID)
-        | (s.me_states as u8 * FLAG_ME_STATES);
+        | (s.me_states as u8 * FLAG_ME_STATES)
+        | (s.held_sliding as u8 * FLAG_HELD_SLIDING);
     out[34] = s.config.mode.code() as u8;
     out[35] = s.config.pendulum_source.code() as u8;
     out[36] = liquid_code(s.config.liquid);
@@ -459,13 +463,14 @@ pub fn decode<S: FmiState>(b: &[u8], fingerprint: u128) -> Result<Saved<S>, Deco
             | FLAG_WARNED
             | FLAG_TERMINATE
             | FLAG_HELD_INVALID
-            | FLAG_ME_STATES)
+            | FLAG_ME_STATES
+            | FLAG_HELD_SLIDING)
         != 0
     {
         return Err(refuse(
             "flags",
             flags,
-            "must use bits 1, 2, 4, 8, 16, 32 only",
+            "must use bits 1, 2, 4, 8, 16, 32, 64 only",
         ));
     }
     let mode = Mode::from_code(b[34] as i32)
@@ -637,6 +642,7 @@ pub fn decode<S: FmiState>(b: &[u8], fingerprint: u128) -> Result<Saved<S>, Deco
         terminate_requested: flags & FLAG_TERMINATE != 0,
         held_valid: flags & FLAG_HELD_INVALID == 0,
         me_states: flags & FLAG_ME_STATES != 0,
+        held_sliding: flags & FLAG_HELD_SLIDING != 0,
         element: None,
     })
 }

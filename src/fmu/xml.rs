@@ -18,8 +18,8 @@ pub struct Spec {
     /// TankerSlosh's wheel-lift indicators are written (LiquidLoad has none).
     pub event_indicators: bool,
     /// Model Exchange asks for step events at `CompletedIntegratorStep` (LiquidLoad: when its
-    /// `valid` changes or a pendulum passes its bound; TankerSlosh locates its events by
-    /// indicators and needs none).
+    /// `valid` changes or a pendulum passes its bound; TankerSlosh: when `sliding` changes with
+    /// magic_formula tyres, its other events located by indicators).
     pub step_events: bool,
     /// The value reference of continuous state `i`.
     pub state_vr: fn(usize) -> u32,
@@ -42,7 +42,7 @@ pub const TANKER_SLOSH: Spec = {
         enum_types: &EnumType::ALL,
         n_states: s::N_STATES,
         event_indicators: true,
-        step_events: false,
+        step_events: true,
         state_vr: |i| s::state_variable(i).vr,
         derivative: s::derivative_variable,
         output_dependencies: |v| s::output_dependencies(v).map(|d| s::value_references(&d)),

@@ -463,6 +463,7 @@ impl LiftModel {
         ] {
             crate::params::check_finite(name, v)?;
         }
+        let before = self.clone();
         self.time = time;
         self.x = LiftState::from(x);
         self.phase = phase;
@@ -470,7 +471,7 @@ impl LiftModel {
         self.restrict();
         self.solver.restart();
         self.eval = self.evaluate(&self.x, self.phase, &self.drive);
-        Ok(())
+        self.check_outputs().inspect_err(|_| *self = before)
     }
 
     /// Sets the drive (what an FMU's or C host's input change is) at the current time and state,
@@ -484,8 +485,13 @@ impl LiftModel {
             crate::params::check_finite(name, v)?;
         }
         if drive != self.drive {
+            let (kept, eval) = (self.drive, self.eval);
             self.drive = drive;
             self.eval = self.evaluate(&self.x, self.phase, &self.drive);
+            if let Err(e) = self.check_outputs() {
+                (self.drive, self.eval) = (kept, eval);
+                return Err(e);
+            }
         }
         Ok(())
     }
@@ -503,10 +509,11 @@ impl LiftModel {
             fill,
             ..self.model.inputs()
         };
+        let before = self.clone();
         self.model.set_inputs(inputs)?;
         self.restrict();
         self.eval = self.evaluate(&self.x, self.phase, &self.drive);
-        Ok(())
+        self.check_outputs().inspect_err(|_| *self = before)
     }
 
     /// Everything that continues a run bit for bit (an FMU state): time, state, phase, drive,
@@ -954,7 +961,40 @@ impl LiftModel {
         crate::params::check_positive("step size", dt)?;
         let before = self.clone();
         self.advance(self.time + dt, &drive)
+            .and_then(|()| self.check_outputs())
             .inspect_err(|_| *self = before)
+    }
+
+    /// The finite-output rule (docs/model.md appendix, "the finite-output invariant"): refuses,
+    /// naming the first, outputs that are not finite at the current state; every change of state
+    /// goes through here (a step, `set_state`, `restore`).
+    fn check_outputs(&self) -> Result<(), Error> {
+        let o = self.outputs();
+        let named = [
+            ("roll_angle", o.roll_angle),
+            ("roll_rate", o.roll_rate),
+            ("unit_roll", o.unit_roll),
+            ("pendulum_angle", o.pendulum_angle),
+            ("yaw_rate", o.yaw_rate),
+            ("sideslip", o.sideslip),
+            ("lateral_acceleration", o.lateral_acceleration),
+            ("load_transfer_ratio", o.load_transfer_ratio),
+            ("lift_height_1", o.lift_height[0]),
+            ("lift_height_2", o.lift_height[1]),
+            ("axle_force_front", o.axle_force[0]),
+            ("axle_force_rear", o.axle_force[1]),
+            ("normal_load", o.normal_load),
+        ];
+        // Then section 5's outputs as this model gives them (the slosh forces and moment among
+        // them).
+        match named
+            .into_iter()
+            .find(|(_, v)| !v.is_finite())
+            .or_else(|| self.unit_outputs().first_non_finite())
+        {
+            Some((output, value)) => Err(Error::NonFiniteOutput { output, value }),
+            None => Ok(()),
+        }
     }
 
     fn advance(&mut self, t_end: f64, drive: &impl Fn(f64) -> Drive) -> Result<(), Error> {

@@ -625,46 +625,45 @@ fn non_finite_outputs_are_refused_and_the_model_kept() {
         mode: Mode::Vehicle,
         ..ModelConfig::default()
     };
-    for tyres in [Tyres::MagicFormula] {
-        let lift = LiftConfig {
-            tyres,
-            ..LiftConfig::default()
-        };
-        let mut m = LiftModel::new(cfg, lift, 0.6).unwrap();
-        let d = Drive {
-            steer: -0.1,
-            ..Drive::default()
-        };
-        m.set_drive(d).unwrap();
-        m.step(0.1).unwrap();
-        let twin = m.clone();
-        let mut x = *m.state();
-        x[0] = 2.9e219;
-        let before = m.snapshot();
-        let err = m
-            .set_state(m.time(), x.into(), Phase::Contact, d)
-            .unwrap_err()
-            .to_string();
-        assert!(
-            err.contains("output") && err.contains("NaN"),
-            "{tyres:?}: {err}"
-        );
-        assert_eq!(m.snapshot(), before, "{tyres:?}: kept");
-        let mut s = m.snapshot();
-        s.x[0] = 2.9e219;
-        assert!(m.restore(&s).is_err(), "{tyres:?}: the snapshot refused");
-        assert_eq!(m.snapshot(), before);
-        let huge = Drive { steer: 1e308, ..d };
-        if m.set_drive(huge).is_err() {
-            assert_eq!(m.snapshot(), before, "{tyres:?}: kept after the drive");
-        }
-        let mut t = twin;
-        m.step(0.1).unwrap();
-        t.step(0.1).unwrap();
-        assert_eq!(
-            m.snapshot(),
-            t.snapshot(),
-            "{tyres:?}: steps on as the twin"
-        );
+    let tyres = Tyres::MagicFormula;
+    let lift = LiftConfig {
+        tyres,
+        ..LiftConfig::default()
+    };
+    let mut m = LiftModel::new(cfg, lift, 0.6).unwrap();
+    let d = Drive {
+        steer: -0.1,
+        ..Drive::default()
+    };
+    m.set_drive(d).unwrap();
+    m.step(0.1).unwrap();
+    let twin = m.clone();
+    let mut x = *m.state();
+    x[0] = 2.9e219;
+    let before = m.snapshot();
+    let err = m
+        .set_state(m.time(), x.into(), Phase::Contact, d)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("output") && err.contains("NaN"),
+        "{tyres:?}: {err}"
+    );
+    assert_eq!(m.snapshot(), before, "{tyres:?}: kept");
+    let mut s = m.snapshot();
+    s.x[0] = 2.9e219;
+    assert!(m.restore(&s).is_err(), "{tyres:?}: the snapshot refused");
+    assert_eq!(m.snapshot(), before);
+    let huge = Drive { steer: 1e308, ..d };
+    if m.set_drive(huge).is_err() {
+        assert_eq!(m.snapshot(), before, "{tyres:?}: kept after the drive");
     }
+    let mut t = twin;
+    m.step(0.1).unwrap();
+    t.step(0.1).unwrap();
+    assert_eq!(
+        m.snapshot(),
+        t.snapshot(),
+        "{tyres:?}: steps on as the twin"
+    );
 }

@@ -56,7 +56,9 @@ pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: Fmi2Component) -> Fmi2St
     })
 }
 
-/// No step events: never asks for event mode; terminateSimulation once a stop was requested.
+/// Step events where a discrete output without an indicator would change (TankerSlosh: `sliding`
+/// with magic_formula tyres; LiquidLoad: `valid`, a pendulum past its bound); terminateSimulation
+/// once a stop was requested.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
     c: Fmi2Component,

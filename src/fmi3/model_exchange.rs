@@ -69,8 +69,9 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
     })
 }
 
-/// TankerSlosh: no step events. LiquidLoad: Event Mode when `valid` would change or a pendulum
-/// is past its bound. Both: terminateSimulation once a stop was requested.
+/// TankerSlosh: Event Mode when `sliding` would change (magic_formula tyres). LiquidLoad: Event
+/// Mode when `valid` would change or a pendulum is past its bound. Both: terminateSimulation once
+/// a stop was requested.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
     c: Fmi3Instance,

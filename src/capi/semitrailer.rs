@@ -183,6 +183,28 @@ pub extern "C" fn tanker_semitrailer_default(out: *mut TankerSemitrailerParams) 
     })
 }
 
+/// Section 3's scenario of the C arguments of tanker_threshold and tanker_semitrailer_tilt: the
+/// vehicle `p`, paper tank code `tank`, volume fraction `fill`, TankerThresholdMethod code `method`
+/// and the eq (8) centroid when `paper_centroid` is nonzero; a code out of range refused by name.
+fn scenario_of(
+    p: &TankerSemitrailerParams,
+    tank: i32,
+    fill: f64,
+    method: i32,
+    paper_centroid: i32,
+) -> Result<Scenario, crate::Error> {
+    let tank = TankPreset::from_code(tank)
+        .ok_or_else(|| code_error("tank", tank, &TankPreset::codes_text()))?;
+    let method = Method::from_code(method)
+        .ok_or_else(|| code_error("method", method, &Method::codes_text()))?;
+    let vehicle = semitrailer_fields!(p => SemitrailerParams);
+    let mut scenario = Scenario::new(vehicle, tank, fill, method);
+    if paper_centroid != 0 {
+        scenario.centroid = CentroidMethod::PaperEq8;
+    }
+    Ok(scenario)
+}
+
 /// Quasi-static rollover threshold of the tractor tank-semitrailer `params` with paper tank `tank`
 /// (1..5 = T1..T5), all compartments at volume fraction `fill`, by `method` (a
 /// TankerThresholdMethod value); `paper_centroid` nonzero uses the paper's eq (8) centroid instead of
@@ -204,17 +226,8 @@ pub extern "C" fn tanker_threshold(
             return null("out");
         }
         let result = (|| -> Result<TankerThreshold, crate::Error> {
-            let tank = TankPreset::from_code(tank)
-                .ok_or_else(|| code_error("tank", tank, &TankPreset::codes_text()))?;
-            let method = Method::from_code(method)
-                .ok_or_else(|| code_error("method", method, &Method::codes_text()))?;
             // SAFETY: non-NULL; plain data.
-            let p = unsafe { &*params };
-            let vehicle = semitrailer_fields!(p => SemitrailerParams);
-            let mut scenario = Scenario::new(vehicle, tank, fill, method);
-            if paper_centroid != 0 {
-                scenario.centroid = CentroidMethod::PaperEq8;
-            }
+            let scenario = scenario_of(unsafe { &*params }, tank, fill, method, paper_centroid)?;
             let th = scenario.threshold()?;
             let rigid = scenario.rigid_threshold()?;
             let mut lift_axle = [0i32; TANKER_MAX_LIFT_EVENTS];
@@ -313,17 +326,8 @@ pub extern "C" fn tanker_semitrailer_tilt(
             return null("out");
         }
         let result = (|| -> Result<TankerSemitrailerTilt, crate::Error> {
-            let tank = TankPreset::from_code(tank)
-                .ok_or_else(|| code_error("tank", tank, &TankPreset::codes_text()))?;
-            let method = Method::from_code(method)
-                .ok_or_else(|| code_error("method", method, &Method::codes_text()))?;
             // SAFETY: non-NULL; plain data.
-            let p = unsafe { &*params };
-            let vehicle = semitrailer_fields!(p => SemitrailerParams);
-            let mut scenario = Scenario::new(vehicle, tank, fill, method);
-            if paper_centroid != 0 {
-                scenario.centroid = CentroidMethod::PaperEq8;
-            }
+            let scenario = scenario_of(unsafe { &*params }, tank, fill, method, paper_centroid)?;
             let t = crate::rollover::tilt_table::semitrailer_tilt_table(&scenario)?;
             let validity = t.validity();
             let axle = |a: Option<usize>| a.map_or(0, |a| a as i32);

@@ -359,48 +359,42 @@ fn the_payloads_are_the_built_in_liquid() {
 /// the host above with the element in "increment" mode converges to the built-in articulated
 /// model at first order (the errors in the peaks of th_s3 and of the four pendulum angles halve
 /// from 2 ms to 1 ms), and the Richardson extrapolation from 2 and 1 ms lies within 1e-4 of the
-/// built-in peaks at a 0.025 g pulse.
+/// built-in peaks, at MODEL.md's 0.05 g pulse (the pendulums swing to 0.24-0.25 rad) and at half
+/// of it.
 ///
-/// Why 0.025 g and not the single unit's 0.05 g: the co-simulation's limit (h -> 0: the
-/// Richardson values from 2/1, 1/0.5 and 0.5/0.25 ms agree to 6e-6) differs from the built-in
-/// model by terms cubic in the amplitude, the roll-rate terms that the element's exact kinematics
-/// has and the articulated model leaves out (docs/model.md 8.2 item 5: the balls' centripetal
-/// acceleration -th_s3'^2 r and the second half of their Coriolis acceleration 2 omega x theta' t).
-/// At 0.05 g the pendulums swing to 0.24-0.25 rad, and the limit (Richardson from 1 and 0.5 ms)
-/// differs by +4.9e-5 (roll), +1.1e-4, +1.7e-5, +2.8e-4, +7.1e-5 (pendulums 1-4) relative to the
-/// built-in peaks; withholding omega from the element (no centripetal term, no Coriolis term
-/// instead of one too many) moves that to +1.7e-4, +3.5e-5, +8.0e-5, -7.8e-5, +5.7e-5, so it is
-/// those terms. The test asserts that the difference falls like the amplitude squared: at
-/// 0.05 g four times the 0.025 g value to within 1e-5. A difference in the host's linear
-/// equations (a stiffness, an inertia, a lever) would be the same relative difference at both
-/// amplitudes, so that part is below 1e-5 / 3 (1 % more trailer roll inertia in the host moves
-/// the roll's Richardson value to 1.6e-4).
+/// The co-simulation's own limit (Richardson from 1 and 0.5 ms) lies within 2e-5 of the
+/// built-in peaks at both amplitudes (measured 1.1e-5 at most): the built-in balls move exactly
+/// in the tank's roll as the element's do (docs/model.md 8.2 item 5). With their partials taken
+/// at th_s3 = 0, as before the fourth round, that limit differed by up to 2.8e-4 at 0.05 g
+/// (pendulum 3), growing like the amplitude squared: the balls' centripetal acceleration
+/// -th_s3'^2 r and the half of their Coriolis acceleration that the element has and they had not.
 #[test]
 fn reassembled_roll_plane_semitrailer_converges_to_the_built_in_model() {
-    let (reference, small) = errors(0.025);
-    let (_, large) = errors(0.05);
-    assert!(reference[0] > 5e-3, "the pulse rolls the semitrailer");
-    for (j, what) in NAMES.iter().enumerate() {
-        let [e2, e1, rich, _] = small[j];
+    for amplitude in [0.05, 0.025] {
+        let (reference, errs) = errors(amplitude);
         assert!(
-            e2.abs() > 1e-4,
-            "{what}: the coupling's error is measured: {e2}"
+            reference[0] > 0.2 * amplitude,
+            "the pulse rolls the semitrailer: {}",
+            reference[0]
         );
-        assert!(
-            (e2 / e1 - 2.0).abs() < 0.1,
-            "{what}: first order, the error halves with the step: {e2} {e1}"
-        );
-        assert!(rich.abs() < 1e-4, "{what}: Richardson {rich}");
-        // The limit's difference from the built-in model, c A^2 + d relative to the peak: at
-        // twice the amplitude four times as large, so that what is not cubic, 3 d, is below 1e-5.
-        let (r1, r2) = (small[j][3], large[j][3]);
-        eprintln!(
-            "{what}: limit's difference 0.05 g {r2:+.3e}, 4 x 0.025 g {:+.3e}",
-            4.0 * r1
-        );
-        assert!(
-            (r2 - 4.0 * r1).abs() < 1e-5,
-            "{what}: the difference is cubic in the amplitude: {r2} against 4 x {r1}"
-        );
+        for (j, what) in NAMES.iter().enumerate() {
+            let [e2, e1, rich, limit] = errs[j];
+            assert!(
+                e2.abs() > 1e-4,
+                "{amplitude} g, {what}: the coupling's error is measured: {e2}"
+            );
+            assert!(
+                (e2 / e1 - 2.0).abs() < 0.1,
+                "{amplitude} g, {what}: first order, the error halves with the step: {e2} {e1}"
+            );
+            assert!(
+                rich.abs() < 1e-4,
+                "{amplitude} g, {what}: Richardson {rich}"
+            );
+            assert!(
+                limit.abs() < 2e-5,
+                "{amplitude} g, {what}: the co-simulation's limit {limit}"
+            );
+        }
     }
 }

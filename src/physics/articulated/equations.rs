@@ -1,13 +1,14 @@
 //! Equations of motion of the tractor tank-semitrailer (docs/model.md section 8): Kane's form
-//! (equivalently Lagrange's with the hitch built into the kinematics) with the inertia linearised
-//! in the roll angles about straight running, and exact in the pendulum angles: the balls'
-//! partial velocities follow section 4's elliptic path (docs/model.md section 8.2, item 5), so
-//! that each compartment's pendulum row is the load element's trammel pendulum
+//! (equivalently Lagrange's with the hitch built into the kinematics) with the rigid bodies'
+//! inertia linearised in the roll angles about straight running, and the balls' exact in their
+//! pendulum angles and the tank's roll: their partial velocities follow section 4's elliptic path
+//! in the rolling tank (docs/model.md section 8.2, item 5), so that each compartment's pendulum
+//! row is the load element's trammel pendulum
 //! ([`crate::liquid::equations::path_balance`], one implementation). The applied forces (gravity,
 //! the lateral loads of the prescribed or centripetal acceleration, tyres, kingpin, springs,
 //! dampers) keep the exact lever arms of section 3's roll-plane geometry: M(q) u' = f(q, u,
 //! inputs). Without sloshing liquid M is constant for one fill and mode and inverted once; with
-//! it each evaluation assembles M(theta) and solves ([`Bodies::mass_matrix`]).
+//! it each evaluation assembles M(theta, th_s3) and solves ([`Bodies::mass_matrix`]).
 //!
 //! Generalised speeds u = [v_1, r_1, Gamma', th_s1', th_s2', th_s3', th_u1', th_u2', th_u3',
 //! theta_1' .. theta_4'] and coordinates q = [Gamma, th_s1..3, th_u1..3, theta_1..4]; the state is
@@ -210,9 +211,12 @@ impl Default for SteerFree {
     }
 }
 
-/// One ball's exact partial velocities in theta (docs/model.md section 8.2, item 5) at sine and
-/// cosine `st`, `ct` of its angle, on the speeds [v_1, r_1, Gamma', th_s3', th_u3', theta_c']:
-/// lateral W_Y (w_0 at theta = 0) and vertical W_Z.
+/// One ball's exact partial velocities (docs/model.md section 8.2, item 5) at sine and cosine
+/// `st`, `ct` of its angle and `roll` = (sine, cosine) of the tank's roll th_s3, on the speeds
+/// [v_1, r_1, Gamma', th_s3', th_u3', theta_c']: lateral W_Y (w_0 at theta = 0 and no roll) and
+/// vertical W_Z. The ball is at R(th_s3) r(theta) from roll centre 3, r = (a_p sin theta, B -
+/// b_p cos theta), so its partials on th_s3' and theta_c' are R J r and R dr/dtheta (J turns a
+/// vector by 90 degrees); roll centre 3 and the base keep the partials of straight running.
 #[inline(always)]
 fn ball_partials(
     base: [f64; 3],
@@ -220,25 +224,45 @@ fn ball_partials(
     z_u3: f64,
     st: f64,
     ct: f64,
+    roll: (f64, f64),
 ) -> ([f64; 6], [f64; 6], [f64; 6]) {
     let p = &cp.pendulum;
     let (ap, bp, b) = (p.a_p, p.b_p, cp.b_centre);
+    let (ss, cs) = roll;
+    let (y, z) = (ap * st, b - bp * ct);
+    let (ty, tz) = (ap * ct, bp * st);
     let w0 = [base[0], base[1], base[2], -(b - bp), -z_u3, ap];
-    let wy = [base[0], base[1], base[2], -(b - bp * ct), -z_u3, ap * ct];
-    let wz = [0.0, 0.0, 0.0, ap * st, 0.0, bp * st];
+    let wy = [
+        base[0],
+        base[1],
+        base[2],
+        -(y * ss + z * cs),
+        -z_u3,
+        ty * cs - tz * ss,
+    ];
+    let wz = [0.0, 0.0, 0.0, y * cs - z * ss, 0.0, ty * ss + tz * cs];
     (w0, wy, wz)
 }
 
-/// The known part (no accelerations) of one ball's acceleration in the road frame from its
-/// angle-dependent partials: d/dt(W) . u = (-th' sin th (b_p th_s3' + a_p th'),
-/// th' cos th (a_p th_s3' + b_p th')).
+/// The known part (no accelerations) of one ball's acceleration in the road frame, d/dt(W) . u:
+/// R(th_s3) (-th_s3'^2 r + 2 th_s3' theta' J dr/dtheta + theta'^2 d2r/dtheta2) with
+/// [`ball_partials`]' r, J and `roll` (the centripetal, Coriolis and path-curvature terms of
+/// the ball's motion relative to roll centre 3): lateral and vertical.
 #[inline(always)]
-fn ball_velocity_terms(cp: &Compartment, st: f64, ct: f64, sd3: f64, thd: f64) -> (f64, f64) {
+fn ball_velocity_terms(
+    cp: &Compartment,
+    st: f64,
+    ct: f64,
+    roll: (f64, f64),
+    sd3: f64,
+    thd: f64,
+) -> (f64, f64) {
     let p = &cp.pendulum;
-    (
-        -thd * st * (p.b_p * sd3 + p.a_p * thd),
-        thd * ct * (p.a_p * sd3 + p.b_p * thd),
-    )
+    let (ss, cs) = roll;
+    let (sd2, td2, cross) = (sd3 * sd3, thd * thd, 2.0 * sd3 * thd);
+    let vy = -st * (p.a_p * (sd2 + td2) + p.b_p * cross);
+    let vz = ct * (p.a_p * cross + p.b_p * td2) - sd2 * (cp.b_centre - p.b_p * ct);
+    (vy * cs - vz * ss, vy * ss + vz * cs)
 }
 
 /// m v for fixed sizes, column by column (the compiler keeps it in registers and vectorises it;
@@ -717,14 +741,15 @@ impl Bodies {
             };
         }
         // The balls' trig and the known part of their accelerations (their partials depend on
-        // theta: docs/model.md section 8.2, item 5).
+        // theta and th_s3: docs/model.md section 8.2, item 5).
+        let roll = sc[2];
         let mut ball = [(0.0, 1.0, 0.0, 0.0); N_COMPARTMENTS];
         let mut ball_momentum_rate = 0.0;
         for (c, cp) in self.compartments.iter().enumerate() {
             if cp.active {
                 let (st, ct) = trig::sin_cos(x[idx::TH + c]);
                 let (ay, az) =
-                    ball_velocity_terms(cp, st, ct, x[idx::S_DOT + 2], x[idx::TH_DOT + c]);
+                    ball_velocity_terms(cp, st, ct, roll, x[idx::S_DOT + 2], x[idx::TH_DOT + c]);
                 ball[c] = (st, ct, ay, az);
                 ball_momentum_rate += cp.pendulum.pendulum_mass * ay;
             }
@@ -770,10 +795,12 @@ impl Bodies {
         f[idx::S_DOT + 2] += -self.k_c * (s3 - s2);
         // Balls: their s3 moment (the rigid z-part is in m_body z_u3 via u3 only), the inertia
         // forces of their known accelerations, and theta rows: section 4's trammel pendulum in
-        // the tank frame, whose specific force at the ball is the base's (a_b, g) turned by th_s3
-        // (the load element's `path_balance`; the accelerations' part is in M(q)).
-        let (ss, cs) = sc[2];
+        // the tank frame, whose specific force at the ball r is the base's (a_b, g) turned by
+        // th_s3 plus the tank's centripetal -th_s3'^2 r (the load element's `path_balance`; the
+        // accelerations' part is in M(q)).
+        let (ss, cs) = roll;
         let f_tank = [0.0, a * cs + G * ss, G * cs - a * ss];
+        let sd2 = x[idx::S_DOT + 2] * x[idx::S_DOT + 2];
         for (c, cp) in self.compartments.iter().enumerate() {
             let p = &cp.pendulum;
             if !cp.active {
@@ -782,7 +809,7 @@ impl Bodies {
             let (st, ct, ay, az) = ball[c];
             let (yb, zb) = (p.a_p * st, cp.b_centre - p.b_p * ct);
             let mp = p.pendulum_mass;
-            let (_, wy, wz) = ball_partials([0.0; 3], cp, self.z_u[2], st, ct);
+            let (_, wy, wz) = ball_partials([0.0; 3], cp, self.z_u[2], st, ct, roll);
             f[idx::S_DOT + 2] += mp * (G * (zb * ss - yb * cs) + a * (yb * ss + zb * cs))
                 - mp * (wy[3] * ay + wz[3] * az);
             f[idx::U_DOT + 2] -= mp * wy[4] * ay;
@@ -793,7 +820,8 @@ impl Bodies {
                 }
             }
             let [_, t, n] = path(p.a_p, p.b_p, st, ct);
-            let (num, _) = path_balance(t, n, f_tank, x[idx::TH_DOT + c], cp.c_over_m);
+            let f_ball = [0.0, f_tank[1] - sd2 * yb, f_tank[2] - sd2 * zb];
+            let (num, _) = path_balance(t, n, f_ball, x[idx::TH_DOT + c], cp.c_over_m);
             f[idx::TH_DOT + c] = -mp * num;
         }
         for j in 0..NU {
@@ -812,7 +840,7 @@ impl Bodies {
             slip,
             lever_u1,
             schur: if self.sloshing {
-                self.schur(&ball)
+                self.schur(&ball, roll)
             } else {
                 Schur::default()
             },
@@ -836,23 +864,25 @@ impl Bodies {
 
     /// M(q)^-1 f with the balls' exact partials, by the Schur complement on Y ([`SloshBlocks`]): y = M_XX^-1 f_X,
     /// (M_YY - T^T S0 T) u_Y = f_Y - T^T M0_YX y, u_X = y - (M_XX^-1 M0_XY) T u_Y. T is the
-    /// identity but for each ball c: (T u)_c = (b_p (cos th - 1) / a_p) u_s3 + cos th u_c (the
-    /// ball's lateral partials W_Y = w_0 + (W_Y - w_0) in the coordinates of w_0). Equal to the
-    /// plain dense solve of [`Bodies::mass_matrix`] to round-off (test `sloshing_solve_is_the_dense_one`).
-    /// `ball` holds each ball's sine and cosine first.
+    /// identity but for each ball c: (T u)_c = ((W_Y,s3 - w_0,s3) / a_p) u_s3 + (W_Y,c / a_p) u_c
+    /// (the ball's lateral partials W_Y = w_0 + (W_Y - w_0) in the coordinates of w_0; without
+    /// roll (b_p (cos th - 1) / a_p) u_s3 + cos th u_c). Equal to the plain dense solve of
+    /// [`Bodies::mass_matrix`] to round-off (test `sloshing_solve_is_the_dense_one`). `ball`
+    /// holds each ball's sine and cosine first, `roll` the tank roll's ([`Bodies::tank_roll`]).
     #[inline(always)]
     pub fn solve_sloshing(
         &self,
         ball: &[(f64, f64, f64, f64); N_COMPARTMENTS],
+        roll: (f64, f64),
         f: &Speeds,
     ) -> Speeds {
-        self.solve_schur(&self.schur(ball), f)
+        self.solve_schur(&self.schur(ball, roll), f)
     }
 
     /// The state's part of [`Bodies::solve_sloshing`]: T and the Schur complement
     /// M_YY(theta) - T^T S0 T, which a steer change at a kept state reuses.
     #[inline(always)]
-    pub fn schur(&self, ball: &[(f64, f64, f64, f64); N_COMPARTMENTS]) -> Schur {
+    pub fn schur(&self, ball: &[(f64, f64, f64, f64); N_COMPARTMENTS], roll: (f64, f64)) -> Schur {
         let bl = self
             .blocks
             .as_ref()
@@ -870,11 +900,15 @@ impl Bodies {
             let (st, ct, _, _) = ball[c];
             let p = &cp.pendulum;
             let mp = p.pendulum_mass;
-            tt[c] = ct;
+            let (ss, cs) = roll;
+            // W_Y,c / a_p and (W_Y,s3 - w_0,s3) / a_p; without roll (tank mode) tt is cos th to
+            // the bit.
+            let ratio = p.b_p / p.a_p;
+            tt[c] = ct * cs - ratio * st * ss;
             if s3_active {
-                ts[c] = p.b_p * (ct - 1.0) / p.a_p;
+                ts[c] = ratio * (ct * cs - 1.0) - st * ss + cp.b_centre * (1.0 - cs) / p.a_p;
             }
-            let (_, wy, wz) = ball_partials([0.0; 3], cp, self.z_u[2], st, ct);
+            let (_, wy, wz) = ball_partials([0.0; 3], cp, self.z_u[2], st, ct, roll);
             let w0 = [-(cp.b_centre - p.b_p), p.a_p];
             let (wy, wz) = ([wy[3], wy[5]], [wz[3], wz[5]]);
             let rows = [0, 1 + c];
@@ -954,7 +988,7 @@ impl Bodies {
             let (st, ct) = trig::sin_cos(x[idx::TH + c]);
             *b = (st, ct, 0.0, 0.0);
         }
-        self.mass_matrix(&ball)
+        self.mass_matrix(&ball, self.tank_roll(x))
             .full_piv_lu()
             .solve(f)
             .unwrap_or_else(|| Speeds::from_element(f64::NAN))
@@ -962,21 +996,21 @@ impl Bodies {
 
     /// Ball `c`'s acceleration in the road frame besides its base's (a_b and, in vehicle mode,
     /// the base speeds' part): lateral and vertical, from its partial velocities on th_s3',
-    /// th_u3', theta_c' and their known part, at sine and cosine `st`, `ct` of its angle, the
-    /// state `x` and the accelerations `ud`.
+    /// th_u3', theta_c' and their known part, at sine and cosine `st`, `ct` of its angle and
+    /// `roll` of the tank's ([`Bodies::tank_roll`]), the state `x` and the accelerations `ud`.
     #[inline]
     pub fn ball_acceleration(
         &self,
         c: usize,
         x: &State,
         ud: &Speeds,
-        st: f64,
-        ct: f64,
+        (st, ct): (f64, f64),
+        roll: (f64, f64),
     ) -> (f64, f64) {
         let cp = &self.compartments[c];
-        let (_, wy, wz) = ball_partials([0.0; 3], cp, self.z_u[2], st, ct);
+        let (_, wy, wz) = ball_partials([0.0; 3], cp, self.z_u[2], st, ct, roll);
         let speeds = [idx::S_DOT + 2, idx::U_DOT + 2, idx::TH_DOT + c];
-        let (ay, az) = ball_velocity_terms(cp, st, ct, x[idx::S_DOT + 2], x[idx::TH_DOT + c]);
+        let (ay, az) = ball_velocity_terms(cp, st, ct, roll, x[idx::S_DOT + 2], x[idx::TH_DOT + c]);
         let (mut y, mut z) = (0.0, 0.0);
         for (i, &j) in speeds.iter().enumerate() {
             y += wy[3 + i] * ud[j];
@@ -985,12 +1019,28 @@ impl Bodies {
         (y + ay, z + az)
     }
 
-    /// The mass matrix M(q) with the balls' exact partial velocities in theta (docs/model.md
-    /// section 8.2, item 5): [`Bodies::m`] plus, for each ball, m_p (W_Y W_Y^T - w_0 w_0^T +
-    /// W_Z W_Z^T) on the active rows, and in vehicle mode the kingpin's -g_K m_p (W_Y - w_0)^T.
-    /// `ball` holds each ball's sine and cosine first.
+    /// The sine and cosine of the tank's roll th_s3 that the balls' partials turn by
+    /// ([`ball_partials`]): exact, or th_s3 and 1 with `roll_geometry = small_angle` (the same
+    /// as the lever arms').
     #[inline(always)]
-    pub fn mass_matrix(&self, ball: &[(f64, f64, f64, f64); N_COMPARTMENTS]) -> MassMatrix {
+    pub fn tank_roll(&self, x: &State) -> (f64, f64) {
+        let s = x[idx::S + 2];
+        match self.roll_geometry {
+            RollGeometry::Exact => trig::sin_cos(s),
+            RollGeometry::SmallAngle => (s, 1.0),
+        }
+    }
+
+    /// The mass matrix M(q) with the balls' exact partial velocities in theta and th_s3
+    /// (docs/model.md section 8.2, item 5): [`Bodies::m`] plus, for each ball, m_p (W_Y W_Y^T -
+    /// w_0 w_0^T + W_Z W_Z^T) on the active rows, and in vehicle mode the kingpin's -g_K m_p (W_Y
+    /// - w_0)^T. `ball` holds each ball's sine and cosine first, `roll` the tank roll's.
+    #[inline(always)]
+    pub fn mass_matrix(
+        &self,
+        ball: &[(f64, f64, f64, f64); N_COMPARTMENTS],
+        roll: (f64, f64),
+    ) -> MassMatrix {
         let mut m = self.m;
         let vehicle = self.mode == Mode::Vehicle;
         for (c, cp) in self.compartments.iter().enumerate() {
@@ -1000,7 +1050,7 @@ impl Bodies {
             let (st, ct, _, _) = ball[c];
             let mp = cp.pendulum.pendulum_mass;
             let base = trailer_base(&self.geometry, cp.xi);
-            let (w0, wy, wz) = ball_partials(base, cp, self.z_u[2], st, ct);
+            let (w0, wy, wz) = ball_partials(base, cp, self.z_u[2], st, ct, roll);
             let rows = [0, 1, 2, idx::S_DOT + 2, idx::U_DOT + 2, idx::TH_DOT + c];
             for (i, &ri) in rows.iter().enumerate() {
                 if !self.active[ri] {
@@ -1079,6 +1129,90 @@ mod tests {
     //! compartments, at large pendulum angles.
     use super::*;
     use crate::articulated::{ArticulatedConfig, Inputs, Model};
+
+    /// The balls' partial velocities and the known part of their accelerations
+    /// ([`ball_partials`], [`ball_velocity_terms`], [`Bodies::ball_acceleration`]) against the
+    /// ball's place written out, p(q) = (-z_u3 th_u3, 0) + R(th_s3) (a_p sin theta, B - b_p cos
+    /// theta) (roll centre 3 with the partials of straight running, the ball exact in its own
+    /// and the tank's angle), differentiated numerically along q(t) = q + u t + u' t^2 / 2:
+    /// W . u = dp/dt and W . u' + a = d2p/dt2 at t = 0.
+    #[test]
+    fn ball_kinematics_are_the_derivatives_of_its_place() {
+        let cfg = ArticulatedConfig {
+            mode: Mode::RollPlane,
+            ..ArticulatedConfig::default()
+        };
+        let b = Model::with_inputs(
+            cfg,
+            Inputs {
+                fills: [0.6, 0.45, 0.75, 0.55],
+                ..Inputs::default()
+            },
+        )
+        .unwrap()
+        .bodies()
+        .clone();
+        let zu3 = b.z_u[2];
+        for (c, cp) in b.compartments.iter().enumerate() {
+            let pp = &cp.pendulum;
+            let place = |s: f64, u: f64, th: f64| {
+                let (y, z) = (pp.a_p * th.sin(), cp.b_centre - pp.b_p * th.cos());
+                (
+                    -zu3 * u + y * s.cos() - z * s.sin(),
+                    y * s.sin() + z * s.cos(),
+                )
+            };
+            for k in 0..6 {
+                let v = |j: usize| ((k * 7 + j * 5) % 11) as f64 / 5.0 - 1.0;
+                // Angles (th_s3, th_u3, theta) up to 0.3, 0.05 and 1.2 rad, rates and
+                // accelerations of a lively manoeuvre.
+                let q = [0.3 * v(0), 0.05 * v(1), 1.2 * v(2)];
+                let u = [0.8 * v(3), 0.4 * v(4), 3.0 * v(5)];
+                let a = [5.0 * v(6), 2.0 * v(7), 20.0 * v(8)];
+                let at = |t: f64| {
+                    let g = |i: usize| q[i] + u[i] * t + 0.5 * a[i] * t * t;
+                    place(g(0), g(1), g(2))
+                };
+                let h = 1e-4;
+                let (p_m, p_0, p_p) = (at(-h), at(0.0), at(h));
+                let vel = ((p_p.0 - p_m.0) / (2.0 * h), (p_p.1 - p_m.1) / (2.0 * h));
+                let acc = (
+                    (p_p.0 - 2.0 * p_0.0 + p_m.0) / (h * h),
+                    (p_p.1 - 2.0 * p_0.1 + p_m.1) / (h * h),
+                );
+                let mut x = State::zeros();
+                x[idx::S + 2] = q[0];
+                x[idx::U + 2] = q[1];
+                x[idx::TH + c] = q[2];
+                x[idx::S_DOT + 2] = u[0];
+                x[idx::U_DOT + 2] = u[1];
+                x[idx::TH_DOT + c] = u[2];
+                let mut ud = Speeds::zeros();
+                ud[idx::S_DOT + 2] = a[0];
+                ud[idx::U_DOT + 2] = a[1];
+                ud[idx::TH_DOT + c] = a[2];
+                let (st, ct) = trig::sin_cos(q[2]);
+                let roll = b.tank_roll(&x);
+                let (_, wy, wz) = ball_partials([0.0; 3], cp, zu3, st, ct, roll);
+                let w_u = (
+                    wy[3] * u[0] + wy[4] * u[1] + wy[5] * u[2],
+                    wz[3] * u[0] + wz[4] * u[1] + wz[5] * u[2],
+                );
+                let (ay, az) = b.ball_acceleration(c, &x, &ud, (st, ct), roll);
+                let scale_v = 1.0 + vel.0.abs().max(vel.1.abs());
+                let scale_a = 1.0 + acc.0.abs().max(acc.1.abs());
+                assert!(
+                    (w_u.0 - vel.0).abs() < 1e-7 * scale_v
+                        && (w_u.1 - vel.1).abs() < 1e-7 * scale_v,
+                    "compartment {c}, case {k}: velocity {w_u:?} against {vel:?}"
+                );
+                assert!(
+                    (ay - acc.0).abs() < 1e-5 * scale_a && (az - acc.1).abs() < 1e-5 * scale_a,
+                    "compartment {c}, case {k}: acceleration ({ay}, {az}) against {acc:?}"
+                );
+            }
+        }
+    }
 
     #[test]
     fn sloshing_solve_is_the_dense_one() {

@@ -41,6 +41,9 @@ struct OutputGeometry {
     /// Each ball's lateral and vertical levers about the tank's lowest point (of its vertical
     /// and lateral force) and the sine and cosine of its angle (zeros for a massless ball).
     balls: [(f64, f64, f64, f64); N_COMPARTMENTS],
+    /// The sine and cosine of the tank's roll that the balls' partials turn by
+    /// ([`Bodies::tank_roll`]).
+    roll: (f64, f64),
 }
 
 /// Everything the articulated model needs besides its inputs.
@@ -772,12 +775,17 @@ impl Semitrailer {
                 balls[c] = (yp - bottom.0, zp - bottom.1, st, ct);
             }
         }
+        let roll = match bd.roll_geometry {
+            RollGeometry::Exact => (ss, cs),
+            RollGeometry::SmallAngle => (s3, 1.0),
+        };
         OutputGeometry {
             ltr,
             largest,
             lift,
             fixed,
             balls,
+            roll,
         }
     }
 
@@ -819,7 +827,7 @@ impl Semitrailer {
             mom += weight - lever * fyf;
             if p.pendulum_mass > 0.0 {
                 let (dy, dz, st, ct) = geometry.balls[c];
-                let (a_rel, a_vert) = bd.ball_acceleration(c, x, &ud, st, ct);
+                let (a_rel, a_vert) = bd.ball_acceleration(c, x, &ud, (st, ct), geometry.roll);
                 let fyp = -p.pendulum_mass * (a + base(b) + a_rel);
                 let fzp = -p.pendulum_mass * (G + a_vert);
                 mom += dy * fzp - dz * fyp;

@@ -429,3 +429,76 @@ fn typical_vehicle_rolls_over_at_a_peak() {
     assert!(r < 1e-8, "{r:e}");
     assert!(t.tan_tilt() > t.steady_turn);
 }
+
+/// `lifted_axles` and `last_lift_axle` on lift sequences written here: the axles lifted at the
+/// tilt angle, ordered by their last lift-off at or below the angle's trailer roll p (within
+/// 1e-12 relative), an axle without such a lift-off by its last lift-off anywhere, one without
+/// any lift-off last; the last one's axle is the tipping axle only when the path ended with axles
+/// 2 and 3 both lifted and a_y did not peak earlier.
+#[test]
+fn lifted_axles_follow_their_last_lift_off_up_to_the_angle() {
+    use tanker_slosh::quasi_static::LiftEvent;
+    let base = tilt(&scenario(0.6, Method::QuasiStatic));
+    let p = base.threshold.at.roll[2];
+    assert!(p > 0.0);
+    let ev = |axle: usize, th: f64, lift: bool| LiftEvent {
+        axle,
+        a_y: 0.0,
+        th_s3: th,
+        lift,
+    };
+    let with = |lifted: [bool; 3], seq: Vec<LiftEvent>| {
+        let mut t = base.clone();
+        t.threshold.at.lifted = lifted;
+        t.threshold.lift_sequence = seq;
+        t
+    };
+    // Axle 1 lifts exactly at the tolerance's edge p (1 + 1e-12), lands and lifts again past p;
+    // axle 3 lifts between, axle 2 first. Up to p the order is 2, 1, 3.
+    let t = with(
+        [true, true, true],
+        vec![
+            ev(2, 0.2 * p, true),
+            ev(1, p * (1.0 + 1e-12), true),
+            ev(3, 0.9 * p, true),
+            ev(1, 1.2 * p, false),
+            ev(1, 1.5 * p, true),
+        ],
+    );
+    assert_eq!(t.lifted_axles(), vec![2, 1, 3]);
+    // Axle 3 lifted and landed before axle 2 lifted; at the angle axle 2 and axle 1 (no lift-off
+    // recorded) are up: 2 first, 1 last.
+    let t = with(
+        [true, true, false],
+        vec![
+            ev(3, 0.1 * p, true),
+            ev(3, 0.2 * p, false),
+            ev(2, 0.5 * p, true),
+        ],
+    );
+    assert_eq!(t.lifted_axles(), vec![2, 1]);
+    // Only past p: an axle whose lift-offs all lie past the angle's roll is ordered by its last.
+    let t = with(
+        [false, true, true],
+        vec![
+            ev(2, 1.1 * p, true),
+            ev(3, 0.5 * p, true),
+            ev(2, 1.3 * p, false),
+            ev(2, 1.4 * p, true),
+        ],
+    );
+    assert_eq!(t.lifted_axles(), vec![3, 2]);
+    // The tipping axle: the last lifted, when the path ended with axles 2 and 3 both lifted.
+    let mut t = with(
+        [false, true, true],
+        vec![ev(3, 0.4 * p, true), ev(2, 0.8 * p, true)],
+    );
+    t.threshold.end = PathEnd::BothLifted;
+    t.threshold.peaked = false;
+    assert_eq!(t.last_lift_axle(), Some(2));
+    t.threshold.peaked = true;
+    assert_eq!(t.last_lift_axle(), None);
+    t.threshold.peaked = false;
+    t.threshold.end = PathEnd::RollLimit;
+    assert_eq!(t.last_lift_axle(), None);
+}

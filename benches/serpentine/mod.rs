@@ -262,19 +262,7 @@ pub fn fmi_load_element(n: usize) -> f64 {
         assert_eq!(fmi2ExitInitializationMode(c), Fmi2Status::Ok);
         for k in 0..n {
             let t = k as f64 * STEP;
-            let (s, co) = (0.4 * t).sin_cos();
-            let g = tanker_slosh::G;
-            let u = [
-                0.0,
-                0.27 * g * s,
-                g,
-                0.02 * co,
-                0.0,
-                0.1 * s,
-                -0.008 * s,
-                0.0,
-                0.04 * co,
-            ];
+            let u = load_motion(t, 0.0);
             let st = fmi2SetReal(c, ins.as_ptr(), 9, u.as_ptr());
             let sd = fmi2DoStep(c, t, STEP, 1);
             let sg = fmi2GetReal(c, outs.as_ptr(), 6, w.as_mut_ptr());
@@ -286,16 +274,37 @@ pub fn fmi_load_element(n: usize) -> f64 {
     w[1]
 }
 
+/// The load benches' motion at the tank at time `t` with the longitudinal specific force `fx`:
+/// the nine kinematic inputs in the order of `KINEMATIC_INPUTS` (specific force, angular velocity,
+/// angular acceleration): a lateral 0.27 g sin(0.4 t), a roll rate 0.02 cos(0.4 t) and a yaw rate
+/// 0.1 sin(0.4 t) with their derivatives.
+#[inline(always)]
+fn load_motion(t: f64, fx: f64) -> [f64; 9] {
+    let (s, c) = (0.4 * t).sin_cos();
+    let g = tanker_slosh::G;
+    [
+        fx,
+        0.27 * g * s,
+        g,
+        0.02 * c,
+        0.0,
+        0.1 * s,
+        -0.008 * s,
+        0.0,
+        0.04 * c,
+    ]
+}
+
 fn load_element_with(config: tanker_slosh::liquid::LoadConfig, fx: f64, n: usize) -> (f64, u64) {
     use tanker_slosh::liquid::{LiquidLoad, LoadInputs};
     let mut e = LiquidLoad::new(config, LoadInputs::default()).unwrap();
     let mut u = e.inputs();
     let (mut evals, mut force) = (0, 0.0);
     for k in 0..n {
-        let (s, c) = (0.4 * k as f64 * STEP).sin_cos();
-        u.motion.specific_force = [fx, 0.27 * tanker_slosh::G * s, tanker_slosh::G];
-        u.motion.angular_velocity = [0.02 * c, 0.0, 0.1 * s];
-        u.motion.angular_acceleration = [-0.008 * s, 0.0, 0.04 * c];
+        let m = load_motion(k as f64 * STEP, fx);
+        u.motion.specific_force = [m[0], m[1], m[2]];
+        u.motion.angular_velocity = [m[3], m[4], m[5]];
+        u.motion.angular_acceleration = [m[6], m[7], m[8]];
         e.set_inputs(u).unwrap();
         evals += e.step(STEP).unwrap().evaluations as u64;
         force = black_box(e.outputs()).wrench.force[1];

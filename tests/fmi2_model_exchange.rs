@@ -118,6 +118,27 @@ impl Me {
         );
         d
     }
+    /// The bytes of the FMU state `s` of this instance (fmi2SerializedFMUstateSize, then
+    /// fmi2SerializeFMUstate).
+    fn serialized(&self, s: Fmi2FmuState) -> Vec<Fmi2Byte> {
+        let mut size = 0;
+        assert_eq!(
+            unsafe { fmi2SerializedFMUstateSize(self.c, s, &mut size) },
+            Fmi2Status::Ok
+        );
+        let mut bytes = vec![0 as Fmi2Byte; size];
+        assert_eq!(
+            unsafe { fmi2SerializeFMUstate(self.c, s, bytes.as_mut_ptr(), size) },
+            Fmi2Status::Ok
+        );
+        bytes
+    }
+    /// fmi2DeSerializeFMUstate of `bytes` into this instance: its status and the new state.
+    fn deserialized(&self, bytes: &[Fmi2Byte]) -> (Fmi2Status, Fmi2FmuState) {
+        let mut t: Fmi2FmuState = ptr::null_mut();
+        let st = unsafe { fmi2DeSerializeFMUstate(self.c, bytes.as_ptr(), bytes.len(), &mut t) };
+        (st, t)
+    }
     fn last(&self) -> String {
         self.log
             .msgs
@@ -407,31 +428,15 @@ fn fmu_state_in_continuous_time_mode_round_trips() {
         Fmi2Status::Ok
     );
     assert_eq!(got, x);
-    let mut size = 0;
-    assert_eq!(
-        unsafe { fmi2SerializedFMUstateSize(f.c, s, &mut size) },
-        Fmi2Status::Ok
-    );
-    let mut bytes = vec![0 as Fmi2Byte; size];
-    assert_eq!(
-        unsafe { fmi2SerializeFMUstate(f.c, s, bytes.as_mut_ptr(), size) },
-        Fmi2Status::Ok
-    );
+    let bytes = f.serialized(s);
     let g = Me::ready(&[]);
-    let mut t: Fmi2FmuState = ptr::null_mut();
-    assert_eq!(
-        unsafe { fmi2DeSerializeFMUstate(g.c, bytes.as_ptr(), size, &mut t) },
-        Fmi2Status::Ok
-    );
+    let (st, mut t) = g.deserialized(&bytes);
+    assert_eq!(st, Fmi2Status::Ok);
     assert_eq!(unsafe { fmi2SetFMUstate(g.c, t) }, Fmi2Status::Ok);
     assert_eq!(g.derivatives(), want);
     assert_eq!(g.real("steer"), 0.04);
     let cs = Me::new(FMI2_CO_SIMULATION);
-    let mut u: Fmi2FmuState = ptr::null_mut();
-    assert_eq!(
-        unsafe { fmi2DeSerializeFMUstate(cs.c, bytes.as_ptr(), size, &mut u) },
-        Fmi2Status::Error
-    );
+    assert_eq!(cs.deserialized(&bytes).0, Fmi2Status::Error);
     assert!(
         cs.last().contains("continuousTimeMode of Model Exchange"),
         "{}",
@@ -472,26 +477,12 @@ fn held_valid_travels_with_the_serialized_state() {
 
     let mut s: Fmi2FmuState = ptr::null_mut();
     assert_eq!(unsafe { fmi2GetFMUstate(a.c, &mut s) }, Fmi2Status::Ok);
-    let mut bytes = vec![0 as Fmi2Byte; 1024];
-    let mut n = 0;
-    assert_eq!(
-        unsafe { fmi2SerializedFMUstateSize(a.c, s, &mut n) },
-        Fmi2Status::Ok
-    );
-    assert_eq!(
-        unsafe { fmi2SerializeFMUstate(a.c, s, bytes.as_mut_ptr(), n) },
-        Fmi2Status::Ok
-    );
+    let bytes = a.serialized(s);
     unsafe { fmi2FreeFMUstate(a.c, &mut s) };
 
     let b = Me::new(FMI2_MODEL_EXCHANGE);
-    let mut t: Fmi2FmuState = ptr::null_mut();
-    assert_eq!(
-        unsafe { fmi2DeSerializeFMUstate(b.c, bytes.as_ptr(), n, &mut t) },
-        Fmi2Status::Ok,
-        "{}",
-        b.last()
-    );
+    let (st, mut t) = b.deserialized(&bytes);
+    assert_eq!(st, Fmi2Status::Ok, "{}", b.last());
     assert_eq!(unsafe { fmi2SetFMUstate(b.c, t) }, Fmi2Status::Ok);
     unsafe { fmi2FreeFMUstate(b.c, &mut t) };
     assert_eq!(valid(&b), 0, "restored from the serialized state");

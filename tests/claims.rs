@@ -5,7 +5,7 @@
 //!
 //! Independent facts: the sentences of README.md ("How this compares with the paper's
 //! statements") and the rules by which the report says *reproduced*, *partly* or *not reproduced*
-//! (README, "Reading the report"), applied here to the numbers the same run prints.
+//! (docs/report.md, "Reading the report"), applied here to the numbers the same run prints.
 
 use std::process::Command;
 use std::sync::OnceLock;

@@ -272,6 +272,8 @@ impl FmuConfig {
 
     /// Whether the single unit runs the wheel-lift model ([`LiftModel`]): the options differ from
     /// section 5's (bilateral contact, linear tyres).
+    ///
+    /// [`LiftModel`]: crate::vehicle::lift::LiftModel
     pub fn uses_lift_model(&self) -> bool {
         self.vehicle == VehicleKind::SingleUnit
             && (self.lift.contact != Contact::Bilateral || self.lift.tyres != Tyres::Linear)

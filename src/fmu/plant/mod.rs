@@ -44,6 +44,9 @@
 //!
 //! This file holds [`Plant`] itself: its construction, configuration and input changes with
 //! rollback, the step and the reads of its outputs.
+//!
+//! [`ModelConfig`]: crate::params::ModelConfig
+//! [`ArticulatedConfig`]: crate::articulated::ArticulatedConfig
 
 mod config;
 mod ignored;

@@ -149,7 +149,7 @@ impl<F: Face> Core<F> {
             if let Err(s) = self.me_sync(fname) {
                 return s;
             }
-            event = (self.model.outputs().value(super::plant::SLIDING) != 0.0) != self.held_sliding;
+            event = self.model.outputs().sliding() != self.held_sliding;
         }
         *enter_event_mode = T::from(event);
         *terminate_simulation = T::from(self.terminate_requested);
@@ -329,7 +329,7 @@ impl<F: Face> Core<F> {
         }
         self.lifted = lift;
         self.held_valid = outputs.valid;
-        let sliding = outputs.value(super::plant::SLIDING) != 0.0;
+        let sliding = outputs.sliding();
         if sliding != self.held_sliding {
             self.log(
                 Status::Ok,

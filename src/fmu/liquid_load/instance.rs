@@ -15,7 +15,7 @@ use super::{
 use crate::fmu::directional::DirectionalArgs;
 use crate::fmu::instance::{extra, Assignments, Core, Extra, Face, MeCache, MsgBuf, Status};
 use crate::fmu::serialize::{crc32, FmiState, Saved};
-use crate::fmu::variables::{Causality, EnumType, Slot, Type};
+use crate::fmu::variables::{Causality, EnumType, Slot, Type, Variable};
 use crate::liquid::{LoadSnapshot, MAX_BAYS, MAX_COMPARTMENTS, SURGE_MODES, SURGE_STATES};
 use crate::params::Num;
 use crate::params::ParamError;
@@ -141,13 +141,16 @@ impl<F: Face> Core<F> {
         Status::Ok
     }
 
-    /// Sets Integer and Enumeration parameters as one change (LiquidLoad).
-    pub(crate) fn load_set_integer<T: Copy + Into<i64> + std::fmt::Display>(
+    /// Sets parameters of one type as one change (LiquidLoad): each value's row is looked up and
+    /// must be settable now, `apply` folds it into the configuration or refuses it, and the new
+    /// configuration is committed with the inputs (nothing changes on a refusal).
+    fn load_set_config<T: Copy + Into<i64> + std::fmt::Display>(
         &mut self,
         fname: &str,
         fam: &str,
         vrs: &[u32],
         vals: &[T],
+        apply: impl Fn(&Self, &mut LoadFmuConfig, &Variable, &T) -> Result<(), Status>,
     ) -> Status {
         let mut cfg = *self.element().config();
         for (r, x) in vrs.iter().zip(vals) {
@@ -155,32 +158,11 @@ impl<F: Face> Core<F> {
                 Ok(v) => v,
                 Err(s) => return s,
             };
-            if let Err(s) = self.settable(fname, v) {
+            if let Err(s) = self
+                .settable(fname, v)
+                .and_then(|()| apply(self, &mut cfg, v, x))
+            {
                 return s;
-            }
-            let code = i32::try_from((*x).into()).unwrap_or(i32::MIN);
-            match v.slot {
-                Slot::Compartments if code == 1 || code == MAX_COMPARTMENTS as i32 => {
-                    cfg.load.compartments = code as usize
-                }
-                Slot::Compartments => {
-                    return self.error(format_args!(
-                        "{fname}: compartments = {x} is invalid: must be 1 or {MAX_COMPARTMENTS}"
-                    ))
-                }
-                Slot::Baffles if (0..MAX_BAYS as i32).contains(&code) => {
-                    cfg.load.baffles_per_compartment = code as usize
-                }
-                Slot::Baffles => {
-                    return self.error(format_args!(
-                        "{fname}: baffles_per_compartment = {x} is invalid: must be 0 to {}",
-                        MAX_BAYS - 1
-                    ))
-                }
-                Slot::LoadEnum(t) if !cfg.set_code(t, code) => {
-                    return self.bad_item(fname, v.name, t, x)
-                }
-                _ => {}
             }
         }
         let inp = self.element().inputs();
@@ -190,6 +172,43 @@ impl<F: Face> Core<F> {
             inp,
             &Assignments::of(super::variables::VARIABLES, vrs, vals),
         )
+    }
+
+    /// Sets Integer and Enumeration parameters as one change (LiquidLoad).
+    pub(crate) fn load_set_integer<T: Copy + Into<i64> + std::fmt::Display>(
+        &mut self,
+        fname: &str,
+        fam: &str,
+        vrs: &[u32],
+        vals: &[T],
+    ) -> Status {
+        self.load_set_config(fname, fam, vrs, vals, |me, cfg, v, x| {
+            let code = i32::try_from((*x).into()).unwrap_or(i32::MIN);
+            match v.slot {
+                Slot::Compartments if code == 1 || code == MAX_COMPARTMENTS as i32 => {
+                    cfg.load.compartments = code as usize
+                }
+                Slot::Compartments => {
+                    return Err(me.error(format_args!(
+                        "{fname}: compartments = {x} is invalid: must be 1 or {MAX_COMPARTMENTS}"
+                    )))
+                }
+                Slot::Baffles if (0..MAX_BAYS as i32).contains(&code) => {
+                    cfg.load.baffles_per_compartment = code as usize
+                }
+                Slot::Baffles => {
+                    return Err(me.error(format_args!(
+                        "{fname}: baffles_per_compartment = {x} is invalid: must be 0 to {}",
+                        MAX_BAYS - 1
+                    )))
+                }
+                Slot::LoadEnum(t) if !cfg.set_code(t, code) => {
+                    return Err(me.bad_item(fname, v.name, t, x))
+                }
+                _ => {}
+            }
+            Ok(())
+        })
     }
 
     /// The Boolean values of `vrs` (LiquidLoad: the parameter `longitudinal_slosh`, the output
@@ -225,26 +244,12 @@ impl<F: Face> Core<F> {
         vrs: &[u32],
         vals: &[T],
     ) -> Status {
-        let mut cfg = *self.element().config();
-        for (r, x) in vrs.iter().zip(vals) {
-            let v = match self.row(fname, fam, *r) {
-                Ok(v) => v,
-                Err(s) => return s,
-            };
-            if let Err(s) = self.settable(fname, v) {
-                return s;
-            }
+        self.load_set_config(fname, fam, vrs, vals, |_, cfg, v, x| {
             if let Slot::LongitudinalSlosh = v.slot {
                 cfg.load.longitudinal_slosh = (*x).into() != 0;
             }
-        }
-        let inp = self.element().inputs();
-        self.load_commit(
-            fname,
-            Some(cfg),
-            inp,
-            &Assignments::of(super::variables::VARIABLES, vrs, vals),
-        )
+            Ok(())
+        })
     }
 
     /// Error: `x` is no item of the Enumeration `t`.

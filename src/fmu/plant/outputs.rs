@@ -93,6 +93,12 @@ impl PlantOutputs {
         }
     }
 
+    /// The Boolean output `sliding` ([`SLIDING`]).
+    #[inline]
+    pub fn sliding(&self) -> bool {
+        self.value(SLIDING) != 0.0
+    }
+
     /// Every output of [`OUTPUTS`], in its order (Booleans as 0 or 1).
     pub fn values(&self) -> [f64; N_OUTPUTS] {
         std::array::from_fn(|i| self.value(i))

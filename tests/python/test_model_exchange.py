@@ -213,12 +213,12 @@ def test_cvode_stops_the_tractor_semitrailer_at_the_pendulum_bound(fmu_path):
     """Model Exchange ends where Co-Simulation refuses to step on (docs/limits.md): at a 1.6 rad
     steer (issue 30's case, where the liquid once circled its tank) fmpy's CVode locates the zero of
     a pendulum-bound indicator and the event update's terminateSimulation ends the run there, with
-    compartment 1 at pi/2 (Co-Simulation refuses the step 0.2964-0.2965 s with the pendulums'
-    exact inertia, docs/model.md section 8.2: tests/fmi2_model_exchange.rs)."""
+    compartment 1 at pi/2 (Co-Simulation refuses the step 0.2948-0.2949 s with the balls exact in
+    their angle and the tank's roll, docs/model.md section 8.2: tests/fmi2_model_exchange.rs)."""
     r = simulate_fmu(fmu_path, fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-8,
                      stop_time=2.0, output_interval=1e-3,
                      start_values={"vehicle": 2, "fill": 0.5, "steer": 1.6},
                      output=["pendulum_angle_1", "valid"])
-    assert 0.2964 < r["time"][-1] <= 0.2965
+    assert 0.2948 < r["time"][-1] <= 0.2949
     assert abs(r["pendulum_angle_1"]).max() == pytest.approx(np.pi / 2, abs=1e-6)
     assert not r["valid"][-1]

@@ -952,25 +952,11 @@ fn articulated_fmu_state_round_trips_bit_for_bit() {
     assert_ne!(snap(&f), want);
     assert_eq!(unsafe { fmi2SetFMUstate(f.c, s) }, Fmi2Status::Ok);
     assert_eq!(snap(&f), want, "restored in the same instance");
-    let mut size = 0;
-    assert_eq!(
-        unsafe { fmi2SerializedFMUstateSize(f.c, s, &mut size) },
-        Fmi2Status::Ok
-    );
-    let mut bytes = vec![0 as Fmi2Byte; size];
-    assert_eq!(
-        unsafe { fmi2SerializeFMUstate(f.c, s, bytes.as_mut_ptr(), size) },
-        Fmi2Status::Ok
-    );
+    let bytes = f.serialized(s);
     // A fresh instance with the defaults (vehicle = single_unit) takes everything from the state.
     let g = Me::ready(&[]);
-    let mut t: Fmi2FmuState = ptr::null_mut();
-    assert_eq!(
-        unsafe { fmi2DeSerializeFMUstate(g.c, bytes.as_ptr(), size, &mut t) },
-        Fmi2Status::Ok,
-        "{}",
-        g.last()
-    );
+    let (st, mut t) = g.deserialized(&bytes);
+    assert_eq!(st, Fmi2Status::Ok, "{}", g.last());
     assert_eq!(unsafe { fmi2SetFMUstate(g.c, t) }, Fmi2Status::Ok);
     assert_eq!(snap(&g), want, "restored from the serialized state");
     let mut vehicle = 0;
@@ -980,11 +966,7 @@ fn articulated_fmu_state_round_trips_bit_for_bit() {
     );
     assert_eq!(vehicle, 2);
     let cs = Me::new(FMI2_CO_SIMULATION);
-    let mut u: Fmi2FmuState = ptr::null_mut();
-    assert_eq!(
-        unsafe { fmi2DeSerializeFMUstate(cs.c, bytes.as_ptr(), size, &mut u) },
-        Fmi2Status::Error
-    );
+    assert_eq!(cs.deserialized(&bytes).0, Fmi2Status::Error);
     unsafe {
         fmi2FreeFMUstate(f.c, &mut s);
         fmi2FreeFMUstate(g.c, &mut t);

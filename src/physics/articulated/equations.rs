@@ -23,6 +23,7 @@ use crate::params::{LiquidModel, Mode, PendulumSource};
 use crate::pendulum::{ModalTable, PendulumParams};
 use crate::quasi_static::N_COMPARTMENTS;
 use crate::tank::TankSection;
+use crate::tyre::{Tyres, TRUCK_315_80_R22_5};
 use crate::{trig, G};
 
 /// Number of generalised speeds.
@@ -184,6 +185,54 @@ pub struct Bodies {
     pub blocks: Option<SloshBlocks>,
     /// Tank bottom above roll centre 3 [m].
     pub z_bottom: f64,
+    /// The axle groups' lateral tyre model ([`AxleTyres`]; linear from [`Bodies::new`]).
+    pub tyres: AxleTyres,
+}
+
+/// The lateral tyre model of the tractor-semitrailer's three axle groups (docs/model.md section
+/// 11.4): linear, F_i = C_i alpha_i (section 8), or the pure-slip Magic Formula of section 11.1
+/// per tyre ([`crate::tyre::TRUCK_315_80_R22_5`]), each side of a group carrying its static share
+/// W_i / 2 moved by the tyre roll moment: W_i (1 +- LTR_i) / 2 over its `tyres_per_side` tyres.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AxleTyres {
+    pub tyres: Tyres,
+    /// lambda_mu [-], refused outside (0, 2] ([`crate::tyre::check_road_friction`]).
+    pub road_friction: f64,
+    /// Tyres per side of axle groups 1-3 (1: singles; two axles of duals: 4).
+    pub tyres_per_side: [u32; 3],
+}
+
+impl Default for AxleTyres {
+    /// Linear tyres on a dry road; a steer axle of singles and two-axle groups of duals.
+    fn default() -> Self {
+        Self {
+            tyres: Tyres::Linear,
+            road_friction: 1.0,
+            tyres_per_side: [1, 4, 4],
+        }
+    }
+}
+
+/// The names of the tyre counts per side of axle groups 1-3.
+pub const TYRES_PER_SIDE_NAMES: [&str; 3] =
+    ["tyres_per_side_1", "tyres_per_side_2", "tyres_per_side_3"];
+
+impl AxleTyres {
+    /// Refuses a road friction outside (0, 2] and a tyre count outside 1-12 per side, by name
+    /// with the limit.
+    pub fn validate(&self) -> Result<(), crate::params::ParamError> {
+        crate::tyre::check_road_friction(self.road_friction)?;
+        for (name, n) in TYRES_PER_SIDE_NAMES.iter().zip(self.tyres_per_side) {
+            if !(1..=12).contains(&n) {
+                return Err(crate::params::ParamError::new(
+                    name,
+                    f64::from(n),
+                    "must be 1 to 12 tyres per side of an axle group",
+                ));
+            }
+        }
+        Ok(())
+    }
 }
 
 /// The part of one evaluation of the applied forces that does not depend on the steer
@@ -196,6 +245,8 @@ pub struct SteerFree {
     pub slip: f64,
     /// r_t1 cos th_u1: the steer axle's tyre-force lever in the th_u1 row.
     pub lever_u1: f64,
+    /// The steer axle's unsprung roll th_u1 (its sides' loads, for the Magic Formula).
+    pub u1: f64,
     /// With sloshing liquid, what the solve needs of the state ([`Bodies::schur`]).
     pub schur: Schur,
 }
@@ -206,6 +257,7 @@ impl Default for SteerFree {
             f: Speeds::zeros(),
             slip: 0.0,
             lever_u1: 0.0,
+            u1: 0.0,
             schur: Schur::default(),
         }
     }
@@ -653,6 +705,7 @@ impl Bodies {
             sloshing,
             blocks,
             z_bottom,
+            tyres: AxleTyres::default(),
         };
         Ok(bodies)
     }
@@ -662,22 +715,67 @@ impl Bodies {
         (self.k_t[i] * u).clamp(-self.lim[i], self.lim[i])
     }
 
-    /// Lateral tyre forces F_1..F_3 [N] (vehicle mode: linear tyres; otherwise the static shares
-    /// M_i a_y of the prescribed acceleration).
+    /// Lateral tyre forces F_1..F_3 [N] (vehicle mode: the tyres of [`Bodies::tyres`] at the
+    /// slip angles [`Bodies::slip_angles`]; otherwise the static shares M_i a_y of the prescribed
+    /// acceleration).
     #[inline(always)]
     pub fn tyre_forces(&self, x: &State, delta: f64, a_y: f64) -> [f64; 3] {
         if self.mode != Mode::Vehicle {
             return self.m_axle.map(|m| m * a_y);
         }
-        let g = &self.geometry;
-        let (v1, r1, gd, gamma) = (x[idx::V1], x[idx::R1], x[idx::GAMMA_DOT], x[idx::GAMMA]);
-        let iv = self.inv_speed;
-        let c = &self.cornering;
-        [
-            c[0] * (delta - (v1 + g.a * r1) * iv),
-            c[1] * (-(v1 - g.b * r1) * iv),
-            c[2] * (-(v1 - (g.d1 + g.l2) * r1 + g.l2 * gd) * iv - gamma),
-        ]
+        let alpha = self.slip_angles(x, delta);
+        match self.tyres.tyres {
+            Tyres::Linear => {
+                let c = &self.cornering;
+                [c[0] * alpha[0], c[1] * alpha[1], c[2] * alpha[2]]
+            }
+            Tyres::MagicFormula => {
+                std::array::from_fn(|i| self.axle_force(i, alpha[i], x[idx::U + i]))
+            }
+        }
+    }
+
+    /// The Magic Formula force [N] of axle group `i` at slip angle `alpha` and unsprung roll
+    /// `u`: per side n tyres at W_i (1 +- LTR_i) / (2 n), LTR_i the tyre roll moment over its
+    /// lift-off limit ([`Bodies::tyre_moment`]); a lifted side (load 0) carries none. Kept out of
+    /// line, so that the linear tyres' path stays as short as before.
+    #[inline(never)]
+    pub fn axle_force(&self, i: usize, alpha: f64, u: f64) -> f64 {
+        let n = f64::from(self.tyres.tyres_per_side[i]);
+        let ltr = self.tyre_moment(i, u) / self.lim[i];
+        let per_tyre = 0.5 * self.w_axle[i] / n;
+        let mu = self.tyres.road_friction;
+        let t = &TRUCK_315_80_R22_5;
+        n * (t.lateral_force(alpha, per_tyre * (1.0 + ltr), mu)
+            + t.lateral_force(alpha, per_tyre * (1.0 - ltr), mu))
+    }
+
+    /// Whether axle group `i` is at its friction limit: Magic Formula tyres past the peak slip
+    /// of the more loaded side's tyres (never with linear tyres or outside vehicle mode).
+    pub fn axle_sliding(&self, i: usize, alpha: f64, u: f64) -> bool {
+        if self.tyres.tyres != Tyres::MagicFormula || self.mode != Mode::Vehicle {
+            return false;
+        }
+        let n = f64::from(self.tyres.tyres_per_side[i]);
+        let ltr = self.tyre_moment(i, u) / self.lim[i];
+        let fz = 0.5 * self.w_axle[i] * (1.0 + ltr.abs()) / n;
+        fz > 0.0
+            && TRUCK_315_80_R22_5
+                .peak_slip(fz, self.tyres.road_friction)
+                .is_some_and(|p| alpha.abs() >= p)
+    }
+
+    /// The Magic Formula's cornering stiffness of each axle group at its static load (2 n K(W_i
+    /// / (2 n)), [`crate::tyre::axle_cornering_stiffness`]) [N/rad], to set beside the preset's
+    /// linear C_i.
+    pub fn implied_cornering_stiffness(&self) -> [f64; 3] {
+        std::array::from_fn(|i| {
+            crate::tyre::axle_cornering_stiffness(
+                &TRUCK_315_80_R22_5,
+                self.w_axle[i],
+                self.tyres.tyres_per_side[i],
+            )
+        })
     }
 
     /// Slip angles of the three axle groups [rad] at road-wheel angle `delta` (vehicle mode; 0 in
@@ -839,6 +937,7 @@ impl Bodies {
             f,
             slip,
             lever_u1,
+            u1: x[idx::U],
             schur: if self.sloshing {
                 self.schur(&ball, roll)
             } else {
@@ -1078,7 +1177,10 @@ impl Bodies {
     pub fn finish_forces(&self, a: &SteerFree, delta: f64) -> Speeds {
         let mut f = a.f;
         if self.mode == Mode::Vehicle {
-            let f1 = self.cornering[0] * (delta - a.slip);
+            let f1 = match self.tyres.tyres {
+                Tyres::Linear => self.cornering[0] * (delta - a.slip),
+                Tyres::MagicFormula => self.axle_force(0, delta - a.slip, a.u1),
+            };
             f[0] += f1;
             f[1] += f1 * self.geometry.a;
             if self.active[idx::U_DOT] {

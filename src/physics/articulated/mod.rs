@@ -15,7 +15,7 @@ pub mod model;
 pub mod outputs;
 pub mod params;
 
-pub use equations::RollGeometry;
+pub use equations::{AxleTyres, RollGeometry};
 pub use model::{ArticulatedConfig, Inputs, Model, ModelState, Semitrailer, Stepper};
 pub use outputs::{output, Outputs, OUTPUTS};
 pub use params::{ArticulatedParams, Geometry, YawField, YawPlaneParams, YAW_FIELDS};

@@ -6,7 +6,9 @@ use std::sync::Arc;
 
 use nalgebra::DMatrix;
 
-use super::equations::{idx, Bodies, RollGeometry, Speeds, State, SteerFree, NU, NX, STATE_NAMES};
+use super::equations::{
+    idx, AxleTyres, Bodies, RollGeometry, Speeds, State, SteerFree, NU, NX, STATE_NAMES,
+};
 use super::exponential::{canonical_step, Etdrk4, MAX_STEP};
 use super::params::ArticulatedParams;
 use crate::integrate::StepStats;
@@ -63,6 +65,9 @@ pub struct ArticulatedConfig {
     /// Road-wheel angle = steer / steering_ratio [-].
     pub steering_ratio: f64,
     pub vehicle: ArticulatedParams,
+    /// The axle groups' lateral tyre model and its road (docs/model.md section 11.4): linear
+    /// C_i alpha_i (default, section 8) or the Magic Formula per tyre at each side's load.
+    pub tyres: AxleTyres,
     /// How a step is integrated: the exponential ETDRK4 (default) or the adaptive pair of `solver`.
     pub stepper: Stepper,
     /// The adaptive pair's settings (used with [`Stepper::Adaptive`]; `max_step` also bounds the
@@ -104,6 +109,7 @@ impl Default for ArticulatedConfig {
             speed: 20.0,
             steering_ratio: 1.0,
             vehicle: ArticulatedParams::default(),
+            tyres: AxleTyres::default(),
             stepper: Stepper::Exponential,
             solver: SolverSettings::default(),
         }
@@ -125,6 +131,7 @@ impl ArticulatedConfig {
         }
         check_positive("steering_ratio", self.steering_ratio)?;
         self.vehicle.validate()?;
+        self.tyres.validate()?;
         self.vehicle
             .roll
             .check_tank(&self.tank, ("tank_half_width", "tank_half_height"))?;
@@ -427,6 +434,15 @@ impl Vehicle for Semitrailer {
 impl Model {
     pub fn bodies(&self) -> &Bodies {
         &self.eq.bodies
+    }
+
+    /// Whether some axle group is at its friction limit now (Magic Formula tyres past the peak
+    /// slip of the more loaded side, docs/model.md section 11.4; never with linear tyres).
+    pub fn sliding(&self) -> bool {
+        let bd = self.bodies();
+        let x = self.state();
+        let alpha = bd.slip_angles(x, self.road_wheel_angle());
+        (0..3).any(|i| bd.axle_sliding(i, alpha[i], x[idx::U + i]))
     }
 
     /// Sets the inputs (steer, a_y and every compartment's fill); rebuilds the bodies only when a
@@ -871,7 +887,7 @@ impl Semitrailer {
     /// None inside the range of validity: the single unit's rules applied to every body and
     /// compartment. In this order: wheel lift on any axle group (the largest unlimited ratio
     /// `lift`), the sprung roll th_s1..th_s3, the pendulum angle of every compartment that has a
-    /// ball, then (mode `vehicle`) the slip angle of each axle group.
+    /// ball, then (mode `vehicle`, linear tyres) the slip angle of each axle group.
     #[inline]
     fn validity(&self, x: &State, inputs: &Inputs, geometry: &OutputGeometry) -> Option<Breach> {
         let bd = &self.bodies;
@@ -895,6 +911,10 @@ impl Semitrailer {
                     return Some(b);
                 }
             }
+        }
+        // The slip-angle limit is that of linear tyres; the Magic Formula holds past it.
+        if bd.tyres.tyres != crate::tyre::Tyres::Linear {
+            return None;
         }
         bd.slip_angles(x, self.road_wheel_angle(inputs))
             .into_iter()
@@ -922,7 +942,7 @@ fn bodies_for(
     modal: Option<&ModalTable>,
     fills: &[f64; N_COMPARTMENTS],
 ) -> Result<Bodies, ParamError> {
-    Bodies::new(
+    let mut b = Bodies::new(
         &config.vehicle,
         config.tank,
         config.mode,
@@ -933,7 +953,9 @@ fn bodies_for(
         modal,
         config.slosh_damping_ratio,
         fills,
-    )
+    )?;
+    b.tyres = config.tyres;
+    Ok(b)
 }
 
 /// The closed-form linear steady state of the yaw plane (docs/model.md section 8.4): yaw rate

@@ -240,3 +240,86 @@ fn valid_checks_every_compartment_and_the_pendulum_stops_at_its_bound() {
     let valid = header.iter().position(|h| *h == "valid").unwrap();
     assert!(lines.all(|l| l.split(',').nth(valid) == Some("1")));
 }
+
+/// `simulate --vehicle tractor-semitrailer --tyres magic-formula` (docs/model.md 11.4): a 0.1 rad
+/// road-wheel step at 20 m/s lifts a wheel with linear tyres; on a road of friction 0.2 the axle
+/// groups slide instead (stderr says when), no wheel lifts and the tractor's lateral acceleration
+/// stays within the tyres' friction, about 0.15 g, but for the step's transient. The implied
+/// cornering stiffness is printed beside the linear one; unilateral contact, two tyre counts
+/// and a count of 0 are refused by name.
+#[test]
+fn magic_formula_tyres_slide_where_linear_tyres_lift() {
+    let run = |extra: &[&str]| {
+        let mut a = vec![
+            "simulate",
+            "--vehicle",
+            "tractor-semitrailer",
+            "--maneuver",
+            "step",
+            "--steer",
+            "2",
+            "--steering-ratio",
+            "20",
+            "--duration",
+            "4",
+            "--dt",
+            "0.01",
+        ];
+        a.extend_from_slice(extra);
+        let (ok, out, err) = tanker(&a);
+        assert!(ok, "{err}");
+        let mut lines = out.lines();
+        let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let col = |n: &str| header.iter().position(|h| *h == n).unwrap();
+        let (lift, ay) = (col("wheel_lift"), col("lateral_acceleration"));
+        let rows: Vec<Vec<f64>> = lines
+            .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+            .collect();
+        let lifted = rows.iter().any(|r| r[lift] != 0.0);
+        // The last second, after the step's transient.
+        let late = rows[rows.len() - 100..]
+            .iter()
+            .map(|r| r[ay].abs())
+            .fold(0.0, f64::max);
+        (lifted, late / tanker_slosh::G, err)
+    };
+    let (lin_lifted, _, _) = run(&[]);
+    assert!(lin_lifted, "linear tyres lift a wheel");
+    let (lifted, late, err) = run(&["--tyres", "magic-formula", "--road-friction", "0.2"]);
+    assert!(!lifted, "the slippery road lifts no wheel");
+    assert!(
+        late < 0.17 && late > 0.12,
+        "a_y held near the friction: {late} g"
+    );
+    assert!(
+        err.contains("cornering stiffness 329341, 606177, 1041030 N/rad")
+            && err.contains("408890, 913610, 659220"),
+        "{err}"
+    );
+    assert!(err.contains("friction limit (sliding"), "{err}");
+    for (extra, want) in [
+        (
+            &["--contact", "unilateral"][..],
+            "--contact unilateral is built for the single unit",
+        ),
+        (
+            &["--tyres", "magic-formula", "--tyres-per-side", "1,2"][..],
+            "takes 3 values",
+        ),
+        (
+            &["--tyres", "magic-formula", "--tyres-per-side", "1,0,4"][..],
+            "tyres_per_side_2 = 0 is invalid: must be 1 to 12",
+        ),
+    ] {
+        let mut a = vec![
+            "simulate",
+            "--vehicle",
+            "tractor-semitrailer",
+            "--duration",
+            "0.1",
+        ];
+        a.extend_from_slice(extra);
+        let (ok, _, err) = tanker(&a);
+        assert!(!ok && err.contains(want), "{extra:?}: {err}");
+    }
+}

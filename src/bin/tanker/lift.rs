@@ -34,9 +34,11 @@ pub struct LiftArgs {
     /// 0.3-0.5 wet or icy).
     #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
     pub road_friction: f64,
-    /// Tyres per side of the front and rear axle (1: singles, 2: duals), 1 to 4 each.
-    #[arg(long, value_delimiter = ',', default_value = "1,2")]
-    pub tyres_per_side: Vec<u32>,
+    /// Tyres per side: of the single unit's front and rear axle (default 1,2: singles, duals; 1
+    /// to 4 each), or of the tractor-semitrailer's three axle groups (default 1,4,4: the 3-S2's
+    /// steer singles and two tandems of duals; 1 to 12 each).
+    #[arg(long, value_delimiter = ',')]
+    pub tyres_per_side: Option<Vec<u32>>,
 }
 
 impl LiftArgs {
@@ -51,10 +53,11 @@ impl LiftArgs {
         })?;
         let tyres = Tyres::from_name(&self.tyres)
             .ok_or_else(|| format!("--tyres {}: expected linear or magic-formula", self.tyres))?;
-        let [front, rear] = self.tyres_per_side[..] else {
+        let per_side = self.tyres_per_side.clone().unwrap_or(vec![1, 2]);
+        let [front, rear] = per_side[..] else {
             return Err(format!(
-                "--tyres-per-side takes 2 values (front,rear), got {}",
-                self.tyres_per_side.len()
+                "--tyres-per-side takes 2 values (front,rear) for the single unit, got {}",
+                per_side.len()
             ));
         };
         let lift = LiftConfig {
@@ -73,12 +76,47 @@ pub fn is_section_5(lift: &LiftConfig) -> bool {
     lift.contact == Contact::Bilateral && lift.tyres == Tyres::Linear
 }
 
-/// The refusal of the options for the tractor-semitrailer (not built yet).
+/// The refusal of the options for the tractor-semitrailer where it has neither (`tanker
+/// rollover`, `tanker tilt`).
 pub fn refuse_articulated(lift: &LiftConfig) -> Result<(), String> {
     if is_section_5(lift) {
         Ok(())
     } else {
-        Err("--contact unilateral and --tyres magic-formula are built for the single unit only so far (docs/model.md 11.2); the tractor-semitrailer keeps section 8's bilateral contact and linear tyres".into())
+        Err("--contact unilateral and --tyres magic-formula are built for the single unit only so far (docs/model.md 11.2); the tractor-semitrailer takes --tyres magic-formula in `tanker simulate` only (docs/model.md 11.4) and keeps section 8's bilateral contact".into())
+    }
+}
+
+impl LiftArgs {
+    /// The tractor-semitrailer's tyres of these options (docs/model.md 11.4): bilateral contact
+    /// only, `--tyres-per-side` with three values (default 1,4,4), refused by name with limits.
+    pub fn axle_tyres(&self) -> Result<tanker_slosh::articulated::AxleTyres, String> {
+        // Contact, tyres and road friction as the single unit reads them (its tyre counts aside).
+        let lift = LiftArgs {
+            tyres_per_side: None,
+            ..self.clone()
+        }
+        .config()?;
+        if lift.contact != Contact::Bilateral {
+            return Err("--contact unilateral is built for the single unit only so far (docs/model.md 11.2); the tractor-semitrailer keeps section 8's bilateral contact".into());
+        }
+        let d = tanker_slosh::articulated::AxleTyres::default();
+        let tyres_per_side = match self.tyres_per_side.as_deref() {
+            None => d.tyres_per_side,
+            Some(&[a, b, c]) => [a, b, c],
+            Some(v) => {
+                return Err(format!(
+                    "--tyres-per-side takes 3 values (axle groups 1, 2, 3) for the tractor-semitrailer, got {}",
+                    v.len()
+                ))
+            }
+        };
+        let t = tanker_slosh::articulated::AxleTyres {
+            tyres: lift.tyres,
+            road_friction: lift.road_friction,
+            tyres_per_side,
+        };
+        t.validate().map_err(|e| e.to_string())?;
+        Ok(t)
     }
 }
 

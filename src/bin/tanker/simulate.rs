@@ -202,7 +202,6 @@ fn maneuver_of(args: &SimulateArgs, kind: ManeuverKind, mode: Mode) -> Maneuver 
 
 pub fn run(args: &SimulateArgs) -> Result<(), String> {
     let preset = parse_preset(&args.preset)?;
-    let lift = args.lift.config()?;
     let named = args
         .vehicle
         .as_deref()
@@ -219,16 +218,16 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
     };
     let truck = match own {
         Some(OwnVehicle::TractorSemitrailer(v)) => {
-            crate::lift::refuse_articulated(&lift)?;
-            return run_articulated(args, v);
+            return run_articulated(args, v, args.lift.axle_tyres()?);
         }
         Some(OwnVehicle::SingleUnit(t)) => t,
         None if named == Some(crate::rollover::VehicleKind::TractorSemitrailer) => {
-            crate::lift::refuse_articulated(&lift)?;
-            return run_articulated(args, ArticulatedParams::preset(preset));
+            let tyres = args.lift.axle_tyres()?;
+            return run_articulated(args, ArticulatedParams::preset(preset), tyres);
         }
         None => preset.truck(),
     };
+    let lift = args.lift.config()?;
     if args.fills.is_some() {
         return Err("--fills needs --vehicle tractor-semitrailer (the single unit has one tank: use --fill)".into());
     }
@@ -638,7 +637,11 @@ pub fn compartment_fills(fills: &Option<Vec<f64>>, fill: f64) -> Result<[f64; 4]
 /// modes) and the file's fills held over each output interval, writing the FMU's columns of
 /// section 8's model (`fmu::plant::N_VEHICLE_OUTPUTS`: not the single unit's wheel-lift rows) and the
 /// steer applied as CSV.
-fn run_articulated(args: &SimulateArgs, vehicle: ArticulatedParams) -> Result<(), String> {
+fn run_articulated(
+    args: &SimulateArgs,
+    vehicle: ArticulatedParams,
+    tyres: tanker_slosh::articulated::AxleTyres,
+) -> Result<(), String> {
     use tanker_slosh::articulated::{ArticulatedConfig, Inputs as AInputs, Model as AModel};
     use tanker_slosh::fmu::plant::{ArticulatedView, N_VEHICLE_OUTPUTS, OUTPUTS};
     // The FMU's rows of section 8's model (the wheel-lift rows are the single unit's).
@@ -662,6 +665,7 @@ fn run_articulated(args: &SimulateArgs, vehicle: ArticulatedParams) -> Result<()
         speed: args.speed,
         steering_ratio: args.steering_ratio,
         vehicle,
+        tyres,
         ..ArticulatedConfig::default()
     };
     if let Some(d) = args.density {
@@ -732,6 +736,15 @@ fn run_articulated(args: &SimulateArgs, vehicle: ArticulatedParams) -> Result<()
     let n = (args.duration / args.dt).round() as usize;
     let mut line = String::with_capacity(800);
     let mut lifted = false;
+    let mut slid = false;
+    if tyres.tyres == tanker_slosh::tyre::Tyres::MagicFormula {
+        let k = model.bodies().implied_cornering_stiffness();
+        let c = config.vehicle.yaw.cornering_stiffness;
+        eprintln!(
+            "tanker: magic-formula tyres at the static axle loads: cornering stiffness {:.0}, {:.0}, {:.0} N/rad (axle groups 1-3; the linear tyres': {:.0}, {:.0}, {:.0})",
+            k[0], k[1], k[2], c[0], c[1], c[2]
+        );
+    }
     for k in 0..=n {
         let t = model.time();
         let mut u = model.inputs();
@@ -776,6 +789,14 @@ fn run_articulated(args: &SimulateArgs, vehicle: ArticulatedParams) -> Result<()
             );
         }
         lifted = view.outputs.wheel_lift;
+        let sliding = model.sliding();
+        if sliding && !slid {
+            eprintln!(
+                "tanker: t = {} s: an axle group reaches its tyres' friction limit (sliding; docs/model.md 11.4)",
+                time_text(t)
+            );
+        }
+        slid = sliding;
         line.clear();
         line.push_str(&time_text(t));
         for r in fmu_outputs {

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="TankerSlosh"
-  guid="{57080257-0c5b-2b3b-cab0-be8c7017687b}"
+  guid="{4ddd8c9f-642b-cdbf-ed4b-a352e96f9769}"
   description="Rollover physics of a partially filled tank truck: yaw-roll-slosh vehicle with a trammel-pendulum liquid"
   generationTool="tanker-slosh 0.1.0"
   variableNamingConvention="structured"
@@ -1712,7 +1712,7 @@
     <ScalarVariable
       name="tyres"
       valueReference="160"
-      description="Tyre model: linear (default: C alpha per axle) or magic_formula (the 315/80 R22.5 truck tyre&apos;s pure-slip Magic Formula with load sensitivity, per tyre at each side&apos;s load, friction road_friction; docs/model.md 11.1). With magic_formula the vehicle.*_cornering_stiffness parameters are not used. magic_formula: single_unit only; in Co-Simulation with either contact, in Model Exchange with contact = bilateral (a continuous model on the six states of section 5)"
+      description="Tyre model: linear (default: C alpha per axle) or magic_formula (the 315/80 R22.5 truck tyre&apos;s pure-slip Magic Formula with load sensitivity, per tyre at each side&apos;s load, friction road_friction; docs/model.md 11.1). With magic_formula the vehicle.*_cornering_stiffness (and tractor.*/semitrailer.cornering_stiffness_*) parameters are not used. magic_formula: single_unit in Co-Simulation with either contact, in Model Exchange with contact = bilateral (a continuous model on the six states of section 5); tractor_semitrailer with contact = bilateral in both interfaces, its axle groups with 1, 4 and 4 tyres per side (docs/model.md 11.4)"
       causality="parameter"
       variability="fixed"
       initial="exact">
@@ -1792,7 +1792,7 @@
     <ScalarVariable
       name="sliding"
       valueReference="168"
-      description="1 while an axle is at its friction limit (Magic Formula tyres) (single_unit with contact = unilateral or tyres = magic_formula, docs/model.md 11; otherwise 0: section 5&apos;s model and the tractor_semitrailer have no lift; Model Exchange takes bilateral contact only, which never lifts)"
+      description="1 while an axle is at its friction limit (Magic Formula tyres) (tyres = magic_formula, docs/model.md 11.1 and 11.4: the single unit&apos;s axles, or the tractor_semitrailer&apos;s axle groups; false with linear tyres)"
       causality="output"
       variability="discrete"
       initial="calculated">

@@ -1481,3 +1481,107 @@ fn magic_formula_directional_derivatives_equal_central_differences() {
     }
     eprintln!("largest |FMU - central| / (1 + |value|) with magic_formula tyres: {worst:.1e}");
 }
+
+/// The tractor-semitrailer with `tyres = magic_formula` (docs/model.md 11.4), bilateral contact:
+/// a 0.1 rad road-wheel step at 20 m/s on a road of friction 0.2. Co-Simulation: the axle groups
+/// slide (`sliding` true), no wheel lifts, and the tractor's lateral acceleration settles within
+/// the tyres' friction (0.12-0.17 g over the last 0.5 s); the same step with linear tyres lifts a
+/// wheel. Model Exchange: the host's RK4 at 0.1 ms on fmi2GetDerivatives follows the
+/// Co-Simulation run (states within 1e-7 of their range over 2 s, the steer stepped at 0.2 s),
+/// and `sliding` changes only at the step events fmi2CompletedIntegratorStep asks for: false at
+/// rest, true after the first.
+#[test]
+fn articulated_magic_formula_tyres_slide_in_both_interfaces() {
+    let base = [
+        ("vehicle", 2.0),
+        ("fill", 0.6),
+        ("steering_ratio", 20.0),
+        ("steer", 2.0),
+    ];
+    let mf: Vec<(&str, f64)> = base
+        .iter()
+        .copied()
+        .chain([("tyres", 2.0), ("road_friction", 0.2)])
+        .collect();
+    let run_cs = |setup: &[(&str, f64)]| {
+        let cs = co_simulation(setup);
+        let (mut lifted, mut slid, mut late) = (false, false, 0.0f64);
+        for k in 0..2000 {
+            let t = k as f64 * 1e-3;
+            assert!(
+                matches!(cs.step(t, 1e-3), Fmi2Status::Ok | Fmi2Status::Warning),
+                "{}",
+                cs.last()
+            );
+            lifted |= cs.boolean("wheel_lift") == 1;
+            slid |= cs.boolean("sliding") == 1;
+            if lifted {
+                // (Linear tyres: the sloshing pendulums would reach their bound later.)
+                break;
+            }
+            if t >= 1.5 {
+                late = late.max(cs.reals(&[vr("lateral_acceleration")])[0].abs());
+            }
+        }
+        (cs, lifted, slid, late / tanker_slosh::G)
+    };
+    let (_, lin_lifted, lin_slid, _) = run_cs(&base);
+    assert!(
+        lin_lifted && !lin_slid,
+        "linear tyres lift a wheel and never slide"
+    );
+    let (cs, lifted, slid, late) = run_cs(&mf);
+    eprintln!("tractor-semitrailer, magic_formula at friction 0.2: lifted {lifted}, slid {slid}, late a_y {late:.4} g");
+    assert!(!lifted && slid, "lifted {lifted}, slid {slid}");
+    assert!(late > 0.12 && late < 0.17, "{late} g");
+    // Model Exchange against a Co-Simulation run stepped alongside, both at rest until the step
+    // of the steer at 0.2 s (so that `sliding` turns true after initialization).
+    let at_rest: Vec<(&str, f64)> = mf.iter().copied().filter(|(n, _)| *n != "steer").collect();
+    let me = Me::ready(&at_rest);
+    let cs2 = co_simulation(&at_rest);
+    assert_eq!(me.boolean("sliding"), 0, "at rest");
+    let mut x = me.continuous_states();
+    let h = 1e-4;
+    let states = state_vrs();
+    let (mut events, mut worst, mut range) = (0, 0.0f64, [0.0f64; N_STATES]);
+    let mut diffs = Vec::new();
+    for k in 0..20 {
+        let t0 = 0.1 * k as f64;
+        if k == 2 {
+            me.set("steer", 2.0);
+            cs2.set("steer", 2.0);
+        }
+        for j in 0..1000 {
+            let t = t0 + j as f64 * h;
+            x = rk4(&me, t, &x, h);
+            assert_eq!(unsafe { fmi2SetTime(me.c, t + h) }, Fmi2Status::Ok);
+            me.states(&x);
+            if me.completed_step() {
+                events += 1;
+            }
+        }
+        for j in 0..100 {
+            assert!(matches!(
+                cs2.step(t0 + j as f64 * 1e-3, 1e-3),
+                Fmi2Status::Ok | Fmi2Status::Warning
+            ));
+        }
+        let (a, b) = (me.reals(&states), cs2.reals(&states));
+        for i in 0..N_STATES {
+            range[i] = range[i].max(b[i].abs());
+        }
+        diffs.push((a, b));
+    }
+    for (a, b) in &diffs {
+        for i in 0..N_STATES {
+            if range[i] > 0.0 {
+                worst = worst.max((a[i] - b[i]).abs() / range[i]);
+            }
+        }
+    }
+    eprintln!("Model Exchange RK4 vs Co-Simulation: largest state difference {worst:.2e} of its range; {events} step event(s)");
+    assert!(worst < 1e-7, "{worst}");
+    assert!(events >= 1, "sliding changed at a step event");
+    assert_eq!(me.boolean("sliding"), 1, "held true after the event");
+    drop(cs);
+}

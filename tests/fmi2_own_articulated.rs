@@ -285,6 +285,22 @@ fn magic_formula_parameters_with_linear_tyres_are_named_ignored() {
         "{:?}",
         f.messages()
     );
+    // The tractor-semitrailer's magic_formula tyres use road_friction but not the single unit's
+    // two axles' tyre counts (its axle groups have their own, docs/model.md 11.4).
+    let f = ready_logging(&[
+        ("vehicle", TRACTOR),
+        ("tyres", 2.0),
+        ("road_friction", 0.5),
+        ("tyres_per_side.rear", 4.0),
+    ]);
+    let m = logged(&f, "logEvents", "ignored");
+    assert_eq!(m.len(), 1, "{:?}", f.messages());
+    assert!(
+        m[0].contains("vehicle = tractor_semitrailer does not use tyres_per_side.rear = 4")
+            && !m[0].contains("road_friction"),
+        "{}",
+        m[0]
+    );
 }
 
 /// The tractor-semitrailer's configuration warnings are computed from its own masses: a heavy

@@ -474,9 +474,10 @@ fn try_setup(ty: i32, setup: &[(&str, f64)]) -> (Fmi2Status, String) {
 }
 
 /// Bad values are refused by name with their limits: road_friction 0 and 3 (outside (0, 2]), a
-/// contact or tyres value that is no item, a tyre count of 0 or 5; the options with vehicle =
-/// tractor_semitrailer (whichever is set first), naming the parameter; unilateral contact in Model
-/// Exchange, saying why (magic_formula tyres alone pass there); the good values pass.
+/// contact or tyres value that is no item, a tyre count of 0 or 5; unilateral contact with vehicle
+/// = tractor_semitrailer (whichever is set first), naming the parameter, while its magic_formula
+/// tyres pass in both interfaces; unilateral contact in Model Exchange, saying why
+/// (magic_formula tyres alone pass there); the good values pass.
 #[test]
 fn bad_values_are_refused_by_name() {
     let cs = FMI2_CO_SIMULATION;
@@ -516,12 +517,12 @@ fn bad_values_are_refused_by_name() {
             "{msg}"
         );
     }
-    let (st, msg) = try_setup(cs, &[("vehicle", 2.0), ("tyres", 2.0)]);
-    assert_eq!(st, Fmi2Status::Error);
-    assert!(
-        msg.contains("tyres") && msg.contains("single unit only"),
-        "{msg}"
-    );
+    // The tractor-semitrailer takes magic_formula tyres with bilateral contact (docs/model.md
+    // 11.4), in both interfaces.
+    for ty in [cs, FMI2_MODEL_EXCHANGE] {
+        let (st, msg) = try_setup(ty, &[("vehicle", 2.0), ("tyres", 2.0)]);
+        assert_eq!(st, Fmi2Status::Ok, "{msg}");
+    }
     // Model Exchange refuses unilateral contact (with or without magic_formula tyres) and takes
     // magic_formula tyres with bilateral contact.
     let me = FMI2_MODEL_EXCHANGE;

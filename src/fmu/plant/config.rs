@@ -307,13 +307,6 @@ impl FmuConfig {
                         "unilateral contact is built for the single unit only so far (docs/model.md 11.2): with vehicle = tractor_semitrailer contact must be 1 (bilateral)",
                     ));
                 }
-                if self.lift.tyres != Tyres::Linear {
-                    return Err(ParamError::new(
-                        "tyres",
-                        f64::from(self.lift.tyres.code()),
-                        "magic_formula tyres are built for the single unit only so far (docs/model.md 11.1): with vehicle = tractor_semitrailer tyres must be 1 (linear)",
-                    ));
-                }
                 let a = articulated_config(self);
                 let names = match self.model.tank_preset {
                     Some(_) => ("tank", "tank"),
@@ -368,5 +361,12 @@ pub fn articulated_config(c: &FmuConfig) -> ArticulatedConfig {
     // The semitrailer's tank is its own (`semitrailer.tank_length` and the compartments); the
     // liquid is the FMU's `liquid_density` (the preset chooses the vehicle, not its cargo).
     a.vehicle.roll.liquid_density = m.liquid_density;
+    // The tyres and the road (docs/model.md 11.4); the axle groups' tyre counts are the core's
+    // defaults (`tyres_per_side.*` are the single unit's two axles).
+    a.tyres = crate::articulated::AxleTyres {
+        tyres: c.lift.tyres,
+        road_friction: c.lift.road_friction,
+        ..crate::articulated::AxleTyres::default()
+    };
     a
 }

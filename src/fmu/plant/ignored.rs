@@ -12,7 +12,8 @@ use crate::tyre::Tyres;
 /// ignored: the single unit's `vehicle.*` (set explicitly) and `tank_length` (other than its
 /// start), or the tractor-semitrailer's `tractor.*` and `semitrailer.*` (set explicitly) and
 /// `compartment_fills = individual`; and the Magic Formula's `road_friction` and
-/// `tyres_per_side.*` (other than their starts) with `tyres = linear`.
+/// `tyres_per_side.*` (other than their starts) with `tyres = linear`, and `tyres_per_side.*`
+/// with the tractor-semitrailer's Magic Formula tyres (its axle groups have their own counts).
 pub struct Ignored<'a>(&'a FmuConfig);
 
 impl Ignored<'_> {
@@ -72,6 +73,23 @@ impl Ignored<'_> {
                         "tank_length",
                         crate::params::Num(c.model.tank_length).to_string(),
                     );
+                }
+                // Its Magic Formula tyres have the axle groups' own counts (docs/model.md 11.4);
+                // with linear tyres `each_tyre` names these.
+                if c.lift.tyres != Tyres::Linear {
+                    let (t, t0) = (
+                        c.lift.tyres_per_side,
+                        crate::vehicle::lift::LiftConfig::default().tyres_per_side,
+                    );
+                    for (name, v, v0) in [
+                        ("tyres_per_side.front", t.front, t0.front),
+                        ("tyres_per_side.rear", t.rear, t0.rear),
+                    ] {
+                        if v != v0 {
+                            any = true;
+                            f("", name, v.to_string());
+                        }
+                    }
                 }
             }
             VehicleKind::SingleUnit => {

@@ -38,6 +38,8 @@ pub struct ArticulatedView {
     pub slosh_force_vertical: f64,
     /// Linear slosh frequency of compartment 1 [Hz] (0 without its slosh degree of freedom).
     pub slosh_frequency_1: f64,
+    /// Some axle group at its friction limit (Magic Formula tyres, docs/model.md 11.4).
+    pub sliding: bool,
 }
 
 impl ArticulatedView {
@@ -55,6 +57,7 @@ impl ArticulatedView {
             } else {
                 0.0
             },
+            sliding: m.sliding(),
         }
     }
 }
@@ -269,7 +272,18 @@ pub const OUTPUTS: [OutputRow; N_OUTPUTS] = [
         single_unit_lift: |_| 0.0,
     },
     lift_row!(11, OutputType::Boolean, None),
-    lift_row!(12, OutputType::Boolean, None),
+    OutputRow {
+        name: "sliding",
+        unit: None,
+        ty: OutputType::Boolean,
+        description: concat_str!(
+            LIFT_OUTPUTS[12].description,
+            " (tyres = magic_formula, docs/model.md 11.1 and 11.4: the single unit's axles, or the tractor_semitrailer's axle groups; false with linear tyres)"
+        ),
+        single_unit: |_| 0.0,
+        tractor_semitrailer: |v| flag(v.sliding),
+        single_unit_lift: |v| (LIFT_OUTPUTS[12].value)(&v.lift),
+    },
 ];
 
 // The wheel-lift rows are the core's.

@@ -1102,24 +1102,10 @@ fn magic_formula_derivatives_and_outputs_are_the_lift_models() {
     assert_ne!(snap(&f), want);
     assert_eq!(unsafe { fmi2SetFMUstate(f.c, s) }, Fmi2Status::Ok);
     assert_eq!(snap(&f), want, "restored in the same instance");
-    let mut size = 0;
-    assert_eq!(
-        unsafe { fmi2SerializedFMUstateSize(f.c, s, &mut size) },
-        Fmi2Status::Ok
-    );
-    let mut bytes = vec![0 as Fmi2Byte; size];
-    assert_eq!(
-        unsafe { fmi2SerializeFMUstate(f.c, s, bytes.as_mut_ptr(), size) },
-        Fmi2Status::Ok
-    );
+    let bytes = f.serialized(s);
     let g = Me::ready(&[]);
-    let mut t: Fmi2FmuState = ptr::null_mut();
-    assert_eq!(
-        unsafe { fmi2DeSerializeFMUstate(g.c, bytes.as_ptr(), size, &mut t) },
-        Fmi2Status::Ok,
-        "{}",
-        g.last()
-    );
+    let (st, mut t) = g.deserialized(&bytes);
+    assert_eq!(st, Fmi2Status::Ok, "{}", g.last());
     assert_eq!(unsafe { fmi2SetFMUstate(g.c, t) }, Fmi2Status::Ok);
     assert_eq!(snap(&g), want, "restored from the serialized state");
     unsafe {

@@ -1,13 +1,13 @@
-//! Generates the C header from src/capi/mod.rs (and its submodules load.rs and lift.rs) with cbindgen into
-//! OUT_DIR; a test compares it with the checked-in include/tanker_slosh.h. `TANKER_UPDATE_HEADER=1
-//! cargo build` also rewrites that file.
+//! Generates the C header from src/capi/mod.rs (and its submodules in src/capi/) with cbindgen
+//! into OUT_DIR; a test compares it with the checked-in include/tanker_slosh.h.
+//! `TANKER_UPDATE_HEADER=1 cargo build` also rewrites that file.
 
 use std::path::PathBuf;
 
 fn main() {
-    println!("cargo:rerun-if-changed=src/capi/mod.rs");
-    println!("cargo:rerun-if-changed=src/capi/load.rs");
-    println!("cargo:rerun-if-changed=src/capi/lift.rs");
+    // The whole directory: every submodule's items are in the header (articulated.rs and
+    // semitrailer.rs were missing from a list of files, so an incremental build kept a stale one).
+    println!("cargo:rerun-if-changed=src/capi");
     println!("cargo:rerun-if-changed=cbindgen.toml");
     println!("cargo:rerun-if-env-changed=TANKER_UPDATE_HEADER");
     let dir = PathBuf::from(std::env::var("CARGO_MANIFEST_DIR").unwrap());

@@ -1147,6 +1147,19 @@ typedef struct TankerArticulatedParams {
    * The yaw-plane data.
    */
   struct TankerYawPlaneParams yaw;
+  /**
+   * Lateral tyre model of the axle groups (TankerTyres value: 1 linear, the default; 2 the
+   * Magic Formula per tyre at each side's load, docs/model.md 11.4), bilateral contact.
+   */
+  int32_t tyres;
+  /**
+   * Road friction lambda_mu of the Magic Formula, in (0, 2] (1: the tyre data's dry road).
+   */
+  double road_friction;
+  /**
+   * Tyres per side of axle groups 1-3 (the Magic Formula's), 1 to 12 each (default 1, 4, 4).
+   */
+  uint32_t tyres_per_side[3];
 } TankerArticulatedParams;
 
 /**
@@ -1247,6 +1260,10 @@ typedef struct TankerArticulatedOutputs {
    * tanker_articulated_last_warning()). Results past that point are not physical.
    */
   int32_t valid;
+  /**
+   * 1 while some axle group is at its friction limit (Magic Formula tyres), else 0.
+   */
+  int32_t sliding;
 } TankerArticulatedOutputs;
 
 #ifdef __cplusplus

@@ -373,3 +373,93 @@ fn c_articulated_params_tank() {
         TankerStatus::TankerNullPointer
     );
 }
+
+/// The tractor-semitrailer's Magic Formula tyres through the C ABI (docs/model.md 11.4): the
+/// defaults are linear tyres on a dry road with 1, 4, 4 tyres per side; with `tyres = 2` and a
+/// road of friction 0.2 a 0.1 rad road-wheel step equals the core's run with the same tyres bit for
+/// bit and slides (`sliding` 1, no wheel lifted); bad tyre values are refused by name.
+#[test]
+fn c_articulated_magic_formula_tyres_slide_as_the_core() {
+    use tanker_slosh::articulated::AxleTyres;
+    use tanker_slosh::tyre::Tyres;
+    let p = defaults();
+    let d = AxleTyres::default();
+    assert_eq!(
+        (p.tyres, p.road_friction, p.tyres_per_side),
+        (1, d.road_friction, d.tyres_per_side)
+    );
+    let p = TankerArticulatedParams {
+        tyres: 2,
+        road_friction: 0.2,
+        ..p
+    };
+    let inputs = TankerArticulatedInputs {
+        steer: 0.1,
+        a_y: 0.0,
+        fills: [0.6; 4],
+    };
+    let mut h: *mut TankerArticulatedModel = ptr::null_mut();
+    assert_eq!(
+        tanker_articulated_new(&p, &inputs, &mut h),
+        TankerStatus::TankerOk,
+        "{}",
+        last_error()
+    );
+    let mut core = Model::with_inputs(
+        ArticulatedConfig {
+            tyres: AxleTyres {
+                tyres: Tyres::MagicFormula,
+                road_friction: 0.2,
+                ..d
+            },
+            ..ArticulatedConfig::default()
+        },
+        Inputs {
+            steer: 0.1,
+            fills: inputs.fills,
+            ..Inputs::default()
+        },
+    )
+    .unwrap();
+    let mut out = std::mem::MaybeUninit::<TankerArticulatedOutputs>::uninit();
+    let (mut slid, mut lifted) = (false, false);
+    for _ in 0..1500 {
+        assert_eq!(
+            tanker_articulated_step(h, 1e-3, &inputs, out.as_mut_ptr()),
+            TankerStatus::TankerOk
+        );
+        core.step(1e-3).unwrap();
+        let o = unsafe { out.assume_init() };
+        assert_eq!(o.roll_angles, core.outputs().roll_angles);
+        assert_eq!(o.lateral_acceleration, core.outputs().lateral_acceleration);
+        assert_eq!(o.sliding, core.sliding() as i32);
+        slid |= o.sliding == 1;
+        lifted |= o.wheel_lift == 1;
+    }
+    assert!(slid && !lifted, "slid {slid}, lifted {lifted}");
+    tanker_articulated_free(h);
+    for (bad, want) in [
+        (TankerArticulatedParams { tyres: 3, ..p }, "tyres = 3"),
+        (
+            TankerArticulatedParams {
+                road_friction: 2.5,
+                ..p
+            },
+            "road_friction",
+        ),
+        (
+            TankerArticulatedParams {
+                tyres_per_side: [1, 4, 0],
+                ..p
+            },
+            "tyres_per_side_3",
+        ),
+    ] {
+        assert_eq!(
+            tanker_articulated_new(&bad, ptr::null(), &mut h),
+            TankerStatus::TankerInvalidArgument
+        );
+        let msg = last_error();
+        assert!(msg.contains(want), "{msg}");
+    }
+}

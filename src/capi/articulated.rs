@@ -1,6 +1,7 @@
 //! The C face of the tractor tank-semitrailer in motion (docs/model.md section 8): its yaw-plane
-//! and roll-plane parameters, inputs, outputs and the `tanker_articulated_*` handle. The
-//! conventions are the module's; the helpers are the parent's.
+//! and roll-plane parameters, its tyres (linear or the Magic Formula, docs/model.md 11.4),
+//! inputs, outputs and the `tanker_articulated_*` handle. The conventions are the module's; the
+//! helpers are the parent's.
 
 use super::*;
 
@@ -62,6 +63,13 @@ pub struct TankerArticulatedParams {
     pub roll: TankerSemitrailerParams,
     /// The yaw-plane data.
     pub yaw: TankerYawPlaneParams,
+    /// Lateral tyre model of the axle groups (TankerTyres value: 1 linear, the default; 2 the
+    /// Magic Formula per tyre at each side's load, docs/model.md 11.4), bilateral contact.
+    pub tyres: i32,
+    /// Road friction lambda_mu of the Magic Formula, in (0, 2] (1: the tyre data's dry road).
+    pub road_friction: f64,
+    /// Tyres per side of axle groups 1-3 (the Magic Formula's), 1 to 12 each (default 1, 4, 4).
+    pub tyres_per_side: [u32; 3],
 }
 
 /// Inputs of the articulated model, held constant over one step.
@@ -120,6 +128,8 @@ pub struct TankerArticulatedOutputs {
     /// unit's meaning for every body and compartment; the reason is in
     /// tanker_articulated_last_warning()). Results past that point are not physical.
     pub valid: i32,
+    /// 1 while some axle group is at its friction limit (Magic Formula tyres), else 0.
+    pub sliding: i32,
 }
 
 /// An opaque articulated model.
@@ -173,6 +183,12 @@ fn articulated_config_of(
             max_step: p.solver_max_step,
             ..SolverSettings::default()
         },
+        tyres: crate::articulated::AxleTyres {
+            tyres: crate::tyre::Tyres::from_code(p.tyres)
+                .ok_or_else(|| code_error("tyres", p.tyres, &crate::tyre::Tyres::codes_text()))?,
+            road_friction: p.road_friction,
+            tyres_per_side: p.tyres_per_side,
+        },
         ..ArticulatedConfig::default()
     };
     // The model validates it (and refuses non-finite outputs) when it is built.
@@ -187,7 +203,8 @@ fn articulated_inputs_of(i: &TankerArticulatedInputs) -> crate::articulated::Inp
     }
 }
 
-fn articulated_outputs_of(time: f64, o: &crate::articulated::Outputs) -> TankerArticulatedOutputs {
+fn articulated_outputs_of(m: &crate::articulated::Model) -> TankerArticulatedOutputs {
+    let (time, o) = (m.time(), &m.outputs());
     TankerArticulatedOutputs {
         time,
         roll_angle: o.roll_angle,
@@ -209,6 +226,7 @@ fn articulated_outputs_of(time: f64, o: &crate::articulated::Outputs) -> TankerA
             .load_transfer_ratios
             .map(|r| crate::vehicle::wheel_lifts(r) as i32),
         valid: o.valid as i32,
+        sliding: m.sliding() as i32,
     }
 }
 
@@ -276,6 +294,9 @@ fn articulated_params_of(c: &crate::articulated::ArticulatedConfig) -> TankerArt
         solver_max_step: c.solver.max_step,
         roll: semitrailer_fields!(r => TankerSemitrailerParams),
         yaw: c_yaw_plane_of(&y),
+        tyres: c.tyres.tyres.code(),
+        road_friction: c.tyres.road_friction,
+        tyres_per_side: c.tyres.tyres_per_side,
     }
 }
 
@@ -370,9 +391,7 @@ pub extern "C" fn tanker_articulated_step(
                 h.warn_inputs_and_validity();
                 if !out.is_null() {
                     // SAFETY: non-NULL.
-                    unsafe {
-                        out.write(articulated_outputs_of(h.model.time(), &h.model.outputs()))
-                    };
+                    unsafe { out.write(articulated_outputs_of(&h.model)) };
                 }
                 TankerStatus::TankerOk
             }
@@ -404,7 +423,7 @@ pub extern "C" fn tanker_articulated_outputs(
         }
         // SAFETY: non-NULL handle, non-NULL output.
         let m = unsafe { &(*model).model };
-        unsafe { out.write(articulated_outputs_of(m.time(), &m.outputs())) };
+        unsafe { out.write(articulated_outputs_of(m)) };
         TankerStatus::TankerOk
     })
 }

@@ -4,7 +4,8 @@
 //! `lift_height_1`..`_3`, `rolled_over`, `sliding`). A handle of its own, as the articulated model
 //! has: the single unit's `TankerParams` and `TankerInputs` are kept as they are. The
 //! tractor-semitrailer has no wheel-lift model yet (its handle keeps section 8's bilateral
-//! contact and linear tyres). The conventions are the module's; the helpers are the parent's.
+//! contact and takes the Magic Formula tyres in its own parameters, docs/model.md 11.4). The
+//! conventions are the module's; the helpers are the parent's.
 
 use std::ffi::{c_char, CString};
 

@@ -4,7 +4,8 @@
  * 0.6 g (above its rollover threshold) up to the first wheel lift, with per-axle `lifted`
  * consistent with the load-transfer ratios, `valid` = 0 from then on and the loss of validity as
  * the last warning; a warning of the semitrailer's own masses at creation; bad values and NULL
- * pointers refused with messages naming the variable. Run under valgrind by scripts/test_c.sh. */
+ * pointers refused with messages naming the variable; Magic Formula tyres that slide on a slippery
+ * road. Run under valgrind by scripts/test_c.sh. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -92,10 +93,44 @@ static void own_masses_warning(void) {
     CHECK(strstr(tanker_last_error(), "tank = 9") != NULL, "message: %s", tanker_last_error());
 }
 
+/* The Magic Formula tyres (docs/model.md 11.4): linear by default; with tyres = magic_formula on a
+ * road of friction 0.2 a 0.1 rad road-wheel step slides (sliding = 1) and lifts no wheel. */
+static void magic_formula_tyres_slide(void) {
+    TankerArticulatedParams p;
+    TankerArticulatedInputs u;
+    TankerArticulatedOutputs o;
+    TankerArticulatedModel *m = NULL;
+    int slid = 0, lifted = 0;
+    CHECK(tanker_articulated_params_default(&p) == TANKER_OK, "params_default");
+    CHECK(p.tyres == TANKER_TYRES_LINEAR && p.road_friction == 1.0 && p.tyres_per_side[0] == 1 &&
+              p.tyres_per_side[1] == 4 && p.tyres_per_side[2] == 4,
+          "default tyres: %d %g %u %u %u", p.tyres, p.road_friction, p.tyres_per_side[0],
+          p.tyres_per_side[1], p.tyres_per_side[2]);
+    p.tyres = TANKER_TYRES_MAGIC_FORMULA;
+    p.road_friction = 0.2;
+    CHECK(tanker_articulated_inputs_default(&u) == TANKER_OK, "inputs_default");
+    u.steer = 0.1;
+    CHECK(tanker_articulated_new(&p, &u, &m) == TANKER_OK && m, "new: %s", tanker_last_error());
+    if (!m) return;
+    for (int k = 0; k < 1500; k++) {
+        CHECK(tanker_articulated_step(m, 1e-3, &u, &o) == TANKER_OK, "step %d: %s", k,
+              tanker_articulated_last_error(m));
+        slid |= o.sliding;
+        lifted |= o.wheel_lift;
+    }
+    CHECK(slid && !lifted, "friction 0.2 slides (slid %d, lifted %d)", slid, lifted);
+    tanker_articulated_free(m);
+    p.tyres_per_side[2] = 0;
+    CHECK(tanker_articulated_new(&p, &u, &m) == TANKER_INVALID_ARGUMENT, "0 tyres refused");
+    CHECK(strstr(tanker_last_error(), "tyres_per_side_3") != NULL, "message: %s",
+          tanker_last_error());
+}
+
 int main(void) {
     own_parameters();
     lift_and_validity();
     own_masses_warning();
+    magic_formula_tyres_slide();
     if (failures) {
         fprintf(stderr, "%d check(s) failed\n", failures);
         return 1;

@@ -118,26 +118,13 @@ impl Me {
         );
         d
     }
-    /// The bytes of the FMU state `s` of this instance (fmi2SerializedFMUstateSize, then
-    /// fmi2SerializeFMUstate).
-    fn serialized(&self, s: Fmi2FmuState) -> Vec<Fmi2Byte> {
-        let mut size = 0;
-        assert_eq!(
-            unsafe { fmi2SerializedFMUstateSize(self.c, s, &mut size) },
-            Fmi2Status::Ok
-        );
-        let mut bytes = vec![0 as Fmi2Byte; size];
-        assert_eq!(
-            unsafe { fmi2SerializeFMUstate(self.c, s, bytes.as_mut_ptr(), size) },
-            Fmi2Status::Ok
-        );
-        bytes
+    /// The bytes of the FMU state `s` of this instance ([`common::serialized`]).
+    fn serialized(&self, s: Fmi2FmuState) -> Vec<u8> {
+        common::serialized(self.c, s)
     }
-    /// fmi2DeSerializeFMUstate of `bytes` into this instance: its status and the new state.
-    fn deserialized(&self, bytes: &[Fmi2Byte]) -> (Fmi2Status, Fmi2FmuState) {
-        let mut t: Fmi2FmuState = ptr::null_mut();
-        let st = unsafe { fmi2DeSerializeFMUstate(self.c, bytes.as_ptr(), bytes.len(), &mut t) };
-        (st, t)
+    /// fmi2DeSerializeFMUstate of `bytes` into this instance ([`common::deserialized`]).
+    fn deserialized(&self, bytes: &[u8]) -> (Fmi2Status, Fmi2FmuState) {
+        common::deserialized(self.c, bytes)
     }
     fn last(&self) -> String {
         self.log

@@ -223,23 +223,41 @@ impl Fmu {
     pub fn free_state(&self, s: &mut Fmi2FmuState) -> Fmi2Status {
         unsafe { fmi2FreeFMUstate(self.c, s) }
     }
+    /// The bytes of FMU state `s` ([`serialized`]), of Co-Simulation's length [`LEN`].
     pub fn serialize(&self, s: Fmi2FmuState) -> Vec<u8> {
-        let mut n = 0usize;
-        assert_eq!(
-            unsafe { fmi2SerializedFMUstateSize(self.c, s, &mut n) },
-            Fmi2Status::Ok
-        );
-        assert_eq!(n, LEN);
-        let mut buf = vec![0u8; n];
-        assert_eq!(
-            unsafe { fmi2SerializeFMUstate(self.c, s, buf.as_mut_ptr() as *mut c_char, n) },
-            Fmi2Status::Ok
-        );
+        let buf = serialized(self.c, s);
+        assert_eq!(buf.len(), LEN);
         buf
     }
+    /// fmi2DeSerializeFMUstate of `b` into `*s` (an existing state, or NULL for a new one).
     pub fn deserialize(&self, b: &[u8], s: &mut Fmi2FmuState) -> Fmi2Status {
         unsafe { fmi2DeSerializeFMUstate(self.c, b.as_ptr() as *const c_char, b.len(), s) }
     }
+}
+
+/// The bytes of the FMU state `s` of instance `c` (fmi2SerializedFMUstateSize, then
+/// fmi2SerializeFMUstate, both asserted Ok).
+pub fn serialized(c: Fmi2Component, s: Fmi2FmuState) -> Vec<u8> {
+    let mut n = 0usize;
+    assert_eq!(
+        unsafe { fmi2SerializedFMUstateSize(c, s, &mut n) },
+        Fmi2Status::Ok
+    );
+    let mut buf = vec![0u8; n];
+    assert_eq!(
+        unsafe { fmi2SerializeFMUstate(c, s, buf.as_mut_ptr() as *mut c_char, n) },
+        Fmi2Status::Ok
+    );
+    buf
+}
+
+/// fmi2DeSerializeFMUstate of `bytes` into a new state of instance `c`: its status and the state
+/// (NULL when refused).
+pub fn deserialized(c: Fmi2Component, bytes: &[u8]) -> (Fmi2Status, Fmi2FmuState) {
+    let mut t: Fmi2FmuState = std::ptr::null_mut();
+    let st =
+        unsafe { fmi2DeSerializeFMUstate(c, bytes.as_ptr() as *const c_char, bytes.len(), &mut t) };
+    (st, t)
 }
 
 impl Drop for Fmu {

@@ -132,6 +132,24 @@ impl MagicFormula {
         f.d * (f.c * (ba - f.e * (ba - ba.atan())).atan()).sin()
     }
 
+    /// Lateral force [N] of an axle with `per_side` tyres on each side at slip angle `alpha`, each
+    /// tyre of side k at the load `loads[k]` [N]: n (F_y(alpha, loads[0]) + F_y(alpha, loads[1]))
+    /// (the single unit's axles and the tractor-semitrailer's axle groups).
+    pub fn axle_force(&self, alpha: f64, loads: [f64; 2], per_side: f64, lambda_mu: f64) -> f64 {
+        per_side
+            * (self.lateral_force(alpha, loads[0], lambda_mu)
+                + self.lateral_force(alpha, loads[1], lambda_mu))
+    }
+
+    /// Whether a tyre at load `fz` [N] is at or past its peak slip at slip angle `alpha` (its
+    /// friction limit: "sliding"); never without load.
+    pub fn past_peak(&self, alpha: f64, fz: f64, lambda_mu: f64) -> bool {
+        fz > 0.0
+            && self
+                .peak_slip(fz, lambda_mu)
+                .is_some_and(|p| alpha.abs() >= p)
+    }
+
     /// The slip angle [rad] at which the force peaks (F_y = D) at load `fz` > 0: where the
     /// argument C atan(x) reaches pi/2, x = B alpha - E (B alpha - atan(B alpha)) =
     /// tan(pi / (2 C)), solved for B alpha by Newton's method (x is increasing in B alpha for

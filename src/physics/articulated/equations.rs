@@ -715,54 +715,52 @@ impl Bodies {
         (self.k_t[i] * u).clamp(-self.lim[i], self.lim[i])
     }
 
-    /// Lateral tyre forces F_1..F_3 [N] (vehicle mode: the tyres of [`Bodies::tyres`] at the
-    /// slip angles [`Bodies::slip_angles`]; otherwise the static shares M_i a_y of the prescribed
-    /// acceleration).
+    /// Lateral tyre forces F_1..F_3 [N] without the steer axle's: in vehicle mode F_1 = 0 (the
+    /// road-wheel angle's part, added by [`Bodies::finish_forces`]) and F_2, F_3 by the tyres of
+    /// [`Bodies::tyres`] at the slip angles [`Bodies::slip_angles`]; otherwise the static shares
+    /// M_i a_y of the prescribed acceleration.
     #[inline(always)]
-    pub fn tyre_forces(&self, x: &State, delta: f64, a_y: f64) -> [f64; 3] {
+    pub fn steer_free_tyre_forces(&self, x: &State, a_y: f64) -> [f64; 3] {
         if self.mode != Mode::Vehicle {
             return self.m_axle.map(|m| m * a_y);
         }
-        let alpha = self.slip_angles(x, delta);
-        match self.tyres.tyres {
-            Tyres::Linear => {
-                let c = &self.cornering;
-                [c[0] * alpha[0], c[1] * alpha[1], c[2] * alpha[2]]
-            }
-            Tyres::MagicFormula => {
-                std::array::from_fn(|i| self.axle_force(i, alpha[i], x[idx::U + i]))
-            }
-        }
+        let alpha = self.slip_angles(x, 0.0);
+        let force = |i: usize| match self.tyres.tyres {
+            Tyres::Linear => self.cornering[i] * alpha[i],
+            Tyres::MagicFormula => self.axle_force(i, alpha[i], x[idx::U + i]),
+        };
+        [0.0, force(1), force(2)]
     }
 
-    /// The Magic Formula force [N] of axle group `i` at slip angle `alpha` and unsprung roll
-    /// `u`: per side n tyres at W_i (1 +- LTR_i) / (2 n), LTR_i the tyre roll moment over its
-    /// lift-off limit ([`Bodies::tyre_moment`]); a lifted side (load 0) carries none. Kept out of
-    /// line, so that the linear tyres' path stays as short as before.
-    #[inline(never)]
-    pub fn axle_force(&self, i: usize, alpha: f64, u: f64) -> f64 {
+    /// The per-tyre loads [N] of axle group `i`'s two sides at unsprung roll `u`: W_i (1 +-
+    /// LTR_i) / (2 n), LTR_i the tyre roll moment over its lift-off limit
+    /// ([`Bodies::tyre_moment`]; 0 on a lifted side), and n its tyres per side.
+    #[inline]
+    fn side_loads(&self, i: usize, u: f64) -> ([f64; 2], f64) {
         let n = f64::from(self.tyres.tyres_per_side[i]);
         let ltr = self.tyre_moment(i, u) / self.lim[i];
         let per_tyre = 0.5 * self.w_axle[i] / n;
-        let mu = self.tyres.road_friction;
-        let t = &TRUCK_315_80_R22_5;
-        n * (t.lateral_force(alpha, per_tyre * (1.0 + ltr), mu)
-            + t.lateral_force(alpha, per_tyre * (1.0 - ltr), mu))
+        ([per_tyre * (1.0 + ltr), per_tyre * (1.0 - ltr)], n)
+    }
+
+    /// The Magic Formula force [N] of axle group `i` at slip angle `alpha` and unsprung roll `u`
+    /// ([`crate::tyre::MagicFormula::axle_force`] at [`Bodies::side_loads`]; a lifted side carries none).
+    /// Kept out of line, so that the linear tyres' path stays as short as before.
+    #[inline(never)]
+    pub fn axle_force(&self, i: usize, alpha: f64, u: f64) -> f64 {
+        let (loads, n) = self.side_loads(i, u);
+        TRUCK_315_80_R22_5.axle_force(alpha, loads, n, self.tyres.road_friction)
     }
 
     /// Whether axle group `i` is at its friction limit: Magic Formula tyres past the peak slip
-    /// of the more loaded side's tyres (never with linear tyres or outside vehicle mode).
+    /// of the more loaded side's tyres ([`crate::tyre::MagicFormula::past_peak`]; never with linear tyres or
+    /// outside vehicle mode).
     pub fn axle_sliding(&self, i: usize, alpha: f64, u: f64) -> bool {
         if self.tyres.tyres != Tyres::MagicFormula || self.mode != Mode::Vehicle {
             return false;
         }
-        let n = f64::from(self.tyres.tyres_per_side[i]);
-        let ltr = self.tyre_moment(i, u) / self.lim[i];
-        let fz = 0.5 * self.w_axle[i] * (1.0 + ltr.abs()) / n;
-        fz > 0.0
-            && TRUCK_315_80_R22_5
-                .peak_slip(fz, self.tyres.road_friction)
-                .is_some_and(|p| alpha.abs() >= p)
+        let (loads, _) = self.side_loads(i, u);
+        TRUCK_315_80_R22_5.past_peak(alpha, loads[0].max(loads[1]), self.tyres.road_friction)
     }
 
     /// The Magic Formula's cornering stiffness of each axle group at its static load (2 n K(W_i
@@ -779,8 +777,8 @@ impl Bodies {
     }
 
     /// Slip angles of the three axle groups [rad] at road-wheel angle `delta` (vehicle mode; 0 in
-    /// the other modes, which have no tyre model): the angles of [`Bodies::tyre_forces`], whose
-    /// forces are C_i times them.
+    /// the other modes, which have no tyre model): the angles of
+    /// [`Bodies::steer_free_tyre_forces`] and [`Bodies::finish_forces`].
     #[inline]
     pub fn slip_angles(&self, x: &State, delta: f64) -> [f64; 3] {
         if self.mode != Mode::Vehicle {
@@ -824,11 +822,7 @@ impl Bodies {
         let mut f = Speeds::zeros();
         let a = self.base_acceleration(x, a_y);
         let vehicle = self.mode == Mode::Vehicle;
-        let mut tyre = self.tyre_forces(x, 0.0, a_y);
-        if vehicle {
-            // The steer axle's force is added in `finish_forces`.
-            tyre[0] = 0.0;
-        }
+        let tyre = self.steer_free_tyre_forces(x, a_y);
         let mut sc = [(0.0, 1.0); 3];
         let mut uc = [(0.0, 1.0); 3];
         for i in 0..3 {

@@ -793,15 +793,12 @@ impl LiftModel {
                 let (right, left) = (0.5 * (w + dw), 0.5 * (w - dw));
                 std::array::from_fn(|a| {
                     let nf = f64::from(n[a]);
-                    nf * (self.tyre.lateral_force(
+                    self.tyre.axle_force(
                         slip[a],
-                        share[a] * right / nf,
+                        [share[a] * right / nf, share[a] * left / nf],
+                        nf,
                         self.lift.road_friction,
-                    ) + self.tyre.lateral_force(
-                        slip[a],
-                        share[a] * left / nf,
-                        self.lift.road_friction,
-                    ))
+                    )
                 })
             }
         }
@@ -894,11 +891,7 @@ impl LiftModel {
             let most = 0.5 * (w + dw.abs());
             std::array::from_fn(|a| {
                 let fz = share[a] * most / f64::from(n[a]);
-                fz > 0.0
-                    && self
-                        .tyre
-                        .peak_slip(fz, self.lift.road_friction)
-                        .is_some_and(|p| slip[a].abs() >= p)
+                self.tyre.past_peak(slip[a], fz, self.lift.road_friction)
             })
         } else {
             [false; 2]

@@ -42,8 +42,8 @@ pub struct LiftArgs {
 }
 
 impl LiftArgs {
-    /// The options, validated (refused by name with their limits).
-    pub fn config(&self) -> Result<LiftConfig, String> {
+    /// `--contact` and `--tyres`, parsed (an unknown name refused with the choices).
+    fn contact_and_tyres(&self) -> Result<(Contact, Tyres), String> {
         let contact = Contact::from_name(&self.contact).ok_or_else(|| {
             format!(
                 "--contact {}: expected {}",
@@ -53,18 +53,27 @@ impl LiftArgs {
         })?;
         let tyres = Tyres::from_name(&self.tyres)
             .ok_or_else(|| format!("--tyres {}: expected linear or magic-formula", self.tyres))?;
-        let per_side = self.tyres_per_side.clone().unwrap_or(vec![1, 2]);
-        let [front, rear] = per_side[..] else {
-            return Err(format!(
-                "--tyres-per-side takes 2 values (front,rear) for the single unit, got {}",
-                per_side.len()
-            ));
+        Ok((contact, tyres))
+    }
+
+    /// The single unit's options, validated (refused by name with their limits).
+    pub fn config(&self) -> Result<LiftConfig, String> {
+        let (contact, tyres) = self.contact_and_tyres()?;
+        let tyres_per_side = match self.tyres_per_side.as_deref() {
+            None => TyresPerSide::default(),
+            Some(&[front, rear]) => TyresPerSide { front, rear },
+            Some(v) => {
+                return Err(format!(
+                    "--tyres-per-side takes 2 values (front,rear) for the single unit, got {}",
+                    v.len()
+                ))
+            }
         };
         let lift = LiftConfig {
             contact,
             tyres,
             road_friction: self.road_friction,
-            tyres_per_side: TyresPerSide { front, rear },
+            tyres_per_side,
         };
         lift.validate().map_err(|e| e.to_string())?;
         Ok(lift)
@@ -90,13 +99,8 @@ impl LiftArgs {
     /// The tractor-semitrailer's tyres of these options (docs/model.md 11.4): bilateral contact
     /// only, `--tyres-per-side` with three values (default 1,4,4), refused by name with limits.
     pub fn axle_tyres(&self) -> Result<tanker_slosh::articulated::AxleTyres, String> {
-        // Contact, tyres and road friction as the single unit reads them (its tyre counts aside).
-        let lift = LiftArgs {
-            tyres_per_side: None,
-            ..self.clone()
-        }
-        .config()?;
-        if lift.contact != Contact::Bilateral {
+        let (contact, tyres) = self.contact_and_tyres()?;
+        if contact != Contact::Bilateral {
             return Err("--contact unilateral is built for the single unit only so far (docs/model.md 11.2); the tractor-semitrailer keeps section 8's bilateral contact".into());
         }
         let d = tanker_slosh::articulated::AxleTyres::default();
@@ -111,8 +115,8 @@ impl LiftArgs {
             }
         };
         let t = tanker_slosh::articulated::AxleTyres {
-            tyres: lift.tyres,
-            road_friction: lift.road_friction,
+            tyres,
+            road_friction: self.road_friction,
             tyres_per_side,
         };
         t.validate().map_err(|e| e.to_string())?;

@@ -752,13 +752,16 @@ impl Bodies {
         TRUCK_315_80_R22_5.axle_force(alpha, loads, n, self.tyres.road_friction)
     }
 
-    /// Whether axle group `i` is at its friction limit: Magic Formula tyres past the peak slip
-    /// of the more loaded side's tyres ([`crate::tyre::MagicFormula::past_peak`]; never with linear tyres or
-    /// outside vehicle mode).
-    pub fn axle_sliding(&self, i: usize, alpha: f64, u: f64) -> bool {
-        if self.tyres.tyres != Tyres::MagicFormula || self.mode != Mode::Vehicle {
-            return false;
-        }
+    /// Whether the tyres have a friction limit here: Magic Formula tyres in vehicle mode (linear
+    /// tyres never slide, and the other modes have no tyre model).
+    pub fn tyres_can_slide(&self) -> bool {
+        self.tyres.tyres == Tyres::MagicFormula && self.mode == Mode::Vehicle
+    }
+
+    /// Whether axle group `i`'s Magic Formula tyres are at their friction limit: past the peak
+    /// slip of the more loaded side's tyres ([`crate::tyre::MagicFormula::past_peak`]); for
+    /// [`Bodies::tyres_can_slide`] only.
+    pub(crate) fn axle_sliding(&self, i: usize, alpha: f64, u: f64) -> bool {
         let (loads, _) = self.side_loads(i, u);
         TRUCK_315_80_R22_5.past_peak(alpha, loads[0].max(loads[1]), self.tyres.road_friction)
     }

@@ -440,6 +440,9 @@ impl Model {
     /// slip of the more loaded side, docs/model.md section 11.4; never with linear tyres).
     pub fn sliding(&self) -> bool {
         let bd = self.bodies();
+        if !bd.tyres_can_slide() {
+            return false;
+        }
         let x = self.state();
         let alpha = bd.slip_angles(x, self.road_wheel_angle());
         (0..3).any(|i| bd.axle_sliding(i, alpha[i], x[idx::U + i]))

@@ -37,7 +37,17 @@ impl Ignored<'_> {
                 crate::params::Num(lift.road_friction).to_string(),
             );
         }
-        let (t, t0) = (lift.tyres_per_side, start.tyres_per_side);
+        any | self.each_tyre_count(&mut |name, v| f(name, v))
+    }
+
+    /// Calls `f` with each of the single unit's `tyres_per_side.*` set other than its start; true
+    /// if there was one.
+    fn each_tyre_count(&self, f: &mut dyn FnMut(&'static str, String)) -> bool {
+        let (t, t0) = (
+            self.0.lift.tyres_per_side,
+            crate::vehicle::lift::LiftConfig::default().tyres_per_side,
+        );
+        let mut any = false;
         for (name, v, v0) in [
             ("tyres_per_side.front", t.front, t0.front),
             ("tyres_per_side.rear", t.rear, t0.rear),
@@ -77,19 +87,7 @@ impl Ignored<'_> {
                 // Its Magic Formula tyres have the axle groups' own counts (docs/model.md 11.4);
                 // with linear tyres `each_tyre` names these.
                 if c.lift.tyres != Tyres::Linear {
-                    let (t, t0) = (
-                        c.lift.tyres_per_side,
-                        crate::vehicle::lift::LiftConfig::default().tyres_per_side,
-                    );
-                    for (name, v, v0) in [
-                        ("tyres_per_side.front", t.front, t0.front),
-                        ("tyres_per_side.rear", t.rear, t0.rear),
-                    ] {
-                        if v != v0 {
-                            any = true;
-                            f("", name, v.to_string());
-                        }
-                    }
+                    any |= self.each_tyre_count(&mut |name, v| f("", name, v));
                 }
             }
             VehicleKind::SingleUnit => {
